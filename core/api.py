@@ -1,0 +1,38 @@
+"""The Python API: each function is one stage of the data flow; the CLI is a thin layer over it."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from .config import Chain, load
+
+if TYPE_CHECKING:
+    from .derive.symbolic import SymbolicModel
+
+
+def _chain(config: "Chain | str | Path") -> Chain:
+    return config if isinstance(config, Chain) else load(config)
+
+
+def derive(config: "Chain | str | Path") -> "SymbolicModel":
+    """Derive the SymPy model (kinematics, IDC, friction, regressor, subsystem) of a chain."""
+    from .derive.symbolic import derive_model
+    return derive_model(_chain(config))
+
+
+def generate(config, out_dir, precision: str = "double"):
+    """Write the generated folder (model C, controller C, build files, manifest) into `out_dir`."""
+    from .generate import generate_folder
+    return generate_folder(_chain(config), Path(out_dir), precision=precision)
+
+
+def build(out_dir, target: str = "host", **kw):
+    """Compile a generated folder; returns the path of the built library."""
+    from .runtime.build import build_folder
+    return build_folder(Path(out_dir), target=target, **kw)
+
+
+def verify(config, out_dir=None, samples: int = 200, seed: int = 0):
+    """Generate, compile, and compare every generated function with the NumPy reference."""
+    from .runtime.verify import verify_chain
+    return verify_chain(_chain(config), out_dir=out_dir, samples=samples, seed=seed)

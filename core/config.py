@@ -1,0 +1,285 @@
+"""Configuration file -> validated, normalised `Chain` (the first stage of the data flow).
+
+Every unusable value raises `ConfigError`, which names the file, the key path
+(`joints[2].gear_ratio`) and what is wrong. Nothing here knows about SymPy, CasADi or C.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .options import SECTIONS, Section, parse_section
+
+_C_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+# C keywords and names the generated code uses itself: a robot named like one would not compile.
+_C_RESERVED = {
+    "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
+    "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
+    "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
+    "union", "unsigned", "void", "volatile", "while", "casadi",
+}
+
+
+class ConfigError(ValueError):
+    """An unusable configuration: `str()` is the one-line message shown to the user."""
+
+    def __init__(self, file: str | Path, key: str, problem: str):
+        self.file, self.key, self.problem = str(file), key, problem
+        super().__init__(f"{self.file}: {key}: {problem}" if key else f"{self.file}: {problem}")
+
+
+@dataclass(frozen=True)
+class Friction:
+    """Nominal friction of eq. (4): f_b qd + (f_c + f_s exp(-f_t qd^2)) sgn(qd)."""
+    viscous: float = 0.0   # f_b
+    coulomb: float = 0.0   # f_c
+    static: float = 0.0    # f_s
+    stribeck: float = 0.0  # f_t
+
+    def as_tuple(self) -> tuple[float, float, float, float]:
+        return (self.viscous, self.coulomb, self.static, self.stribeck)
+
+
+@dataclass(frozen=True)
+class Link:
+    """The child link of a joint (URDF <inertial> semantics)."""
+    mass: float = 0.0
+    com: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    inertia: tuple[float, float, float, float, float, float] = (0.0,) * 6  # ixx iyy izz ixy ixz iyz
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One module: joint axis h_q and motor axis h_m (unit, in the joint frame), placement in the
+    parent link frame (URDF origin), rotor inertia I_m, gear ratio beta, friction, child link."""
+    name: str
+    axis: tuple[float, float, float]
+    motor_axis: tuple[float, float, float]
+    origin_xyz: tuple[float, float, float]
+    origin_rpy: tuple[float, float, float]
+    rotor_inertia: float
+    gear_ratio: float
+    friction: Friction
+    link: Link
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A validated modular chain, base to tip, plus the optional sections with defaults filled."""
+    name: str
+    joints: tuple[Joint, ...]
+    tool_xyz: tuple[float, float, float]
+    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
+    source: str = "<memory>"
+    sections: dict[str, Section] = field(default_factory=dict, compare=False)
+
+    @property
+    def n(self) -> int:
+        return len(self.joints)
+
+    def section(self, name: str) -> Section:
+        return self.sections[name]
+
+    def __getattr__(self, name: str) -> Any:
+        # chain.controller, chain.intention, ...: the optional sections by name.
+        sections = self.__dict__.get("sections", {})
+        if name in sections:
+            return sections[name]
+        raise AttributeError(name)
+
+    def canonical(self) -> dict[str, Any]:
+        """Plain-data form of everything that determines generated output (hashed in manifests)."""
+        return {
+            "name": self.name,
+            "gravity": list(self.gravity),
+            "tool_xyz": list(self.tool_xyz),
+            "joints": [
+                {
+                    "name": j.name, "axis": list(j.axis), "motor_axis": list(j.motor_axis),
+                    "origin_xyz": list(j.origin_xyz), "origin_rpy": list(j.origin_rpy),
+                    "rotor_inertia": j.rotor_inertia, "gear_ratio": j.gear_ratio,
+                    "friction": list(j.friction.as_tuple()),
+                    "link": {"mass": j.link.mass, "com": list(j.link.com),
+                             "inertia": list(j.link.inertia)},
+                }
+                for j in self.joints
+            ],
+            "sections": {k: v.as_dict() for k, v in sorted(self.sections.items())},
+        }
+
+    def config_hash(self) -> str:
+        text = json.dumps(self.canonical(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()
+
+
+# ----------------------------------------------------------------------------- value checks
+
+class _Checker:
+    """Value checks that raise ConfigError naming the file and key path."""
+
+    def __init__(self, file: str | Path):
+        self.file = str(file)
+
+    def fail(self, key: str, problem: str) -> None:
+        raise ConfigError(self.file, key, problem)
+
+    def table(self, value: Any, key: str) -> dict:
+        if not isinstance(value, dict):
+            self.fail(key, f"must be a table, got {_kind(value)}")
+        return value
+
+    def unknown(self, table: dict, allowed: set[str], key: str) -> None:
+        extra = sorted(set(table) - allowed)
+        if extra:
+            where = f"{key}." if key else ""
+            self.fail(f"{where}{extra[0]}", "unknown key (allowed: " + ", ".join(sorted(allowed)) + ")")
+
+    def number(self, value: Any, key: str, *, positive: bool = False, nonneg: bool = False) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            self.fail(key, f"must be a number, got {_kind(value)}")
+        x = float(value)
+        if not math.isfinite(x):
+            self.fail(key, f"must be finite, got {value}")
+        if positive and not x > 0:
+            self.fail(key, f"must be > 0, got {value}")
+        if nonneg and x < 0:
+            self.fail(key, f"must be >= 0, got {value}")
+        return x
+
+    def vector(self, value: Any, key: str, length: int, *, nonzero: bool = False) -> tuple[float, ...]:
+        if not isinstance(value, list):
+            self.fail(key, f"must be a list of {length} numbers, got {_kind(value)}")
+        if len(value) != length:
+            self.fail(key, f"must have {length} entries, got {len(value)}")
+        v = tuple(self.number(x, f"{key}[{k}]") for k, x in enumerate(value))
+        if nonzero and math.sqrt(sum(x * x for x in v)) < 1e-12:
+            self.fail(key, "must not be the zero vector")
+        return v
+
+    def unit(self, value: Any, key: str) -> tuple[float, float, float]:
+        v = self.vector(value, key, 3, nonzero=True)
+        norm = math.sqrt(sum(x * x for x in v))
+        return tuple(x / norm for x in v)  # type: ignore[return-value]
+
+    def identifier(self, value: Any, key: str) -> str:
+        if not isinstance(value, str) or not _C_IDENT.match(value):
+            self.fail(key, f"must be a C identifier (letters, digits, _; not starting with a digit), got {value!r}")
+        if value in _C_RESERVED:
+            self.fail(key, f"{value!r} is a reserved word in C")
+        return value
+
+
+def _kind(value: Any) -> str:
+    return {bool: "a boolean", str: "a string", list: "a list", dict: "a table",
+            int: "a number", float: "a number"}.get(type(value), type(value).__name__)
+
+
+# ----------------------------------------------------------------------------- loading
+
+_TOP_KEYS = {"robot", "joints", "tool"} | set(SECTIONS)
+_ROBOT_KEYS = {"name", "gravity"}
+_JOINT_KEYS = {"name", "axis", "motor_axis", "origin_xyz", "origin_rpy", "rotor_inertia",
+               "gear_ratio", "friction", "link"}
+_FRICTION_KEYS = {"viscous", "coulomb", "static", "stribeck"}
+_LINK_KEYS = {"mass", "com", "inertia"}
+_TOOL_KEYS = {"origin_xyz"}
+
+
+def load(path: str | Path) -> Chain:
+    """Read and validate a configuration file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(path, "", "no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(path, "", f"cannot read: {exc}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
+    return from_dict(data, source=str(path))
+
+
+def from_dict(data: dict, source: str = "<memory>") -> Chain:
+    """Validate plain data (as parsed from TOML) into a Chain."""
+    ck = _Checker(source)
+    ck.table(data, "")
+    ck.unknown(data, _TOP_KEYS, "")
+
+    if "robot" not in data:
+        ck.fail("robot", "missing section [robot]")
+    robot = ck.table(data["robot"], "robot")
+    ck.unknown(robot, _ROBOT_KEYS, "robot")
+    if "name" not in robot:
+        ck.fail("robot.name", "missing key")
+    name = ck.identifier(robot["name"], "robot.name")
+    gravity = ck.vector(robot.get("gravity", [0.0, 0.0, -9.81]), "robot.gravity", 3)
+
+    joints_raw = data.get("joints")
+    if joints_raw is None:
+        ck.fail("joints", "no joints: add at least one [[joints]] table")
+    if not isinstance(joints_raw, list):
+        ck.fail("joints", "must be an array of tables ([[joints]])")
+    if len(joints_raw) == 0:
+        ck.fail("joints", "no joints: add at least one [[joints]] table")
+    joints = []
+    seen: dict[str, int] = {}
+    for i, raw in enumerate(joints_raw):
+        joints.append(_joint(ck, raw, f"joints[{i}]"))
+        jn = joints[-1].name
+        if jn in seen:
+            ck.fail(f"joints[{i}].name", f"duplicate joint name {jn!r} (also joints[{seen[jn]}])")
+        seen[jn] = i
+
+    tool = ck.table(data.get("tool", {}), "tool")
+    ck.unknown(tool, _TOOL_KEYS, "tool")
+    tool_xyz = ck.vector(tool.get("origin_xyz", [0.0, 0.0, 0.0]), "tool.origin_xyz", 3)
+
+    n = len(joints)
+    sections = {}
+    for sec_name in SECTIONS:
+        raw = data.get(sec_name, {})
+        ck.table(raw, sec_name)
+        sections[sec_name] = parse_section(sec_name, raw, n, ck)
+
+    return Chain(name=name, joints=tuple(joints), tool_xyz=tool_xyz, gravity=gravity,  # type: ignore[arg-type]
+                 source=source, sections=sections)
+
+
+def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
+    raw = ck.table(raw, key)
+    ck.unknown(raw, _JOINT_KEYS, key)
+    for required in ("name", "axis", "rotor_inertia", "gear_ratio"):
+        if required not in raw:
+            ck.fail(f"{key}.{required}", "missing key")
+    name = ck.identifier(raw["name"], f"{key}.name")
+    axis = ck.unit(raw["axis"], f"{key}.axis")
+    motor_axis = ck.unit(raw["motor_axis"], f"{key}.motor_axis") if "motor_axis" in raw else axis
+    origin_xyz = ck.vector(raw.get("origin_xyz", [0.0, 0.0, 0.0]), f"{key}.origin_xyz", 3)
+    origin_rpy = ck.vector(raw.get("origin_rpy", [0.0, 0.0, 0.0]), f"{key}.origin_rpy", 3)
+    rotor_inertia = ck.number(raw["rotor_inertia"], f"{key}.rotor_inertia", positive=True)
+    gear_ratio = ck.number(raw["gear_ratio"], f"{key}.gear_ratio", positive=True)
+
+    fr = ck.table(raw.get("friction", {}), f"{key}.friction")
+    ck.unknown(fr, _FRICTION_KEYS, f"{key}.friction")
+    friction = Friction(**{k: ck.number(fr.get(k, 0.0), f"{key}.friction.{k}", nonneg=True)
+                           for k in ("viscous", "coulomb", "static", "stribeck")})
+
+    lk = ck.table(raw.get("link", {}), f"{key}.link")
+    ck.unknown(lk, _LINK_KEYS, f"{key}.link")
+    mass = ck.number(lk.get("mass", 0.0), f"{key}.link.mass", nonneg=True)
+    com = ck.vector(lk.get("com", [0.0, 0.0, 0.0]), f"{key}.link.com", 3)
+    inertia = ck.vector(lk.get("inertia", [0.0] * 6), f"{key}.link.inertia", 6)
+    for k, label in enumerate(("ixx", "iyy", "izz")):
+        if inertia[k] < 0:
+            ck.fail(f"{key}.link.inertia[{k}]", f"{label} must be >= 0, got {inertia[k]}")
+    return Joint(name=name, axis=axis, motor_axis=motor_axis, origin_xyz=origin_xyz,  # type: ignore[arg-type]
+                 origin_rpy=origin_rpy, rotor_inertia=rotor_inertia, gear_ratio=gear_ratio,  # type: ignore[arg-type]
+                 friction=friction, link=Link(mass=mass, com=com, inertia=inertia))  # type: ignore[arg-type]

@@ -1,0 +1,161 @@
+"""The optional configuration sections: every key, its default and its check, in one table.
+
+A key is declared once here; `config.load` validates it, the README's key reference is written
+from the same table (`mrmgen keys`), and the generators read it as `chain.<section>.<key>`.
+Per-joint keys accept a scalar (used for every joint) or a list of one value per joint.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class Key:
+    default: Any
+    kind: str          # number | per_joint | int | list | bool3 | choice
+    doc: str
+    positive: bool = False
+    nonneg: bool = False
+    minimum: float | None = None      # strict lower bound for numbers (exclusive)
+    length: int | None = None         # for lists: exact length; None: any length >= 1
+    increasing: bool = False          # for lists
+    choices: tuple[str, ...] = ()
+
+
+def _num(default, doc, **kw) -> Key:
+    return Key(default, "number", doc, **kw)
+
+
+def _pj(default, doc, **kw) -> Key:
+    return Key(default, "per_joint", doc, **kw)
+
+
+SECTIONS: dict[str, dict[str, Key]] = {
+    "model": {
+        "sign_epsilon": _num(0.0, "0: exact sgn(qd) with sgn(0) = 0 in friction (4) and regressor (7); "
+                             "> 0: smooth tanh(qd / sign_epsilon) instead", nonneg=True),
+    },
+    "controller": {
+        "sample_period": _num(1e-3, "T_s in seconds (MODEL.md 6)", positive=True),
+        "impedance_inertia": _pj(0.05, "M_d per joint, eq. (23)", positive=True),
+        "impedance_damping": _pj(2.0, "C_d per joint, eq. (23)", positive=True),
+        "impedance_stiffness": _pj(10.0, "G_d per joint, eq. (23); needs C_d^2 >= 4 M_d G_d so that "
+                                   "g, h of eq. (28) are real", positive=True),
+        "k_g1": _pj(1.0, "K_g1 per joint, eq. (35); UUB needs > 0.5", minimum=0.5),
+        "adaptation_gain": _pj(5.0, "Lambda per joint, eq. (36)", positive=True),
+        "sigma": _pj(0.01, "delta per joint (sigma modification), eq. (36)", positive=True),
+        "error_centres": Key([-0.2, -0.1, 0.0, 0.1, 0.2], "list",
+                             "Gaussian centres of labels N, Nm, Z, Pm, P for e (rad)",
+                             length=5, increasing=True),
+        "error_width": _num(0.1, "Gaussian width (standard deviation) for e (rad)", positive=True),
+        "rate_centres": Key([-1.0, -0.5, 0.0, 0.5, 1.0], "list",
+                            "Gaussian centres of labels N, Nm, Z, Pm, P for ed (rad/s)",
+                            length=5, increasing=True),
+        "rate_width": _num(0.5, "Gaussian width for ed (rad/s)", positive=True),
+        "output_scale": _pj(0.05, "N m per label step of Table I: initial W2 = scale * "
+                            "(N, Nm, Z, Pm, P = -1, -0.5, 0, 0.5, 1)", nonneg=True),
+        "weight_bound": _pj(2.0, "projection bound |W2_k| <= bound (N m)", positive=True),
+        "torque_limit": _pj(2.0, "|tau| <= limit (N m)", positive=True),
+        "torque_rate_limit": _pj(200.0, "|dtau/dt| <= limit (N m/s)", positive=True),
+        "ik_iterations": Key(5, "int", "damped least-squares steps of inverse kinematics per period",
+                             minimum=0),
+        "ik_damping": _num(1e-4, "lambda^2 of damped least squares (m^2)", positive=True),
+        "reference_bandwidth": _num(20.0, "natural frequency of the critically damped reference "
+                                    "filter giving q_d, qd_d, qdd_d (rad/s)", positive=True),
+    },
+    "intention": {
+        "rate": _num(2.0, "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
+                     "MODEL.md 3", positive=True),
+        "force_centres": Key([-5.0, 0.0, 5.0], "list", "Gaussian centres for f (N)", increasing=True),
+        "force_width": _num(5.0, "Gaussian width for f (N)", positive=True),
+        "position_offsets": Key([-0.1, 0.0, 0.1], "list", "Gaussian centres for x, relative to the "
+                                "tool point at start (m)", increasing=True),
+        "position_width": _num(0.1, "Gaussian width for x (m)", positive=True),
+        "velocity_centres": Key([-0.2, 0.0, 0.2], "list", "Gaussian centres for xd (m/s)",
+                                increasing=True),
+        "velocity_width": _num(0.2, "Gaussian width for xd (m/s)", positive=True),
+        "max_offset": _num(0.5, "projection: each W1 weight stays within this distance of the "
+                           "start point (m)", positive=True),
+    },
+}
+
+
+class Section:
+    """The validated values of one optional section, read as attributes."""
+
+    def __init__(self, name: str, values: dict[str, Any]):
+        object.__setattr__(self, "_name", name)
+        object.__setattr__(self, "_values", dict(values))
+
+    def __getattr__(self, key: str) -> Any:
+        try:
+            return self._values[key]
+        except KeyError:
+            raise AttributeError(f"[{self._name}] has no key {key!r}") from None
+
+    def __setattr__(self, key: str, value: Any) -> None:
+        raise AttributeError("configuration sections are read-only")
+
+    def as_dict(self) -> dict[str, Any]:
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in sorted(self._values.items())}
+
+    def __repr__(self) -> str:
+        return f"Section({self._name!r}, {self._values!r})"
+
+
+def parse_section(name: str, raw: dict, n: int, ck) -> Section:
+    """Validate one section's table (`ck` is config._Checker) and fill defaults."""
+    schema = SECTIONS[name]
+    ck.unknown(raw, set(schema), name)
+    values = {}
+    for key, spec in schema.items():
+        values[key] = _value(spec, raw.get(key, spec.default), f"{name}.{key}", n, ck)
+    return Section(name, values)
+
+
+def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
+    def num(x, k):
+        v = ck.number(x, k, positive=spec.positive, nonneg=spec.nonneg)
+        if spec.minimum is not None and not v > spec.minimum:
+            ck.fail(k, f"must be > {spec.minimum}, got {x}")
+        return v
+
+    if spec.kind == "number":
+        return num(value, key)
+    if spec.kind == "int":
+        if isinstance(value, bool) or not isinstance(value, int):
+            ck.fail(key, f"must be a whole number, got {value!r}")
+        if spec.minimum is not None and value < spec.minimum:
+            ck.fail(key, f"must be >= {spec.minimum}, got {value}")
+        return value
+    if spec.kind == "per_joint":
+        if isinstance(value, list):
+            if len(value) != n:
+                ck.fail(key, f"must be one number or a list of {n} (one per joint), got {len(value)} entries")
+            return tuple(num(x, f"{key}[{k}]") for k, x in enumerate(value))
+        return (num(value, key),) * n
+    if spec.kind == "list":
+        if not isinstance(value, list) or not value:
+            ck.fail(key, "must be a non-empty list of numbers")
+        if spec.length is not None and len(value) != spec.length:
+            ck.fail(key, f"must have {spec.length} entries, got {len(value)}")
+        out = tuple(num(x, f"{key}[{k}]") for k, x in enumerate(value))
+        if spec.increasing and any(b <= a for a, b in zip(out, out[1:])):
+            ck.fail(key, "must be strictly increasing")
+        return out
+    if spec.kind == "choice":
+        if value not in spec.choices:
+            ck.fail(key, f"must be one of {', '.join(spec.choices)}, got {value!r}")
+        return value
+    raise AssertionError(spec.kind)
+
+
+def key_reference() -> str:
+    """Markdown table of every optional key (for the README)."""
+    rows = ["| key | default | meaning |", "| --- | --- | --- |"]
+    for sec, schema in SECTIONS.items():
+        for key, spec in schema.items():
+            rows.append(f"| `{sec}.{key}` | `{spec.default}` | {spec.doc} |")
+    return "\n".join(rows)
+
