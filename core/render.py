@@ -1,0 +1,41 @@
+"""The one place Jinja templates are rendered (`templates/` holds only templates)."""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any
+
+from pathlib import Path
+
+import jinja2
+
+from . import templates
+
+
+@lru_cache(maxsize=1)
+def environment() -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(Path(templates.__file__).parent)),
+        undefined=jinja2.StrictUndefined,      # a missing value is a bug, not an empty string
+        keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        autoescape=False,
+    )
+    env.filters["c_real"] = c_real
+    return env
+
+
+def render(template: str, **context: Any) -> str:
+    return environment().get_template(template).render(**context)
+
+
+def c_real(x: float, precision: str = "double") -> str:
+    """A C literal that round-trips the double `x` (and is a float literal in float builds)."""
+    x = float(x)
+    text = repr(x)
+    if "e" not in text and "." not in text and "inf" not in text and "nan" not in text:
+        text += ".0"
+    if "e" in text and "." not in text.split("e")[0]:
+        mant, ex = text.split("e")
+        text = f"{mant}.0e{ex}"
+    return text + ("f" if precision == "float" else "")

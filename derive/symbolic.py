@@ -1,0 +1,270 @@
+"""Chain -> SymbolicModel: the SymPy derivation of MODEL.md section 1 for an arbitrary chain.
+
+Every generated function is a straight-line `Program`: each joint's intermediate results are
+bound to fresh symbols, so the expressions stay O(1) per joint (SymPy would otherwise distribute
+float coefficients into sums and make the recursion quadratic, MODEL.md 1a). Angular velocity
+and acceleration are propagated in each joint's own "z-frame" (the joint frame turned by a fixed
+rotation so that its axis is z), so a joint costs one symbolic rotation about z.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import sympy as sp
+
+from ..config import Chain
+from . import frames
+
+ZERO = sp.Integer(0)
+
+
+@dataclass
+class Program:
+    """Straight-line program: ordered inputs, assignments `symbol = expr`, ordered outputs."""
+    name: str
+    inputs: list[tuple[str, list[sp.Symbol]]]
+    assignments: list[tuple[sp.Symbol, sp.Expr]]
+    outputs: list[tuple[str, sp.Matrix]]
+
+    def expanded(self, output: str | None = None) -> sp.Matrix:
+        """An output written in the inputs only (the assignments substituted; for small chains)."""
+        name = output or self.outputs[0][0]
+        mat = dict(self.outputs)[name]
+        env: dict[sp.Symbol, sp.Expr] = {}
+        for sym, expr in self.assignments:
+            env[sym] = expr.xreplace(env)
+        return mat.xreplace(env)
+
+
+class _Builder:
+    """Collects assignments; `bind` gives an expression a fresh, deterministic name."""
+
+    def __init__(self):
+        self.assignments: list[tuple[sp.Symbol, sp.Expr]] = []
+
+    def bind(self, name: str, expr: sp.Expr) -> sp.Expr:
+        expr = sp.sympify(expr)
+        if expr.is_Atom:            # a number or an existing symbol: nothing to share
+            return expr
+        sym = sp.Symbol(name, real=True)
+        self.assignments.append((sym, expr))
+        return sym
+
+    def bind_vec(self, name: str, exprs) -> list[sp.Expr]:
+        return [self.bind(f"{name}_{'xyz'[k]}", e) for k, e in enumerate(exprs)]
+
+
+def _num(x: float) -> sp.Expr:
+    """A numeric constant, with exact 0 and +-1 so that SymPy drops or folds them."""
+    if x == 0.0:
+        return ZERO
+    if x == 1.0:
+        return sp.Integer(1)
+    if x == -1.0:
+        return sp.Integer(-1)
+    return sp.Float(x)      # 53-bit: exactly the configured double
+
+
+def _lin(row, vec) -> sp.Expr:
+    """Dot product of a constant row with a symbolic vector, skipping zero coefficients."""
+    return sp.Add(*[_num(c) * v for c, v in zip(row, vec) if c != 0.0 and v != 0])
+
+
+def _mat_vec(m: np.ndarray, vec) -> list[sp.Expr]:
+    return [_lin(m[r], vec) for r in range(3)]
+
+
+def _rz_t(c, s, u) -> list[sp.Expr]:
+    """Rz(q)^T u: the one symbolic rotation a joint costs."""
+    return [c * u[0] + s * u[1], c * u[1] - s * u[0], u[2]]
+
+
+def _sgn(x: sp.Expr, eps: float) -> sp.Expr:
+    """sgn of eq. (4) (sgn(0) = 0), or the configured smooth tanh(x/eps)."""
+    return sp.sign(x) if eps == 0.0 else sp.tanh(x / _num(eps))
+
+
+@dataclass
+class SymbolicModel:
+    """The derived model of one chain: symbols, one Program per generated function, and the
+    paper's quantities (A, B of eq. 2, C_i and T_i of eq. 10) for inspection."""
+    chain: Chain
+    q: list[sp.Symbol]
+    qd: list[sp.Symbol]
+    qdd: list[sp.Symbol]
+    tau: list[sp.Symbol]
+    tau_c: list[sp.Symbol]
+    tau_jf: list[sp.Symbol]
+    programs: dict[str, Program] = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        return self.chain.n
+
+    # -- world-frame quantities, expanded in q (meant for inspection of small chains) --------
+    @cached_property
+    def joint_axes(self) -> sp.Matrix:
+        """h_q,k in the base frame, one column per joint."""
+        return self.programs["joint_axes"].expanded("h_q")
+
+    @cached_property
+    def motor_axes(self) -> sp.Matrix:
+        """h_m,k in the base frame, one column per joint."""
+        return self.programs["motor_axes"].expanded("h_m")
+
+    def idc_A(self) -> sp.Matrix:
+        """A^i_n = h_m,i . h_q,n for n < i, eq. (2); zero elsewhere."""
+        hq, hm = self.joint_axes, self.motor_axes
+        return sp.Matrix(self.n, self.n, lambda i, k: hm[:, i].dot(hq[:, k]) if k < i else 0)
+
+    def idc_B(self) -> dict[tuple[int, int, int], sp.Expr]:
+        """B^i_sn = h_m,i . (h_q,s x h_q,n) for s < n < i, eq. (2), keyed (i, s, n), 0-based."""
+        hq, hm = self.joint_axes, self.motor_axes
+        return {(i, s, k): hm[:, i].dot(hq[:, s].cross(hq[:, k]))
+                for i in range(self.n) for k in range(i) for s in range(k)}
+
+    def idc_sum_form(self) -> list[sp.Expr]:
+        """L_i written as the double sum of eq. (2) with A and B (O(n^3) terms)."""
+        A, B = self.idc_A(), self.idc_B()
+        out = []
+        for i, j in enumerate(self.chain.joints):
+            acc = sum((A[i, k] * self.qdd[k] for k in range(i)), ZERO)
+            acc += sum((B[(i, s, k)] * self.qd[s] * self.qd[k] for k in range(i) for s in range(k)), ZERO)
+            out.append(_num(j.rotor_inertia) * acc)
+        return out
+
+    def known_part(self) -> list[sp.Expr]:
+        """C_i(x_i) of eq. (10), in qd_i and tau_c,i."""
+        return list(dict(self.programs["known_dynamics"].outputs)["C"])
+
+    def uncertain_part(self):
+        """T_i(x) of eq. (10) with symbols L_i, f_pos,i and F_tilde_i (4 per joint):
+        T_i = -N_i (L_i + f_pos,i + Z_i . F_tilde_i). Returns (T, L, f_pos, F_tilde)."""
+        n = self.n
+        L = sp.symbols(f"L_1:{n + 1}", real=True)
+        f_pos = sp.symbols(f"f_pos_1:{n + 1}", real=True)
+        F = [sp.symbols(f"F_tilde_{i + 1}_1:5", real=True) for i in range(n)]
+        Z = dict(self.programs["friction_regressor"].outputs)["Z"]
+        T = [-_num(1.0 / (j.rotor_inertia * j.gear_ratio))
+             * (L[i] + f_pos[i] + sum((Z[i, k] * F[i][k] for k in range(4)), ZERO))
+             for i, j in enumerate(self.chain.joints)]
+        return T, L, f_pos, F
+
+
+def derive_model(chain: Chain) -> SymbolicModel:
+    """Derive every function of INTERFACE.md (plus the documented extensions) for `chain`."""
+    n = chain.n
+    sym = lambda base: list(sp.symbols(f"{base}_1:{n + 1}", real=True))  # noqa: E731
+    m = SymbolicModel(chain, sym("q"), sym("qd"), sym("qdd"), sym("tau"), sym("tau_c"), sym("tau_jf"))
+    geo = frames.chain_geometry(chain)
+    eps = chain.model.sign_epsilon
+
+    m.programs["idc"] = _idc_program(m, geo, qdd=m.qdd)
+    m.programs["subsystem"] = _idc_program(m, geo, qdd=None)
+    m.programs.update(_friction_programs(m, eps))
+    m.programs.update(_kinematics_programs(m, geo))
+    return m
+
+
+def _friction_law(j, qd, eps) -> sp.Expr:
+    """f_i of eq. (4) with the nominal parameters (f_pos is unknown to the model: 0)."""
+    fr = j.friction
+    s = _sgn(qd, eps)
+    return _num(fr.viscous) * qd + (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd ** 2)) * s
+
+
+def _idc_program(m: SymbolicModel, geo, qdd) -> Program:
+    """IDC (eq. 2) by the O(n) recursion of MODEL.md 1a; with qdd=None, the subsystem (eq. 1)
+    instead: qdd_i solved joint by joint, base to tip, from the already known qdd_k, k < i."""
+    chain, b = m.chain, _Builder()
+    eps = chain.model.sign_epsilon
+    w = [ZERO] * 3      # angular velocity of the parent link, in its z-frame (fixed base: 0)
+    wd = [ZERO] * 3     # its angular acceleration
+    L_out, qdd_out = [], []
+    for i, j in enumerate(chain.joints):
+        g = geo[i]
+        # L_i = I_m,i h_m,i . omegadot_{i-1}  (eq. 2 via the recursion)
+        L_i = b.bind(f"L_{i + 1}", _lin(j.rotor_inertia * g.motor_in_parent, wd))
+        L_out.append(L_i)
+        if qdd is None:   # eq. (1): I_m beta qdd + f + L + tau_c/beta = tau + tau_jf
+            rhs = m.tau[i] + m.tau_jf[i] - _friction_law(j, m.qd[i], eps) - L_i - m.tau_c[i] / _num(j.gear_ratio)
+            qdd_i = b.bind(f"qdd_{i + 1}", rhs / _num(j.rotor_inertia * j.gear_ratio))
+            qdd_out.append(qdd_i)
+        else:
+            qdd_i = qdd[i]
+        if i == chain.n - 1:
+            break         # the tip link's motion feeds no motor
+        c = b.bind(f"c_{i + 1}", sp.cos(m.q[i]))
+        s = b.bind(f"s_{i + 1}", sp.sin(m.q[i]))
+        u = b.bind_vec(f"u_{i + 1}", _mat_vec(g.K.T, w))          # parent rates in frame i, before q_i
+        v = b.bind_vec(f"v_{i + 1}", _rz_t(c, s, u))
+        a = b.bind_vec(f"a_{i + 1}", _mat_vec(g.K.T, wd))
+        ra = _rz_t(c, s, a)
+        qd_i = m.qd[i]
+        w = b.bind_vec(f"w_{i + 1}", [v[0], v[1], v[2] + qd_i])
+        # omegadot_i = omegadot_{i-1} + h_q,i qdd_i + omega_{i-1} x h_q,i qd_i, h_q,i = z here
+        wd = b.bind_vec(f"wd_{i + 1}", [ra[0] + v[1] * qd_i, ra[1] - v[0] * qd_i, ra[2] + qdd_i])
+    if qdd is None:
+        return Program("subsystem", [("q", m.q), ("qd", m.qd), ("tau", m.tau), ("tau_c", m.tau_c),
+                                     ("tau_jf", m.tau_jf)], b.assignments,
+                       [("qdd", sp.Matrix(qdd_out))])
+    return Program("idc", [("q", m.q), ("qd", m.qd), ("qdd", m.qdd)], b.assignments,
+                   [("L", sp.Matrix(L_out))])
+
+
+def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
+    chain = m.chain
+    f = sp.Matrix([_friction_law(j, m.qd[i], eps) for i, j in enumerate(chain.joints)])
+    rows = []
+    for i, j in enumerate(chain.joints):   # eq. (7) at the nominal f_s, f_t
+        qd, s = m.qd[i], _sgn(m.qd[i], eps)
+        e = sp.exp(-_num(j.friction.stribeck) * qd ** 2)
+        rows.append([qd, s, e * s, -_num(j.friction.static) * qd ** 2 * e * s])
+    C = []
+    for i, j in enumerate(chain.joints):   # eq. (10): C_i = -N_i [(f_c + f_s e) sgn + tau_c/beta + f_b qd]
+        fr, qd = j.friction, m.qd[i]
+        known = (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd ** 2)) * _sgn(qd, eps) \
+            + m.tau_c[i] / _num(j.gear_ratio) + _num(fr.viscous) * qd
+        C.append(-known / _num(j.rotor_inertia * j.gear_ratio))
+    return {
+        "friction": Program("friction", [("q", m.q), ("qd", m.qd)], [], [("f", f)]),
+        "friction_regressor": Program("friction_regressor", [("qd", m.qd)], [], [("Z", sp.Matrix(rows))]),
+        "known_dynamics": Program("known_dynamics", [("qd", m.qd), ("tau_c", m.tau_c)], [],
+                                  [("C", sp.Matrix(C))]),
+    }
+
+
+def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
+    """Tool point, Jacobian and world axes: R_i = R_{i-1} K_i Rz(q_i), o_i = o_{i-1} + R_{i-1} r_i."""
+    chain, b = m.chain, _Builder()
+    R = [[_num(float(x)) for x in row] for row in np.eye(3)]   # rows of the base rotation
+    o = [ZERO] * 3
+    origins, zaxes, motors = [], [], []
+    for i, j in enumerate(chain.joints):
+        g = geo[i]
+        o = b.bind_vec(f"o_{i + 1}", [o[r] + _lin(g.r, R[r]) for r in range(3)])
+        motors.append([_lin(g.motor_in_parent, R[r]) for r in range(3)])
+        M = [[b.bind(f"M_{i + 1}_{r}{k}", _lin(g.K[:, k], R[r])) for k in range(3)] for r in range(3)]
+        c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
+        s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
+        R = [b.bind_vec(f"R_{i + 1}_{r}", [c * M[r][0] + s * M[r][1], c * M[r][1] - s * M[r][0], M[r][2]])
+             for r in range(3)]
+        origins.append(o)
+        zaxes.append([R[r][2] for r in range(3)])
+    p = b.bind_vec("p", [o[r] + _lin(geo.tool, R[r]) for r in range(3)])
+    J = sp.zeros(3, chain.n)
+    for k in range(chain.n):   # J_k = h_q,k x (p - o_k)
+        d = [p[r] - origins[k][r] for r in range(3)]
+        z = zaxes[k]
+        J[:, k] = sp.Matrix([z[1] * d[2] - z[2] * d[1], z[2] * d[0] - z[0] * d[2], z[0] * d[1] - z[1] * d[0]])
+    hq = sp.Matrix(3, chain.n, lambda r, k: zaxes[k][r])
+    hm = sp.Matrix(3, chain.n, lambda r, k: motors[k][r])
+    ins = [("q", m.q)]
+    return {
+        "fk": Program("fk", ins, b.assignments, [("p", sp.Matrix(p))]),
+        "jacobian": Program("jacobian", ins, b.assignments, [("J", J)]),
+        "joint_axes": Program("joint_axes", ins, b.assignments, [("h_q", hq)]),
+        "motor_axes": Program("motor_axes", ins, b.assignments, [("h_m", hm)]),
+    }

@@ -1,0 +1,121 @@
+"""SymbolicModel -> ModelFunctions: each Program becomes a casadi.Function with the names and
+argument order of INTERFACE.md.
+
+The translation walks the SymPy graph with a memo (no lambdify), so a subtree shared in SymPy
+stays one node in CasADi, and every assignment of the program is converted exactly once.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import sympy as sp
+
+from .symbolic import Program, SymbolicModel
+
+# INTERFACE.md functions first, in its order, then the documented extensions.
+FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobian",
+             "known_dynamics", "joint_axes", "motor_axes")
+
+_UNARY = {sp.sin: ca.sin, sp.cos: ca.cos, sp.exp: ca.exp, sp.tanh: ca.tanh, sp.sign: ca.sign,
+          sp.Abs: ca.fabs}
+
+
+@dataclass
+class ModelFunctions:
+    name: str
+    functions: dict[str, ca.Function]    # keyed by short name ("idc"), named "<robot>_idc"
+
+    def __getitem__(self, short: str) -> ca.Function:
+        return self.functions[short]
+
+    def __iter__(self):
+        return iter(self.functions.values())
+
+
+class _Translator:
+    def __init__(self, env: dict[sp.Symbol, ca.SX]):
+        self.memo: dict[sp.Basic, ca.SX] = dict(env)
+
+    def __call__(self, e: sp.Basic) -> ca.SX:
+        hit = self.memo.get(e)
+        if hit is not None:
+            return hit
+        out = self._convert(e)
+        self.memo[e] = out
+        return out
+
+    def _convert(self, e: sp.Basic) -> ca.SX:
+        if e.is_Number:
+            return ca.SX(float(e))
+        if e.is_Symbol:
+            raise KeyError(f"free symbol {e} is neither an input nor assigned")
+        if e.is_Add:
+            args = list(e.args)
+            acc = self(args[0])
+            for a in args[1:]:
+                # a - b reads better and costs the same as a + (-1*b)
+                if a.is_Mul and a.args[0] == -1:
+                    acc = acc - self(sp.Mul(*a.args[1:]))
+                else:
+                    acc = acc + self(a)
+            return acc
+        if e.is_Mul:
+            args = list(e.args)
+            if args[0] == -1:
+                return -self(sp.Mul(*args[1:]))
+            acc = self(args[0])
+            for a in args[1:]:
+                acc = acc * self(a)
+            return acc
+        if e.is_Pow:
+            base, ex = e.args
+            b = self(base)
+            if ex == 2:
+                return b ** 2        # CasADi emits OP_SQ
+            if ex == -1:
+                return 1 / b
+            if ex == sp.Rational(1, 2):
+                return ca.sqrt(b)
+            if ex.is_Integer and ex > 0:
+                return ca.power(b, float(ex))
+            return ca.power(b, self(ex))
+        fn = _UNARY.get(e.func)
+        if fn is not None:
+            return fn(self(e.args[0]))
+        raise NotImplementedError(f"no CasADi translation for {e.func.__name__}")
+
+
+def program_function(robot: str, prog: Program) -> ca.Function:
+    """One Program as a casadi.Function named `<robot>_<program>` with dense outputs."""
+    sx_in = [ca.SX.sym(name, len(syms)) for name, syms in prog.inputs]
+    env = {s: sx[k] for (_, syms), sx in zip(prog.inputs, sx_in) for k, s in enumerate(syms)}
+    tr = _Translator(env)
+    for sym, expr in prog.assignments:
+        tr.memo[sym] = tr(expr)
+    sx_out = []
+    for _, mat in prog.outputs:
+        out = ca.SX(mat.rows, mat.cols)
+        for r in range(mat.rows):
+            for c in range(mat.cols):
+                out[r, c] = tr(mat[r, c])
+        sx_out.append(ca.densify(out))
+    return ca.Function(f"{robot}_{prog.name}", sx_in, sx_out,
+                       [name for name, _ in prog.inputs], [name for name, _ in prog.outputs])
+
+
+def model_functions(model: SymbolicModel) -> ModelFunctions:
+    robot = model.chain.name
+    return ModelFunctions(robot, {k: program_function(robot, model.programs[k]) for k in FUNCTIONS})
+
+
+_ARITH = None
+
+
+def arithmetic_operations(f: ca.Function) -> int:
+    """Arithmetic operations of an SX function (inputs, outputs, constants and copies excluded)."""
+    global _ARITH
+    if _ARITH is None:
+        _ARITH = {getattr(ca, o) for o in dir(ca) if o.startswith("OP_")} - {
+            ca.OP_CONST, ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_ASSIGN, ca.OP_PARAMETER}
+    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) in _ARITH)

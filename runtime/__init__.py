@@ -1,0 +1,1 @@
+"""Runtime: NumPy reference, Pinocchio model, random chains, simulation, build and verification."""

@@ -1,0 +1,1 @@
+"""Jinja templates of the generated folder (this file only makes them installable package data)."""
