@@ -48,7 +48,7 @@ class _Builder:
         expr = sp.sympify(expr)
         if expr.is_Atom:            # a number or an existing symbol: nothing to share
             return expr
-        sym = sp.Symbol(name, real=True)
+        sym = sp.Symbol(name)
         self.assignments.append((sym, expr))
         return sym
 
@@ -68,17 +68,48 @@ def _num(x: float) -> sp.Expr:
 
 
 def _lin(row, vec) -> sp.Expr:
-    """Dot product of a constant row with a symbolic vector, skipping zero coefficients."""
-    return sp.Add(*[_num(c) * v for c, v in zip(row, vec) if c != 0.0 and v != 0])
+    """Dot product of a constant row with a symbolic vector, skipping zero coefficients.
+    Built unevaluated: SymPy's flattening (and its assumption queries on every new Float)
+    would cost more than the whole rest of the derivation and change nothing."""
+    terms = []
+    for c, v in zip(row, vec):
+        if c == 0.0 or v == 0:
+            continue
+        terms.append(v if c == 1.0 else -v if c == -1.0 else sp.Mul(_num(c), v, evaluate=False))
+    if not terms:
+        return ZERO
+    return terms[0] if len(terms) == 1 else sp.Add(*terms, evaluate=False)
 
 
 def _mat_vec(m: np.ndarray, vec) -> list[sp.Expr]:
     return [_lin(m[r], vec) for r in range(3)]
 
 
+def _mul(*factors) -> sp.Expr:
+    if any(f == 0 for f in factors):
+        return ZERO
+    return sp.Mul(*factors, evaluate=False)
+
+
+def _add(*terms) -> sp.Expr:
+    terms = [t for t in terms if t != 0]
+    if not terms:
+        return ZERO
+    return terms[0] if len(terms) == 1 else sp.Add(*terms, evaluate=False)
+
+
+def _neg(x) -> sp.Expr:
+    return _mul(sp.Integer(-1), x)
+
+
 def _rz_t(c, s, u) -> list[sp.Expr]:
     """Rz(q)^T u: the one symbolic rotation a joint costs."""
-    return [c * u[0] + s * u[1], c * u[1] - s * u[0], u[2]]
+    return [_add(_mul(c, u[0]), _mul(s, u[1])), _add(_mul(c, u[1]), _neg(_mul(s, u[0]))), u[2]]
+
+
+def _rz(c, s, u) -> list[sp.Expr]:
+    """Rz(q) u."""
+    return [_add(_mul(c, u[0]), _neg(_mul(s, u[1]))), _add(_mul(s, u[0]), _mul(c, u[1])), u[2]]
 
 
 def _sgn(x: sp.Expr, eps: float) -> sp.Expr:
@@ -203,9 +234,10 @@ def _idc_program(m: SymbolicModel, geo, qdd) -> Program:
         a = b.bind_vec(f"a_{i + 1}", _mat_vec(g.K.T, wd))
         ra = _rz_t(c, s, a)
         qd_i = m.qd[i]
-        w = b.bind_vec(f"w_{i + 1}", [v[0], v[1], v[2] + qd_i])
+        w = b.bind_vec(f"w_{i + 1}", [v[0], v[1], _add(v[2], qd_i)])
         # omegadot_i = omegadot_{i-1} + h_q,i qdd_i + omega_{i-1} x h_q,i qd_i, h_q,i = z here
-        wd = b.bind_vec(f"wd_{i + 1}", [ra[0] + v[1] * qd_i, ra[1] - v[0] * qd_i, ra[2] + qdd_i])
+        wd = b.bind_vec(f"wd_{i + 1}", [_add(ra[0], _mul(v[1], qd_i)), _add(ra[1], _neg(_mul(v[0], qd_i))),
+                                         _add(ra[2], qdd_i)])
     if qdd is None:
         return Program("subsystem", [("q", m.q), ("qd", m.qd), ("tau", m.tau), ("tau_c", m.tau_c),
                                      ("tau_jf", m.tau_jf)], b.assignments,
@@ -236,35 +268,58 @@ def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
     }
 
 
-def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
-    """Tool point, Jacobian and world axes: R_i = R_{i-1} K_i Rz(q_i), o_i = o_{i-1} + R_{i-1} r_i."""
-    chain, b = m.chain, _Builder()
-    R = [[_num(float(x)) for x in row] for row in np.eye(3)]   # rows of the base rotation
-    o = [ZERO] * 3
-    origins, zaxes, motors = [], [], []
-    for i, j in enumerate(chain.joints):
+def _world_rotations(m: SymbolicModel, geo, b: _Builder):
+    """Forward pass: rows of R_i = R_{i-1} K_i Rz(q_i) (z-frame i in the base) and, with R_{i-1},
+    the world motor axes; R_0 = I, so joint 1 costs no matrix product."""
+    R = [[_num(float(x)) for x in row] for row in np.eye(3)]
+    rotations, motors = [], []
+    for i in range(m.n):
         g = geo[i]
-        o = b.bind_vec(f"o_{i + 1}", [o[r] + _lin(g.r, R[r]) for r in range(3)])
         motors.append([_lin(g.motor_in_parent, R[r]) for r in range(3)])
         M = [[b.bind(f"M_{i + 1}_{r}{k}", _lin(g.K[:, k], R[r])) for k in range(3)] for r in range(3)]
         c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
         s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
-        R = [b.bind_vec(f"R_{i + 1}_{r}", [c * M[r][0] + s * M[r][1], c * M[r][1] - s * M[r][0], M[r][2]])
-             for r in range(3)]
-        origins.append(o)
-        zaxes.append([R[r][2] for r in range(3)])
-    p = b.bind_vec("p", [o[r] + _lin(geo.tool, R[r]) for r in range(3)])
-    J = sp.zeros(3, chain.n)
-    for k in range(chain.n):   # J_k = h_q,k x (p - o_k)
-        d = [p[r] - origins[k][r] for r in range(3)]
-        z = zaxes[k]
-        J[:, k] = sp.Matrix([z[1] * d[2] - z[2] * d[1], z[2] * d[0] - z[0] * d[2], z[0] * d[1] - z[1] * d[0]])
-    hq = sp.Matrix(3, chain.n, lambda r, k: zaxes[k][r])
-    hm = sp.Matrix(3, chain.n, lambda r, k: motors[k][r])
+        R = [b.bind_vec(f"R_{i + 1}_{r}", _rz_t(c, s, M[r])) for r in range(3)]   # row r of M Rz
+        rotations.append(R)
+    return rotations, motors
+
+
+def _tool_offsets(m: SymbolicModel, geo, b: _Builder) -> list[list[sp.Expr]]:
+    """Backward pass: u_i = tool point relative to joint i, in z-frame i; u_0 is the tool point
+    in the base. u_{i-1} = r_i + K_i Rz(q_i) u_i (24 operations a joint)."""
+    u = [[_num(x) for x in geo.tool]]
+    for i in reversed(range(m.n)):
+        g = geo[i]
+        c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
+        s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
+        rz = b.bind_vec(f"rz{i + 1}", _rz(c, s, u[0]))   # Rz(q_i) u_i
+        u.insert(0, b.bind_vec(f"u{i}", [_add(_num(g.r[r]), _lin(g.K[r], rz)) for r in range(3)]))
+    return u
+
+
+def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
+    """Tool point (eq. 24's chi), its Jacobian, and the world-frame joint and motor axes."""
     ins = [("q", m.q)]
+    b = _Builder()
+    p = _tool_offsets(m, geo, b)[0]
+    fk = Program("fk", ins, b.assignments, [("p", sp.Matrix(p))])
+
+    b = _Builder()
+    u = _tool_offsets(m, geo, b)
+    R, _ = _world_rotations(m, geo, b)
+    J = sp.zeros(3, m.n)
+    for k in range(m.n):   # J_k = h_q,k x (p - o_k) = R_k (e_z x u_k)
+        uk = u[k + 1]
+        J[:, k] = sp.Matrix([_add(_mul(R[k][r][1], uk[0]), _neg(_mul(R[k][r][0], uk[1]))) for r in range(3)])
+    jac = Program("jacobian", ins, b.assignments, [("J", J)])
+
+    b = _Builder()
+    R, motors = _world_rotations(m, geo, b)
+    hq = sp.Matrix(3, m.n, lambda r, k: R[k][r][2])
+    hm = sp.Matrix(3, m.n, lambda r, k: motors[k][r])
     return {
-        "fk": Program("fk", ins, b.assignments, [("p", sp.Matrix(p))]),
-        "jacobian": Program("jacobian", ins, b.assignments, [("J", J)]),
+        "fk": fk,
+        "jacobian": jac,
         "joint_axes": Program("joint_axes", ins, b.assignments, [("h_q", hq)]),
         "motor_axes": Program("motor_axes", ins, b.assignments, [("h_m", hm)]),
     }

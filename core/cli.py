@@ -1,0 +1,116 @@
+"""`mrmgen` command line: a thin layer over the Python API.
+
+Exit status: 0 success; 1 a verification or test found a mismatch; 2 unusable input (bad
+configuration, refused output folder), message naming file and key, no traceback; 3 a missing
+toolchain or a failed build.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from . import __version__
+from .config import ConfigError, load
+
+EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
+
+
+def _cmd_derive(args) -> int:
+    from .derive import derive_model, model_functions
+    from .derive.summary import summary
+    chain = load(args.config)
+    t0 = time.perf_counter()
+    model = derive_model(chain)
+    mf = model_functions(model)
+    print(summary(model, mf, latex=args.latex, seconds=time.perf_counter() - t0))
+    return EXIT_OK
+
+
+def _cmd_generate(args) -> int:
+    from .generate import generate_folder
+    chain = load(args.config)
+    folder = generate_folder(chain, Path(args.output), precision=args.precision)
+    print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
+    for f in folder.files:
+        print(f"  {f}")
+    return EXIT_OK
+
+
+def _cmd_build(args) -> int:
+    from .runtime.build import build_folder
+    lib = build_folder(Path(args.folder), target=args.target, cc=args.cc)
+    print(f"built {lib} for {args.target}")
+    return EXIT_OK
+
+
+def _cmd_verify(args) -> int:
+    from .runtime.verify import verify_chain
+    chain = load(args.config)
+    report = verify_chain(chain, out_dir=Path(args.output) if args.output else None,
+                          samples=args.samples, seed=args.seed, cc=args.cc)
+    print(report.table())
+    print(f"\n{chain.name}: {'all functions agree with the reference' if report.ok else 'MISMATCH'}")
+    return EXIT_OK if report.ok else EXIT_MISMATCH
+
+
+def _cmd_keys(args) -> int:
+    from .options import key_reference
+    print(key_reference())
+    return EXIT_OK
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="mrmgen", description=__doc__.split("\n")[0])
+    p.add_argument("--version", action="version", version=f"mrmgen {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    d = sub.add_parser("derive", help="derive the symbolic model and print a readable summary")
+    d.add_argument("config")
+    d.add_argument("--latex", action="store_true", help="also print the expressions as LaTeX")
+    d.set_defaults(run=_cmd_derive)
+
+    g = sub.add_parser("generate", help="write model C, controller C, build files and manifest")
+    g.add_argument("config")
+    g.add_argument("-o", "--output", required=True, metavar="DIR")
+    g.add_argument("--precision", choices=("double", "float"), default="double")
+    g.set_defaults(run=_cmd_generate)
+
+    b = sub.add_parser("build", help="compile a generated folder into a static library")
+    b.add_argument("folder")
+    b.add_argument("--target", choices=("host", "cortex-m4"), default="host")
+    b.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    b.set_defaults(run=_cmd_build)
+
+    v = sub.add_parser("verify", help="generate, compile and compare every function with the reference")
+    v.add_argument("config")
+    v.add_argument("-o", "--output", metavar="DIR", help="keep the generated folder here")
+    v.add_argument("--samples", type=int, default=200)
+    v.add_argument("--seed", type=int, default=0)
+    v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    v.set_defaults(run=_cmd_verify)
+
+    k = sub.add_parser("keys", help="print every optional configuration key with its default")
+    k.set_defaults(run=_cmd_keys)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .generate import OutputDirError
+    from .runtime.build import BuildError
+    args = parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except (ConfigError, OutputDirError) as exc:
+        print(f"mrmgen: error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    except BuildError as exc:
+        print(f"mrmgen: error: {exc}", file=sys.stderr)
+        return EXIT_BUILD
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

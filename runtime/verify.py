@@ -1,0 +1,113 @@
+"""Generated C against the NumPy reference: compile, load with casadi.external, compare.
+
+This module imports nothing of `mrmgen.derive`: what it checks arrives as compiled C, what it
+checks against is `reference.ReferenceModel`.
+"""
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from ..config import Chain
+from .build import compile_shared
+from .reference import ReferenceModel
+
+# The generated model indexes with `int` (embedded default); CasADi's own loader reads sparsity
+# patterns as its 64-bit casadi_int, which the generated files let a build override.
+CASADI_EXTERNAL_FLAGS = ["-O2", "-Dcasadi_int=long long"]
+
+TOLERANCE = 1e-10      # relative, per sample, against the size of the reference output
+
+# Generated function -> how the reference computes the same thing from the same inputs.
+CHECKS = {
+    "idc": lambda ref, a: ref.idc(a["q"], a["qd"], a["qdd"]),
+    "friction": lambda ref, a: ref.friction(a["q"], a["qd"]),
+    "friction_regressor": lambda ref, a: ref.friction_regressor(a["qd"]),
+    "subsystem": lambda ref, a: ref.subsystem(a["q"], a["qd"], a["tau"], a["tau_c"], a["tau_jf"]),
+    "fk": lambda ref, a: ref.fk(a["q"]),
+    "jacobian": lambda ref, a: ref.jacobian(a["q"]),
+    "known_dynamics": lambda ref, a: ref.known_dynamics(a["qd"], a["tau_c"]),
+}
+
+
+@dataclass
+class Row:
+    function: str
+    samples: int
+    max_rel_error: float
+    tolerance: float
+
+    @property
+    def ok(self) -> bool:
+        return bool(self.max_rel_error <= self.tolerance)
+
+
+@dataclass
+class VerifyReport:
+    robot: str
+    library: Path
+    rows: list[Row] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return all(r.ok for r in self.rows)
+
+    def table(self) -> str:
+        lines = [f"{'function':<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result",
+                 "-" * 78]
+        for r in self.rows:
+            lines.append(f"{self.robot + '_' + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
+                         f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}")
+        return "\n".join(lines)
+
+
+def random_inputs(n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
+    """One sample of every model input; some rates are exactly 0 to exercise sgn(0) = 0."""
+    qd = rng.uniform(-3.0, 3.0, n)
+    qd[rng.random(n) < 0.15] = 0.0
+    return {"q": rng.uniform(-np.pi, np.pi, n), "qd": qd, "qdd": rng.uniform(-10.0, 10.0, n),
+            "tau": rng.uniform(-2.0, 2.0, n), "tau_c": rng.uniform(-50.0, 50.0, n),
+            "tau_jf": rng.uniform(-1.0, 1.0, n)}
+
+
+def relative_error(got: np.ndarray, want: np.ndarray) -> float:
+    scale = float(np.max(np.abs(want)))
+    diff = float(np.max(np.abs(got - want)))
+    if scale == 0.0:
+        return 0.0 if diff == 0.0 else float("inf")
+    return diff / scale
+
+
+def compare_library(chain: Chain, library: Path, samples: int = 200, seed: int = 0,
+                    tolerance: float = TOLERANCE) -> VerifyReport:
+    """Load every generated function from `library` and compare it with the reference."""
+    ref = ReferenceModel(chain)
+    rng = np.random.default_rng(seed)
+    inputs = [random_inputs(chain.n, rng) for _ in range(samples)]
+    report = VerifyReport(chain.name, Path(library))
+    for short, want_fn in CHECKS.items():
+        f = ca.external(f"{chain.name}_{short}", str(library))
+        worst = 0.0
+        for a in inputs:
+            got = f(*[a[f.name_in(i)] for i in range(f.n_in())])
+            got = np.array(got if f.n_out() == 1 else got[0], dtype=float)
+            want = np.asarray(want_fn(ref, a), dtype=float)
+            worst = max(worst, relative_error(got.reshape(want.shape), want))
+        report.rows.append(Row(short, samples, worst, tolerance))
+    return report
+
+
+def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, seed: int = 0,
+                 cc: str | None = None) -> VerifyReport:
+    """Generate (double), compile the model with the system compiler, compare with the reference."""
+    from ..generate import generate_folder   # generation is a stage before this one
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
+        generate_folder(chain, folder, precision="double")
+        lib = compile_shared(folder, [f"{chain.name}_model.c"], Path(tmp) / f"lib{chain.name}_model.so",
+                             cc=cc, cflags=CASADI_EXTERNAL_FLAGS)
+        return compare_library(chain, lib, samples=samples, seed=seed)

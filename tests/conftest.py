@@ -1,0 +1,81 @@
+"""Shared test helpers: a tiny TOML writer (the configurations under test are built as data)."""
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLE = ROOT / "examples" / "paper_2dof.toml"
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        if isinstance(v, float) and math.isnan(v):
+            return "nan"
+        if isinstance(v, float) and math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, list):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(type(v))
+
+
+def to_toml(data: dict) -> str:
+    """Enough TOML for configurations: scalars, lists, tables, arrays of tables one level deep."""
+    lines: list[str] = []
+
+    def table(prefix: str, d: dict, header: str | None) -> None:
+        if header:
+            lines.append(header)
+        subs = []
+        for k, v in d.items():
+            if isinstance(v, dict):
+                subs.append((k, v))
+            elif isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
+                subs.append((k, v))
+            else:
+                lines.append(f"{k} = {_toml_value(v)}")
+        for k, v in subs:
+            name = f"{prefix}{k}"
+            if isinstance(v, dict):
+                table(f"{name}.", v, f"[{name}]")
+            else:
+                for item in v:
+                    table(f"{name}.", item, f"[[{name}]]")
+
+    table("", data, None)
+    return "\n".join(lines) + "\n"
+
+
+def base_config() -> dict:
+    """A valid two-joint configuration as data, for tests to break one key at a time."""
+    joint = lambda name, xyz: {  # noqa: E731
+        "name": name, "axis": [0.0, 0.0, 1.0], "origin_xyz": xyz, "rotor_inertia": 5e-5,
+        "gear_ratio": 100.0,
+        "friction": {"viscous": 0.002, "coulomb": 0.01, "static": 0.005, "stribeck": 20.0},
+        "link": {"mass": 1.0, "com": [0.15, 0.0, 0.0], "inertia": [1e-3, 1e-3, 1e-3, 0.0, 0.0, 0.0]},
+    }
+    return {"robot": {"name": "arm2"}, "tool": {"origin_xyz": [0.25, 0.0, 0.0]},
+            "joints": [joint("j1", [0.0, 0.0, 0.1]), joint("j2", [0.3, 0.0, 0.0])]}
+
+
+def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "mrmgen.cli", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+@pytest.fixture
+def write_config(tmp_path):
+    def write(data: dict | str, name: str = "robot.toml") -> Path:
+        p = tmp_path / name
+        p.write_text(data if isinstance(data, str) else to_toml(data))
+        return p
+    return write

@@ -1,0 +1,104 @@
+"""The symbolic model: the O(n) recursion against the paper's sums, eq. (10), scaling."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from mrmgen.config import load
+from mrmgen.derive import arithmetic_operations, derive_model, model_functions
+from mrmgen.runtime.chains import random_chain
+from conftest import EXAMPLE, run_cli
+
+
+def _numeric(model, exprs, values):
+    subs = {}
+    for name, vals in values.items():
+        subs.update(dict(zip(getattr(model, name), vals)))
+    return np.array([float(sp.sympify(e).xreplace(subs)) for e in exprs])
+
+
+@pytest.mark.parametrize("n,seed", [(1, 0), (2, 1), (3, 2), (4, 3)])
+def test_recursion_equals_double_sum_of_eq2(n, seed):
+    """The generated recursion and the A/B double sum of eq. (2) are the same function."""
+    model = derive_model(random_chain(n, seed))
+    rng = np.random.default_rng(seed)
+    rec, sums = model.programs["idc"].expanded("L"), model.idc_sum_form()
+    for _ in range(3):
+        vals = {"q": rng.uniform(-3, 3, n), "qd": rng.uniform(-2, 2, n), "qdd": rng.uniform(-5, 5, n)}
+        a, b = _numeric(model, rec, vals), _numeric(model, sums, vals)
+        assert np.allclose(a, b, rtol=1e-12, atol=1e-15 * max(1.0, np.abs(b).max()))
+    assert rec[0] == 0
+
+
+def test_A_and_B_depend_only_on_joints_between_the_axes():
+    """A^i_k = h_m,i . h_q,k: h_q,k is fixed in link k, h_m,i in link i-1, so only the joints
+    k+1 .. i-1 between them move A (MODEL.md 1); likewise B^i_sk moves with s+1 .. i-1 only."""
+    n = 4
+    model = derive_model(random_chain(n, 7))
+    A, B = model.idc_A(), model.idc_B()
+    rng = np.random.default_rng(7)
+    q0 = rng.uniform(-3, 3, n)
+    ev = lambda e, q: float(sp.sympify(e).xreplace(dict(zip(model.q, q))))  # noqa: E731
+    for j in range(n):
+        q1 = q0.copy()
+        q1[j] += 0.7
+        for i in range(n):
+            for k in range(i):
+                if not (k < j < i):
+                    assert abs(ev(A[i, k], q1) - ev(A[i, k], q0)) < 1e-12, (i, k, j)
+        for (i, s, k), e in B.items():
+            if not (s < j < i):
+                assert abs(ev(e, q1) - ev(e, q0)) < 1e-12, (i, s, k, j)
+    assert all(A[i, k] == 0 for i in range(n) for k in range(i, n))
+
+
+def test_subsystem_is_eq9_with_C_and_T():
+    """qdd_i = C_i + N_i tau_i + N_i tau_jf,i + T_i, eq. (9), with F_tilde = 0 and f_pos = 0."""
+    chain = random_chain(3, 5)
+    model = derive_model(chain)
+    rng = np.random.default_rng(5)
+    n = chain.n
+    vals = {k: rng.uniform(-1, 1, n) for k in ("q", "qd", "tau", "tau_c", "tau_jf")}
+    qdd = _numeric(model, model.programs["subsystem"].expanded("qdd"), vals)
+    C = _numeric(model, model.known_part(), vals)
+    T, L, f_pos, F = model.uncertain_part()
+    L_val = _numeric(model, model.programs["idc"].expanded("L"), {**vals, "qdd": qdd})
+    subs = {**{L[i]: L_val[i] for i in range(n)}, **{f_pos[i]: 0 for i in range(n)},
+            **{F[i][k]: 0 for i in range(n) for k in range(4)}}
+    T_val = np.array([float(t.xreplace(subs)) for t in T])
+    N = np.array([1.0 / (j.rotor_inertia * j.gear_ratio) for j in chain.joints])
+    assert np.allclose(qdd, C + N * vals["tau"] + N * vals["tau_jf"] + T_val, rtol=1e-12, atol=1e-9)
+
+
+def _idc_ops(n: int) -> int:
+    return arithmetic_operations(model_functions(derive_model(random_chain(n, 11)))["idc"])
+
+
+def test_idc_cost_is_linear_and_at_most_60_per_joint():
+    """The generated IDC costs what the recursion costs (about 53 a joint), not the O(n^3) sum."""
+    sizes = [6, 12, 24, 48]
+    ops = [_idc_ops(n) for n in sizes]
+    per_joint = np.diff(ops) / np.diff(sizes)
+    assert per_joint.max() <= 60, (sizes, ops)
+    assert per_joint.max() - per_joint.min() <= 1.0, (sizes, ops)   # linear: constant increment
+
+
+def test_axis_aligned_chain_costs_less():
+    """Snapped constants: a planar chain's IDC has no dead multiplications by 1e-17."""
+    f = model_functions(derive_model(load(EXAMPLE)))["idc"]
+    assert arithmetic_operations(f) <= 2
+
+
+def test_derivation_is_deterministic():
+    a = derive_model(random_chain(5, 2)).programs["jacobian"]
+    b = derive_model(random_chain(5, 2)).programs["jacobian"]
+    assert [str(x) for x in a.assignments] == [str(x) for x in b.assignments]
+    assert str(a.outputs) == str(b.outputs)
+
+
+def test_derive_cli_prints_summary():
+    r = run_cli("derive", EXAMPLE, "--latex")
+    assert r.returncode == 0, r.stderr
+    for needle in ("paper_2dof_idc", "paper_2dof_friction_regressor", "L_2 = ", "C_1 = ", "LaTeX", "\\operatorname{sign}"):
+        assert needle in r.stdout
