@@ -55,6 +55,23 @@ def _cmd_verify(args) -> int:
     return EXIT_OK if report.ok else EXIT_MISMATCH
 
 
+def _cmd_target_test(args) -> int:
+    from .runtime.target import target_test
+    chain = load(args.config)
+    precisions = ("double", "float") if args.precision == "both" else (args.precision,)
+    ok = True
+    for p in precisions:
+        work = Path(args.keep) / p if args.keep else None
+        report = target_test(chain, precision=p, work_dir=work, timeout=args.timeout)
+        print(report.table())
+        for src, sz in report.footprint.items():
+            print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B (arm-none-eabi-gcc -O2)")
+        print()
+        ok = ok and report.ok
+    print(f"{chain.name}: {'target outputs agree with the reference' if ok else 'MISMATCH on target'}")
+    return EXIT_OK if ok else EXIT_MISMATCH
+
+
 def _cmd_keys(args) -> int:
     from .options import key_reference
     print(key_reference())
@@ -90,6 +107,14 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--seed", type=int, default=0)
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     v.set_defaults(run=_cmd_verify)
+
+    t = sub.add_parser("target-test", help="build the target test program for Cortex-M4, run it on "
+                       "QEMU mps2-an386 and compare with the reference")
+    t.add_argument("config")
+    t.add_argument("--precision", choices=("double", "float", "both"), default="both")
+    t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
+    t.add_argument("--timeout", type=float, default=300.0, help="seconds QEMU may run")
+    t.set_defaults(run=_cmd_target_test)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
     k.set_defaults(run=_cmd_keys)

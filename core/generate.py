@@ -20,6 +20,7 @@ from .config import Chain
 from .derive import ModelFunctions, derive_model, model_functions
 from .model_c import CODEGEN_OPTIONS, model_sources
 from .render import render
+from .target_gen import target_sources
 
 MANIFEST = "manifest.json"
 GENERATOR = "mrmgen"
@@ -45,8 +46,9 @@ def generated_files(chain: Chain, precision: str = "double",
     files = dict(model_sources(mf, precision))
     from .controller_gen import controller_sources   # the controller needs the model's names only
     files.update(controller_sources(chain, precision))
-    ctx = {"name": chain.name, "precision": precision, "sources": sorted(f for f in files if f.endswith(".c")
-                                                                       and f != "example_main.c")}
+    sources = sorted(f for f in files if f.endswith(".c") and f != "example_main.c")
+    files.update(target_sources(chain, precision, sources))
+    ctx = {"name": chain.name, "precision": precision, "sources": sources}
     files["Makefile"] = render("Makefile.j2", **ctx)
     files["CMakeLists.txt"] = render("CMakeLists.txt.j2", **ctx)
     files["cortex-m4.cmake"] = render("cortex-m4.cmake.j2", **ctx)

@@ -19,7 +19,7 @@ TARGETS = {
     "cortex-m4": ("arm-none-eabi-gcc",
                   ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16", "-O2",
                    "-ffunction-sections", "-fdata-sections"],
-                  "gcc-arm-none-eabi and libnewlib-arm-none-eabi"),
+                  "gcc-arm-none-eabi libnewlib-arm-none-eabi"),
 }
 _PACKAGES = {"gcc": "gcc", "cc": "gcc", "clang": "clang", "arm-none-eabi-gcc": TARGETS["cortex-m4"][2],
              "qemu-system-arm": "qemu-system-arm", "make": "make"}
@@ -33,7 +33,8 @@ def require_tool(name: str) -> str:
     path = shutil.which(name)
     if path is None:
         pkg = _PACKAGES.get(name, name)
-        raise BuildError(f"{name} not found: install the Debian package {pkg} (apt-get install {pkg})")
+        what = "packages" if " " in pkg else "package"
+        raise BuildError(f"{name} not found: install the Debian {what} {pkg} (apt-get install {pkg})")
     return path
 
 
@@ -69,9 +70,9 @@ def build_folder(folder: Path, target: str = "host", cc: str | None = None,
     if target not in TARGETS:
         raise BuildError(f"unknown target {target!r} (choose {', '.join(TARGETS)})")
     name = robot_name(folder)
-    make = require_tool("make")
     tool, flags, _ = TARGETS[target]
     compiler = host_compiler(cc) if tool is None else require_tool(cc or tool)
+    make = require_tool("make")
     flags = list(cflags if cflags is not None else flags) + (["-Werror"] if werror else [])
     args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"]
     if target != "host":

@@ -1,0 +1,58 @@
+"""Chain -> `target/`: the generated test program for QEMU's mps2-an386 (Cortex-M4F).
+
+The program (startup code, linker script, semihosting I/O, the recorded inputs) runs the model
+functions and the controller on the target and prints their outputs; `mrmgen target-test`
+builds it, runs it and compares with the Python reference on the same recorded inputs, which
+`recorded_inputs` reproduces exactly (fixed seed), so the folder stays deterministic.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .config import Chain
+from .render import render
+
+MODEL_SAMPLES = 12
+CTRL_STEPS = 500
+
+
+def recorded_inputs(chain: Chain) -> dict:
+    """The inputs the target program replays: model samples and a smooth interaction sequence."""
+    n = chain.n
+    rng = np.random.default_rng(20240)
+    model = []
+    for _ in range(MODEL_SAMPLES):
+        qd = rng.uniform(-3.0, 3.0, n)
+        qd[rng.random(n) < 0.2] = 0.0                   # exercise sgn(0) = 0
+        model.append({"q": rng.uniform(-np.pi, np.pi, n), "qd": qd, "qdd": rng.uniform(-10, 10, n),
+                      "tau": rng.uniform(-2, 2, n), "tau_c": rng.uniform(-50, 50, n),
+                      "tau_jf": rng.uniform(-1, 1, n)})
+    ts = chain.controller.sample_period
+    t = np.arange(CTRL_STEPS) * ts
+    q0 = np.array([0.4 * (-1) ** i for i in range(n)])  # away from the stretched singularity
+    phase = np.linspace(0.0, np.pi, n)
+    w = 2 * np.pi * 0.5
+    ramp = np.minimum(1.0, t / 0.1)[:, None]
+    q = q0 + 0.01 * ramp * np.sin(w * t[:, None] + phase)   # small: a robot near its target
+    qd = np.gradient(q, ts, axis=0)
+    tau_c = 0.05 * np.sin(2 * np.pi * 0.8 * t[:, None] + phase)
+    force = 0.3 * ramp * np.stack([np.sin(2 * np.pi * 0.3 * t), np.cos(2 * np.pi * 0.2 * t) - 1.0,
+                                   0.2 * np.sin(2 * np.pi * 0.7 * t)], axis=1)
+    return {"model": model, "q0": q0, "ctrl": {"q": q, "qd": qd, "tau_c": tau_c, "force": force}}
+
+
+def target_sources(chain: Chain, precision: str, sources: list[str]) -> dict[str, str]:
+    rec = recorded_inputs(chain)
+    ctx = {"name": chain.name, "NAME": chain.name.upper(), "n": chain.n, "precision": precision,
+           "R": f"{chain.name}_real", "sources": sources}
+    columns = {k: [s[k].tolist() for s in rec["model"]] for k in rec["model"][0]}
+    ctrl = {k: v.tolist() for k, v in rec["ctrl"].items()}
+    return {
+        "target/Makefile": render("target/Makefile.j2", **ctx),
+        "target/startup.c": render("target/startup.c.j2", **ctx),
+        "target/mps2_an386.ld": render("target/mps2_an386.ld.j2", **ctx),
+        "target/target_test.c": render("target/target_test.c.j2", **ctx),
+        "target/target_inputs.h": render("target/target_inputs.h.j2", model=rec["model"],
+                                         model_columns=columns, q0=rec["q0"].tolist(), ctrl=ctrl,
+                                         steps=CTRL_STEPS, **ctx),
+    }

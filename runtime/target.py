@@ -1,0 +1,201 @@
+"""Run the generated target test program on QEMU's mps2-an386 and check it against the reference.
+
+The program (generated into `target/` by `generate`) replays `recorded_inputs(chain)`; this
+module builds it with arm-none-eabi-gcc, runs it under `qemu-system-arm -icount shift=0`,
+parses what it printed, and compares with `ReferenceModel` and `ReferenceController` fed the
+same inputs (rounded to float first for a float build).
+"""
+from __future__ import annotations
+
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..config import Chain
+from ..target_gen import recorded_inputs
+from .build import BuildError, TARGETS, require_tool
+from .controller import ReferenceController
+from .reference import ReferenceModel
+from .verify import relative_error
+
+# Tolerances against the double reference (relative to the size of each output over the run).
+# Float: single-precision rounding of the model's few dozen operations, and the float bound of
+# the controller over a recorded sequence.
+DOUBLE_TOLERANCE = 1e-9
+MODEL_FLOAT_TOLERANCE = 1e-5
+CONTROLLER_FLOAT_TOLERANCE = 1e-4
+
+NS_PER_INSTRUCTION = 1.0          # -icount shift=0
+SYSTICK_HZ = 25e6                 # mps2-an386 system clock, SysTick's processor clock source
+INSTRUCTIONS_PER_TICK = 1e9 / SYSTICK_HZ / NS_PER_INSTRUCTION
+
+QEMU = ["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "none",
+        "-semihosting-config", "enable=on,target=native", "-icount", "shift=0"]
+
+MODEL_FUNCTIONS = {
+    "idc": lambda ref, a: ref.idc(a["q"], a["qd"], a["qdd"]),
+    "friction": lambda ref, a: ref.friction(a["q"], a["qd"]),
+    "friction_regressor": lambda ref, a: ref.friction_regressor(a["qd"]).ravel(order="F"),
+    "subsystem": lambda ref, a: ref.subsystem(a["q"], a["qd"], a["tau"], a["tau_c"], a["tau_jf"]),
+    "fk": lambda ref, a: ref.fk(a["q"]),
+    "jacobian": lambda ref, a: ref.jacobian(a["q"]).ravel(order="F"),
+    "known_dynamics": lambda ref, a: ref.known_dynamics(a["qd"], a["tau_c"]),
+}
+
+
+@dataclass
+class TargetRow:
+    what: str
+    samples: int
+    max_rel_error: float
+    tolerance: float
+
+    @property
+    def ok(self) -> bool:
+        return bool(self.max_rel_error <= self.tolerance)
+
+
+@dataclass
+class TargetReport:
+    robot: str
+    precision: str
+    rows: list[TargetRow] = field(default_factory=list)
+    statuses_ok: bool = True
+    instructions_per_step: float = float("nan")
+    step_stack_bytes: int = 0
+    state_bytes: int = 0
+    footprint: dict[str, dict[str, int]] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return self.statuses_ok and all(r.ok for r in self.rows)
+
+    def table(self) -> str:
+        lines = [f"{self.robot} on Cortex-M4 (QEMU mps2-an386), {self.precision}",
+                 f"{'output':<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result",
+                 "-" * 78]
+        for r in self.rows:
+            lines.append(f"{r.what:<34} {r.samples:>7} {r.max_rel_error:>15.3e} {r.tolerance:>10.0e}  "
+                         f"{'ok' if r.ok else 'MISMATCH'}")
+        lines.append(f"controller status codes as the reference: {'yes' if self.statuses_ok else 'NO'}")
+        lines.append(f"instructions per controller step: {self.instructions_per_step:.0f}; "
+                     f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B")
+        return "\n".join(lines)
+
+
+def _as_precision(x, precision: str) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    return x.astype(np.float32).astype(float) if precision == "float" else x
+
+
+def build_target_program(folder: Path) -> Path:
+    """`make` in the generated target/ folder; returns the ELF."""
+    require_tool(TARGETS["cortex-m4"][0])
+    make = require_tool("make")
+    proc = subprocess.run([make, "-s", "-C", str(Path(folder) / "target")], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise BuildError(f"target build failed:\n{proc.stdout}{proc.stderr}")
+    return Path(folder) / "target" / "target_test.elf"
+
+
+def run_on_qemu(elf: Path, timeout: float = 300.0) -> str:
+    require_tool("qemu-system-arm")
+    try:
+        proc = subprocess.run([*QEMU, "-kernel", str(elf)], capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        raise BuildError(f"{elf.name} did not finish on QEMU within {timeout:.0f} s") from None
+    if proc.returncode != 0 or "done" not in proc.stdout:
+        raise BuildError(f"{elf.name} failed on QEMU (exit {proc.returncode}):\n{proc.stdout[-2000:]}{proc.stderr}")
+    return proc.stdout
+
+
+def parse_output(text: str) -> dict:
+    out: dict = {"model": {}, "ctrl": [], "status": []}
+    for line in text.splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        tag = parts[0]
+        if tag == "ctrl":
+            out["status"].append(int(parts[2]))
+            out["ctrl"].append([float(v) for v in parts[3:]])
+        elif tag in ("systick_ticks",):
+            out["ticks"], out["steps"] = int(parts[1]), int(parts[2])
+        elif tag in ("step_stack_bytes", "state_size"):
+            out[tag] = int(parts[1])
+        elif tag == "precision":
+            out["precision"] = parts[1]
+        elif "_" in tag and len(parts) >= 3 and tag != "done":
+            out["model"].setdefault(tag, []).append((int(parts[2]), [float(v) for v in parts[3:]]))
+    return out
+
+
+def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
+    rec = recorded_inputs(chain)
+    report = TargetReport(chain.name, precision)
+    model_tol = DOUBLE_TOLERANCE if precision == "double" else MODEL_FLOAT_TOLERANCE
+    ref = ReferenceModel(chain)
+    samples = [{k: _as_precision(v, precision) for k, v in s.items()} for s in rec["model"]]
+    for short, fn in MODEL_FUNCTIONS.items():
+        rows = printed["model"].get(f"{chain.name}_{short}", [])
+        worst = 0.0 if len(rows) == len(samples) else float("inf")
+        for a, (rc, got) in zip(samples, rows):
+            want = np.asarray(fn(ref, a), dtype=float).ravel()
+            worst = max(worst, float("inf") if rc != 0 else relative_error(np.array(got), want))
+        report.rows.append(TargetRow(f"{chain.name}_{short}", len(rows), worst, model_tol))
+
+    ctrl = {k: _as_precision(v, precision) for k, v in rec["ctrl"].items()}
+    rc = ReferenceController(chain, _as_precision(rec["q0"], precision))
+    want_tau, want_qd, want_xhd, want_status = [], [], [], []
+    for k in range(len(ctrl["q"])):
+        tau, status = rc.step(ctrl["q"][k], ctrl["qd"][k], ctrl["tau_c"][k], ctrl["force"][k])
+        q_d, x_hd = rc.desired()
+        want_tau.append(tau), want_qd.append(q_d), want_xhd.append(x_hd), want_status.append(status)
+    got = np.array(printed["ctrl"])
+    n = chain.n
+    ctrl_tol = DOUBLE_TOLERANCE if precision == "double" else CONTROLLER_FLOAT_TOLERANCE
+    steps = len(want_tau)
+    if got.shape != (steps, 2 * n + 3):
+        report.rows.append(TargetRow("controller outputs", len(got), float("inf"), ctrl_tol))
+    else:
+        for label, cols, want in (("controller tau", slice(0, n), want_tau),
+                                  ("controller q_d", slice(n, 2 * n), want_qd),
+                                  ("controller x_hd", slice(2 * n, 2 * n + 3), want_xhd)):
+            report.rows.append(TargetRow(label, steps, relative_error(got[:, cols], np.array(want)), ctrl_tol))
+    report.statuses_ok = printed["status"] == [int(s) for s in want_status]
+    report.instructions_per_step = printed.get("ticks", 0) * INSTRUCTIONS_PER_TICK / max(printed.get("steps", 1), 1)
+    report.step_stack_bytes = printed.get("step_stack_bytes", 0)
+    report.state_bytes = printed.get("state_size", 0)
+    return report
+
+
+def object_sizes(folder: Path, sources: list[str]) -> dict[str, dict[str, int]]:
+    """text/data/bss of each generated object compiled for Cortex-M4 as a user's firmware would."""
+    cc, flags, _ = TARGETS["cortex-m4"]
+    size = require_tool("arm-none-eabi-size")
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for src in sources:
+            obj = Path(tmp) / (Path(src).stem + ".o")
+            subprocess.run([require_tool(cc), *flags, "-std=c99", "-I", str(folder), "-c", str(Path(folder) / src),
+                            "-o", str(obj)], check=True, capture_output=True)
+            text, data, bss = subprocess.run([size, str(obj)], capture_output=True, text=True,
+                                             check=True).stdout.splitlines()[1].split()[:3]
+            out[src] = {"text": int(text), "data": int(data), "bss": int(bss)}
+    return out
+
+
+def target_test(chain: Chain, precision: str = "double", work_dir: Path | None = None,
+                timeout: float = 300.0) -> TargetReport:
+    """Generate, build for Cortex-M4, run under QEMU, compare with the Python reference."""
+    from ..generate import generate_folder
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(work_dir) if work_dir is not None else Path(tmp) / chain.name
+        generate_folder(chain, folder, precision=precision)
+        elf = build_target_program(folder)
+        report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout)))
+        report.footprint = object_sizes(folder, [f"{chain.name}_model.c", f"{chain.name}_controller.c"])
+        return report

@@ -1,0 +1,96 @@
+"""The generated code on a Cortex-M4 (QEMU mps2-an386): same outputs as the reference, small."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from mrmgen.config import load
+from mrmgen.generate import generate_folder
+from mrmgen.runtime.build import BuildError, build_folder
+from mrmgen.runtime.chains import random_chain
+from mrmgen.runtime.target import target_test
+from conftest import EXAMPLE, run_cli
+
+needs_target = pytest.mark.skipif(
+    not (shutil.which("arm-none-eabi-gcc") and shutil.which("qemu-system-arm")),
+    reason="needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm (.ci/install)")
+
+
+@needs_target
+@pytest.mark.parametrize("precision", ["double", "float"])
+def test_example_on_target_matches_reference(precision):
+    report = target_test(load(EXAMPLE), precision)
+    assert report.ok, report.table()
+    assert {r.what for r in report.rows} >= {"paper_2dof_idc", "paper_2dof_jacobian", "controller tau"}
+    assert report.instructions_per_step > 1000
+
+
+@needs_target
+def test_seven_joint_chain_on_target_float():
+    report = target_test(random_chain(7, 3, name="arm7"), "float")
+    assert report.ok, report.table()
+
+
+@needs_target
+def test_two_joint_float_controller_fits_the_budget():
+    """Issue target: < 16 KiB flash, < 2 KiB RAM for the 2-joint float controller on Cortex-M4.
+    Sizes are deterministic for a given compiler, so this is a test, not a benchmark."""
+    report = target_test(load(EXAMPLE), "float")
+    flash = sum(s["text"] + s["data"] for s in report.footprint.values())
+    ram = sum(s["data"] + s["bss"] for s in report.footprint.values()) + report.state_bytes \
+        + report.step_stack_bytes
+    assert flash < 16 * 1024, report.footprint
+    assert ram < 2 * 1024, (report.footprint, report.state_bytes, report.step_stack_bytes)
+
+
+@needs_target
+def test_cross_build_static_library(tmp_path):
+    folder = generate_folder(load(EXAMPLE), tmp_path / "g", precision="float").path
+    lib = build_folder(folder, target="cortex-m4")
+    assert lib.exists()
+    arch = subprocess.run(["arm-none-eabi-objdump", "-f", str(lib)], capture_output=True, text=True).stdout
+    assert "armv7e-m" in arch or "arm" in arch
+
+
+@needs_target
+def test_cmake_toolchain_file_builds(tmp_path):
+    if not shutil.which("cmake"):
+        pytest.skip("cmake not installed")
+    folder = generate_folder(load(EXAMPLE), tmp_path / "g", precision="float").path
+    build = tmp_path / "b"
+    r = subprocess.run(["cmake", "-S", str(folder), "-B", str(build), "-DCMAKE_TOOLCHAIN_FILE=cortex-m4.cmake",
+                        "-DCMAKE_BUILD_TYPE=Release"], capture_output=True, text=True, cwd=folder)
+    assert r.returncode == 0, r.stdout + r.stderr
+    r = subprocess.run(["cmake", "--build", str(build)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (build / "libpaper_2dof.a").exists()
+
+
+def test_missing_cross_toolchain_names_debian_package(tmp_path):
+    folder = generate_folder(load(EXAMPLE), tmp_path / "g").path
+    path = os.environ["PATH"]
+    try:
+        os.environ["PATH"] = str(tmp_path / "nowhere")
+        with pytest.raises(BuildError, match="gcc-arm-none-eabi"):
+            build_folder(folder, target="cortex-m4")
+    finally:
+        os.environ["PATH"] = path
+
+
+def test_build_cli_reports_missing_toolchain_with_exit_3(tmp_path):
+    folder = generate_folder(load(EXAMPLE), tmp_path / "g").path
+    import sys
+    env = dict(os.environ, PATH=os.path.dirname(sys.executable))
+    r = subprocess.run([sys.executable, "-m", "mrmgen.cli", "build", str(folder), "--target", "cortex-m4"],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 3 and "apt-get install" in r.stderr and "Traceback" not in r.stderr
+
+
+@needs_target
+def test_target_test_cli():
+    r = run_cli("target-test", EXAMPLE, "--precision", "float")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "instructions per controller step" in r.stdout
