@@ -4,7 +4,8 @@ The Python API mirrors the command line: `load` a configuration, `derive` its sy
 `generate` the C folder, `build` it, `verify` it against the NumPy reference.
 """
 from .config import Chain, ConfigError, load
-from .api import derive, generate, build, verify
+from .api import derive, generate, build, verify, target_test, import_urdf
 
-__all__ = ["Chain", "ConfigError", "load", "derive", "generate", "build", "verify"]
+__all__ = ["Chain", "ConfigError", "load", "derive", "generate", "build", "verify", "target_test",
+           "import_urdf"]
 __version__ = "0.1.0"

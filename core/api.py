@@ -36,3 +36,15 @@ def verify(config, out_dir=None, samples: int = 200, seed: int = 0):
     """Generate, compile, and compare every generated function with the NumPy reference."""
     from .runtime.verify import verify_chain
     return verify_chain(_chain(config), out_dir=out_dir, samples=samples, seed=seed)
+
+
+def target_test(config, precision: str = "double", work_dir=None):
+    """Build the generated target program for Cortex-M4, run it on QEMU, compare with the reference."""
+    from .runtime.target import target_test as run
+    return run(_chain(config), precision=precision, work_dir=work_dir)
+
+
+def import_urdf(urdf, base_link: str, tip_link: str, **options) -> str:
+    """TOML configuration text for the chain between two links of a URDF (see mrmgen.urdf)."""
+    from .urdf import import_urdf as run
+    return run(urdf, base_link, tip_link, **options)

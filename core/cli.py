@@ -72,6 +72,26 @@ def _cmd_target_test(args) -> int:
     return EXIT_OK if ok else EXIT_MISMATCH
 
 
+def _cmd_import_urdf(args) -> int:
+    from .urdf import DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, DEFAULT_ROTOR_INERTIA, import_urdf, write_config
+    from .config import from_dict
+    import tomllib
+    text = import_urdf(args.urdf, args.base, args.tip, tool_xyz=tuple(args.tool),
+                       rotor_inertia=args.rotor_inertia if args.rotor_inertia is not None else DEFAULT_ROTOR_INERTIA,
+                       gear_ratio=args.gear_ratio if args.gear_ratio is not None else DEFAULT_GEAR_RATIO,
+                       friction=tuple(args.friction) if args.friction else DEFAULT_FRICTION,
+                       urdf_dynamics=not args.no_urdf_dynamics, name=args.name)
+    if args.output is None:
+        print(text, end="")
+        return EXIT_OK
+    chain = from_dict(tomllib.loads(text), source=args.output)
+    write_config(text, Path(args.output))
+    names = [j.name for j in chain.joints]
+    print(f"wrote {args.output}: robot '{chain.name}', {chain.n} joints ({names[0]} .. {names[-1]}) from "
+          f"{Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'")
+    return EXIT_OK
+
+
 def _cmd_keys(args) -> int:
     from .options import key_reference
     print(key_reference())
@@ -115,6 +135,22 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
     t.add_argument("--timeout", type=float, default=300.0, help="seconds QEMU may run")
     t.set_defaults(run=_cmd_target_test)
+
+    u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
+    u.add_argument("urdf")
+    u.add_argument("--base", required=True, metavar="LINK")
+    u.add_argument("--tip", required=True, metavar="LINK")
+    u.add_argument("--tool", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
+                   help="interaction point in the tip link frame (m)")
+    u.add_argument("--rotor-inertia", type=float, help="I_m for every joint (kg m^2)")
+    u.add_argument("--gear-ratio", type=float, help="beta for every joint")
+    u.add_argument("--friction", type=float, nargs=4, metavar=("FB", "FC", "FS", "FT"),
+                   help="nominal motor-side friction f_b f_c f_s f_t for every joint")
+    u.add_argument("--no-urdf-dynamics", action="store_true",
+                   help="ignore the URDF's <dynamics damping friction>")
+    u.add_argument("--name", help="robot name (a C identifier); default from the URDF")
+    u.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
+    u.set_defaults(run=_cmd_import_urdf)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
     k.set_defaults(run=_cmd_keys)

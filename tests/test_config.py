@@ -124,13 +124,13 @@ def test_bad_config_leaves_existing_generated_folder_untouched(tmp_path, write_c
     out = tmp_path / "out"
     good = write_config(base_config(), "good.toml")
     assert run_cli("generate", good, "-o", out).returncode == 0
-    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    before = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
     data = base_config()
     data["joints"][0]["gear_ratio"] = 0.0
     bad = write_config(data, "bad.toml")
     r = run_cli("generate", bad, "-o", out)
     assert r.returncode == 2
-    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
 
 
 def test_refuses_foreign_nonempty_folder(tmp_path, write_config):
