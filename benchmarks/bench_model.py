@@ -105,7 +105,7 @@ def main() -> None:
             folder = Path(tmp)
             for fname, text in sources.items():
                 (folder / fname).write_text(text)
-            compile_shared(folder, [f"{chain.name}_model.c"], folder / "lib.so", cc=cc)
+            compile_shared(folder, folder / "lib.so", cc=cc, sources=[f"{chain.name}_model.c"])
             t3 = time.perf_counter()
             c_us = 1e6 * c_time_per_call(folder, chain.name, n, cc)
         pin_us, fk2_us = (1e6 * t for t in pinocchio_times(chain))

@@ -92,6 +92,52 @@ def _cmd_import_urdf(args) -> int:
     return EXIT_OK
 
 
+def _cmd_simulate(args) -> int:
+    from .runtime.simulate import simulate
+    chain = load(args.config)
+    m = simulate(chain, Path(args.out), controller=args.controller, duration=args.duration, seed=args.seed,
+                 progress=not args.quiet)
+    _print_metrics(m)
+    print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
+    return EXIT_OK
+
+
+def _print_metrics(m: dict) -> None:
+    for key in ("rms_intention_error_m", "rms_force_start_n", "rms_force_end_n", "max_abs_torque_nm",
+                "rms_joint_error_rad", "intention_error_ratio", "force_ratio_end", "status_errors"):
+        if key in m:
+            print(f"  {key:<24} {m[key]:.4g}" if isinstance(m[key], float) else f"  {key:<24} {m[key]}")
+
+
+def _cmd_run(args) -> int:
+    """The main job on one configuration: derive, generate, build, verify, simulate."""
+    from .derive import derive_model, model_functions, arithmetic_operations
+    from .generate import generate_folder
+    from .runtime.build import build_folder
+    from .runtime.simulate import simulate
+    from .runtime.verify import verify_chain
+    chain = load(args.config)
+    out = Path(args.output)
+    t0 = time.perf_counter()
+    mf = model_functions(derive_model(chain))
+    print(f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
+          f"({time.perf_counter() - t0:.2f} s)")
+    folder = generate_folder(chain, out / "generated", precision=args.precision)
+    print(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({args.precision})")
+    lib = build_folder(folder.path, target="host", cc=args.cc)
+    print(f"[3/5] build     {lib} (strict warnings as errors)")
+    report = verify_chain(chain, out_dir=out / "verify", cc=args.cc)
+    print(f"[4/5] verify    generated C against the NumPy reference:")
+    print("      " + report.table().replace("\n", "\n      "))
+    if not report.ok:
+        return EXIT_MISMATCH
+    print(f"[5/5] simulate  {chain.simulation.duration:g} s closed loop with the generated C controller")
+    m = simulate(chain, out / "simulation", controller="c", duration=args.duration, progress=not args.quiet)
+    _print_metrics(m)
+    print(f"done: figures and metrics.json in {out / 'simulation'}")
+    return EXIT_OK
+
+
 def _cmd_keys(args) -> int:
     from .options import key_reference
     print(key_reference())
@@ -152,6 +198,25 @@ def parser() -> argparse.ArgumentParser:
     u.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
     u.set_defaults(run=_cmd_import_urdf)
 
+    s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
+    s.add_argument("config")
+    s.add_argument("--out", required=True, metavar="DIR")
+    s.add_argument("--controller", choices=("python", "c"), default="c",
+                   help="the compiled generated C controller (default) or the Python reference")
+    s.add_argument("--duration", type=float, help="seconds (default: [simulation] duration)")
+    s.add_argument("--seed", type=int, help="plant perturbation draw (default: [simulation] seed)")
+    s.add_argument("--quiet", action="store_true", help="no progress bar")
+    s.set_defaults(run=_cmd_simulate)
+
+    r = sub.add_parser("run", help="the main job: derive, generate, build, verify and simulate")
+    r.add_argument("config")
+    r.add_argument("-o", "--output", required=True, metavar="DIR")
+    r.add_argument("--precision", choices=("double", "float"), default="double")
+    r.add_argument("--duration", type=float, help="simulated seconds (default: [simulation] duration)")
+    r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.set_defaults(run=_cmd_run)
+
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
     k.set_defaults(run=_cmd_keys)
     return p
@@ -160,6 +225,7 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     from .generate import OutputDirError
     from .runtime.build import BuildError
+    from .runtime.plant import PlantError
     args = parser().parse_args(argv)
     try:
         return args.run(args)
@@ -169,6 +235,9 @@ def main(argv: list[str] | None = None) -> int:
     except BuildError as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_BUILD
+    except PlantError as exc:
+        print(f"mrmgen: error: the simulated plant diverged: {exc}", file=sys.stderr)
+        return EXIT_MISMATCH
     except KeyboardInterrupt:
         return 130
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .options import SECTIONS, Section, parse_section
+from .options import SECTIONS, SIMULATION_ONLY, Section, parse_section
 
 _C_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # C keywords and names the generated code uses itself: a robot named like one would not compile.
@@ -94,7 +94,8 @@ class Chain:
         raise AttributeError(name)
 
     def canonical(self) -> dict[str, Any]:
-        """Plain-data form of everything that determines generated output (hashed in manifests)."""
+        """Plain-data form of everything that determines generated output (hashed in manifests):
+        the simulation-only sections (human, plant, simulation) are left out."""
         return {
             "name": self.name,
             "gravity": list(self.gravity),
@@ -110,7 +111,8 @@ class Chain:
                 }
                 for j in self.joints
             ],
-            "sections": {k: v.as_dict() for k, v in sorted(self.sections.items())},
+            "sections": {k: v.as_dict() for k, v in sorted(self.sections.items())
+                         if k not in SIMULATION_ONLY},
         }
 
     def config_hash(self) -> str:

@@ -1,8 +1,166 @@
-"""Chain -> `<name>_controller.c/.h` and `example_main.c` (rendered from templates/)."""
+"""Chain -> `<name>_controller.c/.h` and `example_main.c` (rendered from templates/).
+
+Every constant of the discrete-time controller (MODEL.md 2-6) is computed here once, in double
+precision, and baked into the C as a round-tripping literal: the impedance factorisation g, h
+(eq. 28), the exact zero-order-hold discretisations of the reference filter and of the filtered
+interaction torque, the Table I initial weights, the limits per period. The C then only runs
+the per-period arithmetic. The Python reference (runtime/controller.py) derives the same
+constants on its own, from MODEL.md, so that the two can check each other.
+"""
 from __future__ import annotations
 
-from .config import Chain
+import math
+
+from .config import Chain, ConfigError
+from .render import c_real, render
+
+# Table I: rows e = P, Pm, Z, Nm, N; columns ed = P, Pm, Z, Nm, N (as printed in the paper).
+TABLE_I = ("P P Pm Pm Z", "P Pm Pm Z Nm", "Pm Pm Z Nm Nm", "Pm Z Nm Nm N", "Z Nm Nm N N")
+LABEL_VALUE = {"N": -1.0, "Nm": -0.5, "Z": 0.0, "Pm": 0.5, "P": 1.0}
+
+# Status codes of <name>_ctrl_step (documented in the header).
+STATUS = {"OK": 0, "NONFINITE_INPUT": 1, "NONFINITE_INTERNAL": 2, "BAD_INIT": 3}
+# Runtime switches in the state (<name>_ctrl_set_flags); init turns both on.
+FLAGS = {"ADAPTATION": 1, "INTENTION": 2}
+
+# disc = K_b^2 - 4 K_c below -tol * K_b^2 is complex; above it (rounding of a configured
+# critically damped target) it is taken as 0: a double root g = h = K_b / 2.
+_DISC_TOL = 1e-12
+
+
+def table_i() -> list[list[float]]:
+    """Table I as label values [a][b], a = e label, b = ed label, both in order N, Nm, Z, Pm, P."""
+    rows = [r.split() for r in TABLE_I]
+    return [[LABEL_VALUE[rows[4 - a][4 - b]] for b in range(5)] for a in range(5)]
+
+
+def impedance_factors(chain: Chain) -> tuple[list[float], list[float], list[float]]:
+    """(K_a, g, h) per joint: g + h = K_b, g h = K_c (eq. 28), g the larger root.
+
+    Refuses a target whose roots are complex (K_b^2 < 4 K_c, an under-damped impedance)."""
+    c = chain.controller
+    ka, gs, hs, bad = [], [], [], []
+    for i, (md, cd, gd) in enumerate(zip(c.impedance_inertia, c.impedance_damping,
+                                         c.impedance_stiffness)):
+        kb, kc = cd / md, gd / md
+        disc = kb * kb - 4.0 * kc
+        if disc < -_DISC_TOL * kb * kb:
+            bad.append((i, md, cd, gd))
+            continue
+        root = math.sqrt(max(disc, 0.0))
+        g = 0.5 * (kb + root)
+        ka.append(1.0 / md)
+        gs.append(g)
+        hs.append(kc / g)                       # the smaller root without cancellation
+    if bad:
+        i, md, cd, gd = bad[0]
+        key = "controller.impedance_stiffness" if len(bad) == chain.n or chain.n == 1 \
+            else f"controller.impedance_stiffness[{i}]"
+        raise ConfigError(chain.source, key,
+                          f"the impedance target is under-damped: g, h of eq. (28) are the roots of "
+                          f"s^2 - K_b s + K_c and are complex when impedance_damping^2 < 4 * "
+                          f"impedance_inertia * impedance_stiffness (joint {i}: {cd:g}^2 < 4 * {md:g} "
+                          f"* {gd:g}); lower impedance_stiffness to at most "
+                          f"{cd * cd / (4.0 * md):g} or raise impedance_damping to at least "
+                          f"{2.0 * math.sqrt(md * gd):g}")
+    return ka, gs, hs
+
+
+def reference_filter(wn: float, ts: float) -> dict[str, float]:
+    """Exact ZOH discretisation of qdd_d = wn^2 (q_t - q_d) - 2 wn qd_d over one period.
+
+    In error coordinates (q_d - q_t, qd_d) the step is the 2x2 matrix exponential
+    exp(A ts), A = [[0, 1], [-wn^2, -2 wn]] = e^{-wn ts} [[1 + wn ts, ts], [-wn^2 ts, 1 - wn ts]]
+    (critically damped: a double pole at -wn)."""
+    x = wn * ts
+    e = math.exp(-x)
+    return {"a11": e * (1.0 + x), "a12": e * ts, "a21": -e * wn * wn * ts, "a22": e * (1.0 - x),
+            "wn2": wn * wn, "two_wn": 2.0 * wn}
+
+
+def lowpass(ka: float, h: float, ts: float) -> tuple[float, float]:
+    """Exact ZOH discretisation of tau_jfl_dot = K_a tau_jf - h tau_jfl: (e^{-h ts}, K_a (1 - e^{-h ts}) / h)."""
+    return math.exp(-h * ts), -math.expm1(-h * ts) / h * ka
+
+
+def chain_reach(chain: Chain) -> float:
+    """An upper bound of the tool's distance from the first joint's parent: the sum of the offsets (m)."""
+    return sum(math.hypot(*j.origin_xyz) for j in chain.joints) + math.hypot(*chain.tool_xyz)
+
+
+def controller_constants(chain: Chain) -> dict:
+    """Every number the generated controller needs, in double precision (plain data)."""
+    c, it, n = chain.controller, chain.intention, chain.n
+    ts = c.sample_period
+    ka, g, h = impedance_factors(chain)
+    filt = [lowpass(ka[i], h[i], ts) for i in range(n)]
+    table = table_i()
+    return {
+        "n": n, "ts": ts,
+        "g": g, "h": h, "ka": ka,
+        "lp_decay": [f[0] for f in filt], "lp_gain": [f[1] for f in filt],
+        "ref": reference_filter(c.reference_bandwidth, ts),
+        "k_g1": list(c.k_g1),
+        "im_beta": [j.rotor_inertia * j.gear_ratio for j in chain.joints],
+        "ts_lambda": [ts * lam for lam in c.adaptation_gain],
+        "sigma": list(c.sigma),
+        "w2_decay": [1.0 - ts * lam * d for lam, d in zip(c.adaptation_gain, c.sigma)],
+        "w2_init": [[c.output_scale[i] * table[a][b] for a in range(5) for b in range(5)]
+                    for i in range(n)],
+        "weight_bound": list(c.weight_bound),
+        "torque_limit": list(c.torque_limit),
+        "torque_step": [r * ts for r in c.torque_rate_limit],
+        "e_centres": list(c.error_centres), "e_inv_width": 1.0 / c.error_width,
+        "ed_centres": list(c.rate_centres), "ed_inv_width": 1.0 / c.rate_width,
+        "ik_iterations": c.ik_iterations, "ik_damping": c.ik_damping,
+        "ik_residual_gain": c.ik_residual_damping * chain_reach(chain),
+        "ik_posture_gain": c.ik_posture_gain if chain.n > 3 else 0.0,
+        "f_centres": list(it.force_centres), "f_inv_width": 1.0 / it.force_width,
+        "x_offsets": list(it.position_offsets), "x_inv_width": 1.0 / it.position_width,
+        "v_centres": list(it.velocity_centres), "v_inv_width": 1.0 / it.velocity_width,
+        "ts_rate": ts * it.rate, "max_offset": it.max_offset,
+    }
+
+
+def membership_set(key: str, centres, width: float, doc: str) -> dict:
+    """One fuzzy input's Gaussian labels. Equally spaced centres (to 1e-12) get the one-exp
+    evaluation of the template: neighbouring labels' memberships differ by a factor that
+    changes by exp(-D^2) per label, D = spacing / width."""
+    centres = [float(c) for c in centres]
+    m, iw = len(centres), 1.0 / width
+    steps = [b - a for a, b in zip(centres, centres[1:])]
+    uniform = m > 1 and max(abs(d - steps[0]) for d in steps) <= 1e-12 * abs(steps[0])
+    dd = (centres[-1] - centres[0]) / (m - 1) * iw if m > 1 else 0.0
+    return {"key": key, "doc": doc, "m": m, "centres": centres, "width": width, "inv_width": iw,
+            "uniform": uniform,
+            "c0": centres[0], "offsets": [(c - centres[0]) * iw for c in centres],
+            "d": dd, "half_d2": 0.5 * dd * dd,
+            "kappa": math.exp(-dd * dd) if dd * dd < 60.0 else 0.0}   # e^-60: 0 at either precision
 
 
 def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
-    return {}
+    k = controller_constants(chain)
+    c, it = chain.controller, chain.intention
+    sets = [membership_set("force", it.force_centres, it.force_width, "f_i (N)"),
+            membership_set("position", it.position_offsets, it.position_width, "x_i - x0_i (m)"),
+            membership_set("velocity", it.velocity_centres, it.velocity_width, "xd_i (m/s)"),
+            membership_set("error", c.error_centres, c.error_width, "e (rad)"),
+            membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)")]
+    lit = lambda x: c_real(x, precision)                         # noqa: E731
+    arr = lambda xs: "{" + ", ".join(lit(x) for x in xs) + "}"   # noqa: E731
+    ctx = {
+        "name": chain.name, "NAME": chain.name.upper(), "R": f"{chain.name}_real",
+        "precision": precision, "fs": "f" if precision == "float" else "",
+        "lit": lit, "arr": arr, "k": k, "n": chain.n, "sets": sets,
+        "nf": len(k["f_centres"]), "nx": len(k["x_offsets"]), "nv": len(k["v_centres"]),
+        "status": STATUS, "flags": FLAGS, "tiny": 1e-10 if precision == "float" else 1e-100,
+        "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
+        "dls_dim": min(chain.n, 3),
+        "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
+    }
+    return {
+        f"{chain.name}_controller.h": render("controller.h.j2", **ctx),
+        f"{chain.name}_controller.c": render("controller.c.j2", **ctx),
+        "example_main.c": render("example_main.c.j2", **ctx),
+    }
+

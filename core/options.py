@@ -61,12 +61,20 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "ik_iterations": Key(5, "int", "damped least-squares steps of inverse kinematics per period",
                              minimum=0),
         "ik_damping": _num(1e-4, "lambda^2 of damped least squares (m^2)", positive=True),
+        "ik_residual_damping": _num(1.0, "extra damping per metre of residual: lambda^2 = ik_damping + "
+                                    "this * reach * |x_hd - fk(q)| (reach = sum of the joint and tool "
+                                    "offsets), so that a target out of reach is approached, not "
+                                    "oscillated about", nonneg=True),
+        "ik_posture_gain": _num(0.01, "redundant chains (n > 3) only: per step, this fraction of the way "
+                                "back to the initial posture q0 within the (damped) null space of J, "
+                                "so that the self-motion cannot drift", nonneg=True),
         "reference_bandwidth": _num(20.0, "natural frequency of the critically damped reference "
                                     "filter giving q_d, qd_d, qdd_d (rad/s)", positive=True),
     },
     "intention": {
-        "rate": _num(2.0, "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
-                     "MODEL.md 3", positive=True),
+        "rate": _num(8.0, "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
+                     "MODEL.md 3. The prototype's 2 left the estimate 11 % of the motion off in the "
+                     "bundled closed loop (misaligned plant); 8, with velocity_width 0.5, gives 6 %", positive=True),
         "force_centres": Key([-5.0, 0.0, 5.0], "list", "Gaussian centres for f (N)", increasing=True),
         "force_width": _num(5.0, "Gaussian width for f (N)", positive=True),
         "position_offsets": Key([-0.1, 0.0, 0.1], "list", "Gaussian centres for x, relative to the "
@@ -74,11 +82,54 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "position_width": _num(0.1, "Gaussian width for x (m)", positive=True),
         "velocity_centres": Key([-0.2, 0.0, 0.2], "list", "Gaussian centres for xd (m/s)",
                                 increasing=True),
-        "velocity_width": _num(0.2, "Gaussian width for xd (m/s)", positive=True),
+        "velocity_width": _num(0.5, "Gaussian width for xd (m/s): wider than the centre spacing, "
+                               "so that the estimate does not jump with the tool speed", positive=True),
         "max_offset": _num(0.5, "projection: each W1 weight stays within this distance of the "
                            "start point (m)", positive=True),
     },
+    # ---- simulation only (MODEL.md 7-8): never seen by the generated controller
+    "human": {
+        "stiffness": _num(200.0, "G_H of the limb model f = G_H (x_Hd - x) - C_H xd (N/m), MODEL.md 8",
+                          nonneg=True),
+        "damping": _num(10.0, "C_H of the limb model (N s/m)", nonneg=True),
+        "amplitude": _pj(0.25, "intended motion: q_H = q0 + s(t) amplitude sin(2 pi frequency t + "
+                         "phase), x_Hd = fk(q_H) of the true plant (rad)", nonneg=True),
+        "frequency": _pj(0.1, "frequency of the intended joint motion (Hz)", nonneg=True),
+        "phase_deg": _pj(0.0, "phase of the intended joint motion (degrees)"),
+        "ramp_time": _num(2.0, "s(t): quintic smooth start of the intended motion over this time (s)",
+                          nonneg=True),
+    },
+    "plant": {
+        "viscous_error": _pj(0.3, "true f_b = nominal * (1 + this)", minimum=-1.0),
+        "coulomb_error": _pj(0.3, "true f_c = nominal * (1 + this)", minimum=-1.0),
+        "static_error": _pj(-0.3, "true f_s = nominal * (1 + this)", minimum=-1.0),
+        "stribeck_error": _pj(0.3, "true f_t = nominal * (1 + this)", minimum=-1.0),
+        "rotor_inertia_error": _pj(0.1, "true I_m = nominal * (1 + this)", minimum=-1.0),
+        "ripple_amplitude": _pj(0.002, "f_pos = amplitude sin(periods q + phase), phase drawn from the "
+                                "seed: position-dependent ripple unknown to the controller (N m, motor "
+                                "side)", nonneg=True),
+        "ripple_periods": _pj(12.0, "ripple periods per joint revolution", nonneg=True),
+        "axis_misalignment_deg": _pj(1.0, "true joint axis = nominal tilted by this angle towards a "
+                                     "direction drawn from the seed (degrees)", nonneg=True),
+        "motor_misalignment_deg": _pj(2.0, "true motor axis = nominal tilted by this angle, direction "
+                                      "drawn from the seed (degrees)", nonneg=True),
+        "sign_epsilon": _num(0.01, "the plant's friction uses tanh(qd / this) for sgn(qd), a steep "
+                             "smooth sign that keeps the ODE well-posed (rad/s)", positive=True),
+    },
+    "simulation": {
+        "duration": _num(30.0, "simulated time (s); mrmgen simulate --duration overrides", positive=True),
+        "initial_position": _pj(0.5, "q0, the start (rest) configuration (rad); away from the "
+                                "stretched-out singularity of planar chains"),
+        "substeps": Key(4, "int", "RK4 steps of the plant per controller period T_s (the controller is "
+                        "held, zero-order, over the period)", minimum=1),
+        "seed": Key(0, "int", "draws the misalignment directions and ripple phases; --seed overrides",
+                    minimum=0),
+    },
 }
+
+
+# Sections only the simulation reads: they change no generated file.
+SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
 
 
 class Section:

@@ -1,17 +1,20 @@
-"""Compiler driver: build a generated folder for the host or a Cortex-M4 target.
+"""Compiler driver: build a generated folder for the host or a Cortex-M4 target, and compile
+its sources into shared libraries, programs or objects for tests and benchmarks.
 
-The generated Makefile is the build description; this module only picks the toolchain, passes
-CC/CFLAGS, and reports a missing toolchain by the Debian package that provides it.
+The generated Makefile is the build description for users; this module picks the toolchain,
+passes CC/CFLAGS, and reports a missing toolchain by the Debian package that provides it.
 """
 from __future__ import annotations
 
+import ctypes
 import json
 import os
 import shutil
 import subprocess
 from pathlib import Path
+from typing import Iterable, Sequence
 
-STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow"]
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-Wpedantic", "-Wconversion", "-Wshadow"]
 
 TARGETS = {
     # target: (compiler, CFLAGS, Debian package)
@@ -26,7 +29,8 @@ _PACKAGES = {"gcc": "gcc", "cc": "gcc", "clang": "clang", "arm-none-eabi-gcc": T
 
 
 class BuildError(RuntimeError):
-    """A toolchain is missing or a compilation failed (exit status 3 on the command line)."""
+    """A toolchain is missing or a compilation failed (exit status 3 on the command line);
+    the message carries the command and the compiler's output."""
 
 
 def require_tool(name: str) -> str:
@@ -82,13 +86,51 @@ def build_folder(folder: Path, target: str = "host", cc: str | None = None,
     return folder / f"lib{name}.a"
 
 
-def compile_shared(folder: Path, sources: list[str], out: Path, cc: str | None = None,
-                   cflags: list[str] | None = None) -> Path:
-    """Compile sources of a generated folder into a shared library (for casadi.external/ctypes)."""
+def library_sources(folder: Path) -> list[Path]:
+    """Every .c of a generated folder except the example program."""
+    return sorted(p for p in Path(folder).glob("*.c") if p.name != "example_main.c")
+
+
+def _sources(folder: Path, sources) -> list[str]:
+    if sources is None:
+        return [str(s) for s in library_sources(folder)]
+    return [str(s if Path(s).is_absolute() else Path(folder) / s) for s in sources]
+
+
+def compile_shared(folder: Path, out: Path, cc: str | None = None, cflags: Sequence[str] = ("-O2",),
+                   sources: Iterable[str | Path] | None = None) -> Path:
+    """`cc -shared -fPIC cflags sources -lm -o out` (for casadi.external or ctypes); sources are
+    relative to `folder` and default to its library sources."""
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    flags = cflags if cflags is not None else ["-O2"]
-    cmd = [host_compiler(cc), *STRICT, "-Werror", *flags, "-fPIC", "-shared",
-           *[str(folder / s) for s in sources], "-o", str(out), "-lm"]
-    _run(cmd)
+    _run([host_compiler(cc), "-shared", "-fPIC", *cflags, f"-I{folder}", *_sources(folder, sources),
+          "-o", str(out), "-lm"])
     return out
+
+
+def compile_program(folder: Path, out: Path, main: Path, cc: str | None = None,
+                    cflags: Sequence[str] = ("-O2",), sources: Iterable[str | Path] | None = None,
+                    ldflags: Sequence[str] = ()) -> Path:
+    """An executable from `main` plus the folder's library sources."""
+    folder, out = Path(folder), Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    _run([host_compiler(cc), *cflags, f"-I{folder}", str(main), *_sources(folder, sources), "-o", str(out),
+          *ldflags, "-lm"])
+    return out
+
+
+def compile_objects(folder: Path, outdir: Path, cc: str | None = None, cflags: Sequence[str] = ("-O2",),
+                    sources: Iterable[str | Path] | None = None) -> list[Path]:
+    """One object per source (`cc -c`), e.g. to measure code size."""
+    folder, outdir = Path(folder), Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    objs = []
+    for src in _sources(folder, sources):
+        obj = outdir / (Path(src).stem + ".o")
+        _run([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)])
+        objs.append(obj)
+    return objs
+
+
+def load_shared(path: Path) -> ctypes.CDLL:
+    return ctypes.CDLL(str(Path(path).resolve()))

@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from ..config import Chain
-from .build import compile_shared
+from .build import STRICT, compile_shared
 from .reference import ReferenceModel
 
 # The generated model indexes with `int` (embedded default); CasADi's own loader reads sparsity
@@ -108,6 +108,6 @@ def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, 
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
         generate_folder(chain, folder, precision="double")
-        lib = compile_shared(folder, [f"{chain.name}_model.c"], Path(tmp) / f"lib{chain.name}_model.so",
-                             cc=cc, cflags=CASADI_EXTERNAL_FLAGS)
+        lib = compile_shared(folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc,
+                             cflags=[*STRICT, *CASADI_EXTERNAL_FLAGS], sources=[f"{chain.name}_model.c"])
         return compare_library(chain, lib, samples=samples, seed=seed)

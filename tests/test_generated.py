@@ -32,7 +32,8 @@ def libraries(tmp_path_factory):
         chain = random_chain(n, seed, name=f"rnd{n}")
         folder = tmp_path_factory.mktemp(f"rnd{n}")
         generate_folder(chain, folder / "gen")
-        lib = compile_shared(folder / "gen", [f"rnd{n}_model.c"], folder / "lib.so", cflags=CASADI_EXTERNAL_FLAGS)
+        lib = compile_shared(folder / "gen", folder / "lib.so", cflags=CASADI_EXTERNAL_FLAGS,
+                             sources=[f"rnd{n}_model.c"])
         out[n] = (chain, lib)
     return out
 

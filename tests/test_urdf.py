@@ -62,8 +62,8 @@ def built(tmp_path_factory):
             chain = from_dict(urdf_config_dict(path, base, tip, tool_xyz=tool, name=name))
             folder = tmp_path_factory.mktemp(rid)
             generate_folder(chain, folder / "gen")
-            lib = compile_shared(folder / "gen", [f"{chain.name}_model.c"], folder / "lib.so",
-                                 cflags=CASADI_EXTERNAL_FLAGS)
+            lib = compile_shared(folder / "gen", folder / "lib.so", cflags=CASADI_EXTERNAL_FLAGS,
+                                 sources=[f"{chain.name}_model.c"])
             cache[rid] = (chain, lib, text, path)
         return cache[rid]
     return get

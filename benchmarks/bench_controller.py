@@ -1,0 +1,223 @@
+"""Speed and size of the generated controller (issue 3).
+
+    python benchmarks/bench_controller.py [--quick]
+
+Host time per step: a small C driver compiled with -O2 steps the controller over 1000 precomputed,
+closed-loop-like input sets in a loop (no ctypes in the timed path); the figure is the median
+over repetitions (the minimum in brackets). Next to it the Python reference's time per step on
+the same inputs, and the ratio. Then text/data/bss of the controller and model objects, for the
+host (gcc -O2) and for Cortex-M4 (arm-none-eabi-gcc, float), with the state size and an estimate
+of the stack depth of one step (-fstack-usage), and the targets of the issue.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from mrmgen.config import from_dict
+from mrmgen.generate import generate_folder
+from mrmgen.runtime.build import compile_objects, compile_program
+from mrmgen.runtime.chains import random_chain
+from mrmgen.runtime.controller import ReferenceController
+
+ROOT = Path(__file__).resolve().parents[1]
+M4_FLAGS = ["-std=c99", "-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16", "-O2"]
+HOST_FLAGS = ["-std=c99", "-O2"]
+NSETS = 1000
+
+DRIVER = r"""
+#define _POSIX_C_SOURCE 199309L   /* clock_gettime under -std=c99 */
+#include <stdio.h>
+#include <time.h>
+#include "NAME_controller.h"
+#define NJ UPPER_CTRL_N
+#include "inputs.h"            /* NSETS input sets: IN_Q, IN_QD, IN_TC, IN_F */
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int main(void)
+{
+    static NAME_ctrl_state s;
+    NAME_real tau[NJ];
+    double acc = 0.0, t0;
+    long k;
+    int rep, bad = 0;
+    NAME_ctrl_init(&s, IN_Q[0]);
+    for (k = 0; k < 20000; ++k)                               /* warm up */
+        bad |= NAME_ctrl_step(&s, IN_Q[k % NSETS], IN_QD[k % NSETS], IN_TC[k % NSETS], IN_F[k % NSETS], tau);
+    printf("state %u\n", (unsigned)NAME_ctrl_state_size());
+    for (rep = 0; rep < REPS; ++rep) {
+        t0 = now();
+        for (k = 0; k < STEPS; ++k) {
+            bad |= NAME_ctrl_step(&s, IN_Q[k % NSETS], IN_QD[k % NSETS], IN_TC[k % NSETS], IN_F[k % NSETS], tau);
+            acc += (double)tau[0];
+        }
+        printf("ns %.2f\n", (now() - t0) / STEPS * 1e9);
+    }
+    printf("status %d checksum %g\n", bad, acc);
+    return 0;
+}
+"""
+
+
+def chains(**controller):
+    """The bundled example and a random 7-joint chain; `controller` overrides [controller] keys."""
+    import tomllib
+    data = tomllib.loads((ROOT / "examples" / "paper_2dof.toml").read_text())
+    data["controller"] = dict(controller)
+    paper = from_dict(data, source="paper_2dof.toml")
+    rnd = random_chain(7, 0, sections={"controller": dict(controller)})
+    return [("2 joints (paper_2dof)", paper, np.array([0.4, 1.2])),
+            ("7 joints (random_chain(7, 0))", rnd, np.linspace(0.3, -0.5, 7))]
+
+
+def inputs(chain, q0, count=NSETS, seed=0):
+    """Closed-loop-like inputs: smooth joint motion about q0, consistent rates, small forces."""
+    rng = np.random.default_rng(seed)
+    n, ts = chain.n, chain.controller.sample_period
+    t = np.arange(count)[:, None] * ts * 10
+    amp, fr, ph = rng.uniform(0.05, 0.2, n), rng.uniform(0.2, 1.0, n), rng.uniform(0, 6.3, n)
+    q = q0 + amp * (np.sin(2 * np.pi * fr * t + ph) - np.sin(ph))
+    qd = amp * 2 * np.pi * fr * np.cos(2 * np.pi * fr * t + ph)
+    tau_c = 0.3 * np.sin(2 * np.pi * 0.5 * t + np.arange(n))
+    force = 3.0 * np.sin(2 * np.pi * np.array([0.3, 0.5, 0.7]) * t + np.array([0.0, 1.0, 2.0]))
+    f32 = lambda a: a.astype(np.float32).astype(float)          # noqa: E731
+    return f32(q), f32(qd), f32(tau_c), f32(force)
+
+
+def inputs_header(sig, real: str) -> str:
+    def table(name, a):
+        rows = ",\n".join("{" + ", ".join(repr(float(x)) + ("f" if real == "float" else "") for x in r) + "}"
+                          for r in a)
+        return f"static const {real} {name}[NSETS][{a.shape[1]}] = {{\n{rows}\n}};\n"
+    return f"#define NSETS {len(sig[0])}\n" + "".join(
+        table(n, a) for n, a in zip(("IN_Q", "IN_QD", "IN_TC", "IN_F"), sig))
+
+
+def time_c(folder: Path, chain, sig, precision: str, reps: int, steps: int) -> tuple[float, float, int]:
+    work = folder / "bench"
+    work.mkdir(exist_ok=True)
+    (work / "inputs.h").write_text(inputs_header(sig, precision))
+    main = work / "bench_main.c"
+    main.write_text(DRIVER.replace("UPPER", chain.name.upper()).replace("NAME", chain.name))
+    exe = compile_program(folder, work / "bench", main,
+                          cflags=HOST_FLAGS + [f"-I{work}", f"-DREPS={reps}", f"-DSTEPS={steps}"])
+    out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+    ns = [float(x) for x in re.findall(r"^ns ([\d.]+)", out, re.M)]
+    assert "status 0 " in out, out
+    return statistics.median(ns), min(ns), int(re.search(r"^state (\d+)", out, re.M).group(1))
+
+
+def time_python(chain, q0, sig, steps: int) -> float:
+    ref = ReferenceController(chain, sig[0][0])
+    t0 = time.perf_counter()
+    for k in range(steps):
+        ref.step(sig[0][k], sig[1][k], sig[2][k], sig[3][k])
+    return (time.perf_counter() - t0) / steps * 1e9
+
+
+def sizes(folder: Path, chain, cc: str, flags: list[str], size_tool: str, outdir: Path) -> dict:
+    srcs = [folder / f"{chain.name}_controller.c", folder / f"{chain.name}_model.c"]
+    objs = compile_objects(folder, outdir, cc=cc, cflags=flags + ["-fstack-usage"], sources=srcs)
+    out = subprocess.run([size_tool, *map(str, objs)], capture_output=True, text=True, check=True).stdout
+    rows = {}
+    for line in out.splitlines()[1:]:
+        text, data, bss, *_, fname = line.split()
+        rows[Path(fname).stem] = (int(text), int(data), int(bss))
+    return {"objects": rows, "stack": _stack_estimate(outdir, chain.name)}
+
+
+def _stack_estimate(outdir: Path, name: str) -> int:
+    """ctrl_step's frame plus the deepest chain it can call: ik_step, a model wrapper, the CasADi
+    entry point and its evaluation function (an upper bound: frames of inlined calls count twice)."""
+    su = {}
+    for f in outdir.glob("*.su"):
+        for line in f.read_text().splitlines():
+            loc, size, _ = line.rsplit(None, 2)
+            su[loc.rsplit(":", 1)[-1]] = max(su.get(loc.rsplit(":", 1)[-1], 0), int(size))
+    model = max((su.get(f"{name}_{fn}", 0) for fn in ("fk", "jacobian", "known_dynamics")), default=0)
+    wrapper = max((v for k, v in su.items() if k.startswith("model_")), default=0)
+    evals = max((v for k, v in su.items() if k.startswith("casadi_f")), default=0)
+    return su.get(f"{name}_ctrl_step", 0) + su.get("ik_step", 0) + wrapper + model + evals
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="fewer repetitions")
+    args = ap.parse_args(argv)
+    reps, steps = (5, 20000) if args.quick else (15, 100000)
+    have_arm = shutil.which("arm-none-eabi-gcc") and shutil.which("arm-none-eabi-size")
+
+    timing, size_rows = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        for label, chain, q0 in chains():
+            sig = inputs(chain, q0)
+            py = time_python(chain, q0, sig, 300 if chain.n <= 3 else 150)
+            for prec in ("double", "float"):
+                folder = tmp / f"{chain.name}_{prec}"
+                generate_folder(chain, folder, precision=prec)
+                med, best, state = time_c(folder, chain, sig, prec, reps, steps)
+                timing.append((label, prec, med, best, py, state))
+                host = sizes(folder, chain, "gcc", HOST_FLAGS, "size", folder / "host_obj")
+                size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state))
+                if prec == "float" and have_arm:
+                    m4 = sizes(folder, chain, "arm-none-eabi-gcc", M4_FLAGS, "arm-none-eabi-size", folder / "m4_obj")
+                    size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float", m4, state))
+
+    print("Host time per step (C: median of repetitions [min]; Python: ReferenceController)")
+    print(f"| chain | precision | C ns/step | Python us/step | Python / C |")
+    print(f"| --- | --- | ---: | ---: | ---: |")
+    for label, prec, med, best, py, _ in timing:
+        print(f"| {label} | {prec} | {med:.0f} [{best:.0f}] | {py / 1000:.0f} | {py / med:,.0f}x |")
+    # the share of the inverse kinematics (12 of the 14 model calls per step)
+    for (label, chain, q0) in chains(ik_iterations=0):
+        folder = Path(tempfile.mkdtemp()) / chain.name
+        generate_folder(chain, folder)
+        med, best, _ = time_c(folder, chain, inputs(chain, q0), "double", reps, steps)
+        shutil.rmtree(folder.parent, ignore_errors=True)
+        print(f"| {label}, ik_iterations = 0 | double | {med:.0f} [{best:.0f}] | | |")
+    print()
+    print("Size (bytes) of the controller and model objects; RAM = data + bss + state + stack estimate")
+    print("| chain | target | controller text/data/bss | model text/data/bss | flash (text+data) | state | stack | RAM |")
+    print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for label, target, s, state in size_rows:
+        ctl = next(v for k, v in s["objects"].items() if k.endswith("_controller"))
+        mdl = next(v for k, v in s["objects"].items() if k.endswith("_model"))
+        flash = ctl[0] + ctl[1] + mdl[0] + mdl[1]
+        ram = ctl[1] + ctl[2] + mdl[1] + mdl[2] + state + s["stack"]
+        print(f"| {label} | {target} | {'/'.join(map(str, ctl))} | {'/'.join(map(str, mdl))} | "
+              f"{flash} | {state} | {s['stack']} | {ram} |")
+    print()
+    t2 = [t for t in timing if t[0].startswith("2 joints")]
+    m4 = [r for r in size_rows if r[0].startswith("2 joints") and "Cortex" in r[1]]
+    checks = [(f"2 joints host < 1000 ns/step ({prec})", med < 1000) for _, prec, med, *_ in t2]
+    checks += [(f"Python / C >= 1000 ({label.split(' (')[0]}, {prec})", py / med >= 1000)
+               for label, prec, med, _, py, _ in timing]
+    for _, _, s, state in m4:
+        flash = sum(v[0] + v[1] for v in s["objects"].values())
+        ram = sum(v[1] + v[2] for v in s["objects"].values()) + state + s["stack"]
+        checks += [("2 joints Cortex-M4 flash < 16 KiB", flash < 16384), ("2 joints Cortex-M4 RAM < 2 KiB", ram < 2048)]
+    for what, ok in checks:
+        print(f"{'met ' if ok else 'MISS'}  {what}")
+    if not have_arm:
+        print("(arm-none-eabi-gcc not found: no Cortex-M4 figures)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

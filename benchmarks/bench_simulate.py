@@ -1,0 +1,124 @@
+"""Speed of the closed-loop simulation (issue 4, item 7: 30 s of the two-joint experiment with the
+C controller in the loop in under 10 s) and where the time goes.
+
+For each controller (compiled generated C, Python reference): the seconds to build it
+(generate + compile, C only), to run the loop (plain, then instrumented per phase: plant sensors,
+controller, logging, plant advance), and to write the metrics and figures. The plant advance is
+split further by timing its two parts alone: the C kernel's RK4 stages and Pinocchio's crba +
+nonLinearEffects called from Python once per stage.
+
+    python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
+                                        [--python-duration 30] [--skip-python]
+"""
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import pinocchio as pin
+
+from mrmgen.config import load
+from mrmgen.runtime.ccontroller import CController, build_c_controller
+from mrmgen.runtime.plant import Plant
+from mrmgen.runtime.plots import write_figures
+from mrmgen.runtime.simulate import metrics, run
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def advance_split(chain, periods: int = 3000) -> dict:
+    """Seconds per period of the kernel stages alone and of the Pinocchio calls alone."""
+    plant = Plant(chain)
+    stages = 4 * plant.substeps
+    s, stage = plant._sref, plant._stage_c
+    plant.sense(0.0)
+    t0 = time.perf_counter()
+    for _ in range(periods):
+        plant._s.stage = 0
+        plant.ys[:] = plant.y
+        for _ in range(stages):
+            stage(s)
+    t_kernel = (time.perf_counter() - t0) / periods
+    model, data = plant.pc.model, plant.pc.data
+    qs, qds, M, nle = plant.ys[: chain.n], plant.ys[chain.n:], plant.M, plant.nle
+    t0 = time.perf_counter()
+    for _ in range(periods * stages):
+        M[...] = pin.crba(model, data, qs)
+        nle[...] = pin.nonLinearEffects(model, data, qs, qds)
+    t_pin = (time.perf_counter() - t0) / periods
+    return {"kernel": t_kernel, "pinocchio": t_pin, "stages": stages}
+
+
+def bench(chain, kind: str, duration: float, work: Path) -> dict:
+    q0 = chain.simulation.initial_position
+    row = {"controller": kind, "duration": duration}
+    t0 = time.perf_counter()
+    if kind == "c":
+        lib = build_c_controller(chain, q0, work_dir=work / "c").lib
+        make = lambda: CController(lib, chain, q0)  # noqa: E731
+    else:
+        make = lambda: "python"  # noqa: E731
+    row["build"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    tr = run(chain, controller=make(), duration=duration)
+    row["loop"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    m = metrics(tr)
+    write_figures(tr, work / f"fig-{kind}")
+    row["outputs"] = time.perf_counter() - t0
+    prof = run(chain, controller=make(), duration=duration, profile=True).timing
+    row.update({f"t_{k}": prof[f"{k}_s"] for k in ("sense", "controller", "bookkeeping", "advance")})
+    row["passed"] = m["acceptance"]["passed"]
+    return row
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default=str(ROOT / "examples" / "paper_2dof.toml"))
+    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--python-duration", type=float, default=None,
+                    help="simulated seconds for the Python controller (default: --duration)")
+    ap.add_argument("--skip-python", action="store_true")
+    args = ap.parse_args()
+    chain = load(args.config)
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        rows = [bench(chain, "c", args.duration, work)]
+        if not args.skip_python:
+            rows.append(bench(chain, "python", args.python_duration or args.duration, work))
+    split = advance_split(chain)
+    periods = round(args.duration / chain.controller.sample_period)
+
+    print(f"{chain.name}: n = {chain.n}, T_s = {chain.controller.sample_period * 1e3:g} ms, "
+          f"RK4 {split['stages'] // 4} steps per period ({split['stages']} Pinocchio + kernel "
+          f"evaluations), machine load as it is\n")
+    print("| controller | simulated (s) | build (s) | loop (s) | loop / simulated | metrics + figures (s) "
+          "| total (s) | accepted |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        total = r["build"] + r["loop"] + r["outputs"]
+        print(f"| {r['controller']} | {r['duration']:g} | {r['build']:.2f} | {r['loop']:.2f} | "
+              f"{r['loop'] / r['duration']:.3f} | {r['outputs']:.2f} | {total:.2f} | "
+              f"{'yes' if r['passed'] else 'no'} |")
+    print("\nWhere the loop time goes (instrumented run, seconds; per period in microseconds):\n")
+    print("| controller | plant sensors | controller | logging + progress | plant advance "
+          "| of which kernel RK4 | of which Pinocchio | of which Python glue |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        n = round(r["duration"] / chain.controller.sample_period)
+        k, p = split["kernel"] * n, split["pinocchio"] * n
+        glue = max(r["t_advance"] - k - p, 0.0)
+        cell = lambda s: f"{s:.2f} ({s / n * 1e6:.1f} us)"  # noqa: E731
+        print(f"| {r['controller']} | {cell(r['t_sense'])} | {cell(r['t_controller'])} | "
+              f"{cell(r['t_bookkeeping'])} | {cell(r['t_advance'])} | {cell(k)} | {cell(p)} | {cell(glue)} |")
+    c = rows[0]
+    verdict = "meets" if c["loop"] < 10.0 else "MISSES"
+    print(f"\n{args.duration:g} s with the C controller: loop {c['loop']:.2f} s, "
+          f"{c['build'] + c['loop'] + c['outputs']:.2f} s with build and figures: {verdict} the 10 s "
+          f"budget ({periods} periods).")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,25 @@
+# The target test program: the generated model and controller on QEMU's mps2-an386 (Cortex-M4F).
+#   make            build target_test.elf with arm-none-eabi-gcc (Debian: gcc-arm-none-eabi,
+#                   libnewlib-arm-none-eabi)
+#   make run        run it under qemu-system-arm (Debian: qemu-system-arm); prints the outputs
+CC      := arm-none-eabi-gcc   # make CC=... on the command line still wins
+ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+CFLAGS  ?= -O2
+WARN    := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow
+SRCS := ../paper_2dof_controller.c ../paper_2dof_model.c target_test.c startup.c
+QEMU := qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none \
+        -semihosting-config enable=on,target=native -icount shift=0
+
+all: target_test.elf
+
+target_test.elf: $(SRCS) target_inputs.h mps2_an386.ld
+	$(CC) $(ARCH) $(WARN) $(CFLAGS) -I.. -ffunction-sections -fdata-sections --specs=rdimon.specs \
+	  -nostartfiles -T mps2_an386.ld -Wl,--gc-sections $(SRCS) -lm -o $@
+
+run: target_test.elf
+	$(QEMU) -kernel target_test.elf
+
+clean:
+	rm -f target_test.elf
+
+.PHONY: all run clean

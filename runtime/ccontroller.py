@@ -1,0 +1,160 @@
+"""The compiled generated C controller behind the same interface as the Python reference.
+
+`CController(lib, chain)` wraps `<name>_ctrl_*` of a shared library built from a generated folder
+(INTERFACE.md, "Generated embedded controller"): `step(q, qd, tau_c, force) -> (tau, status)`,
+`desired() -> (q_d, x_hd)`, the `adaptation` / `intention` switches and `W1`, `W2` (read through
+`<name>_ctrl_weights` when the library has it). `build_c_controller` generates and compiles one.
+The state lives in a buffer of `<name>_ctrl_state_size()` bytes that this object owns.
+"""
+from __future__ import annotations
+
+import ctypes
+import json
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from mrmgen.config import Chain
+from mrmgen.runtime.build import compile_shared, load_shared
+
+_FLAG_ADAPTATION, _FLAG_INTENTION = 1, 2        # <NAME>_CTRL_ADAPTATION, _INTENTION of the header
+
+
+class CController:
+    """`lib`: path of the shared library (or a loaded ctypes.CDLL); `precision` as generated."""
+
+    def __init__(self, lib, chain: Chain, q0, precision: str = "double",
+                 adaptation: bool = True, intention: bool = True):
+        self.lib = lib if isinstance(lib, ctypes.CDLL) else load_shared(Path(lib))
+        self.chain, self.n, self.name = chain, chain.n, chain.name
+        self.dtype = {"double": np.float64, "float": np.float32}[precision]
+        ct = {"double": ctypes.c_double, "float": ctypes.c_float}[precision]
+        ptr = ctypes.POINTER(ct)
+        fn = lambda s: getattr(self.lib, f"{self.name}_ctrl_{s}")  # noqa: E731
+        self._init, self._step, self._desired = fn("init"), fn("step"), fn("desired")
+        self._init.restype, self._desired.restype = None, None
+        self._step.restype = ctypes.c_int
+        self._init.argtypes = [ctypes.c_void_p, ptr]
+        self._step.argtypes = [ctypes.c_void_p, ptr, ptr, ptr, ptr, ptr]
+        self._desired.argtypes = [ctypes.c_void_p, ptr, ptr]
+        size_fn = fn("state_size")
+        size_fn.restype, size_fn.argtypes = ctypes.c_size_t, []
+        # 8-byte aligned storage for the caller-owned state struct
+        self._state = (ctypes.c_double * (size_fn() // 8 + 1))()
+        self._sp = ctypes.cast(self._state, ctypes.c_void_p)
+        # optional extras of the generated API (weights, flags, internals)
+        self._weights = getattr(self.lib, f"{self.name}_ctrl_weights", None)
+        if self._weights is not None:
+            self._weights.restype, self._weights.argtypes = None, [ctypes.c_void_p, ptr, ptr]
+        self._internals = getattr(self.lib, f"{self.name}_ctrl_internals", None)
+        if self._internals is not None:
+            self._internals.restype, self._internals.argtypes = None, [ctypes.c_void_p] + [ptr] * 5
+        self._set_flags = getattr(self.lib, f"{self.name}_ctrl_set_flags", None)
+        if self._set_flags is not None:
+            self._set_flags.restype, self._set_flags.argtypes = None, [ctypes.c_void_p, ctypes.c_uint]
+        self.rules1 = (len(chain.intention.force_centres) * len(chain.intention.position_offsets)
+                       * len(chain.intention.velocity_centres))
+
+        # Persistent argument buffers: step() copies into them, no per-call ctypes conversion.
+        n = self.n
+        self._buf = {k: np.zeros(m, self.dtype) for k, m in
+                     (("q", n), ("qd", n), ("tau_c", n), ("force", 3), ("tau", n), ("q_d", n),
+                      ("x_hd", 3), ("w1", 3 * self.rules1), ("w2", 25 * n), ("q_t", n),
+                      ("qd_d", n), ("qdd_d", n), ("z", n), ("tau_jfl", n))}
+        self._p = {k: v.ctypes.data_as(ptr) for k, v in self._buf.items()}
+        self.ts = chain.controller.sample_period
+        self._adaptation, self._intention = adaptation, intention
+        self.reset(q0)
+
+    # ------------------------------------------------------------------ reference-like interface
+    def reset(self, q0) -> None:
+        self._buf["q"][:] = q0
+        self._init(self._sp, self._p["q"])
+        self._apply_flags()
+
+    def _apply_flags(self) -> None:
+        flags = (_FLAG_ADAPTATION if self._adaptation else 0) | (_FLAG_INTENTION if self._intention else 0)
+        if self._set_flags is None:
+            if flags != _FLAG_ADAPTATION | _FLAG_INTENTION:
+                raise RuntimeError(f"{self.name}_ctrl_set_flags is missing: cannot switch parts off")
+            return
+        self._set_flags(self._sp, flags)
+
+    @property
+    def adaptation(self) -> bool:
+        return self._adaptation
+
+    @adaptation.setter
+    def adaptation(self, on: bool) -> None:
+        self._adaptation = bool(on)
+        self._apply_flags()
+
+    @property
+    def intention(self) -> bool:
+        return self._intention
+
+    @intention.setter
+    def intention(self, on: bool) -> None:
+        self._intention = bool(on)
+        self._apply_flags()
+
+    def step(self, q, qd, tau_c, force):
+        b, p = self._buf, self._p
+        b["q"][:], b["qd"][:], b["tau_c"][:], b["force"][:] = q, qd, tau_c, force
+        status = self._step(self._sp, p["q"], p["qd"], p["tau_c"], p["force"], p["tau"])
+        return b["tau"].astype(float), status
+
+    def desired(self):
+        self._desired(self._sp, self._p["q_d"], self._p["x_hd"])
+        return self._buf["q_d"].astype(float), self._buf["x_hd"].astype(float)
+
+    def weights(self):
+        """(W1 3 x rules, W2 n x 25) as float arrays, or None when the library has no accessor."""
+        if self._weights is None:
+            return None
+        self._weights(self._sp, self._p["w1"], self._p["w2"])
+        return (self._buf["w1"].reshape(3, self.rules1).astype(float),
+                self._buf["w2"].reshape(self.n, 25).astype(float))
+
+    def internals(self):
+        """{q_t, qd_d, qdd_d, z, tau_jfl} of the last step, or None without the accessor."""
+        if self._internals is None:
+            return None
+        keys = ("q_t", "qd_d", "qdd_d", "z", "tau_jfl")
+        self._internals(self._sp, *(self._p[k] for k in keys))
+        return {k: self._buf[k].astype(float) for k in keys}
+
+    @property
+    def z(self):
+        """z = ed + g e + tau_jfl of the last step (eq. 30), the error the adaptive law drives to 0."""
+        if self._internals is None:
+            return None
+        self._internals(self._sp, None, None, None, self._p["z"], None)
+        return self._buf["z"].astype(float)
+
+    @property
+    def W1(self):
+        w = self.weights()
+        return None if w is None else w[0]
+
+    @property
+    def W2(self):
+        w = self.weights()
+        return None if w is None else w[1]
+
+
+def build_c_controller(chain: Chain, q0, work_dir=None, precision: str = "double",
+                       cc: str = "gcc", cflags=("-O2",), **switches) -> CController:
+    """Generate `chain`'s folder (mrmgen.generate.generate_folder), compile it into a shared
+    library and wrap it. `work_dir` None: a temporary folder that lives as long as the process."""
+    from mrmgen.generate import generate_folder
+
+    if work_dir is None:
+        work_dir = tempfile.mkdtemp(prefix=f"mrmgen-{chain.name}-")
+    work = Path(work_dir)
+    folder = work / "generated"
+    generate_folder(chain, folder, precision)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    lib = compile_shared(folder, work / f"lib{chain.name}_ctrl.so", cc=cc, cflags=list(cflags))
+    return CController(lib, chain, q0, precision=manifest.get("precision", precision), **switches)

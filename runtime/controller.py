@@ -1,0 +1,225 @@
+"""Python reference of the discrete-time adaptive fuzzy impedance controller (MODEL.md 2-6).
+
+Written from MODEL.md with NumPy, not from the templates: it derives its own constants (g, h as
+polynomial roots, the filter discretisations with scipy's matrix exponential), evaluates the fuzzy
+bases literally (product of memberships over every rule, divided by the sum over the rules, in
+the log domain), solves the inverse kinematics in the 3 x 3 form for every chain, and takes the
+model from `ReferenceModel`. It follows the order of operations documented in the generated
+`<name>_controller.h`, so that the C and this agree step by step to rounding:
+
+ 0. inputs checked finite, else status NONFINITE_INPUT;
+ 1. x = fk(q), J = J(q), xd = J qd, tau_jf = J^T f;
+ 2. x_hd_i = W1_i^T zeta1_i(f_i, x_i, xd_i) with the W1 of the start of the step (x0 if intention off);
+ 3. q_t: `ik_iterations` damped least-squares steps towards x_hd, from the last q_t (damping
+    grows with the residual; n > 3: plus a null-space pull towards q0);
+ 4. reference filter (q_d, qd_d) advanced one period, ZOH on q_t; qdd_d from the filter ODE;
+ 5. tau_jfl advanced one period, ZOH on tau_jf;
+ 6. e = q_d - q, ed = qd_d - qd, z = ed + g e + tau_jfl;
+ 7. tau_u = W2^T S1(e, ed) + K_g1 z - tau_jf - I_m beta C(qd, tau_c), W2 of the start of the step;
+ 8. everything above finite, else status NONFINITE_INTERNAL;
+ 9. tau = clip(clip(tau_u, tau_prev +- rate T_s), +- limit);
+10. W1 += T_s a f zeta1 (projected to x0 +- max_offset), W2 += T_s Lambda (z S1 - delta W2)
+    (projected to +- weight_bound), forward Euler; store the new states.
+A non-zero status commands zero torque and advances nothing but tau_prev = 0.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import expm
+
+from mrmgen.config import Chain, ConfigError
+from mrmgen.runtime.reference import ReferenceModel
+
+OK, NONFINITE_INPUT, NONFINITE_INTERNAL, BAD_INIT = 0, 1, 2, 3
+
+# Table I of the paper: rows e = P..N, columns ed = P..N.
+_TABLE_I = [["P", "P", "Pm", "Pm", "Z"],
+            ["P", "Pm", "Pm", "Z", "Nm"],
+            ["Pm", "Pm", "Z", "Nm", "Nm"],
+            ["Pm", "Z", "Nm", "Nm", "N"],
+            ["Z", "Nm", "Nm", "N", "N"]]
+_LEVEL = {"N": -1.0, "Nm": -0.5, "Z": 0.0, "Pm": 0.5, "P": 1.0}
+
+
+def table_i_levels() -> np.ndarray:
+    """5 x 5 label levels indexed [e label, ed label], labels in increasing order N..P."""
+    return np.array([[_LEVEL[c] for c in row] for row in _TABLE_I])[::-1, ::-1]
+
+
+def fuzzy_basis(values, centres, widths) -> np.ndarray:
+    """zeta_k = prod_j mu_jk / sum_k prod_j mu_jk (eq. 13), Gaussian mu, every label combination a
+    rule (first input slowest). Leading axes of `values` are batch axes."""
+    values = np.asarray(values, float)
+    logs = None
+    for j, (c, w) in enumerate(zip(centres, widths)):
+        lj = -0.5 * ((values[..., j, None] - np.asarray(c, float)) / w) ** 2
+        logs = lj if logs is None else logs[..., :, None] + lj[..., None, :]
+        logs = logs.reshape(*values.shape[:-1], -1)
+    top = logs.max(axis=-1, keepdims=True)
+    ex = np.exp(logs - top)                                 # the log-domain shift cancels in the ratio
+    return ex / ex.sum(axis=-1, keepdims=True)
+
+
+class _SharedPass(ReferenceModel):
+    """ReferenceModel whose fk(q) and jacobian(q) at one q share one pass over the chain (speed only)."""
+
+    _key: bytes | None = None
+
+    def _frames(self, q):
+        key = np.asarray(q, float).tobytes()
+        if key != self._key:
+            self._key, self._cached = key, super()._frames(q)
+        return tuple(a.copy() for a in self._cached)
+
+
+class ReferenceController:
+    """The controller of MODEL.md 3-6 for `chain`, at rest at `q0`.
+
+    `adaptation=False` freezes W2; `intention=False` holds the estimate at the start point x0 (and
+    freezes W1). Both can be changed between steps. Attributes: W1 (3 x rules), W2 (n x 25),
+    x0, x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_prev, g, h, status."""
+
+    def __init__(self, chain: Chain, q0, adaptation: bool = True, intention: bool = True,
+                 model: ReferenceModel | None = None):
+        self.chain, self.n = chain, chain.n
+        self.model = model or (_SharedPass(chain) if hasattr(ReferenceModel, "_frames")
+                               else ReferenceModel(chain))
+        self.adaptation, self.intention = adaptation, intention
+        c, it = chain.controller, chain.intention
+        n, ts = self.n, c.sample_period
+        self.ts = ts
+
+        # impedance, eq. (27)-(28): g, h roots of s^2 - K_b s + K_c, g the larger
+        md, cd, gd = (np.array(v, float) for v in (c.impedance_inertia, c.impedance_damping,
+                                                   c.impedance_stiffness))
+        ka, kb, kc = 1.0 / md, cd / md, gd / md
+        disc = (kb / 2) ** 2 - kc
+        if np.any(disc < -0.25e-12 * kb ** 2):
+            i = int(np.argmax(disc < -0.25e-12 * kb ** 2))
+            raise ConfigError(chain.source, "controller.impedance_stiffness",
+                              f"complex roots of s^2 - K_b s + K_c at joint {i} (under-damped target)")
+        self.g = kb / 2 + np.sqrt(np.maximum(disc, 0.0))
+        self.h = kb - self.g
+        self.ka = ka
+        # tau_jfl_dot = K_a tau_jf - h tau_jfl, exact with zero-order hold (Van Loan)
+        self.lp = [expm(np.array([[-self.h[i], ka[i]], [0.0, 0.0]]) * ts)[0] for i in range(n)]
+        # reference filter x = (q_d, qd_d), xdot = A x + B q_t, critically damped at wn
+        wn = c.reference_bandwidth
+        self.wn = wn
+        A = np.array([[0.0, 1.0], [-wn * wn, -2.0 * wn]])
+        B = np.array([0.0, wn * wn])
+        M = np.zeros((3, 3))
+        M[:2, :2], M[:2, 2] = A, B
+        E = expm(M * ts)
+        self.rf_A, self.rf_B = E[:2, :2], E[:2, 2]
+
+        self.k_g1 = np.array(c.k_g1, float)
+        self.im_beta = self.model.im * self.model.beta
+        self.lam, self.delta = np.array(c.adaptation_gain), np.array(c.sigma)
+        self.w_bound = np.array(c.weight_bound)
+        self.tau_limit, self.tau_rate = np.array(c.torque_limit), np.array(c.torque_rate_limit)
+        self.s1_centres = (np.array(c.error_centres), np.array(c.rate_centres))
+        self.s1_widths = (c.error_width, c.rate_width)
+        self.ik_iterations, self.ik_damping = c.ik_iterations, c.ik_damping
+        reach = sum(np.linalg.norm(j.origin_xyz) for j in chain.joints) + np.linalg.norm(chain.tool_xyz)
+        self.ik_residual = c.ik_residual_damping * reach
+        self.ik_posture = c.ik_posture_gain
+        self.a, self.max_offset = it.rate, it.max_offset
+        self.b_widths = (it.force_width, it.position_width, it.velocity_width)
+        self._intention_centres = (np.array(it.force_centres), np.array(it.position_offsets),
+                                   np.array(it.velocity_centres))
+        self.rules1 = int(np.prod([len(x) for x in self._intention_centres]))
+        self._w2_init = np.array(c.output_scale)[:, None] * table_i_levels().ravel()[None, :]
+        self.reset(q0)
+
+    def reset(self, q0) -> None:
+        """Back to rest at q0 (the C init)."""
+        n = self.n
+        q0 = np.array(q0, float)
+        self.fault = not np.all(np.isfinite(q0))
+        if self.fault:
+            q0 = np.zeros(n)
+        self.q_t, self.q_d, self.q_rest = q0.copy(), q0.copy(), q0.copy()
+        self.qd_d, self.qdd_d, self.tau_jfl, self.z, self.tau_prev = (np.zeros(n) for _ in range(5))
+        self.x0 = self.model.fk(q0)
+        self.x_hd = self.x0.copy()
+        self.W1 = np.repeat(self.x0[:, None], self.rules1, axis=1)   # estimate starts at x0
+        self.W2 = self._w2_init.copy()
+        self.status = OK
+
+    def desired(self):
+        return self.q_d.copy(), self.x_hd.copy()
+
+    def _safe(self, status: int):
+        self.tau_prev = np.zeros(self.n)
+        self.status = status
+        return np.zeros(self.n), status
+
+    def _ik_step(self, x, q):
+        """dq = J^T (J J^T + lambda I)^-1 r, r = x - fk(q), eq. (24); lambda grows with |r|; a
+        redundant chain (n > 3) adds k N (q_rest - q), N = I - J^T (J J^T + lambda I)^-1 J."""
+        J = self.model.jacobian(q)
+        r = x - self.model.fk(q)
+        lam = self.ik_damping + self.ik_residual * np.linalg.norm(r)
+        A = J @ J.T + lam * np.eye(3)
+        dq = J.T @ np.linalg.solve(A, r)
+        if self.n > 3:
+            N = np.eye(self.n) - J.T @ np.linalg.solve(A, J)
+            dq = dq + self.ik_posture * N @ (self.q_rest - q)
+        return q + dq
+
+    def step(self, q, qd, tau_c, force):
+        if self.fault:
+            return self._safe(BAD_INIT)
+        q, qd, tau_c, f = (np.asarray(v, float) for v in (q, qd, tau_c, force))
+        if not all(np.all(np.isfinite(v)) for v in (q, qd, tau_c, f)):
+            return self._safe(NONFINITE_INPUT)
+        with np.errstate(all="ignore"):
+            # 1. kinematics
+            x = self.model.fk(q)
+            J = self.model.jacobian(q)
+            xd = J @ qd
+            tau_jf = J.T @ f
+            # 2. intention, eq. (17): b_i = (f_i, x_i, xd_i); position labels around x0
+            if self.intention:
+                b = np.column_stack([f, x, xd])
+                centres = self._intention_centres
+                zeta1 = np.stack([fuzzy_basis(b[i], (centres[0], self.x0[i] + centres[1], centres[2]),
+                                              self.b_widths) for i in range(3)])
+                x_hd = np.sum(self.W1 * zeta1, axis=1)
+            else:
+                zeta1, x_hd = None, self.x0.copy()
+            # 3. inverse kinematics, warm-started
+            q_t = self.q_t.copy()
+            for _ in range(self.ik_iterations):
+                q_t = self._ik_step(x_hd, q_t)
+            # 4. reference filter, 5. filtered interaction torque
+            xs = self.rf_A @ np.vstack([self.q_d, self.qd_d]) + self.rf_B[:, None] * q_t
+            q_d, qd_d = xs[0], xs[1]
+            qdd_d = self.wn ** 2 * (q_t - q_d) - 2.0 * self.wn * qd_d
+            tau_jfl = np.array([self.lp[i][0] * self.tau_jfl[i] + self.lp[i][1] * tau_jf[i]
+                                for i in range(self.n)])
+            # 6. errors and z (eq. 30 corrected)
+            e, ed = q_d - q, qd_d - qd
+            z = ed + self.g * e + tau_jfl
+            # 7. control law, eq. (35)
+            S1 = fuzzy_basis(np.column_stack([e, ed]), self.s1_centres, self.s1_widths)
+            C = self.model.known_dynamics(qd, tau_c)
+            tau_u = np.sum(self.W2 * S1, axis=1) + self.k_g1 * z - tau_jf - self.im_beta * C
+            # 8. finiteness
+            if not all(np.all(np.isfinite(v)) for v in (x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_u)):
+                return self._safe(NONFINITE_INTERNAL)
+            # 9. rate limit, then torque limit
+            step = self.tau_rate * self.ts
+            tau = np.clip(tau_u, self.tau_prev - step, self.tau_prev + step)
+            tau = np.clip(tau, -self.tau_limit, self.tau_limit)
+            # 10. adaptive laws, forward Euler, projection
+            if self.intention:
+                W1 = self.W1 + self.ts * self.a * f[:, None] * zeta1        # +a f zeta1 (MODEL.md 3)
+                self.W1 = np.clip(W1, self.x0[:, None] - self.max_offset, self.x0[:, None] + self.max_offset)
+            if self.adaptation:
+                W2 = self.W2 + self.ts * self.lam[:, None] * (z[:, None] * S1 - self.delta[:, None] * self.W2)
+                self.W2 = np.clip(W2, -self.w_bound[:, None], self.w_bound[:, None])
+        self.x_hd, self.q_t, self.q_d, self.qd_d, self.qdd_d = x_hd, q_t, q_d, qd_d, qdd_d
+        self.tau_jfl, self.z, self.tau_prev, self.status = tau_jfl, z, tau, OK
+        return tau, OK
