@@ -312,6 +312,9 @@ def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
         uk = u[k + 1]
         J[:, k] = sp.Matrix([_add(_mul(R[k][r][1], uk[0]), _neg(_mul(R[k][r][0], uk[1]))) for r in range(3)])
     jac = Program("jacobian", ins, b.assignments, [("J", J)])
+    # both from one pass (the Jacobian's backward pass ends at the tool point): what an inverse
+    # kinematics iteration needs, at the cost of the Jacobian alone
+    kin = Program("kinematics", ins, b.assignments, [("p", sp.Matrix(u[0])), ("J", J)])
 
     b = _Builder()
     R, motors = _world_rotations(m, geo, b)
@@ -320,6 +323,7 @@ def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
     return {
         "fk": fk,
         "jacobian": jac,
+        "kinematics": kin,
         "joint_axes": Program("joint_axes", ins, b.assignments, [("h_q", hq)]),
         "motor_axes": Program("motor_axes", ins, b.assignments, [("h_m", hm)]),
     }

@@ -15,7 +15,7 @@ from .symbolic import Program, SymbolicModel
 
 # INTERFACE.md functions first, in its order, then the documented extensions.
 FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobian",
-             "known_dynamics")
+             "known_dynamics", "kinematics")
 
 _UNARY = {sp.sin: ca.sin, sp.cos: ca.cos, sp.exp: ca.exp, sp.tanh: ca.tanh, sp.sign: ca.sign,
           sp.Abs: ca.fabs}

@@ -31,6 +31,7 @@ CHECKS = {
     "fk": lambda ref, a: ref.fk(a["q"]),
     "jacobian": lambda ref, a: ref.jacobian(a["q"]),
     "known_dynamics": lambda ref, a: ref.known_dynamics(a["qd"], a["tau_c"]),
+    "kinematics": lambda ref, a: (ref.fk(a["q"]), ref.jacobian(a["q"])),
 }
 
 
@@ -94,9 +95,12 @@ def compare_library(chain: Chain, library: Path, samples: int = 200, seed: int =
         worst = 0.0
         for a in inputs:
             got = f(*[a[f.name_in(i)] for i in range(f.n_in())])
-            got = np.array(got if f.n_out() == 1 else got[0], dtype=float)
-            want = np.asarray(want_fn(ref, a), dtype=float)
-            worst = max(worst, relative_error(got.reshape(want.shape), want))
+            got = [got] if f.n_out() == 1 else list(got)
+            want = want_fn(ref, a)
+            want = [want] if f.n_out() == 1 else list(want)
+            for g, w in zip(got, want):
+                w = np.asarray(w, dtype=float)
+                worst = max(worst, relative_error(np.array(g, dtype=float).reshape(w.shape), w))
         report.rows.append(Row(short, samples, worst, tolerance))
     return report
 

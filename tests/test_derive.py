@@ -100,5 +100,5 @@ def test_derivation_is_deterministic():
 def test_derive_cli_prints_summary():
     r = run_cli("derive", EXAMPLE, "--latex")
     assert r.returncode == 0, r.stderr
-    for needle in ("paper_2dof_idc", "paper_2dof_friction_regressor", "L_2 = ", "C_1 = ", "LaTeX", "\\operatorname{sign}"):
+    for needle in ("paper_2dof_idc", "paper_2dof_friction_regressor", "L_2 = ", "C_1 = ", "LaTeX", "L_{2} = ", "tanh"):
         assert needle in r.stdout

@@ -43,7 +43,7 @@ def test_every_function_matches_reference(libraries, n):
     chain, lib = libraries[n]
     report = compare_library(chain, lib, samples=100, seed=n)
     assert [r.function for r in report.rows] == ["idc", "friction", "friction_regressor", "subsystem",
-                                                 "fk", "jacobian", "known_dynamics"]
+                                                 "fk", "jacobian", "known_dynamics", "kinematics"]
     assert report.ok, report.table()
 
 
@@ -161,6 +161,7 @@ MODEL_DRIVER = textwrap.dedent("""\
         CALL(NAME_fk, q);
         CALL(NAME_jacobian, q);
         CALL(NAME_known_dynamics, qd, tau);
+        CALL(NAME_kinematics, q);
         printf("%g\\n", (double)sum);
         return 0;
     }

@@ -69,16 +69,17 @@ static void model_fk(const ctl_real *q, ctl_real *p)
     (void)paper_2dof_fk(arg, res, iw, w, 0);
 }
 
-/* J: 3 x NJ, column-major */
-static void model_jacobian(const ctl_real *q, ctl_real *jac)
+/* p (3) and J (3 x NJ, column-major) from one pass of the model's kinematics */
+static void model_kinematics(const ctl_real *q, ctl_real *p, ctl_real *jac)
 {
-    const casadi_real *arg[MAX1(paper_2dof_jacobian_SZ_ARG)];
-    casadi_real *res[MAX1(paper_2dof_jacobian_SZ_RES)];
-    casadi_int iw[MAX1(paper_2dof_jacobian_SZ_IW)];
-    casadi_real w[MAX1(paper_2dof_jacobian_SZ_W)];
+    const casadi_real *arg[MAX1(paper_2dof_kinematics_SZ_ARG)];
+    casadi_real *res[MAX1(paper_2dof_kinematics_SZ_RES)];
+    casadi_int iw[MAX1(paper_2dof_kinematics_SZ_IW)];
+    casadi_real w[MAX1(paper_2dof_kinematics_SZ_W)];
     arg[0] = q;
-    res[0] = jac;
-    (void)paper_2dof_jacobian(arg, res, iw, w, 0);
+    res[0] = p;
+    res[1] = jac;
+    (void)paper_2dof_kinematics(arg, res, iw, w, 0);
 }
 
 /* C_i of eq. (10) */
@@ -334,8 +335,7 @@ static void ik_step(const ctl_real *x, ctl_real *q)
 {
     ctl_real p[3], jac[3 * NJ], r[3], a[2][2], y[2], t, damping;
     int i, j, m;
-    model_fk(q, p);
-    model_jacobian(q, jac);
+    model_kinematics(q, p, jac);
     for (i = 0; i < 3; ++i)
         r[i] = x[i] - p[i];
     damping = IK_DAMPING + IK_RESIDUAL * sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
@@ -411,8 +411,7 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     }
 
     /* 1. kinematics at the measured q (eq. 24): x = fk(q), xd = J qd; tau_jf = J^T f (eq. 26) */
-    model_fk(q, x);
-    model_jacobian(q, jac);
+    model_kinematics(q, x, jac);
     for (i = 0; i < 3; ++i) {
         t = ZERO;
         for (j = 0; j < NJ; ++j)

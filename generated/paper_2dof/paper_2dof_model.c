@@ -36,16 +36,14 @@ extern "C" {
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
+#define casadi_f7 CASADI_PREFIX(f7)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
-#define casadi_sign CASADI_PREFIX(sign)
 #define casadi_sq CASADI_PREFIX(sq)
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
-
-casadi_real casadi_sign(casadi_real x) { return x<0 ? -1 : x>0 ? 1 : x;}
 
 /* Configuration this file was compiled with */
 void paper_2dof_model_casadi_version(int* major, int* minor, int* patch) {
@@ -153,7 +151,7 @@ int paper_2dof_idc_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int
 /* paper_2dof_friction:(q[2],qd[2])->(f[2]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=2.0000000000000000e-03;
   a1=arg[1]? arg[1][0] : 0;
   a2=(a0*a1);
@@ -165,7 +163,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a6=exp(a6);
   a6=(a4*a6);
   a6=(a3+a6);
-  a1=casadi_sign(a1);
+  a7=100.;
+  a1=(a7*a1);
+  a1=tanh(a1);
   a6=(a6*a1);
   a2=(a2+a6);
   if (res[0]!=0) res[0][0]=a2;
@@ -176,8 +176,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a5=exp(a5);
   a4=(a4*a5);
   a3=(a3+a4);
-  a2=casadi_sign(a2);
-  a3=(a3*a2);
+  a7=(a7*a2);
+  a7=tanh(a7);
+  a3=(a3*a7);
   a0=(a0+a3);
   if (res[0]!=0) res[0][1]=a0;
   return 0;
@@ -265,29 +266,32 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][0]=a0;
   a1=arg[0]? arg[0][1] : 0;
   if (res[0]!=0) res[0][1]=a1;
-  a2=casadi_sign(a0);
-  if (res[0]!=0) res[0][2]=a2;
-  a3=casadi_sign(a1);
-  if (res[0]!=0) res[0][3]=a3;
+  a2=100.;
+  a3=(a2*a0);
+  a3=tanh(a3);
+  if (res[0]!=0) res[0][2]=a3;
+  a2=(a2*a1);
+  a2=tanh(a2);
+  if (res[0]!=0) res[0][3]=a2;
   a4=-20.;
   a0=casadi_sq(a0);
   a5=(a4*a0);
   a5=exp(a5);
-  a6=(a5*a2);
+  a6=(a5*a3);
   if (res[0]!=0) res[0][4]=a6;
   a1=casadi_sq(a1);
   a4=(a4*a1);
   a4=exp(a4);
-  a6=(a4*a3);
+  a6=(a4*a2);
   if (res[0]!=0) res[0][5]=a6;
   a6=-5.0000000000000001e-03;
   a0=(a6*a0);
   a0=(a0*a5);
-  a0=(a0*a2);
+  a0=(a0*a3);
   if (res[0]!=0) res[0][6]=a0;
   a6=(a6*a1);
   a6=(a6*a4);
-  a6=(a6*a3);
+  a6=(a6*a2);
   if (res[0]!=0) res[0][7]=a6;
   return 0;
 }
@@ -367,59 +371,62 @@ int paper_2dof_friction_regressor_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 /* paper_2dof_subsystem:(q[2],qd[2],tau[2],tau_c[2],tau_jf[2])->(qdd[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
-  a0=200.;
-  a1=arg[2]? arg[2][0] : 0;
-  a1=(a0*a1);
-  a2=arg[4]? arg[4][0] : 0;
-  a2=(a0*a2);
-  a1=(a1+a2);
-  a2=-2.;
-  a3=arg[3]? arg[3][0] : 0;
-  a3=(a2*a3);
-  a1=(a1+a3);
-  a3=-4.0000000000000002e-01;
-  a4=arg[1]? arg[1][0] : 0;
-  a5=(a3*a4);
-  a1=(a1+a5);
-  a5=-200.;
-  a6=1.0000000000000000e-02;
-  a7=5.0000000000000001e-03;
-  a8=-20.;
-  a9=casadi_sq(a4);
-  a9=(a8*a9);
-  a9=exp(a9);
-  a9=(a7*a9);
-  a9=(a6+a9);
-  a9=(a5*a9);
-  a4=casadi_sign(a4);
-  a9=(a9*a4);
-  a1=(a1+a9);
-  if (res[0]!=0) res[0][0]=a1;
-  a9=arg[2]? arg[2][1] : 0;
-  a9=(a0*a9);
-  a4=arg[4]? arg[4][1] : 0;
-  a0=(a0*a4);
-  a9=(a9+a0);
-  a0=arg[3]? arg[3][1] : 0;
-  a2=(a2*a0);
-  a9=(a9+a2);
-  a2=-1.0000000000000000e-02;
-  a2=(a2*a1);
-  a9=(a9+a2);
-  a2=arg[1]? arg[1][1] : 0;
-  a3=(a3*a2);
-  a9=(a9+a3);
-  a3=casadi_sq(a2);
-  a8=(a8*a3);
-  a8=exp(a8);
-  a7=(a7*a8);
-  a6=(a6+a7);
-  a5=(a5*a6);
-  a2=casadi_sign(a2);
-  a5=(a5*a2);
-  a9=(a9+a5);
-  if (res[0]!=0) res[0][1]=a9;
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
+  a00=200.;
+  a01=arg[2]? arg[2][0] : 0;
+  a01=(a00*a01);
+  a02=arg[4]? arg[4][0] : 0;
+  a02=(a00*a02);
+  a01=(a01+a02);
+  a02=-2.;
+  a03=arg[3]? arg[3][0] : 0;
+  a03=(a02*a03);
+  a01=(a01+a03);
+  a03=-4.0000000000000002e-01;
+  a04=arg[1]? arg[1][0] : 0;
+  a05=(a03*a04);
+  a01=(a01+a05);
+  a05=-200.;
+  a06=1.0000000000000000e-02;
+  a07=5.0000000000000001e-03;
+  a08=-20.;
+  a09=casadi_sq(a04);
+  a09=(a08*a09);
+  a09=exp(a09);
+  a09=(a07*a09);
+  a09=(a06+a09);
+  a09=(a05*a09);
+  a10=100.;
+  a04=(a10*a04);
+  a04=tanh(a04);
+  a09=(a09*a04);
+  a01=(a01+a09);
+  if (res[0]!=0) res[0][0]=a01;
+  a09=arg[2]? arg[2][1] : 0;
+  a09=(a00*a09);
+  a04=arg[4]? arg[4][1] : 0;
+  a00=(a00*a04);
+  a09=(a09+a00);
+  a00=arg[3]? arg[3][1] : 0;
+  a02=(a02*a00);
+  a09=(a09+a02);
+  a02=-1.0000000000000000e-02;
+  a02=(a02*a01);
+  a09=(a09+a02);
+  a02=arg[1]? arg[1][1] : 0;
+  a03=(a03*a02);
+  a09=(a09+a03);
+  a03=casadi_sq(a02);
+  a08=(a08*a03);
+  a08=exp(a08);
+  a07=(a07*a08);
+  a06=(a06+a07);
+  a05=(a05*a06);
+  a10=(a10*a02);
+  a10=tanh(a10);
+  a05=(a05*a10);
+  a09=(a09+a05);
+  if (res[0]!=0) res[0][1]=a09;
   return 0;
 }
 
@@ -719,7 +726,7 @@ int paper_2dof_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casad
 /* paper_2dof_known_dynamics:(qd[2],tau_c[2])->(C[2]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=-2.;
   a1=arg[1]? arg[1][0] : 0;
   a1=(a0*a1);
@@ -737,7 +744,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a8=(a6*a8);
   a8=(a5+a8);
   a8=(a4*a8);
-  a3=casadi_sign(a3);
+  a9=100.;
+  a3=(a9*a3);
+  a3=tanh(a3);
   a8=(a8*a3);
   a1=(a1+a8);
   if (res[0]!=0) res[0][0]=a1;
@@ -752,8 +761,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a6=(a6*a7);
   a5=(a5+a6);
   a4=(a4*a5);
-  a1=casadi_sign(a1);
-  a4=(a4*a1);
+  a9=(a9*a1);
+  a9=tanh(a9);
+  a4=(a4*a9);
   a0=(a0+a4);
   if (res[0]!=0) res[0][1]=a0;
   return 0;
@@ -828,6 +838,131 @@ int paper_2dof_known_dynamics_work(casadi_int *sz_arg, casadi_int* sz_res, casad
 int paper_2dof_known_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* paper_2dof_kinematics:(q[2])->(p[3],J[3x2]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)iw; (void)w; (void)mem;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=cos(a0);
+  a2=2.9999999999999999e-01;
+  a3=2.5000000000000000e-01;
+  a4=arg[0]? arg[0][1] : 0;
+  a5=cos(a4);
+  a6=(a3*a5);
+  a2=(a2+a6);
+  a6=(a1*a2);
+  a0=sin(a0);
+  a4=sin(a4);
+  a7=(a3*a4);
+  a8=(a0*a7);
+  a6=(a6-a8);
+  if (res[0]!=0) res[0][0]=a6;
+  a6=(a0*a2);
+  a8=(a1*a7);
+  a6=(a6+a8);
+  if (res[0]!=0) res[0][1]=a6;
+  a6=1.0000000000000001e-01;
+  if (res[0]!=0) res[0][2]=a6;
+  a6=(a0*a2);
+  a8=(a1*a7);
+  a6=(a6+a8);
+  a6=(-a6);
+  if (res[1]!=0) res[1][0]=a6;
+  a2=(a1*a2);
+  a7=(a0*a7);
+  a2=(a2-a7);
+  if (res[1]!=0) res[1][1]=a2;
+  a2=0.;
+  if (res[1]!=0) res[1][2]=a2;
+  a7=(a5*a0);
+  a6=(a4*a1);
+  a7=(a7+a6);
+  a7=(a3*a7);
+  a7=(-a7);
+  if (res[1]!=0) res[1][3]=a7;
+  a5=(a5*a1);
+  a4=(a4*a0);
+  a5=(a5-a4);
+  a3=(a3*a5);
+  if (res[1]!=0) res[1][4]=a3;
+  if (res[1]!=0) res[1][5]=a2;
+  return 0;
+}
+
+int paper_2dof_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+int paper_2dof_kinematics_checkout(void) {
+  return 0;
+}
+
+void paper_2dof_kinematics_release(int mem) {
+  (void)mem;
+}
+
+void paper_2dof_kinematics_incref(void) {
+}
+
+void paper_2dof_kinematics_decref(void) {
+}
+
+casadi_int paper_2dof_kinematics_n_in(void) { return 1;}
+
+casadi_int paper_2dof_kinematics_n_out(void) { return 2;}
+
+casadi_real paper_2dof_kinematics_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+const char* paper_2dof_kinematics_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "q";
+    default: return 0;
+  }
+}
+
+const char* paper_2dof_kinematics_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "p";
+    case 1: return "J";
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_2dof_kinematics_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+const casadi_int* paper_2dof_kinematics_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+int paper_2dof_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+int paper_2dof_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;

@@ -146,6 +146,24 @@ int paper_2dof_known_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 #define paper_2dof_known_dynamics_SZ_RES 1
 #define paper_2dof_known_dynamics_SZ_IW 0
 #define paper_2dof_known_dynamics_SZ_W 0
+int paper_2dof_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int paper_2dof_kinematics_checkout(void);
+void paper_2dof_kinematics_release(int mem);
+void paper_2dof_kinematics_incref(void);
+void paper_2dof_kinematics_decref(void);
+casadi_int paper_2dof_kinematics_n_in(void);
+casadi_int paper_2dof_kinematics_n_out(void);
+casadi_real paper_2dof_kinematics_default_in(casadi_int i);
+const char* paper_2dof_kinematics_name_in(casadi_int i);
+const char* paper_2dof_kinematics_name_out(casadi_int i);
+const casadi_int* paper_2dof_kinematics_sparsity_in(casadi_int i);
+const casadi_int* paper_2dof_kinematics_sparsity_out(casadi_int i);
+int paper_2dof_kinematics_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int paper_2dof_kinematics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define paper_2dof_kinematics_SZ_ARG 1
+#define paper_2dof_kinematics_SZ_RES 2
+#define paper_2dof_kinematics_SZ_IW 0
+#define paper_2dof_kinematics_SZ_W 0
 void paper_2dof_model_casadi_version(int* major, int* minor, int* patch);
 int paper_2dof_model_casadi_int_size(void);
 int paper_2dof_model_casadi_real_size(void);
