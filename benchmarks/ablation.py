@@ -1,4 +1,4 @@
-"""Evidence that each part matters (issue 4, item 6): the bundled scenario with adaptation off
+"""Evidence that each part matters: the bundled scenario with adaptation off
 (W2 frozen), with intention estimation off (the robot holds its start), with the plant
 perturbations raised (simulate.RAISED_PLANT) and with a nominal plant; prints markdown tables.
 

@@ -1,4 +1,4 @@
-"""Speed and size of the generated controller (issue 3).
+"""Speed and size of the generated controller.
 
     python benchmarks/bench_controller.py [--quick]
 
@@ -7,7 +7,7 @@ closed-loop-like input sets in a loop (no ctypes in the timed path); the figure 
 over repetitions (the minimum in brackets). Next to it the Python reference's time per step on
 the same inputs, and the ratio. Then text/data/bss of the controller and model objects, for the
 host (gcc -O2) and for Cortex-M4 (arm-none-eabi-gcc, float), with the state size and an estimate
-of the stack depth of one step (-fstack-usage), and the targets of the issue.
+of the stack depth of one step (-fstack-usage), and the project's targets.
 """
 from __future__ import annotations
 

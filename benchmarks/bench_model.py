@@ -1,4 +1,4 @@
-"""Scale and speed of the model pipeline (issue: derive/generate/compile under 5 s at n = 24).
+"""Scale and speed of the model pipeline (target: derive + generate + compile under 5 s at n = 24).
 
 For each chain size: seconds to derive (SymPy), to generate (CasADi functions + C text), to
 compile (system compiler, -O2, shared library), the arithmetic operations of the generated IDC

@@ -1,4 +1,4 @@
-"""Speed of the closed-loop simulation (issue 4, item 7: 30 s of the two-joint experiment with the
+"""Speed of the closed-loop simulation (target: 30 s of the two-joint experiment with the
 C controller in the loop in under 10 s) and where the time goes.
 
 For each controller (compiled generated C, Python reference): the seconds to build it

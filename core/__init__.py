@@ -1,11 +1,12 @@
 """mrmgen: modular robot manipulator -> validated embedded adaptive fuzzy impedance controller.
 
 The Python API mirrors the command line: `load` a configuration, `derive` its symbolic model,
-`generate` the C folder, `build` it, `verify` it against the NumPy reference.
+`generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
+closed loop, `target_test` it on a Cortex-M4 under QEMU, `import_urdf` a real arm.
 """
 from .config import Chain, ConfigError, load
-from .api import derive, generate, build, verify, target_test, import_urdf
+from .api import derive, generate, build, verify, simulate, target_test, import_urdf
 
-__all__ = ["Chain", "ConfigError", "load", "derive", "generate", "build", "verify", "target_test",
-           "import_urdf"]
+__all__ = ["Chain", "ConfigError", "load", "derive", "generate", "build", "verify", "simulate",
+           "target_test", "import_urdf"]
 __version__ = "0.1.0"

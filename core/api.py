@@ -48,3 +48,12 @@ def import_urdf(urdf, base_link: str, tip_link: str, **options) -> str:
     """TOML configuration text for the chain between two links of a URDF (see mrmgen.urdf)."""
     from .urdf import import_urdf as run
     return run(urdf, base_link, tip_link, **options)
+
+
+def simulate(config, out_dir=None, controller: str = "c", duration: float | None = None,
+             seed: int | None = None, progress: bool = False, **options) -> dict:
+    """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
+    metrics, and with `out_dir` writes metrics.json and the figures (see runtime/simulate.py)."""
+    from .runtime.simulate import simulate as run
+    return run(_chain(config), out_dir, controller=controller, duration=duration, seed=seed,
+               progress=progress, **options)

@@ -73,7 +73,7 @@ SECTIONS: dict[str, dict[str, Key]] = {
     },
     "intention": {
         "rate": _num(8.0, "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
-                     "MODEL.md 3. The prototype's 2 left the estimate 11 % of the motion off in the "
+                     "MODEL.md 3. MODEL.md 8's a = 2 left the estimate 11 % of the motion off in the "
                      "bundled closed loop (misaligned plant); 8, with velocity_width 0.5, gives 6 %", positive=True),
         "force_centres": Key([-5.0, 0.0, 5.0], "list", "Gaussian centres for f (N)", increasing=True),
         "force_width": _num(5.0, "Gaussian width for f (N)", positive=True),

@@ -51,8 +51,11 @@ print()
 print(report.table())
 assert report.ok
 
-# %% 5. Simulate the closed loop
-# (placeholder: `mrmgen.simulate` is not part of the API yet; its section goes here)
+# %% 5. Simulate the closed loop: the true plant, a simulated human, the generated C controller
+metrics = mrmgen.simulate(chain, work / "simulation", controller="c", duration=5.0)
+print(f"\n5 s closed loop: intention error {metrics['intention_error_ratio']:.3f} of the motion, "
+      f"human force {metrics['force_ratio_end']:.3f} of a frozen robot's, "
+      f"peak torque {metrics['max_abs_torque_nm']:.3f} N m")
 
 # %% 6. Import an arm from a URDF (the example-robot-data package ships real ones)
 def example_robot(rel: str) -> Path | None:

@@ -25,7 +25,7 @@ from mrmgen.options import parse_section
 from mrmgen.runtime.plant import Plant
 from mrmgen.runtime.reference import ReferenceModel
 
-#: Acceptance of the bundled example (issue 4); not loosened per run.
+#: Acceptance of the bundled example; not loosened per run.
 ACCEPT_INTENTION_RATIO = 0.10     # rms |x_hd_hat - x_Hd| / rms |x_Hd - x_Hd(0)|, after the first third
 ACCEPT_FORCE_RATIO = 0.30         # rms |f| / rms |G_H (x_Hd - x(0))|, over the last fifth
 

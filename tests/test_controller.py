@@ -1,4 +1,4 @@
-"""The generated embedded controller (issue 3) against the Python reference, step by step.
+"""The generated embedded controller against the Python reference, step by step.
 
 The reference (mrmgen.runtime.controller) is written from MODEL.md, not from the templates. Both
 are driven with the same input sequences: a closed-loop-like run (a plant that follows the

@@ -1,4 +1,4 @@
-"""Closed-loop simulation (MODEL.md 7-8, issue 4): plant, simulated human, controller in the loop.
+"""Closed-loop simulation (MODEL.md 7-8): plant, simulated human, controller in the loop.
 
 The generated C controller is compiled once per module (gcc); runs use the C controller where
 the claim does not depend on which controller runs, because the Python reference costs ~1.5 ms
@@ -142,7 +142,7 @@ def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
 
 def test_the_estimate_converges_to_the_humans_intention(chain, c_lib):
     """The sign of the intention law (MODEL.md 3: W1dot = +a f zeta): the estimate follows x_Hd.
-    With the opposite sign it runs away (the prototype: 6.5 times the motion)."""
+    With the opposite sign it runs away (MODEL.md 3: 6.5 times the motion)."""
     tr = run(chain, controller=c_ctrl(chain, c_lib), duration=12.0)
     late = tr.t >= 4.0
     motion = tr.x_hd[late] - tr.x0
@@ -164,7 +164,7 @@ def test_switches_freeze_the_weights(chain, c_lib):
     assert not np.allclose(tr.w2, tr.w2[0])
 
 
-# ----------------------------------------------------------------------------- acceptance (issue 4, item 5)
+# ----------------------------------------------------------------------------- acceptance
 
 def _assert_accepted(m):
     assert m["intention_error_ratio"] < ACCEPT_INTENTION_RATIO, m

@@ -36,7 +36,7 @@ def test_seven_joint_chain_on_target_float():
 
 @needs_target
 def test_two_joint_float_controller_fits_the_budget():
-    """Issue target: < 16 KiB flash, < 2 KiB RAM for the 2-joint float controller on Cortex-M4.
+    """Target: < 16 KiB flash, < 2 KiB RAM for the 2-joint float controller on Cortex-M4.
     Sizes are deterministic for a given compiler, so this is a test, not a benchmark."""
     report = target_test(load(EXAMPLE), "float")
     flash = sum(s["text"] + s["data"] for s in report.footprint.values())
