@@ -19,7 +19,7 @@ from ..target_gen import recorded_inputs
 from .build import BuildError, TARGETS, require_tool
 from .controller import ReferenceController
 from .reference import ReferenceModel
-from .verify import relative_error
+from .verify import Row, relative_error, rows_table
 
 # Tolerances against the double reference (relative to the size of each output over the run).
 # Float: single-precision rounding of the model's few dozen operations, and the float bound of
@@ -47,22 +47,10 @@ MODEL_FUNCTIONS = {
 
 
 @dataclass
-class TargetRow:
-    what: str
-    samples: int
-    max_rel_error: float
-    tolerance: float
-
-    @property
-    def ok(self) -> bool:
-        return bool(self.max_rel_error <= self.tolerance)
-
-
-@dataclass
 class TargetReport:
     robot: str
     precision: str
-    rows: list[TargetRow] = field(default_factory=list)
+    rows: list[Row] = field(default_factory=list)
     statuses_ok: bool = True
     instructions_per_step: float = float("nan")
     step_stack_bytes: int = 0
@@ -75,11 +63,7 @@ class TargetReport:
 
     def table(self) -> str:
         lines = [f"{self.robot} on Cortex-M4 (QEMU mps2-an386), {self.precision}",
-                 f"{'output':<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result",
-                 "-" * 78]
-        for r in self.rows:
-            lines.append(f"{r.what:<34} {r.samples:>7} {r.max_rel_error:>15.3e} {r.tolerance:>10.0e}  "
-                         f"{'ok' if r.ok else 'MISMATCH'}")
+                 rows_table(self.rows, "output")]
         lines.append(f"controller status codes as the reference: {'yes' if self.statuses_ok else 'NO'}")
         lines.append(f"instructions per controller step: {self.instructions_per_step:.0f}; "
                      f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B")
@@ -145,7 +129,7 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
         for a, (rc, got) in zip(samples, rows):
             want = np.asarray(fn(ref, a), dtype=float).ravel()
             worst = max(worst, float("inf") if rc != 0 else relative_error(np.array(got), want))
-        report.rows.append(TargetRow(f"{chain.name}_{short}", len(rows), worst, model_tol))
+        report.rows.append(Row(f"{chain.name}_{short}", len(rows), worst, model_tol))
 
     ctrl = {k: _as_precision(v, precision) for k, v in rec["ctrl"].items()}
     rc = ReferenceController(chain, _as_precision(rec["q0"], precision))
@@ -159,12 +143,12 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
     ctrl_tol = DOUBLE_TOLERANCE if precision == "double" else CONTROLLER_FLOAT_TOLERANCE
     steps = len(want_tau)
     if got.shape != (steps, 2 * n + 3):
-        report.rows.append(TargetRow("controller outputs", len(got), float("inf"), ctrl_tol))
+        report.rows.append(Row("controller outputs", len(got), float("inf"), ctrl_tol))
     else:
         for label, cols, want in (("controller tau", slice(0, n), want_tau),
                                   ("controller q_d", slice(n, 2 * n), want_qd),
                                   ("controller x_hd", slice(2 * n, 2 * n + 3), want_xhd)):
-            report.rows.append(TargetRow(label, steps, relative_error(got[:, cols], np.array(want)), ctrl_tol))
+            report.rows.append(Row(label, steps, relative_error(got[:, cols], np.array(want)), ctrl_tol))
     report.statuses_ok = printed["status"] == [int(s) for s in want_status]
     report.instructions_per_step = printed.get("ticks", 0) * INSTRUCTIONS_PER_TICK / max(printed.get("steps", 1), 1)
     report.step_stack_bytes = printed.get("step_stack_bytes", 0)

@@ -58,12 +58,16 @@ class VerifyReport:
         return all(r.ok for r in self.rows)
 
     def table(self) -> str:
-        lines = [f"{'function':<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result",
-                 "-" * 78]
-        for r in self.rows:
-            lines.append(f"{self.robot + '_' + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
-                         f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}")
-        return "\n".join(lines)
+        return rows_table(self.rows, "function", prefix=self.robot + "_")
+
+
+def rows_table(rows: list[Row], heading: str, prefix: str = "") -> str:
+    """The comparison table that verify and target-test print."""
+    lines = [f"{heading:<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result", "-" * 78]
+    for r in rows:
+        lines.append(f"{prefix + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
+                     f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}")
+    return "\n".join(lines)
 
 
 def random_inputs(n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:

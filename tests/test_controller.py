@@ -82,20 +82,24 @@ def closed_loop_run(key: str, steps: int, seed: int = 0, **switches) -> dict:
         q_d = ref.desired()[0]
         qdd = wn * wn * (q_d - q) - 2 * wn * qd + 0.5 * np.sin(2 * np.pi * 3 * t + np.arange(n))
         tau_c = 0.05 * qdd + 0.3 * np.sin(2 * np.pi * 0.5 * t + np.arange(n))
-        inputs = [_f32(v) for v in (q, qd, tau_c, force)]
-        tau, status = ref.step(*inputs)
-        for name, v in zip(("q", "qd", "tau_c", "force"), inputs):
-            rec[name].append(v)
-        rec["tau"].append(tau)
-        rec["status"].append(status)
-        qdes, x_hd = ref.desired()
-        rec["q_d"].append(qdes)
-        rec["x_hd"].append(x_hd)
+        _record(rec, ref, [_f32(v) for v in (q, qd, tau_c, force)])
         qd = qd + ts * qdd
         q = q + ts * qd
     out = {k: np.array(v) for k, v in rec.items()}
     out.update(W1=ref.W1.copy(), W2=ref.W2.copy(), x0=ref.x0.copy())
     return out
+
+
+def _record(rec: dict, ref, inputs) -> None:
+    """One reference step on `inputs` (q, qd, tau_c, force), appended to the recording."""
+    tau, status = ref.step(*inputs)
+    for name, v in zip(("q", "qd", "tau_c", "force"), inputs):
+        rec[name].append(v)
+    rec["tau"].append(tau)
+    rec["status"].append(status)
+    q_d, x_hd = ref.desired()
+    rec["q_d"].append(q_d)
+    rec["x_hd"].append(x_hd)
 
 
 def random_run(key: str, steps: int, seed: int = 1) -> dict:
@@ -106,16 +110,8 @@ def random_run(key: str, steps: int, seed: int = 1) -> dict:
     ref = ReferenceController(chain, q0)
     rec = {k: [] for k in ("q", "qd", "tau_c", "force", "tau", "status", "q_d", "x_hd")}
     for _ in range(steps):
-        inputs = [_f32(rng.uniform(-np.pi, np.pi, n)), _f32(rng.uniform(-2, 2, n)),
-                  _f32(rng.uniform(-3, 3, n)), _f32(rng.uniform(-25, 25, 3))]
-        tau, status = ref.step(*inputs)
-        for name, v in zip(("q", "qd", "tau_c", "force"), inputs):
-            rec[name].append(v)
-        rec["tau"].append(tau)
-        rec["status"].append(status)
-        qdes, x_hd = ref.desired()
-        rec["q_d"].append(qdes)
-        rec["x_hd"].append(x_hd)
+        _record(rec, ref, [_f32(rng.uniform(-np.pi, np.pi, n)), _f32(rng.uniform(-2, 2, n)),
+                           _f32(rng.uniform(-3, 3, n)), _f32(rng.uniform(-25, 25, 3))])
     out = {k: np.array(v) for k, v in rec.items()}
     out.update(W1=ref.W1.copy(), W2=ref.W2.copy(), x0=ref.x0.copy())
     return out

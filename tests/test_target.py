@@ -24,7 +24,7 @@ needs_target = pytest.mark.skipif(
 def test_example_on_target_matches_reference(precision):
     report = target_test(load(EXAMPLE), precision)
     assert report.ok, report.table()
-    assert {r.what for r in report.rows} >= {"paper_2dof_idc", "paper_2dof_jacobian", "controller tau"}
+    assert {r.function for r in report.rows} >= {"paper_2dof_idc", "paper_2dof_jacobian", "controller tau"}
     assert report.instructions_per_step > 1000
 
 
