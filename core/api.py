@@ -1,59 +1,82 @@
-"""The Python API: each function is one stage of the data flow; the CLI is a thin layer over it."""
+"""The Python API: each function is one stage of the data flow; the CLI is a thin layer over it.
+
+Every function takes a configuration either as a loaded `Chain` or as the path of a TOML file
+(then loaded and validated; a bad file raises `mrmgen.ConfigError` naming the file and key).
+"""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Literal
 
 from .config import Chain, load
 
 if TYPE_CHECKING:
     from .derive.symbolic import SymbolicModel
+    from .generate import GeneratedFolder
+    from .runtime.target import TargetReport
+    from .runtime.verify import VerifyReport
+
+Precision = Literal["double", "float"]
 
 
-def _chain(config: "Chain | str | Path") -> Chain:
+def _chain(config: Chain | str | Path) -> Chain:
     return config if isinstance(config, Chain) else load(config)
 
 
-def derive(config: "Chain | str | Path") -> "SymbolicModel":
-    """Derive the SymPy model (kinematics, IDC, friction, regressor, subsystem) of a chain."""
+def derive(config: Chain | str | Path) -> SymbolicModel:
+    """Derive the SymPy model of a chain: one straight-line program per generated function
+    (`model.programs["idc"]`, ...), plus A, B (eq. 2), C_i and T_i (eq. 10) for inspection."""
     from .derive.symbolic import derive_model
     return derive_model(_chain(config))
 
 
-def generate(config, out_dir, precision: str = "double"):
-    """Write the generated folder (model C, controller C, build files, manifest) into `out_dir`."""
+def generate(config: Chain | str | Path, out_dir: str | Path,
+             precision: Precision = "double") -> GeneratedFolder:
+    """Write the generated folder (model C, controller C, build files, target program,
+    manifest) into `out_dir`, which must be new or generated before; nothing is half-written."""
     from .generate import generate_folder
     return generate_folder(_chain(config), Path(out_dir), precision=precision)
 
 
-def build(out_dir, target: str = "host", **kw):
-    """Compile a generated folder; returns the path of the built library."""
+def build(out_dir: str | Path, target: Literal["host", "cortex-m4"] = "host",
+          cc: str | None = None) -> Path:
+    """Compile a generated folder with its Makefile (warnings as errors); returns lib<name>.a.
+    Raises `mrmgen.runtime.build.BuildError` naming the Debian package of a missing toolchain."""
     from .runtime.build import build_folder
-    return build_folder(Path(out_dir), target=target, **kw)
+    return build_folder(Path(out_dir), target=target, cc=cc)
 
 
-def verify(config, out_dir=None, samples: int = 200, seed: int = 0):
-    """Generate, compile, and compare every generated function with the NumPy reference."""
+def verify(config: Chain | str | Path, out_dir: str | Path | None = None, samples: int = 200,
+           seed: int = 0) -> VerifyReport:
+    """Generate, compile with the system compiler, load with casadi.external, and compare every
+    generated function with the NumPy reference; `report.ok`, `report.table()`."""
     from .runtime.verify import verify_chain
-    return verify_chain(_chain(config), out_dir=out_dir, samples=samples, seed=seed)
+    return verify_chain(_chain(config), out_dir=Path(out_dir) if out_dir else None, samples=samples,
+                        seed=seed)
 
 
-def target_test(config, precision: str = "double", work_dir=None):
-    """Build the generated target program for Cortex-M4, run it on QEMU, compare with the reference."""
-    from .runtime.target import target_test as run
-    return run(_chain(config), precision=precision, work_dir=work_dir)
-
-
-def import_urdf(urdf, base_link: str, tip_link: str, **options) -> str:
-    """TOML configuration text for the chain between two links of a URDF (see mrmgen.urdf)."""
-    from .urdf import import_urdf as run
-    return run(urdf, base_link, tip_link, **options)
-
-
-def simulate(config, out_dir=None, controller: str = "c", duration: float | None = None,
-             seed: int | None = None, progress: bool = False, **options) -> dict:
+def simulate(config: Chain | str | Path, out_dir: str | Path | None = None,
+             controller: Literal["c", "python"] = "c", duration: float | None = None,
+             seed: int | None = None, progress: bool = False, **options: Any) -> dict:
     """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
-    metrics, and with `out_dir` writes metrics.json and the figures (see runtime/simulate.py)."""
+    metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
+    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`."""
     from .runtime.simulate import simulate as run
     return run(_chain(config), out_dir, controller=controller, duration=duration, seed=seed,
                progress=progress, **options)
+
+
+def target_test(config: Chain | str | Path, precision: Precision = "double",
+                work_dir: str | Path | None = None) -> TargetReport:
+    """Build the generated target program for Cortex-M4, run it on QEMU mps2-an386, compare
+    with the reference; the report also holds footprint and instructions per step."""
+    from .runtime.target import target_test as run
+    return run(_chain(config), precision=precision, work_dir=Path(work_dir) if work_dir else None)
+
+
+def import_urdf(urdf: str | Path, base_link: str, tip_link: str, **options: Any) -> str:
+    """TOML configuration text for the chain between two links of a URDF. `options`:
+    `tool_xyz`, `rotor_inertia`, `gear_ratio`, `friction`, `urdf_dynamics`, `name`
+    (see mrmgen.urdf.urdf_config_dict)."""
+    from .urdf import import_urdf as run
+    return run(urdf, base_link, tip_link, **options)
