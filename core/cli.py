@@ -17,6 +17,40 @@ from .config import ConfigError, load
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 
 
+class UsageError(ValueError):
+    """A command-line value the run cannot use (exit status 2, like a bad configuration)."""
+
+
+def _duration(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds, got {text}")
+    return value
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
+    return value
+
+
+def _run_simulation(chain, out: Path, **kw) -> dict:
+    from .runtime.simulate import simulate
+    try:
+        return simulate(chain, out, **kw)
+    except ValueError as exc:
+        if isinstance(exc, ConfigError):
+            raise
+        raise UsageError(str(exc)) from None
+
+
 def _cmd_derive(args) -> int:
     from .derive import derive_model, model_functions
     from .derive.summary import summary
@@ -93,10 +127,9 @@ def _cmd_import_urdf(args) -> int:
 
 
 def _cmd_simulate(args) -> int:
-    from .runtime.simulate import simulate
     chain = load(args.config)
-    m = simulate(chain, Path(args.out), controller=args.controller, duration=args.duration, seed=args.seed,
-                 progress=not args.quiet)
+    m = _run_simulation(chain, Path(args.out), controller=args.controller, duration=args.duration,
+                        seed=args.seed, progress=not args.quiet)
     _print_metrics(m)
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
     return EXIT_OK
@@ -114,7 +147,6 @@ def _cmd_run(args) -> int:
     from .derive import derive_model, model_functions, arithmetic_operations
     from .generate import generate_folder
     from .runtime.build import build_folder
-    from .runtime.simulate import simulate
     from .runtime.verify import verify_chain
     chain = load(args.config)
     out = Path(args.output)
@@ -132,7 +164,8 @@ def _cmd_run(args) -> int:
     if not report.ok:
         return EXIT_MISMATCH
     print(f"[5/5] simulate  {chain.simulation.duration:g} s closed loop with the generated C controller")
-    m = simulate(chain, out / "simulation", controller="c", duration=args.duration, progress=not args.quiet)
+    m = _run_simulation(chain, out / "simulation", controller="c", duration=args.duration,
+                        progress=not args.quiet)
     _print_metrics(m)
     print(f"done: figures and metrics.json in {out / 'simulation'}")
     return EXIT_OK
@@ -203,8 +236,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--out", required=True, metavar="DIR")
     s.add_argument("--controller", choices=("python", "c"), default="c",
                    help="the compiled generated C controller (default) or the Python reference")
-    s.add_argument("--duration", type=float, help="seconds (default: [simulation] duration)")
-    s.add_argument("--seed", type=int, help="plant perturbation draw (default: [simulation] seed)")
+    s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
+    s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(run=_cmd_simulate)
 
@@ -212,7 +245,7 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("config")
     r.add_argument("-o", "--output", required=True, metavar="DIR")
     r.add_argument("--precision", choices=("double", "float"), default="double")
-    r.add_argument("--duration", type=float, help="simulated seconds (default: [simulation] duration)")
+    r.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
     r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(run=_cmd_run)
@@ -229,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, OutputDirError) as exc:
+    except (ConfigError, OutputDirError, UsageError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BuildError as exc:

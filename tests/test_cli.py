@@ -35,3 +35,12 @@ def test_api_tour_runs():
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     assert "5 s closed loop" in r.stdout and "MISMATCH" not in r.stdout
     assert "paper_2dof_idc" in r.stdout
+
+
+def test_simulate_rejects_unusable_arguments_with_exit_2(tmp_path):
+    for args, words in ((["--duration", "-1"], "positive"), (["--duration", "0.001"], "5 sample periods"),
+                        (["--seed", "-3"], ">= 0")):
+        r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--quiet", *args)
+        assert r.returncode == 2, r.stderr
+        assert words in r.stderr and "Traceback" not in r.stderr
+        assert not (tmp_path / "sim").exists()
