@@ -31,6 +31,16 @@ def _duration(text: str) -> float:
     return value
 
 
+def _count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
 def _seed(text: str) -> int:
     try:
         value = int(text)
@@ -202,7 +212,7 @@ def parser() -> argparse.ArgumentParser:
     v = sub.add_parser("verify", help="generate, compile and compare every function with the reference")
     v.add_argument("config")
     v.add_argument("-o", "--output", metavar="DIR", help="keep the generated folder here")
-    v.add_argument("--samples", type=int, default=200)
+    v.add_argument("--samples", type=_count, default=200, help="random states per function (default 200)")
     v.add_argument("--seed", type=int, default=0)
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     v.set_defaults(run=_cmd_verify)
@@ -257,12 +267,12 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     from .generate import OutputDirError
-    from .runtime.build import BuildError
+    from .runtime.build import BuildError, NotGeneratedError
     from .runtime.plant import PlantError
     args = parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, OutputDirError, UsageError) as exc:
+    except (ConfigError, OutputDirError, UsageError, NotGeneratedError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BuildError as exc:

@@ -33,6 +33,10 @@ class BuildError(RuntimeError):
     the message carries the command and the compiler's output."""
 
 
+class NotGeneratedError(ValueError):
+    """The folder to build is not a generated folder (exit status 2: bad input)."""
+
+
 def require_tool(name: str) -> str:
     path = shutil.which(name)
     if path is None:
@@ -64,7 +68,8 @@ def robot_name(folder: Path) -> str:
     try:
         return json.loads((Path(folder) / "manifest.json").read_text())["robot"]
     except (OSError, ValueError, KeyError):
-        raise BuildError(f"{folder}: not a generated folder (no readable manifest.json)") from None
+        raise NotGeneratedError(f"{folder}: not a generated folder (no readable manifest.json); "
+                                f"run mrmgen generate CONFIG -o {folder} first") from None
 
 
 def build_folder(folder: Path, target: str = "host", cc: str | None = None,
@@ -72,7 +77,7 @@ def build_folder(folder: Path, target: str = "host", cc: str | None = None,
     """Run the generated Makefile for `target`; returns the static library it built."""
     folder = Path(folder)
     if target not in TARGETS:
-        raise BuildError(f"unknown target {target!r} (choose {', '.join(TARGETS)})")
+        raise NotGeneratedError(f"unknown target {target!r} (choose {', '.join(TARGETS)})")
     name = robot_name(folder)
     tool, flags, _ = TARGETS[target]
     compiler = host_compiler(cc) if tool is None else require_tool(cc or tool)

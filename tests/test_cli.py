@@ -44,3 +44,8 @@ def test_simulate_rejects_unusable_arguments_with_exit_2(tmp_path):
         assert r.returncode == 2, r.stderr
         assert words in r.stderr and "Traceback" not in r.stderr
         assert not (tmp_path / "sim").exists()
+
+
+def test_build_refuses_a_folder_that_was_not_generated(tmp_path):
+    r = run_cli("build", tmp_path)
+    assert r.returncode == 2 and "not a generated folder" in r.stderr and "Traceback" not in r.stderr
