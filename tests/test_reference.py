@@ -195,3 +195,15 @@ def test_random_chain_deterministic_and_valid():
     plain = random_chain(3, 1, skewed=False, misaligned_motors=False)
     for j in plain.joints:
         assert sorted(np.abs(j.axis)) == [0, 0, 1] and j.motor_axis == j.axis
+
+
+def test_references_are_independent_of_what_they_check():
+    """The NumPy model and the Python controller load neither the SymPy derivation nor the
+    controller generator (nor Jinja): they are written from the equations."""
+    import subprocess
+    import sys
+    code = ("import sys, mrmgen.runtime.reference, mrmgen.runtime.controller; "
+            "bad = [m for m in sys.modules if m.startswith(('mrmgen.derive', 'mrmgen.controller_gen', "
+            "'mrmgen.render', 'jinja2', 'sympy', 'casadi'))]; print(bad); sys.exit(1 if bad else 0)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
