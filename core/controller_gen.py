@@ -135,6 +135,7 @@ def membership_set(key: str, centres, width: float, doc: str) -> dict:
             "uniform": uniform,
             "c0": centres[0], "offsets": [(c - centres[0]) * iw for c in centres],
             "d": dd, "half_d2": 0.5 * dd * dd,
+            "mids": [(l - 0.5) * dd for l in range(1, m)],     # between neighbouring labels, in widths
             "kappa": math.exp(-dd * dd) if dd * dd < 60.0 else 0.0}   # e^-60: 0 at either precision
 
 
@@ -156,6 +157,8 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "status": STATUS, "flags": FLAGS, "tiny": 1e-10 if precision == "float" else 1e-100,
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),
+        # lengths of the written-out dot products: 3-vectors, the 5 labels of e and ed, the intention sets
+        "dot_lengths": sorted({3, 5, len(k["f_centres"]), len(k["x_offsets"]), len(k["v_centres"])}),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
     }
     return {

@@ -5,6 +5,7 @@
 #include "paper_2dof_model.h"
 
 #include <math.h>
+#include <string.h>
 
 typedef paper_2dof_real ctl_real;
 /* The controller's arrays go to the model functions as they are: the types must be one. */
@@ -96,10 +97,13 @@ static void model_known_dynamics(const ctl_real *qd, const ctl_real *tau_c, ctl_
 }
 
 /* ----------------------------------------------------------------- helpers */
+/* Written as max(x, lo) then min(t, hi) with x, t first: SSE maxsd/minsd then work in place,
+ * without register copies. A NaN x gives lo (where that can happen, the memberships' label
+ * index and the W1 update of a step that then fails at 8., the result is in range or unused). */
 static ctl_real clamp(ctl_real x, ctl_real lo, ctl_real hi)
 {
-    const ctl_real t = x < lo ? lo : x;       /* two selects: compilers emit branch-free max/min */
-    return t > hi ? hi : t;
+    const ctl_real t = x > lo ? x : lo;
+    return t < hi ? t : hi;
 }
 
 static int all_finite(const ctl_real *v, int m)
@@ -109,6 +113,35 @@ static int all_finite(const ctl_real *v, int m)
         if (!isfinite(v[i]))
             return 0;
     return 1;
+}
+
+/* w_r <- clamp(decay w_r + dw_r, lo, hi), r < m: a weight update with projection. The first
+ * loop's length is a multiple of 4, which lets compilers vectorise it at -O2 (SSE: 2 doubles or
+ * 4 floats at a time); the second does the rest. */
+static void step_clamped(ctl_real *restrict w, ctl_real decay, const ctl_real *restrict dw, ctl_real lo,
+                         ctl_real hi, int m)
+{
+    const int m4 = m - m % 4;
+    int r;
+    for (r = 0; r < m4; r += 4) {
+        w[r] = clamp(decay * w[r] + dw[r], lo, hi);
+        w[r + 1] = clamp(decay * w[r + 1] + dw[r + 1], lo, hi);
+        w[r + 2] = clamp(decay * w[r + 2] + dw[r + 2], lo, hi);
+        w[r + 3] = clamp(decay * w[r + 3] + dw[r + 3], lo, hi);
+    }
+    for (r = m4; r < m; ++r)
+        w[r] = clamp(decay * w[r] + dw[r], lo, hi);
+}
+
+/* Dot products of the fixed lengths used below, written out: the same left-to-right sum as a
+ * loop (so the same rounding), but straight-line code (-O2 does not unroll the loops itself). */
+static ctl_real dot3(const ctl_real *a, const ctl_real *b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+static ctl_real dot5(const ctl_real *a, const ctl_real *b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4];
 }
 
 /* Normalised Gaussian memberships mu_l(x) / sum_l mu_l(x), mu_l = exp(-u_l^2 / 2), u_l = (x - c_l) / width:
@@ -121,200 +154,223 @@ static const ctl_real TINY = 1.0e-100;
 static void memberships_force(ctl_real x, ctl_real *out)
 {
     /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call */
+     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
+     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
+     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
+     * membership of label top + k - 2 relative to top's, computed for every k (those past
+     * either end of the set are not used), and w the window of the set's labels in it. */
     static const ctl_real OFFSET[3] = {0.0, 1.0, 2.0};    /* (c_l - c_0) / width */
     const ctl_real u = (x + 5.0) * 0.2;
-    ctl_real best = u, t, ratio, first, sum = ONE;
-    int top = 0, l;
-    for (l = 1; l < 3; ++l) {
-        t = u - OFFSET[l];
-        if (fabs(t) < fabs(best)) {
-            best = t;
-            top = l;
-        }
-    }
-    out[top] = ONE;
+    const int top = (int)(clamp(u, ZERO, 2.0) + 0.5);
+    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
+    ctl_real rel[5], up, down, t;
+    const ctl_real *w = rel + (2 - top);
     if (top < 2) {
-        first = ratio = exp(best * 1.0 - 0.5);
-        for (l = top + 1; l < 3; ++l) {
-            t = out[l - 1] * ratio;
-            out[l] = t < TINY ? ZERO : t;
-            sum += out[l];
-            ratio *= 0.36787944117144233;
-        }
-        ratio = 0.36787944117144233 / first;     /* m_(top-1) / m_top; first >= exp(-D^2) > 0 */
+        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
+        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
     } else {
-        ratio = exp(-best * 1.0 - 0.5);
+        up = ZERO;
+        down = exp(-best * 1.0 - 0.5);
     }
-    for (l = top - 1; l >= 0; --l) {
-        t = out[l + 1] * ratio;
-        out[l] = t < TINY ? ZERO : t;
-        sum += out[l];
-        ratio *= 0.36787944117144233;
-    }
-    t = ONE / sum;
-    for (l = 0; l < 3; ++l)
-        out[l] *= t;
+    rel[2] = ONE;
+    t = rel[2] * up;
+    rel[3] = t < TINY ? ZERO : t;
+    t = rel[2] * down;
+    rel[1] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[3] * up;
+    rel[4] = t < TINY ? ZERO : t;
+    t = rel[1] * down;
+    rel[0] = t < TINY ? ZERO : t;
+    t = ONE / (w[0] + w[1] + w[2]);
+    out[0] = w[0] * t;
+    out[1] = w[1] * t;
+    out[2] = w[2] * t;
 }
 
 /* position: x_i - x0_i (m), 3 labels centred at -0.1, 0.0, 0.1, width 0.1 */
 static void memberships_position(ctl_real x, ctl_real *out)
 {
     /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call */
+     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
+     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
+     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
+     * membership of label top + k - 2 relative to top's, computed for every k (those past
+     * either end of the set are not used), and w the window of the set's labels in it. */
     static const ctl_real OFFSET[3] = {0.0, 1.0, 2.0};    /* (c_l - c_0) / width */
     const ctl_real u = (x + 0.1) * 10.0;
-    ctl_real best = u, t, ratio, first, sum = ONE;
-    int top = 0, l;
-    for (l = 1; l < 3; ++l) {
-        t = u - OFFSET[l];
-        if (fabs(t) < fabs(best)) {
-            best = t;
-            top = l;
-        }
-    }
-    out[top] = ONE;
+    const int top = (int)(clamp(u, ZERO, 2.0) + 0.5);
+    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
+    ctl_real rel[5], up, down, t;
+    const ctl_real *w = rel + (2 - top);
     if (top < 2) {
-        first = ratio = exp(best * 1.0 - 0.5);
-        for (l = top + 1; l < 3; ++l) {
-            t = out[l - 1] * ratio;
-            out[l] = t < TINY ? ZERO : t;
-            sum += out[l];
-            ratio *= 0.36787944117144233;
-        }
-        ratio = 0.36787944117144233 / first;     /* m_(top-1) / m_top; first >= exp(-D^2) > 0 */
+        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
+        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
     } else {
-        ratio = exp(-best * 1.0 - 0.5);
+        up = ZERO;
+        down = exp(-best * 1.0 - 0.5);
     }
-    for (l = top - 1; l >= 0; --l) {
-        t = out[l + 1] * ratio;
-        out[l] = t < TINY ? ZERO : t;
-        sum += out[l];
-        ratio *= 0.36787944117144233;
-    }
-    t = ONE / sum;
-    for (l = 0; l < 3; ++l)
-        out[l] *= t;
+    rel[2] = ONE;
+    t = rel[2] * up;
+    rel[3] = t < TINY ? ZERO : t;
+    t = rel[2] * down;
+    rel[1] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[3] * up;
+    rel[4] = t < TINY ? ZERO : t;
+    t = rel[1] * down;
+    rel[0] = t < TINY ? ZERO : t;
+    t = ONE / (w[0] + w[1] + w[2]);
+    out[0] = w[0] * t;
+    out[1] = w[1] * t;
+    out[2] = w[2] * t;
 }
 
 /* velocity: xd_i (m/s), 3 labels centred at -0.2, 0.0, 0.2, width 0.5 */
 static void memberships_velocity(ctl_real x, ctl_real *out)
 {
     /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call */
+     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
+     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
+     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
+     * membership of label top + k - 2 relative to top's, computed for every k (those past
+     * either end of the set are not used), and w the window of the set's labels in it. */
     static const ctl_real OFFSET[3] = {0.0, 0.4, 0.8};    /* (c_l - c_0) / width */
     const ctl_real u = (x + 0.2) * 2.0;
-    ctl_real best = u, t, ratio, first, sum = ONE;
-    int top = 0, l;
-    for (l = 1; l < 3; ++l) {
-        t = u - OFFSET[l];
-        if (fabs(t) < fabs(best)) {
-            best = t;
-            top = l;
-        }
-    }
-    out[top] = ONE;
+    const int top = (int)(clamp(u * 2.5, ZERO, 2.0) + 0.5);
+    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
+    ctl_real rel[5], up, down, t;
+    const ctl_real *w = rel + (2 - top);
     if (top < 2) {
-        first = ratio = exp(best * 0.4 - 0.08000000000000002);
-        for (l = top + 1; l < 3; ++l) {
-            t = out[l - 1] * ratio;
-            out[l] = t < TINY ? ZERO : t;
-            sum += out[l];
-            ratio *= 0.8521437889662113;
-        }
-        ratio = 0.8521437889662113 / first;     /* m_(top-1) / m_top; first >= exp(-D^2) > 0 */
+        up = exp(best * 0.4 - 0.08000000000000002);       /* m_(top+1) / m_top */
+        down = 0.8521437889662113 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
     } else {
-        ratio = exp(-best * 0.4 - 0.08000000000000002);
+        up = ZERO;
+        down = exp(-best * 0.4 - 0.08000000000000002);
     }
-    for (l = top - 1; l >= 0; --l) {
-        t = out[l + 1] * ratio;
-        out[l] = t < TINY ? ZERO : t;
-        sum += out[l];
-        ratio *= 0.8521437889662113;
-    }
-    t = ONE / sum;
-    for (l = 0; l < 3; ++l)
-        out[l] *= t;
+    rel[2] = ONE;
+    t = rel[2] * up;
+    rel[3] = t < TINY ? ZERO : t;
+    t = rel[2] * down;
+    rel[1] = t < TINY ? ZERO : t;
+    up *= 0.8521437889662113;
+    down *= 0.8521437889662113;
+    t = rel[3] * up;
+    rel[4] = t < TINY ? ZERO : t;
+    t = rel[1] * down;
+    rel[0] = t < TINY ? ZERO : t;
+    t = ONE / (w[0] + w[1] + w[2]);
+    out[0] = w[0] * t;
+    out[1] = w[1] * t;
+    out[2] = w[2] * t;
 }
 
 /* error: e (rad), 5 labels centred at -0.2, -0.1, 0.0, 0.1, 0.2, width 0.1 */
 static void memberships_error(ctl_real x, ctl_real *out)
 {
     /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call */
+     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
+     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
+     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
+     * membership of label top + k - 4 relative to top's, computed for every k (those past
+     * either end of the set are not used), and w the window of the set's labels in it. */
     static const ctl_real OFFSET[5] = {0.0, 1.0, 2.0, 3.0000000000000004, 4.0};    /* (c_l - c_0) / width */
     const ctl_real u = (x + 0.2) * 10.0;
-    ctl_real best = u, t, ratio, first, sum = ONE;
-    int top = 0, l;
-    for (l = 1; l < 5; ++l) {
-        t = u - OFFSET[l];
-        if (fabs(t) < fabs(best)) {
-            best = t;
-            top = l;
-        }
-    }
-    out[top] = ONE;
+    const int top = (int)(clamp(u, ZERO, 4.0) + 0.5);
+    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
+    ctl_real rel[9], up, down, t;
+    const ctl_real *w = rel + (4 - top);
     if (top < 4) {
-        first = ratio = exp(best * 1.0 - 0.5);
-        for (l = top + 1; l < 5; ++l) {
-            t = out[l - 1] * ratio;
-            out[l] = t < TINY ? ZERO : t;
-            sum += out[l];
-            ratio *= 0.36787944117144233;
-        }
-        ratio = 0.36787944117144233 / first;     /* m_(top-1) / m_top; first >= exp(-D^2) > 0 */
+        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
+        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
     } else {
-        ratio = exp(-best * 1.0 - 0.5);
+        up = ZERO;
+        down = exp(-best * 1.0 - 0.5);
     }
-    for (l = top - 1; l >= 0; --l) {
-        t = out[l + 1] * ratio;
-        out[l] = t < TINY ? ZERO : t;
-        sum += out[l];
-        ratio *= 0.36787944117144233;
-    }
-    t = ONE / sum;
-    for (l = 0; l < 5; ++l)
-        out[l] *= t;
+    rel[4] = ONE;
+    t = rel[4] * up;
+    rel[5] = t < TINY ? ZERO : t;
+    t = rel[4] * down;
+    rel[3] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[5] * up;
+    rel[6] = t < TINY ? ZERO : t;
+    t = rel[3] * down;
+    rel[2] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[6] * up;
+    rel[7] = t < TINY ? ZERO : t;
+    t = rel[2] * down;
+    rel[1] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[7] * up;
+    rel[8] = t < TINY ? ZERO : t;
+    t = rel[1] * down;
+    rel[0] = t < TINY ? ZERO : t;
+    t = ONE / (w[0] + w[1] + w[2] + w[3] + w[4]);
+    out[0] = w[0] * t;
+    out[1] = w[1] * t;
+    out[2] = w[2] * t;
+    out[3] = w[3] * t;
+    out[4] = w[4] * t;
 }
 
 /* rate: ed (rad/s), 5 labels centred at -1.0, -0.5, 0.0, 0.5, 1.0, width 0.5 */
 static void memberships_rate(ctl_real x, ctl_real *out)
 {
     /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call */
+     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
+     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
+     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
+     * membership of label top + k - 4 relative to top's, computed for every k (those past
+     * either end of the set are not used), and w the window of the set's labels in it. */
     static const ctl_real OFFSET[5] = {0.0, 1.0, 2.0, 3.0, 4.0};    /* (c_l - c_0) / width */
     const ctl_real u = (x + 1.0) * 2.0;
-    ctl_real best = u, t, ratio, first, sum = ONE;
-    int top = 0, l;
-    for (l = 1; l < 5; ++l) {
-        t = u - OFFSET[l];
-        if (fabs(t) < fabs(best)) {
-            best = t;
-            top = l;
-        }
-    }
-    out[top] = ONE;
+    const int top = (int)(clamp(u, ZERO, 4.0) + 0.5);
+    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
+    ctl_real rel[9], up, down, t;
+    const ctl_real *w = rel + (4 - top);
     if (top < 4) {
-        first = ratio = exp(best * 1.0 - 0.5);
-        for (l = top + 1; l < 5; ++l) {
-            t = out[l - 1] * ratio;
-            out[l] = t < TINY ? ZERO : t;
-            sum += out[l];
-            ratio *= 0.36787944117144233;
-        }
-        ratio = 0.36787944117144233 / first;     /* m_(top-1) / m_top; first >= exp(-D^2) > 0 */
+        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
+        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
     } else {
-        ratio = exp(-best * 1.0 - 0.5);
+        up = ZERO;
+        down = exp(-best * 1.0 - 0.5);
     }
-    for (l = top - 1; l >= 0; --l) {
-        t = out[l + 1] * ratio;
-        out[l] = t < TINY ? ZERO : t;
-        sum += out[l];
-        ratio *= 0.36787944117144233;
-    }
-    t = ONE / sum;
-    for (l = 0; l < 5; ++l)
-        out[l] *= t;
+    rel[4] = ONE;
+    t = rel[4] * up;
+    rel[5] = t < TINY ? ZERO : t;
+    t = rel[4] * down;
+    rel[3] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[5] * up;
+    rel[6] = t < TINY ? ZERO : t;
+    t = rel[3] * down;
+    rel[2] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[6] * up;
+    rel[7] = t < TINY ? ZERO : t;
+    t = rel[2] * down;
+    rel[1] = t < TINY ? ZERO : t;
+    up *= 0.36787944117144233;
+    down *= 0.36787944117144233;
+    t = rel[7] * up;
+    rel[8] = t < TINY ? ZERO : t;
+    t = rel[1] * down;
+    rel[0] = t < TINY ? ZERO : t;
+    t = ONE / (w[0] + w[1] + w[2] + w[3] + w[4]);
+    out[0] = w[0] * t;
+    out[1] = w[1] * t;
+    out[2] = w[2] * t;
+    out[3] = w[3] * t;
+    out[4] = w[4] * t;
 }
 
 /* b <- a^-1 b for the symmetric positive definite a (lower triangle used), by the adjugate:
@@ -333,27 +389,21 @@ static void spd_solve(ctl_real a[2][2], ctl_real *b)
  * without which the iteration oscillates about the stretched-out pose. */
 static void ik_step(const ctl_real *x, ctl_real *q)
 {
-    ctl_real p[3], jac[3 * NJ], r[3], a[2][2], y[2], t, damping;
-    int i, j, m;
+    ctl_real p[3], jac[3 * NJ], r[3], a[2][2], y[2], damping;
+    int m;
     model_kinematics(q, p, jac);
-    for (i = 0; i < 3; ++i)
-        r[i] = x[i] - p[i];
-    damping = IK_DAMPING + IK_RESIDUAL * sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-    for (i = 0; i < NJ; ++i) {
-        t = ZERO;
-        for (m = 0; m < 3; ++m)
-            t += jac[m + 3 * i] * r[m];
-        y[i] = t;
-        for (j = 0; j <= i; ++j) {
-            t = ZERO;
-            for (m = 0; m < 3; ++m)
-                t += jac[m + 3 * i] * jac[m + 3 * j];
-            a[i][j] = i == j ? t + damping : t;
-        }
-    }
+    for (m = 0; m < 3; ++m)
+        r[m] = x[m] - p[m];
+    damping = IK_DAMPING + IK_RESIDUAL * sqrt(dot3(r, r));
+    /* column i of J is jac + 3 i */
+    y[0] = dot3(jac + 0, r);
+    a[0][0] = dot3(jac + 0, jac + 0) + damping;
+    y[1] = dot3(jac + 3, r);
+    a[1][0] = dot3(jac + 3, jac + 0);
+    a[1][1] = dot3(jac + 3, jac + 3) + damping;
     spd_solve(a, y);
-    for (i = 0; i < NJ; ++i)
-        q[i] += y[i];
+    for (m = 0; m < NJ; ++m)
+        q[m] += y[m];
 }
 
 /* The safe output of every non-zero status: zero torque, recorded for the rate limiter. */
@@ -395,11 +445,14 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
                         const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
     ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;
-    ctl_real zeta1[3][NR1];                            /* intention basis per axis, eq. (17) */
+    /* intention memberships of one axis: the basis of eq. (17) is their outer product,
+     * zeta1[(a NX + b) NV + c] = mf[a] mx[b] mv[c] */
+    ctl_real mf[NF], mx[NX], mv[NV];
+    ctl_real w1_new[3][NR1];                           /* W1 after the update law of 10. */
     ctl_real me[NJ][5], med[NJ][5];                    /* memberships of e, ed, per joint */
     ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
     const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
-    int i, j, a, b, r;
+    int i, j, a;
 
     if (s->fault) {
         safe_output(s, tau);
@@ -419,41 +472,52 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         xd[i] = t;
     }
     for (j = 0; j < NJ; ++j)
-        tau_jf[j] = jac[3 * j] * force[0] + jac[1 + 3 * j] * force[1] + jac[2 + 3 * j] * force[2];
+        tau_jf[j] = dot3(jac + 3 * j, force);
 
-    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i) (eq. 17) */
-    for (i = 0; i < 3; ++i) {
-        ctl_real mf[NF], mx[NX], mv[NV], fx;
-        int c;
-        if (!intention) {
-            x_hd[i] = s->x0[i];
-            continue;
-        }
-        memberships_force(force[i], mf);
-        memberships_position(x[i] - s->x0[i], mx);
-        memberships_velocity(xd[i], mv);
-        t = ZERO;
-        for (a = 0; a < NF; ++a) {
-            ctl_real ta = ZERO;
-            for (b = 0; b < NX; ++b) {
-                ctl_real tb = ZERO;
-                fx = mf[a] * mx[b];
-                for (c = 0; c < NV; ++c) {
-                    r = (a * NX + b) * NV + c;
-                    zeta1[i][r] = fx * mv[c];               /* kept for the update law */
-                    tb += s->w1[i][r] * mv[c];
-                }
-                ta += mx[b] * tb;
+    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i) (eq. 17), as
+     * nested sums sum_a mf_a sum_b mx_b sum_c W1_abc mv_c (short dependency chains); in the same
+     * pass, while W1 is at hand, the law of 10. into w1_new: W1 + T_s a f zeta1, projected */
+    if (intention) {
+        for (i = 0; i < 3; ++i) {
+            const ctl_real *w = s->w1[i];
+            ctl_real *wn = w1_new[i];
+            const ctl_real gain = TS_RATE * force[i];          /* W1dot = +a f zeta1 (eq. 21, MODEL.md 3) */
+            const ctl_real lo = s->x0[i] - MAX_OFFSET, hi = s->x0[i] + MAX_OFFSET;
+            ctl_real ta[NF];
+            memberships_force(force[i], mf);
+            memberships_position(x[i] - s->x0[i], mx);
+            memberships_velocity(xd[i], mv);
+            for (a = 0; a < NF; ++a, w += NX * NV, wn += NX * NV) {
+                /* gain zeta1 = ((gain mf) mx) mv: one product per weight, the gain folded in first */
+                const ctl_real gf = gain * mf[a];
+                ctl_real gfx;
+                ta[a] = mx[0] * dot3(w + 0, mv)
+                        + mx[1] * dot3(w + 3, mv)
+                        + mx[2] * dot3(w + 6, mv);
+                gfx = gf * mx[0];
+                wn[0] = clamp(w[0] + gfx * mv[0], lo, hi);
+                wn[1] = clamp(w[1] + gfx * mv[1], lo, hi);
+                wn[2] = clamp(w[2] + gfx * mv[2], lo, hi);
+                gfx = gf * mx[1];
+                wn[3] = clamp(w[3] + gfx * mv[0], lo, hi);
+                wn[4] = clamp(w[4] + gfx * mv[1], lo, hi);
+                wn[5] = clamp(w[5] + gfx * mv[2], lo, hi);
+                gfx = gf * mx[2];
+                wn[6] = clamp(w[6] + gfx * mv[0], lo, hi);
+                wn[7] = clamp(w[7] + gfx * mv[1], lo, hi);
+                wn[8] = clamp(w[8] + gfx * mv[2], lo, hi);
             }
-            t += mf[a] * ta;                                /* nested sums: short dependency chains */
+            x_hd[i] = dot3(mf, ta);
         }
-        x_hd[i] = t;
+    } else {
+        for (i = 0; i < 3; ++i)
+            x_hd[i] = s->x0[i];
     }
 
     /* 3. joint-space target q_t = chi^-1(x_hd) (eq. 24), warm-started */
     for (j = 0; j < NJ; ++j)
         q_t[j] = s->q_t[j];
-    for (r = 0; r < 5; ++r)
+    for (i = 0; i < 5; ++i)
         ik_step(x_hd, q_t);
 
     for (j = 0; j < NJ; ++j) {
@@ -473,23 +537,21 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         memberships_rate(ed, med[j]);
     }
 
-    /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35) */
+    /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), W2^T S1 = sum_a me_a sum_b W2_ab med_b */
     model_known_dynamics(qd, tau_c, c_known);
     for (j = 0; j < NJ; ++j) {
-        t = ZERO;
-        for (a = 0; a < 5; ++a) {
-            ctl_real row = ZERO;
-            for (b = 0; b < 5; ++b)
-                row += s->w2[j][a * 5 + b] * med[j][b];
-            t += me[j][a] * row;                       /* W2^T S1, S1 = me (x) med */
-        }
-        tau_u[j] = t + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
+        ctl_real row[5];
+        for (a = 0; a < 5; ++a)
+            row[a] = dot5(s->w2[j] + 5 * a, med[j]);
+        tau_u[j] = dot5(me[j], row) + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
     }
 
-    /* 8. nothing of it may be non-finite (an overflow from absurd but finite inputs) */
-    if (!all_finite(x_hd, 3) || !all_finite(q_t, NJ) || !all_finite(q_d, NJ) || !all_finite(qd_d, NJ)
-        || !all_finite(qdd_d, NJ) || !all_finite(tau_jfl, NJ) || !all_finite(z, NJ)
-        || !all_finite(tau_u, NJ)) {
+    /* 8. nothing of it may be non-finite (an overflow from absurd but finite inputs). A sum or
+     * product with a non-finite term is never finite, so a finite tau_u = ... + K_g1 z - tau_jf ...
+     * implies a finite z = ed + g e + tau_jfl, hence finite e, ed, tau_jfl, q_d = q_t + ..., qd_d
+     * and q_t: checking x_hd, qdd_d and tau_u checks them all (an overflowed membership input
+     * gives NaN memberships, so x_hd or tau_u). */
+    if (!all_finite(x_hd, 3) || !all_finite(qdd_d, NJ) || !all_finite(tau_u, NJ)) {
         safe_output(s, tau);
         return PAPER_2DOF_CTRL_NONFINITE_INTERNAL;
     }
@@ -500,28 +562,24 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         tau[j] = clamp(t, -TAU_LIM[j], TAU_LIM[j]);
     }
 
-    /* 10. adaptive laws (forward Euler) with projection */
-    if (intention) {
-        for (i = 0; i < 3; ++i) {
-            const ctl_real gain = TS_RATE * force[i];          /* W1dot = +a f zeta1 (eq. 21, MODEL.md 3) */
-            const ctl_real lo = s->x0[i] - MAX_OFFSET, hi = s->x0[i] + MAX_OFFSET;
-            for (r = 0; r < NR1; ++r)
-                s->w1[i][r] = clamp(s->w1[i][r] + gain * zeta1[i][r], lo, hi);
-        }
-    }
+    /* 10. adaptive laws (forward Euler) with projection, stored only now: a failed step changes nothing */
+    if (intention)
+        memcpy(s->w1, w1_new, sizeof w1_new);             /* W1dot = +a f zeta1, computed in 2. */
     if ((s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u) {
         /* W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
          * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
         for (j = 0; j < NJ; ++j) {
+            ctl_real dw[25];
             const ctl_real gz = TS_LAMBDA[j] * z[j];
             for (a = 0; a < 5; ++a) {
                 const ctl_real ga = gz * me[j][a];
-                for (b = 0; b < 5; ++b) {
-                    r = a * 5 + b;
-                    t = W2_DECAY[j] * s->w2[j][r] + ga * med[j][b];
-                    s->w2[j][r] = clamp(t, -W_BOUND[j], W_BOUND[j]);
-                }
+                dw[5 * a + 0] = ga * med[j][0];
+                dw[5 * a + 1] = ga * med[j][1];
+                dw[5 * a + 2] = ga * med[j][2];
+                dw[5 * a + 3] = ga * med[j][3];
+                dw[5 * a + 4] = ga * med[j][4];
             }
+            step_clamped(s->w2[j], W2_DECAY[j], dw, -W_BOUND[j], W_BOUND[j], 25);
         }
     }
     for (i = 0; i < 3; ++i)
