@@ -21,34 +21,23 @@ class UsageError(ValueError):
     """A command-line value the run cannot use (exit status 2, like a bad configuration)."""
 
 
-def _duration(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not (value > 0 and value < float("inf")):
-        raise argparse.ArgumentTypeError(f"must be a positive number of seconds, got {text}")
-    return value
+def _bounded(kind: type, minimum: float, strict: bool, what: str):
+    """An argparse type: a finite `kind` number >= minimum (> minimum when strict)."""
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not {what}: {text!r}") from None
+        if not (value > minimum if strict else value >= minimum) or value == float("inf"):
+            bound = ("positive" if minimum == 0 else f"> {minimum:g}") if strict else f">= {minimum:g}"
+            raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
+        return value
+    return parse
 
 
-def _count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
-    return value
-
-
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
-    return value
+_duration = _bounded(float, 0.0, True, "a number of seconds")     # --duration
+_count = _bounded(int, 1, False, "a whole number")                # --samples
+_seed = _bounded(int, 0, False, "a whole number")                 # --seed
 
 
 def _run_simulation(chain, out: Path, **kw) -> dict:
