@@ -180,8 +180,8 @@ def main(argv=None) -> int:
                     size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float", m4, state))
 
     print("Host time per step (C: median of repetitions [min]; Python: ReferenceController)")
-    print(f"| chain | precision | C ns/step | Python us/step | Python / C |")
-    print(f"| --- | --- | ---: | ---: | ---: |")
+    print("| chain | precision | C ns/step | Python us/step | Python / C |")
+    print("| --- | --- | ---: | ---: | ---: |")
     for label, prec, med, best, py, _ in timing:
         print(f"| {label} | {prec} | {med:.0f} [{best:.0f}] | {py / 1000:.0f} | {py / med:,.0f}x |")
     # the share of the inverse kinematics (12 of the 14 model calls per step)

@@ -158,7 +158,7 @@ def _cmd_run(args) -> int:
     lib = build_folder(folder.path, target="host", cc=args.cc)
     print(f"[3/5] build     {lib} (strict warnings as errors)")
     report = verify_chain(chain, out_dir=out / "verify", cc=args.cc)
-    print(f"[4/5] verify    generated C against the NumPy reference:")
+    print("[4/5] verify    generated C against the NumPy reference:")
     print("      " + report.table().replace("\n", "\n      "))
     if not report.ok:
         return EXIT_MISMATCH

@@ -306,7 +306,7 @@ def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
 
     b = _Builder()
     u = _tool_offsets(m, geo, b)
-    R, _ = _world_rotations(m, geo, b)
+    R, motors = _world_rotations(m, geo, b)
     J = sp.zeros(3, m.n)
     for k in range(m.n):   # J_k = h_q,k x (p - o_k) = R_k (e_z x u_k)
         uk = u[k + 1]
@@ -315,9 +315,7 @@ def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
     # both from one pass (the Jacobian's backward pass ends at the tool point): what an inverse
     # kinematics iteration needs, at the cost of the Jacobian alone
     kin = Program("kinematics", ins, b.assignments, [("p", sp.Matrix(u[0])), ("J", J)])
-
-    b = _Builder()
-    R, motors = _world_rotations(m, geo, b)
+    # the world axes come out of the same forward pass
     hq = sp.Matrix(3, m.n, lambda r, k: R[k][r][2])
     hm = sp.Matrix(3, m.n, lambda r, k: motors[k][r])
     return {
