@@ -157,8 +157,6 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "status": STATUS, "flags": FLAGS, "tiny": 1e-10 if precision == "float" else 1e-100,
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),
-        # lengths of the written-out dot products: 3-vectors, the 5 labels of e and ed, the intention sets
-        "dot_lengths": sorted({3, 5, len(k["f_centres"]), len(k["x_offsets"]), len(k["v_centres"])}),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
     }
     return {

@@ -58,7 +58,7 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "weight_bound": _pj(2.0, "projection bound |W2_k| <= bound (N m)", positive=True),
         "torque_limit": _pj(2.0, "|tau| <= limit (N m)", positive=True),
         "torque_rate_limit": _pj(200.0, "|dtau/dt| <= limit (N m/s)", positive=True),
-        "ik_iterations": Key(5, "int", "damped least-squares steps of inverse kinematics per period",
+        "ik_iterations": Key(2, "int", "damped least-squares steps of inverse kinematics per period",
                              minimum=0),
         "ik_damping": _num(1e-4, "lambda^2 of damped least squares (m^2)", positive=True),
         "ik_residual_damping": _num(1.0, "extra damping per metre of residual: lambda^2 = ik_damping + "

@@ -180,7 +180,17 @@ class CController:
         self._f("set_flags")(self.state, ctypes.c_uint(flags))
 
     def snapshot(self) -> bytes:
-        return self.state.raw
+        """The state's bytes but for the weight copies not in use: a step writes the adapted
+        weights there as it goes, and they become current only if the step succeeds. Layout of
+        the header: w1[2][3][rules1], w2[2][n][25], then unsigned int w1_cur, w2_cur."""
+        raw, sz = bytearray(self.state.raw), ctypes.sizeof(self.ctype)
+        w1, w2 = 3 * self.rules1 * sz, 25 * self.n * sz
+        cur1, cur2 = np.frombuffer(bytes(raw[2 * (w1 + w2):2 * (w1 + w2) + 8]), np.uintc)
+        assert {int(cur1), int(cur2)} <= {0, 1}
+        spare1, spare2 = (1 - int(cur1)) * w1, 2 * w1 + (1 - int(cur2)) * w2
+        raw[spare1:spare1 + w1] = bytes(w1)
+        raw[spare2:spare2 + w2] = bytes(w2)
+        return bytes(raw)
 
 
 def replay(c: CController, run: dict, q0) -> dict:

@@ -5,7 +5,6 @@
 #include "paper_2dof_model.h"
 
 #include <math.h>
-#include <string.h>
 
 typedef paper_2dof_real ctl_real;
 /* The controller's arrays go to the model functions as they are: the types must be one. */
@@ -115,33 +114,56 @@ static int all_finite(const ctl_real *v, int m)
     return 1;
 }
 
-/* w_r <- clamp(decay w_r + dw_r, lo, hi), r < m: a weight update with projection. The first
- * loop's length is a multiple of 4, which lets compilers vectorise it at -O2 (SSE: 2 doubles or
- * 4 floats at a time); the second does the rest. */
-static void step_clamped(ctl_real *restrict w, ctl_real decay, const ctl_real *restrict dw, ctl_real lo,
-                         ctl_real hi, int m)
+/* The estimate with the weights of the start of the step and, in the same pass, one forward-Euler
+ * step of the adaptive law with projection into the other copy of the weights:
+ * returns sum_r w_r basis_r and sets w_next_r = clamp(decay w_r + gain basis_r, lo, hi), r < m.
+ * The first loop's length is a multiple of 4 with four partial sums, which lets compilers
+ * vectorise it at -O2 (SSE: 2 doubles or 4 floats at a time); the second does the rest. */
+static inline ctl_real estimate_adapt(const ctl_real *restrict w, ctl_real *restrict w_next,
+                                      const ctl_real *restrict basis, ctl_real decay, ctl_real gain,
+                                      ctl_real lo, ctl_real hi, int m)
 {
     const int m4 = m - m % 4;
+    ctl_real s0 = ZERO, s1 = ZERO, s2 = ZERO, s3 = ZERO;
     int r;
     for (r = 0; r < m4; r += 4) {
-        w[r] = clamp(decay * w[r] + dw[r], lo, hi);
-        w[r + 1] = clamp(decay * w[r + 1] + dw[r + 1], lo, hi);
-        w[r + 2] = clamp(decay * w[r + 2] + dw[r + 2], lo, hi);
-        w[r + 3] = clamp(decay * w[r + 3] + dw[r + 3], lo, hi);
+        s0 += w[r] * basis[r];
+        s1 += w[r + 1] * basis[r + 1];
+        s2 += w[r + 2] * basis[r + 2];
+        s3 += w[r + 3] * basis[r + 3];
+        w_next[r] = clamp(decay * w[r] + gain * basis[r], lo, hi);
+        w_next[r + 1] = clamp(decay * w[r + 1] + gain * basis[r + 1], lo, hi);
+        w_next[r + 2] = clamp(decay * w[r + 2] + gain * basis[r + 2], lo, hi);
+        w_next[r + 3] = clamp(decay * w[r + 3] + gain * basis[r + 3], lo, hi);
     }
-    for (r = m4; r < m; ++r)
-        w[r] = clamp(decay * w[r] + dw[r], lo, hi);
+    for (r = m4; r < m; ++r) {
+        s0 += w[r] * basis[r];
+        w_next[r] = clamp(decay * w[r] + gain * basis[r], lo, hi);
+    }
+    return (s0 + s1) + (s2 + s3);
 }
 
-/* Dot products of the fixed lengths used below, written out: the same left-to-right sum as a
- * loop (so the same rounding), but straight-line code (-O2 does not unroll the loops itself). */
+/* sum_r a_r b_r in four interleaved partial sums (short dependency chains), r < m */
+static inline ctl_real dot(const ctl_real *a, const ctl_real *b, int m)
+{
+    const int m4 = m - m % 4;
+    ctl_real s0 = ZERO, s1 = ZERO, s2 = ZERO, s3 = ZERO;
+    int r;
+    for (r = 0; r < m4; r += 4) {
+        s0 += a[r] * b[r];
+        s1 += a[r + 1] * b[r + 1];
+        s2 += a[r + 2] * b[r + 2];
+        s3 += a[r + 3] * b[r + 3];
+    }
+    for (r = m4; r < m; ++r)
+        s0 += a[r] * b[r];
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* the dot product of 3-vectors, written out (-O2 does not unroll a loop this short itself) */
 static ctl_real dot3(const ctl_real *a, const ctl_real *b)
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-static ctl_real dot5(const ctl_real *a, const ctl_real *b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4];
 }
 
 /* Normalised Gaussian memberships mu_l(x) / sum_l mu_l(x), mu_l = exp(-u_l^2 / 2), u_l = (x - c_l) / width:
@@ -430,14 +452,16 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
         s->z[j] = ZERO;
         s->tau_prev[j] = ZERO;
         for (r = 0; r < 25; ++r)
-            s->w2[j][r] = W2_INIT[j][r];
+            s->w2[0][j][r] = s->w2[1][j][r] = W2_INIT[j][r];
     }
     model_fk(s->q_t, s->x0);
     for (i = 0; i < 3; ++i) {
         s->x_hd[i] = s->x0[i];
         for (r = 0; r < NR1; ++r)
-            s->w1[i][r] = s->x0[i];     /* the basis sums to 1: the estimate starts at x0 */
+            s->w1[0][i][r] = s->w1[1][i][r] = s->x0[i];     /* the basis sums to 1: the estimate starts at x0 */
     }
+    s->w1_cur = 0u;
+    s->w2_cur = 0u;
     s->flags = PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION;
 }
 
@@ -445,14 +469,13 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
                         const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
     ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;
-    /* intention memberships of one axis: the basis of eq. (17) is their outer product,
-     * zeta1[(a NX + b) NV + c] = mf[a] mx[b] mv[c] */
-    ctl_real mf[NF], mx[NX], mv[NV];
-    ctl_real w1_new[3][NR1];                           /* W1 after the update law of 10. */
-    ctl_real me[NJ][5], med[NJ][5];                    /* memberships of e, ed, per joint */
+    /* memberships of one axis's intention inputs; zeta1[(a NX + b) NV + c] = mf[a] mx[b] mv[c] */
+    ctl_real mf[NF], mx[NX], mv[NV], zeta1[NR1];
+    ctl_real me[5], med[5], s1[25];                    /* memberships of e, ed; S1[e label * 5 + ed label] */
     ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
     const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
-    int i, j, a;
+    const int adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
+    int i, j;
 
     if (s->fault) {
         safe_output(s, tau);
@@ -474,40 +497,53 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     for (j = 0; j < NJ; ++j)
         tau_jf[j] = dot3(jac + 3 * j, force);
 
-    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i) (eq. 17), as
-     * nested sums sum_a mf_a sum_b mx_b sum_c W1_abc mv_c (short dependency chains); in the same
-     * pass, while W1 is at hand, the law of 10. into w1_new: W1 + T_s a f zeta1, projected */
+    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i) (eq. 17) */
     if (intention) {
         for (i = 0; i < 3; ++i) {
-            const ctl_real *w = s->w1[i];
-            ctl_real *wn = w1_new[i];
-            const ctl_real gain = TS_RATE * force[i];          /* W1dot = +a f zeta1 (eq. 21, MODEL.md 3) */
-            const ctl_real lo = s->x0[i] - MAX_OFFSET, hi = s->x0[i] + MAX_OFFSET;
-            ctl_real ta[NF];
+            ctl_real mfx[NF * NX];
             memberships_force(force[i], mf);
             memberships_position(x[i] - s->x0[i], mx);
             memberships_velocity(xd[i], mv);
-            for (a = 0; a < NF; ++a, w += NX * NV, wn += NX * NV) {
-                /* gain zeta1 = ((gain mf) mx) mv: one product per weight, the gain folded in first */
-                const ctl_real gf = gain * mf[a];
-                ctl_real gfx;
-                ta[a] = mx[0] * dot3(w + 0, mv)
-                        + mx[1] * dot3(w + 3, mv)
-                        + mx[2] * dot3(w + 6, mv);
-                gfx = gf * mx[0];
-                wn[0] = clamp(w[0] + gfx * mv[0], lo, hi);
-                wn[1] = clamp(w[1] + gfx * mv[1], lo, hi);
-                wn[2] = clamp(w[2] + gfx * mv[2], lo, hi);
-                gfx = gf * mx[1];
-                wn[3] = clamp(w[3] + gfx * mv[0], lo, hi);
-                wn[4] = clamp(w[4] + gfx * mv[1], lo, hi);
-                wn[5] = clamp(w[5] + gfx * mv[2], lo, hi);
-                gfx = gf * mx[2];
-                wn[6] = clamp(w[6] + gfx * mv[0], lo, hi);
-                wn[7] = clamp(w[7] + gfx * mv[1], lo, hi);
-                wn[8] = clamp(w[8] + gfx * mv[2], lo, hi);
-            }
-            x_hd[i] = dot3(mf, ta);
+            /* zeta1 = mf x mx x mv */
+            mfx[0] = mf[0] * mx[0];
+            mfx[1] = mf[0] * mx[1];
+            mfx[2] = mf[0] * mx[2];
+            mfx[3] = mf[1] * mx[0];
+            mfx[4] = mf[1] * mx[1];
+            mfx[5] = mf[1] * mx[2];
+            mfx[6] = mf[2] * mx[0];
+            mfx[7] = mf[2] * mx[1];
+            mfx[8] = mf[2] * mx[2];
+            zeta1[0] = mfx[0] * mv[0];
+            zeta1[1] = mfx[0] * mv[1];
+            zeta1[2] = mfx[0] * mv[2];
+            zeta1[3] = mfx[1] * mv[0];
+            zeta1[4] = mfx[1] * mv[1];
+            zeta1[5] = mfx[1] * mv[2];
+            zeta1[6] = mfx[2] * mv[0];
+            zeta1[7] = mfx[2] * mv[1];
+            zeta1[8] = mfx[2] * mv[2];
+            zeta1[9] = mfx[3] * mv[0];
+            zeta1[10] = mfx[3] * mv[1];
+            zeta1[11] = mfx[3] * mv[2];
+            zeta1[12] = mfx[4] * mv[0];
+            zeta1[13] = mfx[4] * mv[1];
+            zeta1[14] = mfx[4] * mv[2];
+            zeta1[15] = mfx[5] * mv[0];
+            zeta1[16] = mfx[5] * mv[1];
+            zeta1[17] = mfx[5] * mv[2];
+            zeta1[18] = mfx[6] * mv[0];
+            zeta1[19] = mfx[6] * mv[1];
+            zeta1[20] = mfx[6] * mv[2];
+            zeta1[21] = mfx[7] * mv[0];
+            zeta1[22] = mfx[7] * mv[1];
+            zeta1[23] = mfx[7] * mv[2];
+            zeta1[24] = mfx[8] * mv[0];
+            zeta1[25] = mfx[8] * mv[1];
+            zeta1[26] = mfx[8] * mv[2];
+            /* and the law of 10. (W1dot = +a f zeta1, eq. 21 with the sign of MODEL.md 3) into the next copy */
+            x_hd[i] = estimate_adapt(s->w1[s->w1_cur][i], s->w1[1u - s->w1_cur][i], zeta1, ONE, TS_RATE * force[i],
+                                     s->x0[i] - MAX_OFFSET, s->x0[i] + MAX_OFFSET, NR1);
         }
     } else {
         for (i = 0; i < 3; ++i)
@@ -517,9 +553,10 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     /* 3. joint-space target q_t = chi^-1(x_hd) (eq. 24), warm-started */
     for (j = 0; j < NJ; ++j)
         q_t[j] = s->q_t[j];
-    for (i = 0; i < 5; ++i)
+    for (i = 0; i < 2; ++i)
         ik_step(x_hd, q_t);
 
+    model_known_dynamics(qd, tau_c, c_known);          /* C_i of eq. (10), for 7. */
     for (j = 0; j < NJ; ++j) {
         ctl_real e, ed, dev;
         /* 4. reference filter, exact over one period with q_t held */
@@ -533,17 +570,40 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         e = q_d[j] - q[j];
         ed = qd_d[j] - qd[j];
         z[j] = ed + G[j] * e + tau_jfl[j];
-        memberships_error(e, me[j]);
-        memberships_rate(ed, med[j]);
-    }
-
-    /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), W2^T S1 = sum_a me_a sum_b W2_ab med_b */
-    model_known_dynamics(qd, tau_c, c_known);
-    for (j = 0; j < NJ; ++j) {
-        ctl_real row[5];
-        for (a = 0; a < 5; ++a)
-            row[a] = dot5(s->w2[j] + 5 * a, med[j]);
-        tau_u[j] = dot5(me[j], row) + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
+        memberships_error(e, me);
+        memberships_rate(ed, med);
+        /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), S1 = me x med; adapting, in the
+         * same pass the law of 10. into the next copy of W2: W2dot = Lambda (z S1 - delta W2), sigma
+         * modification (eq. 36, MODEL.md 5), as W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
+        s1[0] = me[0] * med[0];
+        s1[1] = me[0] * med[1];
+        s1[2] = me[0] * med[2];
+        s1[3] = me[0] * med[3];
+        s1[4] = me[0] * med[4];
+        s1[5] = me[1] * med[0];
+        s1[6] = me[1] * med[1];
+        s1[7] = me[1] * med[2];
+        s1[8] = me[1] * med[3];
+        s1[9] = me[1] * med[4];
+        s1[10] = me[2] * med[0];
+        s1[11] = me[2] * med[1];
+        s1[12] = me[2] * med[2];
+        s1[13] = me[2] * med[3];
+        s1[14] = me[2] * med[4];
+        s1[15] = me[3] * med[0];
+        s1[16] = me[3] * med[1];
+        s1[17] = me[3] * med[2];
+        s1[18] = me[3] * med[3];
+        s1[19] = me[3] * med[4];
+        s1[20] = me[4] * med[0];
+        s1[21] = me[4] * med[1];
+        s1[22] = me[4] * med[2];
+        s1[23] = me[4] * med[3];
+        s1[24] = me[4] * med[4];
+        tau_u[j] = (adaptation ? estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
+                                                TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], 25)
+                               : dot(s->w2[s->w2_cur][j], s1, 25))
+                   + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
     }
 
     /* 8. nothing of it may be non-finite (an overflow from absurd but finite inputs). A sum or
@@ -562,26 +622,11 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         tau[j] = clamp(t, -TAU_LIM[j], TAU_LIM[j]);
     }
 
-    /* 10. adaptive laws (forward Euler) with projection, stored only now: a failed step changes nothing */
+    /* 10. the adapted weights, computed in 2. and 7., become current only now: a failed step changes nothing */
     if (intention)
-        memcpy(s->w1, w1_new, sizeof w1_new);             /* W1dot = +a f zeta1, computed in 2. */
-    if ((s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u) {
-        /* W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
-         * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
-        for (j = 0; j < NJ; ++j) {
-            ctl_real dw[25];
-            const ctl_real gz = TS_LAMBDA[j] * z[j];
-            for (a = 0; a < 5; ++a) {
-                const ctl_real ga = gz * me[j][a];
-                dw[5 * a + 0] = ga * med[j][0];
-                dw[5 * a + 1] = ga * med[j][1];
-                dw[5 * a + 2] = ga * med[j][2];
-                dw[5 * a + 3] = ga * med[j][3];
-                dw[5 * a + 4] = ga * med[j][4];
-            }
-            step_clamped(s->w2[j], W2_DECAY[j], dw, -W_BOUND[j], W_BOUND[j], 25);
-        }
-    }
+        s->w1_cur = 1u - s->w1_cur;
+    if (adaptation)
+        s->w2_cur = 1u - s->w2_cur;
     for (i = 0; i < 3; ++i)
         s->x_hd[i] = x_hd[i];
     for (j = 0; j < NJ; ++j) {
@@ -625,10 +670,10 @@ void paper_2dof_ctrl_weights(const paper_2dof_ctrl_state *s, ctl_real *w1, ctl_r
     int i, r;
     for (i = 0; w1 && i < 3; ++i)
         for (r = 0; r < NR1; ++r)
-            w1[i * NR1 + r] = s->w1[i][r];
+            w1[i * NR1 + r] = s->w1[s->w1_cur][i][r];
     for (i = 0; w2 && i < NJ; ++i)
         for (r = 0; r < 25; ++r)
-            w2[i * 25 + r] = s->w2[i][r];
+            w2[i * 25 + r] = s->w2[s->w2_cur][i][r];
 }
 
 void paper_2dof_ctrl_internals(const paper_2dof_ctrl_state *s, ctl_real *q_t, ctl_real *qd_d,

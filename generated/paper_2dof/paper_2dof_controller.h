@@ -26,7 +26,9 @@
  *     W1_i += T_s a force_i zeta1_i, each weight kept within x0_i +- max_offset (eq. 21 with the
  *     sign of MODEL.md 3: + for the force the human applies), only while INTENTION is on;
  *     W2_i += T_s Lambda_i (z_i S1_i - delta_i W2_i), |W2_ik| <= weight_bound_i (sigma
- *     modification, MODEL.md 5), only while ADAPTATION is on;
+ *     modification, MODEL.md 5), only while ADAPTATION is on (the code computes both in the
+ *     passes of 2. and 7. into the state's spare copies of the weights and makes them current
+ *     here: a step that fails at 8. changes nothing);
  *     then the new filter states, q_t, x_hd, z and tau_prev = tau are stored.
  * desired() returns the filtered q_d and the x_hd of the last successful step (q0 and x0 after init).
  */
@@ -61,8 +63,11 @@ typedef double paper_2dof_real;
 
 /* The complete state; the caller owns it (static, stack or its own pool). */
 typedef struct paper_2dof_ctrl_state {
-    paper_2dof_real w1[3][27];    /* W1_i: intention weights per Cartesian axis, rule (f*3 + x)*3 + xd */
-    paper_2dof_real w2[2][25];    /* W2_i: impedance fuzzy weights per joint, rule e*5 + ed (labels N..P) */
+    /* Two copies of each weight set: a step reads w1[w1_cur] and writes the adapted weights into
+     * the other copy in the same pass; only a step that succeeds makes them current. */
+    paper_2dof_real w1[2][3][27];    /* W1_i: intention weights per Cartesian axis, rule (f*3 + x)*3 + xd */
+    paper_2dof_real w2[2][2][25];    /* W2_i: impedance fuzzy weights per joint, rule e*5 + ed (labels N..P) */
+    unsigned int w1_cur, w2_cur;  /* the current copies, 0 or 1 */
     paper_2dof_real x0[3];        /* tool point at init: position labels' centre and W1 projection centre */
     paper_2dof_real x_hd[3];      /* intention estimate x_Hd_hat of the last step */
     paper_2dof_real q_t[2];       /* inverse kinematics solution: filter input, next warm start */
