@@ -3,9 +3,12 @@
     python benchmarks/bench_controller.py [--quick]
 
 Host time per step: a small C driver compiled with -O2 steps the controller over 1000 precomputed,
-closed-loop-like input sets in a loop (no ctypes in the timed path); the figure is the median
-over repetitions (the minimum in brackets). Next to it the Python reference's time per step on
-the same inputs, and the ratio. Then text/data/bss of the controller and model objects, for the
+closed-loop-like input sets in a loop (no ctypes in the timed path). The Python reference steps
+through the same inputs. The two are timed in alternating rounds, so that both see the same
+machine (shared machines drift by tens of percent within a minute): the C figure is the median
+over all rounds' repetitions (the minimum in brackets), the ratio the median of the rounds' ratios.
+With valgrind installed, the instructions per step (callgrind, exact and repeatable: the measure
+to compare code changes by). Then text/data/bss of the controller and model objects, for the
 host (gcc -O2) and for Cortex-M4 (arm-none-eabi-gcc, float), with the state size and an estimate
 of the stack depth of one step (-fstack-usage), and the project's targets.
 """
@@ -57,7 +60,7 @@ int main(void)
     long k;
     int rep, bad = 0;
     NAME_ctrl_init(&s, IN_Q[0]);
-    for (k = 0; k < 20000; ++k)                               /* warm up */
+    for (k = 0; k < WARM; ++k)                                /* warm up */
         bad |= NAME_ctrl_step(&s, IN_Q[k % NSETS], IN_QD[k % NSETS], IN_TC[k % NSETS], IN_F[k % NSETS], tau);
     printf("state %u\n", (unsigned)NAME_ctrl_state_size());
     for (rep = 0; rep < REPS; ++rep) {
@@ -108,21 +111,41 @@ def inputs_header(sig, real: str) -> str:
         table(n, a) for n, a in zip(("IN_Q", "IN_QD", "IN_TC", "IN_F"), sig))
 
 
-def time_c(folder: Path, chain, sig, precision: str, reps: int, steps: int) -> tuple[float, float, int]:
+def build_driver(folder: Path, chain, sig, precision: str, reps: int, steps: int, warm: int = 20000,
+                 tag: str = "bench") -> Path:
     work = folder / "bench"
     work.mkdir(exist_ok=True)
     (work / "inputs.h").write_text(inputs_header(sig, precision))
     main = work / "bench_main.c"
     main.write_text(DRIVER.replace("UPPER", chain.name.upper()).replace("NAME", chain.name))
-    exe = compile_program(folder, work / "bench", main,
-                          cflags=HOST_FLAGS + [f"-I{work}", f"-DREPS={reps}", f"-DSTEPS={steps}"])
+    return compile_program(folder, work / tag, main, cflags=HOST_FLAGS + [
+        f"-I{work}", f"-DREPS={reps}", f"-DSTEPS={steps}", f"-DWARM={warm}"])
+
+
+def run_driver(exe: Path) -> tuple[list[float], int]:
+    """ns per step of each repetition, and the state size."""
     out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
-    ns = [float(x) for x in re.findall(r"^ns ([\d.]+)", out, re.M)]
     assert "status 0 " in out, out
-    return statistics.median(ns), min(ns), int(re.search(r"^state (\d+)", out, re.M).group(1))
+    return ([float(x) for x in re.findall(r"^ns ([\d.]+)", out, re.M)],
+            int(re.search(r"^state (\d+)", out, re.M).group(1)))
 
 
-def time_python(chain, q0, sig, steps: int) -> float:
+def instructions_per_step(folder: Path, chain, sig, precision: str) -> float | None:
+    """Instructions of one step under callgrind: (count of 3000 steps - count of 1000) / 2000,
+    which leaves out the program's start and the controller's init."""
+    if not shutil.which("valgrind"):
+        return None
+    counts = []
+    for steps in (1000, 3000):
+        exe = build_driver(folder, chain, sig, precision, 1, steps, warm=0, tag=f"count{steps}")
+        err = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(exe)],
+                             capture_output=True, text=True, check=True).stderr
+        counts.append(int(re.search(r"Collected : (\d+)", err).group(1)))
+    return (counts[1] - counts[0]) / 2000
+
+
+def time_python(chain, sig, steps: int) -> float:
+    """ns per step of the Python reference over the first `steps` inputs."""
     ref = ReferenceController(chain, sig[0][0])
     t0 = time.perf_counter()
     for k in range(steps):
@@ -159,7 +182,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer repetitions")
     args = ap.parse_args(argv)
-    reps, steps = (5, 20000) if args.quick else (15, 100000)
+    rounds, reps, steps = (3, 3, 20000) if args.quick else (5, 5, 100000)
     have_arm = shutil.which("arm-none-eabi-gcc") and shutil.which("arm-none-eabi-size")
 
     timing, size_rows = [], []
@@ -167,30 +190,47 @@ def main(argv=None) -> int:
         tmp = Path(tmp)
         for label, chain, q0 in chains():
             sig = inputs(chain, q0)
-            py = time_python(chain, q0, sig, 300 if chain.n <= 3 else 150)
+            exes, counts, folders, state = {}, {}, {}, {}
             for prec in ("double", "float"):
-                folder = tmp / f"{chain.name}_{prec}"
+                folders[prec] = folder = tmp / f"{chain.name}_{prec}"
                 generate_folder(chain, folder, precision=prec)
-                med, best, state = time_c(folder, chain, sig, prec, reps, steps)
-                timing.append((label, prec, med, best, py, state))
+                exes[prec] = build_driver(folder, chain, sig, prec, reps, steps)
+                counts[prec] = instructions_per_step(folder, chain, sig, prec)
+            # alternating rounds: Python, then each C build, on the same machine state
+            ns = {prec: [] for prec in exes}
+            py, ratios = [], {prec: [] for prec in exes}
+            for _ in range(rounds):
+                py.append(time_python(chain, sig, 300 if chain.n <= 3 else 150))
+                for prec, exe in exes.items():
+                    got, state[prec] = run_driver(exe)
+                    ns[prec] += got
+                    ratios[prec].append(py[-1] / statistics.median(got))
+            for prec, folder in folders.items():
+                timing.append((label, prec, statistics.median(ns[prec]), min(ns[prec]), statistics.median(py),
+                               statistics.median(ratios[prec]), counts[prec]))
                 host = sizes(folder, chain, "gcc", HOST_FLAGS, "size", folder / "host_obj")
-                size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state))
+                size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state[prec]))
                 if prec == "float" and have_arm:
                     m4 = sizes(folder, chain, "arm-none-eabi-gcc", M4_FLAGS, "arm-none-eabi-size", folder / "m4_obj")
-                    size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float", m4, state))
+                    size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float", m4, state[prec]))
 
-    print("Host time per step (C: median of repetitions [min]; Python: ReferenceController)")
-    print("| chain | precision | C ns/step | Python us/step | Python / C |")
-    print("| --- | --- | ---: | ---: | ---: |")
-    for label, prec, med, best, py, _ in timing:
-        print(f"| {label} | {prec} | {med:.0f} [{best:.0f}] | {py / 1000:.0f} | {py / med:,.0f}x |")
-    # the share of the inverse kinematics (12 of the 14 model calls per step)
+    print("Host time per step (C: median of repetitions [min]; Python: ReferenceController; "
+          f"{rounds} alternating rounds)")
+    print("| chain | precision | C ns/step | Python us/step | Python / C | instructions/step |")
+    print("| --- | --- | ---: | ---: | ---: | ---: |")
+    for label, prec, med, best, py, ratio, count in timing:
+        ins = f"{count:,.0f}" if count is not None else "(no valgrind)"
+        print(f"| {label} | {prec} | {med:.0f} [{best:.0f}] | {py / 1000:.0f} | {ratio:,.0f}x | {ins} |")
+    # the share of the inverse kinematics (with the default 2 iterations: 2 of the 4 model calls per step)
     for (label, chain, q0) in chains(ik_iterations=0):
         folder = Path(tempfile.mkdtemp()) / chain.name
         generate_folder(chain, folder)
-        med, best, _ = time_c(folder, chain, inputs(chain, q0), "double", reps, steps)
+        sig = inputs(chain, q0)
+        got, _ = run_driver(build_driver(folder, chain, sig, "double", reps, steps))
+        count = instructions_per_step(folder, chain, sig, "double")
         shutil.rmtree(folder.parent, ignore_errors=True)
-        print(f"| {label}, ik_iterations = 0 | double | {med:.0f} [{best:.0f}] | | |")
+        ins = f"{count:,.0f}" if count is not None else ""
+        print(f"| {label}, ik_iterations = 0 | double | {statistics.median(got):.0f} [{min(got):.0f}] | | | {ins} |")
     print()
     print("Size (bytes) of the controller and model objects; RAM = data + bss + state + stack estimate")
     print("| chain | target | controller text/data/bss | model text/data/bss | flash (text+data) | state | stack | RAM |")
@@ -206,8 +246,8 @@ def main(argv=None) -> int:
     t2 = [t for t in timing if t[0].startswith("2 joints")]
     m4 = [r for r in size_rows if r[0].startswith("2 joints") and "Cortex" in r[1]]
     checks = [(f"2 joints host < 1000 ns/step ({prec})", med < 1000) for _, prec, med, *_ in t2]
-    checks += [(f"Python / C >= 1000 ({label.split(' (')[0]}, {prec})", py / med >= 1000)
-               for label, prec, med, _, py, _ in timing]
+    checks += [(f"Python / C >= 1000 ({label.split(' (')[0]}, {prec})", ratio >= 1000)
+               for label, prec, _, _, _, ratio, _ in timing]
     for _, _, s, state in m4:
         flash = sum(v[0] + v[1] for v in s["objects"].values())
         ram = sum(v[1] + v[2] for v in s["objects"].values()) + state + s["stack"]
