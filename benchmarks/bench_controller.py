@@ -28,12 +28,14 @@ import numpy as np
 
 from mrmgen.config import from_dict
 from mrmgen.generate import generate_folder
+from mrmgen.render import c_real
 from mrmgen.runtime.build import compile_objects, compile_program
 from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.controller import ReferenceController
+from mrmgen.toolchain import M4_ARCH
 
 ROOT = Path(__file__).resolve().parents[1]
-M4_FLAGS = ["-std=c99", "-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16", "-O2"]
+M4_FLAGS = ["-std=c99", *M4_ARCH, "-O2"]
 HOST_FLAGS = ["-std=c99", "-O2"]
 NSETS = 1000
 
@@ -104,22 +106,42 @@ def inputs(chain, q0, count=NSETS, seed=0):
 
 def inputs_header(sig, real: str) -> str:
     def table(name, a):
-        rows = ",\n".join("{" + ", ".join(repr(float(x)) + ("f" if real == "float" else "") for x in r) + "}"
-                          for r in a)
+        rows = ",\n".join("{" + ", ".join(c_real(x, real) for x in r) + "}" for r in a)
         return f"static const {real} {name}[NSETS][{a.shape[1]}] = {{\n{rows}\n}};\n"
     return f"#define NSETS {len(sig[0])}\n" + "".join(
         table(n, a) for n, a in zip(("IN_Q", "IN_QD", "IN_TC", "IN_F"), sig))
 
 
-def build_driver(folder: Path, chain, sig, precision: str, reps: int, steps: int, warm: int = 20000,
-                 tag: str = "bench") -> Path:
-    work = folder / "bench"
-    work.mkdir(exist_ok=True)
-    (work / "inputs.h").write_text(inputs_header(sig, precision))
-    main = work / "bench_main.c"
-    main.write_text(DRIVER.replace("UPPER", chain.name.upper()).replace("NAME", chain.name))
-    return compile_program(folder, work / tag, main, cflags=HOST_FLAGS + [
-        f"-I{work}", f"-DREPS={reps}", f"-DSTEPS={steps}", f"-DWARM={warm}"])
+class Drivers:
+    """The timing drivers of one generated folder: its sources compiled once (with -fstack-usage,
+    which changes no code, so the same objects give the host sizes), each driver only linked."""
+
+    def __init__(self, folder: Path, chain, sig, precision: str):
+        self.folder, self.work = folder, folder / "bench"
+        self.work.mkdir(exist_ok=True)
+        (self.work / "inputs.h").write_text(inputs_header(sig, precision))
+        self.main = self.work / "bench_main.c"
+        self.main.write_text(DRIVER.replace("UPPER", chain.name.upper()).replace("NAME", chain.name))
+        self.sources = [f"{chain.name}_controller.c", f"{chain.name}_model.c"]
+        self.objects = compile_objects(folder, folder / "host_obj", cflags=HOST_FLAGS + ["-fstack-usage"],
+                                       sources=self.sources)
+
+    def link(self, reps: int, steps: int, warm: int = 20000, tag: str = "bench") -> Path:
+        return compile_program(self.folder, self.work / tag, self.main, sources=self.objects, cflags=HOST_FLAGS + [
+            f"-I{self.work}", f"-DREPS={reps}", f"-DSTEPS={steps}", f"-DWARM={warm}"])
+
+    def instructions_per_step(self) -> float | None:
+        """Instructions of one step under callgrind: (count of 3000 steps - count of 1000) / 2000,
+        which leaves out the program's start and the controller's init."""
+        if not shutil.which("valgrind"):
+            return None
+        counts = []
+        for steps in (1000, 3000):
+            exe = self.link(1, steps, warm=0, tag=f"count{steps}")
+            err = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(exe)],
+                                 capture_output=True, text=True, check=True).stderr
+            counts.append(int(re.search(r"Collected : (\d+)", err).group(1)))
+        return (counts[1] - counts[0]) / 2000
 
 
 def run_driver(exe: Path) -> tuple[list[float], int]:
@@ -128,20 +150,6 @@ def run_driver(exe: Path) -> tuple[list[float], int]:
     assert "status 0 " in out, out
     return ([float(x) for x in re.findall(r"^ns ([\d.]+)", out, re.M)],
             int(re.search(r"^state (\d+)", out, re.M).group(1)))
-
-
-def instructions_per_step(folder: Path, chain, sig, precision: str) -> float | None:
-    """Instructions of one step under callgrind: (count of 3000 steps - count of 1000) / 2000,
-    which leaves out the program's start and the controller's init."""
-    if not shutil.which("valgrind"):
-        return None
-    counts = []
-    for steps in (1000, 3000):
-        exe = build_driver(folder, chain, sig, precision, 1, steps, warm=0, tag=f"count{steps}")
-        err = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(exe)],
-                             capture_output=True, text=True, check=True).stderr
-        counts.append(int(re.search(r"Collected : (\d+)", err).group(1)))
-    return (counts[1] - counts[0]) / 2000
 
 
 def time_python(chain, sig, steps: int) -> float:
@@ -153,15 +161,36 @@ def time_python(chain, sig, steps: int) -> float:
     return (time.perf_counter() - t0) / steps * 1e9
 
 
-def sizes(folder: Path, chain, cc: str, flags: list[str], size_tool: str, outdir: Path) -> dict:
-    srcs = [folder / f"{chain.name}_controller.c", folder / f"{chain.name}_model.c"]
-    objs = compile_objects(folder, outdir, cc=cc, cflags=flags + ["-fstack-usage"], sources=srcs)
+def sizes(objs: list[Path], size_tool: str, name: str) -> dict:
+    """text/data/bss of the objects, and the stack estimate from their .su files."""
     out = subprocess.run([size_tool, *map(str, objs)], capture_output=True, text=True, check=True).stdout
     rows = {}
     for line in out.splitlines()[1:]:
         text, data, bss, *_, fname = line.split()
         rows[Path(fname).stem] = (int(text), int(data), int(bss))
-    return {"objects": rows, "stack": _stack_estimate(outdir, chain.name)}
+    return {"objects": rows, "stack": _stack_estimate(objs[0].parent, name)}
+
+
+def measure(label: str, chain, q0, tmp: Path, precisions, rounds: int, reps: int, steps: int) -> list[tuple]:
+    """(label, precision, C median ns, C min ns, Python median ns, median ratio, instructions, state
+    bytes, drivers) per precision; C and the Python reference timed in alternating rounds."""
+    sig = inputs(chain, q0)
+    drivers, exes = {}, {}
+    for prec in precisions:
+        folder = tmp / f"{chain.name}_{chain.controller.ik_iterations}_{prec}"
+        generate_folder(chain, folder, precision=prec)
+        drivers[prec] = Drivers(folder, chain, sig, prec)
+        exes[prec] = drivers[prec].link(reps, steps)
+    ns, ratios, state, py = {p: [] for p in exes}, {p: [] for p in exes}, {}, []
+    for _ in range(rounds):                  # Python, then each C build, on the same machine state
+        py.append(time_python(chain, sig, 300 if chain.n <= 3 else 150))
+        for prec, exe in exes.items():
+            got, state[prec] = run_driver(exe)
+            ns[prec] += got
+            ratios[prec].append(py[-1] / statistics.median(got))
+    return [(label, prec, statistics.median(ns[prec]), min(ns[prec]), statistics.median(py),
+             statistics.median(ratios[prec]), drivers[prec].instructions_per_step(), state[prec], drivers[prec])
+            for prec in exes]
 
 
 def _stack_estimate(outdir: Path, name: str) -> int:
@@ -189,48 +218,27 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         for label, chain, q0 in chains():
-            sig = inputs(chain, q0)
-            exes, counts, folders, state = {}, {}, {}, {}
-            for prec in ("double", "float"):
-                folders[prec] = folder = tmp / f"{chain.name}_{prec}"
-                generate_folder(chain, folder, precision=prec)
-                exes[prec] = build_driver(folder, chain, sig, prec, reps, steps)
-                counts[prec] = instructions_per_step(folder, chain, sig, prec)
-            # alternating rounds: Python, then each C build, on the same machine state
-            ns = {prec: [] for prec in exes}
-            py, ratios = [], {prec: [] for prec in exes}
-            for _ in range(rounds):
-                py.append(time_python(chain, sig, 300 if chain.n <= 3 else 150))
-                for prec, exe in exes.items():
-                    got, state[prec] = run_driver(exe)
-                    ns[prec] += got
-                    ratios[prec].append(py[-1] / statistics.median(got))
-            for prec, folder in folders.items():
-                timing.append((label, prec, statistics.median(ns[prec]), min(ns[prec]), statistics.median(py),
-                               statistics.median(ratios[prec]), counts[prec]))
-                host = sizes(folder, chain, "gcc", HOST_FLAGS, "size", folder / "host_obj")
-                size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state[prec]))
+            rows = measure(label, chain, q0, tmp, ("double", "float"), rounds, reps, steps)
+            timing += rows
+            for _, prec, *_, state, drv in rows:
+                host = sizes(drv.objects, "size", chain.name)
+                size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state))
                 if prec == "float" and have_arm:
-                    m4 = sizes(folder, chain, "arm-none-eabi-gcc", M4_FLAGS, "arm-none-eabi-size", folder / "m4_obj")
-                    size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float", m4, state[prec]))
+                    m4_objs = compile_objects(drv.folder, drv.folder / "m4_obj", cc="arm-none-eabi-gcc",
+                                              cflags=M4_FLAGS + ["-fstack-usage"], sources=drv.sources)
+                    size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float",
+                                      sizes(m4_objs, "arm-none-eabi-size", chain.name), state))
+        # the share of the inverse kinematics (with the default 2 iterations: 2 of the 4 model calls per step)
+        ik0 = [row for label, chain, q0 in chains(ik_iterations=0)
+               for row in measure(f"{label}, ik_iterations = 0", chain, q0, tmp, ("double",), rounds, reps, steps)]
 
     print("Host time per step (C: median of repetitions [min]; Python: ReferenceController; "
           f"{rounds} alternating rounds)")
     print("| chain | precision | C ns/step | Python us/step | Python / C | instructions/step |")
     print("| --- | --- | ---: | ---: | ---: | ---: |")
-    for label, prec, med, best, py, ratio, count in timing:
+    for label, prec, med, best, py, ratio, count, *_ in timing + ik0:
         ins = f"{count:,.0f}" if count is not None else "(no valgrind)"
         print(f"| {label} | {prec} | {med:.0f} [{best:.0f}] | {py / 1000:.0f} | {ratio:,.0f}x | {ins} |")
-    # the share of the inverse kinematics (with the default 2 iterations: 2 of the 4 model calls per step)
-    for (label, chain, q0) in chains(ik_iterations=0):
-        folder = Path(tempfile.mkdtemp()) / chain.name
-        generate_folder(chain, folder)
-        sig = inputs(chain, q0)
-        got, _ = run_driver(build_driver(folder, chain, sig, "double", reps, steps))
-        count = instructions_per_step(folder, chain, sig, "double")
-        shutil.rmtree(folder.parent, ignore_errors=True)
-        ins = f"{count:,.0f}" if count is not None else ""
-        print(f"| {label}, ik_iterations = 0 | double | {statistics.median(got):.0f} [{min(got):.0f}] | | | {ins} |")
     print()
     print("Size (bytes) of the controller and model objects; RAM = data + bss + state + stack estimate")
     print("| chain | target | controller text/data/bss | model text/data/bss | flash (text+data) | state | stack | RAM |")
@@ -247,7 +255,7 @@ def main(argv=None) -> int:
     m4 = [r for r in size_rows if r[0].startswith("2 joints") and "Cortex" in r[1]]
     checks = [(f"2 joints host < 1000 ns/step ({prec})", med < 1000) for _, prec, med, *_ in t2]
     checks += [(f"Python / C >= 1000 ({label.split(' (')[0]}, {prec})", ratio >= 1000)
-               for label, prec, _, _, _, ratio, _ in timing]
+               for label, prec, _, _, _, ratio, *_ in timing]
     for _, _, s, state in m4:
         flash = sum(v[0] + v[1] for v in s["objects"].values())
         ram = sum(v[1] + v[2] for v in s["objects"].values()) + state + s["stack"]

@@ -22,7 +22,7 @@ import pinocchio as pin
 
 from mrmgen.derive import arithmetic_operations, derive_model, model_functions
 from mrmgen.model_c import model_sources
-from mrmgen.runtime.build import compile_shared, host_compiler
+from mrmgen.runtime.build import compile_program, compile_shared, host_compiler
 from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 
@@ -55,9 +55,8 @@ TIMER = textwrap.dedent("""\
 def c_time_per_call(folder: Path, name: str, n: int, cc: str) -> float:
     (folder / "timer.c").write_text(TIMER.replace("NAME", name).replace("NJ", str(n))
                                     .replace("REPS", str(max(20000, 2_000_000 // n))))
-    exe = folder / "timer"
-    subprocess.run([cc, "-O2", "-std=c99", str(folder / f"{name}_model.c"), str(folder / "timer.c"),
-                    "-I", str(folder), "-o", str(exe), "-lm"], check=True)
+    exe = compile_program(folder, folder / "timer", folder / "timer.c", cc=cc, cflags=("-O2", "-std=c99"),
+                          sources=[f"{name}_model.c"])
     best = min(float(subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()[0])
                for _ in range(3))
     return best

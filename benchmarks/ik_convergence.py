@@ -54,7 +54,8 @@ def main(argv=None) -> int:
     for it in SETTINGS:
         q_t = replay_targets(chain, tr, it, steps)
         dx = np.linalg.norm(np.array([model.fk(q) for q in q_t]) - x_ref, axis=1)
-        m = metrics(run(chain, controller="c", overrides={"controller": {"ik_iterations": it}}))
+        same = it == chain.controller.ik_iterations           # the default: the record itself
+        m = metrics(tr if same else run(chain, controller="c", overrides={"controller": {"ik_iterations": it}}))
         print(f"| {it} | {np.max(np.abs(q_t - ref)):.1e} | {np.max(dx):.1e} | {m['rms_intention_error_m']:.6f} | "
               f"{m['rms_force_end_n']:.6f} | {m['max_abs_torque_nm']:.6f} | {m['rms_joint_error_rad']:.6f} |")
     return 0

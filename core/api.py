@@ -8,7 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
-from .config import Chain, load
+from .config import Chain, as_chain
 
 if TYPE_CHECKING:
     from .derive.symbolic import SymbolicModel
@@ -19,15 +19,11 @@ if TYPE_CHECKING:
 Precision = Literal["double", "float"]
 
 
-def _chain(config: Chain | str | Path) -> Chain:
-    return config if isinstance(config, Chain) else load(config)
-
-
 def derive(config: Chain | str | Path) -> SymbolicModel:
     """Derive the SymPy model of a chain: one straight-line program per generated function
     (`model.programs["idc"]`, ...), plus A, B (eq. 2), C_i and T_i (eq. 10) for inspection."""
     from .derive.symbolic import derive_model
-    return derive_model(_chain(config))
+    return derive_model(as_chain(config))
 
 
 def generate(config: Chain | str | Path, out_dir: str | Path,
@@ -35,7 +31,7 @@ def generate(config: Chain | str | Path, out_dir: str | Path,
     """Write the generated folder (model C, controller C, build files, target program,
     manifest) into `out_dir`, which must be new or generated before; nothing is half-written."""
     from .generate import generate_folder
-    return generate_folder(_chain(config), Path(out_dir), precision=precision)
+    return generate_folder(as_chain(config), Path(out_dir), precision=precision)
 
 
 def build(out_dir: str | Path, target: Literal["host", "cortex-m4"] = "host",
@@ -51,7 +47,7 @@ def verify(config: Chain | str | Path, out_dir: str | Path | None = None, sample
     """Generate, compile with the system compiler, load with casadi.external, and compare every
     generated function with the NumPy reference; `report.ok`, `report.table()`."""
     from .runtime.verify import verify_chain
-    return verify_chain(_chain(config), out_dir=Path(out_dir) if out_dir else None, samples=samples,
+    return verify_chain(as_chain(config), out_dir=Path(out_dir) if out_dir else None, samples=samples,
                         seed=seed)
 
 
@@ -62,7 +58,7 @@ def simulate(config: Chain | str | Path, out_dir: str | Path | None = None,
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
     `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`."""
     from .runtime.simulate import simulate as run
-    return run(_chain(config), out_dir, controller=controller, duration=duration, seed=seed,
+    return run(as_chain(config), out_dir, controller=controller, duration=duration, seed=seed,
                progress=progress, **options)
 
 
@@ -71,7 +67,7 @@ def target_test(config: Chain | str | Path, precision: Precision = "double",
     """Build the generated target program for Cortex-M4, run it on QEMU mps2-an386, compare
     with the reference; the report also holds footprint and instructions per step."""
     from .runtime.target import target_test as run
-    return run(_chain(config), precision=precision, work_dir=Path(work_dir) if work_dir else None)
+    return run(as_chain(config), precision=precision, work_dir=Path(work_dir) if work_dir else None)
 
 
 def import_urdf(urdf: str | Path, base_link: str, tip_link: str, **options: Any) -> str:

@@ -17,10 +17,6 @@ from .config import ConfigError, load
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 
 
-class UsageError(ValueError):
-    """A command-line value the run cannot use (exit status 2, like a bad configuration)."""
-
-
 def _bounded(kind: type, minimum: float, strict: bool, what: str):
     """An argparse type: a finite `kind` number >= minimum (> minimum when strict)."""
     def parse(text: str):
@@ -38,16 +34,6 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
 _duration = _bounded(float, 0.0, True, "a number of seconds")     # --duration
 _count = _bounded(int, 1, False, "a whole number")                # --samples
 _seed = _bounded(int, 0, False, "a whole number")                 # --seed
-
-
-def _run_simulation(chain, out: Path, **kw) -> dict:
-    from .runtime.simulate import simulate
-    try:
-        return simulate(chain, out, **kw)
-    except ValueError as exc:
-        if isinstance(exc, ConfigError):
-            raise
-        raise UsageError(str(exc)) from None
 
 
 def _cmd_derive(args) -> int:
@@ -106,29 +92,28 @@ def _cmd_target_test(args) -> int:
 
 
 def _cmd_import_urdf(args) -> int:
-    from .urdf import DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, DEFAULT_ROTOR_INERTIA, import_urdf, write_config
-    from .config import from_dict
+    from .urdf import import_urdf, write_config
     import tomllib
+    given = {k: getattr(args, k) for k in ("rotor_inertia", "gear_ratio", "friction")
+             if getattr(args, k) is not None}
     text = import_urdf(args.urdf, args.base, args.tip, tool_xyz=tuple(args.tool),
-                       rotor_inertia=args.rotor_inertia if args.rotor_inertia is not None else DEFAULT_ROTOR_INERTIA,
-                       gear_ratio=args.gear_ratio if args.gear_ratio is not None else DEFAULT_GEAR_RATIO,
-                       friction=tuple(args.friction) if args.friction else DEFAULT_FRICTION,
-                       urdf_dynamics=not args.no_urdf_dynamics, name=args.name)
+                       urdf_dynamics=not args.no_urdf_dynamics, name=args.name, **given)
     if args.output is None:
         print(text, end="")
         return EXIT_OK
-    chain = from_dict(tomllib.loads(text), source=args.output)
     write_config(text, Path(args.output))
-    names = [j.name for j in chain.joints]
-    print(f"wrote {args.output}: robot '{chain.name}', {chain.n} joints ({names[0]} .. {names[-1]}) from "
-          f"{Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'")
+    data = tomllib.loads(text)                 # import_urdf checked it as a configuration already
+    names = [j["name"] for j in data["joints"]]
+    print(f"wrote {args.output}: robot '{data['robot']['name']}', {len(names)} joints ({names[0]} .. {names[-1]}) "
+          f"from {Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'")
     return EXIT_OK
 
 
 def _cmd_simulate(args) -> int:
+    from .runtime.simulate import simulate
     chain = load(args.config)
-    m = _run_simulation(chain, Path(args.out), controller=args.controller, duration=args.duration,
-                        seed=args.seed, progress=not args.quiet)
+    m = simulate(chain, Path(args.out), controller=args.controller, duration=args.duration,
+                 seed=args.seed, progress=not args.quiet)
     _print_metrics(m)
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
     return EXIT_OK
@@ -146,6 +131,7 @@ def _cmd_run(args) -> int:
     from .derive import derive_model, model_functions, arithmetic_operations
     from .generate import generate_folder
     from .runtime.build import build_folder
+    from .runtime.simulate import simulate
     from .runtime.verify import verify_chain
     chain = load(args.config)
     out = Path(args.output)
@@ -153,7 +139,7 @@ def _cmd_run(args) -> int:
     mf = model_functions(derive_model(chain))
     print(f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
           f"({time.perf_counter() - t0:.2f} s)")
-    folder = generate_folder(chain, out / "generated", precision=args.precision)
+    folder = generate_folder(chain, out / "generated", precision=args.precision, mf=mf)
     print(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({args.precision})")
     lib = build_folder(folder.path, target="host", cc=args.cc)
     print(f"[3/5] build     {lib} (strict warnings as errors)")
@@ -162,9 +148,9 @@ def _cmd_run(args) -> int:
     print("      " + report.table().replace("\n", "\n      "))
     if not report.ok:
         return EXIT_MISMATCH
-    print(f"[5/5] simulate  {chain.simulation.duration:g} s closed loop with the generated C controller")
-    m = _run_simulation(chain, out / "simulation", controller="c", duration=args.duration,
-                        progress=not args.quiet)
+    duration = args.duration if args.duration is not None else chain.simulation.duration
+    print(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
+    m = simulate(chain, out / "simulation", controller="c", duration=duration, progress=not args.quiet)
     _print_metrics(m)
     print(f"done: figures and metrics.json in {out / 'simulation'}")
     return EXIT_OK
@@ -202,7 +188,7 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("config")
     v.add_argument("-o", "--output", metavar="DIR", help="keep the generated folder here")
     v.add_argument("--samples", type=_count, default=200, help="random states per function (default 200)")
-    v.add_argument("--seed", type=int, default=0)
+    v.add_argument("--seed", type=_seed, default=0)
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     v.set_defaults(run=_cmd_verify)
 
@@ -211,7 +197,7 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("config")
     t.add_argument("--precision", choices=("double", "float", "both"), default="both")
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
-    t.add_argument("--timeout", type=float, default=300.0, help="seconds QEMU may run")
+    t.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
     t.set_defaults(run=_cmd_target_test)
 
     u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
@@ -258,10 +244,11 @@ def main(argv: list[str] | None = None) -> int:
     from .generate import OutputDirError
     from .runtime.build import BuildError, NotGeneratedError
     from .runtime.plant import PlantError
+    from .runtime.simulate import SimulationInputError
     args = parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, OutputDirError, UsageError, NotGeneratedError) as exc:
+    except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BuildError as exc:

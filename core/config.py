@@ -43,7 +43,10 @@ class Friction:
     stribeck: float = 0.0  # f_t
 
     def as_tuple(self) -> tuple[float, float, float, float]:
-        return (self.viscous, self.coulomb, self.static, self.stribeck)
+        return tuple(getattr(self, k) for k in FRICTION_KEYS)
+
+
+FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")     # the order of f_b, f_c, f_s, f_t
 
 
 @dataclass(frozen=True)
@@ -82,9 +85,6 @@ class Chain:
     @property
     def n(self) -> int:
         return len(self.joints)
-
-    def section(self, name: str) -> Section:
-        return self.sections[name]
 
     def __getattr__(self, name: str) -> Any:
         # chain.controller, chain.intention, ...: the optional sections by name.
@@ -188,7 +188,6 @@ _TOP_KEYS = {"robot", "joints", "tool"} | set(SECTIONS)
 _ROBOT_KEYS = {"name", "gravity"}
 _JOINT_KEYS = {"name", "axis", "motor_axis", "origin_xyz", "origin_rpy", "rotor_inertia",
                "gear_ratio", "friction", "link"}
-_FRICTION_KEYS = {"viscous", "coulomb", "static", "stribeck"}
 _LINK_KEYS = {"mass", "com", "inertia"}
 _TOOL_KEYS = {"origin_xyz"}
 
@@ -207,6 +206,11 @@ def load(path: str | Path) -> Chain:
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
     return from_dict(data, source=str(path))
+
+
+def as_chain(config: Chain | str | Path) -> Chain:
+    """`config` itself if it is a Chain, else the configuration file it names, loaded."""
+    return config if isinstance(config, Chain) else load(config)
 
 
 def from_dict(data: dict, source: str = "<memory>") -> Chain:
@@ -270,9 +274,9 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
     gear_ratio = ck.number(raw["gear_ratio"], f"{key}.gear_ratio", positive=True)
 
     fr = ck.table(raw.get("friction", {}), f"{key}.friction")
-    ck.unknown(fr, _FRICTION_KEYS, f"{key}.friction")
+    ck.unknown(fr, set(FRICTION_KEYS), f"{key}.friction")
     friction = Friction(**{k: ck.number(fr.get(k, 0.0), f"{key}.friction.{k}", nonneg=True)
-                           for k in ("viscous", "coulomb", "static", "stribeck")})
+                           for k in FRICTION_KEYS})
 
     lk = ck.table(raw.get("link", {}), f"{key}.link")
     ck.unknown(lk, _LINK_KEYS, f"{key}.link")

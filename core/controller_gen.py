@@ -96,28 +96,21 @@ def controller_constants(chain: Chain) -> dict:
     filt = [lowpass(ka[i], h[i], ts) for i in range(n)]
     table = table_i()
     return {
-        "n": n, "ts": ts,
-        "g": g, "h": h, "ka": ka,
+        "ts": ts, "g": g,
         "lp_decay": [f[0] for f in filt], "lp_gain": [f[1] for f in filt],
         "ref": reference_filter(c.reference_bandwidth, ts),
         "k_g1": list(c.k_g1),
         "im_beta": [j.rotor_inertia * j.gear_ratio for j in chain.joints],
         "ts_lambda": [ts * lam for lam in c.adaptation_gain],
-        "sigma": list(c.sigma),
         "w2_decay": [1.0 - ts * lam * d for lam, d in zip(c.adaptation_gain, c.sigma)],
         "w2_init": [[c.output_scale[i] * table[a][b] for a in range(5) for b in range(5)]
                     for i in range(n)],
         "weight_bound": list(c.weight_bound),
         "torque_limit": list(c.torque_limit),
         "torque_step": [r * ts for r in c.torque_rate_limit],
-        "e_centres": list(c.error_centres), "e_inv_width": 1.0 / c.error_width,
-        "ed_centres": list(c.rate_centres), "ed_inv_width": 1.0 / c.rate_width,
         "ik_iterations": c.ik_iterations, "ik_damping": c.ik_damping,
         "ik_residual_gain": c.ik_residual_damping * chain_reach(chain),
-        "ik_posture_gain": c.ik_posture_gain if chain.n > 3 else 0.0,
-        "f_centres": list(it.force_centres), "f_inv_width": 1.0 / it.force_width,
-        "x_offsets": list(it.position_offsets), "x_inv_width": 1.0 / it.position_width,
-        "v_centres": list(it.velocity_centres), "v_inv_width": 1.0 / it.velocity_width,
+        "ik_posture_gain": c.ik_posture_gain,
         "ts_rate": ts * it.rate, "max_offset": it.max_offset,
     }
 
@@ -135,7 +128,6 @@ def membership_set(key: str, centres, width: float, doc: str) -> dict:
             "uniform": uniform,
             "c0": centres[0], "offsets": [(c - centres[0]) * iw for c in centres],
             "d": dd, "half_d2": 0.5 * dd * dd,
-            "mids": [(l - 0.5) * dd for l in range(1, m)],     # between neighbouring labels, in widths
             "kappa": math.exp(-dd * dd) if dd * dd < 60.0 else 0.0}   # e^-60: 0 at either precision
 
 
@@ -153,7 +145,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "name": chain.name, "NAME": chain.name.upper(), "R": f"{chain.name}_real",
         "precision": precision, "fs": "f" if precision == "float" else "",
         "lit": lit, "arr": arr, "k": k, "n": chain.n, "sets": sets,
-        "nf": len(k["f_centres"]), "nx": len(k["x_offsets"]), "nv": len(k["v_centres"]),
+        "nf": sets[0]["m"], "nx": sets[1]["m"], "nv": sets[2]["m"],
         "status": STATUS, "flags": FLAGS, "tiny": 1e-10 if precision == "float" else 1e-100,
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),

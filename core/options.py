@@ -13,14 +13,13 @@ from typing import Any
 @dataclass(frozen=True)
 class Key:
     default: Any
-    kind: str          # number | per_joint | int | list | bool3 | choice
+    kind: str          # number | per_joint | int | list
     doc: str
     positive: bool = False
     nonneg: bool = False
     minimum: float | None = None      # strict lower bound for numbers (exclusive)
     length: int | None = None         # for lists: exact length; None: any length >= 1
     increasing: bool = False          # for lists
-    choices: tuple[str, ...] = ()
 
 
 def _num(default, doc, **kw) -> Key:
@@ -195,10 +194,6 @@ def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
         if spec.increasing and any(b <= a for a, b in zip(out, out[1:])):
             ck.fail(key, "must be strictly increasing")
         return out
-    if spec.kind == "choice":
-        if value not in spec.choices:
-            ck.fail(key, f"must be one of {', '.join(spec.choices)}, got {value!r}")
-        return value
     raise AssertionError(spec.kind)
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import jinja2
 
-from . import templates
+from . import templates, toolchain
 
 
 @lru_cache(maxsize=1)
@@ -22,6 +22,9 @@ def environment() -> jinja2.Environment:
         autoescape=False,
     )
     env.filters["c_real"] = c_real
+    # the compiler flags of the generated build files, from the module the build driver uses too
+    env.globals.update(m4_arch=list(toolchain.M4_ARCH), m4_sections=list(toolchain.M4_SECTIONS),
+                       warnings=lambda precision: list(toolchain.warnings(precision)))
     return env
 
 

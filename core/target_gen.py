@@ -16,17 +16,21 @@ MODEL_SAMPLES = 12
 CTRL_STEPS = 500
 
 
+def random_inputs(n: int, rng: np.random.Generator, zero_rates: float = 0.15) -> dict[str, np.ndarray]:
+    """One sample of every model input; a `zero_rates` share of the rates is exactly 0, to
+    exercise sgn(0) = 0."""
+    qd = rng.uniform(-3.0, 3.0, n)
+    qd[rng.random(n) < zero_rates] = 0.0
+    return {"q": rng.uniform(-np.pi, np.pi, n), "qd": qd, "qdd": rng.uniform(-10.0, 10.0, n),
+            "tau": rng.uniform(-2.0, 2.0, n), "tau_c": rng.uniform(-50.0, 50.0, n),
+            "tau_jf": rng.uniform(-1.0, 1.0, n)}
+
+
 def recorded_inputs(chain: Chain) -> dict:
     """The inputs the target program replays: model samples and a smooth interaction sequence."""
     n = chain.n
     rng = np.random.default_rng(20240)
-    model = []
-    for _ in range(MODEL_SAMPLES):
-        qd = rng.uniform(-3.0, 3.0, n)
-        qd[rng.random(n) < 0.2] = 0.0                   # exercise sgn(0) = 0
-        model.append({"q": rng.uniform(-np.pi, np.pi, n), "qd": qd, "qdd": rng.uniform(-10, 10, n),
-                      "tau": rng.uniform(-2, 2, n), "tau_c": rng.uniform(-50, 50, n),
-                      "tau_jf": rng.uniform(-1, 1, n)})
+    model = [random_inputs(n, rng, zero_rates=0.2) for _ in range(MODEL_SAMPLES)]
     ts = chain.controller.sample_period
     t = np.arange(CTRL_STEPS) * ts
     q0 = np.array([0.4 * (-1) ** i for i in range(n)])  # away from the stretched singularity
@@ -52,7 +56,7 @@ def target_sources(chain: Chain, precision: str, sources: list[str]) -> dict[str
         "target/startup.c": render("target/startup.c.j2", **ctx),
         "target/mps2_an386.ld": render("target/mps2_an386.ld.j2", **ctx),
         "target/target_test.c": render("target/target_test.c.j2", **ctx),
-        "target/target_inputs.h": render("target/target_inputs.h.j2", model=rec["model"],
+        "target/target_inputs.h": render("target/target_inputs.h.j2", samples=len(rec["model"]),
                                          model_columns=columns, q0=rec["q0"].tolist(), ctrl=ctrl,
                                          steps=CTRL_STEPS, **ctx),
     }

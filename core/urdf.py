@@ -38,7 +38,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .config import _C_RESERVED, ConfigError, from_dict
+from .config import _C_RESERVED, FRICTION_KEYS, ConfigError, from_dict
 
 # Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
 # examples/paper_2dof.toml). Motor side, N m: friction = (viscous f_b, coulomb f_c, static f_s,
@@ -47,7 +47,6 @@ DEFAULT_ROTOR_INERTIA = 5.0e-5        # I_m, kg m^2
 DEFAULT_GEAR_RATIO = 100.0            # beta
 DEFAULT_FRICTION = (0.002, 0.01, 0.005, 20.0)
 
-_FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")
 _GRAVITY = 9.81
 _TINY = 1e-14                         # |x| below this (m, rad, unit vectors) is written as 0
 
@@ -375,7 +374,7 @@ def _as_dict(imp: _Import) -> dict:
         "joints": [{
             "name": m.name, "axis": m.axis, "origin_xyz": m.xyz, "origin_rpy": m.rpy,
             "rotor_inertia": m.rotor_inertia, "gear_ratio": m.gear_ratio,
-            "friction": dict(zip(_FRICTION_KEYS, m.friction)),
+            "friction": dict(zip(FRICTION_KEYS, m.friction)),
             "link": {"mass": m.mass, "com": m.com, "inertia": m.inertia},
         } for m in imp.modules],
         "tool": {"origin_xyz": imp.tool},
@@ -425,7 +424,7 @@ def _as_toml(imp: _Import) -> str:
             _line("gear_ratio", j["gear_ratio"], f"not in a URDF: {imp.notes['gear_ratio']}"),
             "[joints.friction]",
         ]
-        out += [_line(k, j["friction"][k], note) for k, note in zip(_FRICTION_KEYS, m.friction_note)]
+        out += [_line(k, j["friction"][k], note) for k, note in zip(FRICTION_KEYS, m.friction_note)]
         out.append(f"[joints.link]{'':<27} # URDF link(s): {', '.join(m.links)}")
         if m.locked:
             out.append(f"# + past the tip, locked at 0: {', '.join(m.locked)}")

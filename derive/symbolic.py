@@ -192,8 +192,8 @@ def derive_model(chain: Chain) -> SymbolicModel:
     geo = frames.chain_geometry(chain)
     eps = chain.model.sign_epsilon
 
-    m.programs["idc"] = _idc_program(m, geo, qdd=m.qdd)
-    m.programs["subsystem"] = _idc_program(m, geo, qdd=None)
+    m.programs["idc"] = _idc_program(m, geo, eps, qdd=m.qdd)
+    m.programs["subsystem"] = _idc_program(m, geo, eps, qdd=None)
     m.programs.update(_friction_programs(m, eps))
     m.programs.update(_kinematics_programs(m, geo))
     return m
@@ -206,11 +206,10 @@ def _friction_law(j, qd, eps) -> sp.Expr:
     return _num(fr.viscous) * qd + (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd ** 2)) * s
 
 
-def _idc_program(m: SymbolicModel, geo, qdd) -> Program:
+def _idc_program(m: SymbolicModel, geo, eps: float, qdd) -> Program:
     """IDC (eq. 2) by the O(n) recursion of MODEL.md 1a; with qdd=None, the subsystem (eq. 1)
     instead: qdd_i solved joint by joint, base to tip, from the already known qdd_k, k < i."""
     chain, b = m.chain, _Builder()
-    eps = chain.model.sign_epsilon
     w = [ZERO] * 3      # angular velocity of the parent link, in its z-frame (fixed base: 0)
     wd = [ZERO] * 3     # its angular acceleration
     L_out, qdd_out = [], []
@@ -254,12 +253,9 @@ def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
         qd, s = m.qd[i], _sgn(m.qd[i], eps)
         e = sp.exp(-_num(j.friction.stribeck) * qd ** 2)
         rows.append([qd, s, e * s, -_num(j.friction.static) * qd ** 2 * e * s])
-    C = []
-    for i, j in enumerate(chain.joints):   # eq. (10): C_i = -N_i [(f_c + f_s e) sgn + tau_c/beta + f_b qd]
-        fr, qd = j.friction, m.qd[i]
-        known = (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd ** 2)) * _sgn(qd, eps) \
-            + m.tau_c[i] / _num(j.gear_ratio) + _num(fr.viscous) * qd
-        C.append(-known / _num(j.rotor_inertia * j.gear_ratio))
+    # eq. (10): C_i = -N_i (f_i + tau_c,i / beta_i), N_i = 1 / (I_m,i beta_i)
+    C = [-(f[i] + m.tau_c[i] / _num(j.gear_ratio)) / _num(j.rotor_inertia * j.gear_ratio)
+         for i, j in enumerate(chain.joints)]
     return {
         "friction": Program("friction", [("q", m.q), ("qd", m.qd)], [], [("f", f)]),
         "friction_regressor": Program("friction_regressor", [("qd", m.qd)], [], [("Z", sp.Matrix(rows))]),
@@ -301,11 +297,9 @@ def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
     """Tool point (eq. 24's chi), its Jacobian, and the world-frame joint and motor axes."""
     ins = [("q", m.q)]
     b = _Builder()
-    p = _tool_offsets(m, geo, b)[0]
-    fk = Program("fk", ins, b.assignments, [("p", sp.Matrix(p))])
-
-    b = _Builder()
     u = _tool_offsets(m, geo, b)
+    # fk is the backward pass alone; the forward pass below extends the same assignments
+    fk = Program("fk", ins, list(b.assignments), [("p", sp.Matrix(u[0]))])
     R, motors = _world_rotations(m, geo, b)
     J = sp.zeros(3, m.n)
     for k in range(m.n):   # J_k = h_q,k x (p - o_k) = R_k (e_z x u_k)

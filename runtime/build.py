@@ -14,14 +14,14 @@ import subprocess
 from pathlib import Path
 from typing import Iterable, Sequence
 
-STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-Wpedantic", "-Wconversion", "-Wshadow"]
+from mrmgen.toolchain import M4_ARCH, M4_SECTIONS, WARNINGS
+
+STRICT = ["-std=c99", *WARNINGS, "-Werror"]
 
 TARGETS = {
     # target: (compiler, CFLAGS, Debian package)
     "host": (None, ["-O2"], "gcc"),
-    "cortex-m4": ("arm-none-eabi-gcc",
-                  ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16", "-O2",
-                   "-ffunction-sections", "-fdata-sections"],
+    "cortex-m4": ("arm-none-eabi-gcc", [*M4_ARCH, "-O2", *M4_SECTIONS],
                   "gcc-arm-none-eabi libnewlib-arm-none-eabi"),
 }
 _PACKAGES = {"gcc": "gcc", "cc": "gcc", "clang": "clang", "arm-none-eabi-gcc": TARGETS["cortex-m4"][2],
@@ -58,7 +58,7 @@ def host_compiler(cc: str | None = None) -> str:
     return require_tool("gcc")
 
 
-def _run(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> None:
+def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> None:
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
         raise BuildError(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
@@ -86,8 +86,8 @@ def build_folder(folder: Path, target: str = "host", cc: str | None = None,
     args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"]
     if target != "host":
         args.append(f"AR={require_tool('arm-none-eabi-ar')}")
-    _run([make, "-s", "clean"], cwd=folder)
-    _run([make, "-s", *args], cwd=folder)
+    run_command([make, "-s", "clean"], cwd=folder)
+    run_command([make, "-s", *args], cwd=folder)
     return folder / f"lib{name}.a"
 
 
@@ -108,7 +108,7 @@ def compile_shared(folder: Path, out: Path, cc: str | None = None, cflags: Seque
     relative to `folder` and default to its library sources."""
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    _run([host_compiler(cc), "-shared", "-fPIC", *cflags, f"-I{folder}", *_sources(folder, sources),
+    run_command([host_compiler(cc), "-shared", "-fPIC", *cflags, f"-I{folder}", *_sources(folder, sources),
           "-o", str(out), "-lm"])
     return out
 
@@ -119,7 +119,7 @@ def compile_program(folder: Path, out: Path, main: Path, cc: str | None = None,
     """An executable from `main` plus the folder's library sources."""
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    _run([host_compiler(cc), *cflags, f"-I{folder}", str(main), *_sources(folder, sources), "-o", str(out),
+    run_command([host_compiler(cc), *cflags, f"-I{folder}", str(main), *_sources(folder, sources), "-o", str(out),
           *ldflags, "-lm"])
     return out
 
@@ -132,7 +132,7 @@ def compile_objects(folder: Path, outdir: Path, cc: str | None = None, cflags: S
     objs = []
     for src in _sources(folder, sources):
         obj = outdir / (Path(src).stem + ".o")
-        _run([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)])
+        run_command([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)])
         objs.append(obj)
     return objs
 

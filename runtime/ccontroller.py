@@ -9,7 +9,6 @@ The state lives in a buffer of `<name>_ctrl_state_size()` bytes that this object
 from __future__ import annotations
 
 import ctypes
-import json
 import tempfile
 from pathlib import Path
 
@@ -63,7 +62,6 @@ class CController:
                       ("x_hd", 3), ("w1", 3 * self.rules1), ("w2", 25 * n), ("q_t", n),
                       ("qd_d", n), ("qdd_d", n), ("z", n), ("tau_jfl", n))}
         self._p = {k: v.ctypes.data_as(ptr) for k, v in self._buf.items()}
-        self.ts = chain.controller.sample_period
         self._adaptation, self._intention = adaptation, intention
         self.reset(q0)
 
@@ -145,16 +143,15 @@ class CController:
 
 
 def build_c_controller(chain: Chain, q0, work_dir=None, precision: str = "double",
-                       cc: str = "gcc", cflags=("-O2",), **switches) -> CController:
+                       cc: str | None = None, cflags=("-O2",), **switches) -> CController:
     """Generate `chain`'s folder (mrmgen.generate.generate_folder), compile it into a shared
-    library and wrap it. `work_dir` None: a temporary folder that lives as long as the process."""
+    library and wrap it. `work_dir` None: a temporary folder, removed once the library is loaded.
+    `cc` None: $CC, gcc or clang (build.host_compiler)."""
     from mrmgen.generate import generate_folder
 
-    if work_dir is None:
-        work_dir = tempfile.mkdtemp(prefix=f"mrmgen-{chain.name}-")
-    work = Path(work_dir)
-    folder = work / "generated"
-    generate_folder(chain, folder, precision)
-    manifest = json.loads((folder / "manifest.json").read_text())
-    lib = compile_shared(folder, work / f"lib{chain.name}_ctrl.so", cc=cc, cflags=list(cflags))
-    return CController(lib, chain, q0, precision=manifest.get("precision", precision), **switches)
+    with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
+        work = Path(work_dir if work_dir is not None else tmp)
+        folder = work / "generated"
+        generate_folder(chain, folder, precision)
+        lib = load_shared(compile_shared(folder, work / f"lib{chain.name}_ctrl.so", cc=cc, cflags=list(cflags)))
+    return CController(lib, chain, q0, precision=precision, **switches)

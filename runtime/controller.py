@@ -82,8 +82,7 @@ class ReferenceController:
     def __init__(self, chain: Chain, q0, adaptation: bool = True, intention: bool = True,
                  model: ReferenceModel | None = None):
         self.chain, self.n = chain, chain.n
-        self.model = model or (_SharedPass(chain) if hasattr(ReferenceModel, "_frames")
-                               else ReferenceModel(chain))
+        self.model = model or _SharedPass(chain)
         self.adaptation, self.intention = adaptation, intention
         c, it = chain.controller, chain.intention
         n, ts = self.n, c.sample_period
@@ -100,9 +99,8 @@ class ReferenceController:
                               f"complex roots of s^2 - K_b s + K_c at joint {i} (under-damped target)")
         self.g = kb / 2 + np.sqrt(np.maximum(disc, 0.0))
         self.h = kb - self.g
-        self.ka = ka
-        # tau_jfl_dot = K_a tau_jf - h tau_jfl, exact with zero-order hold (Van Loan)
-        self.lp = [expm(np.array([[-self.h[i], ka[i]], [0.0, 0.0]]) * ts)[0] for i in range(n)]
+        # tau_jfl_dot = K_a tau_jf - h tau_jfl, exact with zero-order hold (Van Loan): rows (decay, gain)
+        self.lp = np.array([expm(np.array([[-self.h[i], ka[i]], [0.0, 0.0]]) * ts)[0] for i in range(n)])
         # reference filter x = (q_d, qd_d), xdot = A x + B q_t, critically damped at wn
         wn = c.reference_bandwidth
         self.wn = wn
@@ -197,8 +195,7 @@ class ReferenceController:
             xs = self.rf_A @ np.vstack([self.q_d, self.qd_d]) + self.rf_B[:, None] * q_t
             q_d, qd_d = xs[0], xs[1]
             qdd_d = self.wn ** 2 * (q_t - q_d) - 2.0 * self.wn * qd_d
-            tau_jfl = np.array([self.lp[i][0] * self.tau_jfl[i] + self.lp[i][1] * tau_jf[i]
-                                for i in range(self.n)])
+            tau_jfl = self.lp[:, 0] * self.tau_jfl + self.lp[:, 1] * tau_jf
             # 6. errors and z (eq. 30 corrected)
             e, ed = q_d - q, qd_d - qd
             z = ed + self.g * e + tau_jfl

@@ -337,7 +337,7 @@ class _PlantStruct(ctypes.Structure):
 _KERNEL_LIB: ctypes.CDLL | None = None
 
 
-def kernel_library(cc: str | None = None) -> ctypes.CDLL:
+def kernel_library() -> ctypes.CDLL:
     """Compile the kernel once per source version into the temp folder (cached across runs)."""
     global _KERNEL_LIB
     if _KERNEL_LIB is not None:
@@ -352,8 +352,7 @@ def kernel_library(cc: str | None = None) -> ctypes.CDLL:
         src = folder / "plant_kernel.c"
         src.write_text(_KERNEL)
         part = folder / f"libmrmgen_plant.{os.getpid()}.so"       # atomic: parallel runs race safely
-        compile_shared(folder, part, cc=cc or os.environ.get("CC", "gcc"),
-                       cflags=["-O2", "-std=c99"], sources=[src])
+        compile_shared(folder, part, cflags=["-O2", "-std=c99"], sources=[src])   # $CC, gcc, clang
         os.replace(part, lib)
     _KERNEL_LIB = load_shared(lib)
     for name in ("plant_sense", "plant_stage"):
@@ -412,11 +411,11 @@ class Plant:
 
     def accel_reference(self, t, q, qd, tau):
         """(qdd, tau_c, f, x, xd, x_hd) by MODEL.md 7, literally (NumPy, ReferenceModel, Pinocchio)."""
-        n, ref = self.n, self.ref
+        ref = self.ref
         q, qd, tau = (np.asarray(v, float) for v in (q, qd, tau))
-        zero = np.zeros(n)
-        l_qd = ref.idc(q, qd, zero)                                   # L(q, qd, 0)
-        l_qdd = np.column_stack([ref.idc(q, zero, e) for e in np.eye(n)])   # L is linear in qdd
+        A, B = ref.idc_coefficients(q)                                # L = I_m (A qdd + B(qd, qd)), eq. (2)
+        l_qd = ref.im * np.einsum("isk,s,k->i", B, qd, qd)            # L(q, qd, 0)
+        l_qdd = ref.im[:, None] * A                                   # d L / d qdd
         M, nle = mass_matrix(self.pc, q), nonlinear_effects(self.pc, q, qd)
         x, J = ref.fk(q), ref.jacobian(q)
         xd = J @ qd

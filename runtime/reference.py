@@ -75,9 +75,6 @@ class ReferenceModel:
         o, hq, _, p = self._frames(np.asarray(q, float))
         return np.cross(hq.T, (p[:, None] - o).T).T      # column k: h_q,k x (p - o_k)
 
-    def joint_axes(self, q) -> np.ndarray:
-        return self._frames(np.asarray(q, float))[1]
-
     def motor_axes(self, q) -> np.ndarray:
         return self._frames(np.asarray(q, float))[2]
 

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import Chain, _Checker, load
+from mrmgen.config import Chain, _Checker, as_chain
 from mrmgen.options import parse_section
 from mrmgen.runtime.plant import Plant
 from mrmgen.runtime.reference import ReferenceModel
@@ -31,6 +31,11 @@ ACCEPT_FORCE_RATIO = 0.30         # rms |f| / rms |G_H (x_Hd - x(0))|, over the 
 
 
 # ----------------------------------------------------------------------------- configuration
+
+class SimulationInputError(ValueError):
+    """A simulation request that cannot run: too short a duration, an unknown controller kind
+    (exit status 2 on the command line, like a bad configuration)."""
+
 
 def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
     """`chain` with some keys of its optional sections replaced, validated like the file:
@@ -46,10 +51,6 @@ def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
         raw.update(values)
         sections[name] = parse_section(name, raw, chain.n, ck)
     return replace(chain, sections=sections)
-
-
-def _as_chain(config) -> Chain:
-    return config if isinstance(config, Chain) else load(config)
 
 
 # ----------------------------------------------------------------------------- trajectory
@@ -114,7 +115,7 @@ def make_controller(chain: Chain, q0, kind: str, *, adaptation=True, intention=T
         from mrmgen.runtime.ccontroller import build_c_controller
         return build_c_controller(chain, q0, work_dir=work_dir, precision=precision,
                                   adaptation=adaptation, intention=intention)
-    raise ValueError(f"controller must be python or c, got {kind!r}")
+    raise SimulationInputError(f"controller must be python or c, got {kind!r}")
 
 
 def run(config, *, controller: str = "python", duration: float | None = None, seed: int | None = None,
@@ -123,14 +124,14 @@ def run(config, *, controller: str = "python", duration: float | None = None, se
         precision: str = "double", work_dir=None, weight_every: int = 10,
         profile: bool = False) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory."""
-    chain = with_overrides(_as_chain(config), overrides)
+    chain = with_overrides(as_chain(config), overrides)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
     seed = int(sim.seed if seed is None else seed)
     ts = float(chain.controller.sample_period)
     n, N = chain.n, int(round(duration / ts))
     if not (math.isfinite(duration) and N >= 5):
-        raise ValueError(f"duration must be at least 5 sample periods ({5 * ts:g} s), got {duration}")
+        raise SimulationInputError(f"duration must be at least 5 sample periods ({5 * ts:g} s), got {duration}")
     q0 = np.array(sim.initial_position, float)
 
     plant = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
@@ -154,9 +155,9 @@ def run(config, *, controller: str = "python", duration: float | None = None, se
     bar = _Progress(N, f"simulate {chain.name} ({kind})", progress)
 
     out = plant.sense(0.0)
-    x0 = out[2 * n + 3: 2 * n + 6].copy()
     sl_tc, sl_f, sl_x, sl_xhd = (slice(0, n), slice(2 * n, 2 * n + 3), slice(2 * n + 3, 2 * n + 6),
                                  slice(2 * n + 9, 2 * n + 12))
+    x0 = out[sl_x].copy()
     y, step, desired, sense, advance = plant.y, ctrl.step, ctrl.desired, plant.sense, plant.advance
     tick = time.perf_counter
     tm = dict.fromkeys(("sense", "controller", "advance", "bookkeeping"), 0.0)
@@ -323,13 +324,23 @@ def ablation(config, *, controller: str = "c", duration: float | None = None, se
              overrides: dict | None = None, progress: bool = False) -> tuple[list[tuple[str, dict]], str]:
     """The same scenario with each part switched off or stressed: (rows, markdown table).
     `overrides` apply to every variant (merged under the variant's own)."""
-    rows = []
+    chain, rows, built = as_chain(config), [], {}
     for label, kw in ablation_variants():
         kw = dict(kw)
         merged = {sec: dict(vals) for sec, vals in (overrides or {}).items()}
         for sec, vals in kw.pop("overrides", {}).items():
             merged.setdefault(sec, {}).update(vals)
-        rows.append((label, simulate(config, None, controller=controller, duration=duration, seed=seed,
+        ctrl = controller
+        if controller == "c":
+            # one build per generated configuration: the variants differ in switches and in the
+            # simulation-only sections, which the generated code does not depend on
+            variant = with_overrides(chain, merged)
+            key = variant.config_hash()
+            if key not in built:
+                from mrmgen.runtime.ccontroller import build_c_controller
+                built[key] = build_c_controller(variant, variant.simulation.initial_position)
+            ctrl = built[key]
+        rows.append((label, simulate(chain, None, controller=ctrl, duration=duration, seed=seed,
                                      progress=progress, figures=False, overrides=merged, **kw)))
     return rows, ablation_table(rows)
 

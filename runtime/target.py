@@ -16,10 +16,10 @@ import numpy as np
 
 from ..config import Chain
 from ..target_gen import recorded_inputs
-from .build import BuildError, TARGETS, require_tool
+from .build import BuildError, TARGETS, compile_objects, require_tool, run_command
 from .controller import ReferenceController
 from .reference import ReferenceModel
-from .verify import Row, relative_error, rows_table
+from .verify import CHECKS, Row, relative_error, rows_table
 
 # Tolerances against the double reference (relative to the size of each output over the run).
 # Float: single-precision rounding of the model's few dozen operations, and the float bound of
@@ -35,15 +35,9 @@ INSTRUCTIONS_PER_TICK = 1e9 / SYSTICK_HZ / NS_PER_INSTRUCTION
 QEMU = ["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "none",
         "-semihosting-config", "enable=on,target=native", "-icount", "shift=0"]
 
-MODEL_FUNCTIONS = {
-    "idc": lambda ref, a: ref.idc(a["q"], a["qd"], a["qdd"]),
-    "friction": lambda ref, a: ref.friction(a["q"], a["qd"]),
-    "friction_regressor": lambda ref, a: ref.friction_regressor(a["qd"]).ravel(order="F"),
-    "subsystem": lambda ref, a: ref.subsystem(a["q"], a["qd"], a["tau"], a["tau_c"], a["tau_jf"]),
-    "fk": lambda ref, a: ref.fk(a["q"]),
-    "jacobian": lambda ref, a: ref.jacobian(a["q"]).ravel(order="F"),
-    "known_dynamics": lambda ref, a: ref.known_dynamics(a["qd"], a["tau_c"]),
-}
+# the functions the target program evaluates: verify's checks but for kinematics (fk and jacobian
+# cover it); matrices print column-major
+MODEL_FUNCTIONS = {k: fn for k, fn in CHECKS.items() if k != "kinematics"}
 
 
 @dataclass
@@ -78,10 +72,7 @@ def _as_precision(x, precision: str) -> np.ndarray:
 def build_target_program(folder: Path) -> Path:
     """`make` in the generated target/ folder; returns the ELF."""
     require_tool(TARGETS["cortex-m4"][0])
-    make = require_tool("make")
-    proc = subprocess.run([make, "-s", "-C", str(Path(folder) / "target")], capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise BuildError(f"target build failed:\n{proc.stdout}{proc.stderr}")
+    run_command([require_tool("make"), "-s", "-C", str(Path(folder) / "target")])
     return Path(folder) / "target" / "target_test.elf"
 
 
@@ -127,7 +118,7 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
         rows = printed["model"].get(f"{chain.name}_{short}", [])
         worst = 0.0 if len(rows) == len(samples) else float("inf")
         for a, (rc, got) in zip(samples, rows):
-            want = np.asarray(fn(ref, a), dtype=float).ravel()
+            want = np.asarray(fn(ref, a), dtype=float).ravel(order="F")
             worst = max(worst, float("inf") if rc != 0 else relative_error(np.array(got), want))
         report.rows.append(Row(f"{chain.name}_{short}", len(rows), worst, model_tol))
 
@@ -160,16 +151,12 @@ def object_sizes(folder: Path, sources: list[str]) -> dict[str, dict[str, int]]:
     """text/data/bss of each generated object compiled for Cortex-M4 as a user's firmware would."""
     cc, flags, _ = TARGETS["cortex-m4"]
     size = require_tool("arm-none-eabi-size")
-    out = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for src in sources:
-            obj = Path(tmp) / (Path(src).stem + ".o")
-            subprocess.run([require_tool(cc), *flags, "-std=c99", "-I", str(folder), "-c", str(Path(folder) / src),
-                            "-o", str(obj)], check=True, capture_output=True)
-            text, data, bss = subprocess.run([size, str(obj)], capture_output=True, text=True,
-                                             check=True).stdout.splitlines()[1].split()[:3]
-            out[src] = {"text": int(text), "data": int(data), "bss": int(bss)}
-    return out
+        objs = compile_objects(folder, Path(tmp), cc=cc, cflags=[*flags, "-std=c99"], sources=sources)
+        rows = subprocess.run([size, *map(str, objs)], capture_output=True, text=True,
+                              check=True).stdout.splitlines()[1:]
+    return {src: {"text": int(text), "data": int(data), "bss": int(bss)}
+            for src, (text, data, bss) in zip(sources, (r.split()[:3] for r in rows))}
 
 
 def target_test(chain: Chain, precision: str = "double", work_dir: Path | None = None,

@@ -13,6 +13,7 @@ import casadi as ca
 import numpy as np
 
 from ..config import Chain
+from ..target_gen import random_inputs
 from .build import STRICT, compile_shared
 from .reference import ReferenceModel
 
@@ -68,15 +69,6 @@ def rows_table(rows: list[Row], heading: str, prefix: str = "") -> str:
         lines.append(f"{prefix + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
                      f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}")
     return "\n".join(lines)
-
-
-def random_inputs(n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
-    """One sample of every model input; some rates are exactly 0 to exercise sgn(0) = 0."""
-    qd = rng.uniform(-3.0, 3.0, n)
-    qd[rng.random(n) < 0.15] = 0.0
-    return {"q": rng.uniform(-np.pi, np.pi, n), "qd": qd, "qdd": rng.uniform(-10.0, 10.0, n),
-            "tau": rng.uniform(-2.0, 2.0, n), "tau_c": rng.uniform(-50.0, 50.0, n),
-            "tau_jf": rng.uniform(-1.0, 1.0, n)}
 
 
 def relative_error(got: np.ndarray, want: np.ndarray) -> float:

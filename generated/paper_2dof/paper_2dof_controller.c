@@ -143,23 +143,6 @@ static inline ctl_real estimate_adapt(const ctl_real *restrict w, ctl_real *rest
     return (s0 + s1) + (s2 + s3);
 }
 
-/* sum_r a_r b_r in four interleaved partial sums (short dependency chains), r < m */
-static inline ctl_real dot(const ctl_real *a, const ctl_real *b, int m)
-{
-    const int m4 = m - m % 4;
-    ctl_real s0 = ZERO, s1 = ZERO, s2 = ZERO, s3 = ZERO;
-    int r;
-    for (r = 0; r < m4; r += 4) {
-        s0 += a[r] * b[r];
-        s1 += a[r + 1] * b[r + 1];
-        s2 += a[r + 2] * b[r + 2];
-        s3 += a[r + 3] * b[r + 3];
-    }
-    for (r = m4; r < m; ++r)
-        s0 += a[r] * b[r];
-    return (s0 + s1) + (s2 + s3);
-}
-
 /* the dot product of 3-vectors, written out (-O2 does not unroll a loop this short itself) */
 static ctl_real dot3(const ctl_real *a, const ctl_real *b)
 {
@@ -572,9 +555,10 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         z[j] = ed + G[j] * e + tau_jfl[j];
         memberships_error(e, me);
         memberships_rate(ed, med);
-        /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), S1 = me x med; adapting, in the
-         * same pass the law of 10. into the next copy of W2: W2dot = Lambda (z S1 - delta W2), sigma
-         * modification (eq. 36, MODEL.md 5), as W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
+        /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), S1 = me x med; in the same pass
+         * the law of 10. into the next copy of W2 (made current only while ADAPTATION is on):
+         * W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
+         * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
         s1[0] = me[0] * med[0];
         s1[1] = me[0] * med[1];
         s1[2] = me[0] * med[2];
@@ -600,9 +584,8 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         s1[22] = me[4] * med[2];
         s1[23] = me[4] * med[3];
         s1[24] = me[4] * med[4];
-        tau_u[j] = (adaptation ? estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
-                                                TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], 25)
-                               : dot(s->w2[s->w2_cur][j], s1, 25))
+        tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
+                                  TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], 25)
                    + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
     }
 
