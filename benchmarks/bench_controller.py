@@ -1,6 +1,6 @@
 """Speed and size of the generated controller.
 
-    python benchmarks/bench_controller.py [--quick]
+    python benchmarks/bench_controller.py [--quick | --profile]
 
 Host time per step: a small C driver compiled with -O2 steps the controller over 1000 precomputed,
 closed-loop-like input sets in a loop (no ctypes in the timed path). The Python reference steps
@@ -130,18 +130,54 @@ class Drivers:
         return compile_program(self.folder, self.work / tag, self.main, sources=self.objects, cflags=HOST_FLAGS + [
             f"-I{self.work}", f"-DREPS={reps}", f"-DSTEPS={steps}", f"-DWARM={warm}"])
 
+    def _callgrind(self, steps: int, out_file: str) -> int:
+        exe = self.link(1, steps, warm=0, tag=f"count{steps}")
+        err = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", str(exe)],
+                             capture_output=True, text=True, check=True).stderr
+        return int(re.search(r"Collected : (\d+)", err).group(1))
+
     def instructions_per_step(self) -> float | None:
         """Instructions of one step under callgrind: (count of 3000 steps - count of 1000) / 2000,
         which leaves out the program's start and the controller's init."""
         if not shutil.which("valgrind"):
             return None
-        counts = []
-        for steps in (1000, 3000):
-            exe = self.link(1, steps, warm=0, tag=f"count{steps}")
-            err = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", str(exe)],
-                                 capture_output=True, text=True, check=True).stderr
-            counts.append(int(re.search(r"Collected : (\d+)", err).group(1)))
-        return (counts[1] - counts[0]) / 2000
+        return (self._callgrind(3000, "/dev/null") - self._callgrind(1000, "/dev/null")) / 2000
+
+    def profile(self) -> dict[str, float]:
+        """Instructions per step by function (exclusive: what the function's own code executes;
+        functions inlined into ctrl_step count as ctrl_step), by the same difference."""
+        per: dict[str, float] = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            for steps, sign in ((3000, 1), (1000, -1)):
+                out_file = f"{tmp}/cg{steps}"
+                self._callgrind(steps, out_file)
+                text = subprocess.run(["callgrind_annotate", "--inclusive=no", "--threshold=100", out_file],
+                                      capture_output=True, text=True, check=True).stdout
+                for count, where in re.findall(r"^\s*([\d,]+) \([^)]*\)\s+(\S+)", text, re.M):
+                    if ":" in where:
+                        fn = where.rsplit(":", 1)[1]
+                        per[fn] = per.get(fn, 0.0) + sign * int(count.replace(",", "")) / 2000
+        return {fn: v for fn, v in sorted(per.items(), key=lambda kv: -kv[1]) if v >= 1.0}
+
+
+LIBM = {"exp", "expm1", "sin", "cos", "sincos", "tanh"}     # what the generated code calls
+
+
+def _libm_base(fn: str) -> str:
+    """glibc's names for a math function (exp@@GLIBC_2.29, __ieee754_exp_fma, __sinf_fma, ...) -> exp, sin"""
+    base = re.sub(r"@@.*$", "", fn).removeprefix("__").removeprefix("ieee754_").removesuffix("_fma")
+    return base[:-1] if base.endswith("f") and base[:-1] in LIBM else base
+
+
+def print_profile(label: str, prof: dict[str, float]) -> None:
+    libm = sum(v for fn, v in prof.items() if _libm_base(fn) in LIBM)
+    print(f"Instructions per step by function, {label} (callgrind; functions inlined into ctrl_step count there)")
+    print("| function | instructions/step |")
+    print("| --- | ---: |")
+    for fn, v in prof.items():
+        print(f"| {fn} | {v:,.0f} |")
+    print(f"| all of libm ({', '.join(sorted(LIBM))}) | {libm:,.0f} |")
+    print()
 
 
 def run_driver(exe: Path) -> tuple[list[float], int]:
@@ -210,7 +246,16 @@ def _stack_estimate(outdir: Path, name: str) -> int:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer repetitions")
+    ap.add_argument("--profile", action="store_true",
+                    help="only the instructions per step by function of the 2-joint double step (valgrind)")
     args = ap.parse_args(argv)
+    if args.profile:
+        label, chain, q0 = chains()[0]
+        with tempfile.TemporaryDirectory() as tmp:
+            folder = Path(tmp) / chain.name
+            generate_folder(chain, folder)
+            print_profile(f"{label}, double", Drivers(folder, chain, inputs(chain, q0), "double").profile())
+        return 0
     rounds, reps, steps = (3, 3, 20000) if args.quick else (5, 5, 100000)
     have_arm = shutil.which("arm-none-eabi-gcc") and shutil.which("arm-none-eabi-size")
 
