@@ -115,30 +115,67 @@ def controller_constants(chain: Chain) -> dict:
     }
 
 
-def membership_set(key: str, centres, width: float, doc: str) -> dict:
-    """One fuzzy input's Gaussian labels. Equally spaced centres (to 1e-12) get the one-exp
-    evaluation of the template: neighbouring labels' memberships differ by a factor that
-    changes by exp(-D^2) per label, D = spacing / width."""
+# Smallest normal number and the relative membership below which a label counts as 0, per precision.
+MIN_NORMAL = {"double": 2.2250738585072014e-308, "float": 1.1754943508222875e-38}
+TINY = {"double": 1e-100, "float": 1e-10}
+
+
+def membership_set(key: str, centres, width: float, doc: str, precision: str) -> dict:
+    """One fuzzy input's Gaussian labels. Equally spaced centres (to 1e-12) get the one-exp,
+    one-division evaluation of the template (uniform_terms), unless the labels are so far apart
+    (in widths) that it would need numbers below TINY or subnormal ones: its powers e^p, p < m,
+    are at least kappa^(m - 1) at an inner label, and its coefficients at least kappa^cmax,
+    cmax = (m - 1)(m - 2) / 2, which times TINY / m must stay normal."""
     centres = [float(c) for c in centres]
     m, iw = len(centres), 1.0 / width
     steps = [b - a for a, b in zip(centres, centres[1:])]
-    uniform = m > 1 and max(abs(d - steps[0]) for d in steps) <= 1e-12 * abs(steps[0])
     dd = (centres[-1] - centres[0]) / (m - 1) * iw if m > 1 else 0.0
+    tiny = TINY[precision]
+    uniform = (m > 1 and max(abs(d - steps[0]) for d in steps) <= 1e-12 * abs(steps[0])
+               and dd * dd * (m - 1) <= math.log(1.0 / tiny)
+               and dd * dd * ((m - 1) * (m - 2) // 2) <= math.log(tiny / (m * MIN_NORMAL[precision])))
     return {"key": key, "doc": doc, "m": m, "centres": centres, "width": width, "inv_width": iw,
-            "uniform": uniform,
-            "c0": centres[0], "offsets": [(c - centres[0]) * iw for c in centres],
-            "d": dd, "half_d2": 0.5 * dd * dd,
-            "kappa": math.exp(-dd * dd) if dd * dd < 60.0 else 0.0}   # e^-60: 0 at either precision
+            "uniform": uniform, "c0": centres[0], "offsets": [(c - centres[0]) * iw for c in centres],
+            "d": dd, "half_d2": 0.5 * dd * dd, "terms": uniform_terms(m, dd) if uniform else None}
+
+
+def uniform_terms(m: int, dd: float) -> dict:
+    """The memberships of equally spaced labels, scaled, as polynomials in one exponential.
+
+    With u the input in widths from c_0 and top the nearest label, label l's membership relative
+    to top's is E^k kappa^(k (k - 1) / 2), k = l - top, E = exp(D (u - top D) - D^2 / 2) (the
+    ratio of label top + 1's to top's), kappa = exp(-D^2). Times E^top that is
+    s_l = kappa^(k (k - 1) / 2) E^l: no division, and E <= 1 for every top but the last. At the
+    last label E is taken the other way (label top - 1's over top's, again <= 1), which mirrors
+    the labels: s_l = kappa^(j (j - 1) / 2) E^j, j = m - 1 - l. So s_l is a sum of at most two
+    powers of E. Returns per label its terms {"power", "const"} (a coefficient the same for
+    every top) or {"power", "index"} (column `index` of "table", whose rows are the tops)."""
+    labels, columns = [], []
+    for lab in range(m):
+        by_power: dict[int, list[float]] = {}
+        for top in range(m):
+            k = lab - top if top < m - 1 else m - 1 - lab
+            power = lab if top < m - 1 else m - 1 - lab
+            by_power.setdefault(power, [0.0] * m)[top] = math.exp(-dd * dd * (k * (k - 1) // 2))
+        terms = []
+        for power, coef in sorted(by_power.items()):
+            if len(set(coef)) == 1:
+                terms.append({"power": power, "const": coef[0], "index": None})
+            else:
+                terms.append({"power": power, "const": None, "index": len(columns)})
+                columns.append(coef)
+        labels.append(terms)
+    return {"labels": labels, "table": [list(row) for row in zip(*columns)]}
 
 
 def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
     k = controller_constants(chain)
     c, it = chain.controller, chain.intention
-    sets = [membership_set("force", it.force_centres, it.force_width, "f_i (N)"),
-            membership_set("position", it.position_offsets, it.position_width, "x_i - x0_i (m)"),
-            membership_set("velocity", it.velocity_centres, it.velocity_width, "xd_i (m/s)"),
-            membership_set("error", c.error_centres, c.error_width, "e (rad)"),
-            membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)")]
+    sets = [membership_set("force", it.force_centres, it.force_width, "f_i (N)", precision),
+            membership_set("position", it.position_offsets, it.position_width, "x_i - x0_i (m)", precision),
+            membership_set("velocity", it.velocity_centres, it.velocity_width, "xd_i (m/s)", precision),
+            membership_set("error", c.error_centres, c.error_width, "e (rad)", precision),
+            membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)", precision)]
     lit = lambda x: c_real(x, precision)                         # noqa: E731
     arr = lambda xs: "{" + ", ".join(lit(x) for x in xs) + "}"   # noqa: E731
     ctx = {
@@ -146,7 +183,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "precision": precision, "fs": "f" if precision == "float" else "",
         "lit": lit, "arr": arr, "k": k, "n": chain.n, "sets": sets,
         "nf": sets[0]["m"], "nx": sets[1]["m"], "nv": sets[2]["m"],
-        "status": STATUS, "flags": FLAGS, "tiny": 1e-10 if precision == "float" else 1e-100,
+        "status": STATUS, "flags": FLAGS, "tiny": TINY[precision],
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],

@@ -574,6 +574,13 @@ VARIANTS = {
     # unequally spaced labels (the general membership code) and a single-label input
     "labels": lambda: _paper_with({"intention": {"force_centres": [-5.0, 0.0, 8.0], "velocity_centres": [0.0]},
                                    "controller": {"error_centres": [-0.3, -0.1, 0.0, 0.1, 0.25]}}),
+    # equally spaced sets of 2, 4 and 5 labels (their one-exp tables), and error labels 4 widths
+    # apart: that table in double, the general code in float (its scaled memberships would leave
+    # the normal floats)
+    "label_counts": lambda: _paper_with({
+        "intention": {"force_centres": [-4.0, 4.0], "position_offsets": [-0.15, -0.05, 0.05, 0.15],
+                      "velocity_centres": [-0.4, -0.2, 0.0, 0.2, 0.4]},
+        "controller": {"error_centres": [-0.8, -0.4, 0.0, 0.4, 0.8]}}),
     "one_joint": lambda: random_chain(1, 2),                        # 1 x 1 damped least squares
     "three_joints": lambda: random_chain(3, 4),                     # 3 x 3, no null space
     "no_ik": lambda: _paper_with({"controller": {"ik_iterations": 0}}),
@@ -606,3 +613,4 @@ def test_variants_match_reference(tmp_path, variant):
     assert rel_err(np.array(taus), np.array(taus_ref)) <= DOUBLE_BOUND
     assert rel_err(c.desired()[0], ref.q_d) <= DOUBLE_BOUND
     assert rel_err(c.weights()[1].T, ref.W2.T) <= DOUBLE_BOUND
+    assert rel_err((c.weights()[0] - ref.x0[:, None]).T, (ref.W1 - ref.x0[:, None]).T) <= DOUBLE_BOUND

@@ -151,231 +151,209 @@ static ctl_real dot3(const ctl_real *a, const ctl_real *b)
 
 /* Normalised Gaussian memberships mu_l(x) / sum_l mu_l(x), mu_l = exp(-u_l^2 / 2), u_l = (x - c_l) / width:
  * with a full rule grid the basis of eq. (13) is the product of these, one factor per input.
- * Computed relative to the largest membership, so that far-out inputs give no 0/0; relative
- * memberships below TINY are 0 (invisible at this precision; keeps the products of three
- * memberships and the weight updates out of subnormal numbers, which are slow on many FPUs). */
+ * Computed relative to the largest membership, so that far-out inputs give no 0/0; memberships
+ * below TINY (relative to the largest; for equally spaced labels, once normalised) are 0
+ * (invisible at this precision; keeps the products of three memberships and the weight updates
+ * out of subnormal numbers, which are slow on many FPUs). */
 static const ctl_real TINY = 1.0e-100;
 /* force: f_i (N), 3 labels centred at -5.0, 0.0, 5.0, width 5.0 */
 static void memberships_force(ctl_real x, ctl_real *out)
 {
-    /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
-     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
-     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
-     * membership of label top + k - 2 relative to top's, computed for every k (those past
-     * either end of the set are not used), and w the window of the set's labels in it. */
-    static const ctl_real OFFSET[3] = {0.0, 1.0, 2.0};    /* (c_l - c_0) / width */
+    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+     * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
+     * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
+     * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
+     * conversion of an out-of-range value would be undefined; NaN gives 0). ROW[top]: top's
+     * (c_top - c_0) / width, e's exponent's factor, the coefficients of the s_l that depend on top. */
+    static const ctl_real ROW[3][6] = {
+        {0.0, 1.0, 1.0, 0.0, 0.0, 0.36787944117144233},
+        {1.0, 1.0, 0.36787944117144233, 0.0, 0.0, 1.0},
+        {2.0, -1.0, 0.0, 0.36787944117144233, 1.0, 0.0}
+    };
     const ctl_real u = (x + 5.0) * 0.2;
     const int top = (int)(clamp(u, ZERO, 2.0) + 0.5);
-    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
-    ctl_real rel[5], up, down, t;
-    const ctl_real *w = rel + (2 - top);
-    if (top < 2) {
-        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
-        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
-    } else {
-        up = ZERO;
-        down = exp(-best * 1.0 - 0.5);
-    }
-    rel[2] = ONE;
-    t = rel[2] * up;
-    rel[3] = t < TINY ? ZERO : t;
-    t = rel[2] * down;
-    rel[1] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[3] * up;
-    rel[4] = t < TINY ? ZERO : t;
-    t = rel[1] * down;
-    rel[0] = t < TINY ? ZERO : t;
-    t = ONE / (w[0] + w[1] + w[2]);
-    out[0] = w[0] * t;
-    out[1] = w[1] * t;
-    out[2] = w[2] * t;
+    const ctl_real *k = ROW[top];
+    const ctl_real ee = exp(k[1] * (u - k[0] + (u - u)) - 0.5);   /* + 0, but NaN for an infinite u: all NaN */
+    /* Powers of e below TINY are 0. At an inner label none is (e >= kappa there); at an outer one,
+     * where top's s is 1, they are memberships below TINY, and the cut keeps far-out inputs out of
+     * subnormal numbers. */
+    const ctl_real e1 = ee < TINY ? ZERO : ee;
+    const ctl_real e2 = e1 * e1 < TINY ? ZERO : e1 * e1;
+    const ctl_real s0 = k[2] + k[3] * e2;
+    const ctl_real s1 = e1;
+    const ctl_real s2 = k[4] + k[5] * e2;
+    const ctl_real t = ONE / (s0 + s1 + s2);
+    ctl_real v;
+    v = s0 * t;
+    out[0] = v < TINY ? ZERO : v;
+    v = s1 * t;
+    out[1] = v < TINY ? ZERO : v;
+    v = s2 * t;
+    out[2] = v < TINY ? ZERO : v;
 }
 
 /* position: x_i - x0_i (m), 3 labels centred at -0.1, 0.0, 0.1, width 0.1 */
 static void memberships_position(ctl_real x, ctl_real *out)
 {
-    /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
-     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
-     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
-     * membership of label top + k - 2 relative to top's, computed for every k (those past
-     * either end of the set are not used), and w the window of the set's labels in it. */
-    static const ctl_real OFFSET[3] = {0.0, 1.0, 2.0};    /* (c_l - c_0) / width */
+    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+     * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
+     * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
+     * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
+     * conversion of an out-of-range value would be undefined; NaN gives 0). ROW[top]: top's
+     * (c_top - c_0) / width, e's exponent's factor, the coefficients of the s_l that depend on top. */
+    static const ctl_real ROW[3][6] = {
+        {0.0, 1.0, 1.0, 0.0, 0.0, 0.36787944117144233},
+        {1.0, 1.0, 0.36787944117144233, 0.0, 0.0, 1.0},
+        {2.0, -1.0, 0.0, 0.36787944117144233, 1.0, 0.0}
+    };
     const ctl_real u = (x + 0.1) * 10.0;
     const int top = (int)(clamp(u, ZERO, 2.0) + 0.5);
-    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
-    ctl_real rel[5], up, down, t;
-    const ctl_real *w = rel + (2 - top);
-    if (top < 2) {
-        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
-        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
-    } else {
-        up = ZERO;
-        down = exp(-best * 1.0 - 0.5);
-    }
-    rel[2] = ONE;
-    t = rel[2] * up;
-    rel[3] = t < TINY ? ZERO : t;
-    t = rel[2] * down;
-    rel[1] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[3] * up;
-    rel[4] = t < TINY ? ZERO : t;
-    t = rel[1] * down;
-    rel[0] = t < TINY ? ZERO : t;
-    t = ONE / (w[0] + w[1] + w[2]);
-    out[0] = w[0] * t;
-    out[1] = w[1] * t;
-    out[2] = w[2] * t;
+    const ctl_real *k = ROW[top];
+    const ctl_real ee = exp(k[1] * (u - k[0] + (u - u)) - 0.5);   /* + 0, but NaN for an infinite u: all NaN */
+    /* Powers of e below TINY are 0. At an inner label none is (e >= kappa there); at an outer one,
+     * where top's s is 1, they are memberships below TINY, and the cut keeps far-out inputs out of
+     * subnormal numbers. */
+    const ctl_real e1 = ee < TINY ? ZERO : ee;
+    const ctl_real e2 = e1 * e1 < TINY ? ZERO : e1 * e1;
+    const ctl_real s0 = k[2] + k[3] * e2;
+    const ctl_real s1 = e1;
+    const ctl_real s2 = k[4] + k[5] * e2;
+    const ctl_real t = ONE / (s0 + s1 + s2);
+    ctl_real v;
+    v = s0 * t;
+    out[0] = v < TINY ? ZERO : v;
+    v = s1 * t;
+    out[1] = v < TINY ? ZERO : v;
+    v = s2 * t;
+    out[2] = v < TINY ? ZERO : v;
 }
 
 /* velocity: xd_i (m/s), 3 labels centred at -0.2, 0.0, 0.2, width 0.5 */
 static void memberships_velocity(ctl_real x, ctl_real *out)
 {
-    /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
-     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
-     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
-     * membership of label top + k - 2 relative to top's, computed for every k (those past
-     * either end of the set are not used), and w the window of the set's labels in it. */
-    static const ctl_real OFFSET[3] = {0.0, 0.4, 0.8};    /* (c_l - c_0) / width */
+    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+     * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
+     * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
+     * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
+     * conversion of an out-of-range value would be undefined; NaN gives 0). ROW[top]: top's
+     * (c_top - c_0) / width, e's exponent's factor, the coefficients of the s_l that depend on top. */
+    static const ctl_real ROW[3][6] = {
+        {0.0, 0.4, 1.0, 0.0, 0.0, 0.8521437889662113},
+        {0.4, 0.4, 0.8521437889662113, 0.0, 0.0, 1.0},
+        {0.8, -0.4, 0.0, 0.8521437889662113, 1.0, 0.0}
+    };
     const ctl_real u = (x + 0.2) * 2.0;
     const int top = (int)(clamp(u * 2.5, ZERO, 2.0) + 0.5);
-    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
-    ctl_real rel[5], up, down, t;
-    const ctl_real *w = rel + (2 - top);
-    if (top < 2) {
-        up = exp(best * 0.4 - 0.08000000000000002);       /* m_(top+1) / m_top */
-        down = 0.8521437889662113 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
-    } else {
-        up = ZERO;
-        down = exp(-best * 0.4 - 0.08000000000000002);
-    }
-    rel[2] = ONE;
-    t = rel[2] * up;
-    rel[3] = t < TINY ? ZERO : t;
-    t = rel[2] * down;
-    rel[1] = t < TINY ? ZERO : t;
-    up *= 0.8521437889662113;
-    down *= 0.8521437889662113;
-    t = rel[3] * up;
-    rel[4] = t < TINY ? ZERO : t;
-    t = rel[1] * down;
-    rel[0] = t < TINY ? ZERO : t;
-    t = ONE / (w[0] + w[1] + w[2]);
-    out[0] = w[0] * t;
-    out[1] = w[1] * t;
-    out[2] = w[2] * t;
+    const ctl_real *k = ROW[top];
+    const ctl_real ee = exp(k[1] * (u - k[0] + (u - u)) - 0.08000000000000002);   /* + 0, but NaN for an infinite u: all NaN */
+    /* Powers of e below TINY are 0. At an inner label none is (e >= kappa there); at an outer one,
+     * where top's s is 1, they are memberships below TINY, and the cut keeps far-out inputs out of
+     * subnormal numbers. */
+    const ctl_real e1 = ee < TINY ? ZERO : ee;
+    const ctl_real e2 = e1 * e1 < TINY ? ZERO : e1 * e1;
+    const ctl_real s0 = k[2] + k[3] * e2;
+    const ctl_real s1 = e1;
+    const ctl_real s2 = k[4] + k[5] * e2;
+    const ctl_real t = ONE / (s0 + s1 + s2);
+    ctl_real v;
+    v = s0 * t;
+    out[0] = v < TINY ? ZERO : v;
+    v = s1 * t;
+    out[1] = v < TINY ? ZERO : v;
+    v = s2 * t;
+    out[2] = v < TINY ? ZERO : v;
 }
 
 /* error: e (rad), 5 labels centred at -0.2, -0.1, 0.0, 0.1, 0.2, width 0.1 */
 static void memberships_error(ctl_real x, ctl_real *out)
 {
-    /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
-     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
-     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
-     * membership of label top + k - 4 relative to top's, computed for every k (those past
-     * either end of the set are not used), and w the window of the set's labels in it. */
-    static const ctl_real OFFSET[5] = {0.0, 1.0, 2.0, 3.0000000000000004, 4.0};    /* (c_l - c_0) / width */
+    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+     * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
+     * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
+     * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
+     * conversion of an out-of-range value would be undefined; NaN gives 0). ROW[top]: top's
+     * (c_top - c_0) / width, e's exponent's factor, the coefficients of the s_l that depend on top. */
+    static const ctl_real ROW[5][11] = {
+        {0.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.36787944117144233, 0.0, 0.049787068367863944, 0.0, 0.0024787521766663585},
+        {1.0, 1.0, 0.36787944117144233, 0.0, 1.0, 0.0, 1.0, 0.0, 0.36787944117144233, 0.0, 0.049787068367863944},
+        {2.0, 1.0, 0.049787068367863944, 0.0, 0.36787944117144233, 0.0, 1.0, 0.0, 1.0, 0.0, 0.36787944117144233},
+        {3.0000000000000004, 1.0, 0.0024787521766663585, 0.0, 0.049787068367863944, 0.0, 0.36787944117144233, 0.0, 1.0, 0.0, 1.0},
+        {4.0, -1.0, 0.0, 0.0024787521766663585, 0.0, 0.049787068367863944, 0.36787944117144233, 1.0, 0.0, 1.0, 0.0}
+    };
     const ctl_real u = (x + 0.2) * 10.0;
     const int top = (int)(clamp(u, ZERO, 4.0) + 0.5);
-    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
-    ctl_real rel[9], up, down, t;
-    const ctl_real *w = rel + (4 - top);
-    if (top < 4) {
-        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
-        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
-    } else {
-        up = ZERO;
-        down = exp(-best * 1.0 - 0.5);
-    }
-    rel[4] = ONE;
-    t = rel[4] * up;
-    rel[5] = t < TINY ? ZERO : t;
-    t = rel[4] * down;
-    rel[3] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[5] * up;
-    rel[6] = t < TINY ? ZERO : t;
-    t = rel[3] * down;
-    rel[2] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[6] * up;
-    rel[7] = t < TINY ? ZERO : t;
-    t = rel[2] * down;
-    rel[1] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[7] * up;
-    rel[8] = t < TINY ? ZERO : t;
-    t = rel[1] * down;
-    rel[0] = t < TINY ? ZERO : t;
-    t = ONE / (w[0] + w[1] + w[2] + w[3] + w[4]);
-    out[0] = w[0] * t;
-    out[1] = w[1] * t;
-    out[2] = w[2] * t;
-    out[3] = w[3] * t;
-    out[4] = w[4] * t;
+    const ctl_real *k = ROW[top];
+    const ctl_real ee = exp(k[1] * (u - k[0] + (u - u)) - 0.5);   /* + 0, but NaN for an infinite u: all NaN */
+    /* Powers of e below TINY are 0. At an inner label none is (e >= kappa there); at an outer one,
+     * where top's s is 1, they are memberships below TINY, and the cut keeps far-out inputs out of
+     * subnormal numbers. */
+    const ctl_real e1 = ee < TINY ? ZERO : ee;
+    const ctl_real e2 = e1 * e1 < TINY ? ZERO : e1 * e1;
+    const ctl_real e3 = e2 * e1 < TINY ? ZERO : e2 * e1;
+    const ctl_real e4 = e3 * e1 < TINY ? ZERO : e3 * e1;
+    const ctl_real s0 = k[2] + k[3] * e4;
+    const ctl_real s1 = k[4] * e1 + k[5] * e3;
+    const ctl_real s2 = k[6] * e2;
+    const ctl_real s3 = k[7] * e1 + k[8] * e3;
+    const ctl_real s4 = k[9] + k[10] * e4;
+    const ctl_real t = ONE / (s0 + s1 + s2 + s3 + s4);
+    ctl_real v;
+    v = s0 * t;
+    out[0] = v < TINY ? ZERO : v;
+    v = s1 * t;
+    out[1] = v < TINY ? ZERO : v;
+    v = s2 * t;
+    out[2] = v < TINY ? ZERO : v;
+    v = s3 * t;
+    out[3] = v < TINY ? ZERO : v;
+    v = s4 * t;
+    out[4] = v < TINY ? ZERO : v;
 }
 
 /* rate: ed (rad/s), 5 labels centred at -1.0, -0.5, 0.0, 0.5, 1.0, width 0.5 */
 static void memberships_rate(ctl_real x, ctl_real *out)
 {
-    /* equally spaced: m_(l+1) / m_l = exp(u_l D - D^2 / 2), D = spacing / width, and that factor
-     * shrinks by exp(-D^2) per label away from the largest membership: one exp per call.
-     * Straight-line but for the exp: top is the nearest label (u / D rounded, clamped first: the
-     * conversion of an out-of-range value would be undefined; NaN gives 0); rel[k] is the
-     * membership of label top + k - 4 relative to top's, computed for every k (those past
-     * either end of the set are not used), and w the window of the set's labels in it. */
-    static const ctl_real OFFSET[5] = {0.0, 1.0, 2.0, 3.0, 4.0};    /* (c_l - c_0) / width */
+    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+     * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
+     * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
+     * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
+     * conversion of an out-of-range value would be undefined; NaN gives 0). ROW[top]: top's
+     * (c_top - c_0) / width, e's exponent's factor, the coefficients of the s_l that depend on top. */
+    static const ctl_real ROW[5][11] = {
+        {0.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.36787944117144233, 0.0, 0.049787068367863944, 0.0, 0.0024787521766663585},
+        {1.0, 1.0, 0.36787944117144233, 0.0, 1.0, 0.0, 1.0, 0.0, 0.36787944117144233, 0.0, 0.049787068367863944},
+        {2.0, 1.0, 0.049787068367863944, 0.0, 0.36787944117144233, 0.0, 1.0, 0.0, 1.0, 0.0, 0.36787944117144233},
+        {3.0, 1.0, 0.0024787521766663585, 0.0, 0.049787068367863944, 0.0, 0.36787944117144233, 0.0, 1.0, 0.0, 1.0},
+        {4.0, -1.0, 0.0, 0.0024787521766663585, 0.0, 0.049787068367863944, 0.36787944117144233, 1.0, 0.0, 1.0, 0.0}
+    };
     const ctl_real u = (x + 1.0) * 2.0;
     const int top = (int)(clamp(u, ZERO, 4.0) + 0.5);
-    const ctl_real best = u - OFFSET[top] + (u - u);     /* + 0, but NaN for an infinite u: all NaN */
-    ctl_real rel[9], up, down, t;
-    const ctl_real *w = rel + (4 - top);
-    if (top < 4) {
-        up = exp(best * 1.0 - 0.5);       /* m_(top+1) / m_top */
-        down = 0.36787944117144233 / up;     /* m_(top-1) / m_top (unused, maybe inf, if top = 0) */
-    } else {
-        up = ZERO;
-        down = exp(-best * 1.0 - 0.5);
-    }
-    rel[4] = ONE;
-    t = rel[4] * up;
-    rel[5] = t < TINY ? ZERO : t;
-    t = rel[4] * down;
-    rel[3] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[5] * up;
-    rel[6] = t < TINY ? ZERO : t;
-    t = rel[3] * down;
-    rel[2] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[6] * up;
-    rel[7] = t < TINY ? ZERO : t;
-    t = rel[2] * down;
-    rel[1] = t < TINY ? ZERO : t;
-    up *= 0.36787944117144233;
-    down *= 0.36787944117144233;
-    t = rel[7] * up;
-    rel[8] = t < TINY ? ZERO : t;
-    t = rel[1] * down;
-    rel[0] = t < TINY ? ZERO : t;
-    t = ONE / (w[0] + w[1] + w[2] + w[3] + w[4]);
-    out[0] = w[0] * t;
-    out[1] = w[1] * t;
-    out[2] = w[2] * t;
-    out[3] = w[3] * t;
-    out[4] = w[4] * t;
+    const ctl_real *k = ROW[top];
+    const ctl_real ee = exp(k[1] * (u - k[0] + (u - u)) - 0.5);   /* + 0, but NaN for an infinite u: all NaN */
+    /* Powers of e below TINY are 0. At an inner label none is (e >= kappa there); at an outer one,
+     * where top's s is 1, they are memberships below TINY, and the cut keeps far-out inputs out of
+     * subnormal numbers. */
+    const ctl_real e1 = ee < TINY ? ZERO : ee;
+    const ctl_real e2 = e1 * e1 < TINY ? ZERO : e1 * e1;
+    const ctl_real e3 = e2 * e1 < TINY ? ZERO : e2 * e1;
+    const ctl_real e4 = e3 * e1 < TINY ? ZERO : e3 * e1;
+    const ctl_real s0 = k[2] + k[3] * e4;
+    const ctl_real s1 = k[4] * e1 + k[5] * e3;
+    const ctl_real s2 = k[6] * e2;
+    const ctl_real s3 = k[7] * e1 + k[8] * e3;
+    const ctl_real s4 = k[9] + k[10] * e4;
+    const ctl_real t = ONE / (s0 + s1 + s2 + s3 + s4);
+    ctl_real v;
+    v = s0 * t;
+    out[0] = v < TINY ? ZERO : v;
+    v = s1 * t;
+    out[1] = v < TINY ? ZERO : v;
+    v = s2 * t;
+    out[2] = v < TINY ? ZERO : v;
+    v = s3 * t;
+    out[3] = v < TINY ? ZERO : v;
+    v = s4 * t;
+    out[4] = v < TINY ? ZERO : v;
 }
 
 /* b <- a^-1 b for the symmetric positive definite a (lower triangle used), by the adjugate:
@@ -452,9 +430,9 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
                         const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
     ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;
-    /* memberships of one axis's intention inputs; zeta1[(a NX + b) NV + c] = mf[a] mx[b] mv[c] */
-    ctl_real mf[NF], mx[NX], mv[NV], zeta1[NR1];
-    ctl_real me[5], med[5], s1[25];                    /* memberships of e, ed; S1[e label * 5 + ed label] */
+    /* memberships of the intention inputs per axis; zeta1[(a NX + b) NV + c] = mf[i][a] mx[i][b] mv[i][c] */
+    ctl_real mf[3][NF], mx[3][NX], mv[3][NV], zeta1[NR1];
+    ctl_real me[NJ][5], med[NJ][5], s1[25];            /* memberships of e, ed; S1[e label * 5 + ed label] */
     ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
     const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
     const int adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
@@ -482,48 +460,52 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
 
     /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i) (eq. 17) */
     if (intention) {
+        /* all memberships first: independent chains of exp and division, which the processor can
+         * overlap; interleaved with the weight passes they wait for each other */
+        for (i = 0; i < 3; ++i) {
+            memberships_force(force[i], mf[i]);
+            memberships_position(x[i] - s->x0[i], mx[i]);
+            memberships_velocity(xd[i], mv[i]);
+        }
         for (i = 0; i < 3; ++i) {
             ctl_real mfx[NF * NX];
-            memberships_force(force[i], mf);
-            memberships_position(x[i] - s->x0[i], mx);
-            memberships_velocity(xd[i], mv);
             /* zeta1 = mf x mx x mv */
-            mfx[0] = mf[0] * mx[0];
-            mfx[1] = mf[0] * mx[1];
-            mfx[2] = mf[0] * mx[2];
-            mfx[3] = mf[1] * mx[0];
-            mfx[4] = mf[1] * mx[1];
-            mfx[5] = mf[1] * mx[2];
-            mfx[6] = mf[2] * mx[0];
-            mfx[7] = mf[2] * mx[1];
-            mfx[8] = mf[2] * mx[2];
-            zeta1[0] = mfx[0] * mv[0];
-            zeta1[1] = mfx[0] * mv[1];
-            zeta1[2] = mfx[0] * mv[2];
-            zeta1[3] = mfx[1] * mv[0];
-            zeta1[4] = mfx[1] * mv[1];
-            zeta1[5] = mfx[1] * mv[2];
-            zeta1[6] = mfx[2] * mv[0];
-            zeta1[7] = mfx[2] * mv[1];
-            zeta1[8] = mfx[2] * mv[2];
-            zeta1[9] = mfx[3] * mv[0];
-            zeta1[10] = mfx[3] * mv[1];
-            zeta1[11] = mfx[3] * mv[2];
-            zeta1[12] = mfx[4] * mv[0];
-            zeta1[13] = mfx[4] * mv[1];
-            zeta1[14] = mfx[4] * mv[2];
-            zeta1[15] = mfx[5] * mv[0];
-            zeta1[16] = mfx[5] * mv[1];
-            zeta1[17] = mfx[5] * mv[2];
-            zeta1[18] = mfx[6] * mv[0];
-            zeta1[19] = mfx[6] * mv[1];
-            zeta1[20] = mfx[6] * mv[2];
-            zeta1[21] = mfx[7] * mv[0];
-            zeta1[22] = mfx[7] * mv[1];
-            zeta1[23] = mfx[7] * mv[2];
-            zeta1[24] = mfx[8] * mv[0];
-            zeta1[25] = mfx[8] * mv[1];
-            zeta1[26] = mfx[8] * mv[2];
+            mfx[0] = mf[i][0] * mx[i][0];
+            mfx[1] = mf[i][0] * mx[i][1];
+            mfx[2] = mf[i][0] * mx[i][2];
+            mfx[3] = mf[i][1] * mx[i][0];
+            mfx[4] = mf[i][1] * mx[i][1];
+            mfx[5] = mf[i][1] * mx[i][2];
+            mfx[6] = mf[i][2] * mx[i][0];
+            mfx[7] = mf[i][2] * mx[i][1];
+            mfx[8] = mf[i][2] * mx[i][2];
+            zeta1[0] = mfx[0] * mv[i][0];
+            zeta1[1] = mfx[0] * mv[i][1];
+            zeta1[2] = mfx[0] * mv[i][2];
+            zeta1[3] = mfx[1] * mv[i][0];
+            zeta1[4] = mfx[1] * mv[i][1];
+            zeta1[5] = mfx[1] * mv[i][2];
+            zeta1[6] = mfx[2] * mv[i][0];
+            zeta1[7] = mfx[2] * mv[i][1];
+            zeta1[8] = mfx[2] * mv[i][2];
+            zeta1[9] = mfx[3] * mv[i][0];
+            zeta1[10] = mfx[3] * mv[i][1];
+            zeta1[11] = mfx[3] * mv[i][2];
+            zeta1[12] = mfx[4] * mv[i][0];
+            zeta1[13] = mfx[4] * mv[i][1];
+            zeta1[14] = mfx[4] * mv[i][2];
+            zeta1[15] = mfx[5] * mv[i][0];
+            zeta1[16] = mfx[5] * mv[i][1];
+            zeta1[17] = mfx[5] * mv[i][2];
+            zeta1[18] = mfx[6] * mv[i][0];
+            zeta1[19] = mfx[6] * mv[i][1];
+            zeta1[20] = mfx[6] * mv[i][2];
+            zeta1[21] = mfx[7] * mv[i][0];
+            zeta1[22] = mfx[7] * mv[i][1];
+            zeta1[23] = mfx[7] * mv[i][2];
+            zeta1[24] = mfx[8] * mv[i][0];
+            zeta1[25] = mfx[8] * mv[i][1];
+            zeta1[26] = mfx[8] * mv[i][2];
             /* and the law of 10. (W1dot = +a f zeta1, eq. 21 with the sign of MODEL.md 3) into the next copy */
             x_hd[i] = estimate_adapt(s->w1[s->w1_cur][i], s->w1[1u - s->w1_cur][i], zeta1, ONE, TS_RATE * force[i],
                                      s->x0[i] - MAX_OFFSET, s->x0[i] + MAX_OFFSET, NR1);
@@ -553,37 +535,40 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         e = q_d[j] - q[j];
         ed = qd_d[j] - qd[j];
         z[j] = ed + G[j] * e + tau_jfl[j];
-        memberships_error(e, me);
-        memberships_rate(ed, med);
+        memberships_error(e, me[j]);
+        memberships_rate(ed, med[j]);
+    }
+    /* (the weight passes in a loop of their own, for the reason given in 2.) */
+    for (j = 0; j < NJ; ++j) {
         /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), S1 = me x med; in the same pass
          * the law of 10. into the next copy of W2 (made current only while ADAPTATION is on):
          * W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
          * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
-        s1[0] = me[0] * med[0];
-        s1[1] = me[0] * med[1];
-        s1[2] = me[0] * med[2];
-        s1[3] = me[0] * med[3];
-        s1[4] = me[0] * med[4];
-        s1[5] = me[1] * med[0];
-        s1[6] = me[1] * med[1];
-        s1[7] = me[1] * med[2];
-        s1[8] = me[1] * med[3];
-        s1[9] = me[1] * med[4];
-        s1[10] = me[2] * med[0];
-        s1[11] = me[2] * med[1];
-        s1[12] = me[2] * med[2];
-        s1[13] = me[2] * med[3];
-        s1[14] = me[2] * med[4];
-        s1[15] = me[3] * med[0];
-        s1[16] = me[3] * med[1];
-        s1[17] = me[3] * med[2];
-        s1[18] = me[3] * med[3];
-        s1[19] = me[3] * med[4];
-        s1[20] = me[4] * med[0];
-        s1[21] = me[4] * med[1];
-        s1[22] = me[4] * med[2];
-        s1[23] = me[4] * med[3];
-        s1[24] = me[4] * med[4];
+        s1[0] = me[j][0] * med[j][0];
+        s1[1] = me[j][0] * med[j][1];
+        s1[2] = me[j][0] * med[j][2];
+        s1[3] = me[j][0] * med[j][3];
+        s1[4] = me[j][0] * med[j][4];
+        s1[5] = me[j][1] * med[j][0];
+        s1[6] = me[j][1] * med[j][1];
+        s1[7] = me[j][1] * med[j][2];
+        s1[8] = me[j][1] * med[j][3];
+        s1[9] = me[j][1] * med[j][4];
+        s1[10] = me[j][2] * med[j][0];
+        s1[11] = me[j][2] * med[j][1];
+        s1[12] = me[j][2] * med[j][2];
+        s1[13] = me[j][2] * med[j][3];
+        s1[14] = me[j][2] * med[j][4];
+        s1[15] = me[j][3] * med[j][0];
+        s1[16] = me[j][3] * med[j][1];
+        s1[17] = me[j][3] * med[j][2];
+        s1[18] = me[j][3] * med[j][3];
+        s1[19] = me[j][3] * med[j][4];
+        s1[20] = me[j][4] * med[j][0];
+        s1[21] = me[j][4] * med[j][1];
+        s1[22] = me[j][4] * med[j][2];
+        s1[23] = me[j][4] * med[j][3];
+        s1[24] = me[j][4] * med[j][4];
         tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
                                   TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], 25)
                    + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
