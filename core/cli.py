@@ -251,6 +251,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
+    except OSError as exc:            # an output folder that cannot be written, a file gone meanwhile
+        print(f"mrmgen: error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
     except BuildError as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_BUILD

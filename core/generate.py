@@ -120,11 +120,15 @@ def _write_atomically(out: Path, files: dict[str, str], old: list[str]) -> None:
             p = tmp / rel
             p.parent.mkdir(parents=True, exist_ok=True)
             p.write_text(text, encoding="utf-8", newline="\n")
+        if out.is_dir() and not any(out.iterdir()):
+            out.rmdir()                   # an empty folder: swapped like a new one
         if out.exists():
-            # keep build products a user made next to the sources (build/), replace only ours
+            # keep build products a user made next to the sources (build/), replace only ours;
+            # the manifest last, so that an interrupted swap does not look like a generation
             for rel in old:
                 (out / rel).unlink(missing_ok=True)
-            for rel in files:
+            for rel in sorted(files, key=lambda r: r == MANIFEST):
+                (out / rel).parent.mkdir(parents=True, exist_ok=True)
                 os.replace(tmp / rel, out / rel)
             shutil.rmtree(tmp)
         else:

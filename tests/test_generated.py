@@ -121,6 +121,24 @@ def test_regenerating_over_own_folder_is_allowed(tmp_path):
     assert '"precision": "float"' in (out / "manifest.json").read_text()
 
 
+
+def test_generates_into_an_empty_folder_and_restores_a_removed_subfolder(tmp_path):
+    """INTERFACE.md refuses only other non-empty folders: an empty one is like a new one, and an
+    earlier generation that lost its target/ subfolder is regenerated whole."""
+    out = tmp_path / "g"
+    out.mkdir()
+    r = run_cli("generate", EXAMPLE, "-o", out)
+    assert r.returncode == 0, r.stderr
+    want = set(generated_files(load(EXAMPLE)))
+    have = lambda: {p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file()}  # noqa: E731
+    assert have() == want
+    for f in (out / "target").iterdir():
+        f.unlink()
+    (out / "target").rmdir()
+    r = run_cli("generate", EXAMPLE, "-o", out)
+    assert r.returncode == 0, r.stderr
+    assert have() == want
+
 def test_manifest_lists_functions_shapes_hash_versions():
     import json
     man = json.loads(generated_files(load(EXAMPLE))["manifest.json"])
