@@ -408,7 +408,6 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
         s->q_t[j] = s->fault ? ZERO : q0[j];
         s->q_d[j] = s->q_t[j];
         s->qd_d[j] = ZERO;
-        s->qdd_d[j] = ZERO;
         s->tau_jfl[j] = ZERO;
         s->z[j] = ZERO;
         s->tau_prev[j] = ZERO;
@@ -447,19 +446,19 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         return PAPER_2DOF_CTRL_NONFINITE_INPUT;
     }
 
-    /* 1. kinematics at the measured q (eq. 24): x = fk(q), xd = J qd; tau_jf = J^T f (eq. 26) */
+    /* 1. kinematics at the measured q (eq. 24): x = fk(q) and J; tau_jf = J^T f (eq. 26) */
     model_kinematics(q, x, jac);
-    for (i = 0; i < 3; ++i) {
-        t = ZERO;
-        for (j = 0; j < NJ; ++j)
-            t += jac[i + 3 * j] * qd[j];
-        xd[i] = t;
-    }
     for (j = 0; j < NJ; ++j)
         tau_jf[j] = dot3(jac + 3 * j, force);
 
-    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i) (eq. 17) */
+    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i), xd = J qd (eq. 17) */
     if (intention) {
+        for (i = 0; i < 3; ++i) {
+            t = ZERO;
+            for (j = 0; j < NJ; ++j)
+                t += jac[i + 3 * j] * qd[j];
+            xd[i] = t;
+        }
         /* all memberships first: independent chains of exp and division, which the processor can
          * overlap; interleaved with the weight passes they wait for each other */
         for (i = 0; i < 3; ++i) {
@@ -601,7 +600,6 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         s->q_t[j] = q_t[j];
         s->q_d[j] = q_d[j];
         s->qd_d[j] = qd_d[j];
-        s->qdd_d[j] = qdd_d[j];
         s->tau_jfl[j] = tau_jfl[j];
         s->z[j] = z[j];
         s->tau_prev[j] = tau[j];
@@ -653,8 +651,8 @@ void paper_2dof_ctrl_internals(const paper_2dof_ctrl_state *s, ctl_real *q_t, ct
             q_t[j] = s->q_t[j];
         if (qd_d)
             qd_d[j] = s->qd_d[j];
-        if (qdd_d)
-            qdd_d[j] = s->qdd_d[j];
+        if (qdd_d)                /* as step computes it, from the stored q_t, q_d, qd_d */
+            qdd_d[j] = RF_WN2 * (s->q_t[j] - s->q_d[j]) - RF_2WN * s->qd_d[j];
         if (z)
             z[j] = s->z[j];
         if (tau_jfl)

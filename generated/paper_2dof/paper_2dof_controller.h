@@ -73,7 +73,6 @@ typedef struct paper_2dof_ctrl_state {
     paper_2dof_real q_t[2];       /* inverse kinematics solution: filter input, next warm start */
     paper_2dof_real q_d[2];       /* reference filter output */
     paper_2dof_real qd_d[2];
-    paper_2dof_real qdd_d[2];
     paper_2dof_real tau_jfl[2];   /* filtered interaction torque */
     paper_2dof_real z[2];         /* z of the last step */
     paper_2dof_real tau_prev[2];  /* last command, for the rate limit */
