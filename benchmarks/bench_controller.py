@@ -29,14 +29,14 @@ import numpy as np
 from mrmgen.config import from_dict
 from mrmgen.generate import generate_folder
 from mrmgen.render import c_real
-from mrmgen.runtime.build import compile_objects, compile_program
+from mrmgen.runtime.build import TARGETS, compile_objects, compile_program, object_sizes
 from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.controller import ReferenceController
-from mrmgen.toolchain import M4_ARCH
+from mrmgen.toolchain import STD
 
 ROOT = Path(__file__).resolve().parents[1]
-M4_FLAGS = ["-std=c99", *M4_ARCH, "-O2"]
-HOST_FLAGS = ["-std=c99", "-O2"]
+M4_CC, M4_FLAGS = TARGETS["cortex-m4"].cc, [STD, *TARGETS["cortex-m4"].cflags]   # as target-test and build
+HOST_FLAGS = [STD, "-O2"]
 NSETS = 1000
 
 DRIVER = r"""
@@ -199,11 +199,7 @@ def time_python(chain, sig, steps: int) -> float:
 
 def sizes(objs: list[Path], size_tool: str, name: str) -> dict:
     """text/data/bss of the objects, and the stack estimate from their .su files."""
-    out = subprocess.run([size_tool, *map(str, objs)], capture_output=True, text=True, check=True).stdout
-    rows = {}
-    for line in out.splitlines()[1:]:
-        text, data, bss, *_, fname = line.split()
-        rows[Path(fname).stem] = (int(text), int(data), int(bss))
+    rows = dict(zip((o.stem for o in objs), object_sizes(objs, size_tool)))
     return {"objects": rows, "stack": _stack_estimate(objs[0].parent, name)}
 
 
@@ -269,7 +265,7 @@ def main(argv=None) -> int:
                 host = sizes(drv.objects, "size", chain.name)
                 size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state))
                 if prec == "float" and have_arm:
-                    m4_objs = compile_objects(drv.folder, drv.folder / "m4_obj", cc="arm-none-eabi-gcc",
+                    m4_objs = compile_objects(drv.folder, drv.folder / "m4_obj", cc=M4_CC,
                                               cflags=M4_FLAGS + ["-fstack-usage"], sources=drv.sources)
                     size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float",
                                       sizes(m4_objs, "arm-none-eabi-size", chain.name), state))

@@ -23,8 +23,8 @@ def environment() -> jinja2.Environment:
     )
     env.filters["c_real"] = c_real
     # the compiler flags of the generated build files, from the module the build driver uses too
-    env.globals.update(m4_arch=list(toolchain.M4_ARCH), m4_sections=list(toolchain.M4_SECTIONS),
-                       warnings=lambda precision: list(toolchain.warnings(precision)))
+    env.globals.update(std=toolchain.STD, m4_arch=list(toolchain.M4_ARCH), m4_sections=list(toolchain.M4_SECTIONS),
+                       qemu=list(toolchain.QEMU_MPS2), warnings=lambda precision: list(toolchain.warnings(precision)))
     return env
 
 

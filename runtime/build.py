@@ -12,19 +12,27 @@ import os
 import shutil
 import subprocess
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Iterable, NamedTuple, Sequence
 
-from mrmgen.toolchain import M4_ARCH, M4_SECTIONS, WARNINGS
+from mrmgen.toolchain import M4_ARCH, M4_SECTIONS
 
-STRICT = ["-std=c99", *WARNINGS, "-Werror"]
+
+class Target(NamedTuple):
+    """A build target: its compiler and archiver, default CFLAGS, and where the compiler comes from."""
+    cc: str | None                # None: the host compiler ($CC, gcc, clang)
+    ar: str | None                # None: the Makefile's default
+    cflags: list[str]
+    package: str                  # the Debian packages of cc
+
 
 TARGETS = {
-    # target: (compiler, CFLAGS, Debian package)
-    "host": (None, ["-O2"], "gcc"),
-    "cortex-m4": ("arm-none-eabi-gcc", [*M4_ARCH, "-O2", *M4_SECTIONS],
-                  "gcc-arm-none-eabi libnewlib-arm-none-eabi"),
+    "host": Target(None, None, ["-O2"], "gcc"),
+    "cortex-m4": Target("arm-none-eabi-gcc", "arm-none-eabi-ar", [*M4_ARCH, "-O2", *M4_SECTIONS],
+                        "gcc-arm-none-eabi libnewlib-arm-none-eabi"),
 }
-_PACKAGES = {"gcc": "gcc", "cc": "gcc", "clang": "clang", "arm-none-eabi-gcc": TARGETS["cortex-m4"][2],
+_PACKAGES = {"gcc": "gcc", "cc": "gcc", "clang": "clang", "arm-none-eabi-gcc": TARGETS["cortex-m4"].package,
+             "arm-none-eabi-ar": "binutils-arm-none-eabi",
+             "arm-none-eabi-size": "binutils-arm-none-eabi", "size": "binutils",
              "qemu-system-arm": "qemu-system-arm", "make": "make"}
 
 
@@ -58,10 +66,12 @@ def host_compiler(cc: str | None = None) -> str:
     return require_tool("gcc")
 
 
-def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> None:
+def run_command(cmd: list[str], cwd: Path | None = None,
+                env: dict | None = None) -> subprocess.CompletedProcess:
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
         raise BuildError(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
+    return proc
 
 
 def robot_name(folder: Path) -> str:
@@ -79,17 +89,21 @@ def build_folder(folder: Path, target: str = "host", cc: str | None = None,
     if target not in TARGETS:
         raise NotGeneratedError(f"unknown target {target!r} (choose {', '.join(TARGETS)})")
     name = robot_name(folder)
-    tool, flags, _ = TARGETS[target]
-    compiler = host_compiler(cc) if tool is None else require_tool(cc or tool)
+    tgt = TARGETS[target]
+    compiler = host_compiler(cc) if tgt.cc is None else require_tool(cc or tgt.cc)
     make = require_tool("make")
-    flags = list(cflags if cflags is not None else flags) + (["-Werror"] if werror else [])
-    args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"]
-    if target != "host":
-        args.append(f"AR={require_tool('arm-none-eabi-ar')}")
+    flags = list(cflags if cflags is not None else tgt.cflags) + (["-Werror"] if werror else [])
+    args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"] + ([f"AR={require_tool(tgt.ar)}"] if tgt.ar else [])
     run_command([make, "-s", "clean"], cwd=folder)
     run_command([make, "-s", *args], cwd=folder)
     return folder / f"lib{name}.a"
 
+
+
+def object_sizes(objects: Sequence[Path], size_tool: str = "size") -> list[tuple[int, int, int]]:
+    """(text, data, bss) of each object, in order, from binutils' `size`."""
+    out = run_command([require_tool(size_tool), *map(str, objects)]).stdout
+    return [tuple(int(v) for v in line.split()[:3]) for line in out.splitlines()[1:]]
 
 def library_sources(folder: Path) -> list[Path]:
     """Every .c of a generated folder except the example program."""

@@ -16,7 +16,8 @@ import numpy as np
 
 from ..config import Chain
 from ..target_gen import recorded_inputs
-from .build import BuildError, TARGETS, compile_objects, require_tool, run_command
+from ..toolchain import QEMU_MPS2, STD
+from .build import BuildError, TARGETS, compile_objects, object_sizes as text_data_bss, require_tool, run_command
 from .controller import ReferenceController
 from .reference import ReferenceModel
 from .verify import CHECKS, Row, relative_error, rows_table
@@ -32,8 +33,6 @@ NS_PER_INSTRUCTION = 1.0          # -icount shift=0
 SYSTICK_HZ = 25e6                 # mps2-an386 system clock, SysTick's processor clock source
 INSTRUCTIONS_PER_TICK = 1e9 / SYSTICK_HZ / NS_PER_INSTRUCTION
 
-QEMU = ["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-monitor", "none", "-serial", "none",
-        "-semihosting-config", "enable=on,target=native", "-icount", "shift=0"]
 
 # the functions the target program evaluates: verify's checks but for kinematics (fk and jacobian
 # cover it); matrices print column-major
@@ -71,7 +70,7 @@ def _as_precision(x, precision: str) -> np.ndarray:
 
 def build_target_program(folder: Path) -> Path:
     """`make` in the generated target/ folder; returns the ELF."""
-    require_tool(TARGETS["cortex-m4"][0])
+    require_tool(TARGETS["cortex-m4"].cc)
     run_command([require_tool("make"), "-s", "-C", str(Path(folder) / "target")])
     return Path(folder) / "target" / "target_test.elf"
 
@@ -79,7 +78,7 @@ def build_target_program(folder: Path) -> Path:
 def run_on_qemu(elf: Path, timeout: float = 300.0) -> str:
     require_tool("qemu-system-arm")
     try:
-        proc = subprocess.run([*QEMU, "-kernel", str(elf)], capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run([*QEMU_MPS2, "-kernel", str(elf)], capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         raise BuildError(f"{elf.name} did not finish on QEMU within {timeout:.0f} s") from None
     if proc.returncode != 0 or "done" not in proc.stdout:
@@ -149,14 +148,11 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
 
 def object_sizes(folder: Path, sources: list[str]) -> dict[str, dict[str, int]]:
     """text/data/bss of each generated object compiled for Cortex-M4 as a user's firmware would."""
-    cc, flags, _ = TARGETS["cortex-m4"]
-    size = require_tool("arm-none-eabi-size")
+    m4 = TARGETS["cortex-m4"]
     with tempfile.TemporaryDirectory() as tmp:
-        objs = compile_objects(folder, Path(tmp), cc=cc, cflags=[*flags, "-std=c99"], sources=sources)
-        rows = subprocess.run([size, *map(str, objs)], capture_output=True, text=True,
-                              check=True).stdout.splitlines()[1:]
-    return {src: {"text": int(text), "data": int(data), "bss": int(bss)}
-            for src, (text, data, bss) in zip(sources, (r.split()[:3] for r in rows))}
+        objs = compile_objects(folder, Path(tmp), cc=m4.cc, cflags=[*m4.cflags, STD], sources=sources)
+        sizes = text_data_bss(objs, "arm-none-eabi-size")
+    return {src: dict(zip(("text", "data", "bss"), row)) for src, row in zip(sources, sizes)}
 
 
 def target_test(chain: Chain, precision: str = "double", work_dir: Path | None = None,

@@ -14,7 +14,8 @@ import numpy as np
 
 from ..config import Chain
 from ..target_gen import random_inputs
-from .build import STRICT, compile_shared
+from ..toolchain import strict
+from .build import compile_shared
 from .reference import ReferenceModel
 
 # The generated model indexes with `int` (embedded default); CasADi's own loader reads sparsity
@@ -109,5 +110,5 @@ def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, 
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
         generate_folder(chain, folder, precision="double")
         lib = compile_shared(folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc,
-                             cflags=[*STRICT, *CASADI_EXTERNAL_FLAGS], sources=[f"{chain.name}_model.c"])
+                             cflags=[*strict("double"), *CASADI_EXTERNAL_FLAGS], sources=[f"{chain.name}_model.c"])
         return compare_library(chain, lib, samples=samples, seed=seed)

@@ -15,7 +15,6 @@ import re
 import shutil
 import subprocess
 from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,13 +23,13 @@ from mrmgen.config import ConfigError, from_dict, load
 from mrmgen.controller_gen import controller_sources, table_i
 from mrmgen.generate import generate_folder
 from mrmgen.runtime import pinocchio_model as pm
-from mrmgen.runtime.build import STRICT, compile_objects, compile_program, compile_shared, load_shared
+from mrmgen.runtime.build import compile_objects, compile_program, compile_shared, load_shared
 from mrmgen.runtime.chains import random_chain, random_config
 from mrmgen.runtime.controller import (BAD_INIT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK,
                                        ReferenceController, table_i_levels)
+from mrmgen.toolchain import strict
+from conftest import EXAMPLE
 
-ROOT = Path(__file__).resolve().parents[1]
-EXAMPLE = ROOT / "examples" / "paper_2dof.toml"
 
 DOUBLE_BOUND = 1e-9
 # float C vs the double reference, max |difference| / peak |reference| per signal, worst over
@@ -461,10 +460,6 @@ def test_complex_roots_refused(tmp_path):
 
 # ----------------------------------------------------------------------------- builds
 
-def _strict(prec):
-    return STRICT + (["-Wdouble-promotion"] if prec == "float" else [])
-
-
 @pytest.mark.parametrize("cc", ["gcc", pytest.param("clang", marks=pytest.mark.skipif(
     not HAVE_CLANG, reason="clang not installed"))])
 def test_strict_builds(work, cc):
@@ -475,7 +470,7 @@ def test_strict_builds(work, cc):
             if key == "paper":
                 srcs.append(folder / f"{_chain(key).name}_model.c")
             compile_objects(folder, work["base"] / f"strict_{cc}_{key}_{prec}", cc=cc,
-                            cflags=_strict(prec) + ["-O2"], sources=srcs)
+                            cflags=strict(prec) + ["-O2"], sources=srcs)
 
 
 def test_float_is_single_precision(work):
@@ -594,7 +589,7 @@ def test_variants_match_reference(tmp_path, variant):
     it = chain.intention
     rules1 = len(it.force_centres) * len(it.position_offsets) * len(it.velocity_centres)
     generate_folder(chain, tmp_path / "f", precision="float")
-    compile_objects(tmp_path / "f", tmp_path / "fo", cflags=_strict("float") + ["-O2"],
+    compile_objects(tmp_path / "f", tmp_path / "fo", cflags=strict("float") + ["-O2"],
                     sources=[tmp_path / "f" / f"{chain.name}_controller.c"])
     generate_folder(chain, tmp_path / "d")
     c = CController(load_shared(compile_shared(tmp_path / "d", tmp_path / "d.so")), chain.name, chain.n,

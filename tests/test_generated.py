@@ -18,6 +18,7 @@ from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.verify import CASADI_EXTERNAL_FLAGS, compare_library
+from mrmgen.toolchain import strict
 from conftest import EXAMPLE, ROOT, run_cli
 
 SIZES = [(1, 10), (2, 11), (3, 12), (4, 13), (5, 14), (6, 15), (7, 16)]
@@ -191,8 +192,8 @@ def test_model_strict_build_and_sanitizers(tmp_path, precision, cc):
     chain = random_chain(4, 3, name="san")
     folder = generate_folder(chain, tmp_path / "gen", precision=precision).path
     (folder / "driver.c").write_text(MODEL_DRIVER.replace("NAME", "san").replace("NJ", "4"))
-    flags = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-Wpedantic", "-Wconversion", "-Wshadow",
-             "-Wdouble-promotion", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
+    # the model is promotion-free in both precisions: the float build's warnings for both
+    flags = [*strict("float"), "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
     exe = tmp_path / "driver"
     r = subprocess.run([host_compiler(cc), *flags, str(folder / "san_model.c"), str(folder / "driver.c"),
                         "-I", str(folder), "-o", str(exe), "-lm"], capture_output=True, text=True)
