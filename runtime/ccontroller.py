@@ -15,13 +15,16 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain
+from mrmgen.controller_gen import FLAGS
 from mrmgen.runtime.build import compile_shared, load_shared
 
-_FLAG_ADAPTATION, _FLAG_INTENTION = 1, 2        # <NAME>_CTRL_ADAPTATION, _INTENTION of the header
+_FLAG_ADAPTATION, _FLAG_INTENTION = FLAGS["ADAPTATION"], FLAGS["INTENTION"]    # the header's switches
 
 
 class CController:
     """`lib`: path of the shared library (or a loaded ctypes.CDLL); `precision` as generated."""
+
+    kind = "c"                        # as make_controller and Trajectory name it
 
     def __init__(self, lib, chain: Chain, q0, precision: str = "double",
                  adaptation: bool = True, intention: bool = True):

@@ -79,6 +79,8 @@ class ReferenceController:
     freezes W1). Both can be changed between steps. Attributes: W1 (3 x rules), W2 (n x 25),
     x0, x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_prev, g, h, status."""
 
+    kind = "python"                   # as make_controller and Trajectory name it
+
     def __init__(self, chain: Chain, q0, adaptation: bool = True, intention: bool = True,
                  model: ReferenceModel | None = None):
         self.chain, self.n = chain, chain.n

@@ -382,7 +382,6 @@ class Plant:
         self.ts = float(chain.controller.sample_period)
         self.substeps = int(sim.substeps if substeps is None else substeps)
         self.h = self.ts / self.substeps
-        self.im, self.beta = self.ref.im, self.ref.beta
         if backend == "auto":
             try:
                 kernel_library()
@@ -422,8 +421,8 @@ class Plant:
         x_hd = self.human.intended_point(t, ref.fk)
         f = self.human.force(x_hd, x, xd)
         fric = ref.friction(q, qd) + self.ripple_torque(q)
-        S = np.diag(self.im * self.beta) + l_qdd + M / self.beta[:, None]
-        qdd = np.linalg.solve(S, tau + J.T @ f - fric - l_qd - nle / self.beta)
+        S = np.diag(ref.im * ref.beta) + l_qdd + M / ref.beta[:, None]
+        qdd = np.linalg.solve(S, tau + J.T @ f - fric - l_qd - nle / ref.beta)
         return qdd, M @ qdd + nle, f, x, xd, x_hd
 
     # ------------------------------------------------------------------ kernel plumbing
@@ -436,13 +435,13 @@ class Plant:
             "rot": np.array([rot_rpy(j.origin_rpy) for j in tc.joints], float).ravel(),
             "axis": self.ref.axis_local.T.ravel().copy(),
             "motor": self.ref.motor_local.T.ravel().copy(),
-            "im": self.im.copy(), "beta": self.beta.copy(),
+            "im": self.ref.im.copy(), "beta": self.ref.beta.copy(),
             "fric": self.ref.fr.ravel().copy(),
             "ripple": self.ripple.ravel().copy(),
             "tool": np.array(tc.tool_xyz, float),
             "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
         }
-        self._work = np.zeros(24 * n + n * n + 16)
+        self._work = np.zeros(19 * n + n * n + 12)           # plant_t.work
         s = _PlantStruct()
         s.n, s.nsub, s.stage, s.h, s.t = n, self.substeps, 0, self.h, 0.0
         for k, v in self._par.items():
@@ -471,14 +470,6 @@ class Plant:
         if self.backend == "c":
             self._s.stage, self._s.t = 0, 0.0
         self._pinocchio_at_ys()
-
-    @property
-    def q(self) -> np.ndarray:
-        return self.y[: self.n]
-
-    @property
-    def qd(self) -> np.ndarray:
-        return self.y[self.n:]
 
     def sense(self, t: float) -> np.ndarray:
         """Sensor readings at the sample instant t (the current state): a view of

@@ -136,13 +136,13 @@ def run(config, *, controller: str = "python", duration: float | None = None, se
 
     plant = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     if isinstance(controller, str):
-        ctrl, kind = make_controller(chain, q0, controller, adaptation=adaptation, intention=intention,
-                                     precision=precision, work_dir=work_dir), controller
+        ctrl = make_controller(chain, q0, controller, adaptation=adaptation, intention=intention,
+                               precision=precision, work_dir=work_dir)
     else:                              # a ready controller object (e.g. a CController on a built library)
-        ctrl, kind = controller, {"CController": "c", "ReferenceController": "python"}.get(
-            type(controller).__name__, type(controller).__name__)
+        ctrl = controller
         ctrl.reset(q0)
         ctrl.adaptation, ctrl.intention = adaptation, intention
+    kind = ctrl.kind
 
     Q, QD, QDES, TAU, TC = (np.zeros((N, n)) for _ in range(5))
     F, X, XHD, XHAT = (np.zeros((N, 3)) for _ in range(4))
