@@ -8,7 +8,6 @@ sees. Agreement: 1e-9 of the signal's peak in double; FLOAT_BOUND in float (meas
 """
 from __future__ import annotations
 
-import ctypes
 import math
 import multiprocessing
 import re
@@ -23,7 +22,8 @@ from mrmgen.config import ConfigError, from_dict, load
 from mrmgen.controller_gen import controller_sources, table_i
 from mrmgen.generate import generate_folder
 from mrmgen.runtime import pinocchio_model as pm
-from mrmgen.runtime.build import compile_objects, compile_program, compile_shared, load_shared
+from mrmgen.runtime.build import compile_objects, compile_program, compile_shared
+from mrmgen.runtime.ccontroller import CController
 from mrmgen.runtime.chains import random_chain, random_config
 from mrmgen.runtime.controller import (BAD_INIT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK,
                                        ReferenceController, table_i_levels)
@@ -131,69 +131,22 @@ JOBS = {("closed", "paper"): ("closed", "paper", STEPS_CLOSED),
 
 # ----------------------------------------------------------------------------- the C side
 
-class CController:
-    """The generated controller through ctypes (one state buffer of ctrl_state_size bytes)."""
-
-    def __init__(self, lib: ctypes.CDLL, name: str, n: int, precision: str, rules1: int):
-        self.lib, self.name, self.n, self.rules1 = lib, name, n, rules1
-        self.ctype = ctypes.c_double if precision == "double" else ctypes.c_float
-        self.dtype = np.float64 if precision == "double" else np.float32
-        f = lambda s: getattr(lib, f"{name}_ctrl_{s}")            # noqa: E731
-        f("state_size").restype = ctypes.c_size_t
-        f("flags").restype = ctypes.c_uint
-        self.state = ctypes.create_string_buffer(f("state_size")())
-        self._f = f
-        self.tau = np.zeros(n, self.dtype)
-
-    def _p(self, a):
-        return a.ctypes.data_as(ctypes.POINTER(self.ctype))
-
-    def _arr(self, v):
-        return np.ascontiguousarray(v, self.dtype)
-
-    def init(self, q0):
-        self._q0 = self._arr(q0)
-        self._f("init")(self.state, self._p(self._q0))
-
-    def step(self, q, qd, tau_c, force):
-        args = [self._arr(v) for v in (q, qd, tau_c, force)]
-        status = self._f("step")(self.state, *map(self._p, args), self._p(self.tau))
-        return self.tau.astype(float), status
-
-    def desired(self):
-        q_d, x_hd = np.zeros(self.n, self.dtype), np.zeros(3, self.dtype)
-        self._f("desired")(self.state, self._p(q_d), self._p(x_hd))
-        return q_d.astype(float), x_hd.astype(float)
-
-    def weights(self):
-        w1, w2 = np.zeros((3, self.rules1), self.dtype), np.zeros((self.n, 25), self.dtype)
-        self._f("weights")(self.state, self._p(w1), self._p(w2))
-        return w1.astype(float), w2.astype(float)
-
-    def internals(self):
-        arrs = [np.zeros(self.n, self.dtype) for _ in range(5)]
-        self._f("internals")(self.state, *map(self._p, arrs))
-        return dict(zip(("q_t", "qd_d", "qdd_d", "z", "tau_jfl"), (a.astype(float) for a in arrs)))
-
-    def set_flags(self, flags: int):
-        self._f("set_flags")(self.state, ctypes.c_uint(flags))
-
-    def snapshot(self) -> bytes:
-        """The state's bytes but for the weight copies not in use: a step writes the adapted
-        weights there as it goes, and they become current only if the step succeeds. Layout of
-        the header: w1[2][3][rules1], w2[2][n][25], then unsigned int w1_cur, w2_cur."""
-        raw, sz = bytearray(self.state.raw), ctypes.sizeof(self.ctype)
-        w1, w2 = 3 * self.rules1 * sz, 25 * self.n * sz
-        cur1, cur2 = np.frombuffer(bytes(raw[2 * (w1 + w2):2 * (w1 + w2) + 8]), np.uintc)
-        assert {int(cur1), int(cur2)} <= {0, 1}
-        spare1, spare2 = (1 - int(cur1)) * w1, 2 * w1 + (1 - int(cur2)) * w2
-        raw[spare1:spare1 + w1] = bytes(w1)
-        raw[spare2:spare2 + w2] = bytes(w2)
-        return bytes(raw)
+def snapshot(c: CController) -> bytes:
+    """The state's bytes but for the weight copies not in use: a step writes the adapted weights
+    there as it goes, and they become current only if the step succeeds. Layout of the header:
+    w1[2][3][rules1], w2[2][n][25], then unsigned int w1_cur, w2_cur."""
+    raw, sz = bytearray(bytes(c._state)), np.dtype(c.dtype).itemsize
+    w1, w2 = 3 * c.rules1 * sz, 25 * c.n * sz
+    cur1, cur2 = np.frombuffer(bytes(raw[2 * (w1 + w2):2 * (w1 + w2) + 8]), np.uintc)
+    assert {int(cur1), int(cur2)} <= {0, 1}
+    spare1, spare2 = (1 - int(cur1)) * w1, 2 * w1 + (1 - int(cur2)) * w2
+    raw[spare1:spare1 + w1] = bytes(w1)
+    raw[spare2:spare2 + w2] = bytes(w2)
+    return bytes(raw)
 
 
 def replay(c: CController, run: dict, q0) -> dict:
-    c.init(q0)
+    c.reset(q0)
     tau, status, q_d, x_hd = [], [], [], []
     for q, qd, tc, f in zip(run["q"], run["qd"], run["tau_c"], run["force"]):
         t, s = c.step(q, qd, tc, f)
@@ -240,10 +193,7 @@ def work(tmp_path_factory):
 
 
 def _controller(work, key, prec) -> CController:
-    chain = _chain(key)
-    it = chain.intention
-    rules1 = len(it.force_centres) * len(it.position_offsets) * len(it.velocity_centres)
-    return CController(load_shared(work["libs"][key, prec][1]), chain.name, chain.n, prec, rules1)
+    return CController(work["libs"][key, prec][1], _chain(key), _q0(key), prec)
 
 
 # ----------------------------------------------------------------------------- agreement
@@ -273,8 +223,7 @@ def test_switches_match_reference(work):
     """adaptation off: W2 frozen at Table I; intention off: x_hd held at x0 (C flags = 0)."""
     run = work["runs"]["frozen", "paper"]
     c = _controller(work, "paper", "double")
-    c.init(_q0("paper"))
-    c.set_flags(0)
+    c.adaptation = c.intention = False
     tau = np.array([c.step(q, qd, tc, f)[0] for q, qd, tc, f in
                     zip(run["q"], run["qd"], run["tau_c"], run["force"])])
     assert rel_err(tau, run["tau"]) <= DOUBLE_BOUND
@@ -322,7 +271,7 @@ def test_nonfinite_inputs_give_safe_torque(work, prec):
     chain, q0 = _chain(key), _q0(key)
     run = work["runs"]["closed", key]
     c = _controller(work, key, prec)
-    c.init(q0)
+    c.reset(q0)
     ref = ReferenceController(chain, q0)
     k = 0
     tol = DOUBLE_BOUND if prec == "double" else FLOAT_BOUND
@@ -359,26 +308,26 @@ def test_internal_overflow_and_bad_init(work):
     key = "paper"
     chain, q0 = _chain(key), _q0(key)
     c = _controller(work, key, "double")
-    c.init(q0)
+    c.reset(q0)
     ref = ReferenceController(chain, q0)
     huge = [q0, np.full(chain.n, 1e308), np.zeros(chain.n), np.zeros(3)]  # xd = J qd overflows
-    before = c.snapshot()
+    before = snapshot(c)
     t_c, s_c = c.step(*huge)
     t_r, s_r = ref.step(*huge)
     assert s_c == s_r == NONFINITE_INTERNAL
     assert np.all(t_c == 0.0) and np.all(t_r == 0.0)
-    assert c.snapshot() == before                      # tau_prev was 0 already: nothing changed
+    assert snapshot(c) == before                      # tau_prev was 0 already: nothing changed
     # init with a non-finite q0: every step is BAD_INIT with zero torque until a good init
     bad_q0 = q0.copy()
     bad_q0[1] = math.nan
-    c.init(bad_q0)
+    c.reset(bad_q0)
     ref = ReferenceController(chain, bad_q0)
     for _ in range(3):
         t_c, s_c = c.step(q0, np.zeros(chain.n), np.zeros(chain.n), np.zeros(3))
         t_r, s_r = ref.step(q0, np.zeros(chain.n), np.zeros(chain.n), np.zeros(3))
         assert s_c == s_r == BAD_INIT and np.all(t_c == 0.0) and np.all(t_r == 0.0)
     assert all(np.all(np.isfinite(v)) for v in c.weights() + c.desired())
-    c.init(q0)
+    c.reset(q0)
     assert c.step(q0, np.zeros(chain.n), np.zeros(chain.n), np.zeros(3))[1] == OK
 
 
@@ -387,7 +336,7 @@ def test_internal_overflow_and_bad_init(work):
 def test_initial_state(work):
     chain, q0 = _chain("paper"), _q0("paper")
     c = _controller(work, "paper", "double")
-    c.init(q0)
+    c.reset(q0)
     q_d, x_hd = c.desired()
     pc = pm.build_pinocchio(chain)
     assert np.array_equal(q_d, q0)
@@ -425,7 +374,7 @@ def test_intention_sign_convention(work):
     offset = np.array([0.04, -0.03, 0.0])
     x_target = pm.fk(pc, q0) + offset
     c = _controller(work, "paper", "double")
-    c.init(q0)
+    c.reset(q0)
     x_hd = _follow(c.step, c.desired, chain, q0, x_target, 4000)
     assert np.linalg.norm(x_hd - x_target) < 0.05 * np.linalg.norm(offset)
     ref = ReferenceController(chain, q0)
@@ -586,16 +535,12 @@ VARIANTS = {
 def test_variants_match_reference(tmp_path, variant):
     """The other code paths of the templates: strict float build, double agreement on random inputs."""
     chain = VARIANTS[variant]()
-    it = chain.intention
-    rules1 = len(it.force_centres) * len(it.position_offsets) * len(it.velocity_centres)
     generate_folder(chain, tmp_path / "f", precision="float")
     compile_objects(tmp_path / "f", tmp_path / "fo", cflags=strict("float") + ["-O2"],
                     sources=[tmp_path / "f" / f"{chain.name}_controller.c"])
     generate_folder(chain, tmp_path / "d")
-    c = CController(load_shared(compile_shared(tmp_path / "d", tmp_path / "d.so")), chain.name, chain.n,
-                    "double", rules1)
     q0 = _f32(np.linspace(0.5, -0.4, chain.n))
-    c.init(q0)
+    c = CController(compile_shared(tmp_path / "d", tmp_path / "d.so"), chain, q0, "double")
     ref = ReferenceController(chain, q0)
     rng = np.random.default_rng(5)
     taus, taus_ref = [], []

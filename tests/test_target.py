@@ -19,10 +19,22 @@ needs_target = pytest.mark.skipif(
     reason="needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm (.ci/install)")
 
 
+@pytest.fixture(scope="module")
+def example_reports():
+    """target_test of the example per precision, run once for the tests that read its report."""
+    reports = {}
+
+    def get(precision):
+        if precision not in reports:
+            reports[precision] = target_test(load(EXAMPLE), precision)
+        return reports[precision]
+    return get
+
+
 @needs_target
 @pytest.mark.parametrize("precision", ["double", "float"])
-def test_example_on_target_matches_reference(precision):
-    report = target_test(load(EXAMPLE), precision)
+def test_example_on_target_matches_reference(example_reports, precision):
+    report = example_reports(precision)
     assert report.ok, report.table()
     assert {r.function for r in report.rows} >= {"paper_2dof_idc", "paper_2dof_jacobian", "controller tau"}
     assert report.instructions_per_step > 1000
@@ -35,10 +47,10 @@ def test_seven_joint_chain_on_target_float():
 
 
 @needs_target
-def test_two_joint_float_controller_fits_the_budget():
+def test_two_joint_float_controller_fits_the_budget(example_reports):
     """Target: < 16 KiB flash, < 2 KiB RAM for the 2-joint float controller on Cortex-M4.
     Sizes are deterministic for a given compiler, so this is a test, not a benchmark."""
-    report = target_test(load(EXAMPLE), "float")
+    report = example_reports("float")
     flash = sum(s["text"] + s["data"] for s in report.footprint.values())
     ram = sum(s["data"] + s["bss"] for s in report.footprint.values()) + report.state_bytes \
         + report.step_stack_bytes
