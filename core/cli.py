@@ -131,6 +131,7 @@ def _cmd_run(args) -> int:
     from .derive import derive_model, model_functions, arithmetic_operations
     from .generate import generate_folder
     from .runtime.build import build_folder
+    from .runtime.ccontroller import build_c_controller, folder_controller
     from .runtime.simulate import simulate
     from .runtime.verify import verify_chain
     chain = load(args.config)
@@ -143,14 +144,19 @@ def _cmd_run(args) -> int:
     print(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({args.precision})")
     lib = build_folder(folder.path, target="host", cc=args.cc)
     print(f"[3/5] build     {lib} (strict warnings as errors)")
-    report = verify_chain(chain, out_dir=out / "verify", cc=args.cc)
+    report = verify_chain(chain, out_dir=out / "verify", cc=args.cc, mf=mf)
     print("[4/5] verify    generated C against the NumPy reference:")
     print("      " + report.table().replace("\n", "\n      "))
     if not report.ok:
         return EXIT_MISMATCH
     duration = args.duration if args.duration is not None else chain.simulation.duration
     print(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
-    m = simulate(chain, out / "simulation", controller="c", duration=duration, progress=not args.quiet)
+    q0 = chain.simulation.initial_position
+    if args.precision == "double":     # the controller of [2/5]: simulate would generate the same
+        ctrl = folder_controller(folder.path, chain, q0, cc=args.cc)
+    else:                              # the simulation runs the double controller
+        ctrl = build_c_controller(chain, q0, cc=args.cc)
+    m = simulate(chain, out / "simulation", controller=ctrl, duration=duration, progress=not args.quiet)
     _print_metrics(m)
     print(f"done: figures and metrics.json in {out / 'simulation'}")
     return EXIT_OK

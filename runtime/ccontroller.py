@@ -154,7 +154,15 @@ def build_c_controller(chain: Chain, q0, work_dir=None, precision: str = "double
 
     with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
         work = Path(work_dir if work_dir is not None else tmp)
-        folder = work / "generated"
-        generate_folder(chain, folder, precision)
-        lib = load_shared(compile_shared(folder, work / f"lib{chain.name}_ctrl.so", cc=cc, cflags=list(cflags)))
+        generate_folder(chain, work / "generated", precision)
+        return folder_controller(work / "generated", chain, q0, precision, cc, cflags, lib_dir=work, **switches)
+
+
+def folder_controller(folder: Path, chain: Chain, q0, precision: str = "double", cc: str | None = None,
+                      cflags=("-O2",), lib_dir: Path | None = None, **switches) -> CController:
+    """The controller of an already generated `folder`, compiled into a shared library in
+    `lib_dir` (None: a temporary folder, removed once the library is loaded)."""
+    with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
+        so = Path(lib_dir if lib_dir is not None else tmp) / f"lib{chain.name}_ctrl.so"
+        lib = load_shared(compile_shared(folder, so, cc=cc, cflags=list(cflags)))
     return CController(lib, chain, q0, precision=precision, **switches)

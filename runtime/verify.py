@@ -103,12 +103,13 @@ def compare_library(chain: Chain, library: Path, samples: int = 200, seed: int =
 
 
 def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, seed: int = 0,
-                 cc: str | None = None) -> VerifyReport:
-    """Generate (double), compile the model with the system compiler, compare with the reference."""
+                 cc: str | None = None, mf=None) -> VerifyReport:
+    """Generate (double), compile the model with the system compiler, compare with the reference.
+    `mf`: the chain's model functions if the caller has them already."""
     from ..generate import generate_folder   # generation is a stage before this one
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
-        generate_folder(chain, folder, precision="double")
+        generate_folder(chain, folder, precision="double", mf=mf)
         lib = compile_shared(folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc,
                              cflags=[*strict("double"), *CASADI_EXTERNAL_FLAGS], sources=[f"{chain.name}_model.c"])
         return compare_library(chain, lib, samples=samples, seed=seed)
