@@ -106,10 +106,17 @@ def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, 
                  cc: str | None = None, mf=None) -> VerifyReport:
     """Generate (double), compile the model with the system compiler, compare with the reference.
     `mf`: the chain's model functions if the caller has them already."""
-    from ..generate import generate_folder   # generation is a stage before this one
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
-        generate_folder(chain, folder, precision="double", mf=mf)
-        lib = compile_shared(folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc,
-                             cflags=[*strict("double"), *CASADI_EXTERNAL_FLAGS], sources=[f"{chain.name}_model.c"])
+        lib = model_library(chain, folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc,
+                            cflags=strict("double"), mf=mf)
         return compare_library(chain, lib, samples=samples, seed=seed)
+
+
+def model_library(chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None) -> Path:
+    """Generate `chain` (double) into `folder` and compile its `<name>_model.c` into the shared
+    library `lib`, loadable with casadi.external (CASADI_EXTERNAL_FLAGS)."""
+    from ..generate import generate_folder   # generation is a stage before this one
+    generate_folder(chain, folder, precision="double", mf=mf)
+    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, *CASADI_EXTERNAL_FLAGS],
+                          sources=[f"{chain.name}_model.c"])

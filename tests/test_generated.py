@@ -13,11 +13,11 @@ import pytest
 
 from mrmgen.config import load
 from mrmgen.generate import generate_folder, generated_files
-from mrmgen.runtime.build import compile_shared, host_compiler
+from mrmgen.runtime.build import host_compiler
 from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.runtime.verify import CASADI_EXTERNAL_FLAGS, compare_library
+from mrmgen.runtime.verify import compare_library, model_library
 from mrmgen.toolchain import strict
 from conftest import EXAMPLE, ROOT, run_cli
 
@@ -31,10 +31,7 @@ def libraries(tmp_path_factory):
     for n, seed in SIZES:
         chain = random_chain(n, seed, name=f"rnd{n}")
         folder = tmp_path_factory.mktemp(f"rnd{n}")
-        generate_folder(chain, folder / "gen")
-        lib = compile_shared(folder / "gen", folder / "lib.so", cflags=CASADI_EXTERNAL_FLAGS,
-                             sources=[f"rnd{n}_model.c"])
-        out[n] = (chain, lib)
+        out[n] = (chain, model_library(chain, folder / "gen", folder / "lib.so"))
     return out
 
 

@@ -12,10 +12,8 @@ import pinocchio as pin
 import pytest
 
 from mrmgen.config import ConfigError, from_dict, load
-from mrmgen.generate import generate_folder
-from mrmgen.runtime.build import compile_shared
 from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
-from mrmgen.runtime.verify import CASADI_EXTERNAL_FLAGS, relative_error
+from mrmgen.runtime.verify import model_library, relative_error
 from mrmgen.urdf import (DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, c_identifier, import_urdf,
                          urdf_config_dict, write_config)
 
@@ -61,10 +59,7 @@ def built(tmp_path_factory):
             text = import_urdf(path, base, tip, tool_xyz=tool, name=name)
             chain = from_dict(urdf_config_dict(path, base, tip, tool_xyz=tool, name=name))
             folder = tmp_path_factory.mktemp(rid)
-            generate_folder(chain, folder / "gen")
-            lib = compile_shared(folder / "gen", folder / "lib.so", cflags=CASADI_EXTERNAL_FLAGS,
-                                 sources=[f"{chain.name}_model.c"])
-            cache[rid] = (chain, lib, text, path)
+            cache[rid] = (chain, model_library(chain, folder / "gen", folder / "lib.so"), text, path)
         return cache[rid]
     return get
 
