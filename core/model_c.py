@@ -19,7 +19,7 @@ from .derive import ModelFunctions
 CODEGEN_OPTIONS = {
     "with_header": True,     # declarations plus the <fn>_SZ_ARG/_RES/_IW/_W work-size macros
     "with_export": False,    # no CASADI_SYMBOL_EXPORT decorations
-    "casadi_int": "int",
+    "casadi_int": "long long int",    # CasADi's own: casadi.external reads the sparsity patterns as it
     "verbose": False,
 }
 

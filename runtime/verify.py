@@ -18,9 +18,6 @@ from ..toolchain import strict
 from .build import compile_shared
 from .reference import ReferenceModel
 
-# The generated model indexes with `int` (embedded default); CasADi's own loader reads sparsity
-# patterns as its 64-bit casadi_int, which the generated files let a build override.
-CASADI_EXTERNAL_FLAGS = ["-O2", "-Dcasadi_int=long long"]
 
 TOLERANCE = 1e-10      # relative, per sample, against the size of the reference output
 
@@ -115,8 +112,7 @@ def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, 
 
 def model_library(chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None) -> Path:
     """Generate `chain` (double) into `folder` and compile its `<name>_model.c` into the shared
-    library `lib`, loadable with casadi.external (CASADI_EXTERNAL_FLAGS)."""
+    library `lib`, which casadi.external loads."""
     from ..generate import generate_folder   # generation is a stage before this one
     generate_folder(chain, folder, precision="double", mf=mf)
-    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, *CASADI_EXTERNAL_FLAGS],
-                          sources=[f"{chain.name}_model.c"])
+    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, "-O2"], sources=[f"{chain.name}_model.c"])

@@ -25,7 +25,7 @@ extern "C" {
 #endif
 
 #ifndef casadi_int
-#define casadi_int int
+#define casadi_int long long int
 #endif
 
 /* Add prefix to internal symbols */

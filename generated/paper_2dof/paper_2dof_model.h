@@ -17,7 +17,7 @@ extern "C" {
 #endif
 
 #ifndef casadi_int
-#define casadi_int int
+#define casadi_int long long int
 #endif
 
 int paper_2dof_idc(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
