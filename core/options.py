@@ -1,7 +1,7 @@
 """The optional configuration sections: every key, its default and its check, in one table.
 
-A key is declared once here; `config.load` validates it, the README's key reference is written
-from the same table (`mrmgen keys`), and the generators read it as `chain.<section>.<key>`.
+A key is declared once here; `config.load` validates it, `mrmgen keys` prints the reference from
+the same table, and the generators read it as `chain.<section>.<key>`.
 Per-joint keys accept a scalar (used for every joint) or a list of one value per joint.
 """
 from __future__ import annotations
