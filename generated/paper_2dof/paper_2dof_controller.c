@@ -10,11 +10,12 @@ typedef paper_2dof_real ctl_real;
 /* The controller's arrays go to the model functions as they are: the types must be one. */
 typedef char paper_2dof_ctrl_real_is_casadi_real[sizeof(ctl_real) == sizeof(casadi_real) ? 1 : -1];
 
-#define NJ 2
+#define NJ PAPER_2DOF_CTRL_N
 #define NF 3
 #define NX 3
 #define NV 3
-#define NR1 (NF * NX * NV)
+#define NR1 PAPER_2DOF_CTRL_INTENTION_RULES      /* NF * NX * NV */
+#define NR2 PAPER_2DOF_CTRL_IMPEDANCE_RULES       /* 5 x 5 */
 #define MAX1(a) ((a) > 0 ? (a) : 1)
 /* ----------------------------------------------------------------- constants (from the configuration) */
 static const ctl_real ZERO = 0.0;
@@ -47,7 +48,7 @@ static const ctl_real IM_BETA[NJ] = {0.005, 0.005};
 static const ctl_real TS_LAMBDA[NJ] = {0.005, 0.005};
 static const ctl_real W2_DECAY[NJ] = {0.99995, 0.99995};     /* 1 - T_s Lambda delta */
 /* Table I times output_scale, rule e*5 + ed, labels N, Nm, Z, Pm, P */
-static const ctl_real W2_INIT[NJ][25] = {
+static const ctl_real W2_INIT[NJ][NR2] = {
     {-0.05, -0.05, -0.025, -0.025, 0.0, -0.05, -0.025, -0.025, 0.0, 0.025, -0.025, -0.025, 0.0, 0.025, 0.025, -0.025, 0.0, 0.025, 0.025, 0.05, 0.0, 0.025, 0.025, 0.05, 0.05},
     {-0.05, -0.05, -0.025, -0.025, 0.0, -0.05, -0.025, -0.025, 0.0, 0.025, -0.025, -0.025, 0.0, 0.025, 0.025, -0.025, 0.0, 0.025, 0.025, 0.05, 0.0, 0.025, 0.025, 0.05, 0.05}
 };
@@ -411,7 +412,7 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
         s->tau_jfl[j] = ZERO;
         s->z[j] = ZERO;
         s->tau_prev[j] = ZERO;
-        for (r = 0; r < 25; ++r)
+        for (r = 0; r < NR2; ++r)
             s->w2[0][j][r] = s->w2[1][j][r] = W2_INIT[j][r];
     }
     model_fk(s->q_t, s->x0);
@@ -431,7 +432,7 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;
     /* memberships of the intention inputs per axis; zeta1[(a NX + b) NV + c] = mf[i][a] mx[i][b] mv[i][c] */
     ctl_real mf[3][NF], mx[3][NX], mv[3][NV], zeta1[NR1];
-    ctl_real me[NJ][5], med[NJ][5], s1[25];            /* memberships of e, ed; S1[e label * 5 + ed label] */
+    ctl_real me[NJ][5], med[NJ][5], s1[NR2];            /* memberships of e, ed; S1[e label * 5 + ed label] */
     ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
     const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
     const int adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
@@ -569,7 +570,7 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         s1[23] = me[j][4] * med[j][3];
         s1[24] = me[j][4] * med[j][4];
         tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
-                                  TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], 25)
+                                  TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], NR2)
                    + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
     }
 
@@ -638,8 +639,8 @@ void paper_2dof_ctrl_weights(const paper_2dof_ctrl_state *s, ctl_real *w1, ctl_r
         for (r = 0; r < NR1; ++r)
             w1[i * NR1 + r] = s->w1[s->w1_cur][i][r];
     for (i = 0; w2 && i < NJ; ++i)
-        for (r = 0; r < 25; ++r)
-            w2[i * 25 + r] = s->w2[s->w2_cur][i][r];
+        for (r = 0; r < NR2; ++r)
+            w2[i * NR2 + r] = s->w2[s->w2_cur][i][r];
 }
 
 void paper_2dof_ctrl_internals(const paper_2dof_ctrl_state *s, ctl_real *q_t, ctl_real *qd_d,
