@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import from_dict
+from mrmgen.config import load, with_overrides
 from mrmgen.generate import generate_folder
 from mrmgen.render import c_real
 from mrmgen.runtime.build import TARGETS, compile_objects, compile_program, object_sizes
@@ -81,10 +81,7 @@ int main(void)
 
 def chains(**controller):
     """The bundled example and a random 7-joint chain; `controller` overrides [controller] keys."""
-    import tomllib
-    data = tomllib.loads((ROOT / "examples" / "paper_2dof.toml").read_text())
-    data["controller"] = dict(controller)
-    paper = from_dict(data, source="paper_2dof.toml")
+    paper = with_overrides(load(ROOT / "examples" / "paper_2dof.toml"), {"controller": controller})
     rnd = random_chain(7, 0, sections={"controller": dict(controller)})
     return [("2 joints (paper_2dof)", paper, np.array([0.4, 1.2])),
             ("7 joints (random_chain(7, 0))", rnd, np.linspace(0.3, -0.5, 7))]

@@ -16,10 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import load
+from mrmgen.config import load, with_overrides
 from mrmgen.runtime.controller import ReferenceController
 from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.runtime.simulate import metrics, run, with_overrides
+from mrmgen.runtime.simulate import metrics, run
 
 ROOT = Path(__file__).resolve().parents[1]
 SETTINGS = (1, 2, 3, 5)

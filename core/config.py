@@ -10,7 +10,7 @@ import json
 import math
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -206,6 +206,22 @@ def load(path: str | Path) -> Chain:
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
     return from_dict(data, source=str(path))
+
+
+def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
+    """`chain` with some keys of its optional sections replaced, validated like the file:
+    {"plant": {"axis_misalignment_deg": 5.0}, "human": {...}, ...}."""
+    if not overrides:
+        return chain
+    ck = _Checker(chain.source)
+    sections = dict(chain.sections)
+    for name, values in overrides.items():
+        if name not in sections:
+            ck.fail(name, "no such section")
+        raw = sections[name].as_dict()
+        raw.update(values)
+        sections[name] = parse_section(name, raw, chain.n, ck)
+    return replace(chain, sections=sections)
 
 
 def as_chain(config: Chain | str | Path) -> Chain:

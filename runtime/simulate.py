@@ -15,13 +15,12 @@ import json
 import math
 import sys
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import Chain, _Checker, as_chain
-from mrmgen.options import parse_section
+from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.runtime.plant import Plant
 from mrmgen.runtime.reference import ReferenceModel
 
@@ -35,22 +34,6 @@ ACCEPT_FORCE_RATIO = 0.30         # rms |f| / rms |G_H (x_Hd - x(0))|, over the 
 class SimulationInputError(ValueError):
     """A simulation request that cannot run: too short a duration, an unknown controller kind
     (exit status 2 on the command line, like a bad configuration)."""
-
-
-def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
-    """`chain` with some keys of its optional sections replaced, validated like the file:
-    {"plant": {"axis_misalignment_deg": 5.0}, "human": {...}, ...}."""
-    if not overrides:
-        return chain
-    ck = _Checker(chain.source)
-    sections = dict(chain.sections)
-    for name, values in overrides.items():
-        if name not in sections:
-            ck.fail(name, "no such section")
-        raw = sections[name].as_dict()
-        raw.update(values)
-        sections[name] = parse_section(name, raw, chain.n, ck)
-    return replace(chain, sections=sections)
 
 
 # ----------------------------------------------------------------------------- trajectory

@@ -18,7 +18,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pytest
 
-from mrmgen.config import ConfigError, from_dict, load
+from mrmgen.config import ConfigError, from_dict, load, with_overrides
 from mrmgen.controller_gen import controller_sources, table_i
 from mrmgen.generate import generate_folder
 from mrmgen.runtime import pinocchio_model as pm
@@ -508,10 +508,7 @@ def test_generation_is_deterministic():
 
 
 def _paper_with(sections: dict):
-    import tomllib
-    data = tomllib.loads(EXAMPLE.read_text())
-    data.update(sections)
-    return from_dict(data, source="variant.toml")
+    return with_overrides(load(EXAMPLE), sections)
 
 
 VARIANTS = {
