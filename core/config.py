@@ -25,6 +25,8 @@ _C_RESERVED = {
     "union", "unsigned", "void", "volatile", "while", "casadi",
 }
 
+GRAVITY = (0.0, 0.0, -9.81)        # robot.gravity by default: the base's z axis points up (m/s^2)
+
 
 class ConfigError(ValueError):
     """An unusable configuration: `str()` is the one-line message shown to the user."""
@@ -78,7 +80,7 @@ class Chain:
     name: str
     joints: tuple[Joint, ...]
     tool_xyz: tuple[float, float, float]
-    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
+    gravity: tuple[float, float, float] = GRAVITY
     source: str = "<memory>"
     sections: dict[str, Section] = field(default_factory=dict, compare=False)
 
@@ -242,7 +244,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     if "name" not in robot:
         ck.fail("robot.name", "missing key")
     name = ck.identifier(robot["name"], "robot.name")
-    gravity = ck.vector(robot.get("gravity", [0.0, 0.0, -9.81]), "robot.gravity", 3)
+    gravity = ck.vector(robot.get("gravity", list(GRAVITY)), "robot.gravity", 3)
 
     joints_raw = data.get("joints")
     if joints_raw is None:

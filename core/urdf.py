@@ -38,7 +38,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .config import _C_RESERVED, FRICTION_KEYS, ConfigError, from_dict
+from .config import _C_RESERVED, FRICTION_KEYS, GRAVITY, ConfigError, from_dict
 
 # Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
 # examples/paper_2dof.toml). Motor side, N m: friction = (viscous f_b, coulomb f_c, static f_s,
@@ -47,7 +47,6 @@ DEFAULT_ROTOR_INERTIA = 5.0e-5        # I_m, kg m^2
 DEFAULT_GEAR_RATIO = 100.0            # beta
 DEFAULT_FRICTION = (0.002, 0.01, 0.005, 20.0)
 
-_GRAVITY = 9.81
 _TINY = 1e-14                         # |x| below this (m, rad, unit vectors) is written as 0
 
 
@@ -336,7 +335,7 @@ def _import(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio,
             inertia=_inertia6(inertia), rotor_inertia=rotor[k], gear_ratio=gear[k], friction=f,
             friction_note=note, locked=[model.names[c] for c in past] if jid == jt else []))
 
-    g_base = data.oMf[fb].rotation.T @ np.array([0.0, 0.0, -_GRAVITY])
+    g_base = data.oMf[fb].rotation.T @ np.array(GRAVITY)
     robot = model.name or path.stem
     notes = {key: ("default" if np.allclose(vals, dflt) else "given") for key, vals, dflt in
              (("rotor_inertia", rotor, DEFAULT_ROTOR_INERTIA), ("gear_ratio", gear, DEFAULT_GEAR_RATIO))}
