@@ -47,7 +47,7 @@ def generated_files(chain: Chain, precision: str = "double",
     from .controller_gen import controller_sources   # the controller needs the model's names only
     files.update(controller_sources(chain, precision))
     sources = sorted(f for f in files if f.endswith(".c") and f != "example_main.c")
-    files.update(target_sources(chain, precision, sources))
+    files.update(target_sources(chain, precision, sources, mf))
     ctx = {"name": chain.name, "precision": precision, "sources": sources}
     files["Makefile"] = render("Makefile.j2", **ctx)
     files["CMakeLists.txt"] = render("CMakeLists.txt.j2", **ctx)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from .config import Chain
+from .derive import ModelFunctions
 from .render import render
 
 MODEL_SAMPLES = 12
@@ -45,10 +46,14 @@ def recorded_inputs(chain: Chain) -> dict:
     return {"model": model, "q0": q0, "ctrl": {"q": q, "qd": qd, "tau_c": tau_c, "force": force}}
 
 
-def target_sources(chain: Chain, precision: str, sources: list[str]) -> dict[str, str]:
+def target_sources(chain: Chain, precision: str, sources: list[str], mf: ModelFunctions) -> dict[str, str]:
     rec = recorded_inputs(chain)
+    # the model functions the program evaluates: all but kinematics (fk and jacobian cover it),
+    # with their inputs and the length of their one output
+    calls = [{"name": f.name(), "inputs": [f.name_in(i) for i in range(f.n_in())], "count": f.numel_out(0)}
+             for short, f in mf.functions.items() if short != "kinematics"]
     ctx = {"name": chain.name, "NAME": chain.name.upper(), "n": chain.n, "precision": precision,
-           "R": f"{chain.name}_real", "sources": sources}
+           "R": f"{chain.name}_real", "sources": sources, "model_calls": calls}
     columns = {k: [s[k].tolist() for s in rec["model"]] for k in rec["model"][0]}
     ctrl = {k: v.tolist() for k, v in rec["ctrl"].items()}
     return {

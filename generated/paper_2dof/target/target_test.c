@@ -21,7 +21,7 @@
 typedef paper_2dof_real real;
 extern uint32_t __stack_limit__;
 
-static real out[7 * N + 3];
+static real out[8];        /* the longest model output */
 static real ctrl_out[CTRL_STEPS][2 * N + 3];
 static int ctrl_status[CTRL_STEPS];
 static paper_2dof_ctrl_state state;
@@ -49,13 +49,13 @@ static void run_model(void) {
     for (int k = 0; k < MODEL_SAMPLES; ++k) {
         const real *q = m_q[k], *qd = m_qd[k], *qdd = m_qdd[k];
         const real *tau = m_tau[k], *tau_c = m_tau_c[k], *tau_jf = m_tau_jf[k];
-        MODEL_CALL(paper_2dof_idc, N, q, qd, qdd);
-        MODEL_CALL(paper_2dof_friction, N, q, qd);
-        MODEL_CALL(paper_2dof_friction_regressor, 4 * N, qd);
-        MODEL_CALL(paper_2dof_subsystem, N, q, qd, tau, tau_c, tau_jf);
+        MODEL_CALL(paper_2dof_idc, 2, q, qd, qdd);
+        MODEL_CALL(paper_2dof_friction, 2, q, qd);
+        MODEL_CALL(paper_2dof_friction_regressor, 8, qd);
+        MODEL_CALL(paper_2dof_subsystem, 2, q, qd, tau, tau_c, tau_jf);
         MODEL_CALL(paper_2dof_fk, 3, q);
-        MODEL_CALL(paper_2dof_jacobian, 3 * N, q);
-        MODEL_CALL(paper_2dof_known_dynamics, N, qd, tau_c);
+        MODEL_CALL(paper_2dof_jacobian, 6, q);
+        MODEL_CALL(paper_2dof_known_dynamics, 2, qd, tau_c);
     }
 }
 
