@@ -28,7 +28,7 @@ import numpy as np
 
 from mrmgen.config import load, with_overrides
 from mrmgen.generate import generate_folder
-from mrmgen.render import c_real
+from mrmgen.render import c_array
 from mrmgen.runtime.build import TARGETS, compile_objects, compile_program, object_sizes
 from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.controller import ReferenceController
@@ -103,7 +103,7 @@ def inputs(chain, q0, count=NSETS, seed=0):
 
 def inputs_header(sig, real: str) -> str:
     def table(name, a):
-        rows = ",\n".join("{" + ", ".join(c_real(x, real) for x in r) + "}" for r in a)
+        rows = ",\n".join(c_array(r, real) for r in a)
         return f"static const {real} {name}[NSETS][{a.shape[1]}] = {{\n{rows}\n}};\n"
     return f"#define NSETS {len(sig[0])}\n" + "".join(
         table(n, a) for n, a in zip(("IN_Q", "IN_QD", "IN_TC", "IN_F"), sig))

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 from .config import Chain, ConfigError
-from .render import c_real, render
+from .render import c_array, c_real, render
 
 # Table I: rows e = P, Pm, Z, Nm, N; columns ed = P, Pm, Z, Nm, N (as printed in the paper).
 TABLE_I = ("P P Pm Pm Z", "P Pm Pm Z Nm", "Pm Pm Z Nm Nm", "Pm Z Nm Nm N", "Z Nm Nm N N")
@@ -177,7 +177,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
             membership_set("error", c.error_centres, c.error_width, "e (rad)", precision),
             membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)", precision)]
     lit = lambda x: c_real(x, precision)                         # noqa: E731
-    arr = lambda xs: "{" + ", ".join(lit(x) for x in xs) + "}"   # noqa: E731
+    arr = lambda xs: c_array(xs, precision)                      # noqa: E731
     ctx = {
         "name": chain.name, "NAME": chain.name.upper(), "R": f"{chain.name}_real",
         "precision": precision, "fs": "f" if precision == "float" else "",

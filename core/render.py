@@ -21,7 +21,7 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=True,
         autoescape=False,
     )
-    env.filters["c_real"] = c_real
+    env.filters["c_array"] = c_array
     # the compiler flags of the generated build files, from the module the build driver uses too
     env.globals.update(std=toolchain.STD, m4_arch=list(toolchain.M4_ARCH), m4_sections=list(toolchain.M4_SECTIONS),
                        qemu=list(toolchain.QEMU_MPS2), warnings=lambda precision: list(toolchain.warnings(precision)))
@@ -42,3 +42,8 @@ def c_real(x: float, precision: str = "double") -> str:
         mant, ex = text.split("e")
         text = f"{mant}.0e{ex}"
     return text + ("f" if precision == "float" else "")
+
+
+def c_array(xs, precision: str = "double") -> str:
+    """A C initialiser {a, b, ...} of c_real literals."""
+    return "{" + ", ".join(c_real(x, precision) for x in xs) + "}"
