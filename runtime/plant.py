@@ -61,6 +61,13 @@ def _tilt(axis, angle_rad: float, rng) -> np.ndarray:
     return np.cos(angle_rad) * a + np.sin(angle_rad) * w
 
 
+def sense_layout(n: int) -> dict[str, slice]:
+    """Where Plant.sense() puts each reading in its vector: tau_c (n), qdd (n), f, x, xd, x_hd (3 each)."""
+    sizes = (("tau_c", n), ("qdd", n), ("f", 3), ("x", 3), ("xd", 3), ("x_hd", 3))
+    starts = np.cumsum([0] + [m for _, m in sizes])
+    return {k: slice(int(a), int(a) + m) for (k, m), a in zip(sizes, starts)}
+
+
 def perturbed_chain(chain: Chain, plant=None, seed: int = 0):
     """(true Chain, ripple (n x 3: amplitude N m, periods per revolution, phase rad)) of the [plant]
     section `plant` (default: the chain's own). Draws, per joint in order: joint axis direction,

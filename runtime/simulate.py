@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
-from mrmgen.runtime.plant import Plant
+from mrmgen.runtime.plant import Plant, sense_layout
 from mrmgen.runtime.reference import ReferenceModel
 
 #: Acceptance of the bundled example; not loosened per run.
@@ -138,8 +138,8 @@ def run(config, *, controller: str = "python", duration: float | None = None, se
     bar = _Progress(N, f"simulate {chain.name} ({kind})", progress)
 
     out = plant.sense(0.0)
-    sl_tc, sl_f, sl_x, sl_xhd = (slice(0, n), slice(2 * n, 2 * n + 3), slice(2 * n + 3, 2 * n + 6),
-                                 slice(2 * n + 9, 2 * n + 12))
+    lay = sense_layout(n)
+    sl_tc, sl_f, sl_x, sl_xhd = lay["tau_c"], lay["f"], lay["x"], lay["x_hd"]
     x0 = out[sl_x].copy()
     y, step, desired, sense, advance = plant.y, ctrl.step, ctrl.desired, plant.sense, plant.advance
     tick = time.perf_counter

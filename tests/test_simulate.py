@@ -16,7 +16,7 @@ from mrmgen.config import ConfigError, load
 from mrmgen.runtime.ccontroller import CController, build_c_controller
 from mrmgen.runtime.human import smooth_start
 from mrmgen.runtime.pinocchio_model import rnea
-from mrmgen.runtime.plant import Plant, perturbed_chain
+from mrmgen.runtime.plant import Plant, perturbed_chain, sense_layout
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulate import (ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics, run,
                                      simulate, with_overrides)
@@ -80,8 +80,9 @@ def test_kernel_matches_the_literal_reference(chain):
             p.tau[:] = tau
         a, b = pc.sense(t).copy(), pn.sense(t).copy()
         assert np.allclose(a, b, rtol=1e-11, atol=1e-11)
-        qdd = a[2:4]
-        assert np.allclose(a[:2], rnea(pc.pc, q, qd, qdd), rtol=1e-11, atol=1e-11)
+        lay = sense_layout(2)
+        qdd = a[lay["qdd"]]
+        assert np.allclose(a[lay["tau_c"]], rnea(pc.pc, q, qd, qdd), rtol=1e-11, atol=1e-11)
 
 
 def test_idc_of_the_plant_is_the_reference_idc_with_true_axes(chain):
@@ -124,7 +125,7 @@ def test_smooth_start_and_intended_motion(chain):
     assert smooth_start(hu.ramp_time, hu.ramp_time) == 1.0
     # the human is at rest where the robot starts: no force at t = 0
     out = plant.sense(0.0)
-    assert np.allclose(out[4:7], 0.0, atol=1e-12)
+    assert np.allclose(out[sense_layout(plant.n)["f"]], 0.0, atol=1e-12)
 
 
 # ----------------------------------------------------------------------------- controller in the loop
