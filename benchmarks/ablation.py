@@ -8,12 +8,13 @@ perturbations raised (simulate.RAISED_PLANT) and with a nominal plant; prints ma
 `--intention rate=8 velocity_width=0.5` runs every variant with those [intention] values too
 (e.g. to compare proposed defaults with the configured ones).
 """
+
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
-from mrmgen.runtime.simulate import ablation
+from mrmgen.runtime.simulation.ablation import ablation
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -31,8 +32,15 @@ def main() -> None:
     if args.intention:
         values = {k: float(v) for k, v in (kv.split("=", 1) for kv in args.intention)}
         print(f"\n### with [intention] {values}\n")
-        print(ablation(args.config, controller=args.controller, duration=args.duration, seed=args.seed,
-                       overrides={"intention": values})[1])
+        print(
+            ablation(
+                args.config,
+                controller=args.controller,
+                duration=args.duration,
+                seed=args.seed,
+                overrides={"intention": values},
+            )[1]
+        )
 
 
 if __name__ == "__main__":

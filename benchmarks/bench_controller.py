@@ -12,6 +12,7 @@ to compare code changes by). Then text/data/bss of the controller and model obje
 host (gcc -O2) and for Cortex-M4 (arm-none-eabi-gcc, float), with the state size and an estimate
 of the stack depth of one step (-fstack-usage), and the project's targets.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -26,16 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
+from mrmgen.codegen.folder import generate_folder
+from mrmgen.codegen.render import c_array
 from mrmgen.config import load, with_overrides
-from mrmgen.generate import generate_folder
-from mrmgen.render import c_array
 from mrmgen.runtime.build import TARGETS, compile_objects, compile_program, object_sizes
-from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.controller import ReferenceController
+from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.toolchain import STD
 
 ROOT = Path(__file__).resolve().parents[1]
-M4_CC, M4_FLAGS = TARGETS["cortex-m4"].cc, [STD, *TARGETS["cortex-m4"].cflags]   # as target-test and build
+M4_CC, M4_FLAGS = TARGETS["cortex-m4"].cc, [STD, *TARGETS["cortex-m4"].cflags]  # as target-test and build
 HOST_FLAGS = [STD, "-O2"]
 NSETS = 1000
 
@@ -83,8 +84,10 @@ def chains(**controller):
     """The bundled example and a random 7-joint chain; `controller` overrides [controller] keys."""
     paper = with_overrides(load(ROOT / "examples" / "paper_2dof.toml"), {"controller": controller})
     rnd = random_chain(7, 0, sections={"controller": dict(controller)})
-    return [("2 joints (paper_2dof)", paper, np.array([0.4, 1.2])),
-            ("7 joints (random_chain(7, 0))", rnd, np.linspace(0.3, -0.5, 7))]
+    return [
+        ("2 joints (paper_2dof)", paper, np.array([0.4, 1.2])),
+        ("7 joints (random_chain(7, 0))", rnd, np.linspace(0.3, -0.5, 7)),
+    ]
 
 
 def inputs(chain, q0, count=NSETS, seed=0):
@@ -97,7 +100,7 @@ def inputs(chain, q0, count=NSETS, seed=0):
     qd = amp * 2 * np.pi * fr * np.cos(2 * np.pi * fr * t + ph)
     tau_c = 0.3 * np.sin(2 * np.pi * 0.5 * t + np.arange(n))
     force = 3.0 * np.sin(2 * np.pi * np.array([0.3, 0.5, 0.7]) * t + np.array([0.0, 1.0, 2.0]))
-    f32 = lambda a: a.astype(np.float32).astype(float)          # noqa: E731
+    f32 = lambda a: a.astype(np.float32).astype(float)  # noqa: E731
     return f32(q), f32(qd), f32(tau_c), f32(force)
 
 
@@ -105,8 +108,10 @@ def inputs_header(sig, real: str) -> str:
     def table(name, a):
         rows = ",\n".join(c_array(r, real) for r in a)
         return f"static const {real} {name}[NSETS][{a.shape[1]}] = {{\n{rows}\n}};\n"
+
     return f"#define NSETS {len(sig[0])}\n" + "".join(
-        table(n, a) for n, a in zip(("IN_Q", "IN_QD", "IN_TC", "IN_F"), sig))
+        table(n, a) for n, a in zip(("IN_Q", "IN_QD", "IN_TC", "IN_F"), sig)
+    )
 
 
 class Drivers:
@@ -120,17 +125,27 @@ class Drivers:
         self.main = self.work / "bench_main.c"
         self.main.write_text(DRIVER.replace("UPPER", chain.name.upper()).replace("NAME", chain.name))
         self.sources = [f"{chain.name}_controller.c", f"{chain.name}_model.c"]
-        self.objects = compile_objects(folder, folder / "host_obj", cflags=HOST_FLAGS + ["-fstack-usage"],
-                                       sources=self.sources)
+        self.objects = compile_objects(
+            folder, folder / "host_obj", cflags=HOST_FLAGS + ["-fstack-usage"], sources=self.sources
+        )
 
     def link(self, reps: int, steps: int, warm: int = 20000, tag: str = "bench") -> Path:
-        return compile_program(self.folder, self.work / tag, self.main, sources=self.objects, cflags=HOST_FLAGS + [
-            f"-I{self.work}", f"-DREPS={reps}", f"-DSTEPS={steps}", f"-DWARM={warm}"])
+        return compile_program(
+            self.folder,
+            self.work / tag,
+            self.main,
+            sources=self.objects,
+            cflags=HOST_FLAGS + [f"-I{self.work}", f"-DREPS={reps}", f"-DSTEPS={steps}", f"-DWARM={warm}"],
+        )
 
     def _callgrind(self, steps: int, out_file: str) -> int:
         exe = self.link(1, steps, warm=0, tag=f"count{steps}")
-        err = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", str(exe)],
-                             capture_output=True, text=True, check=True).stderr
+        err = subprocess.run(
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out_file}", str(exe)],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stderr
         return int(re.search(r"Collected : (\d+)", err).group(1))
 
     def instructions_per_step(self) -> float | None:
@@ -148,8 +163,12 @@ class Drivers:
             for steps, sign in ((3000, 1), (1000, -1)):
                 out_file = f"{tmp}/cg{steps}"
                 self._callgrind(steps, out_file)
-                text = subprocess.run(["callgrind_annotate", "--inclusive=no", "--threshold=100", out_file],
-                                      capture_output=True, text=True, check=True).stdout
+                text = subprocess.run(
+                    ["callgrind_annotate", "--inclusive=no", "--threshold=100", out_file],
+                    capture_output=True,
+                    text=True,
+                    check=True,
+                ).stdout
                 for count, where in re.findall(r"^\s*([\d,]+) \([^)]*\)\s+(\S+)", text, re.M):
                     if ":" in where:
                         fn = where.rsplit(":", 1)[1]
@@ -157,7 +176,7 @@ class Drivers:
         return {fn: v for fn, v in sorted(per.items(), key=lambda kv: -kv[1]) if v >= 1.0}
 
 
-LIBM = {"exp", "expm1", "sin", "cos", "sincos", "tanh"}     # what the generated code calls
+LIBM = {"exp", "expm1", "sin", "cos", "sincos", "tanh"}  # what the generated code calls
 
 
 def _libm_base(fn: str) -> str:
@@ -181,8 +200,10 @@ def run_driver(exe: Path) -> tuple[list[float], int]:
     """ns per step of each repetition, and the state size."""
     out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
     assert "status 0 " in out, out
-    return ([float(x) for x in re.findall(r"^ns ([\d.]+)", out, re.M)],
-            int(re.search(r"^state (\d+)", out, re.M).group(1)))
+    return (
+        [float(x) for x in re.findall(r"^ns ([\d.]+)", out, re.M)],
+        int(re.search(r"^state (\d+)", out, re.M).group(1)),
+    )
 
 
 def time_python(chain, sig, steps: int) -> float:
@@ -211,15 +232,26 @@ def measure(label: str, chain, q0, tmp: Path, precisions, rounds: int, reps: int
         drivers[prec] = Drivers(folder, chain, sig, prec)
         exes[prec] = drivers[prec].link(reps, steps)
     ns, ratios, state, py = {p: [] for p in exes}, {p: [] for p in exes}, {}, []
-    for _ in range(rounds):                  # Python, then each C build, on the same machine state
+    for _ in range(rounds):  # Python, then each C build, on the same machine state
         py.append(time_python(chain, sig, 300 if chain.n <= 3 else 150))
         for prec, exe in exes.items():
             got, state[prec] = run_driver(exe)
             ns[prec] += got
             ratios[prec].append(py[-1] / statistics.median(got))
-    return [(label, prec, statistics.median(ns[prec]), min(ns[prec]), statistics.median(py),
-             statistics.median(ratios[prec]), drivers[prec].instructions_per_step(), state[prec], drivers[prec])
-            for prec in exes]
+    return [
+        (
+            label,
+            prec,
+            statistics.median(ns[prec]),
+            min(ns[prec]),
+            statistics.median(py),
+            statistics.median(ratios[prec]),
+            drivers[prec].instructions_per_step(),
+            state[prec],
+            drivers[prec],
+        )
+        for prec in exes
+    ]
 
 
 def _stack_estimate(outdir: Path, name: str) -> int:
@@ -239,8 +271,11 @@ def _stack_estimate(outdir: Path, name: str) -> int:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer repetitions")
-    ap.add_argument("--profile", action="store_true",
-                    help="only the instructions per step by function of the 2-joint double step (valgrind)")
+    ap.add_argument(
+        "--profile",
+        action="store_true",
+        help="only the instructions per step by function of the 2-joint double step (valgrind)",
+    )
     args = ap.parse_args(argv)
     if args.profile:
         label, chain, q0 = chains()[0]
@@ -262,16 +297,31 @@ def main(argv=None) -> int:
                 host = sizes(drv.objects, "size", chain.name)
                 size_rows.append((label, f"host x86-64 gcc -O2, {prec}", host, state))
                 if prec == "float" and have_arm:
-                    m4_objs = compile_objects(drv.folder, drv.folder / "m4_obj", cc=M4_CC,
-                                              cflags=M4_FLAGS + ["-fstack-usage"], sources=drv.sources)
-                    size_rows.append((label, "Cortex-M4F arm-none-eabi-gcc -O2, float",
-                                      sizes(m4_objs, "arm-none-eabi-size", chain.name), state))
+                    m4_objs = compile_objects(
+                        drv.folder,
+                        drv.folder / "m4_obj",
+                        cc=M4_CC,
+                        cflags=M4_FLAGS + ["-fstack-usage"],
+                        sources=drv.sources,
+                    )
+                    size_rows.append(
+                        (
+                            label,
+                            "Cortex-M4F arm-none-eabi-gcc -O2, float",
+                            sizes(m4_objs, "arm-none-eabi-size", chain.name),
+                            state,
+                        )
+                    )
         # the share of the inverse kinematics (with the default 2 iterations: 2 of the 4 model calls per step)
-        ik0 = [row for label, chain, q0 in chains(ik_iterations=0)
-               for row in measure(f"{label}, ik_iterations = 0", chain, q0, tmp, ("double",), rounds, reps, steps)]
+        ik0 = [
+            row
+            for label, chain, q0 in chains(ik_iterations=0)
+            for row in measure(f"{label}, ik_iterations = 0", chain, q0, tmp, ("double",), rounds, reps, steps)
+        ]
 
-    print("Host time per step (C: median of repetitions [min]; Python: ReferenceController; "
-          f"{rounds} alternating rounds)")
+    print(
+        f"Host time per step (C: median of repetitions [min]; Python: ReferenceController; {rounds} alternating rounds)"
+    )
     print("| chain | precision | C ns/step | Python us/step | Python / C | instructions/step |")
     print("| --- | --- | ---: | ---: | ---: | ---: |")
     for label, prec, med, best, py, ratio, count, *_ in timing + ik0:
@@ -279,21 +329,27 @@ def main(argv=None) -> int:
         print(f"| {label} | {prec} | {med:.0f} [{best:.0f}] | {py / 1000:.0f} | {ratio:,.0f}x | {ins} |")
     print()
     print("Size (bytes) of the controller and model objects; RAM = data + bss + state + stack estimate")
-    print("| chain | target | controller text/data/bss | model text/data/bss | flash (text+data) | state | stack | RAM |")
+    print(
+        "| chain | target | controller text/data/bss | model text/data/bss | flash (text+data) | state | stack | RAM |"
+    )
     print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
     for label, target, s, state in size_rows:
         ctl = next(v for k, v in s["objects"].items() if k.endswith("_controller"))
         mdl = next(v for k, v in s["objects"].items() if k.endswith("_model"))
         flash = ctl[0] + ctl[1] + mdl[0] + mdl[1]
         ram = ctl[1] + ctl[2] + mdl[1] + mdl[2] + state + s["stack"]
-        print(f"| {label} | {target} | {'/'.join(map(str, ctl))} | {'/'.join(map(str, mdl))} | "
-              f"{flash} | {state} | {s['stack']} | {ram} |")
+        print(
+            f"| {label} | {target} | {'/'.join(map(str, ctl))} | {'/'.join(map(str, mdl))} | "
+            f"{flash} | {state} | {s['stack']} | {ram} |"
+        )
     print()
     t2 = [t for t in timing if t[0].startswith("2 joints")]
     m4 = [r for r in size_rows if r[0].startswith("2 joints") and "Cortex" in r[1]]
     checks = [(f"2 joints host < 1000 ns/step ({prec})", med < 1000) for _, prec, med, *_ in t2]
-    checks += [(f"Python / C >= 1000 ({label.split(' (')[0]}, {prec})", ratio >= 1000)
-               for label, prec, _, _, _, ratio, *_ in timing]
+    checks += [
+        (f"Python / C >= 1000 ({label.split(' (')[0]}, {prec})", ratio >= 1000)
+        for label, prec, _, _, _, ratio, *_ in timing
+    ]
     for _, _, s, state in m4:
         flash = sum(v[0] + v[1] for v in s["objects"].values())
         ram = sum(v[1] + v[2] for v in s["objects"].values()) + state + s["stack"]

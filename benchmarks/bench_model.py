@@ -8,6 +8,7 @@ kinematics, then I_m h_m . omegadot_{i-1}) in the same run.
 
     python benchmarks/bench_model.py [--sizes 2 4 7 12 24 48] [--cc gcc]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,11 +21,11 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from mrmgen.derive import arithmetic_operations, derive_model, model_functions
-from mrmgen.model_c import model_sources
+from mrmgen.codegen.model_c import model_sources
+from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
 from mrmgen.runtime.build import compile_program, compile_shared, host_compiler
-from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
+from mrmgen.runtime.testdata.chains import random_chain
 
 TIMER = textwrap.dedent("""\
     #define _POSIX_C_SOURCE 199309L
@@ -53,12 +54,16 @@ TIMER = textwrap.dedent("""\
 
 
 def c_time_per_call(folder: Path, name: str, n: int, cc: str) -> float:
-    (folder / "timer.c").write_text(TIMER.replace("NAME", name).replace("NJ", str(n))
-                                    .replace("REPS", str(max(20000, 2_000_000 // n))))
-    exe = compile_program(folder, folder / "timer", folder / "timer.c", cc=cc, cflags=("-O2", "-std=c99"),
-                          sources=[f"{name}_model.c"])
-    best = min(float(subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()[0])
-               for _ in range(3))
+    (folder / "timer.c").write_text(
+        TIMER.replace("NAME", name).replace("NJ", str(n)).replace("REPS", str(max(20000, 2_000_000 // n)))
+    )
+    exe = compile_program(
+        folder, folder / "timer", folder / "timer.c", cc=cc, cflags=("-O2", "-std=c99"), sources=[f"{name}_model.c"]
+    )
+    best = min(
+        float(subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()[0])
+        for _ in range(3)
+    )
     return best
 
 
@@ -89,8 +94,10 @@ def main() -> None:
     ap.add_argument("--cc", default=None)
     args = ap.parse_args()
     cc = host_compiler(args.cc)
-    print(f"{'n':>3} {'derive s':>9} {'generate s':>10} {'compile s':>9} {'total s':>8} {'idc ops':>8} "
-          f"{'ops/joint':>9} {'C us/call':>10} {'pin us/call':>11} {'pin/C':>7} {'pin FK2 us':>10}")
+    print(
+        f"{'n':>3} {'derive s':>9} {'generate s':>10} {'compile s':>9} {'total s':>8} {'idc ops':>8} "
+        f"{'ops/joint':>9} {'C us/call':>10} {'pin us/call':>11} {'pin/C':>7} {'pin FK2 us':>10}"
+    )
     prev = None
     for n in args.sizes:
         chain = random_chain(n, 1, name=f"bench{n}")
@@ -111,12 +118,17 @@ def main() -> None:
         ops = arithmetic_operations(mf["idc"])
         per = "" if prev is None else f"{(ops - prev[1]) / (n - prev[0]):.1f}"
         prev = (n, ops)
-        print(f"{n:>3} {t1 - t0:>9.2f} {t2 - t1:>10.2f} {t3 - t2:>9.2f} {t3 - t0:>8.2f} {ops:>8} {per:>9} "
-              f"{c_us:>10.3f} {pin_us:>11.2f} {pin_us / c_us:>7.0f} {fk2_us:>10.2f}", flush=True)
-    print("\nops/joint: increment of the generated IDC's arithmetic operations per added joint "
-          "(target <= 60, constant = linear).\npin us/call: Pinocchio forwardKinematics to second "
-          "order plus the projections, called from Python (its binding overhead included);\n"
-          "pin FK2 us: the forwardKinematics(q, qd, qdd) call alone, the lower bound of that path.")
+        print(
+            f"{n:>3} {t1 - t0:>9.2f} {t2 - t1:>10.2f} {t3 - t2:>9.2f} {t3 - t0:>8.2f} {ops:>8} {per:>9} "
+            f"{c_us:>10.3f} {pin_us:>11.2f} {pin_us / c_us:>7.0f} {fk2_us:>10.2f}",
+            flush=True,
+        )
+    print(
+        "\nops/joint: increment of the generated IDC's arithmetic operations per added joint "
+        "(target <= 60, constant = linear).\npin us/call: Pinocchio forwardKinematics to second "
+        "order plus the projections, called from Python (its binding overhead included);\n"
+        "pin FK2 us: the forwardKinematics(q, qd, qdd) call alone, the lower bound of that path."
+    )
 
 
 if __name__ == "__main__":

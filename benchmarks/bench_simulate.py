@@ -10,6 +10,7 @@ nonLinearEffects called from Python once per stage.
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,9 +22,10 @@ import pinocchio as pin
 
 from mrmgen.config import load
 from mrmgen.runtime.ccontroller import CController, build_c_controller
-from mrmgen.runtime.plant import Plant
-from mrmgen.runtime.plots import write_figures
-from mrmgen.runtime.simulate import metrics, run
+from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.plant import Plant
+from mrmgen.runtime.simulation.plots import write_figures
+from mrmgen.runtime.simulation.simulate import run
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -42,7 +44,7 @@ def advance_split(chain, periods: int = 3000) -> dict:
             stage(s)
     t_kernel = (time.perf_counter() - t0) / periods
     model, data = plant.pc.model, plant.pc.data
-    qs, qds, M, nle = plant.ys[: chain.n], plant.ys[chain.n:], plant.M, plant.nle
+    qs, qds, M, nle = plant.ys[: chain.n], plant.ys[chain.n :], plant.M, plant.nle
     t0 = time.perf_counter()
     for _ in range(periods * stages):
         M[...] = pin.crba(model, data, qs)
@@ -78,8 +80,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default=str(ROOT / "examples" / "paper_2dof.toml"))
     ap.add_argument("--duration", type=float, default=30.0)
-    ap.add_argument("--python-duration", type=float, default=None,
-                    help="simulated seconds for the Python controller (default: --duration)")
+    ap.add_argument(
+        "--python-duration",
+        type=float,
+        default=None,
+        help="simulated seconds for the Python controller (default: --duration)",
+    )
     ap.add_argument("--skip-python", action="store_true")
     args = ap.parse_args()
     chain = load(args.config)
@@ -91,33 +97,48 @@ def main() -> None:
     split = advance_split(chain)
     periods = round(args.duration / chain.controller.sample_period)
 
-    print(f"{chain.name}: n = {chain.n}, T_s = {chain.controller.sample_period * 1e3:g} ms, "
-          f"RK4 {split['stages'] // 4} steps per period ({split['stages']} Pinocchio + kernel "
-          f"evaluations), machine load as it is\n")
-    print("| controller | simulated (s) | build (s) | loop (s) | loop / simulated | metrics + figures (s) "
-          "| total (s) | accepted |")
+    print(
+        f"{chain.name}: n = {chain.n}, T_s = {chain.controller.sample_period * 1e3:g} ms, "
+        f"RK4 {split['stages'] // 4} steps per period ({split['stages']} Pinocchio + kernel "
+        f"evaluations), machine load as it is\n"
+    )
+    print(
+        "| controller | simulated (s) | build (s) | loop (s) | loop / simulated | metrics + figures (s) "
+        "| total (s) | accepted |"
+    )
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         total = r["build"] + r["loop"] + r["outputs"]
-        print(f"| {r['controller']} | {r['duration']:g} | {r['build']:.2f} | {r['loop']:.2f} | "
-              f"{r['loop'] / r['duration']:.3f} | {r['outputs']:.2f} | {total:.2f} | "
-              f"{'yes' if r['passed'] else 'no'} |")
+        print(
+            f"| {r['controller']} | {r['duration']:g} | {r['build']:.2f} | {r['loop']:.2f} | "
+            f"{r['loop'] / r['duration']:.3f} | {r['outputs']:.2f} | {total:.2f} | "
+            f"{'yes' if r['passed'] else 'no'} |"
+        )
     print("\nWhere the loop time goes (instrumented run, seconds; per period in microseconds):\n")
-    print("| controller | plant sensors | controller | logging + progress | plant advance "
-          "| of which kernel RK4 | of which Pinocchio | of which Python glue |")
+    print(
+        "| controller | plant sensors | controller | logging + progress | plant advance "
+        "| of which kernel RK4 | of which Pinocchio | of which Python glue |"
+    )
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         n = round(r["duration"] / chain.controller.sample_period)
         k, p = split["kernel"] * n, split["pinocchio"] * n
         glue = max(r["t_advance"] - k - p, 0.0)
-        cell = lambda s: f"{s:.2f} ({s / n * 1e6:.1f} us)"  # noqa: E731
-        print(f"| {r['controller']} | {cell(r['t_sense'])} | {cell(r['t_controller'])} | "
-              f"{cell(r['t_bookkeeping'])} | {cell(r['t_advance'])} | {cell(k)} | {cell(p)} | {cell(glue)} |")
+
+        def cell(s: float, n: int = n) -> str:
+            return f"{s:.2f} ({s / n * 1e6:.1f} us)"
+
+        print(
+            f"| {r['controller']} | {cell(r['t_sense'])} | {cell(r['t_controller'])} | "
+            f"{cell(r['t_bookkeeping'])} | {cell(r['t_advance'])} | {cell(k)} | {cell(p)} | {cell(glue)} |"
+        )
     c = rows[0]
     verdict = "meets" if c["loop"] < 10.0 else "MISSES"
-    print(f"\n{args.duration:g} s with the C controller: loop {c['loop']:.2f} s, "
-          f"{c['build'] + c['loop'] + c['outputs']:.2f} s with build and figures: {verdict} the 10 s "
-          f"budget ({periods} periods).")
+    print(
+        f"\n{args.duration:g} s with the C controller: loop {c['loop']:.2f} s, "
+        f"{c['build'] + c['loop'] + c['outputs']:.2f} s with build and figures: {verdict} the 10 s "
+        f"budget ({periods} periods)."
+    )
 
 
 if __name__ == "__main__":

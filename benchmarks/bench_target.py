@@ -8,29 +8,35 @@ averaged over the recorded 500-step sequence; repeatable: the same binary gives 
 
     python benchmarks/bench_target.py
 """
+
 from __future__ import annotations
 
-from mrmgen.config import load
-from mrmgen.runtime.chains import random_chain
-from mrmgen.runtime.target import target_test
-
 from pathlib import Path
+
+from mrmgen.config import load
+from mrmgen.runtime.testdata.chains import random_chain
+from mrmgen.runtime.validation.target import target_test
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_2dof.toml"
 
 
 def main() -> None:
     chains = [("paper_2dof (2 joints)", load(EXAMPLE)), ("random 7 joints", random_chain(7, 3, name="arm7"))]
-    print(f"{'configuration':<24} {'precision':<9} {'flash B':>8} {'RAM B':>7} {'(state':>7} {'stack':>6} "
-          f"{'static)':>7} {'instr/step':>11} {'agrees':>7}")
+    print(
+        f"{'configuration':<24} {'precision':<9} {'flash B':>8} {'RAM B':>7} {'(state':>7} {'stack':>6} "
+        f"{'static)':>7} {'instr/step':>11} {'agrees':>7}"
+    )
     for label, chain in chains:
         for precision in ("float", "double"):
             r = target_test(chain, precision)
             flash = sum(s["text"] + s["data"] for s in r.footprint.values())
             static = sum(s["data"] + s["bss"] for s in r.footprint.values())
             ram = static + r.state_bytes + r.step_stack_bytes
-            print(f"{label:<24} {precision:<9} {flash:>8} {ram:>7} {r.state_bytes:>7} {r.step_stack_bytes:>6} "
-                  f"{static:>7} {r.instructions_per_step:>11.0f} {'yes' if r.ok else 'NO':>7}", flush=True)
+            print(
+                f"{label:<24} {precision:<9} {flash:>8} {ram:>7} {r.state_bytes:>7} {r.step_stack_bytes:>6} "
+                f"{static:>7} {r.instructions_per_step:>11.0f} {'yes' if r.ok else 'NO':>7}",
+                flush=True,
+            )
     print("\ntargets (2-joint float): flash < 16384 B, RAM < 2048 B")
 
 

@@ -8,6 +8,7 @@ step's target q_t is compared with that of a controller running 50 iterations (c
 rounding) on the same inputs: the joint-space error |q_t - q_t(50)| and what it means at the
 tool, |fk(q_t) - fk(q_t(50))|. Then the closed-loop metrics of a full simulation per setting.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -19,7 +20,8 @@ import numpy as np
 from mrmgen.config import load, with_overrides
 from mrmgen.runtime.controller import ReferenceController
 from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.runtime.simulate import metrics, run
+from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.simulate import run
 
 ROOT = Path(__file__).resolve().parents[1]
 SETTINGS = (1, 2, 3, 5)
@@ -46,18 +48,24 @@ def main(argv=None) -> int:
     ref = replay_targets(chain, tr, CONVERGED, steps)
     x_ref = np.array([model.fk(q) for q in ref])
 
-    print(f"Inverse kinematics of the bundled closed loop, {steps} steps replayed, against "
-          f"{CONVERGED} iterations per step")
-    print("| ik_iterations | max abs q_t error (rad) | max tool error (m) | rms intention error (m) | "
-          "rms force, last fifth (N) | max abs torque (N m) | rms joint error (rad) |")
+    print(
+        f"Inverse kinematics of the bundled closed loop, {steps} steps replayed, against "
+        f"{CONVERGED} iterations per step"
+    )
+    print(
+        "| ik_iterations | max abs q_t error (rad) | max tool error (m) | rms intention error (m) | "
+        "rms force, last fifth (N) | max abs torque (N m) | rms joint error (rad) |"
+    )
     print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for it in SETTINGS:
         q_t = replay_targets(chain, tr, it, steps)
         dx = np.linalg.norm(np.array([model.fk(q) for q in q_t]) - x_ref, axis=1)
-        same = it == chain.controller.ik_iterations           # the default: the record itself
+        same = it == chain.controller.ik_iterations  # the default: the record itself
         m = metrics(tr if same else run(chain, controller="c", overrides={"controller": {"ik_iterations": it}}))
-        print(f"| {it} | {np.max(np.abs(q_t - ref)):.1e} | {np.max(dx):.1e} | {m['rms_intention_error_m']:.6f} | "
-              f"{m['rms_force_end_n']:.6f} | {m['max_abs_torque_nm']:.6f} | {m['rms_joint_error_rad']:.6f} |")
+        print(
+            f"| {it} | {np.max(np.abs(q_t - ref)):.1e} | {np.max(dx):.1e} | {m['rms_intention_error_m']:.6f} | "
+            f"{m['rms_force_end_n']:.6f} | {m['max_abs_torque_nm']:.6f} | {m['rms_joint_error_rad']:.6f} |"
+        )
     return 0
 
 

@@ -6,6 +6,7 @@ float coefficients into sums and make the recursion quadratic, MODEL.md 1a). Ang
 and acceleration are propagated in each joint's own "z-frame" (the joint frame turned by a fixed
 rotation so that its axis is z), so a joint costs one symbolic rotation about z.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -14,8 +15,8 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
-from ..config import Chain
-from . import frames
+from mrmgen.config import Chain
+from mrmgen.derivation import frames
 
 ZERO = sp.Integer(0)
 
@@ -23,6 +24,7 @@ ZERO = sp.Integer(0)
 @dataclass
 class Program:
     """Straight-line program: ordered inputs, assignments `symbol = expr`, ordered outputs."""
+
     name: str
     inputs: list[tuple[str, list[sp.Symbol]]]
     assignments: list[tuple[sp.Symbol, sp.Expr]]
@@ -46,7 +48,7 @@ class _Builder:
 
     def bind(self, name: str, expr: sp.Expr) -> sp.Expr:
         expr = sp.sympify(expr)
-        if expr.is_Atom:            # a number or an existing symbol: nothing to share
+        if expr.is_Atom:  # a number or an existing symbol: nothing to share
             return expr
         sym = sp.Symbol(name)
         self.assignments.append((sym, expr))
@@ -64,7 +66,7 @@ def _num(x: float) -> sp.Expr:
         return sp.Integer(1)
     if x == -1.0:
         return sp.Integer(-1)
-    return sp.Float(x)      # 53-bit: exactly the configured double
+    return sp.Float(x)  # 53-bit: exactly the configured double
 
 
 def _lin(row, vec) -> sp.Expr:
@@ -121,6 +123,7 @@ def _sgn(x: sp.Expr, eps: float) -> sp.Expr:
 class SymbolicModel:
     """The derived model of one chain: symbols, one Program per generated function, and the
     paper's quantities (A, B of eq. 2, C_i and T_i of eq. 10) for inspection."""
+
     chain: Chain
     q: list[sp.Symbol]
     qd: list[sp.Symbol]
@@ -153,8 +156,9 @@ class SymbolicModel:
     def idc_B(self) -> dict[tuple[int, int, int], sp.Expr]:
         """B^i_sn = h_m,i . (h_q,s x h_q,n) for s < n < i, eq. (2), keyed (i, s, n), 0-based."""
         hq, hm = self.joint_axes, self.motor_axes
-        return {(i, s, k): hm[:, i].dot(hq[:, s].cross(hq[:, k]))
-                for i in range(self.n) for k in range(i) for s in range(k)}
+        return {
+            (i, s, k): hm[:, i].dot(hq[:, s].cross(hq[:, k])) for i in range(self.n) for k in range(i) for s in range(k)
+        }
 
     def idc_sum_form(self) -> list[sp.Expr]:
         """L_i written as the double sum of eq. (2) with A and B (O(n^3) terms)."""
@@ -178,9 +182,11 @@ class SymbolicModel:
         f_pos = sp.symbols(f"f_pos_1:{n + 1}", real=True)
         F = [sp.symbols(f"F_tilde_{i + 1}_1:5", real=True) for i in range(n)]
         Z = dict(self.programs["friction_regressor"].outputs)["Z"]
-        T = [-_num(1.0 / (j.rotor_inertia * j.gear_ratio))
-             * (L[i] + f_pos[i] + sum((Z[i, k] * F[i][k] for k in range(4)), ZERO))
-             for i, j in enumerate(self.chain.joints)]
+        T = [
+            -_num(1.0 / (j.rotor_inertia * j.gear_ratio))
+            * (L[i] + f_pos[i] + sum((Z[i, k] * F[i][k] for k in range(4)), ZERO))
+            for i, j in enumerate(self.chain.joints)
+        ]
         return T, L, f_pos, F
 
 
@@ -203,64 +209,68 @@ def _friction_law(j, qd, eps) -> sp.Expr:
     """f_i of eq. (4) with the nominal parameters (f_pos is unknown to the model: 0)."""
     fr = j.friction
     s = _sgn(qd, eps)
-    return _num(fr.viscous) * qd + (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd ** 2)) * s
+    return _num(fr.viscous) * qd + (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd**2)) * s
 
 
 def _idc_program(m: SymbolicModel, geo, eps: float, qdd) -> Program:
     """IDC (eq. 2) by the O(n) recursion of MODEL.md 1a; with qdd=None, the subsystem (eq. 1)
     instead: qdd_i solved joint by joint, base to tip, from the already known qdd_k, k < i."""
     chain, b = m.chain, _Builder()
-    w = [ZERO] * 3      # angular velocity of the parent link, in its z-frame (fixed base: 0)
-    wd = [ZERO] * 3     # its angular acceleration
+    w = [ZERO] * 3  # angular velocity of the parent link, in its z-frame (fixed base: 0)
+    wd = [ZERO] * 3  # its angular acceleration
     L_out, qdd_out = [], []
     for i, j in enumerate(chain.joints):
         g = geo[i]
         # L_i = I_m,i h_m,i . omegadot_{i-1}  (eq. 2 via the recursion)
         L_i = b.bind(f"L_{i + 1}", _lin(j.rotor_inertia * g.motor_in_parent, wd))
         L_out.append(L_i)
-        if qdd is None:   # eq. (1): I_m beta qdd + f + L + tau_c/beta = tau + tau_jf
+        if qdd is None:  # eq. (1): I_m beta qdd + f + L + tau_c/beta = tau + tau_jf
             rhs = m.tau[i] + m.tau_jf[i] - _friction_law(j, m.qd[i], eps) - L_i - m.tau_c[i] / _num(j.gear_ratio)
             qdd_i = b.bind(f"qdd_{i + 1}", rhs / _num(j.rotor_inertia * j.gear_ratio))
             qdd_out.append(qdd_i)
         else:
             qdd_i = qdd[i]
         if i == chain.n - 1:
-            break         # the tip link's motion feeds no motor
+            break  # the tip link's motion feeds no motor
         c = b.bind(f"c_{i + 1}", sp.cos(m.q[i]))
         s = b.bind(f"s_{i + 1}", sp.sin(m.q[i]))
-        u = b.bind_vec(f"u_{i + 1}", _mat_vec(g.K.T, w))          # parent rates in frame i, before q_i
+        u = b.bind_vec(f"u_{i + 1}", _mat_vec(g.K.T, w))  # parent rates in frame i, before q_i
         v = b.bind_vec(f"v_{i + 1}", _rz_t(c, s, u))
         a = b.bind_vec(f"a_{i + 1}", _mat_vec(g.K.T, wd))
         ra = _rz_t(c, s, a)
         qd_i = m.qd[i]
         w = b.bind_vec(f"w_{i + 1}", [v[0], v[1], _add(v[2], qd_i)])
         # omegadot_i = omegadot_{i-1} + h_q,i qdd_i + omega_{i-1} x h_q,i qd_i, h_q,i = z here
-        wd = b.bind_vec(f"wd_{i + 1}", [_add(ra[0], _mul(v[1], qd_i)), _add(ra[1], _neg(_mul(v[0], qd_i))),
-                                         _add(ra[2], qdd_i)])
+        wd = b.bind_vec(
+            f"wd_{i + 1}", [_add(ra[0], _mul(v[1], qd_i)), _add(ra[1], _neg(_mul(v[0], qd_i))), _add(ra[2], qdd_i)]
+        )
     if qdd is None:
-        return Program("subsystem", [("q", m.q), ("qd", m.qd), ("tau", m.tau), ("tau_c", m.tau_c),
-                                     ("tau_jf", m.tau_jf)], b.assignments,
-                       [("qdd", sp.Matrix(qdd_out))])
-    return Program("idc", [("q", m.q), ("qd", m.qd), ("qdd", m.qdd)], b.assignments,
-                   [("L", sp.Matrix(L_out))])
+        return Program(
+            "subsystem",
+            [("q", m.q), ("qd", m.qd), ("tau", m.tau), ("tau_c", m.tau_c), ("tau_jf", m.tau_jf)],
+            b.assignments,
+            [("qdd", sp.Matrix(qdd_out))],
+        )
+    return Program("idc", [("q", m.q), ("qd", m.qd), ("qdd", m.qdd)], b.assignments, [("L", sp.Matrix(L_out))])
 
 
 def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
     chain = m.chain
     f = sp.Matrix([_friction_law(j, m.qd[i], eps) for i, j in enumerate(chain.joints)])
     rows = []
-    for i, j in enumerate(chain.joints):   # eq. (7) at the nominal f_s, f_t
+    for i, j in enumerate(chain.joints):  # eq. (7) at the nominal f_s, f_t
         qd, s = m.qd[i], _sgn(m.qd[i], eps)
-        e = sp.exp(-_num(j.friction.stribeck) * qd ** 2)
-        rows.append([qd, s, e * s, -_num(j.friction.static) * qd ** 2 * e * s])
+        e = sp.exp(-_num(j.friction.stribeck) * qd**2)
+        rows.append([qd, s, e * s, -_num(j.friction.static) * qd**2 * e * s])
     # eq. (10): C_i = -N_i (f_i + tau_c,i / beta_i), N_i = 1 / (I_m,i beta_i)
-    C = [-(f[i] + m.tau_c[i] / _num(j.gear_ratio)) / _num(j.rotor_inertia * j.gear_ratio)
-         for i, j in enumerate(chain.joints)]
+    C = [
+        -(f[i] + m.tau_c[i] / _num(j.gear_ratio)) / _num(j.rotor_inertia * j.gear_ratio)
+        for i, j in enumerate(chain.joints)
+    ]
     return {
         "friction": Program("friction", [("q", m.q), ("qd", m.qd)], [], [("f", f)]),
         "friction_regressor": Program("friction_regressor", [("qd", m.qd)], [], [("Z", sp.Matrix(rows))]),
-        "known_dynamics": Program("known_dynamics", [("qd", m.qd), ("tau_c", m.tau_c)], [],
-                                  [("C", sp.Matrix(C))]),
+        "known_dynamics": Program("known_dynamics", [("qd", m.qd), ("tau_c", m.tau_c)], [], [("C", sp.Matrix(C))]),
     }
 
 
@@ -275,7 +285,7 @@ def _world_rotations(m: SymbolicModel, geo, b: _Builder):
         M = [[b.bind(f"M_{i + 1}_{r}{k}", _lin(g.K[:, k], R[r])) for k in range(3)] for r in range(3)]
         c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
         s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
-        R = [b.bind_vec(f"R_{i + 1}_{r}", _rz_t(c, s, M[r])) for r in range(3)]   # row r of M Rz
+        R = [b.bind_vec(f"R_{i + 1}_{r}", _rz_t(c, s, M[r])) for r in range(3)]  # row r of M Rz
         rotations.append(R)
     return rotations, motors
 
@@ -288,7 +298,7 @@ def _tool_offsets(m: SymbolicModel, geo, b: _Builder) -> list[list[sp.Expr]]:
         g = geo[i]
         c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
         s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
-        rz = b.bind_vec(f"rz{i + 1}", _rz(c, s, u[0]))   # Rz(q_i) u_i
+        rz = b.bind_vec(f"rz{i + 1}", _rz(c, s, u[0]))  # Rz(q_i) u_i
         u.insert(0, b.bind_vec(f"u{i}", [_add(_num(g.r[r]), _lin(g.K[r], rz)) for r in range(3)]))
     return u
 
@@ -302,7 +312,7 @@ def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
     fk = Program("fk", ins, list(b.assignments), [("p", sp.Matrix(u[0]))])
     R, motors = _world_rotations(m, geo, b)
     J = sp.zeros(3, m.n)
-    for k in range(m.n):   # J_k = h_q,k x (p - o_k) = R_k (e_z x u_k)
+    for k in range(m.n):  # J_k = h_q,k x (p - o_k) = R_k (e_z x u_k)
         uk = u[k + 1]
         J[:, k] = sp.Matrix([_add(_mul(R[k][r][1], uk[0]), _neg(_mul(R[k][r][0], uk[1]))) for r in range(3)])
     jac = Program("jacobian", ins, b.assignments, [("J", J)])

@@ -4,6 +4,7 @@ argument order of INTERFACE.md.
 The translation walks the SymPy graph with a memo (no lambdify), so a subtree shared in SymPy
 stays one node in CasADi, and every assignment of the program is converted exactly once.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -11,20 +12,18 @@ from dataclasses import dataclass
 import casadi as ca
 import sympy as sp
 
-from .symbolic import Program, SymbolicModel
+from mrmgen.derivation.symbolic import Program, SymbolicModel
 
 # INTERFACE.md functions first, in its order, then the documented extensions.
-FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobian",
-             "known_dynamics", "kinematics")
+FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobian", "known_dynamics", "kinematics")
 
-_UNARY = {sp.sin: ca.sin, sp.cos: ca.cos, sp.exp: ca.exp, sp.tanh: ca.tanh, sp.sign: ca.sign,
-          sp.Abs: ca.fabs}
+_UNARY = {sp.sin: ca.sin, sp.cos: ca.cos, sp.exp: ca.exp, sp.tanh: ca.tanh, sp.sign: ca.sign, sp.Abs: ca.fabs}
 
 
 @dataclass
 class ModelFunctions:
     name: str
-    functions: dict[str, ca.Function]    # keyed by short name ("idc"), named "<robot>_idc"
+    functions: dict[str, ca.Function]  # keyed by short name ("idc"), named "<robot>_idc"
 
     def __getitem__(self, short: str) -> ca.Function:
         return self.functions[short]
@@ -72,7 +71,7 @@ class _Translator:
             base, ex = e.args
             b = self(base)
             if ex == 2:
-                return b ** 2        # CasADi emits OP_SQ
+                return b**2  # CasADi emits OP_SQ
             if ex == -1:
                 return 1 / b
             if ex == sp.Rational(1, 2):
@@ -100,8 +99,9 @@ def program_function(robot: str, prog: Program) -> ca.Function:
             for c in range(mat.cols):
                 out[r, c] = tr(mat[r, c])
         sx_out.append(ca.densify(out))
-    return ca.Function(f"{robot}_{prog.name}", sx_in, sx_out,
-                       [name for name, _ in prog.inputs], [name for name, _ in prog.outputs])
+    return ca.Function(
+        f"{robot}_{prog.name}", sx_in, sx_out, [name for name, _ in prog.inputs], [name for name, _ in prog.outputs]
+    )
 
 
 def model_functions(model: SymbolicModel) -> ModelFunctions:
@@ -117,5 +117,10 @@ def arithmetic_operations(f: ca.Function) -> int:
     global _ARITH
     if _ARITH is None:
         _ARITH = {getattr(ca, o) for o in dir(ca) if o.startswith("OP_")} - {
-            ca.OP_CONST, ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_ASSIGN, ca.OP_PARAMETER}
+            ca.OP_CONST,
+            ca.OP_INPUT,
+            ca.OP_OUTPUT,
+            ca.OP_ASSIGN,
+            ca.OP_PARAMETER,
+        }
     return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) in _ARITH)

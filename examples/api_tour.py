@@ -5,6 +5,7 @@
 Each section is one stage of the data flow: configuration -> symbolic model -> generated C ->
 verification against the NumPy reference; then the same for an arm imported from a URDF.
 """
+
 # %% Setup: everything this tour writes goes to a temporary folder
 import importlib.metadata
 import shutil
@@ -22,15 +23,23 @@ work = Path(tempfile.mkdtemp(prefix="mrmgen_tour_"))
 # %% 1. Load a configuration: a validated, normalised Chain
 chain = mrmgen.load(HERE / "paper_2dof.toml")
 print(f"{chain.name}: {chain.n} joints {[j.name for j in chain.joints]}, tool at {chain.tool_xyz}")
-print("joint 1 axis", chain.joints[0].axis, "rotor inertia", chain.joints[0].rotor_inertia,
-      "gear ratio", chain.joints[0].gear_ratio)
+print(
+    "joint 1 axis",
+    chain.joints[0].axis,
+    "rotor inertia",
+    chain.joints[0].rotor_inertia,
+    "gear ratio",
+    chain.joints[0].gear_ratio,
+)
 print("optional sections come with defaults, e.g. sample period", chain.controller.sample_period, "s")
 
 # %% 2. Derive the symbolic model (SymPy)
 model = mrmgen.derive(chain)
-idc = model.programs["idc"]          # a straight-line program: inputs, assignments, outputs
-print(f"\nidc program: {len(idc.assignments)} assignments, inputs "
-      f"{[name for name, _ in idc.inputs]}, outputs {[name for name, _ in idc.outputs]}")
+idc = model.programs["idc"]  # a straight-line program: inputs, assignments, outputs
+print(
+    f"\nidc program: {len(idc.assignments)} assignments, inputs "
+    f"{[name for name, _ in idc.inputs]}, outputs {[name for name, _ in idc.outputs]}"
+)
 print("L (the IDC torques of eq. 2), written in q, qd, qdd:")
 sp.pprint(sp.simplify(idc.expanded("L")))
 print("A of eq. (2): A[i, n] = h_m,i . h_q,n (n < i); here both axes are vertical, so A[1, 0] = 1")
@@ -41,8 +50,10 @@ for i, c in enumerate(model.known_part(), 1):
 
 # %% 3. Generate the C folder (model, embedded controller, build files, manifest)
 folder = mrmgen.generate(chain, work / chain.name)
-print(f"\ngenerated {len(folder.files)} files in a temporary folder, e.g.",
-      ", ".join(f for f in folder.files if f.endswith((".c", ".h"))))
+print(
+    f"\ngenerated {len(folder.files)} files in a temporary folder, e.g.",
+    ", ".join(f for f in folder.files if f.endswith((".c", ".h"))),
+)
 print("functions:", [f["name"] for f in folder.manifest["functions"]])
 
 # %% 4. Verify: compile the generated model and compare every function with the NumPy reference
@@ -53,9 +64,12 @@ assert report.ok
 
 # %% 5. Simulate the closed loop: the true plant, a simulated human, the generated C controller
 metrics = mrmgen.simulate(chain, work / "simulation", controller="c", duration=5.0)
-print(f"\n5 s closed loop: intention error {metrics['intention_error_ratio']:.3f} of the motion, "
-      f"human force {metrics['force_ratio_end']:.3f} of a frozen robot's, "
-      f"peak torque {metrics['max_abs_torque_nm']:.3f} N m")
+print(
+    f"\n5 s closed loop: intention error {metrics['intention_error_ratio']:.3f} of the motion, "
+    f"human force {metrics['force_ratio_end']:.3f} of a frozen robot's, "
+    f"peak torque {metrics['max_abs_torque_nm']:.3f} N m"
+)
+
 
 # %% 6. Import an arm from a URDF (the example-robot-data package ships real ones)
 def example_robot(rel: str) -> Path | None:
@@ -73,8 +87,9 @@ if urdf is None:
 else:
     # base link to hand, tool point at the fingertips (in the hand's frame); the motor data a URDF
     # lacks comes from the arguments and is marked in the TOML for you to edit
-    text = import_urdf(urdf, "panda_link0", "panda_hand", tool_xyz=(0.0, 0.0, 0.1034),
-                       rotor_inertia=1e-4, gear_ratio=100.0)
+    text = import_urdf(
+        urdf, "panda_link0", "panda_hand", tool_xyz=(0.0, 0.0, 0.1034), rotor_inertia=1e-4, gear_ratio=100.0
+    )
     print("\n" + "\n".join(text.splitlines()[:26]) + "\n  ...")
     config = write_config(text, work / "panda.toml")
     panda = mrmgen.load(config)

@@ -4,9 +4,21 @@ The Python API mirrors the command line: `load` a configuration, `derive` its sy
 `generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
 closed loop, `target_test` it on a Cortex-M4 under QEMU, `import_urdf` a real arm.
 """
-from .config import Chain, ConfigError, load
-from .api import derive, generate, build, verify, simulate, target_test, import_urdf
 
-__all__ = ["Chain", "ConfigError", "load", "derive", "generate", "build", "verify", "simulate",
-           "target_test", "import_urdf"]
-__version__ = "0.1.0"
+from mrmgen.api import build, derive, generate, import_urdf, simulate, target_test, verify
+from mrmgen.config import Chain, ConfigError, load
+from mrmgen.version import __version__
+
+__all__ = [
+    "Chain",
+    "ConfigError",
+    "load",
+    "derive",
+    "generate",
+    "build",
+    "verify",
+    "simulate",
+    "target_test",
+    "import_urdf",
+    "__version__",
+]

@@ -4,6 +4,7 @@ Exit status: 0 success; 1 a verification or test found a mismatch; 2 unusable in
 configuration, refused output folder), message naming file and key, no traceback; 3 a missing
 toolchain or a failed build.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -11,14 +12,16 @@ import sys
 import time
 from pathlib import Path
 
-from . import __version__
-from .config import ConfigError, load
+from mrmgen import __version__
+from mrmgen.config import ConfigError, load
+from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantError, SimulationInputError
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 
 
 def _bounded(kind: type, minimum: float, strict: bool, what: str):
     """An argparse type: a finite `kind` number >= minimum (> minimum when strict)."""
+
     def parse(text: str):
         try:
             value = kind(text)
@@ -28,17 +31,19 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
             bound = ("positive" if minimum == 0 else f"> {minimum:g}") if strict else f">= {minimum:g}"
             raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
         return value
+
     return parse
 
 
-_duration = _bounded(float, 0.0, True, "a number of seconds")     # --duration
-_count = _bounded(int, 1, False, "a whole number")                # --samples
-_seed = _bounded(int, 0, False, "a whole number")                 # --seed
+_duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
+_count = _bounded(int, 1, False, "a whole number")  # --samples
+_seed = _bounded(int, 0, False, "a whole number")  # --seed
 
 
 def _cmd_derive(args) -> int:
-    from .derive import derive_model, model_functions
-    from .derive.summary import summary
+    from mrmgen.derivation import derive_model, model_functions
+    from mrmgen.derivation.summary import summary
+
     chain = load(args.config)
     t0 = time.perf_counter()
     model = derive_model(chain)
@@ -48,7 +53,8 @@ def _cmd_derive(args) -> int:
 
 
 def _cmd_generate(args) -> int:
-    from .generate import generate_folder
+    from mrmgen.codegen.folder import generate_folder
+
     chain = load(args.config)
     folder = generate_folder(chain, Path(args.output), precision=args.precision)
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
@@ -58,24 +64,28 @@ def _cmd_generate(args) -> int:
 
 
 def _cmd_build(args) -> int:
-    from .runtime.build import build_folder
+    from mrmgen.runtime.build import build_folder
+
     lib = build_folder(Path(args.folder), target=args.target, cc=args.cc)
     print(f"built {lib} for {args.target}")
     return EXIT_OK
 
 
 def _cmd_verify(args) -> int:
-    from .runtime.verify import verify_chain
+    from mrmgen.runtime.validation.verify import verify_chain
+
     chain = load(args.config)
-    report = verify_chain(chain, out_dir=Path(args.output) if args.output else None,
-                          samples=args.samples, seed=args.seed, cc=args.cc)
+    report = verify_chain(
+        chain, out_dir=Path(args.output) if args.output else None, samples=args.samples, seed=args.seed, cc=args.cc
+    )
     print(report.table())
     print(f"\n{chain.name}: {'all functions agree with the reference' if report.ok else 'MISMATCH'}")
     return EXIT_OK if report.ok else EXIT_MISMATCH
 
 
 def _cmd_target_test(args) -> int:
-    from .runtime.target import target_test
+    from mrmgen.runtime.validation.target import target_test
+
     chain = load(args.config)
     precisions = ("double", "float") if args.precision == "both" else (args.precision,)
     ok = True
@@ -92,54 +102,82 @@ def _cmd_target_test(args) -> int:
 
 
 def _cmd_import_urdf(args) -> int:
-    from .urdf import import_urdf, write_config
     import tomllib
-    given = {k: getattr(args, k) for k in ("rotor_inertia", "gear_ratio", "friction")
-             if getattr(args, k) is not None}
-    text = import_urdf(args.urdf, args.base, args.tip, tool_xyz=tuple(args.tool),
-                       urdf_dynamics=not args.no_urdf_dynamics, name=args.name, **given)
+
+    from mrmgen.urdf import import_urdf, write_config
+
+    given = {k: getattr(args, k) for k in ("rotor_inertia", "gear_ratio", "friction") if getattr(args, k) is not None}
+    text = import_urdf(
+        args.urdf,
+        args.base,
+        args.tip,
+        tool_xyz=tuple(args.tool),
+        urdf_dynamics=not args.no_urdf_dynamics,
+        name=args.name,
+        **given,
+    )
     if args.output is None:
         print(text, end="")
         return EXIT_OK
     write_config(text, Path(args.output))
-    data = tomllib.loads(text)                 # import_urdf checked it as a configuration already
+    data = tomllib.loads(text)  # import_urdf checked it as a configuration already
     names = [j["name"] for j in data["joints"]]
-    print(f"wrote {args.output}: robot '{data['robot']['name']}', {len(names)} joints ({names[0]} .. {names[-1]}) "
-          f"from {Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'")
+    print(
+        f"wrote {args.output}: robot '{data['robot']['name']}', {len(names)} joints ({names[0]} .. {names[-1]}) "
+        f"from {Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'"
+    )
     return EXIT_OK
 
 
 def _cmd_simulate(args) -> int:
-    from .runtime.simulate import simulate
+    from mrmgen.runtime.simulation.simulate import simulate
+
     chain = load(args.config)
-    m = simulate(chain, Path(args.out), controller=args.controller, duration=args.duration,
-                 seed=args.seed, progress=not args.quiet)
+    m = simulate(
+        chain,
+        Path(args.out),
+        controller=args.controller,
+        duration=args.duration,
+        seed=args.seed,
+        progress=not args.quiet,
+    )
     _print_metrics(m)
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
     return EXIT_OK
 
 
 def _print_metrics(m: dict) -> None:
-    for key in ("rms_intention_error_m", "rms_force_start_n", "rms_force_end_n", "max_abs_torque_nm",
-                "rms_joint_error_rad", "intention_error_ratio", "force_ratio_end", "status_errors"):
+    for key in (
+        "rms_intention_error_m",
+        "rms_force_start_n",
+        "rms_force_end_n",
+        "max_abs_torque_nm",
+        "rms_joint_error_rad",
+        "intention_error_ratio",
+        "force_ratio_end",
+        "status_errors",
+    ):
         if key in m:
             print(f"  {key:<24} {m[key]:.4g}" if isinstance(m[key], float) else f"  {key:<24} {m[key]}")
 
 
 def _cmd_run(args) -> int:
     """The main job on one configuration: derive, generate, build, verify, simulate."""
-    from .derive import derive_model, model_functions, arithmetic_operations
-    from .generate import generate_folder
-    from .runtime.build import build_folder
-    from .runtime.ccontroller import build_c_controller, folder_controller
-    from .runtime.simulate import simulate
-    from .runtime.verify import verify_chain
+    from mrmgen.codegen.folder import generate_folder
+    from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
+    from mrmgen.runtime.build import build_folder
+    from mrmgen.runtime.ccontroller import build_c_controller, folder_controller
+    from mrmgen.runtime.simulation.simulate import simulate
+    from mrmgen.runtime.validation.verify import verify_chain
+
     chain = load(args.config)
     out = Path(args.output)
     t0 = time.perf_counter()
     mf = model_functions(derive_model(chain))
-    print(f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
-          f"({time.perf_counter() - t0:.2f} s)")
+    print(
+        f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
+        f"({time.perf_counter() - t0:.2f} s)"
+    )
     folder = generate_folder(chain, out / "generated", precision=args.precision, mf=mf)
     print(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({args.precision})")
     lib = build_folder(folder.path, target="host", cc=args.cc)
@@ -152,9 +190,9 @@ def _cmd_run(args) -> int:
     duration = args.duration if args.duration is not None else chain.simulation.duration
     print(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
     q0 = chain.simulation.initial_position
-    if args.precision == "double":     # the controller of [2/5]: simulate would generate the same
+    if args.precision == "double":  # the controller of [2/5]: simulate would generate the same
         ctrl = folder_controller(folder.path, chain, q0, cc=args.cc)
-    else:                              # the simulation runs the double controller
+    else:  # the simulation runs the double controller
         ctrl = build_c_controller(chain, q0, cc=args.cc)
     m = simulate(chain, out / "simulation", controller=ctrl, duration=duration, progress=not args.quiet)
     _print_metrics(m)
@@ -163,7 +201,8 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_keys(args) -> int:
-    from .options import key_reference
+    from mrmgen.options import key_reference
+
     print(key_reference())
     return EXIT_OK
 
@@ -198,8 +237,10 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     v.set_defaults(run=_cmd_verify)
 
-    t = sub.add_parser("target-test", help="build the target test program for Cortex-M4, run it on "
-                       "QEMU mps2-an386 and compare with the reference")
+    t = sub.add_parser(
+        "target-test",
+        help="build the target test program for Cortex-M4, run it on QEMU mps2-an386 and compare with the reference",
+    )
     t.add_argument("config")
     t.add_argument("--precision", choices=("double", "float", "both"), default="both")
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
@@ -210,14 +251,24 @@ def parser() -> argparse.ArgumentParser:
     u.add_argument("urdf")
     u.add_argument("--base", required=True, metavar="LINK")
     u.add_argument("--tip", required=True, metavar="LINK")
-    u.add_argument("--tool", type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=("X", "Y", "Z"),
-                   help="interaction point in the tip link frame (m)")
+    u.add_argument(
+        "--tool",
+        type=float,
+        nargs=3,
+        default=(0.0, 0.0, 0.0),
+        metavar=("X", "Y", "Z"),
+        help="interaction point in the tip link frame (m)",
+    )
     u.add_argument("--rotor-inertia", type=float, help="I_m for every joint (kg m^2)")
     u.add_argument("--gear-ratio", type=float, help="beta for every joint")
-    u.add_argument("--friction", type=float, nargs=4, metavar=("FB", "FC", "FS", "FT"),
-                   help="nominal motor-side friction f_b f_c f_s f_t for every joint")
-    u.add_argument("--no-urdf-dynamics", action="store_true",
-                   help="ignore the URDF's <dynamics damping friction>")
+    u.add_argument(
+        "--friction",
+        type=float,
+        nargs=4,
+        metavar=("FB", "FC", "FS", "FT"),
+        help="nominal motor-side friction f_b f_c f_s f_t for every joint",
+    )
+    u.add_argument("--no-urdf-dynamics", action="store_true", help="ignore the URDF's <dynamics damping friction>")
     u.add_argument("--name", help="robot name (a C identifier); default from the URDF")
     u.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
     u.set_defaults(run=_cmd_import_urdf)
@@ -225,8 +276,12 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
     s.add_argument("config")
     s.add_argument("--out", required=True, metavar="DIR")
-    s.add_argument("--controller", choices=("python", "c"), default="c",
-                   help="the compiled generated C controller (default) or the Python reference")
+    s.add_argument(
+        "--controller",
+        choices=("python", "c"),
+        default="c",
+        help="the compiled generated C controller (default) or the Python reference",
+    )
     s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
     s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -247,17 +302,13 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .generate import OutputDirError
-    from .runtime.build import BuildError, NotGeneratedError
-    from .runtime.plant import PlantError
-    from .runtime.simulate import SimulationInputError
     args = parser().parse_args(argv)
     try:
         return args.run(args)
     except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
-    except OSError as exc:            # an output folder that cannot be written, a file gone meanwhile
+    except OSError as exc:  # an output folder that cannot be written, a file gone meanwhile
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BuildError as exc:

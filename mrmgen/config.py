@@ -3,6 +3,7 @@
 Every unusable value raises `ConfigError`, which names the file, the key path
 (`joints[2].gear_ratio`) and what is wrong. Nothing here knows about SymPy, CasADi or C.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -14,18 +15,49 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from .options import SECTIONS, SIMULATION_ONLY, Section, parse_section
+from mrmgen.options import SECTIONS, SIMULATION_ONLY, Section, parse_section
 
 _C_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # C keywords and names the generated code uses itself: a robot named like one would not compile.
 _C_RESERVED = {
-    "auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
-    "enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
-    "restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
-    "union", "unsigned", "void", "volatile", "while", "casadi",
+    "auto",
+    "break",
+    "case",
+    "char",
+    "const",
+    "continue",
+    "default",
+    "do",
+    "double",
+    "else",
+    "enum",
+    "extern",
+    "float",
+    "for",
+    "goto",
+    "if",
+    "inline",
+    "int",
+    "long",
+    "register",
+    "restrict",
+    "return",
+    "short",
+    "signed",
+    "sizeof",
+    "static",
+    "struct",
+    "switch",
+    "typedef",
+    "union",
+    "unsigned",
+    "void",
+    "volatile",
+    "while",
+    "casadi",
 }
 
-GRAVITY = (0.0, 0.0, -9.81)        # robot.gravity by default: the base's z axis points up (m/s^2)
+GRAVITY = (0.0, 0.0, -9.81)  # robot.gravity by default: the base's z axis points up (m/s^2)
 
 
 class ConfigError(ValueError):
@@ -39,21 +71,23 @@ class ConfigError(ValueError):
 @dataclass(frozen=True)
 class Friction:
     """Nominal friction of eq. (4): f_b qd + (f_c + f_s exp(-f_t qd^2)) sgn(qd)."""
-    viscous: float = 0.0   # f_b
-    coulomb: float = 0.0   # f_c
-    static: float = 0.0    # f_s
+
+    viscous: float = 0.0  # f_b
+    coulomb: float = 0.0  # f_c
+    static: float = 0.0  # f_s
     stribeck: float = 0.0  # f_t
 
     def as_tuple(self) -> tuple[float, float, float, float]:
         return tuple(getattr(self, k) for k in FRICTION_KEYS)
 
 
-FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")     # the order of f_b, f_c, f_s, f_t
+FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")  # the order of f_b, f_c, f_s, f_t
 
 
 @dataclass(frozen=True)
 class Link:
     """The child link of a joint (URDF <inertial> semantics)."""
+
     mass: float = 0.0
     com: tuple[float, float, float] = (0.0, 0.0, 0.0)
     inertia: tuple[float, float, float, float, float, float] = (0.0,) * 6  # ixx iyy izz ixy ixz iyz
@@ -63,6 +97,7 @@ class Link:
 class Joint:
     """One module: joint axis h_q and motor axis h_m (unit, in the joint frame), placement in the
     parent link frame (URDF origin), rotor inertia I_m, gear ratio beta, friction, child link."""
+
     name: str
     axis: tuple[float, float, float]
     motor_axis: tuple[float, float, float]
@@ -77,6 +112,7 @@ class Joint:
 @dataclass(frozen=True)
 class Chain:
     """A validated modular chain, base to tip, plus the optional sections with defaults filled."""
+
     name: str
     joints: tuple[Joint, ...]
     tool_xyz: tuple[float, float, float]
@@ -104,17 +140,19 @@ class Chain:
             "tool_xyz": list(self.tool_xyz),
             "joints": [
                 {
-                    "name": j.name, "axis": list(j.axis), "motor_axis": list(j.motor_axis),
-                    "origin_xyz": list(j.origin_xyz), "origin_rpy": list(j.origin_rpy),
-                    "rotor_inertia": j.rotor_inertia, "gear_ratio": j.gear_ratio,
+                    "name": j.name,
+                    "axis": list(j.axis),
+                    "motor_axis": list(j.motor_axis),
+                    "origin_xyz": list(j.origin_xyz),
+                    "origin_rpy": list(j.origin_rpy),
+                    "rotor_inertia": j.rotor_inertia,
+                    "gear_ratio": j.gear_ratio,
                     "friction": list(j.friction.as_tuple()),
-                    "link": {"mass": j.link.mass, "com": list(j.link.com),
-                             "inertia": list(j.link.inertia)},
+                    "link": {"mass": j.link.mass, "com": list(j.link.com), "inertia": list(j.link.inertia)},
                 }
                 for j in self.joints
             ],
-            "sections": {k: v.as_dict() for k, v in sorted(self.sections.items())
-                         if k not in SIMULATION_ONLY},
+            "sections": {k: v.as_dict() for k, v in sorted(self.sections.items()) if k not in SIMULATION_ONLY},
         }
 
     def config_hash(self) -> str:
@@ -123,6 +161,7 @@ class Chain:
 
 
 # ----------------------------------------------------------------------------- value checks
+
 
 class _Checker:
     """Value checks that raise ConfigError naming the file and key path."""
@@ -180,16 +219,31 @@ class _Checker:
 
 
 def _kind(value: Any) -> str:
-    return {bool: "a boolean", str: "a string", list: "a list", dict: "a table",
-            int: "a number", float: "a number"}.get(type(value), type(value).__name__)
+    return {
+        bool: "a boolean",
+        str: "a string",
+        list: "a list",
+        dict: "a table",
+        int: "a number",
+        float: "a number",
+    }.get(type(value), type(value).__name__)
 
 
 # ----------------------------------------------------------------------------- loading
 
 _TOP_KEYS = {"robot", "joints", "tool"} | set(SECTIONS)
 _ROBOT_KEYS = {"name", "gravity"}
-_JOINT_KEYS = {"name", "axis", "motor_axis", "origin_xyz", "origin_rpy", "rotor_inertia",
-               "gear_ratio", "friction", "link"}
+_JOINT_KEYS = {
+    "name",
+    "axis",
+    "motor_axis",
+    "origin_xyz",
+    "origin_rpy",
+    "rotor_inertia",
+    "gear_ratio",
+    "friction",
+    "link",
+}
 _LINK_KEYS = {"mass", "com", "inertia"}
 _TOOL_KEYS = {"origin_xyz"}
 
@@ -273,8 +327,14 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
 
-    return Chain(name=name, joints=tuple(joints), tool_xyz=tool_xyz, gravity=gravity,  # type: ignore[arg-type]
-                 source=source, sections=sections)
+    return Chain(
+        name=name,
+        joints=tuple(joints),
+        tool_xyz=tool_xyz,
+        gravity=gravity,  # type: ignore[arg-type]
+        source=source,
+        sections=sections,
+    )
 
 
 def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
@@ -293,8 +353,7 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
 
     fr = ck.table(raw.get("friction", {}), f"{key}.friction")
     ck.unknown(fr, set(FRICTION_KEYS), f"{key}.friction")
-    friction = Friction(**{k: ck.number(fr.get(k, 0.0), f"{key}.friction.{k}", nonneg=True)
-                           for k in FRICTION_KEYS})
+    friction = Friction(**{k: ck.number(fr.get(k, 0.0), f"{key}.friction.{k}", nonneg=True) for k in FRICTION_KEYS})
 
     lk = ck.table(raw.get("link", {}), f"{key}.link")
     ck.unknown(lk, _LINK_KEYS, f"{key}.link")
@@ -304,6 +363,14 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
     for k, label in enumerate(("ixx", "iyy", "izz")):
         if inertia[k] < 0:
             ck.fail(f"{key}.link.inertia[{k}]", f"{label} must be >= 0, got {inertia[k]}")
-    return Joint(name=name, axis=axis, motor_axis=motor_axis, origin_xyz=origin_xyz,  # type: ignore[arg-type]
-                 origin_rpy=origin_rpy, rotor_inertia=rotor_inertia, gear_ratio=gear_ratio,  # type: ignore[arg-type]
-                 friction=friction, link=Link(mass=mass, com=com, inertia=inertia))  # type: ignore[arg-type]
+    return Joint(
+        name=name,
+        axis=axis,
+        motor_axis=motor_axis,
+        origin_xyz=origin_xyz,  # type: ignore[arg-type]
+        origin_rpy=origin_rpy,
+        rotor_inertia=rotor_inertia,
+        gear_ratio=gear_ratio,  # type: ignore[arg-type]
+        friction=friction,
+        link=Link(mass=mass, com=com, inertia=inertia),
+    )  # type: ignore[arg-type]

@@ -4,6 +4,7 @@ A key is declared once here; `config.load` validates it, `mrmgen keys` prints th
 the same table, and the generators read it as `chain.<section>.<key>`.
 Per-joint keys accept a scalar (used for every joint) or a list of one value per joint.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -13,13 +14,14 @@ from typing import Any
 @dataclass(frozen=True)
 class Key:
     default: Any
-    kind: str          # number | per_joint | int | list
+    kind: str  # number | per_joint | int | list | choice
     doc: str
     positive: bool = False
     nonneg: bool = False
-    minimum: float | None = None      # strict lower bound for numbers (exclusive)
-    length: int | None = None         # for lists: exact length; None: any length >= 1
-    increasing: bool = False          # for lists
+    minimum: float | None = None  # strict lower bound for numbers (exclusive)
+    length: int | None = None  # for lists: exact length; None: any length >= 1
+    increasing: bool = False  # for lists
+    choices: tuple[str, ...] = ()  # for choice: the allowed strings
 
 
 def _num(default, doc, **kw) -> Key:
@@ -30,99 +32,169 @@ def _pj(default, doc, **kw) -> Key:
     return Key(default, "per_joint", doc, **kw)
 
 
+# Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
+INTERACTION_PATHS = ("link", "motor")
+
 SECTIONS: dict[str, dict[str, Key]] = {
     "model": {
-        "sign_epsilon": _num(0.0, "0: exact sgn(qd) with sgn(0) = 0 in friction (4) and regressor (7); "
-                             "> 0: smooth tanh(qd / sign_epsilon) instead", nonneg=True),
+        "sign_epsilon": _num(
+            0.0,
+            "0: exact sgn(qd) with sgn(0) = 0 in friction (4) and regressor (7); "
+            "> 0: smooth tanh(qd / sign_epsilon) instead",
+            nonneg=True,
+        ),
     },
     "controller": {
+        "interaction_path": Key(
+            "link",
+            "choice",
+            'where the human\'s torque enters (MODEL.md 9): "link" (the physical robot: the joint torque '
+            'sensors measure it, the law is (35) without - tau_jf) or "motor" (the paper\'s eq. (1) and (35))',
+            choices=INTERACTION_PATHS,
+        ),
         "sample_period": _num(1e-3, "T_s in seconds (MODEL.md 6)", positive=True),
         "impedance_inertia": _pj(0.05, "M_d per joint, eq. (23)", positive=True),
         "impedance_damping": _pj(2.0, "C_d per joint, eq. (23)", positive=True),
-        "impedance_stiffness": _pj(10.0, "G_d per joint, eq. (23); needs C_d^2 >= 4 M_d G_d so that "
-                                   "g, h of eq. (28) are real", positive=True),
+        "impedance_stiffness": _pj(
+            10.0, "G_d per joint, eq. (23); needs C_d^2 >= 4 M_d G_d so that g, h of eq. (28) are real", positive=True
+        ),
         "k_g1": _pj(1.0, "K_g1 per joint, eq. (35); UUB needs > 0.5", minimum=0.5),
         "adaptation_gain": _pj(5.0, "Lambda per joint, eq. (36)", positive=True),
         "sigma": _pj(0.01, "delta per joint (sigma modification), eq. (36)", positive=True),
-        "error_centres": Key([-0.2, -0.1, 0.0, 0.1, 0.2], "list",
-                             "Gaussian centres of labels N, Nm, Z, Pm, P for e (rad)",
-                             length=5, increasing=True),
+        "error_centres": Key(
+            [-0.2, -0.1, 0.0, 0.1, 0.2],
+            "list",
+            "Gaussian centres of labels N, Nm, Z, Pm, P for e (rad)",
+            length=5,
+            increasing=True,
+        ),
         "error_width": _num(0.1, "Gaussian width (standard deviation) for e (rad)", positive=True),
-        "rate_centres": Key([-1.0, -0.5, 0.0, 0.5, 1.0], "list",
-                            "Gaussian centres of labels N, Nm, Z, Pm, P for ed (rad/s)",
-                            length=5, increasing=True),
+        "rate_centres": Key(
+            [-1.0, -0.5, 0.0, 0.5, 1.0],
+            "list",
+            "Gaussian centres of labels N, Nm, Z, Pm, P for ed (rad/s)",
+            length=5,
+            increasing=True,
+        ),
         "rate_width": _num(0.5, "Gaussian width for ed (rad/s)", positive=True),
-        "output_scale": _pj(0.05, "N m per label step of Table I: initial W2 = scale * "
-                            "(N, Nm, Z, Pm, P = -1, -0.5, 0, 0.5, 1)", nonneg=True),
+        "output_scale": _pj(
+            0.05,
+            "N m per label step of Table I: initial W2 = scale * (N, Nm, Z, Pm, P = -1, -0.5, 0, 0.5, 1)",
+            nonneg=True,
+        ),
         "weight_bound": _pj(2.0, "projection bound |W2_k| <= bound (N m)", positive=True),
         "torque_limit": _pj(2.0, "|tau| <= limit (N m)", positive=True),
         "torque_rate_limit": _pj(200.0, "|dtau/dt| <= limit (N m/s)", positive=True),
-        "ik_iterations": Key(2, "int", "damped least-squares steps of inverse kinematics per period",
-                             minimum=0),
+        "ik_iterations": Key(2, "int", "damped least-squares steps of inverse kinematics per period", minimum=0),
         "ik_damping": _num(1e-4, "lambda^2 of damped least squares (m^2)", positive=True),
-        "ik_residual_damping": _num(1.0, "extra damping per metre of residual: lambda^2 = ik_damping + "
-                                    "this * reach * |x_hd - fk(q)| (reach = sum of the joint and tool "
-                                    "offsets), so that a target out of reach is approached, not "
-                                    "oscillated about", nonneg=True),
-        "ik_posture_gain": _num(0.01, "redundant chains (n > 3) only: per step, this fraction of the way "
-                                "back to the initial posture q0 within the (damped) null space of J, "
-                                "so that the self-motion cannot drift", nonneg=True),
-        "reference_bandwidth": _num(20.0, "natural frequency of the critically damped reference "
-                                    "filter giving q_d, qd_d, qdd_d (rad/s)", positive=True),
+        "ik_residual_damping": _num(
+            1.0,
+            "extra damping per metre of residual: lambda^2 = ik_damping + "
+            "this * reach * |x_hd - fk(q)| (reach = sum of the joint and tool "
+            "offsets), so that a target out of reach is approached, not "
+            "oscillated about",
+            nonneg=True,
+        ),
+        "ik_posture_gain": _num(
+            0.01,
+            "redundant chains (n > 3) only: per step, this fraction of the way "
+            "back to the initial posture q0 within the (damped) null space of J, "
+            "so that the self-motion cannot drift",
+            nonneg=True,
+        ),
+        "reference_bandwidth": _num(
+            20.0,
+            "natural frequency of the critically damped reference filter giving q_d, qd_d, qdd_d (rad/s)",
+            positive=True,
+        ),
     },
     "intention": {
-        "rate": _num(8.0, "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
-                     "MODEL.md 3. MODEL.md 8's a = 2 left the estimate 11 % of the motion off in the "
-                     "bundled closed loop (misaligned plant); 8, with velocity_width 0.5, gives 6 %", positive=True),
+        "rate": _num(
+            8.0,
+            "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
+            "MODEL.md 3. MODEL.md 8's a = 2 left the estimate 11 % of the motion off in the "
+            "bundled closed loop (misaligned plant); 8, with velocity_width 0.5, gives 6 %",
+            positive=True,
+        ),
         "force_centres": Key([-5.0, 0.0, 5.0], "list", "Gaussian centres for f (N)", increasing=True),
         "force_width": _num(5.0, "Gaussian width for f (N)", positive=True),
-        "position_offsets": Key([-0.1, 0.0, 0.1], "list", "Gaussian centres for x, relative to the "
-                                "tool point at start (m)", increasing=True),
+        "position_offsets": Key(
+            [-0.1, 0.0, 0.1], "list", "Gaussian centres for x, relative to the tool point at start (m)", increasing=True
+        ),
         "position_width": _num(0.1, "Gaussian width for x (m)", positive=True),
-        "velocity_centres": Key([-0.2, 0.0, 0.2], "list", "Gaussian centres for xd (m/s)",
-                                increasing=True),
-        "velocity_width": _num(0.5, "Gaussian width for xd (m/s): wider than the centre spacing, "
-                               "so that the estimate does not jump with the tool speed", positive=True),
-        "max_offset": _num(0.5, "projection: each W1 weight stays within this distance of the "
-                           "start point (m)", positive=True),
+        "velocity_centres": Key([-0.2, 0.0, 0.2], "list", "Gaussian centres for xd (m/s)", increasing=True),
+        "velocity_width": _num(
+            0.5,
+            "Gaussian width for xd (m/s): wider than the centre spacing, "
+            "so that the estimate does not jump with the tool speed",
+            positive=True,
+        ),
+        "max_offset": _num(
+            0.5, "projection: each W1 weight stays within this distance of the start point (m)", positive=True
+        ),
     },
     # ---- simulation only (MODEL.md 7-8): never seen by the generated controller
     "human": {
-        "stiffness": _num(200.0, "G_H of the limb model f = G_H (x_Hd - x) - C_H xd (N/m), MODEL.md 8",
-                          nonneg=True),
+        "stiffness": _num(200.0, "G_H of the limb model f = G_H (x_Hd - x) - C_H xd (N/m), MODEL.md 8", nonneg=True),
         "damping": _num(10.0, "C_H of the limb model (N s/m)", nonneg=True),
-        "amplitude": _pj(0.25, "intended motion: q_H = q0 + s(t) amplitude sin(2 pi frequency t + "
-                         "phase), x_Hd = fk(q_H) of the true plant (rad)", nonneg=True),
+        "amplitude": _pj(
+            0.25,
+            "intended motion: q_H = q0 + s(t) amplitude sin(2 pi frequency t + "
+            "phase), x_Hd = fk(q_H) of the true plant (rad)",
+            nonneg=True,
+        ),
         "frequency": _pj(0.1, "frequency of the intended joint motion (Hz)", nonneg=True),
         "phase_deg": _pj(0.0, "phase of the intended joint motion (degrees)"),
-        "ramp_time": _num(2.0, "s(t): quintic smooth start of the intended motion over this time (s)",
-                          nonneg=True),
+        "ramp_time": _num(2.0, "s(t): quintic smooth start of the intended motion over this time (s)", nonneg=True),
     },
     "plant": {
+        "interaction_path": Key(
+            "link",
+            "choice",
+            'the simulated robot (MODEL.md 9): "link" (the human pushes the links, the torque sensors '
+            'measure it) or "motor" (the paper\'s eq. (1): tau_jf on the motor side, unseen by the sensors)',
+            choices=INTERACTION_PATHS,
+        ),
         "viscous_error": _pj(0.3, "true f_b = nominal * (1 + this)", minimum=-1.0),
         "coulomb_error": _pj(0.3, "true f_c = nominal * (1 + this)", minimum=-1.0),
         "static_error": _pj(-0.3, "true f_s = nominal * (1 + this)", minimum=-1.0),
         "stribeck_error": _pj(0.3, "true f_t = nominal * (1 + this)", minimum=-1.0),
         "rotor_inertia_error": _pj(0.1, "true I_m = nominal * (1 + this)", minimum=-1.0),
-        "ripple_amplitude": _pj(0.002, "f_pos = amplitude sin(periods q + phase), phase drawn from the "
-                                "seed: position-dependent ripple unknown to the controller (N m, motor "
-                                "side)", nonneg=True),
+        "ripple_amplitude": _pj(
+            0.002,
+            "f_pos = amplitude sin(periods q + phase), phase drawn from the "
+            "seed: position-dependent ripple unknown to the controller (N m, motor "
+            "side)",
+            nonneg=True,
+        ),
         "ripple_periods": _pj(12.0, "ripple periods per joint revolution", nonneg=True),
-        "axis_misalignment_deg": _pj(1.0, "true joint axis = nominal tilted by this angle towards a "
-                                     "direction drawn from the seed (degrees)", nonneg=True),
-        "motor_misalignment_deg": _pj(2.0, "true motor axis = nominal tilted by this angle, direction "
-                                      "drawn from the seed (degrees)", nonneg=True),
-        "sign_epsilon": _num(0.01, "the plant's friction uses tanh(qd / this) for sgn(qd), a steep "
-                             "smooth sign that keeps the ODE well-posed (rad/s)", positive=True),
+        "axis_misalignment_deg": _pj(
+            1.0,
+            "true joint axis = nominal tilted by this angle towards a direction drawn from the seed (degrees)",
+            nonneg=True,
+        ),
+        "motor_misalignment_deg": _pj(
+            2.0, "true motor axis = nominal tilted by this angle, direction drawn from the seed (degrees)", nonneg=True
+        ),
+        "sign_epsilon": _num(
+            0.01,
+            "the plant's friction uses tanh(qd / this) for sgn(qd), a steep "
+            "smooth sign that keeps the ODE well-posed (rad/s)",
+            positive=True,
+        ),
     },
     "simulation": {
         "duration": _num(30.0, "simulated time (s); mrmgen simulate --duration overrides", positive=True),
-        "initial_position": _pj(0.5, "q0, the start (rest) configuration (rad); away from the "
-                                "stretched-out singularity of planar chains"),
-        "substeps": Key(4, "int", "RK4 steps of the plant per controller period T_s (the controller is "
-                        "held, zero-order, over the period)", minimum=1),
-        "seed": Key(0, "int", "draws the misalignment directions and ripple phases; --seed overrides",
-                    minimum=0),
+        "initial_position": _pj(
+            0.5, "q0, the start (rest) configuration (rad); away from the stretched-out singularity of planar chains"
+        ),
+        "substeps": Key(
+            4,
+            "int",
+            "RK4 steps of the plant per controller period T_s (the controller is held, zero-order, over the period)",
+            minimum=1,
+        ),
+        "seed": Key(0, "int", "draws the misalignment directions and ripple phases; --seed overrides", minimum=0),
     },
 }
 
@@ -173,6 +245,10 @@ def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
 
     if spec.kind == "number":
         return num(value, key)
+    if spec.kind == "choice":
+        if value not in spec.choices:
+            ck.fail(key, "must be one of " + ", ".join(f'"{c}"' for c in spec.choices) + f", got {value!r}")
+        return value
     if spec.kind == "int":
         if isinstance(value, bool) or not isinstance(value, int):
             ck.fail(key, f"must be a whole number, got {value!r}")
@@ -204,4 +280,3 @@ def key_reference() -> str:
         for key, spec in schema.items():
             rows.append(f"| `{sec}.{key}` | `{spec.default}` | {spec.doc} |")
     return "\n".join(rows)
-

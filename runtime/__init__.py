@@ -1,1 +1,2 @@
-"""Runtime: NumPy reference, Pinocchio model, random chains, simulation, build and verification."""
+"""Runtime: what runs numbers. Here: the NumPy reference model and controller, the compiled C
+controller, the compiler driver. Below: validation/, simulation/, testdata/."""

@@ -4,6 +4,7 @@ its sources into shared libraries, programs or objects for tests and benchmarks.
 The generated Makefile is the build description for users; this module picks the toolchain,
 passes CC/CFLAGS, and reports a missing toolchain by the Debian package that provides it.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -11,38 +12,43 @@ import json
 import os
 import shutil
 import subprocess
+from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Iterable, NamedTuple, Sequence
+from typing import NamedTuple
 
+from mrmgen.errors import BuildError, NotGeneratedError
 from mrmgen.toolchain import M4_ARCH, M4_SECTIONS
 
 
 class Target(NamedTuple):
     """A build target: its compiler and archiver, default CFLAGS, and where the compiler comes from."""
-    cc: str | None                # None: the host compiler ($CC, gcc, clang)
-    ar: str | None                # None: the Makefile's default
+
+    cc: str | None  # None: the host compiler ($CC, gcc, clang)
+    ar: str | None  # None: the Makefile's default
     cflags: list[str]
-    package: str                  # the Debian packages of cc
+    package: str  # the Debian packages of cc
 
 
 TARGETS = {
     "host": Target(None, None, ["-O2"], "gcc"),
-    "cortex-m4": Target("arm-none-eabi-gcc", "arm-none-eabi-ar", [*M4_ARCH, "-O2", *M4_SECTIONS],
-                        "gcc-arm-none-eabi libnewlib-arm-none-eabi"),
+    "cortex-m4": Target(
+        "arm-none-eabi-gcc",
+        "arm-none-eabi-ar",
+        [*M4_ARCH, "-O2", *M4_SECTIONS],
+        "gcc-arm-none-eabi libnewlib-arm-none-eabi",
+    ),
 }
-_PACKAGES = {"gcc": "gcc", "cc": "gcc", "clang": "clang", "arm-none-eabi-gcc": TARGETS["cortex-m4"].package,
-             "arm-none-eabi-ar": "binutils-arm-none-eabi",
-             "arm-none-eabi-size": "binutils-arm-none-eabi", "size": "binutils",
-             "qemu-system-arm": "qemu-system-arm", "make": "make"}
-
-
-class BuildError(RuntimeError):
-    """A toolchain is missing or a compilation failed (exit status 3 on the command line);
-    the message carries the command and the compiler's output."""
-
-
-class NotGeneratedError(ValueError):
-    """The folder to build is not a generated folder (exit status 2: bad input)."""
+_PACKAGES = {
+    "gcc": "gcc",
+    "cc": "gcc",
+    "clang": "clang",
+    "arm-none-eabi-gcc": TARGETS["cortex-m4"].package,
+    "arm-none-eabi-ar": "binutils-arm-none-eabi",
+    "arm-none-eabi-size": "binutils-arm-none-eabi",
+    "size": "binutils",
+    "qemu-system-arm": "qemu-system-arm",
+    "make": "make",
+}
 
 
 def require_tool(name: str) -> str:
@@ -66,8 +72,7 @@ def host_compiler(cc: str | None = None) -> str:
     return require_tool("gcc")
 
 
-def run_command(cmd: list[str], cwd: Path | None = None,
-                env: dict | None = None) -> subprocess.CompletedProcess:
+def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
         raise BuildError(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
@@ -78,12 +83,15 @@ def robot_name(folder: Path) -> str:
     try:
         return json.loads((Path(folder) / "manifest.json").read_text())["robot"]
     except (OSError, ValueError, KeyError):
-        raise NotGeneratedError(f"{folder}: not a generated folder (no readable manifest.json); "
-                                f"run mrmgen generate CONFIG -o {folder} first") from None
+        raise NotGeneratedError(
+            f"{folder}: not a generated folder (no readable manifest.json); "
+            f"run mrmgen generate CONFIG -o {folder} first"
+        ) from None
 
 
-def build_folder(folder: Path, target: str = "host", cc: str | None = None,
-                 cflags: list[str] | None = None, werror: bool = True) -> Path:
+def build_folder(
+    folder: Path, target: str = "host", cc: str | None = None, cflags: list[str] | None = None, werror: bool = True
+) -> Path:
     """Run the generated Makefile for `target`; returns the static library it built."""
     folder = Path(folder)
     if target not in TARGETS:
@@ -99,11 +107,11 @@ def build_folder(folder: Path, target: str = "host", cc: str | None = None,
     return folder / f"lib{name}.a"
 
 
-
 def object_sizes(objects: Sequence[Path], size_tool: str = "size") -> list[tuple[int, int, int]]:
     """(text, data, bss) of each object, in order, from binutils' `size`."""
     out = run_command([require_tool(size_tool), *map(str, objects)]).stdout
     return [tuple(int(v) for v in line.split()[:3]) for line in out.splitlines()[1:]]
+
 
 def library_sources(folder: Path) -> list[Path]:
     """Every .c of a generated folder except the example program."""
@@ -116,30 +124,68 @@ def _sources(folder: Path, sources) -> list[str]:
     return [str(s if Path(s).is_absolute() else Path(folder) / s) for s in sources]
 
 
-def compile_shared(folder: Path, out: Path, cc: str | None = None, cflags: Sequence[str] = ("-O2",),
-                   sources: Iterable[str | Path] | None = None) -> Path:
+def compile_shared(
+    folder: Path,
+    out: Path,
+    cc: str | None = None,
+    cflags: Sequence[str] = ("-O2",),
+    sources: Iterable[str | Path] | None = None,
+) -> Path:
     """`cc -shared -fPIC cflags sources -lm -o out` (for casadi.external or ctypes); sources are
     relative to `folder` and default to its library sources."""
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    run_command([host_compiler(cc), "-shared", "-fPIC", *cflags, f"-I{folder}", *_sources(folder, sources),
-          "-o", str(out), "-lm"])
+    run_command(
+        [
+            host_compiler(cc),
+            "-shared",
+            "-fPIC",
+            *cflags,
+            f"-I{folder}",
+            *_sources(folder, sources),
+            "-o",
+            str(out),
+            "-lm",
+        ]
+    )
     return out
 
 
-def compile_program(folder: Path, out: Path, main: Path, cc: str | None = None,
-                    cflags: Sequence[str] = ("-O2",), sources: Iterable[str | Path] | None = None,
-                    ldflags: Sequence[str] = ()) -> Path:
+def compile_program(
+    folder: Path,
+    out: Path,
+    main: Path,
+    cc: str | None = None,
+    cflags: Sequence[str] = ("-O2",),
+    sources: Iterable[str | Path] | None = None,
+    ldflags: Sequence[str] = (),
+) -> Path:
     """An executable from `main` plus the folder's library sources."""
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    run_command([host_compiler(cc), *cflags, f"-I{folder}", str(main), *_sources(folder, sources), "-o", str(out),
-          *ldflags, "-lm"])
+    run_command(
+        [
+            host_compiler(cc),
+            *cflags,
+            f"-I{folder}",
+            str(main),
+            *_sources(folder, sources),
+            "-o",
+            str(out),
+            *ldflags,
+            "-lm",
+        ]
+    )
     return out
 
 
-def compile_objects(folder: Path, outdir: Path, cc: str | None = None, cflags: Sequence[str] = ("-O2",),
-                    sources: Iterable[str | Path] | None = None) -> list[Path]:
+def compile_objects(
+    folder: Path,
+    outdir: Path,
+    cc: str | None = None,
+    cflags: Sequence[str] = ("-O2",),
+    sources: Iterable[str | Path] | None = None,
+) -> list[Path]:
     """One object per source (`cc -c`), e.g. to measure code size."""
     folder, outdir = Path(folder), Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)

@@ -6,6 +6,7 @@
 `<name>_ctrl_weights` when the library has it). `build_c_controller` generates and compiles one.
 The state lives in a buffer of `<name>_ctrl_state_size()` bytes that this object owns.
 """
+
 from __future__ import annotations
 
 import ctypes
@@ -15,19 +16,20 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain
-from mrmgen.controller_gen import FLAGS
 from mrmgen.runtime.build import compile_shared, load_shared
+from mrmgen.status import FLAGS
 
-_FLAG_ADAPTATION, _FLAG_INTENTION = FLAGS["ADAPTATION"], FLAGS["INTENTION"]    # the header's switches
+_FLAG_ADAPTATION, _FLAG_INTENTION = FLAGS["ADAPTATION"], FLAGS["INTENTION"]  # the header's switches
 
 
 class CController:
     """`lib`: path of the shared library (or a loaded ctypes.CDLL); `precision` as generated."""
 
-    kind = "c"                        # as make_controller and Trajectory name it
+    kind = "c"  # as make_controller and Trajectory name it
 
-    def __init__(self, lib, chain: Chain, q0, precision: str = "double",
-                 adaptation: bool = True, intention: bool = True):
+    def __init__(
+        self, lib, chain: Chain, q0, precision: str = "double", adaptation: bool = True, intention: bool = True
+    ):
         self.lib = lib if isinstance(lib, ctypes.CDLL) else load_shared(Path(lib))
         self.chain, self.n, self.name = chain, chain.n, chain.name
         self.dtype = {"double": np.float64, "float": np.float32}[precision]
@@ -55,15 +57,33 @@ class CController:
         self._set_flags = getattr(self.lib, f"{self.name}_ctrl_set_flags", None)
         if self._set_flags is not None:
             self._set_flags.restype, self._set_flags.argtypes = None, [ctypes.c_void_p, ctypes.c_uint]
-        self.rules1 = (len(chain.intention.force_centres) * len(chain.intention.position_offsets)
-                       * len(chain.intention.velocity_centres))
+        self.rules1 = (
+            len(chain.intention.force_centres)
+            * len(chain.intention.position_offsets)
+            * len(chain.intention.velocity_centres)
+        )
 
         # Persistent argument buffers: step() copies into them, no per-call ctypes conversion.
         n = self.n
-        self._buf = {k: np.zeros(m, self.dtype) for k, m in
-                     (("q", n), ("qd", n), ("tau_c", n), ("force", 3), ("tau", n), ("q_d", n),
-                      ("x_hd", 3), ("w1", 3 * self.rules1), ("w2", 25 * n), ("q_t", n),
-                      ("qd_d", n), ("qdd_d", n), ("z", n), ("tau_jfl", n))}
+        self._buf = {
+            k: np.zeros(m, self.dtype)
+            for k, m in (
+                ("q", n),
+                ("qd", n),
+                ("tau_c", n),
+                ("force", 3),
+                ("tau", n),
+                ("q_d", n),
+                ("x_hd", 3),
+                ("w1", 3 * self.rules1),
+                ("w2", 25 * n),
+                ("q_t", n),
+                ("qd_d", n),
+                ("qdd_d", n),
+                ("z", n),
+                ("tau_jfl", n),
+            )
+        }
         self._p = {k: v.ctypes.data_as(ptr) for k, v in self._buf.items()}
         self._adaptation, self._intention = adaptation, intention
         self.reset(q0)
@@ -115,8 +135,10 @@ class CController:
         if self._weights is None:
             return None
         self._weights(self._sp, self._p["w1"], self._p["w2"])
-        return (self._buf["w1"].reshape(3, self.rules1).astype(float),
-                self._buf["w2"].reshape(self.n, 25).astype(float))
+        return (
+            self._buf["w1"].reshape(3, self.rules1).astype(float),
+            self._buf["w2"].reshape(self.n, 25).astype(float),
+        )
 
     def internals(self):
         """{q_t, qd_d, qdd_d, z, tau_jfl} of the last step, or None without the accessor."""
@@ -145,12 +167,13 @@ class CController:
         return None if w is None else w[1]
 
 
-def build_c_controller(chain: Chain, q0, work_dir=None, precision: str = "double",
-                       cc: str | None = None, cflags=("-O2",), **switches) -> CController:
-    """Generate `chain`'s folder (mrmgen.generate.generate_folder), compile it into a shared
+def build_c_controller(
+    chain: Chain, q0, work_dir=None, precision: str = "double", cc: str | None = None, cflags=("-O2",), **switches
+) -> CController:
+    """Generate `chain`'s folder (mrmgen.codegen.folder.generate_folder), compile it into a shared
     library and wrap it. `work_dir` None: a temporary folder, removed once the library is loaded.
     `cc` None: $CC, gcc or clang (build.host_compiler)."""
-    from mrmgen.generate import generate_folder
+    from mrmgen.codegen.folder import generate_folder
 
     with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
         work = Path(work_dir if work_dir is not None else tmp)
@@ -158,8 +181,16 @@ def build_c_controller(chain: Chain, q0, work_dir=None, precision: str = "double
         return folder_controller(work / "generated", chain, q0, precision, cc, cflags, lib_dir=work, **switches)
 
 
-def folder_controller(folder: Path, chain: Chain, q0, precision: str = "double", cc: str | None = None,
-                      cflags=("-O2",), lib_dir: Path | None = None, **switches) -> CController:
+def folder_controller(
+    folder: Path,
+    chain: Chain,
+    q0,
+    precision: str = "double",
+    cc: str | None = None,
+    cflags=("-O2",),
+    lib_dir: Path | None = None,
+    **switches,
+) -> CController:
     """The controller of an already generated `folder`, compiled into a shared library in
     `lib_dir` (None: a temporary folder, removed once the library is loaded)."""
     with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:

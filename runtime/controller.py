@@ -22,6 +22,7 @@ model from `ReferenceModel`. It follows the order of operations documented in th
     (projected to +- weight_bound), forward Euler; store the new states.
 A non-zero status commands zero torque and advances nothing but tau_prev = 0.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -29,15 +30,16 @@ from scipy.linalg import expm
 
 from mrmgen.config import Chain, ConfigError
 from mrmgen.runtime.reference import ReferenceModel
-
-OK, NONFINITE_INPUT, NONFINITE_INTERNAL, BAD_INIT = 0, 1, 2, 3
+from mrmgen.status import BAD_INIT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK
 
 # Table I of the paper: rows e = P..N, columns ed = P..N.
-_TABLE_I = [["P", "P", "Pm", "Pm", "Z"],
-            ["P", "Pm", "Pm", "Z", "Nm"],
-            ["Pm", "Pm", "Z", "Nm", "Nm"],
-            ["Pm", "Z", "Nm", "Nm", "N"],
-            ["Z", "Nm", "Nm", "N", "N"]]
+_TABLE_I = [
+    ["P", "P", "Pm", "Pm", "Z"],
+    ["P", "Pm", "Pm", "Z", "Nm"],
+    ["Pm", "Pm", "Z", "Nm", "Nm"],
+    ["Pm", "Z", "Nm", "Nm", "N"],
+    ["Z", "Nm", "Nm", "N", "N"],
+]
 _LEVEL = {"N": -1.0, "Nm": -0.5, "Z": 0.0, "Pm": 0.5, "P": 1.0}
 
 
@@ -56,7 +58,7 @@ def fuzzy_basis(values, centres, widths) -> np.ndarray:
         logs = lj if logs is None else logs[..., :, None] + lj[..., None, :]
         logs = logs.reshape(*values.shape[:-1], -1)
     top = logs.max(axis=-1, keepdims=True)
-    ex = np.exp(logs - top)                                 # the log-domain shift cancels in the ratio
+    ex = np.exp(logs - top)  # the log-domain shift cancels in the ratio
     return ex / ex.sum(axis=-1, keepdims=True)
 
 
@@ -79,10 +81,11 @@ class ReferenceController:
     freezes W1). Both can be changed between steps. Attributes: W1 (3 x rules), W2 (n x 25),
     x0, x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_prev, g, h, status."""
 
-    kind = "python"                   # as make_controller and Trajectory name it
+    kind = "python"  # as make_controller and Trajectory name it
 
-    def __init__(self, chain: Chain, q0, adaptation: bool = True, intention: bool = True,
-                 model: ReferenceModel | None = None):
+    def __init__(
+        self, chain: Chain, q0, adaptation: bool = True, intention: bool = True, model: ReferenceModel | None = None
+    ):
         self.chain, self.n = chain, chain.n
         self.model = model or _SharedPass(chain)
         self.adaptation, self.intention = adaptation, intention
@@ -91,14 +94,16 @@ class ReferenceController:
         self.ts = ts
 
         # impedance, eq. (27)-(28): g, h roots of s^2 - K_b s + K_c, g the larger
-        md, cd, gd = (np.array(v, float) for v in (c.impedance_inertia, c.impedance_damping,
-                                                   c.impedance_stiffness))
+        md, cd, gd = (np.array(v, float) for v in (c.impedance_inertia, c.impedance_damping, c.impedance_stiffness))
         ka, kb, kc = 1.0 / md, cd / md, gd / md
         disc = (kb / 2) ** 2 - kc
-        if np.any(disc < -0.25e-12 * kb ** 2):
-            i = int(np.argmax(disc < -0.25e-12 * kb ** 2))
-            raise ConfigError(chain.source, "controller.impedance_stiffness",
-                              f"complex roots of s^2 - K_b s + K_c at joint {i} (under-damped target)")
+        if np.any(disc < -0.25e-12 * kb**2):
+            i = int(np.argmax(disc < -0.25e-12 * kb**2))
+            raise ConfigError(
+                chain.source,
+                "controller.impedance_stiffness",
+                f"complex roots of s^2 - K_b s + K_c at joint {i} (under-damped target)",
+            )
         self.g = kb / 2 + np.sqrt(np.maximum(disc, 0.0))
         self.h = kb - self.g
         # tau_jfl_dot = K_a tau_jf - h tau_jfl, exact with zero-order hold (Van Loan): rows (decay, gain)
@@ -126,8 +131,11 @@ class ReferenceController:
         self.ik_posture = c.ik_posture_gain
         self.a, self.max_offset = it.rate, it.max_offset
         self.b_widths = (it.force_width, it.position_width, it.velocity_width)
-        self._intention_centres = (np.array(it.force_centres), np.array(it.position_offsets),
-                                   np.array(it.velocity_centres))
+        self._intention_centres = (
+            np.array(it.force_centres),
+            np.array(it.position_offsets),
+            np.array(it.velocity_centres),
+        )
         self.rules1 = int(np.prod([len(x) for x in self._intention_centres]))
         self._w2_init = np.array(c.output_scale)[:, None] * table_i_levels().ravel()[None, :]
         self.reset(q0)
@@ -143,7 +151,7 @@ class ReferenceController:
         self.qd_d, self.qdd_d, self.tau_jfl, self.z, self.tau_prev = (np.zeros(n) for _ in range(5))
         self.x0 = self.model.fk(q0)
         self.x_hd = self.x0.copy()
-        self.W1 = np.repeat(self.x0[:, None], self.rules1, axis=1)   # estimate starts at x0
+        self.W1 = np.repeat(self.x0[:, None], self.rules1, axis=1)  # estimate starts at x0
         self.W2 = self._w2_init.copy()
         self.status = OK
 
@@ -184,8 +192,12 @@ class ReferenceController:
             if self.intention:
                 b = np.column_stack([f, x, xd])
                 centres = self._intention_centres
-                zeta1 = np.stack([fuzzy_basis(b[i], (centres[0], self.x0[i] + centres[1], centres[2]),
-                                              self.b_widths) for i in range(3)])
+                zeta1 = np.stack(
+                    [
+                        fuzzy_basis(b[i], (centres[0], self.x0[i] + centres[1], centres[2]), self.b_widths)
+                        for i in range(3)
+                    ]
+                )
                 x_hd = np.sum(self.W1 * zeta1, axis=1)
             else:
                 zeta1, x_hd = None, self.x0.copy()
@@ -196,7 +208,7 @@ class ReferenceController:
             # 4. reference filter, 5. filtered interaction torque
             xs = self.rf_A @ np.vstack([self.q_d, self.qd_d]) + self.rf_B[:, None] * q_t
             q_d, qd_d = xs[0], xs[1]
-            qdd_d = self.wn ** 2 * (q_t - q_d) - 2.0 * self.wn * qd_d
+            qdd_d = self.wn**2 * (q_t - q_d) - 2.0 * self.wn * qd_d
             tau_jfl = self.lp[:, 0] * self.tau_jfl + self.lp[:, 1] * tau_jf
             # 6. errors and z (eq. 30 corrected)
             e, ed = q_d - q, qd_d - qd
@@ -214,7 +226,7 @@ class ReferenceController:
             tau = np.clip(tau, -self.tau_limit, self.tau_limit)
             # 10. adaptive laws, forward Euler, projection
             if self.intention:
-                W1 = self.W1 + self.ts * self.a * f[:, None] * zeta1        # +a f zeta1 (MODEL.md 3)
+                W1 = self.W1 + self.ts * self.a * f[:, None] * zeta1  # +a f zeta1 (MODEL.md 3)
                 self.W1 = np.clip(W1, self.x0[:, None] - self.max_offset, self.x0[:, None] + self.max_offset)
             if self.adaptation:
                 W2 = self.W2 + self.ts * self.lam[:, None] * (z[:, None] * S1 - self.delta[:, None] * self.W2)

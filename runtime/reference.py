@@ -4,6 +4,7 @@ Written from the equations with rotation matrices, not from the SymPy derivation
 generated code can be checked against something that shares no code with it. The IDC is the
 literal double sum of eq. (2), deliberately not the O(n) recursion the generator uses.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -38,16 +39,18 @@ class ReferenceModel:
     """Eq. (1)-(10) of one chain. `axes`, `motor_axes` (3 x n, joint frame) and `friction`
     (n x 4: f_b, f_c, f_s, f_t) replace the configured values, e.g. with a plant's true ones."""
 
-    def __init__(self, chain: Chain, axes=None, motor_axes=None, friction=None,
-                 sign_epsilon: float | None = None):
+    def __init__(self, chain: Chain, axes=None, motor_axes=None, friction=None, sign_epsilon: float | None = None):
         js = chain.joints
         self.chain, self.n = chain, len(js)
-        unit = lambda a: np.asarray(a, dtype=float) / np.linalg.norm(a, axis=0)
+
+        def unit(a):
+            return np.asarray(a, dtype=float) / np.linalg.norm(a, axis=0)
+
         self.axis_local = unit(np.array([j.axis for j in js]).T if axes is None else axes)
-        self.motor_local = unit(np.array([j.motor_axis for j in js]).T if motor_axes is None
-                                else motor_axes)
-        self.fr = np.array([j.friction.as_tuple() for j in js] if friction is None else friction,
-                           dtype=float).reshape(self.n, 4)
+        self.motor_local = unit(np.array([j.motor_axis for j in js]).T if motor_axes is None else motor_axes)
+        self.fr = np.array([j.friction.as_tuple() for j in js] if friction is None else friction, dtype=float).reshape(
+            self.n, 4
+        )
         self.im = np.array([j.rotor_inertia for j in js])
         self.beta = np.array([j.gear_ratio for j in js])
         self.origins = [(np.array(j.origin_xyz, float), rot_rpy(j.origin_rpy)) for j in js]
@@ -63,7 +66,7 @@ class ReferenceModel:
         R, p = np.eye(3), np.zeros(3)
         o, hq, hm = (np.zeros((3, self.n)) for _ in range(3))
         for k, (xyz, r0) in enumerate(self.origins):
-            p, R = p + R @ xyz, R @ r0                   # joint frame k in the base frame
+            p, R = p + R @ xyz, R @ r0  # joint frame k in the base frame
             o[:, k], hq[:, k], hm[:, k] = p, R @ self.axis_local[:, k], R @ self.motor_local[:, k]
             R = R @ rot_axis(self.axis_local[:, k], q[k])  # child link k: rotated by q_k
         return o, hq, hm, p + R @ self.tool
@@ -73,7 +76,7 @@ class ReferenceModel:
 
     def jacobian(self, q) -> np.ndarray:
         o, hq, _, p = self._frames(np.asarray(q, float))
-        return np.cross(hq.T, (p[:, None] - o).T).T      # column k: h_q,k x (p - o_k)
+        return np.cross(hq.T, (p[:, None] - o).T).T  # column k: h_q,k x (p - o_k)
 
     def motor_axes(self, q) -> np.ndarray:
         return self._frames(np.asarray(q, float))[2]
@@ -120,8 +123,12 @@ class ReferenceModel:
         """qdd from eq. (1), by forward substitution from the base (L_i needs qdd_k, k < i)."""
         A, B = self.idc_coefficients(q)
         qd = np.asarray(qd, float)
-        rhs = (np.asarray(tau, float) + np.asarray(tau_jf, float) - self.friction(q, qd)
-               - np.asarray(tau_c, float) / self.beta)
+        rhs = (
+            np.asarray(tau, float)
+            + np.asarray(tau_jf, float)
+            - self.friction(q, qd)
+            - np.asarray(tau_c, float) / self.beta
+        )
         qdd = np.zeros(self.n)
         for i in range(self.n):
             L = self.im[i] * (A[i] @ qdd + qd @ B[i] @ qd)

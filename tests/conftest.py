@@ -1,4 +1,5 @@
 """Shared test helpers: a tiny TOML writer (the configurations under test are built as data)."""
+
 from __future__ import annotations
 
 import math
@@ -58,18 +59,25 @@ def to_toml(data: dict) -> str:
 def base_config() -> dict:
     """A valid two-joint configuration as data, for tests to break one key at a time."""
     joint = lambda name, xyz: {  # noqa: E731
-        "name": name, "axis": [0.0, 0.0, 1.0], "origin_xyz": xyz, "rotor_inertia": 5e-5,
+        "name": name,
+        "axis": [0.0, 0.0, 1.0],
+        "origin_xyz": xyz,
+        "rotor_inertia": 5e-5,
         "gear_ratio": 100.0,
         "friction": {"viscous": 0.002, "coulomb": 0.01, "static": 0.005, "stribeck": 20.0},
         "link": {"mass": 1.0, "com": [0.15, 0.0, 0.0], "inertia": [1e-3, 1e-3, 1e-3, 0.0, 0.0, 0.0]},
     }
-    return {"robot": {"name": "arm2"}, "tool": {"origin_xyz": [0.25, 0.0, 0.0]},
-            "joints": [joint("j1", [0.0, 0.0, 0.1]), joint("j2", [0.3, 0.0, 0.0])]}
+    return {
+        "robot": {"name": "arm2"},
+        "tool": {"origin_xyz": [0.25, 0.0, 0.0]},
+        "joints": [joint("j1", [0.0, 0.0, 0.1]), joint("j2", [0.3, 0.0, 0.0])],
+    }
 
 
 def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "mrmgen.cli", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd
+    )
 
 
 @pytest.fixture
@@ -78,4 +86,5 @@ def write_config(tmp_path):
         p = tmp_path / name
         p.write_text(data if isinstance(data, str) else to_toml(data))
         return p
+
     return write

@@ -1,4 +1,5 @@
 """The main job and the API tour work end to end, as the README promises."""
+
 from __future__ import annotations
 
 import json
@@ -16,8 +17,13 @@ def test_run_does_the_whole_job(tmp_path):
         assert stage in r.stdout
     assert (out / "generated" / "libpaper_2dof.a").exists()
     m = json.loads((out / "simulation" / "metrics.json").read_text())
-    for key in ("rms_intention_error_m", "rms_force_start_n", "rms_force_end_n", "max_abs_torque_nm",
-                "rms_joint_error_rad"):
+    for key in (
+        "rms_intention_error_m",
+        "rms_force_start_n",
+        "rms_force_end_n",
+        "max_abs_torque_nm",
+        "rms_joint_error_rad",
+    ):
         assert key in m
     assert len(list((out / "simulation").glob("*.png"))) >= 6
 
@@ -25,8 +31,13 @@ def test_run_does_the_whole_job(tmp_path):
 def test_keys_lists_every_optional_key():
     r = run_cli("keys")
     assert r.returncode == 0
-    for key in ("controller.sample_period", "intention.rate", "human.stiffness", "plant.ripple_amplitude",
-                "model.sign_epsilon"):
+    for key in (
+        "controller.sample_period",
+        "intention.rate",
+        "human.stiffness",
+        "plant.ripple_amplitude",
+        "model.sign_epsilon",
+    ):
         assert f"`{key}`" in r.stdout
 
 
@@ -38,8 +49,11 @@ def test_api_tour_runs():
 
 
 def test_simulate_rejects_unusable_arguments_with_exit_2(tmp_path):
-    for args, words in ((["--duration", "-1"], "positive"), (["--duration", "0.001"], "5 sample periods"),
-                        (["--seed", "-3"], ">= 0")):
+    for args, words in (
+        (["--duration", "-1"], "positive"),
+        (["--duration", "0.001"], "5 sample periods"),
+        (["--seed", "-3"], ">= 0"),
+    ):
         r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--quiet", *args)
         assert r.returncode == 2, r.stderr
         assert words in r.stderr and "Traceback" not in r.stderr

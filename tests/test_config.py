@@ -1,21 +1,22 @@
 """Configuration: defaults, normalisation, and one clear error (exit 2) per unusable value."""
+
 from __future__ import annotations
 
 import copy
 import math
 
 import pytest
+from conftest import EXAMPLE, base_config, run_cli, to_toml
 
 from mrmgen.config import ConfigError, from_dict, load
-from conftest import EXAMPLE, base_config, run_cli, to_toml
 
 
 def test_example_loads_with_defaults():
     chain = load(EXAMPLE)
     assert chain.name == "paper_2dof" and chain.n == 2
-    assert chain.joints[0].motor_axis == chain.joints[0].axis          # motor axis defaults to axis
+    assert chain.joints[0].motor_axis == chain.joints[0].axis  # motor axis defaults to axis
     assert chain.controller.sample_period == 1e-3
-    assert chain.controller.k_g1 == (1.0, 1.0)                          # per-joint scalar broadcast
+    assert chain.controller.k_g1 == (1.0, 1.0)  # per-joint scalar broadcast
 
 
 def test_axes_are_normalised_and_defaults_filled():
@@ -32,8 +33,10 @@ def test_axes_are_normalised_and_defaults_filled():
 
 
 def test_only_the_required_keys_suffice():
-    data = {"robot": {"name": "bare"},
-            "joints": [{"name": "j", "axis": [1, 0, 0], "rotor_inertia": 1e-5, "gear_ratio": 50}]}
+    data = {
+        "robot": {"name": "bare"},
+        "joints": [{"name": "j", "axis": [1, 0, 0], "rotor_inertia": 1e-5, "gear_ratio": 50}],
+    }
     chain = from_dict(data)
     assert chain.joints[0].friction.as_tuple() == (0.0, 0.0, 0.0, 0.0)
     assert chain.tool_xyz == (0.0, 0.0, 0.0)
@@ -48,6 +51,7 @@ def _set(path, value):
             del d[last]
         else:
             d[last] = value
+
     return mutate
 
 

@@ -6,6 +6,7 @@ controller's q_d, a spring-like human pulling toward a moving target) and indepe
 inputs. Inputs are float32 values, so the double and the float C see exactly what the reference
 sees. Agreement: 1e-9 of the signal's peak in double; FLOAT_BOUND in float (measured, see there).
 """
+
 from __future__ import annotations
 
 import math
@@ -17,19 +18,24 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
+from conftest import EXAMPLE
 
+from mrmgen.codegen.controller_c import controller_sources, table_i
+from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import ConfigError, from_dict, load, with_overrides
-from mrmgen.controller_gen import controller_sources, table_i
-from mrmgen.generate import generate_folder
 from mrmgen.runtime import pinocchio_model as pm
 from mrmgen.runtime.build import compile_objects, compile_program, compile_shared
 from mrmgen.runtime.ccontroller import CController
-from mrmgen.runtime.chains import random_chain, random_config
-from mrmgen.runtime.controller import (BAD_INIT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK,
-                                       ReferenceController, table_i_levels)
+from mrmgen.runtime.controller import (
+    BAD_INIT,
+    NONFINITE_INPUT,
+    NONFINITE_INTERNAL,
+    OK,
+    ReferenceController,
+    table_i_levels,
+)
+from mrmgen.runtime.testdata.chains import random_chain, random_config
 from mrmgen.toolchain import strict
-from conftest import EXAMPLE
-
 
 DOUBLE_BOUND = 1e-9
 # float C vs the double reference, max |difference| / peak |reference| per signal, worst over
@@ -58,6 +64,7 @@ def _f32(v) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- input sequences
+
 
 def closed_loop_run(key: str, steps: int, seed: int = 0, **switches) -> dict:
     """The reference in a loop with a stand-in plant: q follows the controller's q_d through a
@@ -109,8 +116,16 @@ def random_run(key: str, steps: int, seed: int = 1) -> dict:
     ref = ReferenceController(chain, q0)
     rec = {k: [] for k in ("q", "qd", "tau_c", "force", "tau", "status", "q_d", "x_hd")}
     for _ in range(steps):
-        _record(rec, ref, [_f32(rng.uniform(-np.pi, np.pi, n)), _f32(rng.uniform(-2, 2, n)),
-                           _f32(rng.uniform(-3, 3, n)), _f32(rng.uniform(-25, 25, 3))])
+        _record(
+            rec,
+            ref,
+            [
+                _f32(rng.uniform(-np.pi, np.pi, n)),
+                _f32(rng.uniform(-2, 2, n)),
+                _f32(rng.uniform(-3, 3, n)),
+                _f32(rng.uniform(-25, 25, 3)),
+            ],
+        )
     out = {k: np.array(v) for k, v in rec.items()}
     out.update(W1=ref.W1.copy(), W2=ref.W2.copy(), x0=ref.x0.copy())
     return out
@@ -122,14 +137,17 @@ def _job(args):
     return (closed_loop_run if kind == "closed" else random_run)(key, steps, **kw)
 
 
-JOBS = {("closed", "paper"): ("closed", "paper", STEPS_CLOSED),
-        ("random", "paper"): ("random", "paper", STEPS_RANDOM),
-        ("closed", "rnd7"): ("closed", "rnd7", STEPS_CLOSED),
-        ("random", "rnd7"): ("random", "rnd7", STEPS_RANDOM),
-        ("frozen", "paper"): ("closed", "paper", 1500, {"adaptation": False, "intention": False})}
+JOBS = {
+    ("closed", "paper"): ("closed", "paper", STEPS_CLOSED),
+    ("random", "paper"): ("random", "paper", STEPS_RANDOM),
+    ("closed", "rnd7"): ("closed", "rnd7", STEPS_CLOSED),
+    ("random", "rnd7"): ("random", "rnd7", STEPS_RANDOM),
+    ("frozen", "paper"): ("closed", "paper", 1500, {"adaptation": False, "intention": False}),
+}
 
 
 # ----------------------------------------------------------------------------- the C side
+
 
 def snapshot(c: CController) -> bytes:
     """The state's bytes but for the weight copies not in use: a step writes the adapted weights
@@ -137,11 +155,11 @@ def snapshot(c: CController) -> bytes:
     w1[2][3][rules1], w2[2][n][25], then unsigned int w1_cur, w2_cur."""
     raw, sz = bytearray(bytes(c._state)), np.dtype(c.dtype).itemsize
     w1, w2 = 3 * c.rules1 * sz, 25 * c.n * sz
-    cur1, cur2 = np.frombuffer(bytes(raw[2 * (w1 + w2):2 * (w1 + w2) + 8]), np.uintc)
+    cur1, cur2 = np.frombuffer(bytes(raw[2 * (w1 + w2) : 2 * (w1 + w2) + 8]), np.uintc)
     assert {int(cur1), int(cur2)} <= {0, 1}
     spare1, spare2 = (1 - int(cur1)) * w1, 2 * w1 + (1 - int(cur2)) * w2
-    raw[spare1:spare1 + w1] = bytes(w1)
-    raw[spare2:spare2 + w2] = bytes(w2)
+    raw[spare1 : spare1 + w1] = bytes(w1)
+    raw[spare2 : spare2 + w2] = bytes(w2)
     return bytes(raw)
 
 
@@ -156,8 +174,14 @@ def replay(c: CController, run: dict, q0) -> dict:
         q_d.append(a)
         x_hd.append(b)
     w1, w2 = c.weights()
-    return {"tau": np.array(tau), "status": np.array(status), "q_d": np.array(q_d),
-            "x_hd": np.array(x_hd), "W1": w1, "W2": w2}
+    return {
+        "tau": np.array(tau),
+        "status": np.array(status),
+        "q_d": np.array(q_d),
+        "x_hd": np.array(x_hd),
+        "W1": w1,
+        "W2": w2,
+    }
 
 
 def rel_err(a, ref) -> float:
@@ -170,14 +194,13 @@ def rel_err(a, ref) -> float:
 
 # ----------------------------------------------------------------------------- fixtures
 
+
 @pytest.fixture(scope="module")
 def work(tmp_path_factory):
     """Reference runs in two worker processes while this process generates and compiles the C."""
-    ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods()
-                                      else "spawn")
+    ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
     pool = ProcessPoolExecutor(max_workers=2, mp_context=ctx)
-    order = [("closed", "rnd7"), ("closed", "paper"), ("random", "rnd7"), ("random", "paper"),
-             ("frozen", "paper")]
+    order = [("closed", "rnd7"), ("closed", "paper"), ("random", "rnd7"), ("random", "paper"), ("frozen", "paper")]
     futures = {k: pool.submit(_job, JOBS[k]) for k in order}
     base = tmp_path_factory.mktemp("ctrl")
     libs = {}
@@ -197,6 +220,7 @@ def _controller(work, key, prec) -> CController:
 
 
 # ----------------------------------------------------------------------------- agreement
+
 
 @pytest.mark.parametrize("kind", ["closed", "random"])
 @pytest.mark.parametrize("key", ["paper", "rnd7"])
@@ -224,8 +248,7 @@ def test_switches_match_reference(work):
     run = work["runs"]["frozen", "paper"]
     c = _controller(work, "paper", "double")
     c.adaptation = c.intention = False
-    tau = np.array([c.step(q, qd, tc, f)[0] for q, qd, tc, f in
-                    zip(run["q"], run["qd"], run["tau_c"], run["force"])])
+    tau = np.array([c.step(q, qd, tc, f)[0] for q, qd, tc, f in zip(run["q"], run["qd"], run["tau_c"], run["force"])])
     assert rel_err(tau, run["tau"]) <= DOUBLE_BOUND
     w1, w2 = c.weights()
     chain = _chain("paper")
@@ -239,6 +262,7 @@ def test_switches_match_reference(work):
 
 
 # ----------------------------------------------------------------------------- safety
+
 
 @pytest.mark.parametrize("key", ["paper", "rnd7"])
 def test_limits_and_weight_bounds(work, key):
@@ -254,7 +278,7 @@ def test_limits_and_weight_bounds(work, key):
         assert np.all(np.abs(out["tau"]) <= lim * (1 + eps))
         dtau = np.diff(np.vstack([np.zeros(chain.n), out["tau"]]), axis=0)
         assert np.all(np.abs(dtau) <= step * (1 + eps) + eps)
-        assert np.mean(np.isclose(np.abs(dtau), step, rtol=1e-5)) > 0.05   # the rate limit was active
+        assert np.mean(np.isclose(np.abs(dtau), step, rtol=1e-5)) > 0.05  # the rate limit was active
         assert np.all(np.abs(out["W2"]) <= np.array(c.weight_bound)[:, None] * (1 + eps))
         off = np.abs(out["W1"] - run["x0"][:, None])
         assert np.all(off <= chain.intention.max_offset * (1 + eps) + eps)
@@ -278,7 +302,7 @@ def test_nonfinite_inputs_give_safe_torque(work, prec):
     for which, size in enumerate((chain.n, chain.n, chain.n, 3)):
         for pos in range(size):
             for bad in BAD:
-                for _ in range(20):                       # some normal steps in between
+                for _ in range(20):  # some normal steps in between
                     args = [run[name][k] for name in ("q", "qd", "tau_c", "force")]
                     t_c, s_c = c.step(*args)
                     t_r, s_r = ref.step(*args)
@@ -316,7 +340,7 @@ def test_internal_overflow_and_bad_init(work):
     t_r, s_r = ref.step(*huge)
     assert s_c == s_r == NONFINITE_INTERNAL
     assert np.all(t_c == 0.0) and np.all(t_r == 0.0)
-    assert snapshot(c) == before                      # tau_prev was 0 already: nothing changed
+    assert snapshot(c) == before  # tau_prev was 0 already: nothing changed
     # init with a non-finite q0: every step is BAD_INIT with zero torque until a good init
     bad_q0 = q0.copy()
     bad_q0[1] = math.nan
@@ -332,6 +356,7 @@ def test_internal_overflow_and_bad_init(work):
 
 
 # ----------------------------------------------------------------------------- behaviour
+
 
 def test_initial_state(work):
     chain, q0 = _chain("paper"), _q0("paper")
@@ -378,7 +403,7 @@ def test_intention_sign_convention(work):
     x_hd = _follow(c.step, c.desired, chain, q0, x_target, 4000)
     assert np.linalg.norm(x_hd - x_target) < 0.05 * np.linalg.norm(offset)
     ref = ReferenceController(chain, q0)
-    ref.a = -ref.a                                       # the paper's sign
+    ref.a = -ref.a  # the paper's sign
     x_hd = _follow(ref.step, ref.desired, chain, q0, x_target, 600)
     assert np.linalg.norm(x_hd - x_target) > 1.5 * np.linalg.norm(offset)
 
@@ -409,8 +434,10 @@ def test_complex_roots_refused(tmp_path):
 
 # ----------------------------------------------------------------------------- builds
 
-@pytest.mark.parametrize("cc", ["gcc", pytest.param("clang", marks=pytest.mark.skipif(
-    not HAVE_CLANG, reason="clang not installed"))])
+
+@pytest.mark.parametrize(
+    "cc", ["gcc", pytest.param("clang", marks=pytest.mark.skipif(not HAVE_CLANG, reason="clang not installed"))]
+)
 def test_strict_builds(work, cc):
     for key in ("paper", "rnd7"):
         for prec in ("double", "float"):
@@ -418,8 +445,9 @@ def test_strict_builds(work, cc):
             srcs = [folder / f"{_chain(key).name}_controller.c", folder / "example_main.c"]
             if key == "paper":
                 srcs.append(folder / f"{_chain(key).name}_model.c")
-            compile_objects(folder, work["base"] / f"strict_{cc}_{key}_{prec}", cc=cc,
-                            cflags=strict(prec) + ["-O2"], sources=srcs)
+            compile_objects(
+                folder, work["base"] / f"strict_{cc}_{key}_{prec}", cc=cc, cflags=strict(prec) + ["-O2"], sources=srcs
+            )
 
 
 def test_float_is_single_precision(work):
@@ -428,7 +456,7 @@ def test_float_is_single_precision(work):
     code = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
     assert "double" not in code
     assert not re.search(r"\b(exp|sqrt|fabs|sin|cos|pow)\(", code)
-    assert not re.search(r"(?<![\w.])\d+\.\d*(?:e[+-]?\d+)?(?![\w.f])", code)   # every literal is f
+    assert not re.search(r"(?<![\w.])\d+\.\d*(?:e[+-]?\d+)?(?![\w.f])", code)  # every literal is f
     assert "typedef float paper_2dof_real;" in (folder / "paper_2dof_controller.h").read_text()
 
 
@@ -479,10 +507,19 @@ def test_sanitizers(work, key, prec):
     base = work["base"] / f"san_{key}_{prec}"
     main = base / "driver.c"
     base.mkdir()
-    main.write_text(SAN_DRIVER.replace("NAME", chain.name).replace("LIMIT", repr(max(chain.controller.torque_limit)))
-                    .replace("\n#include \"", f"\n#define N {chain.n}\n#include \"", 1))
-    flags = ["-std=c99", "-g", "-O0", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-             "-fno-omit-frame-pointer"]
+    main.write_text(
+        SAN_DRIVER.replace("NAME", chain.name)
+        .replace("LIMIT", repr(max(chain.controller.torque_limit)))
+        .replace('\n#include "', f'\n#define N {chain.n}\n#include "', 1)
+    )
+    flags = [
+        "-std=c99",
+        "-g",
+        "-O0",
+        "-fsanitize=address,undefined",
+        "-fno-sanitize-recover=all",
+        "-fno-omit-frame-pointer",
+    ]
     objs = compile_objects(folder, base, cflags=flags)
     for prog, src, expect in (("driver", main, "ok"), ("example", folder / "example_main.c", "status 0")):
         exe = compile_program(folder, base / prog, src, cflags=flags, sources=objs)
@@ -493,8 +530,7 @@ def test_sanitizers(work, key, prec):
 
 def test_example_builds_with_make(work):
     folder = work["libs"]["paper", "float"][0]
-    proc = subprocess.run(["make", "-s", "example", "CFLAGS=-O2 -Werror"], cwd=folder, capture_output=True,
-                          text=True)
+    proc = subprocess.run(["make", "-s", "example", "CFLAGS=-O2 -Werror"], cwd=folder, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     out = subprocess.run(["./example"], cwd=folder, capture_output=True, text=True).stdout
     assert out.count("status 0") == 5 and "x_hd" in out
@@ -504,7 +540,7 @@ def test_generation_is_deterministic():
     chain = _chain("paper")
     assert controller_sources(chain, "float") == controller_sources(chain, "float")
     text = "".join(controller_sources(chain, "double").values())
-    assert "/" + "work" not in text and "tmp/" not in text          # no machine paths
+    assert "/" + "work" not in text and "tmp/" not in text  # no machine paths
 
 
 def _paper_with(sections: dict):
@@ -513,17 +549,27 @@ def _paper_with(sections: dict):
 
 VARIANTS = {
     # unequally spaced labels (the general membership code) and a single-label input
-    "labels": lambda: _paper_with({"intention": {"force_centres": [-5.0, 0.0, 8.0], "velocity_centres": [0.0]},
-                                   "controller": {"error_centres": [-0.3, -0.1, 0.0, 0.1, 0.25]}}),
+    "labels": lambda: _paper_with(
+        {
+            "intention": {"force_centres": [-5.0, 0.0, 8.0], "velocity_centres": [0.0]},
+            "controller": {"error_centres": [-0.3, -0.1, 0.0, 0.1, 0.25]},
+        }
+    ),
     # equally spaced sets of 2, 4 and 5 labels (their one-exp tables), and error labels 4 widths
     # apart: that table in double, the general code in float (its scaled memberships would leave
     # the normal floats)
-    "label_counts": lambda: _paper_with({
-        "intention": {"force_centres": [-4.0, 4.0], "position_offsets": [-0.15, -0.05, 0.05, 0.15],
-                      "velocity_centres": [-0.4, -0.2, 0.0, 0.2, 0.4]},
-        "controller": {"error_centres": [-0.8, -0.4, 0.0, 0.4, 0.8]}}),
-    "one_joint": lambda: random_chain(1, 2),                        # 1 x 1 damped least squares
-    "three_joints": lambda: random_chain(3, 4),                     # 3 x 3, no null space
+    "label_counts": lambda: _paper_with(
+        {
+            "intention": {
+                "force_centres": [-4.0, 4.0],
+                "position_offsets": [-0.15, -0.05, 0.05, 0.15],
+                "velocity_centres": [-0.4, -0.2, 0.0, 0.2, 0.4],
+            },
+            "controller": {"error_centres": [-0.8, -0.4, 0.0, 0.4, 0.8]},
+        }
+    ),
+    "one_joint": lambda: random_chain(1, 2),  # 1 x 1 damped least squares
+    "three_joints": lambda: random_chain(3, 4),  # 3 x 3, no null space
     "no_ik": lambda: _paper_with({"controller": {"ik_iterations": 0}}),
 }
 
@@ -533,8 +579,12 @@ def test_variants_match_reference(tmp_path, variant):
     """The other code paths of the templates: strict float build, double agreement on random inputs."""
     chain = VARIANTS[variant]()
     generate_folder(chain, tmp_path / "f", precision="float")
-    compile_objects(tmp_path / "f", tmp_path / "fo", cflags=strict("float") + ["-O2"],
-                    sources=[tmp_path / "f" / f"{chain.name}_controller.c"])
+    compile_objects(
+        tmp_path / "f",
+        tmp_path / "fo",
+        cflags=strict("float") + ["-O2"],
+        sources=[tmp_path / "f" / f"{chain.name}_controller.c"],
+    )
     generate_folder(chain, tmp_path / "d")
     q0 = _f32(np.linspace(0.5, -0.4, chain.n))
     c = CController(compile_shared(tmp_path / "d", tmp_path / "d.so"), chain, q0, "double")
@@ -542,9 +592,13 @@ def test_variants_match_reference(tmp_path, variant):
     rng = np.random.default_rng(5)
     taus, taus_ref = [], []
     for k in range(400):
-        scale = 0.05 if k < 200 else 1.0                 # small moves about q0, then anything
-        args = [_f32(q0 + scale * rng.uniform(-2, 2, chain.n)), _f32(scale * rng.uniform(-2, 2, chain.n)),
-                _f32(rng.uniform(-1, 1, chain.n)), _f32(scale * rng.uniform(-20, 20, 3))]
+        scale = 0.05 if k < 200 else 1.0  # small moves about q0, then anything
+        args = [
+            _f32(q0 + scale * rng.uniform(-2, 2, chain.n)),
+            _f32(scale * rng.uniform(-2, 2, chain.n)),
+            _f32(rng.uniform(-1, 1, chain.n)),
+            _f32(scale * rng.uniform(-20, 20, 3)),
+        ]
         taus.append(c.step(*args)[0])
         taus_ref.append(ref.step(*args)[0])
     assert rel_err(np.array(taus), np.array(taus_ref)) <= DOUBLE_BOUND

@@ -1,14 +1,15 @@
 """The symbolic model: the O(n) recursion against the paper's sums, eq. (10), scaling."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import EXAMPLE, run_cli
 
 from mrmgen.config import load
-from mrmgen.derive import arithmetic_operations, derive_model, model_functions
-from mrmgen.runtime.chains import random_chain
-from conftest import EXAMPLE, run_cli
+from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
+from mrmgen.runtime.testdata.chains import random_chain
 
 
 def _numeric(model, exprs, values):
@@ -64,8 +65,11 @@ def test_subsystem_is_eq9_with_C_and_T():
     C = _numeric(model, model.known_part(), vals)
     T, L, f_pos, F = model.uncertain_part()
     L_val = _numeric(model, model.programs["idc"].expanded("L"), {**vals, "qdd": qdd})
-    subs = {**{L[i]: L_val[i] for i in range(n)}, **{f_pos[i]: 0 for i in range(n)},
-            **{F[i][k]: 0 for i in range(n) for k in range(4)}}
+    subs = {
+        **{L[i]: L_val[i] for i in range(n)},
+        **{f_pos[i]: 0 for i in range(n)},
+        **{F[i][k]: 0 for i in range(n) for k in range(4)},
+    }
     T_val = np.array([float(t.xreplace(subs)) for t in T])
     N = np.array([1.0 / (j.rotor_inertia * j.gear_ratio) for j in chain.joints])
     assert np.allclose(qdd, C + N * vals["tau"] + N * vals["tau_jf"] + T_val, rtol=1e-12, atol=1e-9)
@@ -81,7 +85,7 @@ def test_idc_cost_is_linear_and_at_most_60_per_joint():
     ops = [_idc_ops(n) for n in sizes]
     per_joint = np.diff(ops) / np.diff(sizes)
     assert per_joint.max() <= 60, (sizes, ops)
-    assert per_joint.max() - per_joint.min() <= 1.0, (sizes, ops)   # linear: constant increment
+    assert per_joint.max() - per_joint.min() <= 1.0, (sizes, ops)  # linear: constant increment
 
 
 def test_axis_aligned_chain_costs_less():

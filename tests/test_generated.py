@@ -1,4 +1,5 @@
 """Generated model C against the independent reference and against Pinocchio."""
+
 from __future__ import annotations
 
 import filecmp
@@ -10,16 +11,16 @@ import textwrap
 import casadi as ca
 import numpy as np
 import pytest
+from conftest import EXAMPLE, ROOT, run_cli
 
+from mrmgen.codegen.folder import generate_folder, generated_files
 from mrmgen.config import load
-from mrmgen.generate import generate_folder, generated_files
 from mrmgen.runtime.build import host_compiler
-from mrmgen.runtime.chains import random_chain
 from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.runtime.verify import compare_library, model_library
+from mrmgen.runtime.testdata.chains import random_chain
+from mrmgen.runtime.validation.verify import compare_library, model_library
 from mrmgen.toolchain import strict
-from conftest import EXAMPLE, ROOT, run_cli
 
 SIZES = [(1, 10), (2, 11), (3, 12), (4, 13), (5, 14), (6, 15), (7, 16)]
 
@@ -39,8 +40,16 @@ def libraries(tmp_path_factory):
 def test_every_function_matches_reference(libraries, n):
     chain, lib = libraries[n]
     report = compare_library(chain, lib, samples=100, seed=n)
-    assert [r.function for r in report.rows] == ["idc", "friction", "friction_regressor", "subsystem",
-                                                 "fk", "jacobian", "known_dynamics", "kinematics"]
+    assert [r.function for r in report.rows] == [
+        "idc",
+        "friction",
+        "friction_regressor",
+        "subsystem",
+        "fk",
+        "jacobian",
+        "known_dynamics",
+        "kinematics",
+    ]
     assert report.ok, report.table()
 
 
@@ -90,8 +99,12 @@ def test_generation_is_byte_identical_across_processes(tmp_path):
     for seed in ("1", "2"):
         out = tmp_path / f"g{seed}"
         env = dict(os.environ, PYTHONHASHSEED=seed)
-        r = subprocess.run([sys.executable, "-m", "mrmgen.cli", "generate", str(EXAMPLE), "-o", str(out)],
-                           env=env, capture_output=True, text=True)
+        r = subprocess.run(
+            [sys.executable, "-m", "mrmgen.cli", "generate", str(EXAMPLE), "-o", str(out)],
+            env=env,
+            capture_output=True,
+            text=True,
+        )
         assert r.returncode == 0, r.stderr
         outs.append(out)
     cmp = filecmp.dircmp(outs[0], outs[1])
@@ -112,12 +125,11 @@ def test_committed_generated_folder_is_current():
 def test_regenerating_over_own_folder_is_allowed(tmp_path):
     out = tmp_path / "g"
     assert run_cli("generate", EXAMPLE, "-o", out).returncode == 0
-    (out / "build").mkdir()                  # a user's build folder survives regeneration
+    (out / "build").mkdir()  # a user's build folder survives regeneration
     r = run_cli("generate", EXAMPLE, "-o", out, "--precision", "float")
     assert r.returncode == 0, r.stderr
     assert (out / "build").is_dir()
     assert '"precision": "float"' in (out / "manifest.json").read_text()
-
 
 
 def test_generates_into_an_empty_folder_and_restores_a_removed_subfolder(tmp_path):
@@ -137,12 +149,20 @@ def test_generates_into_an_empty_folder_and_restores_a_removed_subfolder(tmp_pat
     assert r.returncode == 0, r.stderr
     assert have() == want
 
+
 def test_manifest_lists_functions_shapes_hash_versions():
     import json
+
     man = json.loads(generated_files(load(EXAMPLE))["manifest.json"])
     names = [f["name"] for f in man["functions"]]
-    assert names[:6] == ["paper_2dof_idc", "paper_2dof_friction", "paper_2dof_friction_regressor",
-                         "paper_2dof_subsystem", "paper_2dof_fk", "paper_2dof_jacobian"]
+    assert names[:6] == [
+        "paper_2dof_idc",
+        "paper_2dof_friction",
+        "paper_2dof_friction_regressor",
+        "paper_2dof_subsystem",
+        "paper_2dof_fk",
+        "paper_2dof_jacobian",
+    ]
     sub = man["functions"][3]
     assert [i["name"] for i in sub["inputs"]] == ["q", "qd", "tau", "tau_c", "tau_jf"]
     assert man["functions"][2]["outputs"][0]["shape"] == [2, 4]
@@ -192,8 +212,21 @@ def test_model_strict_build_and_sanitizers(tmp_path, precision, cc):
     # the model is promotion-free in both precisions: the float build's warnings for both
     flags = [*strict("float"), "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
     exe = tmp_path / "driver"
-    r = subprocess.run([host_compiler(cc), *flags, str(folder / "san_model.c"), str(folder / "driver.c"),
-                        "-I", str(folder), "-o", str(exe), "-lm"], capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            host_compiler(cc),
+            *flags,
+            str(folder / "san_model.c"),
+            str(folder / "driver.c"),
+            "-I",
+            str(folder),
+            "-o",
+            str(exe),
+            "-lm",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0 and not r.stderr, r.stderr
     run = subprocess.run([str(exe)], capture_output=True, text=True)
     assert run.returncode == 0 and not run.stderr, run.stderr
@@ -202,10 +235,11 @@ def test_model_strict_build_and_sanitizers(tmp_path, precision, cc):
 
 def test_float_model_is_single_precision():
     text = generated_files(random_chain(3, 1, name="f32"), precision="float")["f32_model.c"]
-    body = text[text.index("static int casadi_f0"):]
+    body = text[text.index("static int casadi_f0") :]
     assert "sin(" not in body and "cos(" not in body and "exp(" not in body
     assert "sinf(" in body and "expf(" in body
     import re
+
     assert not re.search(r"\d\.\d+e[+-]\d+(?!f)\b", body)
 
 

@@ -1,11 +1,12 @@
 """The NumPy reference against Pinocchio, finite differences and its own equations."""
+
 import numpy as np
 import pytest
 
 from mrmgen.config import Chain
 from mrmgen.runtime import pinocchio_model as pm
-from mrmgen.runtime.chains import random_chain, random_config
 from mrmgen.runtime.reference import ReferenceModel, rot_axis, rot_rpy, sgn
+from mrmgen.runtime.testdata.chains import random_chain, random_config
 
 CASES = [(n, seed) for n in range(1, 8) for seed in (0, 1, 2)]
 
@@ -47,10 +48,19 @@ def test_idc_matches_pinocchio_angular_acceleration(n, seed):
     Lp = pm.idc_pinocchio(pc, chain, q, qd, qdd)
     scale = np.max(ref.im) * (np.abs(qdd).sum() + np.abs(qd).sum() ** 2)
     np.testing.assert_allclose(L, Lp, rtol=0, atol=1e-10 * scale)
-    assert L[0] == 0.0 and Lp[0] == 0.0                      # L_1 = 0: nothing below joint 1
-    np.testing.assert_allclose(ref.motor_axes(q), np.column_stack(
-        [pc.data.oMi[pc.model.parents[j]].rotation @ pc.model.jointPlacements[j].rotation
-         @ np.array(chain.joints[k].motor_axis) for k, j in enumerate(pc.joint_ids)]), atol=1e-12)
+    assert L[0] == 0.0 and Lp[0] == 0.0  # L_1 = 0: nothing below joint 1
+    np.testing.assert_allclose(
+        ref.motor_axes(q),
+        np.column_stack(
+            [
+                pc.data.oMi[pc.model.parents[j]].rotation
+                @ pc.model.jointPlacements[j].rotation
+                @ np.array(chain.joints[k].motor_axis)
+                for k, j in enumerate(pc.joint_ids)
+            ]
+        ),
+        atol=1e-12,
+    )
 
 
 def test_idc_with_overridden_axes_matches_pinocchio():
@@ -61,8 +71,7 @@ def test_idc_with_overridden_axes_matches_pinocchio():
     ref, pc = ReferenceModel(chain, axes=axes, motor_axes=motors), pm.build_pinocchio(chain, axes=axes)
     q, qd, qdd = _state(5, 7)
     np.testing.assert_allclose(ref.fk(q), pm.fk(pc, q), atol=1e-12)
-    np.testing.assert_allclose(ref.idc(q, qd, qdd), pm.idc_pinocchio(pc, chain, q, qd, qdd, motors),
-                               atol=1e-12)
+    np.testing.assert_allclose(ref.idc(q, qd, qdd), pm.idc_pinocchio(pc, chain, q, qd, qdd, motors), atol=1e-12)
     assert not np.allclose(ref.fk(q), ReferenceModel(chain).fk(q))
 
 
@@ -70,7 +79,7 @@ def test_idc_coefficients_structure():
     ref = ReferenceModel(random_chain(4, 5))
     q = _state(4, 5)[0]
     A, B = ref.idc_coefficients(q)
-    assert np.all(np.triu(A) == 0)                           # only k < i
+    assert np.all(np.triu(A) == 0)  # only k < i
     for i in range(4):
         for s in range(4):
             for k in range(4):
@@ -88,6 +97,7 @@ def test_rotations():
         rpy, axis = rng.uniform(-3, 3, 3), rng.normal(size=3)
         axis /= np.linalg.norm(axis)
         import pinocchio as pin
+
         np.testing.assert_allclose(rot_rpy(rpy), pin.rpy.rpyToMatrix(*rpy), atol=1e-14)
         R = rot_axis(axis, 0.9)
         np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-14)
@@ -106,18 +116,20 @@ def test_friction_regressor_is_first_order(seed):
 
     def error(t):
         true = ReferenceModel(chain, friction=nominal.fr + t * direction)
-        return np.abs(true.friction(None, qd) - nominal.friction(None, qd)
-                      - np.einsum("ij,ij->i", Z, t * direction)).max()
+        return np.abs(
+            true.friction(None, qd) - nominal.friction(None, qd) - np.einsum("ij,ij->i", Z, t * direction)
+        ).max()
 
     e1, e2, e3 = error(0.2), error(0.1), error(0.05)
     assert e1 > 0
-    assert 3.5 < e1 / e2 < 4.5 and 3.5 < e2 / e3 < 4.5        # O(|dF|^2)
+    assert 3.5 < e1 / e2 < 4.5 and 3.5 < e2 / e3 < 4.5  # O(|dF|^2)
     # exact in f_b and f_c
     d = np.zeros((4, 4))
     d[:, :2] = direction[:, :2]
     true = ReferenceModel(chain, friction=nominal.fr + d)
-    np.testing.assert_allclose(true.friction(None, qd) - nominal.friction(None, qd),
-                               np.einsum("ij,ij->i", Z, d), atol=1e-15)
+    np.testing.assert_allclose(
+        true.friction(None, qd) - nominal.friction(None, qd), np.einsum("ij,ij->i", Z, d), atol=1e-15
+    )
 
 
 @pytest.mark.parametrize("n,seed", [(1, 0), (3, 1), (7, 2)])
@@ -133,8 +145,7 @@ def test_subsystem_satisfies_eq1(n, seed):
     # eq. (8)-(10): qdd = C + N tau + N tau_jf + T with T = -N L (no f_pos, no F_tilde)
     N = 1 / (ref.im * ref.beta)
     T = -N * ref.idc(q, qd, qdd)
-    np.testing.assert_allclose(qdd, ref.known_dynamics(qd, tau_c) + N * (tau + tau_jf) + T,
-                               rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(qdd, ref.known_dynamics(qd, tau_c) + N * (tau + tau_jf) + T, rtol=1e-10, atol=1e-10)
 
 
 def test_sign_and_smooth_sign():
@@ -144,11 +155,11 @@ def test_sign_and_smooth_sign():
     sharp = ReferenceModel(random_chain(2, 0))
     smooth = ReferenceModel(random_chain(2, 0, sections={"model": {"sign_epsilon": 0.01}}))
     assert sharp.eps == 0.0 and smooth.eps == 0.01
-    np.testing.assert_array_equal(sharp.friction(None, np.zeros(2)), 0.0)   # sgn(0) = 0
+    np.testing.assert_array_equal(sharp.friction(None, np.zeros(2)), 0.0)  # sgn(0) = 0
     np.testing.assert_array_equal(smooth.friction(None, np.zeros(2)), 0.0)
     small = np.array([0.002, -0.003])
     assert np.all(np.abs(smooth.friction(None, small)) < np.abs(sharp.friction(None, small)))
-    big = np.array([0.5, -0.8])                               # tanh(50) == 1 to rounding
+    big = np.array([0.5, -0.8])  # tanh(50) == 1 to rounding
     np.testing.assert_allclose(smooth.friction(None, big), sharp.friction(None, big), rtol=1e-14)
     np.testing.assert_allclose(smooth.friction_regressor(small)[:, 1], np.tanh(small / 0.01))
     assert ReferenceModel(random_chain(2, 0), sign_epsilon=0.01).eps == 0.01
@@ -161,13 +172,15 @@ def test_pinocchio_dynamics_consistent():
     M = pm.mass_matrix(pc, q)
     np.testing.assert_allclose(M, M.T)
     assert np.all(np.linalg.eigvalsh(M) > 0)
-    np.testing.assert_allclose(pm.rnea(pc, q, qd, qdd), M @ qdd + pm.nonlinear_effects(pc, q, qd),
-                               rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(
+        pm.rnea(pc, q, qd, qdd), M @ qdd + pm.nonlinear_effects(pc, q, qd), rtol=1e-10, atol=1e-12
+    )
     wd = pm.link_angular_accelerations(pc, q, qd, qdd)
     assert wd.shape == (3, 6) and np.all(wd[:, 0] == 0)
     # gravity torque of a static chain: -J_com^T m g summed over links (virtual work)
     g = pm.rnea(pc, q, np.zeros(5), np.zeros(5))
     import pinocchio as pin
+
     pin.jacobianCenterOfMass(pc.model, pc.data, q)
     total = sum(j.link.mass for j in chain.joints)
     np.testing.assert_allclose(g, -total * pc.data.Jcom.T @ np.array(chain.gravity), atol=1e-10)
@@ -182,7 +195,7 @@ def test_random_chain_deterministic_and_valid():
     for j in a.joints:
         axis, motor = np.array(j.axis), np.array(j.motor_axis)
         assert abs(np.linalg.norm(axis) - 1) < 1e-12 and abs(np.linalg.norm(motor) - 1) < 1e-12
-        assert np.max(np.abs(axis)) < 0.99                   # not along a coordinate axis
+        assert np.max(np.abs(axis)) < 0.99  # not along a coordinate axis
         tilt = np.degrees(np.arccos(np.clip(axis @ motor, -1, 1)))
         assert 2.9 < tilt < 30.1
         assert 1e-5 <= j.rotor_inertia <= 1e-4 and 50 <= j.gear_ratio <= 160
@@ -202,8 +215,11 @@ def test_references_are_independent_of_what_they_check():
     controller generator (nor Jinja): they are written from the equations."""
     import subprocess
     import sys
-    code = ("import sys, mrmgen.runtime.reference, mrmgen.runtime.controller; "
-            "bad = [m for m in sys.modules if m.startswith(('mrmgen.derive', 'mrmgen.controller_gen', "
-            "'mrmgen.render', 'jinja2', 'sympy', 'casadi'))]; print(bad); sys.exit(1 if bad else 0)")
+
+    code = (
+        "import sys, mrmgen.runtime.reference, mrmgen.runtime.controller; "
+        "bad = [m for m in sys.modules if m.startswith(('mrmgen.derivation', 'mrmgen.codegen.controller_c', "
+        "'mrmgen.codegen.render', 'jinja2', 'sympy', 'casadi'))]; print(bad); sys.exit(1 if bad else 0)"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -4,6 +4,7 @@ The generated C controller is compiled once per module (gcc); runs use the C con
 the claim does not depend on which controller runs, because the Python reference costs ~1.5 ms
 per period (30 s would take ~50 s) and the two are shown to agree.
 """
+
 from __future__ import annotations
 
 import json
@@ -11,22 +12,27 @@ import shutil
 
 import numpy as np
 import pytest
-
-from mrmgen.config import ConfigError, load
-from mrmgen.runtime.ccontroller import CController, build_c_controller
-from mrmgen.runtime.human import smooth_start
-from mrmgen.runtime.pinocchio_model import rnea
-from mrmgen.runtime.plant import Plant, perturbed_chain, sense_layout
-from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.runtime.simulate import (ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics, run,
-                                     simulate, with_overrides)
-
 from conftest import EXAMPLE, run_cli
+
+from mrmgen.config import ConfigError, load, with_overrides
+from mrmgen.runtime.ccontroller import CController, build_c_controller
+from mrmgen.runtime.pinocchio_model import rnea
+from mrmgen.runtime.reference import ReferenceModel
+from mrmgen.runtime.simulation.human import smooth_start
+from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics
+from mrmgen.runtime.simulation.perturb import perturbed_chain
+from mrmgen.runtime.simulation.plant import Plant, sense_layout
+from mrmgen.runtime.simulation.simulate import run, simulate
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc")
 
-INTERFACE_KEYS = ("rms_intention_error_m", "rms_force_start_n", "rms_force_end_n",
-                  "max_abs_torque_nm", "rms_joint_error_rad")
+INTERFACE_KEYS = (
+    "rms_intention_error_m",
+    "rms_force_start_n",
+    "rms_force_end_n",
+    "max_abs_torque_nm",
+    "rms_joint_error_rad",
+)
 
 
 @pytest.fixture(scope="module")
@@ -37,8 +43,7 @@ def chain():
 @pytest.fixture(scope="module")
 def c_lib(chain, tmp_path_factory):
     """The example's generated controller as a shared library (built once)."""
-    c = build_c_controller(chain, chain.simulation.initial_position,
-                           work_dir=tmp_path_factory.mktemp("ctrl"))
+    c = build_c_controller(chain, chain.simulation.initial_position, work_dir=tmp_path_factory.mktemp("ctrl"))
     return c.lib
 
 
@@ -47,6 +52,7 @@ def c_ctrl(chain, lib):
 
 
 # ----------------------------------------------------------------------------- plant
+
 
 def test_true_parameters_are_the_configured_perturbations(chain):
     true, ripple = perturbed_chain(chain, seed=3)
@@ -62,8 +68,8 @@ def test_true_parameters_are_the_configured_perturbations(chain):
     assert np.allclose(ripple[:, 0], p.ripple_amplitude)
     again, ripple2 = perturbed_chain(chain, seed=3)
     other, _ = perturbed_chain(chain, seed=4)
-    assert again.joints == true.joints and np.array_equal(ripple, ripple2)    # reproducible
-    assert other.joints[0].axis != true.joints[0].axis                         # the seed matters
+    assert again.joints == true.joints and np.array_equal(ripple, ripple2)  # reproducible
+    assert other.joints[0].axis != true.joints[0].axis  # the seed matters
 
 
 def test_kernel_matches_the_literal_reference(chain):
@@ -95,7 +101,7 @@ def test_idc_of_the_plant_is_the_reference_idc_with_true_axes(chain):
     zero = np.zeros(2)
     l_qdd = np.column_stack([plant.ref.idc(q, zero, e) for e in np.eye(2)])
     assert np.allclose(l_qdd @ qdd + plant.ref.idc(q, qd, zero), ref.idc(q, qd, qdd), atol=1e-15)
-    assert not np.allclose(ref.idc(q, qd, qdd), nominal.idc(q, qd, qdd))      # the axes are off
+    assert not np.allclose(ref.idc(q, qd, qdd), nominal.idc(q, qd, qdd))  # the axes are off
 
 
 def test_numpy_and_c_plant_give_the_same_closed_loop(chain, c_lib):
@@ -112,7 +118,7 @@ def test_halving_the_step_changes_the_trajectory_by_less_than_the_tolerance(chai
     d = lambda a, b, k: np.max(np.abs(getattr(tr[a], k) - getattr(tr[b], k)))  # noqa: E731
     assert d(4, 8, "q") < 1e-8 and d(4, 8, "qd") < 1e-6
     assert d(4, 8, "tau") < 1e-6 and d(4, 8, "force") < 1e-5
-    assert d(2, 4, "q") / d(4, 8, "q") > 8                 # fourth order, not a plateau
+    assert d(2, 4, "q") / d(4, 8, "q") > 8  # fourth order, not a plateau
 
 
 def test_smooth_start_and_intended_motion(chain):
@@ -121,7 +127,7 @@ def test_smooth_start_and_intended_motion(chain):
     assert np.allclose(hu.intended_joints(0.0), plant.q0)
     eps = 1e-4
     v0 = (hu.intended_joints(eps) - hu.intended_joints(0.0)) / eps
-    assert np.all(np.abs(v0) < 1e-6)                        # starts at rest
+    assert np.all(np.abs(v0) < 1e-6)  # starts at rest
     assert smooth_start(hu.ramp_time, hu.ramp_time) == 1.0
     # the human is at rest where the robot starts: no force at t = 0
     out = plant.sense(0.0)
@@ -129,6 +135,7 @@ def test_smooth_start_and_intended_motion(chain):
 
 
 # ----------------------------------------------------------------------------- controller in the loop
+
 
 def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
     """Same plant, same human: the reference and the compiled C agree to rounding, in the loop."""
@@ -149,12 +156,12 @@ def test_the_estimate_converges_to_the_humans_intention(chain, c_lib):
     motion = tr.x_hd[late] - tr.x0
     est = tr.x_hat[late] - tr.x0
     err = np.sqrt(np.mean(np.sum((est - motion) ** 2, axis=1)))
-    size = np.sqrt(np.mean(np.sum(motion ** 2, axis=1)))
+    size = np.sqrt(np.mean(np.sum(motion**2, axis=1)))
     assert err < 0.25 * size
-    for d in (0, 1):                                         # the plane of motion
+    for d in (0, 1):  # the plane of motion
         assert np.corrcoef(est[:, d], motion[:, d])[0, 1] > 0.98
     off = run(chain, controller=c_ctrl(chain, c_lib), duration=12.0, intention=False)
-    assert np.allclose(off.x_hat, off.x_hat[0])             # holds its start
+    assert np.allclose(off.x_hat, off.x_hat[0])  # holds its start
     assert np.sqrt(np.mean(np.sum((off.x_hat[late] - tr.x_hd[late]) ** 2, axis=1))) > 3 * err
 
 
@@ -166,6 +173,7 @@ def test_switches_freeze_the_weights(chain, c_lib):
 
 
 # ----------------------------------------------------------------------------- acceptance
+
 
 def _assert_accepted(m):
     assert m["intention_error_ratio"] < ACCEPT_INTENTION_RATIO, m
@@ -188,6 +196,7 @@ def test_acceptance_does_not_hang_on_one_draw_of_the_perturbations(chain, c_lib,
 
 # ----------------------------------------------------------------------------- outputs
 
+
 def test_metrics_json_and_figures(chain, tmp_path, capsys):
     out = tmp_path / "sim"
     m = simulate(EXAMPLE, out, controller="c", duration=1.5, seed=7, progress=True)
@@ -196,14 +205,21 @@ def test_metrics_json_and_figures(chain, tmp_path, capsys):
         assert np.isfinite(data[key]) and data[key] == pytest.approx(m[key])
     assert data["seed"] == 7 and data["duration_s"] == pytest.approx(1.5)
     assert data["controller"] == "c" and data["status_errors"] == 0
-    names = {"fig1_joint1_position.png", "fig2_joint2_position.png", "fig3_tracking_errors.png",
-             "fig4_control_torques.png", "fig5_fuzzy_weights.png", "fig6_membership_functions.png",
-             "fig7_intention_estimate.png", "fig8_interaction_force.png"}
+    names = {
+        "fig1_joint1_position.png",
+        "fig2_joint2_position.png",
+        "fig3_tracking_errors.png",
+        "fig4_control_torques.png",
+        "fig5_fuzzy_weights.png",
+        "fig6_membership_functions.png",
+        "fig7_intention_estimate.png",
+        "fig8_interaction_force.png",
+    }
     assert names <= set(data["figures"])
     for name in names:
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     err = capsys.readouterr().err
-    assert "100%" in err and "[" in err                     # the progress bar, on stderr
+    assert "100%" in err and "[" in err  # the progress bar, on stderr
 
 
 def test_overrides_are_validated_like_the_file(chain):

@@ -1,4 +1,5 @@
 """The generated code on a Cortex-M4 (QEMU mps2-an386): same outputs as the reference, small."""
+
 from __future__ import annotations
 
 import os
@@ -6,17 +7,18 @@ import shutil
 import subprocess
 
 import pytest
-
-from mrmgen.config import load
-from mrmgen.generate import generate_folder
-from mrmgen.runtime.build import BuildError, build_folder
-from mrmgen.runtime.chains import random_chain
-from mrmgen.runtime.target import target_test
 from conftest import EXAMPLE, run_cli
+
+from mrmgen.codegen.folder import generate_folder
+from mrmgen.config import load
+from mrmgen.runtime.build import BuildError, build_folder
+from mrmgen.runtime.testdata.chains import random_chain
+from mrmgen.runtime.validation.target import target_test
 
 needs_target = pytest.mark.skipif(
     not (shutil.which("arm-none-eabi-gcc") and shutil.which("qemu-system-arm")),
-    reason="needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm (.ci/install)")
+    reason="needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm (.ci/install)",
+)
 
 
 @pytest.fixture(scope="module")
@@ -28,6 +30,7 @@ def example_reports():
         if precision not in reports:
             reports[precision] = target_test(load(EXAMPLE), precision)
         return reports[precision]
+
     return get
 
 
@@ -52,8 +55,7 @@ def test_two_joint_float_controller_fits_the_budget(example_reports):
     Sizes are deterministic for a given compiler, so this is a test, not a benchmark."""
     report = example_reports("float")
     flash = sum(s["text"] + s["data"] for s in report.footprint.values())
-    ram = sum(s["data"] + s["bss"] for s in report.footprint.values()) + report.state_bytes \
-        + report.step_stack_bytes
+    ram = sum(s["data"] + s["bss"] for s in report.footprint.values()) + report.state_bytes + report.step_stack_bytes
     assert flash < 16 * 1024, report.footprint
     assert ram < 2 * 1024, (report.footprint, report.state_bytes, report.step_stack_bytes)
 
@@ -73,8 +75,20 @@ def test_cmake_toolchain_file_builds(tmp_path):
         pytest.skip("cmake not installed")
     folder = generate_folder(load(EXAMPLE), tmp_path / "g", precision="float").path
     build = tmp_path / "b"
-    r = subprocess.run(["cmake", "-S", str(folder), "-B", str(build), "-DCMAKE_TOOLCHAIN_FILE=cortex-m4.cmake",
-                        "-DCMAKE_BUILD_TYPE=Release"], capture_output=True, text=True, cwd=folder)
+    r = subprocess.run(
+        [
+            "cmake",
+            "-S",
+            str(folder),
+            "-B",
+            str(build),
+            "-DCMAKE_TOOLCHAIN_FILE=cortex-m4.cmake",
+            "-DCMAKE_BUILD_TYPE=Release",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=folder,
+    )
     assert r.returncode == 0, r.stdout + r.stderr
     r = subprocess.run(["cmake", "--build", str(build)], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -95,9 +109,14 @@ def test_missing_cross_toolchain_names_debian_package(tmp_path):
 def test_build_cli_reports_missing_toolchain_with_exit_3(tmp_path):
     folder = generate_folder(load(EXAMPLE), tmp_path / "g").path
     import sys
+
     env = dict(os.environ, PATH=os.path.dirname(sys.executable))
-    r = subprocess.run([sys.executable, "-m", "mrmgen.cli", "build", str(folder), "--target", "cortex-m4"],
-                       capture_output=True, text=True, env=env)
+    r = subprocess.run(
+        [sys.executable, "-m", "mrmgen.cli", "build", str(folder), "--target", "cortex-m4"],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     assert r.returncode == 3 and "apt-get install" in r.stderr and "Traceback" not in r.stderr
 
 

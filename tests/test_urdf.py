@@ -1,5 +1,6 @@
 """URDF import: real arms from example-robot-data against Pinocchio loaded directly from the same
 URDF, small hand-written URDFs for the values worked out by hand and for the refusals."""
+
 from __future__ import annotations
 
 import importlib.metadata
@@ -13,9 +14,8 @@ import pytest
 
 from mrmgen.config import ConfigError, from_dict, load
 from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
-from mrmgen.runtime.verify import model_library, relative_error
-from mrmgen.urdf import (DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, c_identifier, import_urdf,
-                         urdf_config_dict, write_config)
+from mrmgen.runtime.validation.verify import model_library, relative_error
+from mrmgen.urdf import DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, c_identifier, import_urdf, urdf_config_dict, write_config
 
 TOL = 1e-10
 
@@ -27,12 +27,22 @@ ROBOTS = {
     "panda_l2": ("panda_description/urdf/panda.urdf", "panda_link2", "panda_link8", (0.01, 0.02, 0.03), "panda_l2"),
     "ur5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05), None),
     # continuous joints (Pinocchio's nq = 2 for them)
-    "kinova": ("kinova_description/robots/kinova.urdf", "j2s6s200_link_base", "j2s6s200_end_effector",
-               (0.0, 0.0, 0.02), None),
+    "kinova": (
+        "kinova_description/robots/kinova.urdf",
+        "j2s6s200_link_base",
+        "j2s6s200_end_effector",
+        (0.0, 0.0, 0.02),
+        None,
+    ),
     # 'gripperStator' names a fixed joint and a link; the revolute gripper past the tip is locked
     "z1": ("z1_description/urdf/z1.urdf", "link00", "gripperStator", (0.05, 0.0, 0.0), None),
-    "double_pendulum": ("double_pendulum_description/urdf/double_pendulum_continuous.urdf", "base_link",
-                        "link2", (0.0, 0.0, 0.2), None),
+    "double_pendulum": (
+        "double_pendulum_description/urdf/double_pendulum_continuous.urdf",
+        "base_link",
+        "link2",
+        (0.0, 0.0, 0.2),
+        None,
+    ),
 }
 
 
@@ -61,6 +71,7 @@ def built(tmp_path_factory):
             folder = tmp_path_factory.mktemp(rid)
             cache[rid] = (chain, model_library(chain, folder / "gen", folder / "lib.so"), text, path)
         return cache[rid]
+
     return get
 
 
@@ -83,8 +94,8 @@ class Direct:
         x, v, a = pin.neutral(m), np.zeros(m.nv), np.zeros(m.nv)
         for jid, qi, vi, ai in zip(self.jids, q, qd, qdd):
             iq, iv = m.idx_qs[jid], m.idx_vs[jid]
-            if m.nqs[jid] == 2:                        # continuous: (cos q, sin q)
-                x[iq:iq + 2] = math.cos(qi), math.sin(qi)
+            if m.nqs[jid] == 2:  # continuous: (cos q, sin q)
+                x[iq : iq + 2] = math.cos(qi), math.sin(qi)
             else:
                 x[iq] = qi
             v[iv], a[iv] = vi, ai
@@ -147,7 +158,7 @@ def test_link_inertias_give_pinocchios_joint_torques(built, rid):
         x, v, a = pin.neutral(red), np.zeros(red.nv), np.zeros(red.nv)
         for jid, qi, vi, ai in zip(jids, q, qd, qdd):
             iq, iv = red.idx_qs[jid], red.idx_vs[jid]
-            x[iq:iq + red.nqs[jid]] = (math.cos(qi), math.sin(qi)) if red.nqs[jid] == 2 else (qi,)
+            x[iq : iq + red.nqs[jid]] = (math.cos(qi), math.sin(qi)) if red.nqs[jid] == 2 else (qi,)
             v[iv], a[iv] = vi, ai
         want = pin.rnea(red, rd, x, v, a)[[red.idx_vs[j] for j in jids]]
         assert relative_error(rnea(pc, q, qd, qdd), want) <= TOL
@@ -161,7 +172,7 @@ def test_toml_round_trips_through_load(built, rid, tmp_path):
     # the header names the file, not where it lies on this machine
     assert path.name in text and str(path.parent) not in text
     assert "default" in text and "[tool]" in text
-    assert not list((tmp_path / "sub").glob(".*"))      # no temporary file left behind
+    assert not list((tmp_path / "sub").glob(".*"))  # no temporary file left behind
 
 
 def test_write_config_replaces_an_existing_file(tmp_path):
@@ -173,6 +184,7 @@ def test_write_config_replaces_an_existing_file(tmp_path):
 
 # ----------------------------------------------------------------------------- small URDFs
 
+
 def _origin(xyz=(0, 0, 0), rpy=(0, 0, 0)) -> str:
     return f'<origin xyz="{" ".join(map(str, xyz))}" rpy="{" ".join(map(str, rpy))}"/>'
 
@@ -180,16 +192,20 @@ def _origin(xyz=(0, 0, 0), rpy=(0, 0, 0)) -> str:
 def _link(name, mass=None, com=(0, 0, 0), rpy=(0, 0, 0), diag=(1e-3, 1e-3, 1e-3)) -> str:
     if mass is None:
         return f'<link name="{name}"/>'
-    return (f'<link name="{name}"><inertial>{_origin(com, rpy)}<mass value="{mass}"/>'
-            f'<inertia ixx="{diag[0]}" iyy="{diag[1]}" izz="{diag[2]}" ixy="0" ixz="0" iyz="0"/>'
-            f'</inertial></link>')
+    return (
+        f'<link name="{name}"><inertial>{_origin(com, rpy)}<mass value="{mass}"/>'
+        f'<inertia ixx="{diag[0]}" iyy="{diag[1]}" izz="{diag[2]}" ixy="0" ixz="0" iyz="0"/>'
+        f"</inertial></link>"
+    )
 
 
 def _joint(name, kind, parent, child, xyz=(0, 0, 0), rpy=(0, 0, 0), axis=(0, 0, 1), extra="") -> str:
     limit = '<limit lower="-3" upper="3" effort="10" velocity="2"/>' if kind in ("revolute", "prismatic") else ""
     ax = f'<axis xyz="{" ".join(map(str, axis))}"/>' if kind != "fixed" else ""
-    return (f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
-            f'{_origin(xyz, rpy)}{ax}{limit}{extra}</joint>')
+    return (
+        f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
+        f"{_origin(xyz, rpy)}{ax}{limit}{extra}</joint>"
+    )
 
 
 def _urdf(tmp_path, parts, robot="test_bot", name="robot.urdf") -> Path:
@@ -204,21 +220,33 @@ HALF_PI = math.pi / 2
 @pytest.fixture
 def hand_urdf(tmp_path):
     """Fixed mount, rotated inertial, a fixed link merged, a rotated flange, a finger past it."""
-    return _urdf(tmp_path, [
-        _link("base"), _link("mount"),
-        _joint("mount_fix", "fixed", "base", "mount", xyz=(0, 0, 0.1), rpy=(0, 0, HALF_PI)),
-        _link("l1", mass=2.0, com=(0.1, 0, 0), rpy=(0, 0, HALF_PI), diag=(1.0, 2.0, 3.0)),
-        _joint("j1", "revolute", "mount", "l1", xyz=(0.2, 0, 0), axis=(0, 1, 0),
-               extra='<dynamics damping="0.5" friction="0.2"/>'),
-        _link("l1b", mass=1.0, com=(0, 0, 0)),
-        _joint("l1b_fix", "fixed", "l1", "l1b", xyz=(0.3, 0, 0)),
-        _link("l2", mass=1.0, com=(0.1, 0, 0), diag=(0.01, 0.01, 0.01)),
-        _joint("j2", "continuous", "l1b", "l2", xyz=(0.1, 0, 0), axis=(0, 0, 2)),
-        _link("flange"),
-        _joint("flange_fix", "fixed", "l2", "flange", xyz=(0, 0, 0.05), rpy=(math.pi, 0, 0)),
-        _link("finger", mass=0.5, com=(0, 0, 0)),
-        _joint("finger_joint", "revolute", "flange", "finger", xyz=(0, 0, 0.2), axis=(1, 0, 0)),
-    ], robot="my-robot 2")
+    return _urdf(
+        tmp_path,
+        [
+            _link("base"),
+            _link("mount"),
+            _joint("mount_fix", "fixed", "base", "mount", xyz=(0, 0, 0.1), rpy=(0, 0, HALF_PI)),
+            _link("l1", mass=2.0, com=(0.1, 0, 0), rpy=(0, 0, HALF_PI), diag=(1.0, 2.0, 3.0)),
+            _joint(
+                "j1",
+                "revolute",
+                "mount",
+                "l1",
+                xyz=(0.2, 0, 0),
+                axis=(0, 1, 0),
+                extra='<dynamics damping="0.5" friction="0.2"/>',
+            ),
+            _link("l1b", mass=1.0, com=(0, 0, 0)),
+            _joint("l1b_fix", "fixed", "l1", "l1b", xyz=(0.3, 0, 0)),
+            _link("l2", mass=1.0, com=(0.1, 0, 0), diag=(0.01, 0.01, 0.01)),
+            _joint("j2", "continuous", "l1b", "l2", xyz=(0.1, 0, 0), axis=(0, 0, 2)),
+            _link("flange"),
+            _joint("flange_fix", "fixed", "l2", "flange", xyz=(0, 0, 0.05), rpy=(math.pi, 0, 0)),
+            _link("finger", mass=0.5, com=(0, 0, 0)),
+            _joint("finger_joint", "revolute", "flange", "finger", xyz=(0, 0, 0.2), axis=(1, 0, 0)),
+        ],
+        robot="my-robot 2",
+    )
 
 
 def test_hand_worked_values(hand_urdf):
@@ -228,13 +256,13 @@ def test_hand_worked_values(hand_urdf):
     # mount (z 0.1, yaw 90 deg) composed into j1's origin
     assert np.allclose(j1["origin_xyz"], [0, 0.2, 0.1], atol=1e-15)
     assert np.allclose(j1["origin_rpy"], [0, 0, HALF_PI], atol=1e-15)
-    assert j1["axis"] == [0.0, 1.0, 0.0] and j2["axis"] == [0.0, 0.0, 1.0]   # normalised
+    assert j1["axis"] == [0.0, 1.0, 0.0] and j2["axis"] == [0.0, 0.0, 1.0]  # normalised
     assert np.allclose(j2["origin_xyz"], [0.4, 0, 0]) and j2["origin_rpy"] == [0.0, 0.0, 0.0]
     # l1: inertial rotated by yaw 90 deg (ixx <-> iyy), l1b's point mass merged at x = 0.3
     link = j1["link"]
     assert link["mass"] == pytest.approx(3.0)
     assert np.allclose(link["com"], [0.5 / 3, 0, 0])
-    par = 2 * (1 / 15) ** 2 + 1 * (2 / 15) ** 2                 # parallel axis to the merged com
+    par = 2 * (1 / 15) ** 2 + 1 * (2 / 15) ** 2  # parallel axis to the merged com
     assert np.allclose(link["inertia"], [2.001, 1.001 + par, 3.001 + par, 0, 0, 0], rtol=1e-12, atol=1e-15)
     # l2 plus the finger past the tip (at flange z 0.2, the flange flipped: l2 z = 0.05 - 0.2)
     assert j2["link"]["mass"] == pytest.approx(1.5)
@@ -242,8 +270,9 @@ def test_hand_worked_values(hand_urdf):
     # the tool point in the flipped flange, in l2's frame
     assert np.allclose(d["tool"]["origin_xyz"], [0, 0, -0.05])
     # <dynamics> is joint side: divided by the gear ratio; the rest are the defaults
-    assert j1["friction"] == pytest.approx({"viscous": 0.01, "coulomb": 0.004, "static": DEFAULT_FRICTION[2],
-                                            "stribeck": DEFAULT_FRICTION[3]})
+    assert j1["friction"] == pytest.approx(
+        {"viscous": 0.01, "coulomb": 0.004, "static": DEFAULT_FRICTION[2], "stribeck": DEFAULT_FRICTION[3]}
+    )
     assert j2["friction"] == dict(zip(("viscous", "coulomb", "static", "stribeck"), DEFAULT_FRICTION))
     assert j1["gear_ratio"] == 50.0
     off = urdf_config_dict(hand_urdf, "base", "flange", urdf_dynamics=False)
@@ -252,20 +281,37 @@ def test_hand_worked_values(hand_urdf):
 
 
 def test_per_joint_arguments_and_name(hand_urdf):
-    d = urdf_config_dict(hand_urdf, "base", "l2", rotor_inertia=[1e-5, 2e-5], gear_ratio=(80, 120),
-                         friction=[(0, 0, 0, 0), (1, 2, 3, 4)], urdf_dynamics=False, name="arm")
+    d = urdf_config_dict(
+        hand_urdf,
+        "base",
+        "l2",
+        rotor_inertia=[1e-5, 2e-5],
+        gear_ratio=(80, 120),
+        friction=[(0, 0, 0, 0), (1, 2, 3, 4)],
+        urdf_dynamics=False,
+        name="arm",
+    )
     assert d["robot"]["name"] == "arm"
     assert [j["rotor_inertia"] for j in d["joints"]] == [1e-5, 2e-5]
     assert [j["gear_ratio"] for j in d["joints"]] == [80.0, 120.0]
     assert d["joints"][1]["friction"] == {"viscous": 1.0, "coulomb": 2.0, "static": 3.0, "stribeck": 4.0}
     text = import_urdf(hand_urdf, "base", "l2", name="arm")
     assert "robot.urdf" in text and "'base'" in text and "'l2'" in text
-    assert "finger_joint" in text                              # locked past the tip, said so
+    assert "finger_joint" in text  # locked past the tip, said so
 
 
-@pytest.mark.parametrize("text, want", [("panda", "panda"), ("2dof_planar", "robot_2dof_planar"),
-                                        ("UF ROBOT", "UF_ROBOT"), ("a--b", "a_b"), ("double", "double_"),
-                                        ("", "robot"), ("---", "robot")])
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("panda", "panda"),
+        ("2dof_planar", "robot_2dof_planar"),
+        ("UF ROBOT", "UF_ROBOT"),
+        ("a--b", "a_b"),
+        ("double", "double_"),
+        ("", "robot"),
+        ("---", "robot"),
+    ],
+)
 def test_c_identifier(text, want):
     assert c_identifier(text, "robot") == want
 
@@ -281,27 +327,38 @@ def _serial(tmp_path, kinds, **kw) -> Path:
     """base -> j1 -> l1 -> j2 -> l2 ... with the given joint types."""
     parts = [_link("base")]
     for k, kind in enumerate(kinds, 1):
-        parts += [_link(f"l{k}", mass=1.0), _joint(f"j{k}", kind, "base" if k == 1 else f"l{k - 1}", f"l{k}",
-                                                    xyz=(0.1, 0, 0))]
+        parts += [
+            _link(f"l{k}", mass=1.0),
+            _joint(f"j{k}", kind, "base" if k == 1 else f"l{k - 1}", f"l{k}", xyz=(0.1, 0, 0)),
+        ]
     return _urdf(tmp_path, parts, **kw)
 
 
-@pytest.mark.parametrize("kind, word", [("prismatic", "prismatic"), ("floating", "floating"),
-                                        ("planar", "planar")])
+@pytest.mark.parametrize("kind, word", [("prismatic", "prismatic"), ("floating", "floating"), ("planar", "planar")])
 def test_refuses_non_revolute_joint_in_chain(tmp_path, kind, word):
     e = _error(_serial(tmp_path, ["revolute", kind, "revolute"]), "base", "l3")
     assert e.key == "j2" and word in e.problem
     # past the tip it does not matter
-    assert len(urdf_config_dict(_serial(tmp_path, ["revolute", "revolute", kind], name="b.urdf"),
-                                "base", "l2")["joints"]) == 2
+    assert (
+        len(urdf_config_dict(_serial(tmp_path, ["revolute", "revolute", kind], name="b.urdf"), "base", "l2")["joints"])
+        == 2
+    )
 
 
 def test_refuses_unreachable_tip(tmp_path):
-    p = _urdf(tmp_path, [_link("base"), _link("a"), _link("b"),
-                         _joint("ja", "revolute", "base", "a"), _joint("jb", "revolute", "base", "b")])
+    p = _urdf(
+        tmp_path,
+        [
+            _link("base"),
+            _link("a"),
+            _link("b"),
+            _joint("ja", "revolute", "base", "a"),
+            _joint("jb", "revolute", "base", "b"),
+        ],
+    )
     e = _error(p, "a", "b")
     assert e.key == "b" and "not reachable" in e.problem
-    e = _error(_serial(tmp_path, ["revolute", "revolute"]), "l2", "l1")   # reversed
+    e = _error(_serial(tmp_path, ["revolute", "revolute"]), "l2", "l1")  # reversed
     assert e.key == "l1" and "not reachable" in e.problem
 
 
@@ -316,39 +373,77 @@ def test_refuses_unknown_link_and_joint_name(tmp_path):
 
 
 def test_refuses_branch_between_base_and_tip(tmp_path):
-    p = _urdf(tmp_path, [_link("base"), _link("l1"), _link("l2"), _link("side"), _link("fixed_side", mass=1.0),
-                         _joint("j1", "revolute", "base", "l1"), _joint("j2", "revolute", "l1", "l2"),
-                         _joint("j3", "revolute", "l1", "side"), _joint("f", "fixed", "l1", "fixed_side")])
+    p = _urdf(
+        tmp_path,
+        [
+            _link("base"),
+            _link("l1"),
+            _link("l2"),
+            _link("side"),
+            _link("fixed_side", mass=1.0),
+            _joint("j1", "revolute", "base", "l1"),
+            _joint("j2", "revolute", "l1", "l2"),
+            _joint("j3", "revolute", "l1", "side"),
+            _joint("f", "fixed", "l1", "fixed_side"),
+        ],
+    )
     e = _error(p, "base", "l2")
     assert e.key == "j3" and "branches" in e.problem and "l1" in e.problem
     # a fixed link on the side is part of l1, not a branch
-    q = _urdf(tmp_path, [_link("base"), _link("l1"), _link("l2"), _link("fixed_side", mass=1.0),
-                         _joint("j1", "revolute", "base", "l1"), _joint("j2", "revolute", "l1", "l2"),
-                         _joint("f", "fixed", "l1", "fixed_side", xyz=(0.5, 0, 0))], name="ok.urdf")
+    q = _urdf(
+        tmp_path,
+        [
+            _link("base"),
+            _link("l1"),
+            _link("l2"),
+            _link("fixed_side", mass=1.0),
+            _joint("j1", "revolute", "base", "l1"),
+            _joint("j2", "revolute", "l1", "l2"),
+            _joint("f", "fixed", "l1", "fixed_side", xyz=(0.5, 0, 0)),
+        ],
+        name="ok.urdf",
+    )
     assert urdf_config_dict(q, "base", "l2")["joints"][0]["link"]["mass"] == 1.0
 
 
 def test_refuses_mimic_joint_in_chain(tmp_path):
-    p = _urdf(tmp_path, [_link("base"), _link("l1"), _link("l2"),
-                         _joint("j1", "revolute", "base", "l1"),
-                         _joint("j2", "revolute", "l1", "l2", extra='<mimic joint="j1" multiplier="1"/>')])
+    p = _urdf(
+        tmp_path,
+        [
+            _link("base"),
+            _link("l1"),
+            _link("l2"),
+            _joint("j1", "revolute", "base", "l1"),
+            _joint("j2", "revolute", "l1", "l2", extra='<mimic joint="j1" multiplier="1"/>'),
+        ],
+    )
     e = _error(p, "base", "l2")
     assert e.key == "j2" and "mimic" in e.problem
-    assert len(urdf_config_dict(p, "base", "l1")["joints"]) == 1          # locked past the tip
+    assert len(urdf_config_dict(p, "base", "l1")["joints"]) == 1  # locked past the tip
 
 
 def test_refuses_tip_on_the_base_body_and_bad_files(tmp_path):
-    p = _urdf(tmp_path, [_link("base"), _link("plate"), _joint("f", "fixed", "base", "plate"),
-                         _link("l1"), _joint("j1", "revolute", "plate", "l1")])
+    p = _urdf(
+        tmp_path,
+        [
+            _link("base"),
+            _link("plate"),
+            _joint("f", "fixed", "base", "plate"),
+            _link("l1"),
+            _joint("j1", "revolute", "plate", "l1"),
+        ],
+    )
     e = _error(p, "base", "plate")
     assert e.key == "plate" and "no joint moves it" in e.problem
     e = _error(tmp_path / "missing.urdf", "base", "l1")
     assert e.key == "" and "no such file" in e.problem
     bad = tmp_path / "bad.urdf"
-    bad.write_text('<robot name="x"><link name="a"/><joint name="j" type="revolute"><parent link="a"/>'
-                   '<child link="b"/></joint><link name="b"/></robot>')
+    bad.write_text(
+        '<robot name="x"><link name="a"/><joint name="j" type="revolute"><parent link="a"/>'
+        '<child link="b"/></joint><link name="b"/></robot>'
+    )
     e = _error(bad, "a", "b")
-    assert "not a valid URDF" in e.problem and "limits" in e.problem   # urdfdom's reason, quoted
+    assert "not a valid URDF" in e.problem and "limits" in e.problem  # urdfdom's reason, quoted
 
 
 def test_refuses_bad_arguments(tmp_path):

@@ -7,21 +7,19 @@ interaction torque, the Table I initial weights, the limits per period. The C th
 the per-period arithmetic. The Python reference (runtime/controller.py) derives the same
 constants on its own, from MODEL.md, so that the two can check each other.
 """
+
 from __future__ import annotations
 
 import math
 
-from .config import Chain, ConfigError
-from .render import c_array, c_real, render
+from mrmgen.codegen.render import c_array, c_real, render
+from mrmgen.config import Chain, ConfigError
+from mrmgen.status import FLAGS, STATUS
 
 # Table I: rows e = P, Pm, Z, Nm, N; columns ed = P, Pm, Z, Nm, N (as printed in the paper).
 TABLE_I = ("P P Pm Pm Z", "P Pm Pm Z Nm", "Pm Pm Z Nm Nm", "Pm Z Nm Nm N", "Z Nm Nm N N")
 LABEL_VALUE = {"N": -1.0, "Nm": -0.5, "Z": 0.0, "Pm": 0.5, "P": 1.0}
 
-# Status codes of <name>_ctrl_step (documented in the header).
-STATUS = {"OK": 0, "NONFINITE_INPUT": 1, "NONFINITE_INTERNAL": 2, "BAD_INIT": 3}
-# Runtime switches in the state (<name>_ctrl_set_flags); init turns both on.
-FLAGS = {"ADAPTATION": 1, "INTENTION": 2}
 
 # disc = K_b^2 - 4 K_c below -tol * K_b^2 is complex; above it (rounding of a configured
 # critically damped target) it is taken as 0: a double root g = h = K_b / 2.
@@ -40,8 +38,7 @@ def impedance_factors(chain: Chain) -> tuple[list[float], list[float], list[floa
     Refuses a target whose roots are complex (K_b^2 < 4 K_c, an under-damped impedance)."""
     c = chain.controller
     ka, gs, hs, bad = [], [], [], []
-    for i, (md, cd, gd) in enumerate(zip(c.impedance_inertia, c.impedance_damping,
-                                         c.impedance_stiffness)):
+    for i, (md, cd, gd) in enumerate(zip(c.impedance_inertia, c.impedance_damping, c.impedance_stiffness)):
         kb, kc = cd / md, gd / md
         disc = kb * kb - 4.0 * kc
         if disc < -_DISC_TOL * kb * kb:
@@ -51,18 +48,24 @@ def impedance_factors(chain: Chain) -> tuple[list[float], list[float], list[floa
         g = 0.5 * (kb + root)
         ka.append(1.0 / md)
         gs.append(g)
-        hs.append(kc / g)                       # the smaller root without cancellation
+        hs.append(kc / g)  # the smaller root without cancellation
     if bad:
         i, md, cd, gd = bad[0]
-        key = "controller.impedance_stiffness" if len(bad) == chain.n or chain.n == 1 \
+        key = (
+            "controller.impedance_stiffness"
+            if len(bad) == chain.n or chain.n == 1
             else f"controller.impedance_stiffness[{i}]"
-        raise ConfigError(chain.source, key,
-                          f"the impedance target is under-damped: g, h of eq. (28) are the roots of "
-                          f"s^2 - K_b s + K_c and are complex when impedance_damping^2 < 4 * "
-                          f"impedance_inertia * impedance_stiffness (joint {i}: {cd:g}^2 < 4 * {md:g} "
-                          f"* {gd:g}); lower impedance_stiffness to at most "
-                          f"{cd * cd / (4.0 * md):g} or raise impedance_damping to at least "
-                          f"{2.0 * math.sqrt(md * gd):g}")
+        )
+        raise ConfigError(
+            chain.source,
+            key,
+            f"the impedance target is under-damped: g, h of eq. (28) are the roots of "
+            f"s^2 - K_b s + K_c and are complex when impedance_damping^2 < 4 * "
+            f"impedance_inertia * impedance_stiffness (joint {i}: {cd:g}^2 < 4 * {md:g} "
+            f"* {gd:g}); lower impedance_stiffness to at most "
+            f"{cd * cd / (4.0 * md):g} or raise impedance_damping to at least "
+            f"{2.0 * math.sqrt(md * gd):g}",
+        )
     return ka, gs, hs
 
 
@@ -74,8 +77,14 @@ def reference_filter(wn: float, ts: float) -> dict[str, float]:
     (critically damped: a double pole at -wn)."""
     x = wn * ts
     e = math.exp(-x)
-    return {"a11": e * (1.0 + x), "a12": e * ts, "a21": -e * wn * wn * ts, "a22": e * (1.0 - x),
-            "wn2": wn * wn, "two_wn": 2.0 * wn}
+    return {
+        "a11": e * (1.0 + x),
+        "a12": e * ts,
+        "a21": -e * wn * wn * ts,
+        "a22": e * (1.0 - x),
+        "wn2": wn * wn,
+        "two_wn": 2.0 * wn,
+    }
 
 
 def lowpass(ka: float, h: float, ts: float) -> tuple[float, float]:
@@ -96,22 +105,25 @@ def controller_constants(chain: Chain) -> dict:
     filt = [lowpass(ka[i], h[i], ts) for i in range(n)]
     table = table_i()
     return {
-        "ts": ts, "g": g,
-        "lp_decay": [f[0] for f in filt], "lp_gain": [f[1] for f in filt],
+        "ts": ts,
+        "g": g,
+        "lp_decay": [f[0] for f in filt],
+        "lp_gain": [f[1] for f in filt],
         "ref": reference_filter(c.reference_bandwidth, ts),
         "k_g1": list(c.k_g1),
         "im_beta": [j.rotor_inertia * j.gear_ratio for j in chain.joints],
         "ts_lambda": [ts * lam for lam in c.adaptation_gain],
         "w2_decay": [1.0 - ts * lam * d for lam, d in zip(c.adaptation_gain, c.sigma)],
-        "w2_init": [[c.output_scale[i] * table[a][b] for a in range(5) for b in range(5)]
-                    for i in range(n)],
+        "w2_init": [[c.output_scale[i] * table[a][b] for a in range(5) for b in range(5)] for i in range(n)],
         "weight_bound": list(c.weight_bound),
         "torque_limit": list(c.torque_limit),
         "torque_step": [r * ts for r in c.torque_rate_limit],
-        "ik_iterations": c.ik_iterations, "ik_damping": c.ik_damping,
+        "ik_iterations": c.ik_iterations,
+        "ik_damping": c.ik_damping,
         "ik_residual_gain": c.ik_residual_damping * chain_reach(chain),
         "ik_posture_gain": c.ik_posture_gain,
-        "ts_rate": ts * it.rate, "max_offset": it.max_offset,
+        "ts_rate": ts * it.rate,
+        "max_offset": it.max_offset,
     }
 
 
@@ -131,12 +143,26 @@ def membership_set(key: str, centres, width: float, doc: str, precision: str) ->
     steps = [b - a for a, b in zip(centres, centres[1:])]
     dd = (centres[-1] - centres[0]) / (m - 1) * iw if m > 1 else 0.0
     tiny = TINY[precision]
-    uniform = (m > 1 and max(abs(d - steps[0]) for d in steps) <= 1e-12 * abs(steps[0])
-               and dd * dd * (m - 1) <= math.log(1.0 / tiny)
-               and dd * dd * ((m - 1) * (m - 2) // 2) <= math.log(tiny / (m * MIN_NORMAL[precision])))
-    return {"key": key, "doc": doc, "m": m, "centres": centres, "width": width, "inv_width": iw,
-            "uniform": uniform, "c0": centres[0], "offsets": [(c - centres[0]) * iw for c in centres],
-            "d": dd, "half_d2": 0.5 * dd * dd, "terms": uniform_terms(m, dd) if uniform else None}
+    uniform = (
+        m > 1
+        and max(abs(d - steps[0]) for d in steps) <= 1e-12 * abs(steps[0])
+        and dd * dd * (m - 1) <= math.log(1.0 / tiny)
+        and dd * dd * ((m - 1) * (m - 2) // 2) <= math.log(tiny / (m * MIN_NORMAL[precision]))
+    )
+    return {
+        "key": key,
+        "doc": doc,
+        "m": m,
+        "centres": centres,
+        "width": width,
+        "inv_width": iw,
+        "uniform": uniform,
+        "c0": centres[0],
+        "offsets": [(c - centres[0]) * iw for c in centres],
+        "d": dd,
+        "half_d2": 0.5 * dd * dd,
+        "terms": uniform_terms(m, dd) if uniform else None,
+    }
 
 
 def uniform_terms(m: int, dd: float) -> dict:
@@ -171,19 +197,32 @@ def uniform_terms(m: int, dd: float) -> dict:
 def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
     k = controller_constants(chain)
     c, it = chain.controller, chain.intention
-    sets = [membership_set("force", it.force_centres, it.force_width, "f_i (N)", precision),
-            membership_set("position", it.position_offsets, it.position_width, "x_i - x0_i (m)", precision),
-            membership_set("velocity", it.velocity_centres, it.velocity_width, "xd_i (m/s)", precision),
-            membership_set("error", c.error_centres, c.error_width, "e (rad)", precision),
-            membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)", precision)]
-    lit = lambda x: c_real(x, precision)                         # noqa: E731
-    arr = lambda xs: c_array(xs, precision)                      # noqa: E731
+    sets = [
+        membership_set("force", it.force_centres, it.force_width, "f_i (N)", precision),
+        membership_set("position", it.position_offsets, it.position_width, "x_i - x0_i (m)", precision),
+        membership_set("velocity", it.velocity_centres, it.velocity_width, "xd_i (m/s)", precision),
+        membership_set("error", c.error_centres, c.error_width, "e (rad)", precision),
+        membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)", precision),
+    ]
+    lit = lambda x: c_real(x, precision)  # noqa: E731
+    arr = lambda xs: c_array(xs, precision)  # noqa: E731
     ctx = {
-        "name": chain.name, "NAME": chain.name.upper(), "R": f"{chain.name}_real",
-        "precision": precision, "fs": "f" if precision == "float" else "",
-        "lit": lit, "arr": arr, "k": k, "n": chain.n, "sets": sets,
-        "nf": sets[0]["m"], "nx": sets[1]["m"], "nv": sets[2]["m"],
-        "status": STATUS, "flags": FLAGS, "tiny": TINY[precision],
+        "name": chain.name,
+        "NAME": chain.name.upper(),
+        "R": f"{chain.name}_real",
+        "precision": precision,
+        "fs": "f" if precision == "float" else "",
+        "lit": lit,
+        "arr": arr,
+        "k": k,
+        "n": chain.n,
+        "sets": sets,
+        "nf": sets[0]["m"],
+        "nx": sets[1]["m"],
+        "nv": sets[2]["m"],
+        "status": STATUS,
+        "flags": FLAGS,
+        "tiny": TINY[precision],
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
@@ -193,4 +232,3 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         f"{chain.name}_controller.c": render("controller.c.j2", **ctx),
         "example_main.c": render("example_main.c.j2", **ctx),
     }
-

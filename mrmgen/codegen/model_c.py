@@ -6,6 +6,7 @@ this module fixes them in the text, deterministically:
 - with `casadi_real` = float it still calls double math (`sin`) on double literals, a silent
   promotion (-Wdouble-promotion, -Wfloat-conversion): float output gets `sinf` and `1.0f`.
 """
+
 from __future__ import annotations
 
 import re
@@ -14,21 +15,46 @@ from pathlib import Path
 
 import casadi as ca
 
-from .derive import ModelFunctions
+from mrmgen.derivation import ModelFunctions
 
 CODEGEN_OPTIONS = {
-    "with_header": True,     # declarations plus the <fn>_SZ_ARG/_RES/_IW/_W work-size macros
-    "with_export": False,    # no CASADI_SYMBOL_EXPORT decorations
-    "casadi_int": "long long int",    # CasADi's own: casadi.external reads the sparsity patterns as it
+    "with_header": True,  # declarations plus the <fn>_SZ_ARG/_RES/_IW/_W work-size macros
+    "with_export": False,  # no CASADI_SYMBOL_EXPORT decorations
+    "casadi_int": "long long int",  # CasADi's own: casadi.external reads the sparsity patterns as it
     "verbose": False,
 }
 
-_MATH = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log",
-         "sqrt", "fabs", "floor", "ceil", "pow", "fmin", "fmax", "fmod", "erf", "copysign")
+_MATH = (
+    "sin",
+    "cos",
+    "tan",
+    "asin",
+    "acos",
+    "atan",
+    "atan2",
+    "sinh",
+    "cosh",
+    "tanh",
+    "exp",
+    "log",
+    "sqrt",
+    "fabs",
+    "floor",
+    "ceil",
+    "pow",
+    "fmin",
+    "fmax",
+    "fmod",
+    "erf",
+    "copysign",
+)
 _MATH_CALL = re.compile(r"(?<![\w.])(" + "|".join(_MATH) + r")\(")
 _DOUBLE_LITERAL = re.compile(r"(?<![\w.])(\d+\.\d+(?:[eE][+-]?\d+)?)(?![\w.])")
-_EVAL_DEF = re.compile(r"^(static int casadi_f\d+\(const casadi_real\*\* arg, casadi_real\*\* res, "
-                       r"casadi_int\* iw, casadi_real\* w, int mem\) \{)$", re.M)
+_EVAL_DEF = re.compile(
+    r"^(static int casadi_f\d+\(const casadi_real\*\* arg, casadi_real\*\* res, "
+    r"casadi_int\* iw, casadi_real\* w, int mem\) \{)$",
+    re.M,
+)
 _MEM_ONLY_DEF = re.compile(r"^(void \w+_(?:release|incref|decref)\((?:int mem|void)\) \{)$", re.M)
 
 
@@ -54,8 +80,7 @@ def model_sources(mf: ModelFunctions, precision: str = "double") -> dict[str, st
 
 def _silence_unused(text: str) -> str:
     text = _EVAL_DEF.sub(r"\1\n  (void)arg; (void)iw; (void)w; (void)mem;", text)
-    return _MEM_ONLY_DEF.sub(lambda m: m.group(1) + ("\n  (void)mem;" if "int mem" in m.group(1) else ""),
-                             text)
+    return _MEM_ONLY_DEF.sub(lambda m: m.group(1) + ("\n  (void)mem;" if "int mem" in m.group(1) else ""), text)
 
 
 def _single_precision(text: str) -> str:

@@ -1,21 +1,21 @@
 """The one place Jinja templates are rendered (`templates/` holds only templates)."""
+
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Any
-
 from pathlib import Path
+from typing import Any
 
 import jinja2
 
-from . import templates, toolchain
+from mrmgen import templates, toolchain
 
 
 @lru_cache(maxsize=1)
 def environment() -> jinja2.Environment:
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(Path(templates.__file__).parent)),
-        undefined=jinja2.StrictUndefined,      # a missing value is a bug, not an empty string
+        undefined=jinja2.StrictUndefined,  # a missing value is a bug, not an empty string
         keep_trailing_newline=True,
         trim_blocks=True,
         lstrip_blocks=True,
@@ -23,8 +23,13 @@ def environment() -> jinja2.Environment:
     )
     env.filters["c_array"] = c_array
     # the compiler flags of the generated build files, from the module the build driver uses too
-    env.globals.update(std=toolchain.STD, m4_arch=list(toolchain.M4_ARCH), m4_sections=list(toolchain.M4_SECTIONS),
-                       qemu=list(toolchain.QEMU_MPS2), warnings=lambda precision: list(toolchain.warnings(precision)))
+    env.globals.update(
+        std=toolchain.STD,
+        m4_arch=list(toolchain.M4_ARCH),
+        m4_sections=list(toolchain.M4_SECTIONS),
+        qemu=list(toolchain.QEMU_MPS2),
+        warnings=lambda precision: list(toolchain.warnings(precision)),
+    )
     return env
 
 

@@ -5,55 +5,33 @@ functions and the controller on the target and prints their outputs; `mrmgen tar
 builds it, runs it and compares with the Python reference on the same recorded inputs, which
 `recorded_inputs` reproduces exactly (fixed seed), so the folder stays deterministic.
 """
+
 from __future__ import annotations
 
-import numpy as np
-
-from .config import Chain
-from .derive import ModelFunctions
-from .render import render
-
-MODEL_SAMPLES = 12
-CTRL_STEPS = 500
-
-
-def random_inputs(n: int, rng: np.random.Generator, zero_rates: float = 0.15) -> dict[str, np.ndarray]:
-    """One sample of every model input; a `zero_rates` share of the rates is exactly 0, to
-    exercise sgn(0) = 0."""
-    qd = rng.uniform(-3.0, 3.0, n)
-    qd[rng.random(n) < zero_rates] = 0.0
-    return {"q": rng.uniform(-np.pi, np.pi, n), "qd": qd, "qdd": rng.uniform(-10.0, 10.0, n),
-            "tau": rng.uniform(-2.0, 2.0, n), "tau_c": rng.uniform(-50.0, 50.0, n),
-            "tau_jf": rng.uniform(-1.0, 1.0, n)}
-
-
-def recorded_inputs(chain: Chain) -> dict:
-    """The inputs the target program replays: model samples and a smooth interaction sequence."""
-    n = chain.n
-    rng = np.random.default_rng(20240)
-    model = [random_inputs(n, rng, zero_rates=0.2) for _ in range(MODEL_SAMPLES)]
-    ts = chain.controller.sample_period
-    t = np.arange(CTRL_STEPS) * ts
-    q0 = np.array([0.4 * (-1) ** i for i in range(n)])  # away from the stretched singularity
-    phase = np.linspace(0.0, np.pi, n)
-    w = 2 * np.pi * 0.5
-    ramp = np.minimum(1.0, t / 0.1)[:, None]
-    q = q0 + 0.01 * ramp * np.sin(w * t[:, None] + phase)   # small: a robot near its target
-    qd = np.gradient(q, ts, axis=0)
-    tau_c = 0.05 * np.sin(2 * np.pi * 0.8 * t[:, None] + phase)
-    force = 0.3 * ramp * np.stack([np.sin(2 * np.pi * 0.3 * t), np.cos(2 * np.pi * 0.2 * t) - 1.0,
-                                   0.2 * np.sin(2 * np.pi * 0.7 * t)], axis=1)
-    return {"model": model, "q0": q0, "ctrl": {"q": q, "qd": qd, "tau_c": tau_c, "force": force}}
+from mrmgen.codegen.render import render
+from mrmgen.config import Chain
+from mrmgen.derivation import ModelFunctions
+from mrmgen.stimuli import CTRL_STEPS, recorded_inputs
 
 
 def target_sources(chain: Chain, precision: str, sources: list[str], mf: ModelFunctions) -> dict[str, str]:
     rec = recorded_inputs(chain)
     # the model functions the program evaluates: all but kinematics (fk and jacobian cover it),
     # with their inputs and the length of their one output
-    calls = [{"name": f.name(), "inputs": [f.name_in(i) for i in range(f.n_in())], "count": f.numel_out(0)}
-             for short, f in mf.functions.items() if short != "kinematics"]
-    ctx = {"name": chain.name, "NAME": chain.name.upper(), "n": chain.n, "precision": precision,
-           "R": f"{chain.name}_real", "sources": sources, "model_calls": calls}
+    calls = [
+        {"name": f.name(), "inputs": [f.name_in(i) for i in range(f.n_in())], "count": f.numel_out(0)}
+        for short, f in mf.functions.items()
+        if short != "kinematics"
+    ]
+    ctx = {
+        "name": chain.name,
+        "NAME": chain.name.upper(),
+        "n": chain.n,
+        "precision": precision,
+        "R": f"{chain.name}_real",
+        "sources": sources,
+        "model_calls": calls,
+    }
     columns = {k: [s[k].tolist() for s in rec["model"]] for k in rec["model"][0]}
     ctrl = {k: v.tolist() for k, v in rec["ctrl"].items()}
     return {
@@ -61,7 +39,13 @@ def target_sources(chain: Chain, precision: str, sources: list[str], mf: ModelFu
         "target/startup.c": render("target/startup.c.j2", **ctx),
         "target/mps2_an386.ld": render("target/mps2_an386.ld.j2", **ctx),
         "target/target_test.c": render("target/target_test.c.j2", **ctx),
-        "target/target_inputs.h": render("target/target_inputs.h.j2", samples=len(rec["model"]),
-                                         model_columns=columns, q0=rec["q0"].tolist(), ctrl=ctrl,
-                                         steps=CTRL_STEPS, **ctx),
+        "target/target_inputs.h": render(
+            "target/target_inputs.h.j2",
+            samples=len(rec["model"]),
+            model_columns=columns,
+            q0=rec["q0"].tolist(),
+            ctrl=ctrl,
+            steps=CTRL_STEPS,
+            **ctx,
+        ),
     }

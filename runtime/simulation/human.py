@@ -9,6 +9,7 @@ is defined in joint space and mapped through the TRUE plant's kinematics, so it 
 inside the workspace by construction. The fast plant kernel (runtime/plant.py) evaluates the same
 formulas in C; this module is their definition and the reference the tests compare against.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,26 +23,32 @@ def smooth_start(t, ramp: float):
     if ramp <= 0:
         return np.ones_like(t)
     u = np.clip(t / ramp, 0.0, 1.0)
-    return u ** 3 * (10.0 + u * (-15.0 + 6.0 * u))
+    return u**3 * (10.0 + u * (-15.0 + 6.0 * u))
 
 
 @dataclass
 class Human:
     """[human] section values, per joint arrays of length n, and the start q0."""
-    stiffness: float          # G_H, N/m
-    damping: float            # C_H, N s/m
+
+    stiffness: float  # G_H, N/m
+    damping: float  # C_H, N s/m
     q0: np.ndarray
-    amplitude: np.ndarray     # rad
-    frequency: np.ndarray     # Hz
-    phase: np.ndarray         # rad
-    ramp_time: float          # s
+    amplitude: np.ndarray  # rad
+    frequency: np.ndarray  # Hz
+    phase: np.ndarray  # rad
+    ramp_time: float  # s
 
     @classmethod
-    def from_section(cls, sec, q0) -> "Human":
-        return cls(stiffness=float(sec.stiffness), damping=float(sec.damping),
-                   q0=np.array(q0, float), amplitude=np.array(sec.amplitude, float),
-                   frequency=np.array(sec.frequency, float),
-                   phase=np.deg2rad(np.array(sec.phase_deg, float)), ramp_time=float(sec.ramp_time))
+    def from_section(cls, sec, q0) -> Human:
+        return cls(
+            stiffness=float(sec.stiffness),
+            damping=float(sec.damping),
+            q0=np.array(q0, float),
+            amplitude=np.array(sec.amplitude, float),
+            frequency=np.array(sec.frequency, float),
+            phase=np.deg2rad(np.array(sec.phase_deg, float)),
+            ramp_time=float(sec.ramp_time),
+        )
 
     def intended_joints(self, t) -> np.ndarray:
         """q_H(t): shape (n,) for a scalar t, (len(t), n) for an array."""

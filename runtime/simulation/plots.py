@@ -3,6 +3,7 @@ intention estimate against the human's real intention and the interaction force.
 
 Uses matplotlib's object API with the Agg canvas (no pyplot, no display, no global state).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -79,9 +80,11 @@ def write_figures(tr, out_dir) -> list[str]:
         ax[0, 0].plot(t, tr.tau[:, i], label=f"joint {i + 1}", lw=1.0)
     top = float(np.max(np.abs(tr.tau))) if tr.tau.size else 1.0
     ax[0, 0].set_ylim(-1.2 * max(top, 1e-6), 1.2 * max(top, 1e-6))
-    ax[0, 0].set(xlabel="t (s)", ylabel=r"$\tau$ (N m)",
-                 title=f"Fig. 4: control torques (configured limit $\\pm${lim.min():g} N m, dashed "
-                       "when in view)")
+    ax[0, 0].set(
+        xlabel="t (s)",
+        ylabel=r"$\tau$ (N m)",
+        title=f"Fig. 4: control torques (configured limit $\\pm${lim.min():g} N m, dashed when in view)",
+    )
     for v in np.unique(lim):
         if v <= 1.2 * top:
             ax[0, 0].axhline(v, color="k", ls="--", lw=0.7)
@@ -103,11 +106,13 @@ def write_figures(tr, out_dir) -> list[str]:
     # Fig. 6: membership functions of the controller's inputs (e, ed) and of the intention inputs
     c, it = chain.controller, chain.intention
     fig, ax = _figure(2, 3, 2.6)
-    specs = [(ax[0, 0], c.error_centres, c.error_width, "e (rad)", _LABELS),
-             (ax[0, 1], c.rate_centres, c.rate_width, r"$\dot e$ (rad/s)", _LABELS),
-             (ax[1, 0], it.force_centres, it.force_width, "f (N), intention", None),
-             (ax[1, 1], it.position_offsets, it.position_width, "$x - x_0$ (m), intention", None),
-             (ax[1, 2], it.velocity_centres, it.velocity_width, r"$\dot x$ (m/s), intention", None)]
+    specs = [
+        (ax[0, 0], c.error_centres, c.error_width, "e (rad)", _LABELS),
+        (ax[0, 1], c.rate_centres, c.rate_width, r"$\dot e$ (rad/s)", _LABELS),
+        (ax[1, 0], it.force_centres, it.force_width, "f (N), intention", None),
+        (ax[1, 1], it.position_offsets, it.position_width, "$x - x_0$ (m), intention", None),
+        (ax[1, 2], it.velocity_centres, it.velocity_width, r"$\dot x$ (m/s), intention", None),
+    ]
     for a, centres, width, label, labels in specs:
         centres = np.asarray(centres, float)
         u = np.linspace(centres[0] - 3 * width, centres[-1] + 3 * width, 400)
@@ -116,10 +121,13 @@ def write_figures(tr, out_dir) -> list[str]:
         a.set(xlabel=label, ylabel=r"$\mu$", ylim=(0, 1.05))
         a.grid(alpha=0.3)
     ax[0, 2].axis("off")
-    ax[0, 2].legend(*ax[0, 0].get_legend_handles_labels(), title="labels of e, $\\dot e$ (Table I)",
-                    loc="center", fontsize=8)
-    fig.suptitle("Fig. 6: membership functions (top: impedance fuzzy system $S_1$; "
-                 "bottom: intention estimator $\\zeta_1$)", fontsize=10)
+    ax[0, 2].legend(
+        *ax[0, 0].get_legend_handles_labels(), title="labels of e, $\\dot e$ (Table I)", loc="center", fontsize=8
+    )
+    fig.suptitle(
+        "Fig. 6: membership functions (top: impedance fuzzy system $S_1$; bottom: intention estimator $\\zeta_1$)",
+        fontsize=10,
+    )
     _save(fig, out, "fig6_membership_functions.png", written)
 
     # intention estimate against the human's real intention
@@ -142,8 +150,9 @@ def write_figures(tr, out_dir) -> list[str]:
     ax[0, 0].set(ylabel="N", title="Interaction force the human applies at the handle")
     ax[0, 0].legend(fontsize=8, ncol=3)
     frozen = chain.human.stiffness * np.linalg.norm(tr.x_hd - tr.x0, axis=1)
-    ax[1, 0].semilogy(t, np.maximum(frozen, 1e-4), color="gray", lw=0.9,
-                      label=r"robot frozen at its start: $|G_H (x_{Hd} - x(0))|$")
+    ax[1, 0].semilogy(
+        t, np.maximum(frozen, 1e-4), color="gray", lw=0.9, label=r"robot frozen at its start: $|G_H (x_{Hd} - x(0))|$"
+    )
     ax[1, 0].semilogy(t, np.maximum(np.linalg.norm(tr.force, axis=1), 1e-4), lw=0.9, label="$|f|$")
     ax[1, 0].set(xlabel="t (s)", ylabel="N")
     ax[1, 0].legend(fontsize=8)

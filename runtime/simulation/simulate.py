@@ -7,8 +7,10 @@ One controller period k (T_s = controller.sample_period):
 The controller never sees the human's intended point x_Hd(t); it is logged for the metrics only.
 
 `simulate(...)` runs, computes the metrics (INTERFACE.md keys and more), writes metrics.json and
-the figures; `run(...)` returns the logged trajectory; `ablation(...)` the table of variants.
+the figures; `run(...)` returns the logged trajectory. Metrics are in `metrics.py`, the ablation
+study in `ablation.py`.
 """
+
 from __future__ import annotations
 
 import json
@@ -21,45 +23,36 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
-from mrmgen.runtime.plant import Plant, sense_layout
-from mrmgen.runtime.reference import ReferenceModel
-
-#: Acceptance of the bundled example; not loosened per run.
-ACCEPT_INTENTION_RATIO = 0.10     # rms |x_hd_hat - x_Hd| / rms |x_Hd - x_Hd(0)|, after the first third
-ACCEPT_FORCE_RATIO = 0.30         # rms |f| / rms |G_H (x_Hd - x(0))|, over the last fifth
-
-
-# ----------------------------------------------------------------------------- configuration
-
-class SimulationInputError(ValueError):
-    """A simulation request that cannot run: too short a duration, an unknown controller kind
-    (exit status 2 on the command line, like a bad configuration)."""
-
+from mrmgen.errors import SimulationInputError
+from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.plant import Plant, sense_layout
 
 # ----------------------------------------------------------------------------- trajectory
+
 
 @dataclass
 class Trajectory:
     """Everything logged at the sample instants t_k = k T_s, k = 0..N-1 (the command tau[k] is
     the one held over [t_k, t_k+1)). Vectors are rows."""
+
     chain: Chain
     controller: str
     t: np.ndarray
     q: np.ndarray
     qd: np.ndarray
-    q_d: np.ndarray          # the controller's target after step k
-    q_h: np.ndarray          # the human's intended joint motion (never seen by the robot)
+    q_d: np.ndarray  # the controller's target after step k
+    q_h: np.ndarray  # the human's intended joint motion (never seen by the robot)
     tau: np.ndarray
     tau_c: np.ndarray
-    force: np.ndarray        # the human's force at the tool (what the force sensor reads)
-    x: np.ndarray            # the tool point (true)
-    x_hd: np.ndarray         # the human's intended point x_Hd(t)
-    x_hat: np.ndarray        # the controller's estimate of it
+    force: np.ndarray  # the human's force at the tool (what the force sensor reads)
+    x: np.ndarray  # the tool point (true)
+    x_hd: np.ndarray  # the human's intended point x_Hd(t)
+    x_hat: np.ndarray  # the controller's estimate of it
     status: np.ndarray
-    z: np.ndarray | None     # z = ed + g e + tau_jfl of the controller (eq. 30), when readable
-    w_t: np.ndarray          # times of the weight snapshots
-    w2: np.ndarray           # (snapshots, n, 25) or empty when the controller has no accessor
-    x0: np.ndarray           # the true tool point at t = 0
+    z: np.ndarray | None  # z = ed + g e + tau_jfl of the controller (eq. 30), when readable
+    w_t: np.ndarray  # times of the weight snapshots
+    w2: np.ndarray  # (snapshots, n, 25) or empty when the controller has no accessor
+    x0: np.ndarray  # the true tool point at t = 0
     settings: dict = field(default_factory=dict)
     timing: dict = field(default_factory=dict)
 
@@ -89,23 +82,37 @@ class _Progress:
             sys.stderr.flush()
 
 
-def make_controller(chain: Chain, q0, kind: str, *, adaptation=True, intention=True,
-                    precision="double", work_dir=None):
+def make_controller(chain: Chain, q0, kind: str, *, adaptation=True, intention=True, precision="double", work_dir=None):
     if kind == "python":
         from mrmgen.runtime.controller import ReferenceController
+
         return ReferenceController(chain, q0, adaptation=adaptation, intention=intention)
     if kind == "c":
         from mrmgen.runtime.ccontroller import build_c_controller
-        return build_c_controller(chain, q0, work_dir=work_dir, precision=precision,
-                                  adaptation=adaptation, intention=intention)
+
+        return build_c_controller(
+            chain, q0, work_dir=work_dir, precision=precision, adaptation=adaptation, intention=intention
+        )
     raise SimulationInputError(f"controller must be python or c, got {kind!r}")
 
 
-def run(config, *, controller: str = "python", duration: float | None = None, seed: int | None = None,
-        progress: bool = False, adaptation: bool = True, intention: bool = True,
-        overrides: dict | None = None, substeps: int | None = None, plant_backend: str = "auto",
-        precision: str = "double", work_dir=None, weight_every: int = 10,
-        profile: bool = False) -> Trajectory:
+def run(
+    config,
+    *,
+    controller: str = "python",
+    duration: float | None = None,
+    seed: int | None = None,
+    progress: bool = False,
+    adaptation: bool = True,
+    intention: bool = True,
+    overrides: dict | None = None,
+    substeps: int | None = None,
+    plant_backend: str = "auto",
+    precision: str = "double",
+    work_dir=None,
+    weight_every: int = 10,
+    profile: bool = False,
+) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory."""
     chain = with_overrides(as_chain(config), overrides)
     sim = chain.simulation
@@ -119,9 +126,10 @@ def run(config, *, controller: str = "python", duration: float | None = None, se
 
     plant = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     if isinstance(controller, str):
-        ctrl = make_controller(chain, q0, controller, adaptation=adaptation, intention=intention,
-                               precision=precision, work_dir=work_dir)
-    else:                              # a ready controller object (e.g. a CController on a built library)
+        ctrl = make_controller(
+            chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision, work_dir=work_dir
+        )
+    else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
         ctrl.reset(q0)
         ctrl.adaptation, ctrl.intention = adaptation, intention
@@ -172,14 +180,38 @@ def run(config, *, controller: str = "python", duration: float | None = None, se
     t = np.arange(N) * ts
     timing = {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
     return Trajectory(
-        chain=chain, controller=kind, t=t, q=Q, qd=QD, q_d=QDES,
-        q_h=plant.human.intended_joints(t), tau=TAU, tau_c=TC, force=F, x=X, x_hd=XHD, x_hat=XHAT,
-        status=ST, z=ZS if has_z else None, w_t=t[::weight_every][: len(W2)], w2=W2, x0=x0,
-        settings={"intended_path_min_singular_value_m": _path_conditioning(plant, t),
-                  "duration_s": N * ts, "sample_period_s": ts, "substeps": plant.substeps,
-                  "rk4_step_s": plant.h, "seed": seed, "adaptation": bool(adaptation),
-                  "intention": bool(intention), "controller": kind, "initial_position_rad": q0.tolist()},
-        timing=timing)
+        chain=chain,
+        controller=kind,
+        t=t,
+        q=Q,
+        qd=QD,
+        q_d=QDES,
+        q_h=plant.human.intended_joints(t),
+        tau=TAU,
+        tau_c=TC,
+        force=F,
+        x=X,
+        x_hd=XHD,
+        x_hat=XHAT,
+        status=ST,
+        z=ZS if has_z else None,
+        w_t=t[::weight_every][: len(W2)],
+        w2=W2,
+        x0=x0,
+        settings={
+            "intended_path_min_singular_value_m": _path_conditioning(plant, t),
+            "duration_s": N * ts,
+            "sample_period_s": ts,
+            "substeps": plant.substeps,
+            "rk4_step_s": plant.h,
+            "seed": seed,
+            "adaptation": bool(adaptation),
+            "intention": bool(intention),
+            "controller": kind,
+            "initial_position_rad": q0.tolist(),
+        },
+        timing=timing,
+    )
 
 
 def _path_conditioning(plant: Plant, t) -> float:
@@ -189,149 +221,45 @@ def _path_conditioning(plant: Plant, t) -> float:
     return float(min(np.linalg.svd(plant.ref.jacobian(q), compute_uv=False)[-1] for q in qh))
 
 
-# ----------------------------------------------------------------------------- metrics
-
-def _rms(v) -> float:
-    """rms over time of the Euclidean norm of each row (of the value, for 1-d)."""
-    v = np.asarray(v, float)
-    v = v.reshape(len(v), -1)
-    return float(math.sqrt(np.mean(np.sum(v * v, axis=1)))) if len(v) else float("nan")
-
-
-def metrics(tr: Trajectory) -> dict:
-    """INTERFACE.md keys plus the reference quantities behind the acceptance ratios."""
-    chain, t = tr.chain, tr.t
-    T = tr.settings["duration_s"]
-    third, first5, last5 = t >= T / 3, t < T / 5, t >= 4 * T / 5
-    gh = chain.human.stiffness
-    limits = np.array(chain.controller.torque_limit, float)
-    motion = _rms((tr.x_hd - tr.x0)[third])
-    e_int = _rms((tr.x_hat - tr.x_hd)[third])
-    frozen = _rms((gh * (tr.x_hd - tr.x0))[last5])
-    f_end = _rms(tr.force[last5])
-    max_tau = np.max(np.abs(tr.tau), axis=0)
-    bad = np.flatnonzero(tr.status != 0)
-    err = tr.q_d - tr.q
-    nominal = ReferenceModel(chain)
-    m = {
-        # INTERFACE.md
-        "rms_intention_error_m": e_int,
-        "rms_force_start_n": _rms(tr.force[first5]),
-        "rms_force_end_n": f_end,
-        "max_abs_torque_nm": float(np.max(max_tau)),
-        "rms_joint_error_rad": _rms(err),
-        # references and ratios of the acceptance
-        "rms_intention_motion_m": motion,
-        "intention_error_ratio": e_int / motion if motion > 0 else float("nan"),
-        "rms_frozen_force_end_n": frozen,
-        "force_ratio_end": f_end / frozen if frozen > 0 else float("nan"),
-        "max_abs_torque_per_joint_nm": max_tau.tolist(),
-        "torque_limit_nm": limits.tolist(),
-        "rms_joint_error_per_joint_rad": np.sqrt(np.mean(err ** 2, axis=0)).tolist(),
-        "rms_tool_error_m": _rms((tr.x_hd - tr.x)[third]),
-        "status_errors": int(len(bad)),
-        "first_status_error_s": float(t[bad[0]]) if len(bad) else None,
-        "rms_torque_nm": _rms(tr.tau),
-        "rms_impedance_error_z": _rms(tr.z) if tr.z is not None else None,
-        # |fk_nominal(q) - x|: the floor of the intention error from the controller's kinematics
-        "rms_kinematic_model_error_m": _rms(np.array([nominal.fk(q) for q in tr.q[third][::10]])
-                                            - tr.x[third][::10]),
-    }
-    m["acceptance"] = {
-        "intention_error_ratio_below": ACCEPT_INTENTION_RATIO,
-        "force_ratio_end_below": ACCEPT_FORCE_RATIO,
-        "intention": bool(m["intention_error_ratio"] < ACCEPT_INTENTION_RATIO),
-        "force": bool(m["force_ratio_end"] < ACCEPT_FORCE_RATIO),
-        "torque": bool(np.all(max_tau <= limits * (1 + 1e-12))),
-        "status": m["status_errors"] == 0,
-    }
-    m["acceptance"]["passed"] = all(m["acceptance"][k] for k in ("intention", "force", "torque", "status"))
-    m.update(tr.settings)           # no wall time: the same run writes the same metrics.json
-    return m
-
-
 # ----------------------------------------------------------------------------- entry point
 
-def simulate(chain, out_dir=None, *, controller: str = "python", duration: float | None = None,
-             seed: int | None = None, progress: bool = True, adaptation: bool = True,
-             intention: bool = True, overrides: dict | None = None, figures: bool = True,
-             precision: str = "double", work_dir=None) -> dict:
+
+def simulate(
+    chain,
+    out_dir=None,
+    *,
+    controller: str = "python",
+    duration: float | None = None,
+    seed: int | None = None,
+    progress: bool = True,
+    adaptation: bool = True,
+    intention: bool = True,
+    overrides: dict | None = None,
+    figures: bool = True,
+    precision: str = "double",
+    work_dir=None,
+) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (the folder is created)."""
-    tr = run(chain, controller=controller, duration=duration, seed=seed, progress=progress,
-             adaptation=adaptation, intention=intention, overrides=overrides, precision=precision,
-             work_dir=work_dir)
+    tr = run(
+        chain,
+        controller=controller,
+        duration=duration,
+        seed=seed,
+        progress=progress,
+        adaptation=adaptation,
+        intention=intention,
+        overrides=overrides,
+        precision=precision,
+        work_dir=work_dir,
+    )
     m = metrics(tr)
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
         if figures:
-            from mrmgen.runtime.plots import write_figures
+            from mrmgen.runtime.simulation.plots import write_figures
+
             m["figures"] = write_figures(tr, out)
         (out / "metrics.json").write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
     return m
-
-
-# ----------------------------------------------------------------------------- ablation
-
-#: "plant perturbations raised": every [plant] error several times its default.
-RAISED_PLANT = {"viscous_error": 1.0, "coulomb_error": 1.0, "static_error": -0.6, "stribeck_error": 1.0,
-                "rotor_inertia_error": 0.3, "ripple_amplitude": 0.008, "axis_misalignment_deg": 5.0,
-                "motor_misalignment_deg": 10.0}
-
-ABLATION_COLUMNS = [("intention_error_ratio", "intention err / motion", "{:.3f}"),
-                    ("rms_intention_error_m", "intention err (m)", "{:.4f}"),
-                    ("force_ratio_end", "force end / frozen", "{:.3f}"),
-                    ("rms_force_start_n", "force start (N)", "{:.3f}"),
-                    ("rms_force_end_n", "force end (N)", "{:.3f}"),
-                    ("max_abs_torque_nm", "max abs tau (N m)", "{:.3f}"),
-                    ("rms_joint_error_rad", "joint err (rad)", "{:.4f}"),
-                    ("rms_impedance_error_z", "rms z (rad/s)", "{:.4f}"),
-                    ("rms_kinematic_model_error_m", "kinematic model err (m)", "{:.4f}"),
-                    ("status_errors", "status errors", "{}")]
-
-
-def ablation_variants() -> list[tuple[str, dict]]:
-    return [("full controller", {}),
-            ("adaptation off (W2 frozen)", {"adaptation": False}),
-            ("intention off (holds its start)", {"intention": False}),
-            ("plant perturbations raised", {"overrides": {"plant": RAISED_PLANT}}),
-            ("raised, adaptation off", {"adaptation": False, "overrides": {"plant": RAISED_PLANT}}),
-            ("nominal plant (no perturbation)", {"overrides": {"plant": {
-                k: 0.0 for k in ("viscous_error", "coulomb_error", "static_error", "stribeck_error",
-                                 "rotor_inertia_error", "ripple_amplitude", "axis_misalignment_deg",
-                                 "motor_misalignment_deg")}}})]
-
-
-def ablation(config, *, controller: str = "c", duration: float | None = None, seed: int | None = None,
-             overrides: dict | None = None, progress: bool = False) -> tuple[list[tuple[str, dict]], str]:
-    """The same scenario with each part switched off or stressed: (rows, markdown table).
-    `overrides` apply to every variant (merged under the variant's own)."""
-    chain, rows, built = as_chain(config), [], {}
-    for label, kw in ablation_variants():
-        kw = dict(kw)
-        merged = {sec: dict(vals) for sec, vals in (overrides or {}).items()}
-        for sec, vals in kw.pop("overrides", {}).items():
-            merged.setdefault(sec, {}).update(vals)
-        ctrl = controller
-        if controller == "c":
-            # one build per generated configuration: the variants differ in switches and in the
-            # simulation-only sections, which the generated code does not depend on
-            variant = with_overrides(chain, merged)
-            key = variant.config_hash()
-            if key not in built:
-                from mrmgen.runtime.ccontroller import build_c_controller
-                built[key] = build_c_controller(variant, variant.simulation.initial_position)
-            ctrl = built[key]
-        rows.append((label, simulate(chain, None, controller=ctrl, duration=duration, seed=seed,
-                                     progress=progress, figures=False, overrides=merged, **kw)))
-    return rows, ablation_table(rows)
-
-
-def ablation_table(rows) -> str:
-    head = "| variant | " + " | ".join(c[1] for c in ABLATION_COLUMNS) + " | accepted |"
-    lines = [head, "|" + " --- |" * (len(ABLATION_COLUMNS) + 2)]
-    for label, m in rows:
-        cells = [fmt.format(m[key]) for key, _, fmt in ABLATION_COLUMNS]
-        lines.append(f"| {label} | " + " | ".join(cells) + f" | {'yes' if m['acceptance']['passed'] else 'no'} |")
-    return "\n".join(lines)

@@ -5,6 +5,7 @@ module builds it with arm-none-eabi-gcc, runs it under `qemu-system-arm -icount 
 parses what it printed, and compares with `ReferenceModel` and `ReferenceController` fed the
 same inputs (rounded to float first for a float build).
 """
+
 from __future__ import annotations
 
 import subprocess
@@ -14,13 +15,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config import Chain
-from ..target_gen import recorded_inputs
-from ..toolchain import QEMU_MPS2, STD
-from .build import BuildError, TARGETS, compile_objects, object_sizes as text_data_bss, require_tool, run_command
-from .controller import ReferenceController
-from .reference import ReferenceModel
-from .verify import CHECKS, Row, relative_error, rows_table
+from mrmgen.config import Chain
+from mrmgen.runtime.build import TARGETS, BuildError, compile_objects, require_tool, run_command
+from mrmgen.runtime.build import object_sizes as text_data_bss
+from mrmgen.runtime.controller import ReferenceController
+from mrmgen.runtime.reference import ReferenceModel
+from mrmgen.runtime.validation.verify import CHECKS, Row, relative_error, rows_table
+from mrmgen.stimuli import recorded_inputs
+from mrmgen.toolchain import QEMU_MPS2, STD
 
 # Tolerances against the double reference (relative to the size of each output over the run).
 # Float: single-precision rounding of the model's few dozen operations, and the float bound of
@@ -29,8 +31,8 @@ DOUBLE_TOLERANCE = 1e-9
 MODEL_FLOAT_TOLERANCE = 1e-5
 CONTROLLER_FLOAT_TOLERANCE = 1e-4
 
-NS_PER_INSTRUCTION = 1.0          # -icount shift=0
-SYSTICK_HZ = 25e6                 # mps2-an386 system clock, SysTick's processor clock source
+NS_PER_INSTRUCTION = 1.0  # -icount shift=0
+SYSTICK_HZ = 25e6  # mps2-an386 system clock, SysTick's processor clock source
 INSTRUCTIONS_PER_TICK = 1e9 / SYSTICK_HZ / NS_PER_INSTRUCTION
 
 
@@ -55,11 +57,12 @@ class TargetReport:
         return self.statuses_ok and all(r.ok for r in self.rows)
 
     def table(self) -> str:
-        lines = [f"{self.robot} on Cortex-M4 (QEMU mps2-an386), {self.precision}",
-                 rows_table(self.rows, "output")]
+        lines = [f"{self.robot} on Cortex-M4 (QEMU mps2-an386), {self.precision}", rows_table(self.rows, "output")]
         lines.append(f"controller status codes as the reference: {'yes' if self.statuses_ok else 'NO'}")
-        lines.append(f"instructions per controller step: {self.instructions_per_step:.0f}; "
-                     f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B")
+        lines.append(
+            f"instructions per controller step: {self.instructions_per_step:.0f}; "
+            f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B"
+        )
         return "\n".join(lines)
 
 
@@ -135,9 +138,11 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
     if got.shape != (steps, 2 * n + 3):
         report.rows.append(Row("controller outputs", len(got), float("inf"), ctrl_tol))
     else:
-        for label, cols, want in (("controller tau", slice(0, n), want_tau),
-                                  ("controller q_d", slice(n, 2 * n), want_qd),
-                                  ("controller x_hd", slice(2 * n, 2 * n + 3), want_xhd)):
+        for label, cols, want in (
+            ("controller tau", slice(0, n), want_tau),
+            ("controller q_d", slice(n, 2 * n), want_qd),
+            ("controller x_hd", slice(2 * n, 2 * n + 3), want_xhd),
+        ):
             report.rows.append(Row(label, steps, relative_error(got[:, cols], np.array(want)), ctrl_tol))
     report.statuses_ok = printed["status"] == [int(s) for s in want_status]
     report.instructions_per_step = printed.get("ticks", 0) * INSTRUCTIONS_PER_TICK / max(printed.get("steps", 1), 1)
@@ -155,10 +160,12 @@ def object_sizes(folder: Path, sources: list[str]) -> dict[str, dict[str, int]]:
     return {src: dict(zip(("text", "data", "bss"), row)) for src, row in zip(sources, sizes)}
 
 
-def target_test(chain: Chain, precision: str = "double", work_dir: Path | None = None,
-                timeout: float = 300.0) -> TargetReport:
+def target_test(
+    chain: Chain, precision: str = "double", work_dir: Path | None = None, timeout: float = 300.0
+) -> TargetReport:
     """Generate, build for Cortex-M4, run under QEMU, compare with the Python reference."""
-    from ..generate import generate_folder
+    from mrmgen.codegen.folder import generate_folder
+
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(work_dir) if work_dir is not None else Path(tmp) / chain.name
         generate_folder(chain, folder, precision=precision)

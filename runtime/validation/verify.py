@@ -1,8 +1,9 @@
 """Generated C against the NumPy reference: compile, load with casadi.external, compare.
 
-This module imports nothing of `mrmgen.derive`: what it checks arrives as compiled C, what it
+This module imports nothing of `mrmgen.derivation`: what it checks arrives as compiled C, what it
 checks against is `reference.ReferenceModel`.
 """
+
 from __future__ import annotations
 
 import tempfile
@@ -12,14 +13,13 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from ..config import Chain
-from ..target_gen import random_inputs
-from ..toolchain import strict
-from .build import compile_shared
-from .reference import ReferenceModel
+from mrmgen.config import Chain
+from mrmgen.runtime.build import compile_shared
+from mrmgen.runtime.reference import ReferenceModel
+from mrmgen.stimuli import random_inputs
+from mrmgen.toolchain import strict
 
-
-TOLERANCE = 1e-10      # relative, per sample, against the size of the reference output
+TOLERANCE = 1e-10  # relative, per sample, against the size of the reference output
 
 # Generated function -> how the reference computes the same thing from the same inputs.
 CHECKS = {
@@ -64,8 +64,10 @@ def rows_table(rows: list[Row], heading: str, prefix: str = "") -> str:
     """The comparison table that verify and target-test print."""
     lines = [f"{heading:<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result", "-" * 78]
     for r in rows:
-        lines.append(f"{prefix + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
-                     f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}")
+        lines.append(
+            f"{prefix + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
+            f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}"
+        )
     return "\n".join(lines)
 
 
@@ -77,8 +79,9 @@ def relative_error(got: np.ndarray, want: np.ndarray) -> float:
     return diff / scale
 
 
-def compare_library(chain: Chain, library: Path, samples: int = 200, seed: int = 0,
-                    tolerance: float = TOLERANCE) -> VerifyReport:
+def compare_library(
+    chain: Chain, library: Path, samples: int = 200, seed: int = 0, tolerance: float = TOLERANCE
+) -> VerifyReport:
     """Load every generated function from `library` and compare it with the reference."""
     ref = ReferenceModel(chain)
     rng = np.random.default_rng(seed)
@@ -99,20 +102,23 @@ def compare_library(chain: Chain, library: Path, samples: int = 200, seed: int =
     return report
 
 
-def verify_chain(chain: Chain, out_dir: Path | None = None, samples: int = 200, seed: int = 0,
-                 cc: str | None = None, mf=None) -> VerifyReport:
+def verify_chain(
+    chain: Chain, out_dir: Path | None = None, samples: int = 200, seed: int = 0, cc: str | None = None, mf=None
+) -> VerifyReport:
     """Generate (double), compile the model with the system compiler, compare with the reference.
     `mf`: the chain's model functions if the caller has them already."""
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
-        lib = model_library(chain, folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc,
-                            cflags=strict("double"), mf=mf)
+        lib = model_library(
+            chain, folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc, cflags=strict("double"), mf=mf
+        )
         return compare_library(chain, lib, samples=samples, seed=seed)
 
 
 def model_library(chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None) -> Path:
     """Generate `chain` (double) into `folder` and compile its `<name>_model.c` into the shared
     library `lib`, which casadi.external loads."""
-    from ..generate import generate_folder   # generation is a stage before this one
+    from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
+
     generate_folder(chain, folder, precision="double", mf=mf)
     return compile_shared(folder, lib, cc=cc, cflags=[*cflags, "-O2"], sources=[f"{chain.name}_model.c"])

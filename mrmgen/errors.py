@@ -1,0 +1,29 @@
+"""Exception types every stage may raise, in one dependency-free module.
+
+The command line maps them to exit statuses without importing the stages that raise them:
+2 for unusable input, 3 for a missing toolchain or failed build, 1 for a diverged simulation.
+"""
+
+from __future__ import annotations
+
+
+class OutputDirError(ValueError):
+    """The output folder cannot be used (not ours, not a folder); exit status 2 like a bad config."""
+
+
+class NotGeneratedError(ValueError):
+    """The folder to build is not a generated folder (exit status 2: bad input)."""
+
+
+class SimulationInputError(ValueError):
+    """A simulation request that cannot run: too short a duration, an unknown controller kind
+    (exit status 2 on the command line, like a bad configuration)."""
+
+
+class BuildError(RuntimeError):
+    """A toolchain is missing or a compilation failed (exit status 3 on the command line);
+    the message carries the command and the compiler's output."""
+
+
+class PlantError(RuntimeError):
+    """The plant's linear system became singular or its state non-finite (a diverged run)."""

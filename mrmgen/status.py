@@ -1,0 +1,15 @@
+"""Facts the generated controller and its Python twins share: status codes and runtime switches.
+
+Dependency-free, so that the generator (`codegen.controller_c`), the Python reference controller
+and the ctypes wrapper read the same numbers without importing each other.
+"""
+
+from __future__ import annotations
+
+# Status codes of <name>_ctrl_step (documented in the header as an enum).
+STATUS = {"OK": 0, "NONFINITE_INPUT": 1, "NONFINITE_INTERNAL": 2, "BAD_INIT": 3}
+OK, NONFINITE_INPUT, NONFINITE_INTERNAL, BAD_INIT = (
+    STATUS[k] for k in ("OK", "NONFINITE_INPUT", "NONFINITE_INTERNAL", "BAD_INIT")
+)
+# Runtime switches in the state (<name>_ctrl_set_flags); init turns both on.
+FLAGS = {"ADAPTATION": 1, "INTENTION": 2}

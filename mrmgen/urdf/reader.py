@@ -1,0 +1,339 @@
+"""URDF -> the modules of one serial chain (`_Import`), parsed by Pinocchio; `writer` turns them
+into configuration data and TOML, `mrmgen.urdf` is the public interface."""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import sys
+import tempfile
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from mrmgen.config import _C_RESERVED, GRAVITY, ConfigError
+
+# Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
+# examples/paper_2dof.toml). Motor side, N m: friction = (viscous f_b, coulomb f_c, static f_s,
+# stribeck f_t).
+DEFAULT_ROTOR_INERTIA = 5.0e-5  # I_m, kg m^2
+DEFAULT_GEAR_RATIO = 100.0  # beta
+DEFAULT_FRICTION = (0.002, 0.01, 0.005, 20.0)
+
+_TINY = 1e-14  # |x| below this (m, rad, unit vectors) is written as 0
+
+
+@dataclass
+class _Module:
+    urdf_joint: str
+    kind: str  # revolute | continuous
+    name: str  # a C identifier
+    axis: list[float]
+    xyz: list[float]
+    rpy: list[float]
+    links: list[str]  # URDF links carried by this joint (fixed ones merged)
+    mass: float
+    com: list[float]
+    inertia: list[float]  # ixx iyy izz ixy ixz iyz about the com, link frame
+    rotor_inertia: float
+    gear_ratio: float
+    friction: list[float]
+    friction_note: list[str]
+    locked: list[str] = field(default_factory=list)  # joints past the tip merged here
+
+
+@dataclass
+class _Import:
+    file_name: str
+    robot: str
+    name: str
+    base: str
+    tip: str
+    gravity: list[float]
+    modules: list[_Module]
+    tool: list[float]
+    tool_given: list[float]
+    notes: dict[str, str]  # rotor_inertia / gear_ratio: where the values came from
+
+
+def c_identifier(text: str, fallback: str) -> str:
+    """`text` made a C identifier: other characters become '_', a leading digit gets
+    `fallback_`, a C keyword gets a trailing '_'."""
+    s = re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9_]", "_", text)).strip("_") or fallback
+    if s[0].isdigit():
+        s = f"{fallback}_{s}"
+    return s + "_" if s in _C_RESERVED else s
+
+
+# ----------------------------------------------------------------------------- parsing
+
+
+@contextmanager
+def _stderr_to(buf: list[str]):
+    """Collect what C++ (urdfdom's console) writes to fd 2, to quote it in our error message."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            buf.append(tmp.read().decode("utf-8", "replace"))
+
+
+def _load_model(path: Path):
+    import pinocchio as pin
+
+    if not path.is_file():
+        raise ConfigError(path, "", "no such file")
+    captured: list[str] = []
+    try:
+        with _stderr_to(captured):
+            try:
+                model = pin.buildModelFromUrdf(str(path), True)  # mimic=True: mimic joints stay marked
+            except ValueError as exc:
+                if "mimic" not in str(exc):
+                    raise
+                # Pinocchio resolves a mimic only when its primary joint comes first in the tree;
+                # otherwise read mimic joints as independent joints (documented above).
+                model = pin.buildModelFromUrdf(str(path), False)
+    except (ValueError, RuntimeError) as exc:
+        lines = [
+            ln.strip().removeprefix("Error:").strip()
+            for ln in "".join(captured).splitlines()
+            if ln.strip().startswith("Error:")
+        ]
+        raise ConfigError(path, "", f"not a valid URDF: {lines[0] if lines else exc}") from None
+    if captured and captured[0].strip():
+        sys.stderr.write(captured[0])  # warnings of a successful parse
+    return pin, model
+
+
+def _link(pin, model, path: Path, link: str, role: str) -> int:
+    fid = model.getFrameId(link, pin.FrameType.BODY)
+    if fid < len(model.frames):
+        return fid
+    if model.existJointName(link) or model.getFrameId(link, pin.FrameType.FIXED_JOINT) < len(model.frames):
+        raise ConfigError(path, link, f"is a joint, not a link: give the {role} as a link name")
+    links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+    shown = ", ".join(links[:12]) + (", ..." if len(links) > 12 else "")
+    raise ConfigError(path, link, f"no link of that name in the URDF (links: {shown})")
+
+
+def _kind(model, data, jid: int) -> str:
+    """revolute | continuous | prismatic | mimic | floating | planar | <Pinocchio's joint type>."""
+    short = model.joints[jid].shortname()
+    if "Mimic" in short:
+        return "mimic"
+    if model.nvs[jid] != 1:
+        return {"JointModelFreeFlyer": "floating", "JointModelPlanar": "planar"}.get(short, short)
+    S = np.asarray(data.joints[jid].S, float).reshape(6)
+    if np.linalg.norm(S[3:]) > 0 and np.linalg.norm(S[:3]) == 0:
+        return "continuous" if model.nqs[jid] == 2 else "revolute"
+    if np.linalg.norm(S[3:]) == 0:
+        return "prismatic"
+    return short
+
+
+def _per_joint(value, n: int, key: str, path: Path, width: int = 0) -> list:
+    """One value (or one `width`-tuple) for every joint, or a list of one per joint."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+
+    def item(v, k):
+        if width:
+            if not isinstance(v, (list, tuple)) or len(v) != width or not all(_is_num(x) for x in v):
+                raise ConfigError(path, k, f"must be {width} numbers (f_b, f_c, f_s, f_t), got {v!r}")
+            return [float(x) for x in v]
+        if not _is_num(v):
+            raise ConfigError(path, k, f"must be a number, got {v!r}")
+        return float(v)
+
+    is_seq = isinstance(value, (list, tuple))
+    if width:  # one 4-tuple, or a list of them
+        one = is_seq and len(value) > 0 and not isinstance(value[0], (list, tuple, np.ndarray))
+    else:
+        one = not is_seq
+    if one:
+        return [item(value, key)] * n
+    if len(value) != n:
+        raise ConfigError(path, key, f"must be one value or a list of {n} (one per joint), got {len(value)}")
+    return [item(v, f"{key}[{k}]") for k, v in enumerate(value)]
+
+
+def _is_num(x) -> bool:
+    return isinstance(x, (int, float, np.floating, np.integer)) and not isinstance(x, bool) and math.isfinite(float(x))
+
+
+def _clean(v, tiny: float = _TINY) -> list[float]:
+    return [0.0 if abs(float(x)) < tiny else float(x) for x in np.ravel(v)]
+
+
+def _import(
+    urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name
+) -> _Import:
+    path = Path(urdf_path)
+    pin, model = _load_model(path)
+    data = model.createData()
+    q0 = pin.neutral(model)
+    pin.forwardKinematics(model, data, q0)
+    pin.updateFramePlacements(model, data)
+
+    fb, ft = _link(pin, model, path, base_link, "base"), _link(pin, model, path, tip_link, "tip")
+    jb, jt = model.frames[fb].parentJoint, model.frames[ft].parentJoint
+
+    # tip -> base through the moving joints; the base must be an ancestor of the tip
+    chain, j = [], jt
+    while j != jb and j != 0:
+        chain.append(j)
+        j = model.parents[j]
+    if j != jb:
+        raise ConfigError(
+            path,
+            tip_link,
+            f"is not reachable from the base link {base_link!r}: the tip must lie past the base in the URDF tree",
+        )
+    chain.reverse()
+    if not chain:
+        raise ConfigError(
+            path,
+            tip_link,
+            f"no joint moves it relative to the base link {base_link!r} (both are on the same rigid body)",
+        )
+    for jid in chain:
+        kind = _kind(model, data, jid)
+        if kind == "mimic":
+            raise ConfigError(
+                path,
+                model.names[jid],
+                "mimic joint in the chain: a module is driven on its own; choose a tip before it",
+            )
+        if kind not in ("revolute", "continuous"):
+            raise ConfigError(
+                path,
+                model.names[jid],
+                f"{kind} joint in the chain: mrmgen modules are revolute; choose a base after it or a tip before it",
+            )
+    on_chain = set(chain)
+    for jid in chain[:-1]:
+        for c in model.children[jid]:
+            if c not in on_chain:
+                raise ConfigError(
+                    path,
+                    model.names[c],
+                    "branches off the chain at link "
+                    f"{_links_of(pin, model, jid)[0]!r} between the base and the tip: "
+                    "a configuration is one serial chain",
+                )
+
+    n = len(chain)
+    rotor = _per_joint(rotor_inertia, n, "rotor_inertia", path)
+    gear = _per_joint(gear_ratio, n, "gear_ratio", path)
+    fric = _per_joint(friction, n, "friction", path, width=4)
+    for key, vals, test, what in (
+        ("rotor_inertia", rotor, lambda x: x > 0, "> 0"),
+        ("gear_ratio", gear, lambda x: x > 0, "> 0"),
+    ):
+        for v in vals:
+            if not test(v):
+                raise ConfigError(path, key, f"must be {what}, got {v}")
+    for f in fric:
+        if min(f) < 0:
+            raise ConfigError(path, "friction", f"each value must be >= 0, got {tuple(f)}")
+    if not (
+        isinstance(tool_xyz, (list, tuple, np.ndarray)) and len(tool_xyz) == 3 and all(_is_num(x) for x in tool_xyz)
+    ):
+        raise ConfigError(path, "tool_xyz", f"must be 3 numbers, got {tool_xyz!r}")
+
+    # placements: the first joint relative to the base link's frame, the others as Pinocchio has them
+    placements = [model.frames[fb].placement.inverse() * model.jointPlacements[chain[0]]]
+    placements += [model.jointPlacements[jid] for jid in chain[1:]]
+
+    # everything past the tip, locked at its zero position, is carried by the tip's moving link
+    past = [c for c in range(1, model.njoints) if c != jt and _is_below(model, c, jt)]
+    tip_inertia = model.inertias[jt].copy()
+    for c in past:
+        tip_inertia = tip_inertia + (data.oMi[jt].inverse() * data.oMi[c]).act(model.inertias[c])
+
+    taken: set[str] = set()
+    modules = []
+    for k, (jid, M) in enumerate(zip(chain, placements)):
+        S = np.asarray(data.joints[jid].S, float).reshape(6)
+        inertia = tip_inertia if jid == jt else model.inertias[jid]
+        mname = c_identifier(model.names[jid], "joint")
+        base_name, i = mname, 2
+        while mname in taken:
+            mname, i = f"{base_name}_{i}", i + 1
+        taken.add(mname)
+        f, note = list(fric[k]), ["default"] * 4
+        if urdf_dynamics:
+            iv = model.idx_vs[jid]
+            for slot, value, label in ((0, model.damping[iv], "damping"), (1, model.friction[iv], "friction")):
+                if value > 0:
+                    f[slot] = float(value) / gear[k]
+                    note[slot] = f'URDF <dynamics {label}="{float(value):g}"> / gear_ratio'
+        modules.append(
+            _Module(
+                urdf_joint=model.names[jid],
+                kind=_kind(model, data, jid),
+                name=mname,
+                axis=_clean(S[3:] / np.linalg.norm(S[3:])),
+                xyz=_clean(M.translation),
+                rpy=_clean(pin.rpy.matrixToRpy(M.rotation)),
+                links=_links_of(pin, model, jid),
+                mass=float(inertia.mass),
+                com=_clean(inertia.lever) if inertia.mass > 0 else [0.0] * 3,
+                inertia=_inertia6(inertia),
+                rotor_inertia=rotor[k],
+                gear_ratio=gear[k],
+                friction=f,
+                friction_note=note,
+                locked=[model.names[c] for c in past] if jid == jt else [],
+            )
+        )
+
+    g_base = data.oMf[fb].rotation.T @ np.array(GRAVITY)
+    robot = model.name or path.stem
+    notes = {
+        key: ("default" if np.allclose(vals, dflt) else "given")
+        for key, vals, dflt in (
+            ("rotor_inertia", rotor, DEFAULT_ROTOR_INERTIA),
+            ("gear_ratio", gear, DEFAULT_GEAR_RATIO),
+        )
+    }
+    return _Import(
+        file_name=path.name,
+        robot=robot,
+        name=name if name is not None else c_identifier(re.sub(r"_description$", "", robot).lower(), "robot"),
+        base=base_link,
+        tip=tip_link,
+        gravity=_clean(g_base),
+        modules=modules,
+        tool=_clean(model.frames[ft].placement.act(np.asarray(tool_xyz, float))),
+        tool_given=[float(x) for x in tool_xyz],
+        notes=notes,
+    )
+
+
+def _is_below(model, c: int, ancestor: int) -> bool:
+    while c != 0:
+        c = model.parents[c]
+        if c == ancestor:
+            return True
+    return False
+
+
+def _links_of(pin, model, jid: int) -> list[str]:
+    return [f.name for f in model.frames if f.type == pin.FrameType.BODY and f.parentJoint == jid]
+
+
+def _inertia6(inertia) -> list[float]:
+    I = np.asarray(inertia.inertia, float)
+    scale = max(float(np.max(np.abs(np.diag(I)))), 1e-300)
+    return _clean([I[0, 0], I[1, 1], I[2, 2], I[0, 1], I[0, 2], I[1, 2]], _TINY * scale)

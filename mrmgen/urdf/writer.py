@@ -1,0 +1,110 @@
+"""The imported chain (`reader._Import`) as configuration data and as commented TOML text."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+from mrmgen.config import FRICTION_KEYS, from_dict
+from mrmgen.urdf.reader import _Import
+
+
+def write_config(text: str, path: str | os.PathLike) -> Path:
+    """Write configuration text to `path` (replacing a file there) through a temporary file in
+    the same folder, so that a reader never sees half a file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would become the file's mode
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def _as_dict(imp: _Import) -> dict:
+    data = {
+        "robot": {"name": imp.name, "gravity": imp.gravity},
+        "joints": [
+            {
+                "name": m.name,
+                "axis": m.axis,
+                "origin_xyz": m.xyz,
+                "origin_rpy": m.rpy,
+                "rotor_inertia": m.rotor_inertia,
+                "gear_ratio": m.gear_ratio,
+                "friction": dict(zip(FRICTION_KEYS, m.friction)),
+                "link": {"mass": m.mass, "com": m.com, "inertia": m.inertia},
+            }
+            for m in imp.modules
+        ],
+        "tool": {"origin_xyz": imp.tool},
+    }
+    from_dict(data, source=imp.file_name)  # what we hand out must be a valid configuration
+    return data
+
+
+def _v(x) -> str:
+    if isinstance(x, str):
+        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(x, (list, tuple)):
+        return "[" + ", ".join(_v(e) for e in x) + "]"
+    return repr(float(x))
+
+
+def _line(key: str, value, comment: str = "") -> str:
+    text = f"{key} = {_v(value)}"
+    return f"{text:<40} # {comment}" if comment else text
+
+
+def _as_toml(imp: _Import) -> str:
+    data = _as_dict(imp)
+    out = [
+        f"# mrmgen configuration imported from {imp.file_name} (URDF robot {imp.robot!r}),",
+        f"# the chain from link {imp.base!r} (base) to link {imp.tip!r} (tip).",
+        "# From the URDF: joint axes and origins (fixed joints composed into the next joint's",
+        "# origin) and link inertias (links fixed to a moving link, and everything past the tip with",
+        "# its joints locked at zero, merged into that link). A URDF has no motor data: the values",
+        "# marked 'default' are placeholders for your drives, edit them. Friction is motor side",
+        "# (N m); a URDF <dynamics> value is joint side, so it is divided by the gear ratio.",
+        "",
+        "[robot]",
+        _line("name", imp.name, "a C identifier: prefix of every generated symbol"),
+        _line("gravity", imp.gravity, "base link frame; URDF root z up, joints above the base at 0"),
+    ]
+    for m, j in zip(imp.modules, data["joints"]):
+        out += [
+            "",
+            "[[joints]]",
+            _line("name", j["name"], f"URDF {m.kind} joint {m.urdf_joint!r}"),
+            _line("axis", j["axis"]),
+            "# motor_axis: a URDF has none; it defaults to axis (an aligned module)",
+            _line("origin_xyz", j["origin_xyz"], "in the parent link frame"),
+            _line("origin_rpy", j["origin_rpy"]),
+            _line("rotor_inertia", j["rotor_inertia"], f"kg m^2, not in a URDF: {imp.notes['rotor_inertia']}"),
+            _line("gear_ratio", j["gear_ratio"], f"not in a URDF: {imp.notes['gear_ratio']}"),
+            "[joints.friction]",
+        ]
+        out += [_line(k, j["friction"][k], note) for k, note in zip(FRICTION_KEYS, m.friction_note)]
+        out.append(f"[joints.link]{'':<27} # URDF link(s): {', '.join(m.links)}")
+        if m.locked:
+            out.append(f"# + past the tip, locked at 0: {', '.join(m.locked)}")
+        out += [
+            _line("mass", j["link"]["mass"], "kg"),
+            _line("com", j["link"]["com"], "link frame"),
+            _line("inertia", j["link"]["inertia"], "ixx iyy izz ixy ixz iyz about the com"),
+        ]
+    out += [
+        "",
+        "[tool]",
+        f"# the point {_v(imp.tool_given)} in the tip link {imp.tip!r}, in the last joint's link frame",
+        _line("origin_xyz", data["tool"]["origin_xyz"]),
+    ]
+    return "\n".join(out) + "\n"

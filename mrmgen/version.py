@@ -1,0 +1,3 @@
+"""The one place the version number is written (pyproject.toml reads it from here)."""
+
+__version__ = "0.2.0"

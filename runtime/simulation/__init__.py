@@ -1,0 +1,1 @@
+"""Simulation: the true plant, the simulated human, the closed loop, its metrics and figures."""

@@ -1,0 +1,1 @@
+"""Test data: random and named chains for tests and benchmarks."""
