@@ -15,7 +15,9 @@ model from `ReferenceModel`. It follows the order of operations documented in th
  4. reference filter (q_d, qd_d) advanced one period, ZOH on q_t; qdd_d from the filter ODE;
  5. tau_jfl advanced one period, ZOH on tau_jf;
  6. e = q_d - q, ed = qd_d - qd, z = ed + g e + tau_jfl;
- 7. tau_u = W2^T S1(e, ed) + K_g1 z - tau_jf - I_m beta C(qd, tau_c), W2 of the start of the step;
+ 7. tau_u = W2^T S1(e, ed) + K_g1 z - tau_jf - I_m beta C(qd, tau_c), W2 of the start of the step,
+    with the - tau_jf only for controller.interaction_path = "motor" (MODEL.md 9: on the "link"
+    path the torque sensors measure the human's torque and C already feeds it forward);
  8. everything above finite, else status NONFINITE_INTERNAL;
  9. tau = clip(clip(tau_u, tau_prev +- rate T_s), +- limit);
 10. W1 += T_s a f zeta1 (projected to x0 +- max_offset), W2 += T_s Lambda (z S1 - delta W2)
@@ -119,6 +121,7 @@ class ReferenceController:
         self.rf_A, self.rf_B = E[:2, :2], E[:2, 2]
 
         self.k_g1 = np.array(c.k_g1, float)
+        self.motor_path = c.interaction_path == "motor"  # MODEL.md 9
         self.im_beta = self.model.im * self.model.beta
         self.lam, self.delta = np.array(c.adaptation_gain), np.array(c.sigma)
         self.w_bound = np.array(c.weight_bound)
@@ -216,7 +219,9 @@ class ReferenceController:
             # 7. control law, eq. (35)
             S1 = fuzzy_basis(np.column_stack([e, ed]), self.s1_centres, self.s1_widths)
             C = self.model.known_dynamics(qd, tau_c)
-            tau_u = np.sum(self.W2 * S1, axis=1) + self.k_g1 * z - tau_jf - self.im_beta * C
+            tau_u = np.sum(self.W2 * S1, axis=1) + self.k_g1 * z - self.im_beta * C
+            if self.motor_path:  # eq. (35) as written, for the paper's eq. (1) plant
+                tau_u = tau_u - tau_jf
             # 8. finiteness
             if not all(np.all(np.isfinite(v)) for v in (x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_u)):
                 return self._safe(NONFINITE_INTERNAL)

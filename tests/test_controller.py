@@ -571,6 +571,9 @@ VARIANTS = {
     "one_joint": lambda: random_chain(1, 2),  # 1 x 1 damped least squares
     "three_joints": lambda: random_chain(3, 4),  # 3 x 3, no null space
     "no_ik": lambda: _paper_with({"controller": {"ik_iterations": 0}}),
+    # the paper's eq. (35) with its - tau_jf (MODEL.md 9); the default runs above are the link path
+    "motor_path": lambda: _paper_with({"controller": {"interaction_path": "motor"}}),
+    "motor_path_7": lambda: with_overrides(random_chain(7, 0), {"controller": {"interaction_path": "motor"}}),
 }
 
 
@@ -605,3 +608,28 @@ def test_variants_match_reference(tmp_path, variant):
     assert rel_err(c.desired()[0], ref.q_d) <= DOUBLE_BOUND
     assert rel_err(c.weights()[1].T, ref.W2.T) <= DOUBLE_BOUND
     assert rel_err((c.weights()[0] - ref.x0[:, None]).T, (ref.W1 - ref.x0[:, None]).T) <= DOUBLE_BOUND
+
+
+def test_interaction_paths_differ_by_the_humans_torque(tmp_path):
+    """MODEL.md 9: the "motor" law is the "link" law minus tau_jf = J^T f, nothing else; the
+    impedance target (z, tau_jfl) uses tau_jf on both paths. In C and in the reference."""
+    wide = {"torque_limit": 1e6, "torque_rate_limit": 1e9}  # the difference is the law's, not the limits'
+    chains = {p: _paper_with({"controller": {"interaction_path": p, **wide}}) for p in ("link", "motor")}
+    q0 = _q0("paper")
+    ctrls = {}
+    for p, chain in chains.items():
+        generate_folder(chain, tmp_path / p)
+        lib = compile_shared(tmp_path / p, tmp_path / f"{p}.so")
+        ctrls[p] = (ReferenceController(chain, q0), CController(lib, chain, q0, "double"))
+    rng = np.random.default_rng(3)
+    pc = pm.build_pinocchio(chains["link"])
+    for _ in range(50):
+        args = [_f32(q0 + rng.uniform(-0.1, 0.1, 2)), _f32(rng.uniform(-1, 1, 2)), _f32(rng.uniform(-1, 1, 2))]
+        force = _f32(rng.uniform(-20, 20, 3))
+        out = {p: [c.step(*args, force)[0] for c in pair] for p, pair in ctrls.items()}
+        tau_jf = pm.jacobian(pc, args[0]).T @ force
+        assert np.linalg.norm(tau_jf) > 0.1
+        for i in range(2):  # reference, C
+            np.testing.assert_allclose(out["motor"][i] - out["link"][i], -tau_jf, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(ctrls["link"][0].z, ctrls["motor"][0].z, rtol=0, atol=0)
+        np.testing.assert_allclose(ctrls["link"][0].tau_jfl, ctrls["motor"][0].tau_jfl, rtol=0, atol=0)

@@ -226,6 +226,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
+        "interaction_path": c.interaction_path,  # MODEL.md 9: "motor" keeps the - tau_jf of eq. (35)
     }
     return {
         f"{chain.name}_controller.h": render("controller.h.j2", **ctx),
