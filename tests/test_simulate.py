@@ -16,6 +16,7 @@ from conftest import EXAMPLE, run_cli
 
 from mrmgen.config import ConfigError, load, with_overrides
 from mrmgen.runtime.ccontroller import CController, build_c_controller
+from mrmgen.runtime import pinocchio_model as pm
 from mrmgen.runtime.pinocchio_model import rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.human import smooth_start
@@ -72,11 +73,19 @@ def test_true_parameters_are_the_configured_perturbations(chain):
     assert other.joints[0].axis != true.joints[0].axis  # the seed matters
 
 
-def test_kernel_matches_the_literal_reference(chain):
-    """The C kernel (O(n) IDC recursion, own kinematics) == MODEL.md 7 written with
-    ReferenceModel(true chain).idc, Pinocchio's M and c + g, NumPy's solve; and the sensor
-    reading tau_c is Pinocchio's rnea at the same acceleration."""
+@pytest.mark.parametrize("path", ["link", "motor"])
+def test_kernel_matches_the_literal_reference(chain, path):
+    """The C kernel (O(n) IDC recursion, own kinematics) == MODEL.md 7 / 9 written with
+    ReferenceModel(true chain).idc, Pinocchio's M and c + g, NumPy's solve, on both interaction
+    paths; and, independently of both, the sensor reading is Pinocchio's rnea at the same
+    acceleration, minus J^T f on the link path (MODEL.md 9: M qdd + c + g = tau_s + J^T f), with
+    f recomputed from Pinocchio's kinematics and the human's law, and the motor side balances:
+    I_m beta qdd + friction + L + tau_s / beta = tau (+ J^T f on the motor path, eq. 1)."""
+    chain = with_overrides(chain, {"plant": {"interaction_path": path}})
     pc, pn = Plant(chain, backend="c", seed=1), Plant(chain, backend="numpy", seed=1)
+    true = ReferenceModel(pc.true_chain, sign_epsilon=pc.eps)
+    gh, ch = chain.human.stiffness, chain.human.damping
+    lay = sense_layout(2)
     rng = np.random.default_rng(0)
     for _ in range(20):
         q, qd = rng.uniform(-2, 2, 2), rng.normal(size=2)
@@ -86,9 +95,16 @@ def test_kernel_matches_the_literal_reference(chain):
             p.tau[:] = tau
         a, b = pc.sense(t).copy(), pn.sense(t).copy()
         assert np.allclose(a, b, rtol=1e-11, atol=1e-11)
-        lay = sense_layout(2)
-        qdd = a[lay["qdd"]]
-        assert np.allclose(a[lay["tau_c"]], rnea(pc.pc, q, qd, qdd), rtol=1e-11, atol=1e-11)
+        qdd, tau_c, f = a[lay["qdd"]], a[lay["tau_c"]], a[lay["f"]]
+        J = pm.jacobian(pc.pc, q)
+        f_own = gh * (a[lay["x_hd"]] - pm.fk(pc.pc, q)) - ch * J @ qd
+        assert np.allclose(f, f_own, rtol=1e-11, atol=1e-11) and np.linalg.norm(J.T @ f) > 1e-3
+        tau_jf = J.T @ f_own
+        want = rnea(pc.pc, q, qd, qdd) - (tau_jf if path == "link" else 0.0)
+        assert np.allclose(tau_c, want, rtol=1e-11, atol=1e-11)
+        motor_side = true.im * true.beta * qdd + true.friction(q, qd) + pc.ripple_torque(q)
+        motor_side += true.idc(q, qd, qdd) + tau_c / true.beta
+        assert np.allclose(motor_side, tau + (tau_jf if path == "motor" else 0.0), rtol=1e-10, atol=1e-12)
 
 
 def test_idc_of_the_plant_is_the_reference_idc_with_true_axes(chain):

@@ -1,4 +1,9 @@
-"""The simulation plant (MODEL.md 7): eq. (1) with TRUE parameters, not the controller's model.
+"""The simulation plant (MODEL.md 7, 9): eq. (1) with TRUE parameters, not the controller's model.
+
+- Where the human's torque enters, `[plant] interaction_path` (MODEL.md 9): "link" (the default,
+  the physical robot: J^T f acts on the links, so M qdd + c + g = tau_s + J^T f and the torque
+  sensor reads tau_s = M qdd + c + g - J^T f; the motor side has no separate tau_jf) or "motor"
+  (the paper's eq. (1), MODEL.md 7: tau_jf beside tau on the motor side, unseen by the sensor).
 
 - True parameters (`perturb.perturbed_chain`): joint and motor axes tilted by the configured angles in
   directions drawn from the seed (alignment errors, eq. 2), friction and rotor inertia scaled by
@@ -73,6 +78,8 @@ class Plant:
         sim = chain.simulation
         self.true_chain, self.ripple = perturbed_chain(chain, plant, seed)
         self.eps = float((plant or chain.plant).sign_epsilon)
+        self.interaction_path = str((plant or chain.plant).interaction_path)
+        self.link = self.interaction_path == "link"
         self.ref = ReferenceModel(self.true_chain, sign_epsilon=self.eps)
         self.pc = build_pinocchio(self.true_chain)  # the true axes (misaligned)
         self.q0 = np.array(sim.initial_position if q0 is None else q0, float)
@@ -110,7 +117,8 @@ class Plant:
         return a * np.sin(per * np.asarray(q, float) + ph)
 
     def accel_reference(self, t, q, qd, tau):
-        """(qdd, tau_c, f, x, xd, x_hd) by MODEL.md 7, literally (NumPy, ReferenceModel, Pinocchio)."""
+        """(qdd, tau_c, f, x, xd, x_hd) by MODEL.md 7 (motor path) or 9 (link path), literally
+        (NumPy, ReferenceModel, Pinocchio)."""
         ref = self.ref
         q, qd, tau = (np.asarray(v, float) for v in (q, qd, tau))
         A, B = ref.idc_coefficients(q)  # L = I_m (A qdd + B(qd, qd)), eq. (2)
@@ -123,7 +131,11 @@ class Plant:
         f = self.human.force(x_hd, x, xd)
         fric = ref.friction(q, qd) + self.ripple_torque(q)
         S = np.diag(ref.im * ref.beta) + l_qdd + M / ref.beta[:, None]
-        qdd = np.linalg.solve(S, tau + J.T @ f - fric - l_qd - nle / ref.beta)
+        tau_jf = J.T @ f
+        if self.link:  # MODEL.md 9: the links take J^T f, the sensor sees M qdd + c + g - J^T f
+            qdd = np.linalg.solve(S, tau - fric - l_qd - (nle - tau_jf) / ref.beta)
+            return qdd, M @ qdd + nle - tau_jf, f, x, xd, x_hd
+        qdd = np.linalg.solve(S, tau + tau_jf - fric - l_qd - nle / ref.beta)  # MODEL.md 7
         return qdd, M @ qdd + nle, f, x, xd, x_hd
 
     # ------------------------------------------------------------------ kernel plumbing
@@ -152,6 +164,7 @@ class Plant:
         for k in ("y", "ys", "M", "nle", "tau", "out"):
             setattr(s, k, getattr(self, k).ctypes.data_as(_D))
         s.work = self._work.ctypes.data_as(_D)
+        s.link = int(self.link)
         self._s, self._sref = s, byref(s)
         self._sense_c, self._stage_c = lib.plant_sense, lib.plant_stage
 

@@ -19,6 +19,8 @@ typedef struct {
     const double *tau;            /* n: motor torque, held over the period */
     double *out;                  /* sense(): tau_c n, qdd n, f 3, x 3, xd 3, x_hd 3 */
     double *work;                 /* 19 n + n n + 12 doubles: accel 14 n + n n, then RK4 */
+    int link;                     /* interaction path (MODEL.md 9): 1 link (J^T f on the links, in the
+                                   * sensor's tau_c), 0 motor (MODEL.md 7: tau_jf beside tau, unseen) */
 } plant_t;
 
 static void mat3_mul(const double *a, const double *b, double *c)      /* c = a b, 3 x 3 */
@@ -96,8 +98,9 @@ static void intended_point(const plant_t *p, double t, double *xhd, double *qh)
     kinematics(p, qh, NULL, NULL, NULL, xhd);
 }
 
-/* qdd of the linear system of MODEL.md 7 at (t, q, qd) with p->M, p->nle; f, x, xd, xhd (3 each)
- * out. Returns 0, or 1 when the system is singular. */
+/* qdd of the linear system of MODEL.md 7 (motor path) or 9 (link path) at (t, q, qd) with p->M,
+ * p->nle; f, x, xd, xhd (3 each) out; J (3 x n, column k at work + 9 n + 3 k) stays in work.
+ * Returns 0, or 1 when the system is singular. */
 static int accel(const plant_t *p, double t, const double *q, const double *qd, double *qdd,
                  double *f, double *x, double *xd, double *xhd)
 {
@@ -130,7 +133,9 @@ static int accel(const plant_t *p, double t, const double *q, const double *qd, 
         double tjf = jac[3 * i] * f[0] + jac[3 * i + 1] * f[1] + jac[3 * i + 2] * f[2];
         /* IDC, eq. (2)-(3): L_i = I_m,i hm_i . (sum_{k<i} hq_k qdd_k + wd_{i-1}) */
         double lqd = p->im[i] * (hmi[0] * wd[0] + hmi[1] * wd[1] + hmi[2] * wd[2]);
-        rhs[i] = p->tau[i] + tjf - fi - lqd - p->nle[i] / p->beta[i];
+        /* motor: tau + tau_jf - ... - (c + g) / beta; link: the links take J^T f, - (c + g - J^T f) / beta */
+        rhs[i] = p->link ? p->tau[i] - fi - lqd - (p->nle[i] - tjf) / p->beta[i]
+                         : p->tau[i] + tjf - fi - lqd - p->nle[i] / p->beta[i];
         for (j = 0; j < n; ++j) {
             const double mij = i <= j ? p->M[i * n + j] : p->M[j * n + i];
             S[i * n + j] = mij / p->beta[i];
@@ -183,11 +188,14 @@ int plant_sense(plant_t *p)
 {
     const int n = p->n;
     double *tc = p->out, *qdd = tc + n, *f = qdd + n, *x = f + 3, *xd = x + 3, *xhd = xd + 3;
+    const double *jac = p->work + 9 * n;           /* J of the accel call above */
     int i, j;
     if (accel(p, p->t, p->y, p->y + n, qdd, f, x, xd, xhd))
         return 1;
-    for (i = 0; i < n; ++i) {                       /* tau_c = M qdd + c + g */
+    for (i = 0; i < n; ++i) {                       /* tau_c = M qdd + c + g, - J^T f on the link path */
         double s = p->nle[i];
+        if (p->link)
+            s -= jac[3 * i] * f[0] + jac[3 * i + 1] * f[1] + jac[3 * i + 2] * f[2];
         for (j = 0; j < n; ++j)
             s += (i <= j ? p->M[i * n + j] : p->M[j * n + i]) * qdd[j];
         tc[i] = s;

@@ -44,6 +44,7 @@ class _PlantStruct(ctypes.Structure):
         ("tau", _D),
         ("out", _D),
         ("work", _D),
+        ("link", ctypes.c_int),
     ]
 
 
