@@ -15,6 +15,7 @@ from pathlib import Path
 from mrmgen import __version__
 from mrmgen.config import ConfigError, load
 from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantError, SimulationInputError
+from mrmgen.hazards import DEFAULT_CLOCK_HZ
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 
@@ -60,6 +61,7 @@ def _cmd_generate(args) -> int:
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
         print(f"  {f}")
+    _warn(f"{Path(args.config).name}: {w}" for w in folder.manifest.get("warnings", []))
     return EXIT_OK
 
 
@@ -91,8 +93,9 @@ def _cmd_target_test(args) -> int:
     ok = True
     for p in precisions:
         work = Path(args.keep) / p if args.keep else None
-        report = target_test(chain, precision=p, work_dir=work, timeout=args.timeout)
+        report = target_test(chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz)
         print(report.table())
+        _warn(f"{chain.name} ({p}): {w}" for w in report.warnings)
         for src, sz in report.footprint.items():
             print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B (arm-none-eabi-gcc -O2)")
         print()
@@ -133,17 +136,37 @@ def _cmd_simulate(args) -> int:
     from mrmgen.runtime.simulation.simulate import simulate
 
     chain = load(args.config)
-    m = simulate(
-        chain,
-        Path(args.out),
-        controller=args.controller,
-        duration=args.duration,
-        seed=args.seed,
-        progress=not args.quiet,
-    )
+    try:
+        m = simulate(
+            chain,
+            Path(args.out),
+            controller=args.controller,
+            duration=args.duration,
+            seed=args.seed,
+            progress=not args.quiet,
+        )
+    except PlantError as exc:
+        return _diverged(exc)
     _print_metrics(m)
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
-    return EXIT_OK
+    return _verdict(m)
+
+
+def _warn(lines) -> None:
+    for w in lines:
+        print(f"mrmgen: warning: {w}", file=sys.stderr)
+
+
+def _verdict(m: dict) -> int:
+    """The simulation's warnings (stderr) and its one verdict line; exit 0 only when accepted."""
+    _warn(m.get("warnings", []))
+    print(m["acceptance"]["verdict"])
+    return EXIT_OK if m["acceptance"]["passed"] else EXIT_MISMATCH
+
+
+def _diverged(exc: PlantError) -> int:
+    print(f"not accepted: the simulated plant diverged ({exc})")
+    return EXIT_MISMATCH
 
 
 def _print_metrics(m: dict) -> None:
@@ -155,10 +178,11 @@ def _print_metrics(m: dict) -> None:
         "rms_joint_error_rad",
         "intention_error_ratio",
         "force_ratio_end",
+        "torque_saturation_fraction",
         "status_errors",
     ):
         if key in m:
-            print(f"  {key:<24} {m[key]:.4g}" if isinstance(m[key], float) else f"  {key:<24} {m[key]}")
+            print(f"  {key:<26} {m[key]:.4g}" if isinstance(m[key], float) else f"  {key:<26} {m[key]}")
 
 
 def _cmd_run(args) -> int:
@@ -180,6 +204,7 @@ def _cmd_run(args) -> int:
     )
     folder = generate_folder(chain, out / "generated", precision=args.precision, mf=mf)
     print(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({args.precision})")
+    _warn(f"{Path(args.config).name}: {w}" for w in folder.manifest.get("warnings", []))
     lib = build_folder(folder.path, target="host", cc=args.cc)
     print(f"[3/5] build     {lib} (strict warnings as errors)")
     report = verify_chain(chain, out_dir=out / "verify", cc=args.cc, mf=mf)
@@ -194,10 +219,13 @@ def _cmd_run(args) -> int:
         ctrl = folder_controller(folder.path, chain, q0, cc=args.cc)
     else:  # the simulation runs the double controller
         ctrl = build_c_controller(chain, q0, cc=args.cc)
-    m = simulate(chain, out / "simulation", controller=ctrl, duration=duration, progress=not args.quiet)
+    try:
+        m = simulate(chain, out / "simulation", controller=ctrl, duration=duration, progress=not args.quiet)
+    except PlantError as exc:
+        return _diverged(exc)
     _print_metrics(m)
     print(f"done: figures and metrics.json in {out / 'simulation'}")
-    return EXIT_OK
+    return _verdict(m)
 
 
 def _cmd_keys(args) -> int:
@@ -245,6 +273,12 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--precision", choices=("double", "float", "both"), default="both")
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
     t.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
+    t.add_argument(
+        "--clock-hz",
+        type=_duration,
+        default=DEFAULT_CLOCK_HZ,
+        help=f"target clock for the timing check of a step against T_s (default {DEFAULT_CLOCK_HZ:g}, a Cortex-M4)",
+    )
     t.set_defaults(run=_cmd_target_test)
 
     u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")

@@ -13,6 +13,7 @@ def test_run_does_the_whole_job(tmp_path):
     out = tmp_path / "job"
     r = run_cli("run", EXAMPLE, "-o", out, "--duration", "3", "--quiet")
     assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "accepted"  # simulate's verdict ends the job
     for stage in ("[1/5] derive", "[2/5] generate", "[3/5] build", "[4/5] verify", "[5/5] simulate"):
         assert stage in r.stdout
     assert (out / "generated" / "libpaper_2dof.a").exists()

@@ -15,8 +15,8 @@ import pytest
 from conftest import EXAMPLE, run_cli
 
 from mrmgen.config import ConfigError, load, with_overrides
-from mrmgen.runtime.ccontroller import CController, build_c_controller
 from mrmgen.runtime import pinocchio_model as pm
+from mrmgen.runtime.ccontroller import CController, build_c_controller
 from mrmgen.runtime.pinocchio_model import rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.human import smooth_start
@@ -252,7 +252,9 @@ def test_cli_simulate(tmp_path):
     if probe.returncode != 0:
         pytest.skip("mrmgen simulate is not wired into the CLI yet")
     out = tmp_path / "cli"
-    r = run_cli("simulate", EXAMPLE, "--out", out, "--controller", "c", "--duration", "1", "--seed", "2")
+    r = run_cli("simulate", EXAMPLE, "--out", out, "--controller", "c", "--duration", "2", "--seed", "2")
     assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "accepted"  # the verdict, last (1 s is too short to be)
+    assert "warning" not in r.stderr
     data = json.loads((out / "metrics.json").read_text())
     assert data["seed"] == 2 and all(k in data for k in INTERFACE_KEYS)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+from dataclasses import replace
 
 import pytest
 from conftest import EXAMPLE, run_cli
@@ -41,6 +42,12 @@ def test_example_on_target_matches_reference(example_reports, precision):
     assert report.ok, report.table()
     assert {r.function for r in report.rows} >= {"paper_2dof_idc", "paper_2dof_jacobian", "controller tau"}
     assert report.instructions_per_step > 1000
+    # the timing check of docs/safety.md on the measured count: within T_s at 168 MHz, and a
+    # warning naming the numbers at a clock too slow for it
+    assert report.clock_hz == 168e6 and report.warnings == [], report.warnings
+    slow = replace(report, clock_hz=0.5 * report.instructions_per_step / report.sample_period)
+    assert len(slow.warnings) == 1 and f"{report.instructions_per_step:.0f} cycles" in slow.warnings[0]
+    assert "more than the sample period T_s = 1 ms" in slow.warnings[0]
 
 
 @needs_target
@@ -122,6 +129,8 @@ def test_build_cli_reports_missing_toolchain_with_exit_3(tmp_path):
 
 @needs_target
 def test_target_test_cli():
-    r = run_cli("target-test", EXAMPLE, "--precision", "float")
+    r = run_cli("target-test", EXAMPLE, "--precision", "float", "--clock-hz", "4e6")
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "instructions per controller step" in r.stdout
+    assert "instructions per controller step" in r.stdout and "at 4 MHz: at least" in r.stdout
+    # ~6,200 instructions at 4 MHz: ~1.5 ms, longer than T_s = 1 ms (a warning, not a failure)
+    assert "mrmgen: warning: paper_2dof (float): one controller step takes at least" in r.stderr

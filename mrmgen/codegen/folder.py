@@ -23,6 +23,7 @@ from mrmgen.codegen.target_c import target_sources
 from mrmgen.config import Chain
 from mrmgen.derivation import ModelFunctions, derive_model, model_functions
 from mrmgen.errors import OutputDirError
+from mrmgen.hazards import generation_warnings
 
 MANIFEST = "manifest.json"
 GENERATOR = "mrmgen"
@@ -75,6 +76,8 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "files": sorted(list(files) + [MANIFEST]),
         "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
+        "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
+        "warnings": generation_warnings(chain),  # docs/safety.md
     }
 
 

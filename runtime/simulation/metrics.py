@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from mrmgen.hazards import path_mismatch_warning, singularity_warning
 from mrmgen.runtime.reference import ReferenceModel
 
 if TYPE_CHECKING:
@@ -15,6 +16,9 @@ if TYPE_CHECKING:
 #: Acceptance of the bundled example; not loosened per run.
 ACCEPT_INTENTION_RATIO = 0.10  # rms |x_hd_hat - x_Hd| / rms |x_Hd - x_Hd(0)|, after the first third
 ACCEPT_FORCE_RATIO = 0.30  # rms |f| / rms |G_H (x_Hd - x(0))|, over the last fifth
+#: Fraction of the samples with some joint's command at its torque limit: a controller that leans
+#: on the limit has no authority left (the paper's torques stay within about a fifth of it).
+ACCEPT_SATURATION_FRACTION = 0.01
 
 
 def _rms(v) -> float:
@@ -36,6 +40,7 @@ def metrics(tr: Trajectory) -> dict:
     frozen = _rms((gh * (tr.x_hd - tr.x0))[last5])
     f_end = _rms(tr.force[last5])
     max_tau = np.max(np.abs(tr.tau), axis=0)
+    at_limit = np.abs(tr.tau) >= limits * (1 - 1e-9)  # the clamp of step 9 puts it exactly there
     bad = np.flatnonzero(tr.status != 0)
     err = tr.q_d - tr.q
     nominal = ReferenceModel(chain)
@@ -53,6 +58,8 @@ def metrics(tr: Trajectory) -> dict:
         "force_ratio_end": f_end / frozen if frozen > 0 else float("nan"),
         "max_abs_torque_per_joint_nm": max_tau.tolist(),
         "torque_limit_nm": limits.tolist(),
+        "torque_saturation_fraction": float(np.mean(np.any(at_limit, axis=1))) if len(t) else 0.0,
+        "torque_saturation_fraction_per_joint": np.mean(at_limit, axis=0).tolist(),
         "rms_joint_error_per_joint_rad": np.sqrt(np.mean(err**2, axis=0)).tolist(),
         "rms_tool_error_m": _rms((tr.x_hd - tr.x)[third]),
         "status_errors": int(len(bad)),
@@ -62,14 +69,45 @@ def metrics(tr: Trajectory) -> dict:
         # |fk_nominal(q) - x|: the floor of the intention error from the controller's kinematics
         "rms_kinematic_model_error_m": _rms(np.array([nominal.fk(q) for q in tr.q[third][::10]]) - tr.x[third][::10]),
     }
-    m["acceptance"] = {
-        "intention_error_ratio_below": ACCEPT_INTENTION_RATIO,
-        "force_ratio_end_below": ACCEPT_FORCE_RATIO,
-        "intention": bool(m["intention_error_ratio"] < ACCEPT_INTENTION_RATIO),
-        "force": bool(m["force_ratio_end"] < ACCEPT_FORCE_RATIO),
-        "torque": bool(np.all(max_tau <= limits * (1 + 1e-12))),
-        "status": m["status_errors"] == 0,
-    }
-    m["acceptance"]["passed"] = all(m["acceptance"][k] for k in ("intention", "force", "torque", "status"))
+    m["acceptance"] = acceptance(m)
     m.update(tr.settings)  # no wall time: the same run writes the same metrics.json
+    m["warnings"] = run_warnings(m)
     return m
+
+
+def run_warnings(m: dict) -> list[str]:
+    """The hazards a run shows (docs/safety.md): the interaction paths differ; the intended path
+    passes near a singularity."""
+    found = [
+        path_mismatch_warning(m["controller_interaction_path"], m["plant_interaction_path"]),
+        singularity_warning(m["intended_path_min_singular_value_m"]),
+    ]
+    return [w for w in found if w]
+
+
+#: The acceptance criteria: (name, metric, threshold, what the metric is); each holds when the
+#: metric is below its threshold (status errors: at most 0).
+CRITERIA = (
+    ("intention", "intention_error_ratio", ACCEPT_INTENTION_RATIO, "intention error / motion"),
+    ("force", "force_ratio_end", ACCEPT_FORCE_RATIO, "force at the end / a frozen robot's"),
+    ("saturation", "torque_saturation_fraction", ACCEPT_SATURATION_FRACTION, "fraction of time at the torque limit"),
+    ("status", "status_errors", 0, "controller status errors"),
+)
+
+
+def acceptance(m: dict) -> dict:
+    """Each criterion with its threshold, value and outcome; `passed` and the one-line `verdict`."""
+    out: dict = {"criteria": {}}
+    failed = []
+    for name, key, threshold, doc in CRITERIA:
+        value = m[key]
+        ok = bool(value <= threshold) if name == "status" else bool(value < threshold)
+        rel = "<=" if name == "status" else "<"
+        out["criteria"][name] = {"metric": key, "value": value, "threshold": threshold, "relation": rel, "passed": ok}
+        out[name] = ok
+        if not ok:
+            by = f", {value / threshold:.3g} times the threshold" if threshold > 0 and math.isfinite(value) else ""
+            failed.append(f"{doc} {value:.4g}, must be {rel} {threshold:g}{by}")
+    out["passed"] = not failed
+    out["verdict"] = "accepted" if not failed else "not accepted: " + "; ".join(failed)
+    return out

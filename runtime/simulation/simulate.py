@@ -200,6 +200,8 @@ def run(
         x0=x0,
         settings={
             "intended_path_min_singular_value_m": _path_conditioning(plant, t),
+            "controller_interaction_path": chain.controller.interaction_path,  # MODEL.md 9
+            "plant_interaction_path": plant.interaction_path,
             "duration_s": N * ts,
             "sample_period_s": ts,
             "substeps": plant.substeps,

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain
+from mrmgen.hazards import DEFAULT_CLOCK_HZ, timing_warning
 from mrmgen.runtime.build import TARGETS, BuildError, compile_objects, require_tool, run_command
 from mrmgen.runtime.build import object_sizes as text_data_bss
 from mrmgen.runtime.controller import ReferenceController
@@ -51,6 +52,15 @@ class TargetReport:
     step_stack_bytes: int = 0
     state_bytes: int = 0
     footprint: dict[str, dict[str, int]] = field(default_factory=dict)
+    clock_hz: float = DEFAULT_CLOCK_HZ
+    sample_period: float = float("nan")
+
+    @property
+    def warnings(self) -> list[str]:
+        """A step longer than T_s at clock_hz (docs/safety.md); the instructions QEMU counts are
+        a lower bound of the Cortex-M4's cycles (no instruction takes less than one)."""
+        w = timing_warning(self.instructions_per_step, self.clock_hz, self.sample_period)
+        return [w] if w else []
 
     @property
     def ok(self) -> bool:
@@ -62,6 +72,10 @@ class TargetReport:
         lines.append(
             f"instructions per controller step: {self.instructions_per_step:.0f}; "
             f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B"
+        )
+        lines.append(
+            f"at {self.clock_hz / 1e6:g} MHz: at least {self.instructions_per_step / self.clock_hz * 1e6:.1f} us "
+            f"per step, T_s = {self.sample_period * 1e6:g} us"
         )
         return "\n".join(lines)
 
@@ -161,9 +175,14 @@ def object_sizes(folder: Path, sources: list[str]) -> dict[str, dict[str, int]]:
 
 
 def target_test(
-    chain: Chain, precision: str = "double", work_dir: Path | None = None, timeout: float = 300.0
+    chain: Chain,
+    precision: str = "double",
+    work_dir: Path | None = None,
+    timeout: float = 300.0,
+    clock_hz: float = DEFAULT_CLOCK_HZ,
 ) -> TargetReport:
-    """Generate, build for Cortex-M4, run under QEMU, compare with the Python reference."""
+    """Generate, build for Cortex-M4, run under QEMU, compare with the Python reference; the
+    report's `warnings` say whether a step fits in T_s at `clock_hz`."""
     from mrmgen.codegen.folder import generate_folder
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -172,4 +191,5 @@ def target_test(
         elf = build_target_program(folder)
         report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout)))
         report.footprint = object_sizes(folder, [f"{chain.name}_model.c", f"{chain.name}_controller.c"])
+        report.clock_hz, report.sample_period = float(clock_hz), float(chain.controller.sample_period)
         return report
