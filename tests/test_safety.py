@@ -107,6 +107,12 @@ def test_the_link_law_on_the_papers_plant_is_accepted_but_warned(chain, libs):
     assert len(m["warnings"]) == 1 and "uncompensated" in m["warnings"][0]
 
 
+def test_the_motor_example_is_the_example_with_both_paths_motor(chain):
+    motor = load(EXAMPLE.with_name("paper_2dof_motor.toml"))
+    assert motor.config_hash() == _paths(chain, "motor", "motor").config_hash()
+    assert chain.controller.interaction_path == chain.plant.interaction_path == "link"  # the defaults
+
+
 # ----------------------------------------------------------------------------- verdict
 
 

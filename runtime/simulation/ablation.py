@@ -1,5 +1,6 @@
-"""The ablation study: the same scenario with each part of the controller switched off or the plant
-stressed (README table; `benchmarks/ablation.py` prints it)."""
+"""The ablation study: the same scenario with each part of the controller switched off, the plant
+stressed, or the interaction paths of MODEL.md 9 changed (README table; `benchmarks/ablation.py`
+prints it)."""
 
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ ABLATION_COLUMNS = [
     ("rms_force_start_n", "force start (N)", "{:.3f}"),
     ("rms_force_end_n", "force end (N)", "{:.3f}"),
     ("max_abs_torque_nm", "max abs tau (N m)", "{:.3f}"),
+    ("torque_saturation_fraction", "time at torque limit", "{:.3f}"),
     ("rms_joint_error_rad", "joint err (rad)", "{:.4f}"),
     ("rms_impedance_error_z", "rms z (rad/s)", "{:.4f}"),
     ("rms_kinematic_model_error_m", "kinematic model err (m)", "{:.4f}"),
@@ -32,9 +34,17 @@ ABLATION_COLUMNS = [
 ]
 
 
+#: MODEL.md 9: both paths "motor" is the paper's idealisation; the "motor" law on the default
+#: "link" plant (the physical robot) is the hazard the tool warns of.
+MOTOR_PATHS = {"controller": {"interaction_path": "motor"}, "plant": {"interaction_path": "motor"}}
+MOTOR_LAW_ON_LINK_PLANT = {"controller": {"interaction_path": "motor"}, "plant": {"interaction_path": "link"}}
+
+
 def ablation_variants() -> list[tuple[str, dict]]:
     return [
         ("full controller", {}),
+        ("paper's idealisation (both paths motor)", {"overrides": MOTOR_PATHS}),
+        ("motor law on the link plant (mismatch)", {"overrides": MOTOR_LAW_ON_LINK_PLANT}),
         ("adaptation off (W2 frozen)", {"adaptation": False}),
         ("intention off (holds its start)", {"intention": False}),
         ("plant perturbations raised", {"overrides": {"plant": RAISED_PLANT}}),
