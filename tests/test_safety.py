@@ -3,8 +3,8 @@ plant, the simulation's verdict, and the warnings with the numbers behind them.
 
 The 2 x 2 matrix (law x plant) runs 10 s of the bundled example per cell: one period of its
 0.1 Hz intended motion, so that the acceptance windows (estimate after the first third, force
-over the last fifth) see the human move both ways; 30 s gives the same verdicts and ratios within
-10 % (README, measured with benchmarks/ablation.py).
+over the last fifth) see the human move both ways. 30 s gives the same verdicts, the ratios
+within 16 % (docs/safety.md, measured with benchmarks/interaction_paths.py).
 """
 
 from __future__ import annotations
