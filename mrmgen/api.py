@@ -74,13 +74,23 @@ def simulate(
 
 
 def target_test(
-    config: Chain | str | Path, precision: Precision = "double", work_dir: str | Path | None = None
+    config: Chain | str | Path,
+    precision: Precision = "double",
+    work_dir: str | Path | None = None,
+    clock_hz: float | None = None,
 ) -> TargetReport:
     """Build the generated target program for Cortex-M4, run it on QEMU mps2-an386, compare
-    with the reference; the report also holds footprint and instructions per step."""
+    with the reference; the report also holds footprint and instructions per step, and in
+    `warnings` whether a step exceeds T_s at `clock_hz` (default 168 MHz, docs/safety.md)."""
+    from mrmgen.hazards import DEFAULT_CLOCK_HZ
     from mrmgen.runtime.validation.target import target_test as run
 
-    return run(as_chain(config), precision=precision, work_dir=Path(work_dir) if work_dir else None)
+    return run(
+        as_chain(config),
+        precision=precision,
+        work_dir=Path(work_dir) if work_dir else None,
+        clock_hz=DEFAULT_CLOCK_HZ if clock_hz is None else clock_hz,
+    )
 
 
 def import_urdf(urdf: str | Path, base_link: str, tip_link: str, **options: Any) -> str:
