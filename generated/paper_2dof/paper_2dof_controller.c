@@ -42,7 +42,9 @@ static const ctl_real G[NJ] = {34.14213562373095, 34.14213562373095};
 static const ctl_real LP_DECAY[NJ] = {0.9941592594585732, 0.9941592594585732};
 static const ctl_real LP_GAIN[NJ] = {0.019941535570841763, 0.019941535570841763};
 
-/* adaptive fuzzy controller, eq. (35)-(36): K_g1, I_m beta, T_s Lambda, delta */
+/* adaptive fuzzy controller, eq. (35)-(36): K_g1, I_m beta, T_s Lambda, delta.
+ * interaction_path = "link" (MODEL.md 9): the torque sensors measure the human's torque and C
+ * feeds it forward, so the law is (35) without - tau_jf */
 static const ctl_real K_G1[NJ] = {1.0, 1.0};
 static const ctl_real IM_BETA[NJ] = {0.005, 0.005};
 static const ctl_real TS_LAMBDA[NJ] = {0.005, 0.005};
@@ -540,7 +542,7 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     }
     /* (the weight passes in a loop of their own, for the reason given in 2.) */
     for (j = 0; j < NJ; ++j) {
-        /* 7. tau = W2^T S1 + K_g1 z - tau_jf - I_m beta C (eq. 35), S1 = me x med; in the same pass
+        /* 7. tau = W2^T S1 + K_g1 z - I_m beta C (eq. 35 without - tau_jf, MODEL.md 9), S1 = me x med; in the same pass
          * the law of 10. into the next copy of W2 (made current only while ADAPTATION is on):
          * W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
          * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
@@ -571,11 +573,11 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         s1[24] = me[j][4] * med[j][4];
         tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
                                   TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], NR2)
-                   + K_G1[j] * z[j] - tau_jf[j] - IM_BETA[j] * c_known[j];
+                   + K_G1[j] * z[j] - IM_BETA[j] * c_known[j];
     }
 
     /* 8. nothing of it may be non-finite (an overflow from absurd but finite inputs). A sum or
-     * product with a non-finite term is never finite, so a finite tau_u = ... + K_g1 z - tau_jf ...
+     * product with a non-finite term is never finite, so a finite tau_u = ... + K_g1 z ...
      * implies a finite z = ed + g e + tau_jfl, hence finite e, ed, tau_jfl, q_d = q_t + ..., qd_d
      * and q_t: checking x_hd, qdd_d and tau_u checks them all (an overflowed membership input
      * gives NaN memberships, so x_hd or tau_u). */

@@ -18,8 +18,11 @@
  *  5. filtered interaction torque: tau_jfl advanced exactly over one period with tau_jf held
  *     (tau_jfl_dot = K_a tau_jf - h tau_jfl);
  *  6. e = q_d - q, ed = qd_d - qd, z = ed + g e + tau_jfl (eq. 30 with the sign of MODEL.md 4);
- *  7. tau = W2^T S1(e, ed) + K_g1 z - tau_jf - I_m beta C(qd, tau_c) (eq. 35), W2 of the start
- *     of the step, C from the model's known_dynamics (eq. 10);
+ *  7. tau = W2^T S1(e, ed) + K_g1 z - I_m beta C(qd, tau_c) (eq. 35 without - tau_jf), W2 of the start
+ *     of the step, C from the model's known_dynamics (eq. 10). Interaction path "link"
+ *     (MODEL.md 9): for a robot whose joint torque sensors (between gear and link) measure
+ *     the human's torque in tau_c, which C already feeds forward; on a plant where the human's torque
+ *     enters on the motor side, unseen by the sensors, the path must be "motor";
  *  8. everything computed above checked finite, else status NONFINITE_INTERNAL;
  *  9. safety: tau limited to tau_prev +- torque_rate_limit * T_s, then to +- torque_limit;
  * 10. adaptive laws, forward Euler, then projection:
