@@ -83,6 +83,14 @@ def target_test(
     return run(as_chain(config), precision=precision, work_dir=Path(work_dir) if work_dir else None)
 
 
+def assemble(config: Chain | str | Path) -> str:
+    """The per-joint configuration TOML of a configuration (typically a module `[assembly]`,
+    docs/modules.md): what the assembly became, loadable, giving the same Chain."""
+    from mrmgen.modules.expanded import expanded_toml
+
+    return expanded_toml(config)
+
+
 def import_urdf(urdf: str | Path, base_link: str, tip_link: str, **options: Any) -> str:
     """TOML configuration text for the chain between two links of a URDF. `options`:
     `tool_xyz`, `rotor_inertia`, `gear_ratio`, `friction`, `urdf_dynamics`, `name`

@@ -129,6 +129,19 @@ def _cmd_import_urdf(args) -> int:
     return EXIT_OK
 
 
+def _cmd_assemble(args) -> int:
+    from mrmgen.modules.expanded import expanded_toml
+    from mrmgen.urdf import write_config
+
+    text = expanded_toml(args.config)
+    if args.output is None:
+        print(text, end="")
+        return EXIT_OK
+    write_config(text, Path(args.output))
+    print(f"wrote {args.output}: the per-joint configuration of {args.config}")
+    return EXIT_OK
+
+
 def _cmd_simulate(args) -> int:
     from mrmgen.runtime.simulation.simulate import simulate
 
@@ -272,6 +285,11 @@ def parser() -> argparse.ArgumentParser:
     u.add_argument("--name", help="robot name (a C identifier); default from the URDF")
     u.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
     u.set_defaults(run=_cmd_import_urdf)
+
+    a = sub.add_parser("assemble", help="print the per-joint configuration a module [assembly] expands to")
+    a.add_argument("config")
+    a.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
+    a.set_defaults(run=_cmd_assemble)
 
     s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
     s.add_argument("config")

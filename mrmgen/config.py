@@ -119,6 +119,7 @@ class Chain:
     gravity: tuple[float, float, float] = GRAVITY
     source: str = "<memory>"
     sections: dict[str, Section] = field(default_factory=dict, compare=False)
+    catalogues: tuple[tuple[str, str], ...] = field(default=(), compare=False)  # module catalogues: (file, SHA-256)
 
     @property
     def n(self) -> int:
@@ -231,8 +232,8 @@ def _kind(value: Any) -> str:
 
 # ----------------------------------------------------------------------------- loading
 
-_TOP_KEYS = {"robot", "joints", "tool"} | set(SECTIONS)
-_ROBOT_KEYS = {"name", "gravity"}
+_TOP_KEYS = {"robot", "joints", "tool", "modules", "assembly"} | set(SECTIONS)
+_ROBOT_KEYS = {"name", "gravity", "catalogue"}
 _JOINT_KEYS = {
     "name",
     "axis",
@@ -289,6 +290,10 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     """Validate plain data (as parsed from TOML) into a Chain."""
     ck = _Checker(source)
     ck.table(data, "")
+    from mrmgen.modules import expand  # an [assembly] of modules -> the plain joints/tool data
+
+    assembled = expand(data, ck)
+    data = assembled.data
     ck.unknown(data, _TOP_KEYS, "")
 
     if "robot" not in data:
@@ -334,6 +339,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         gravity=gravity,  # type: ignore[arg-type]
         source=source,
         sections=sections,
+        catalogues=assembled.catalogues,
     )
 
 

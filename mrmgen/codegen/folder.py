@@ -65,7 +65,9 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
                 "layout": "dense, column-major",
             }
         )
+    extra = {"catalogue_sha256": dict(chain.catalogues)} if chain.catalogues else {}  # module catalogue files
     return {
+        **extra,
         "generator": GENERATOR,
         "robot": chain.name,
         "joints": [j.name for j in chain.joints],

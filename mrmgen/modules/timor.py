@@ -1,0 +1,172 @@
+"""The CoBRA/Timor module database (`modules.json`), read without the timor-python package.
+
+Schema (as in Timor's IMPROV, PROMODULAR and MODRob databases): `{"modules": [{"header": {"ID":
+...}, "bodies": [...], "joints": [...]}]}`. A body has `ID`, `mass`, `r_com` and `inertia` (3x3
+about the com) in its frame, and `connectors` with `ID`, a 4x4 `pose` in the body frame (z out of
+the body), `gender` ("f" proximal, "m" distal), `type` and `size`. A joint has `ID`, `parent` and
+`child` body IDs, `type` ("revolute"), 4x4 `poseParent` and `poseChild`: the joint frame is
+parent frame * poseParent, its axis is the joint frame's z, and the child body frame is joint
+frame * Rz(q) * inv(poseChild). `gearRatio`, `motorInertia`, `frictionCoulomb` and
+`frictionViscous` are joint-side values; mrmgen's friction is motor side, so the two friction
+values are divided by the gear ratio (the rule of import-urdf). The format has no static or
+Stribeck friction, no motor axis and no torque sensor: they default to 0, the joint axis and
+"sensor present", and an `[assembly]` entry overrides them (docs/modules.md).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mrmgen.config import ConfigError, _Checker
+from mrmgen.modules.catalogue import Body, Connector, ModuleJoint, ModuleType, Value
+
+_JOINT_NAMES = {"rotor_inertia": "motorInertia", "gear_ratio": "gearRatio"}
+
+
+class TimorCatalogue:
+    """The modules of one modules.json by header ID; a module is checked when first used, so that
+    an entry mrmgen cannot use only matters to an assembly that uses it."""
+
+    def __init__(self, path: Path, shown: str):
+        self.ck = _Checker(shown)
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise ConfigError(shown, "", "no such file") from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ConfigError(shown, "", f"cannot read: {exc}") from None
+        except json.JSONDecodeError as exc:
+            raise ConfigError(shown, "", f"JSON syntax error: {exc}") from None
+        modules = data.get("modules") if isinstance(data, dict) else None
+        if not isinstance(modules, list):
+            self.ck.fail("modules", "must be a list of modules (a CoBRA/Timor modules.json)")
+        assert isinstance(modules, list)  # fail() raised otherwise
+        self.raw: dict[str, dict] = {}
+        for k, m in enumerate(modules):
+            header = m.get("header") if isinstance(m, dict) else None
+            mid = header.get("ID") if isinstance(header, dict) else None
+            if not isinstance(mid, (str, int)) or isinstance(mid, bool):
+                self.ck.fail(f"modules[{k}].header.ID", "missing module ID")
+            mid = str(mid)
+            if mid in self.raw:
+                self.ck.fail(f"modules[{k}].header.ID", f"duplicate module ID {mid!r}")
+            self.raw[mid] = m
+        self.parsed: dict[str, ModuleType] = {}
+
+    def __contains__(self, mid: str) -> bool:
+        return mid in self.raw
+
+    def __iter__(self):
+        return iter(self.raw)
+
+    def __getitem__(self, mid: str) -> ModuleType:
+        if mid not in self.parsed:
+            self.parsed[mid] = _module(self.ck, mid, self.raw[mid])
+        return self.parsed[mid]
+
+
+def _get(ck: _Checker, raw: dict, name: str, key: str) -> Any:
+    if name not in raw:
+        ck.fail(f"{key}.{name}", "missing field")
+    return raw[name]
+
+
+def _matrix(ck: _Checker, value: Any, key: str, rows: int, cols: int) -> np.ndarray:
+    if not (isinstance(value, list) and len(value) == rows):
+        ck.fail(key, f"must be a {rows}x{cols} matrix (a list of {rows} rows)")
+    return np.array([ck.vector(row, f"{key}[{r}]", cols) for r, row in enumerate(value)])
+
+
+def _pose(ck: _Checker, value: Any, key: str) -> np.ndarray:
+    T = _matrix(ck, value, key, 4, 4)
+    if not np.allclose(T[3], [0.0, 0.0, 0.0, 1.0]) or not np.allclose(T[:3, :3].T @ T[:3, :3], np.eye(3), atol=1e-9):
+        ck.fail(key, "must be a homogeneous transform (orthonormal rotation, last row 0 0 0 1)")
+    T[3] = [0.0, 0.0, 0.0, 1.0]
+    return T
+
+
+def _id(ck: _Checker, raw: dict, key: str) -> str:
+    v = _get(ck, raw, "ID", key)
+    if not isinstance(v, (str, int)) or isinstance(v, bool):
+        ck.fail(f"{key}.ID", f"must be a string, got {v!r}")
+    return str(v)
+
+
+def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
+    key = f"module {mid}"
+    bodies: dict[str, Body] = {}
+    connectors: dict[str, Connector] = {}
+    proximal, distal = [], []
+    bodies_raw = _get(ck, raw, "bodies", key)
+    if not isinstance(bodies_raw, list) or not bodies_raw:
+        ck.fail(f"{key}.bodies", "must be a non-empty list")
+    for b in bodies_raw:
+        bid = _id(ck, ck.table(b, f"{key}.bodies[]"), f"{key}.bodies[]")
+        bkey = f"{key}.bodies[{bid}]"
+        if bid in bodies:
+            ck.fail(f"{bkey}.ID", "duplicate body ID")
+        mass = ck.number(_get(ck, b, "mass", bkey), f"{bkey}.mass", nonneg=True)
+        com = np.array(ck.vector(_get(ck, b, "r_com", bkey), f"{bkey}.r_com", 3))
+        inertia = _matrix(ck, _get(ck, b, "inertia", bkey), f"{bkey}.inertia", 3, 3)
+        if not np.allclose(inertia, inertia.T, rtol=0, atol=1e-12 * max(1.0, float(np.abs(inertia).max()))):
+            ck.fail(f"{bkey}.inertia", "must be symmetric")
+        if min(np.diag(inertia)) < 0:
+            ck.fail(f"{bkey}.inertia", "diagonal entries must be >= 0")
+        bodies[bid] = Body(bid, mass, com, (inertia + inertia.T) / 2)
+        for c in b.get("connectors", []):
+            cid = _id(ck, ck.table(c, f"{bkey}.connectors[]"), f"{bkey}.connectors[]")
+            ckey = f"{bkey}.connectors[{cid}]"
+            if cid in connectors:
+                ck.fail(f"{ckey}.ID", "duplicate connector ID in the module")
+            gender = c.get("gender", "")
+            kind = c.get("type", "")
+            if not isinstance(kind, str):
+                ck.fail(f"{ckey}.type", f"must be a string, got {kind!r}")
+            connectors[cid] = Connector(cid, bid, _pose(ck, _get(ck, c, "pose", ckey), f"{ckey}.pose"), kind, ckey)
+            if gender == "f" or kind == "base":
+                proximal.append(cid)
+            elif gender == "m":
+                distal.append(cid)
+            elif gender != "h":  # hermaphroditic: either role, the assembly entry names it
+                ck.fail(f"{ckey}.gender", f'must be "f", "m" or "h", got {gender!r}')
+    joints = []
+    for j in raw.get("joints", []) or []:
+        jid = _id(ck, ck.table(j, f"{key}.joints[]"), f"{key}.joints[]")
+        jkey = f"{key}.joints[{jid}]"
+        kind = j.get("type", "revolute")
+        if kind != "revolute":
+            ck.fail(f"{jkey}.type", f'only "revolute" joints can be generated, got {kind!r}')
+        if j.get("passive", False):
+            ck.fail(f"{jkey}.passive", "a passive (unactuated) joint cannot be controlled")
+        ends = []
+        for end in ("parent", "child"):
+            bid = str(_get(ck, j, end, jkey))
+            if bid not in bodies:
+                ck.fail(f"{jkey}.{end}", f"no body {bid!r} in module {mid}")
+            ends.append(bid)
+        params = _joint_params(ck, j, jkey)
+        pp = _pose(ck, _get(ck, j, "poseParent", jkey), f"{jkey}.poseParent")
+        pc = _pose(ck, _get(ck, j, "poseChild", jkey), f"{jkey}.poseChild")
+        joints.append(ModuleJoint(jid, ends[0], ends[1], pp, pc, (0.0, 0.0, 1.0), params))
+    return ModuleType(mid, bodies, tuple(joints), connectors, tuple(proximal), tuple(distal), ck, key)
+
+
+def _joint_params(ck: _Checker, j: dict, jkey: str) -> dict[str, Value]:
+    """Motor-side values; an absent or unusable one is reported when the assembly needs it."""
+    out: dict[str, Value] = {}
+    for name, src in _JOINT_NAMES.items():
+        if src in j:
+            out[name] = Value(ck.number(j[src], f"{jkey}.{src}"), ck, f"{jkey}.{src}")
+    gear = out.get("gear_ratio")
+    for name, src in (("viscous", "frictionViscous"), ("coulomb", "frictionCoulomb")):
+        x = ck.number(j.get(src, 0.0), f"{jkey}.{src}", nonneg=True)
+        if gear is not None and gear.value > 0:
+            # joint side -> motor side, as import-urdf does with URDF <dynamics>
+            out[f"friction.{name}"] = Value(x / gear.value, ck, f"{jkey}.{src}")
+    for name in ("static", "stribeck"):
+        out[f"friction.{name}"] = Value(0.0, ck, f"{jkey} (not in the format)")
+    return out
