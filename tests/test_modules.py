@@ -1,0 +1,386 @@
+"""Robots from modules: the IMPROV assemblies against Pinocchio built from a URDF written here
+straight from modules.json, the native catalogue against the equivalent [[joints]] file, the
+parallel-axis merge, the assemble verb, the manifest's catalogue hash, and the refusals."""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from conftest import EXAMPLE, ROOT, run_cli
+
+import mrmgen
+from mrmgen.config import ConfigError, from_dict, load
+from mrmgen.derivation import derive_model, model_functions
+from mrmgen.modules.poses import matrix_rpy, rpy_matrix
+
+TOL = 1e-9
+IMPROV = ROOT / "examples" / "improv" / "modules.json"
+ASSEMBLIES = {"improv6": ROOT / "examples" / "improv6.toml", "improv4": ROOT / "examples" / "improv4.toml"}
+
+
+# ----------------------------------------------------------------------------- independent URDF
+
+
+def _origin(T: np.ndarray) -> str:
+    xyz = " ".join(repr(float(x)) for x in T[:3, 3])
+    rpy = " ".join(repr(float(x)) for x in pin.rpy.matrixToRpy(T[:3, :3]))
+    return f'<origin xyz="{xyz}" rpy="{rpy}"/>'
+
+
+def _rx_pi() -> np.ndarray:
+    return np.diag([1.0, -1.0, -1.0, 1.0])
+
+
+def _rz(a: float) -> np.ndarray:
+    T = np.eye(4)
+    T[:2, :2] = [[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]]
+    return T
+
+
+def improv_urdf(entries: list) -> tuple[str, list[str]]:
+    """A URDF of the assembly, one link per database body, composed directly from the JSON:
+    fixed joints world -> base (Rx(pi) inv(c_proximal)), distal -> next proximal body (c_distal
+    Rz(twist) Rx(pi) inv(c_proximal)), a revolute joint about z at poseParent into a joint-frame
+    link, fixed inv(poseChild) from there to the child body; tool link at the last distal connector."""
+    db = {m["header"]["ID"]: m for m in json.loads(IMPROV.read_text())["modules"]}
+    links, joints, revolute = ['<link name="world"/>'], [], []
+
+    def fixed(name, parent, child, T):
+        joints.append(
+            f'<joint name="{name}" type="fixed"><parent link="{parent}"/><child link="{child}"/>{_origin(T)}</joint>'
+        )
+
+    prev_link, prev_pose = "world", np.eye(4)
+    for i, e in enumerate(entries):
+        mid = e if isinstance(e, str) else e["module"]
+        twist = 0.0 if isinstance(e, str) else math.radians(e.get("twist_deg", 0.0))
+        m = db[mid]
+        conns = {c["ID"]: (b["ID"], c) for b in m["bodies"] for c in b.get("connectors", [])}
+        prox = next(v for v in conns.values() if v[1]["gender"] == "f")
+        dist = [v for v in conns.values() if v[1]["gender"] == "m"]
+        name = lambda bid, i=i: f"m{i}_{bid}"  # noqa: E731
+        for b in m["bodies"]:
+            I = [[float(x) for x in row] for row in b["inertia"]]
+            com = " ".join(repr(float(x)) for x in b["r_com"])
+            links.append(
+                f'<link name="{name(b["ID"])}"><inertial><origin xyz="{com}" rpy="0 0 0"/>'
+                f'<mass value="{float(b["mass"])!r}"/><inertia ixx="{I[0][0]!r}" iyy="{I[1][1]!r}" izz="{I[2][2]!r}" '
+                f'ixy="{I[0][1]!r}" ixz="{I[0][2]!r}" iyz="{I[1][2]!r}"/></inertial></link>'
+            )
+        fixed(
+            f"mate{i}",
+            prev_link,
+            name(prox[0]),
+            prev_pose @ _rz(twist) @ _rx_pi() @ np.linalg.inv(np.array(prox[1]["pose"])),
+        )
+        for j in m["joints"]:
+            jl = f"m{i}_{j['ID']}_frame"
+            links.append(f'<link name="{jl}"/>')
+            revolute.append(f"m{i}_{j['ID']}")
+            joints.append(
+                f'<joint name="m{i}_{j["ID"]}" type="revolute"><parent link="{name(j["parent"])}"/><child link="{jl}"/>'
+                f'{_origin(np.array(j["poseParent"]))}<axis xyz="0 0 1"/>'
+                f'<limit lower="-3" upper="3" effort="1" velocity="1"/></joint>'
+            )
+            fixed(f"m{i}_{j['ID']}_child", jl, name(j["child"]), np.linalg.inv(np.array(j["poseChild"])))
+        if dist:
+            prev_link, prev_pose = name(dist[0][0]), np.array(dist[0][1]["pose"])
+    links.append('<link name="tool"/>')
+    fixed("tool_joint", prev_link, "tool", prev_pose)
+    return '<robot name="a">' + "".join(links + joints) + "</robot>", revolute
+
+
+def _pinocchio(entries):
+    text, revolute = improv_urdf(entries)
+    model = pin.buildModelFromXML(text)
+    assert [model.names[k] for k in range(1, model.njoints)] == revolute  # a serial chain, in order
+    return model, model.createData(), model.getFrameId("tool", pin.FrameType.BODY)
+
+
+def _nrel(a, b) -> float:
+    return float(np.linalg.norm(np.asarray(a) - np.asarray(b)) / np.linalg.norm(b))
+
+
+@pytest.mark.parametrize("name", sorted(ASSEMBLIES))
+def test_improv_assembly_matches_pinocchio_from_the_json(name):
+    path = ASSEMBLIES[name]
+    chain = load(path)
+    entries = tomllib.loads(path.read_text())["assembly"]["modules"]
+    model, data, tool = _pinocchio(entries)
+    assert model.nq == chain.n
+    mf = model_functions(derive_model(chain))
+    rng = np.random.default_rng(14)
+    for _ in range(20):
+        q, qd, qdd = (rng.uniform(-2.5, 2.5, chain.n) for _ in range(3))
+        pin.forwardKinematics(model, data, q, qd, qdd)
+        pin.updateFramePlacements(model, data)
+        assert _nrel(np.array(mf["fk"](q)).ravel(), data.oMf[tool].translation) < TOL
+        J = pin.computeFrameJacobian(model, data, q, tool, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)[:3]
+        assert _nrel(np.array(mf["jacobian"](q)), J) < TOL
+        # IDC, eq. (2): L_i = I_m,i h_m,i . omegadot_{i-1}; h_m = h_q = the joint frame's z
+        pin.forwardKinematics(model, data, q, qd, qdd)
+        L = np.zeros(chain.n)
+        for k in range(chain.n):
+            jid, par = k + 1, model.parents[k + 1]
+            wd = data.oMi[par].rotation @ data.a[par].angular
+            L[k] = chain.joints[k].rotor_inertia * (data.oMi[jid].rotation[:, 2] @ wd)
+        assert _nrel(np.array(mf["idc"](q, qd, qdd)).ravel(), L) < TOL
+
+
+def test_improv_masses_and_motor_side_friction():
+    """Every body's mass ends up in a link (the base's excepted), and the joint-side friction of
+    the database is divided by the gear ratio."""
+    chain = load(ASSEMBLIES["improv6"])
+    db = {m["header"]["ID"]: m for m in json.loads(IMPROV.read_text())["modules"]}
+    ids = ["21", "4", "22", "5", "23", "12"]
+    assert sum(j.link.mass for j in chain.joints) == pytest.approx(sum(b["mass"] for i in ids for b in db[i]["bodies"]))
+    j1 = db["21"]["joints"][0]
+    assert chain.joints[0].friction.viscous == pytest.approx(j1["frictionViscous"] / j1["gearRatio"], rel=1e-15)
+    assert chain.joints[0].friction.coulomb == pytest.approx(j1["frictionCoulomb"] / j1["gearRatio"], rel=1e-15)
+    assert chain.joints[0].rotor_inertia == j1["motorInertia"] and chain.joints[4].gear_ratio == 100.0
+    assert chain.tool_xyz == pytest.approx((0.0, 0.0, 0.163))  # module 12's distal connector, in its body
+
+
+# ----------------------------------------------------------------------------- native catalogue
+
+
+def _paper_as_modules() -> dict:
+    """examples/paper_2dof.toml written as a catalogue and an assembly."""
+    paper = tomllib.loads(EXAMPLE.read_text())
+    act = lambda j, reach: {  # noqa: E731
+        "joints": [{k: j[k] for k in ("axis", "rotor_inertia", "gear_ratio", "friction", "link")}],
+        "distal": {"xyz": reach},
+    }
+    sh, el = paper["joints"]
+    data = {k: v for k, v in paper.items() if k not in ("joints", "tool")}
+    data["modules"] = {
+        "plate": {"distal": {"xyz": sh["origin_xyz"]}},
+        "shoulder": act(sh, el["origin_xyz"]),
+        "elbow": act(el, paper["tool"]["origin_xyz"]),
+    }
+    data["assembly"] = {
+        "modules": ["plate", {"module": "shoulder", "name": "shoulder"}, {"module": "elbow", "name": "elbow"}]
+    }
+    return data
+
+
+def test_native_catalogue_gives_the_per_joint_chain():
+    want = load(EXAMPLE)
+    got = from_dict(_paper_as_modules(), source=str(EXAMPLE))
+    assert got.joints == want.joints and got.tool_xyz == want.tool_xyz
+    assert got.canonical() == want.canonical() and got.config_hash() == want.config_hash()
+
+
+def _inline(v) -> str:
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k} = {_inline(x)}" for k, x in v.items()) + "}"
+    if isinstance(v, list):
+        return "[" + ", ".join(_inline(x) for x in v) + "]"
+    return repr(v) if not isinstance(v, str) else f'"{v}"'
+
+
+def test_catalogue_file_relative_to_the_configuration(tmp_path):
+    data = _paper_as_modules()
+    (tmp_path / "shelf").mkdir()
+    shelf = "".join(f"{name} = {_inline(m)}\n" for name, m in data.pop("modules").items())
+    (tmp_path / "shelf" / "shelf.toml").write_text("[modules]\n" + shelf)
+    data["robot"]["catalogue"] = "shelf/shelf.toml"
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text("".join(f"{k} = {_inline(v)}\n" for k, v in data.items()))
+    chain = load(cfg)
+    assert chain.joints == load(EXAMPLE).joints
+    assert chain.catalogues[0][0] == "shelf/shelf.toml"
+
+
+def test_passive_bodies_merge_by_the_parallel_axis_rule():
+    """Link: 1 kg point at the joint; a passive module 1 kg point 1 m further along x, plus 2 kg
+    with inertia diag(0.1, 0.2, 0.3), turned 90 deg about x, at 2 m: com and inertia by hand."""
+    data = {
+        "robot": {"name": "m"},
+        "modules": {
+            "act": {
+                "joints": [{"axis": [0, 0, 1], "rotor_inertia": 1e-5, "gear_ratio": 50.0, "link": {"mass": 1.0}}],
+                "distal": {"xyz": [1.0, 0.0, 0.0]},
+            },
+            "point": {"body": {"mass": 1.0}, "distal": {"xyz": [1.0, 0.0, 0.0], "rpy": [math.pi / 2, 0.0, 0.0]}},
+            "brick": {"body": {"mass": 2.0, "inertia": [0.1, 0.2, 0.3, 0.0, 0.0, 0.0]}},
+        },
+        "assembly": {"modules": ["act", "point", "brick"]},
+    }
+    chain = from_dict(data)
+    link = chain.joints[0].link
+    # the point sits at the proximal side of "point" (x = 1), the brick at x = 2, turned: iyy <-> izz
+    masses, xs = np.array([1.0, 1.0, 2.0]), np.array([0.0, 1.0, 2.0])
+    c = float(masses @ xs / 4.0)
+    assert link.mass == 4.0 and link.com == pytest.approx((c, 0.0, 0.0), abs=1e-15)
+    spread = float(masses @ (xs - c) ** 2)
+    assert link.inertia == pytest.approx((0.1, 0.3 + spread, 0.2 + spread, 0.0, 0.0, 0.0), abs=1e-15)
+    assert chain.tool_xyz == pytest.approx((2.0, 0.0, 0.0))
+
+
+def test_twist_and_overrides():
+    data = _paper_as_modules()
+    data["assembly"]["modules"][2] = {
+        "module": "elbow",
+        "twist_deg": 90.0,
+        "joints": [{"name": "wrist", "rotor_inertia": 7e-5, "friction": {"static": 0.5}}],
+    }
+    chain = from_dict(data)
+    j = chain.joints[1]
+    assert j.name == "wrist" and j.rotor_inertia == 7e-5 and j.friction.static == 0.5
+    assert j.friction.viscous == 0.002  # not overridden: the catalogue's
+    assert j.origin_rpy == pytest.approx((0.0, 0.0, math.pi / 2))
+
+
+def test_rpy_round_trip_at_and_near_gimbal_lock():
+    rng = np.random.default_rng(3)
+    cases = [rng.uniform(-3, 3, 3) for _ in range(200)]
+    cases += [
+        np.array([r, s * math.pi / 2 + d, y])
+        for r, y in rng.uniform(-3, 3, (20, 2))
+        for s in (-1, 1)
+        for d in (0, 1e-9)
+    ]
+    for rpy in cases:
+        R = rpy_matrix(rpy)
+        assert np.max(np.abs(rpy_matrix(matrix_rpy(R)) - R)) < 1e-15 * 8
+
+
+# ----------------------------------------------------------------------------- verb, API, manifest
+
+
+def test_assemble_output_loads_to_the_same_chain(tmp_path):
+    for path in ASSEMBLIES.values():
+        r = run_cli("assemble", path)
+        assert r.returncode == 0, r.stderr
+        out = tmp_path / f"{path.stem}_joints.toml"
+        out.write_text(r.stdout)
+        a, b = load(path), load(out)
+        assert a.joints == b.joints and a.canonical() == b.canonical()
+        assert "assembly" not in tomllib.loads(r.stdout) and mrmgen.assemble(path) == r.stdout
+    # a per-joint file passes through unchanged in meaning
+    assert from_dict(tomllib.loads(mrmgen.assemble(EXAMPLE))).canonical() == load(EXAMPLE).canonical()
+    assert from_dict(tomllib.loads(mrmgen.assemble(load(EXAMPLE)))).canonical() == load(EXAMPLE).canonical()
+
+
+def test_manifest_records_the_catalogue_hash(tmp_path):
+    work = tmp_path / "w"
+    shutil.copytree(ROOT / "examples" / "improv", work / "improv")
+    cfg = work / "improv4.toml"
+    shutil.copy(ASSEMBLIES["improv4"], cfg)
+    r = run_cli("generate", cfg, "-o", tmp_path / "out")
+    assert r.returncode == 0, r.stderr
+    import hashlib
+
+    man = json.loads((tmp_path / "out" / "manifest.json").read_text())
+    digest = hashlib.sha256((work / "improv" / "modules.json").read_bytes()).hexdigest()
+    assert man["catalogue_sha256"] == {"improv/modules.json": digest}
+    db = json.loads((work / "improv" / "modules.json").read_text())
+    db["modules"][0]["header"]["name"] = "base, edited"  # no effect on the chain, but a new catalogue
+    (work / "improv" / "modules.json").write_text(json.dumps(db))
+    r = run_cli("generate", cfg, "-o", tmp_path / "out")
+    assert r.returncode == 0, r.stderr
+    assert json.loads((tmp_path / "out" / "manifest.json").read_text())["catalogue_sha256"] != man["catalogue_sha256"]
+
+
+# ----------------------------------------------------------------------------- refusals
+
+
+def _db_copy(tmp_path, edit) -> Path:
+    db = json.loads(IMPROV.read_text())
+    edit({m["header"]["ID"]: m for m in db["modules"]})
+    (tmp_path / "modules.json").write_text(json.dumps(db))
+    return tmp_path / "modules.json"
+
+
+def _first_joint(mods, mid):
+    return mods[mid]["joints"][0]
+
+
+BAD_DB = {
+    "rotor_inertia_0": (
+        lambda m: _first_joint(m, "21").update(motorInertia=0.0),
+        "module 21.joints[21_joint_1].motorInertia: must be > 0",
+    ),
+    "two_proximal": (
+        lambda m: m["4"]["bodies"][0]["connectors"][0].update(gender="f"),
+        "module 4: has 2 proximal connectors",
+    ),
+    "branching": (
+        lambda m: m["21"]["joints"].append({**_first_joint(m, "21"), "ID": "21_joint_x", "child": "21_body_3"}),
+        "module 21.bodies[21_body_1]: branches",
+    ),
+    "unknown_body": (
+        lambda m: _first_joint(m, "22").update(child="nowhere"),
+        "module 22.joints[22_joint_1].child: no body 'nowhere'",
+    ),
+    "prismatic": (lambda m: _first_joint(m, "23").update(type="prismatic"), "module 23.joints[23_joint_1].type"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_DB))
+def test_unusable_database_entries_exit_2(tmp_path, case):
+    edit, message = BAD_DB[case]
+    _db_copy(tmp_path, edit)
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text(ASSEMBLIES["improv6"].read_text().replace("improv/modules.json", "modules.json"))
+    r = run_cli("generate", cfg, "-o", tmp_path / "out")
+    assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert str(tmp_path / "modules.json") in r.stderr and r.stderr.count("\n") == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_override_makes_a_zero_rotor_inertia_usable(tmp_path):
+    _db_copy(tmp_path, lambda m: _first_joint(m, "21").update(motorInertia=0.0))
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text(
+        '[robot]\nname = "a"\ncatalogue = "modules.json"\n[assembly]\n'
+        'modules = ["1", {module = "21", joints = [{rotor_inertia = 4e-5}, {}]}, "12"]\n'
+    )
+    assert [j.rotor_inertia for j in load(cfg).joints] == [4e-5, 5.23e-05]
+
+
+BAD_ASSEMBLY = {
+    "unknown_module": ('["1", "99"]', "assembly.modules[1]: no module '99' in the catalogue"),
+    "not_a_base": ('["21", "12"]', "assembly.modules[0]: module '21' cannot be the first"),
+    "connector_mismatch": ('["1", "21", "12", "23"]', "assembly.modules[3]"),
+    "unknown_connector": (
+        '["1", {module = "21", distal = "x"}]',
+        "assembly.modules[1].distal: module '21' has no connector 'x'",
+    ),
+    "no_joint": ('["1", "4", "12"]', "assembly.modules: the assembly has no joint"),
+    "bad_override": ('["1", {module = "21", gear_ratio = -1.0}, "12"]', "assembly.modules[1].gear_ratio: must be > 0"),
+    "bad_key": ('["1", {module = "21", gear = 1.0}]', "assembly.modules[1].gear: unknown key"),
+    "override_count": ('["1", {module = "21", joints = [{}]}]', "assembly.modules[1].joints: must be a list of 2"),
+    "duplicate_name": (
+        '["1", {module = "21", name = "a"}, {module = "22", name = "a"}]',
+        "assembly.modules[2].name: duplicate joint name 'a_1'",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_ASSEMBLY))
+def test_unusable_assemblies_exit_2(tmp_path, case):
+    modules, message = BAD_ASSEMBLY[case]
+    shutil.copytree(ROOT / "examples" / "improv", tmp_path / "improv")
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text(f'[robot]\nname = "a"\ncatalogue = "improv/modules.json"\n[assembly]\nmodules = {modules}\n')
+    r = run_cli("assemble", cfg)
+    assert r.returncode == 2 and f"{cfg}: {message}" in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+def test_mixed_or_missing_parts_are_refused():
+    data = _paper_as_modules()
+    with pytest.raises(ConfigError, match="either"):
+        from_dict({**data, "joints": [{}]})
+    with pytest.raises(ConfigError, match=r"assembly: a module catalogue needs an \[assembly\]"):
+        from_dict({k: v for k, v in data.items() if k != "assembly"})
+    with pytest.raises(ConfigError, match=r"robot.catalogue: no such file"):
+        from_dict({**data, "robot": {**data["robot"], "catalogue": "nope.json"}}, source="arm.toml")
