@@ -104,9 +104,23 @@ def program_function(robot: str, prog: Program) -> ca.Function:
     )
 
 
-def model_functions(model: SymbolicModel) -> ModelFunctions:
+def model_functions(model: SymbolicModel, jacobian_from_kinematics: bool = True) -> ModelFunctions:
+    """The functions of FUNCTIONS. `<robot>_jacobian` is `<robot>_kinematics` with its J output
+    alone: a call of the same function, so the C code of the chain's Jacobian exists once (it was
+    half the model file's compile time); False translates its own copy (for benchmarks)."""
     robot = model.chain.name
-    return ModelFunctions(robot, {k: program_function(robot, model.programs[k]) for k in FUNCTIONS})
+    shared = {"jacobian"} if jacobian_from_kinematics else set()
+    out = {k: program_function(robot, model.programs[k]) for k in FUNCTIONS if k not in shared}
+    if shared:
+        out["jacobian"] = _output_of(out["kinematics"], f"{robot}_jacobian", "J")
+    return ModelFunctions(robot, {k: out[k] for k in FUNCTIONS})
+
+
+def _output_of(f: ca.Function, name: str, output: str) -> ca.Function:
+    """A function of `f`'s inputs returning one of its outputs by calling `f`."""
+    args = [ca.MX.sym(f.name_in(i), f.sparsity_in(i)) for i in range(f.n_in())]
+    res = f.call(dict(zip(f.name_in(), args)))
+    return ca.Function(name, args, [res[output]], f.name_in(), [output])
 
 
 _ARITH = None
@@ -123,4 +137,6 @@ def arithmetic_operations(f: ca.Function) -> int:
             ca.OP_ASSIGN,
             ca.OP_PARAMETER,
         }
+    if not f.is_a("SXFunction"):  # a function calling another (the Jacobian): count what it computes
+        f = f.expand()
     return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) in _ARITH)

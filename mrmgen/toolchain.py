@@ -7,6 +7,10 @@ from __future__ import annotations
 STD = "-std=c99"
 WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow")
 FLOAT_WARNINGS = ("-Wdouble-promotion",)  # float builds: no silent promotion to double
+# The host builds mrmgen compiles for itself to check the model (verify, the model benchmark):
+# -O1 compiles the model file in about half the time of -O2 at per-call times within a few per
+# cent (benchmarks/bench_model.py --compare). The generated Makefile's flags stay the user's.
+MODEL_CHECK_OPT = "-O1"
 M4_ARCH = ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16")
 M4_SECTIONS = ("-ffunction-sections", "-fdata-sections")  # lets the linker drop unused functions
 

@@ -17,7 +17,7 @@ from mrmgen.config import Chain
 from mrmgen.runtime.build import compile_shared
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.stimuli import random_inputs
-from mrmgen.toolchain import strict
+from mrmgen.toolchain import MODEL_CHECK_OPT, strict
 
 TOLERANCE = 1e-10  # relative, per sample, against the size of the reference output
 
@@ -121,4 +121,4 @@ def model_library(chain: Chain, folder: Path, lib: Path, cc: str | None = None, 
     from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
 
     generate_folder(chain, folder, precision="double", mf=mf)
-    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, "-O2"], sources=[f"{chain.name}_model.c"])
+    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=[f"{chain.name}_model.c"])
