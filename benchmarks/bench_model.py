@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+from sympy.core.cache import clear_cache
 
 from mrmgen.codegen.model_c import model_sources
 from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
@@ -106,6 +107,8 @@ def pipeline(n: int, cc: str, folder: Path, before: bool = False) -> dict:
     """derive, generate and compile one random n-joint chain into `folder`: seconds per stage
     (wall) and the compiler's CPU seconds; `before`: the Jacobian translated on its own, -O2."""
     chain = random_chain(n, 1, name=f"bench{n}")
+    clear_cache()  # every run derives from a cold SymPy cache, as a fresh `mrmgen generate` does
+    p0 = time.process_time() + _children_cpu()
     t0 = time.perf_counter()
     model = derive_model(chain)
     t1 = time.perf_counter()
@@ -126,6 +129,7 @@ def pipeline(n: int, cc: str, folder: Path, before: bool = False) -> dict:
         "compile": t3 - t2,
         "total": t3 - t0,
         "compile_cpu": _children_cpu() - c0,
+        "total_cpu": time.process_time() + _children_cpu() - p0,
     }
 
 
@@ -189,9 +193,9 @@ def main() -> None:
 def compare(sizes: list[int], cc: str) -> None:
     """Before (Jacobian on its own, -O2) and after, alternating in one run."""
     print(
-        f"{'n':>3} {'total s before':>14} {'after':>6} {'ratio':>6} {'compile cpu s before':>20} {'after':>6} "
-        f"{'ratio':>6} {'idc us -O2':>10} {MODEL_CHECK_OPT:>5} {'ratio':>6} {'kin us -O2':>10} {MODEL_CHECK_OPT:>5} "
-        f"{'ratio':>6}"
+        f"{'n':>3} | {'total s':>7} {'after':>6} {'ratio':>5} | {'total cpu s':>11} {'after':>6} {'ratio':>5} | "
+        f"{'compile cpu s':>13} {'after':>6} {'ratio':>5} | {'idc us -O2':>10} {MODEL_CHECK_OPT:>6} {'ratio':>5} | "
+        f"{'kin us -O2':>10} {MODEL_CHECK_OPT:>6} {'ratio':>5}"
     )
     for n in sizes:
         with tempfile.TemporaryDirectory() as a, tempfile.TemporaryDirectory() as b:
@@ -200,18 +204,17 @@ def compare(sizes: list[int], cc: str) -> None:
             name = new["chain"].name
             exes = [timer_program(Path(b), name, n, cc, opt) for opt in ("-O2", MODEL_CHECK_OPT)]
             (idc2, kin2), (idc1, kin1) = best_times(exes, rounds=7)
-        print(
-            f"{n:>3} {old['total']:>14.2f} {new['total']:>6.2f} {new['total'] / old['total']:>6.2f} "
-            f"{old['compile_cpu']:>20.2f} {new['compile_cpu']:>6.2f} {new['compile_cpu'] / old['compile_cpu']:>6.2f} "
-            f"{1e6 * idc2:>10.3f} {1e6 * idc1:>5.3f} {idc1 / idc2:>6.2f} {1e6 * kin2:>10.3f} {1e6 * kin1:>5.3f} "
-            f"{kin1 / kin2:>6.2f}",
-            flush=True,
-        )
+        cols = [
+            f"{old[k]:>{w}.2f} {new[k]:>6.2f} {new[k] / old[k]:>5.2f}"
+            for k, w in (("total", 7), ("total_cpu", 11), ("compile_cpu", 13))
+        ]
+        cols += [f"{1e6 * a2:>10.3f} {1e6 * a1:>6.3f} {a1 / a2:>5.2f}" for a2, a1 in ((idc2, idc1), (kin2, kin1))]
+        print(f"{n:>3} | " + " | ".join(cols), flush=True)
     print(
         "\nbefore: <name>_jacobian translated on its own, model file at -O2; after: <name>_jacobian calls "
-        f"<name>_kinematics, {MODEL_CHECK_OPT}.\ntotal: derive + generate + compile, wall seconds; compile cpu: "
-        "the compiler's user + system seconds (unaffected by other load);\nus per call: the after model file "
-        "compiled with its timing loop at each level."
+        f"<name>_kinematics, {MODEL_CHECK_OPT}.\ntotal: derive + generate + compile, wall seconds; cpu: this "
+        "process's and the compiler's user + system seconds (what other load on the machine does not stretch);\n"
+        "us per call: the after model file compiled with its timing loop at each level, best of 7 taking turns."
     )
 
 
