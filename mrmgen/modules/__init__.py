@@ -70,7 +70,8 @@ def expand(data: dict, ck: _Checker) -> Assembled:
         cat.sources.append(source)
     ex: Expanded = compose(ck, assembly["modules"], cat)
     plain = {k: v for k, v in data.items() if k not in ("modules", "assembly")}
-    plain["robot"] = {k: v for k, v in robot.items() if k != "catalogue"}
+    if "robot" in data:
+        plain["robot"] = {k: v for k, v in robot.items() if k != "catalogue"} if robot else data["robot"]
     plain["joints"] = ex.joints
     if "tool" not in data:
         if ex.tool is None:
