@@ -93,7 +93,10 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
             # a database marks the modules that mount on the world with a "base" connector
             ck.fail(ekey, f"module {mid!r} cannot be the first: its proximal connector is {prox.type!r}, not a base")
         if i > 0 and free.type and prox.type and free.type != prox.type:
-            ck.fail(ekey, f"the proximal connector of module {mid!r} ({prox.type!r}) does not fit the {free.type!r} one before it")
+            ck.fail(
+                ekey,
+                f"the proximal connector of module {mid!r} ({prox.type!r}) does not fit the {free.type!r} before it",
+            )
         twist = math.radians(ck.number(entry.get("twist_deg", 0.0), f"{ekey}.twist_deg"))
         T = T_free @ pose(rotation=rot_z(twist)) @ FLIP @ inverse(prox.pose)
         overrides = _overrides(ck, entry, ekey, len(mt.joints))
