@@ -106,3 +106,24 @@ def test_derive_cli_prints_summary():
     assert r.returncode == 0, r.stderr
     for needle in ("paper_2dof_idc", "paper_2dof_friction_regressor", "L_2 = ", "C_1 = ", "LaTeX", "L_{2} = ", "tanh"):
         assert needle in r.stdout
+
+
+def test_jacobian_calls_kinematics_instead_of_a_second_copy():
+    """<name>_jacobian is <name>_kinematics' J: the same numbers, and in the C one short wrapper
+    calling the kinematics code (the Jacobian's code exists once in the model file)."""
+    import re
+
+    from mrmgen.codegen.model_c import model_sources
+
+    chain = random_chain(6, 5, name="r6")
+    mf = model_functions(derive_model(chain))
+    assert not mf["jacobian"].is_a("SXFunction")
+    q = np.random.default_rng(1).uniform(-3, 3, 6)
+    np.testing.assert_array_equal(np.array(mf["jacobian"](q)), np.array(mf["kinematics"](q)[1]))
+    assert arithmetic_operations(mf["jacobian"]) > 0
+    text = model_sources(mf)["r6_model.c"]
+    body = text.split("/* r6_jacobian:", 1)[1].split("int r6_jacobian(", 1)[0]
+    assert body.count("\n") < 20 and re.search(r"if \(casadi_f\d+\(", body)
+    # the copy it replaced: the same model translated on its own is longer by about the Jacobian
+    alone = model_sources(model_functions(derive_model(chain), jacobian_from_kinematics=False))["r6_model.c"]
+    assert len(alone) > len(text) * 1.15
