@@ -199,6 +199,22 @@ def test_catalogue_file_relative_to_the_configuration(tmp_path):
     assert chain.catalogues[0][0] == "shelf/shelf.toml"
 
 
+def test_a_bad_value_in_a_catalogue_file_names_that_file(tmp_path):
+    data = _paper_as_modules()
+    modules = data.pop("modules")
+    modules["elbow"]["joints"][0]["gear_ratio"] = 0.0
+    (tmp_path / "shelf.toml").write_text("[modules]\n" + "".join(f"{k} = {_inline(m)}\n" for k, m in modules.items()))
+    data["robot"]["catalogue"] = "shelf.toml"
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text("".join(f"{k} = {_inline(v)}\n" for k, v in data.items()))
+    r = run_cli("generate", cfg, "-o", tmp_path / "out")
+    assert r.returncode == 2 and not (tmp_path / "out").exists()
+    assert (
+        r.stderr
+        == f"mrmgen: error: {tmp_path / 'shelf.toml'}: modules.elbow.joints[0].gear_ratio: must be > 0, got 0.0\n"
+    )
+
+
 def test_passive_bodies_merge_by_the_parallel_axis_rule():
     """Link: 1 kg point at the joint; a passive module 1 kg point 1 m further along x, plus 2 kg
     with inertia diag(0.1, 0.2, 0.3), turned 90 deg about x, at 2 m: com and inertia by hand."""
@@ -321,6 +337,10 @@ BAD_DB = {
         lambda m: _first_joint(m, "22").update(child="nowhere"),
         "module 22.joints[22_joint_1].child: no body 'nowhere'",
     ),
+    "size_mismatch": (
+        lambda m: m["4"]["bodies"][0]["connectors"][1].update(size=[2]),
+        "",  # reported on the assembly entry, in the configuration
+    ),
     "prismatic": (lambda m: _first_joint(m, "23").update(type="prismatic"), "module 23.joints[23_joint_1].type"),
 }
 
@@ -333,8 +353,11 @@ def test_unusable_database_entries_exit_2(tmp_path, case):
     cfg.write_text(ASSEMBLIES["improv6"].read_text().replace("improv/modules.json", "modules.json"))
     r = run_cli("generate", cfg, "-o", tmp_path / "out")
     assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, r.stderr
-    assert str(tmp_path / "modules.json") in r.stderr and r.stderr.count("\n") == 1
-    assert not (tmp_path / "out").exists()
+    if case == "size_mismatch":
+        assert f"{cfg}: assembly.modules[2]: the proximal connector of module '4' (size [2])" in r.stderr
+    else:
+        assert str(tmp_path / "modules.json") in r.stderr
+    assert r.stderr.count("\n") == 1 and not (tmp_path / "out").exists()
 
 
 def test_an_override_makes_a_zero_rotor_inertia_usable(tmp_path):

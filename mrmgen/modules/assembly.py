@@ -97,6 +97,12 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
                 ekey,
                 f"the proximal connector of module {mid!r} ({prox.type!r}) does not fit the {free.type!r} before it",
             )
+        if i > 0 and free.size and prox.size and free.size != prox.size:
+            ck.fail(
+                ekey,
+                f"the proximal connector of module {mid!r} (size {list(prox.size)}) does not fit the size "
+                f"{list(free.size)} before it",
+            )
         twist = math.radians(ck.number(entry.get("twist_deg", 0.0), f"{ekey}.twist_deg"))
         T = T_free @ pose(rotation=rot_z(twist)) @ FLIP @ inverse(prox.pose)
         overrides = _overrides(ck, entry, ekey, len(mt.joints))

@@ -36,6 +36,7 @@ class Connector:
     pose: np.ndarray
     type: str = ""  # connectors of different non-empty types do not mate
     key: str = ""  # where it is defined, for messages
+    size: tuple = ()  # nor do connectors of different non-empty sizes (a modules.json's `size`)
 
 
 @dataclass(frozen=True)

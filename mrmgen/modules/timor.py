@@ -126,7 +126,11 @@ def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
             kind = c.get("type", "")
             if not isinstance(kind, str):
                 ck.fail(f"{ckey}.type", f"must be a string, got {kind!r}")
-            connectors[cid] = Connector(cid, bid, _pose(ck, _get(ck, c, "pose", ckey), f"{ckey}.pose"), kind, ckey)
+            size = c.get("size", [])
+            if not isinstance(size, list):
+                ck.fail(f"{ckey}.size", f"must be a list, got {size!r}")
+            T = _pose(ck, _get(ck, c, "pose", ckey), f"{ckey}.pose")
+            connectors[cid] = Connector(cid, bid, T, kind, ckey, tuple(size))
             if gender == "f" or kind == "base":
                 proximal.append(cid)
             elif gender == "m":
