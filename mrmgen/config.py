@@ -13,9 +13,10 @@ import re
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
-from mrmgen.options import SECTIONS, SIMULATION_ONLY, Section, parse_section
+from mrmgen.options import MAX_JOINTS, MAX_MAGNITUDE, MIN_MAGNITUDE, SECTIONS, SIMULATION_ONLY, Section, parse_section
+from mrmgen.soundness import check_chain
 
 _C_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 # C keywords and names the generated code uses itself: a robot named like one would not compile.
@@ -56,6 +57,11 @@ _C_RESERVED = {
     "while",
     "casadi",
 }
+
+# Robot names N for which a generated name N_<suffix> is one the templates or CasADi emit on their
+# own (ctl_real, model_fk, casadi_real): the build would fail on a redefinition.
+# tests/test_faults_config.py recomputes this set from the generated sources.
+_C_COLLIDING = {"casadi", "ctl", "model"}
 
 GRAVITY = (0.0, 0.0, -9.81)  # robot.gravity by default: the base's z axis points up (m/s^2)
 
@@ -169,7 +175,7 @@ class _Checker:
     def __init__(self, file: str | Path):
         self.file = str(file)
 
-    def fail(self, key: str, problem: str) -> None:
+    def fail(self, key: str, problem: str) -> NoReturn:
         raise ConfigError(self.file, key, problem)
 
     def table(self, value: Any, key: str) -> dict:
@@ -183,32 +189,44 @@ class _Checker:
             where = f"{key}." if key else ""
             self.fail(f"{where}{extra[0]}", "unknown key (allowed: " + ", ".join(sorted(allowed)) + ")")
 
-    def number(self, value: Any, key: str, *, positive: bool = False, nonneg: bool = False) -> float:
+    def number(
+        self, value: Any, key: str, *, positive: bool = False, nonneg: bool = False, bounded: bool = True
+    ) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.fail(key, f"must be a number, got {_kind(value)}")
-        x = float(value)
+        try:
+            x = float(value)
+        except OverflowError:  # an integer beyond the range of double
+            x = math.inf
         if not math.isfinite(x):
-            self.fail(key, f"must be finite, got {value}")
+            self.fail(key, f"must be finite, got {_short(value)}")
         if positive and not x > 0:
             self.fail(key, f"must be > 0, got {value}")
         if nonneg and x < 0:
             self.fail(key, f"must be >= 0, got {value}")
+        if bounded and abs(x) > MAX_MAGNITUDE:
+            self.fail(key, f"must be within +-{MAX_MAGNITUDE:g} (docs/limits.md), got {x:g}")
+        if bounded and (positive or nonneg) and 0 < x < MIN_MAGNITUDE:
+            self.fail(key, f"must be 0 or at least {MIN_MAGNITUDE:g} (docs/limits.md), got {x:g}")
         return x
 
-    def vector(self, value: Any, key: str, length: int, *, nonzero: bool = False) -> tuple[float, ...]:
+    def vector(self, value: Any, key: str, length: int, *, bounded: bool = True) -> tuple[float, ...]:
         if not isinstance(value, list):
             self.fail(key, f"must be a list of {length} numbers, got {_kind(value)}")
         if len(value) != length:
             self.fail(key, f"must have {length} entries, got {len(value)}")
-        v = tuple(self.number(x, f"{key}[{k}]") for k, x in enumerate(value))
-        if nonzero and math.sqrt(sum(x * x for x in v)) < 1e-12:
-            self.fail(key, "must not be the zero vector")
-        return v
+        return tuple(self.number(x, f"{key}[{k}]", bounded=bounded) for k, x in enumerate(value))
 
     def unit(self, value: Any, key: str) -> tuple[float, float, float]:
-        v = self.vector(value, key, 3, nonzero=True)
-        norm = math.sqrt(sum(x * x for x in v))
-        return tuple(x / norm for x in v)  # type: ignore[return-value]
+        """A direction of any finite length, normalised; scaled by its largest component first,
+        so that neither the squares of [0, 0, 1e200] overflow nor those of [0, 0, 1e-200] vanish."""
+        v = self.vector(value, key, 3, bounded=False)
+        big = max(abs(x) for x in v)
+        if big == 0.0:
+            self.fail(key, "must not be the zero vector")
+        s = tuple(x / big for x in v)
+        norm = math.sqrt(sum(x * x for x in s))
+        return tuple(x / norm for x in s)  # type: ignore[return-value]
 
     def identifier(self, value: Any, key: str) -> str:
         if not isinstance(value, str) or not _C_IDENT.match(value):
@@ -216,6 +234,18 @@ class _Checker:
         if value in _C_RESERVED:
             self.fail(key, f"{value!r} is a reserved word in C")
         return value
+
+    def robot_name(self, value: Any, key: str) -> str:
+        name = self.identifier(value, key)
+        if name in _C_COLLIDING:
+            self.fail(key, f"{name!r} would collide with the generated code's own names ({name}_...)")
+        return name
+
+
+def _short(value: Any) -> str:
+    """A value for a message: an integer of 309 digits as its length, not its digits."""
+    text = str(value)
+    return text if len(text) <= 40 else f"{text[:12]}... ({len(text)} digits)"
 
 
 def _kind(value: Any) -> str:
@@ -261,6 +291,8 @@ def load(path: str | Path) -> Chain:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
+    except RecursionError:  # tomllib parses nested arrays and inline tables recursively
+        raise ConfigError(path, "", "TOML syntax error: arrays or tables nested too deeply") from None
     return from_dict(data, source=str(path))
 
 
@@ -277,6 +309,7 @@ def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
         raw = sections[name].as_dict()
         raw.update(values)
         sections[name] = parse_section(name, raw, chain.n, ck)
+    check_chain(ck, chain.joints, sections)
     return replace(chain, sections=sections)
 
 
@@ -297,7 +330,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     ck.unknown(robot, _ROBOT_KEYS, "robot")
     if "name" not in robot:
         ck.fail("robot.name", "missing key")
-    name = ck.identifier(robot["name"], "robot.name")
+    name = ck.robot_name(robot["name"], "robot.name")
     gravity = ck.vector(robot.get("gravity", list(GRAVITY)), "robot.gravity", 3)
 
     joints_raw = data.get("joints")
@@ -307,6 +340,8 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         ck.fail("joints", "must be an array of tables ([[joints]])")
     if len(joints_raw) == 0:
         ck.fail("joints", "no joints: add at least one [[joints]] table")
+    if len(joints_raw) > MAX_JOINTS:
+        ck.fail("joints", f"at most {MAX_JOINTS} joints (docs/limits.md), got {len(joints_raw)}")
     joints = []
     seen: dict[str, int] = {}
     for i, raw in enumerate(joints_raw):
@@ -326,11 +361,12 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         raw = data.get(sec_name, {})
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
+    check_chain(ck, joints, sections)
 
     return Chain(
         name=name,
         joints=tuple(joints),
-        tool_xyz=tool_xyz,
+        tool_xyz=tool_xyz,  # type: ignore[arg-type]
         gravity=gravity,  # type: ignore[arg-type]
         source=source,
         sections=sections,
@@ -368,9 +404,9 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
         axis=axis,
         motor_axis=motor_axis,
         origin_xyz=origin_xyz,  # type: ignore[arg-type]
-        origin_rpy=origin_rpy,
+        origin_rpy=origin_rpy,  # type: ignore[arg-type]
         rotor_inertia=rotor_inertia,
-        gear_ratio=gear_ratio,  # type: ignore[arg-type]
+        gear_ratio=gear_ratio,
         friction=friction,
-        link=Link(mass=mass, com=com, inertia=inertia),
-    )  # type: ignore[arg-type]
+        link=Link(mass=mass, com=com, inertia=inertia),  # type: ignore[arg-type]
+    )

@@ -22,6 +22,7 @@ class Key:
     length: int | None = None  # for lists: exact length; None: any length >= 1
     increasing: bool = False  # for lists
     choices: tuple[str, ...] = ()  # for choice: the allowed strings
+    maximum: int | None = None  # for int: inclusive upper bound
 
 
 def _num(default, doc, **kw) -> Key:
@@ -31,6 +32,20 @@ def _num(default, doc, **kw) -> Key:
 def _pj(default, doc, **kw) -> Key:
     return Key(default, "per_joint", doc, **kw)
 
+
+# ---- bounds checked at load (docs/limits.md gives the measurements behind them)
+# Every number of a configuration (but an axis, which is normalised) lies within +-MAX_MAGNITUDE,
+# and a non-zero value of a key that must be positive or >= 0 is at least MIN_MAGNITUDE: a product
+# or quotient of three configured values then stays a normal float (1e36 < FLT_MAX = 3.4e38).
+MAX_MAGNITUDE = 1e12
+MIN_MAGNITUDE = 1e-12
+MAX_JOINTS = 48  # verify and simulate grow faster than linearly in n (docs/limits.md)
+MAX_LABELS = 15  # labels per intention input
+MAX_INTENTION_RULES = 1000  # product of the intention sets' label counts: size of controller.c
+MAX_IK_ITERATIONS = 100  # damped least-squares steps per period
+MAX_SUBSTEPS = 100  # RK4 steps of the plant per period
+MAX_SIMULATION_STEPS = 10**6  # controller periods of one simulation (1000 s at 1 kHz)
+MAX_SIMULATION_VALUES = 10**7  # periods times joints: the size of the logged trajectory
 
 # Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
 INTERACTION_PATHS = ("link", "motor")
@@ -85,7 +100,13 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "weight_bound": _pj(2.0, "projection bound |W2_k| <= bound (N m)", positive=True),
         "torque_limit": _pj(2.0, "|tau| <= limit (N m)", positive=True),
         "torque_rate_limit": _pj(200.0, "|dtau/dt| <= limit (N m/s)", positive=True),
-        "ik_iterations": Key(2, "int", "damped least-squares steps of inverse kinematics per period", minimum=0),
+        "ik_iterations": Key(
+            2,
+            "int",
+            "damped least-squares steps of inverse kinematics per period",
+            minimum=0,
+            maximum=MAX_IK_ITERATIONS,
+        ),
         "ik_damping": _num(1e-4, "lambda^2 of damped least squares (m^2)", positive=True),
         "ik_residual_damping": _num(
             1.0,
@@ -193,8 +214,15 @@ SECTIONS: dict[str, dict[str, Key]] = {
             "int",
             "RK4 steps of the plant per controller period T_s (the controller is held, zero-order, over the period)",
             minimum=1,
+            maximum=MAX_SUBSTEPS,
         ),
-        "seed": Key(0, "int", "draws the misalignment directions and ripple phases; --seed overrides", minimum=0),
+        "seed": Key(
+            0,
+            "int",
+            "draws the misalignment directions and ripple phases; --seed overrides",
+            minimum=0,
+            maximum=2**63 - 1,
+        ),
     },
 }
 
@@ -254,6 +282,8 @@ def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
             ck.fail(key, f"must be a whole number, got {value!r}")
         if spec.minimum is not None and value < spec.minimum:
             ck.fail(key, f"must be >= {spec.minimum}, got {value}")
+        if spec.maximum is not None and value > spec.maximum:
+            ck.fail(key, f"must be <= {spec.maximum} (docs/limits.md), got {value}")
         return value
     if spec.kind == "per_joint":
         if isinstance(value, list):
@@ -266,6 +296,8 @@ def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
             ck.fail(key, "must be a non-empty list of numbers")
         if spec.length is not None and len(value) != spec.length:
             ck.fail(key, f"must have {spec.length} entries, got {len(value)}")
+        if spec.length is None and len(value) > MAX_LABELS:
+            ck.fail(key, f"at most {MAX_LABELS} labels (docs/limits.md), got {len(value)}")
         out = tuple(num(x, f"{key}[{k}]") for k, x in enumerate(value))
         if spec.increasing and any(b <= a for a, b in zip(out, out[1:])):
             ck.fail(key, "must be strictly increasing")

@@ -15,6 +15,7 @@ import re
 import shutil
 import subprocess
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -23,6 +24,7 @@ from conftest import EXAMPLE
 from mrmgen.codegen.controller_c import controller_sources, table_i
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import ConfigError, from_dict, load, with_overrides
+from mrmgen.options import Section
 from mrmgen.runtime import pinocchio_model as pm
 from mrmgen.runtime.build import compile_objects, compile_program, compile_shared
 from mrmgen.runtime.ccontroller import CController
@@ -411,12 +413,20 @@ def test_intention_sign_convention(work):
 def test_complex_roots_refused(tmp_path):
     data = random_config(2, 3)
     data["controller"] = {"impedance_inertia": 1.0, "impedance_damping": 1.0, "impedance_stiffness": 10.0}
-    chain = from_dict(data, source="robot.toml")
     with pytest.raises(ConfigError) as exc:
-        controller_sources(chain, "float")
+        from_dict(data, source="robot.toml")  # at load
     msg = str(exc.value)
     assert msg.startswith("robot.toml: controller.impedance_stiffness:")
     assert "under-damped" in msg and "impedance_damping" in msg
+    # the generator and the reference refuse it too (a chain made without the load's checks)
+    chain = from_dict(random_config(2, 3), source="robot.toml")
+    values = dict(chain.controller.as_dict(), impedance_inertia=(1.0,) * 2, impedance_damping=(1.0,) * 2)
+    values["impedance_stiffness"] = (10.0,) * 2
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()}
+    chain = replace(chain, sections={**chain.sections, "controller": Section("controller", values)})
+    with pytest.raises(ConfigError) as exc:
+        controller_sources(chain, "float")
+    assert str(exc.value).startswith("robot.toml: controller.impedance_stiffness:")
     with pytest.raises(ConfigError, match="controller.impedance_stiffness"):
         generate_folder(chain, tmp_path / "out")
     assert not (tmp_path / "out").exists()
@@ -425,7 +435,7 @@ def test_complex_roots_refused(tmp_path):
     # one joint only: the key names it
     data["controller"] = {"impedance_stiffness": [10.0, 30.0]}
     with pytest.raises(ConfigError, match=r"controller\.impedance_stiffness\[1\]"):
-        controller_sources(from_dict(data, source="robot.toml"), "double")
+        from_dict(data, source="robot.toml")
     # critically damped (C_d^2 = 4 M_d G_d) is accepted: g = h
     data["controller"] = {"impedance_inertia": 0.05, "impedance_damping": 2.0, "impedance_stiffness": 20.0}
     ref = ReferenceController(from_dict(data), np.zeros(2))

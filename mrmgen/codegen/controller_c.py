@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-from mrmgen.codegen.render import c_array, c_real, render
+from mrmgen.codegen.render import c_array, c_real, in_range, render
 from mrmgen.config import Chain, ConfigError
 from mrmgen.status import FLAGS, STATUS
 
@@ -194,6 +194,65 @@ def uniform_terms(m: int, dd: float) -> dict:
     return {"labels": labels, "table": [list(row) for row in zip(*columns)]}
 
 
+# The keys each constant of controller_constants (and each fuzzy set) is computed from.
+CONSTANT_KEYS = {
+    "ts": "controller.sample_period",
+    "g": "controller.impedance_inertia, impedance_damping, impedance_stiffness",
+    "lp_decay": "controller.impedance_inertia, impedance_damping, impedance_stiffness, sample_period",
+    "lp_gain": "controller.impedance_inertia, impedance_damping, impedance_stiffness, sample_period",
+    "ref": "controller.reference_bandwidth, sample_period",
+    "k_g1": "controller.k_g1",
+    "im_beta": "joints[].rotor_inertia, gear_ratio",
+    "ts_lambda": "controller.adaptation_gain, sample_period",
+    "w2_decay": "controller.adaptation_gain, sigma, sample_period",
+    "w2_init": "controller.output_scale",
+    "weight_bound": "controller.weight_bound",
+    "torque_limit": "controller.torque_limit",
+    "torque_step": "controller.torque_rate_limit, sample_period",
+    "ik_iterations": "controller.ik_iterations",
+    "ik_damping": "controller.ik_damping",
+    "ik_residual_gain": "controller.ik_residual_damping, joints[].origin_xyz, tool.origin_xyz",
+    "ik_posture_gain": "controller.ik_posture_gain",
+    "ts_rate": "intention.rate, controller.sample_period",
+    "max_offset": "intention.max_offset",
+    "force": "intention.force_centres, force_width",
+    "position": "intention.position_offsets, position_width",
+    "velocity": "intention.velocity_centres, velocity_width",
+    "error": "controller.error_centres, error_width",
+    "rate": "controller.rate_centres, rate_width",
+}
+
+
+def _numbers(value) -> list[float]:
+    """Every number in a constant (a number, or nested lists and dicts of them)."""
+    if isinstance(value, dict):
+        return [x for v in value.values() for x in _numbers(v)]
+    if isinstance(value, (list, tuple)):
+        return [x for v in value for x in _numbers(v)]
+    return [float(value)] if isinstance(value, (int, float)) and not isinstance(value, bool) else []
+
+
+def check_constants(chain: Chain, k: dict, sets: list[dict], precision: str) -> None:
+    """Every constant the C gets must have a finite `precision` literal; else a ConfigError naming
+    the keys it comes from (the load's bounds keep the configured values themselves in range)."""
+    named = list(k.items()) + [
+        (
+            st["key"],
+            [st[f] for f in ("centres", "inv_width", "offsets", "d", "half_d2")]
+            + ([st["terms"]["table"]] if st["terms"] else []),
+        )
+        for st in sets
+    ]
+    for name, value in named:
+        bad = [x for x in _numbers(value) if not in_range(x, precision)]
+        if bad:
+            raise ConfigError(
+                chain.source,
+                CONSTANT_KEYS[name],
+                f"give the controller constant {name} = {bad[0]:g}, beyond the range of {precision}",
+            )
+
+
 def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
     k = controller_constants(chain)
     c, it = chain.controller, chain.intention
@@ -204,6 +263,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         membership_set("error", c.error_centres, c.error_width, "e (rad)", precision),
         membership_set("rate", c.rate_centres, c.rate_width, "ed (rad/s)", precision),
     ]
+    check_constants(chain, k, sets, precision)
     lit = lambda x: c_real(x, precision)  # noqa: E731
     arr = lambda xs: c_array(xs, precision)  # noqa: E731
     ctx = {

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import _C_RESERVED, GRAVITY, ConfigError
+from mrmgen.urdf.sanity import check_urdf
 
 # Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
 # examples/paper_2dof.toml). Motor side, N m: friction = (viscous f_b, coulomb f_c, static f_s,
@@ -92,6 +93,7 @@ def _load_model(path: Path):
 
     if not path.is_file():
         raise ConfigError(path, "", "no such file")
+    check_urdf(path)
     captured: list[str] = []
     try:
         with _stderr_to(captured):

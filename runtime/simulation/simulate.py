@@ -26,6 +26,7 @@ from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.errors import SimulationInputError
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
+from mrmgen.soundness import simulation_steps_problem
 
 # ----------------------------------------------------------------------------- trajectory
 
@@ -119,6 +120,9 @@ def run(
     duration = float(sim.duration if duration is None else duration)
     seed = int(sim.seed if seed is None else seed)
     ts = float(chain.controller.sample_period)
+    too_long = simulation_steps_problem(duration, ts, chain.n)  # before the step count: 1e308 / ts overflows
+    if too_long:
+        raise SimulationInputError(f"duration: {too_long}")
     n, N = chain.n, int(round(duration / ts))
     if not (math.isfinite(duration) and N >= 5):
         raise SimulationInputError(f"duration must be at least 5 sample periods ({5 * ts:g} s), got {duration}")

@@ -1,0 +1,66 @@
+"""Checks of the URDF's XML before Pinocchio reads it: what its parser accepts but turns into a
+different robot (a `nan` mass read as 0, a link with two parent joints read as one joint, a mimic
+joint whose primary is missing read as an independent joint)."""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from mrmgen.config import ConfigError
+
+# The numeric attributes the import uses, per element path below <link> or <joint>.
+_LINK_NUMBERS = {
+    "inertial/mass": ("value",),
+    "inertial/inertia": ("ixx", "iyy", "izz", "ixy", "ixz", "iyz"),
+    "inertial/origin": ("xyz", "rpy"),
+}
+_JOINT_NUMBERS = {"origin": ("xyz", "rpy"), "axis": ("xyz",), "dynamics": ("damping", "friction")}
+
+
+def check_urdf(path: Path) -> None:
+    """Raise ConfigError naming the element for the first of the problems above. A file that is
+    not XML at all is left to Pinocchio's parser and its message."""
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError):
+        return
+    for kind, table in (("link", _LINK_NUMBERS), ("joint", _JOINT_NUMBERS)):
+        for el in root.iter(kind):
+            name = el.get("name", "?")
+            for sub, attrs in table.items():
+                for node in el.findall(sub):
+                    for attr in attrs:
+                        text = node.get(attr)
+                        if text is not None and not _finite_numbers(text):
+                            raise ConfigError(
+                                path, f"{kind} {name!r}: <{sub.split('/')[-1]} {attr}>", f"must be finite, got {text!r}"
+                            )
+    parents: dict[str, str] = {}
+    joints = {j.get("name") for j in root.iter("joint")}
+    for j in root.iter("joint"):
+        child = j.find("child")
+        link = child.get("link") if child is not None else None
+        if link is not None and link in parents:
+            raise ConfigError(
+                path,
+                f"link {link!r}",
+                f"is the child of two joints ({parents[link]!r} and {j.get('name')!r}): a URDF link has one parent",
+            )
+        if link is not None:
+            parents[link] = j.get("name", "?")
+        mimic = j.find("mimic")
+        if mimic is not None and mimic.get("joint") not in joints:
+            raise ConfigError(
+                path,
+                f"joint {j.get('name')!r}",
+                f"mimics joint {mimic.get('joint')!r}, which the URDF does not have",
+            )
+
+
+def _finite_numbers(text: str) -> bool:
+    try:
+        return all(math.isfinite(float(x)) for x in text.split())
+    except ValueError:
+        return False
