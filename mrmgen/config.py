@@ -361,6 +361,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         raw = data.get(sec_name, {})
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
+    sections["controller"] = _derived_bounds(sections["controller"], sections["intention"])
     check_chain(ck, joints, sections)
 
     return Chain(
@@ -371,6 +372,18 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         source=source,
         sections=sections,
     )
+
+
+def _derived_bounds(c: Section, it: Section) -> Section:
+    """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
+    joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
+    memberships no longer change and no hand-guided motion goes."""
+    values = c.as_dict()
+    if values["force_limit"] == 0.0:
+        values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)
+    if values["joint_speed_limit"] == 0.0:
+        values["joint_speed_limit"] = 10.0 * (max(abs(x) for x in c.rate_centres) + c.rate_width)
+    return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
 
 
 def _joint(ck: _Checker, raw: Any, key: str) -> Joint:

@@ -123,6 +123,19 @@ SECTIONS: dict[str, dict[str, Key]] = {
             "so that the self-motion cannot drift",
             nonneg=True,
         ),
+        "force_limit": _num(
+            0.0,
+            "plausibility bound of each force sensor component (N): a sample beyond it is reported "
+            "(status IMPLAUSIBLE_INPUT) and not used, like a non-finite one; 0: derived, "
+            "20 * (max |intention.force_centres| + intention.force_width), 200 N by default",
+            nonneg=True,
+        ),
+        "joint_speed_limit": _num(
+            0.0,
+            "plausibility bound of each measured joint speed |qd_i| (rad/s), as force_limit; 0: derived, "
+            "10 * (max |rate_centres| + rate_width), 15 rad/s by default",
+            nonneg=True,
+        ),
         "reference_bandwidth": _num(
             20.0,
             "natural frequency of the critically damped reference filter giving q_d, qd_d, qdd_d (rad/s)",

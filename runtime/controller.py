@@ -7,7 +7,8 @@ the log domain), solves the inverse kinematics in the 3 x 3 form for every chain
 model from `ReferenceModel`. It follows the order of operations documented in the generated
 `<name>_controller.h`, so that the C and this agree step by step to rounding:
 
- 0. inputs checked finite, else status NONFINITE_INPUT;
+ 0. inputs checked finite, else status NONFINITE_INPUT; |qd_j| <= joint_speed_limit and
+    |f_i| <= force_limit (plausible), else IMPLAUSIBLE_INPUT;
  1. x = fk(q), J = J(q), xd = J qd, tau_jf = J^T f;
  2. x_hd_i = W1_i^T zeta1_i(f_i, x_i, xd_i) with the W1 of the start of the step (x0 if intention off);
  3. q_t: `ik_iterations` damped least-squares steps towards x_hd, from the last q_t (damping
@@ -30,7 +31,7 @@ from scipy.linalg import expm
 
 from mrmgen.config import Chain, ConfigError
 from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.status import BAD_INIT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK
+from mrmgen.status import BAD_INIT, IMPLAUSIBLE_INPUT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK
 
 # Table I of the paper: rows e = P..N, columns ed = P..N.
 _TABLE_I = [
@@ -123,6 +124,7 @@ class ReferenceController:
         self.lam, self.delta = np.array(c.adaptation_gain), np.array(c.sigma)
         self.w_bound = np.array(c.weight_bound)
         self.tau_limit, self.tau_rate = np.array(c.torque_limit), np.array(c.torque_rate_limit)
+        self.force_limit, self.speed_limit = c.force_limit, c.joint_speed_limit
         self.s1_centres = (np.array(c.error_centres), np.array(c.rate_centres))
         self.s1_widths = (c.error_width, c.rate_width)
         self.ik_iterations, self.ik_damping = c.ik_iterations, c.ik_damping
@@ -182,6 +184,8 @@ class ReferenceController:
         q, qd, tau_c, f = (np.asarray(v, float) for v in (q, qd, tau_c, force))
         if not all(np.all(np.isfinite(v)) for v in (q, qd, tau_c, f)):
             return self._safe(NONFINITE_INPUT)
+        if np.any(np.abs(qd) > self.speed_limit) or np.any(np.abs(f) > self.force_limit):
+            return self._safe(IMPLAUSIBLE_INPUT)
         with np.errstate(all="ignore"):
             # 1. kinematics
             x = self.model.fk(q)

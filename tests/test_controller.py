@@ -336,7 +336,8 @@ def test_internal_overflow_and_bad_init(work):
     c = _controller(work, key, "double")
     c.reset(q0)
     ref = ReferenceController(chain, q0)
-    huge = [q0, np.full(chain.n, 1e308), np.zeros(chain.n), np.zeros(3)]  # xd = J qd overflows
+    # qd beyond joint_speed_limit is IMPLAUSIBLE_INPUT now: overflow I_m beta C through tau_c / beta
+    huge = [q0, np.zeros(chain.n), np.full(chain.n, 1e308), np.zeros(3)]
     before = snapshot(c)
     t_c, s_c = c.step(*huge)
     t_r, s_r = ref.step(*huge)

@@ -124,6 +124,8 @@ def controller_constants(chain: Chain) -> dict:
         "ik_posture_gain": c.ik_posture_gain,
         "ts_rate": ts * it.rate,
         "max_offset": it.max_offset,
+        "force_limit": c.force_limit,
+        "joint_speed_limit": c.joint_speed_limit,
     }
 
 
@@ -215,6 +217,8 @@ CONSTANT_KEYS = {
     "ik_posture_gain": "controller.ik_posture_gain",
     "ts_rate": "intention.rate, controller.sample_period",
     "max_offset": "intention.max_offset",
+    "force_limit": "controller.force_limit",
+    "joint_speed_limit": "controller.joint_speed_limit",
     "force": "intention.force_centres, force_width",
     "position": "intention.position_offsets, position_width",
     "velocity": "intention.velocity_centres, velocity_width",
