@@ -171,6 +171,12 @@ def _cmd_run(args) -> int:
     from mrmgen.runtime.validation.verify import verify_chain
 
     chain = load(args.config)
+    if args.duration is not None:  # refused before the minutes of steps 1-4, not at step 5
+        from mrmgen.soundness import simulation_steps_problem
+
+        too_long = simulation_steps_problem(args.duration, chain.controller.sample_period, chain.n)
+        if too_long:
+            raise SimulationInputError(f"--duration: {too_long}")
     out = Path(args.output)
     t0 = time.perf_counter()
     mf = model_functions(derive_model(chain))

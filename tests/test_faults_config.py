@@ -381,3 +381,12 @@ def test_urdf_mimic_of_a_missing_joint_is_refused(tmp_path):
 
 def test_base_config_still_loads():
     assert from_dict(base_config()).n == 2
+
+
+def test_run_refuses_too_long_a_duration_before_deriving(tmp_path, capsys):
+    cfg = tmp_path / "M.toml"
+    cfg.write_text(to_toml(one_joint()))
+    assert cli.main(["run", str(cfg), "-o", str(tmp_path / "out"), "--duration", "1e308", "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("mrmgen: error: --duration:") and "\n" not in err
+    assert not (tmp_path / "out").exists()
