@@ -5,6 +5,16 @@
 #include "paper_2dof_model.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+/* -ffast-math and -ffinite-math-only let the compiler assume that no value is NaN or Inf: it may
+ * then drop isfinite tests and the NaN propagation the internal check (8. in step) relies on.
+ * The input checks below test the bits of the representation and survive such flags; the rest
+ * does not, so they are refused unless PAPER_2DOF_CTRL_ALLOW_FAST_MATH is defined. */
+#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)) && !defined(PAPER_2DOF_CTRL_ALLOW_FAST_MATH)
+#error "paper_2dof_controller.c must be built without -ffast-math / -ffinite-math-only (add -fno-fast-math for this file)"
+#endif
 
 typedef paper_2dof_real ctl_real;
 /* The controller's arrays go to the model functions as they are: the types must be one. */
@@ -20,6 +30,10 @@ typedef char paper_2dof_ctrl_real_is_casadi_real[sizeof(ctl_real) == sizeof(casa
 /* ----------------------------------------------------------------- constants (from the configuration) */
 static const ctl_real ZERO = 0.0;
 static const ctl_real ONE = 1.0;
+
+/* plausibility bounds of the inputs: |force_i| and |qd_j| beyond them give IMPLAUSIBLE_INPUT */
+static const ctl_real FORCE_LIM = 200.0;
+static const ctl_real SPEED_LIM = 15.0;
 
 /* intention, eq. (17)-(22): a T_s (update gain), projection radius of W1 around x0 */
 static const ctl_real TS_RATE = 0.008;
@@ -106,11 +120,26 @@ static ctl_real clamp(ctl_real x, ctl_real lo, ctl_real hi)
     return t < hi ? t : hi;
 }
 
+/* isfinite on the bits (the exponent field all ones is Inf or NaN), which no floating-point
+ * assumption of the compiler can remove */
 static int all_finite(const ctl_real *v, int m)
 {
     int i;
+    for (i = 0; i < m; ++i) {
+        uint64_t bits;
+        memcpy(&bits, v + i, sizeof bits);
+        if ((bits & UINT64_C(0x7ff0000000000000)) == UINT64_C(0x7ff0000000000000))
+            return 0;
+    }
+    return 1;
+}
+
+/* every |v_i| <= lim */
+static int all_within(const ctl_real *v, int m, ctl_real lim)
+{
+    int i;
     for (i = 0; i < m; ++i)
-        if (!isfinite(v[i]))
+        if (v[i] > lim || v[i] < -lim)
             return 0;
     return 1;
 }
@@ -445,6 +474,12 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     if (!all_finite(q, NJ) || !all_finite(qd, NJ) || !all_finite(tau_c, NJ) || !all_finite(force, 3)) {
         safe_output(s, tau);
         return PAPER_2DOF_CTRL_NONFINITE_INPUT;
+    }
+    /* a finite but absurd sample (a force or speed spike) would move the estimate and the weights
+     * for a long time: treated like a non-finite one */
+    if (!all_within(qd, NJ, SPEED_LIM) || !all_within(force, 3, FORCE_LIM)) {
+        safe_output(s, tau);
+        return PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT;
     }
 
     /* 1. kinematics at the measured q (eq. 24): x = fk(q) and J; tau_jf = J^T f (eq. 26) */
