@@ -12,6 +12,7 @@ import json
 import os
 import shutil
 import subprocess
+import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import NamedTuple
@@ -199,3 +200,39 @@ def compile_objects(
 
 def load_shared(path: Path) -> ctypes.CDLL:
     return ctypes.CDLL(str(Path(path).resolve()))
+
+
+# The Debian packages that hold each compiler's sanitizer runtime (clang only recommends its own,
+# so an install without recommends leaves it out).
+SANITIZER_PACKAGES = {"clang": "libclang-rt-dev", "gcc": "libasan8 libubsan1", "cc": "libasan8 libubsan1"}
+SANITIZE = ("-fsanitize=address,undefined", "-fno-sanitize-recover=all")
+
+
+def sanitizer_problem(cc: str | None = None) -> str | None:
+    """None if `cc` compiles, links and runs a program with SANITIZE; else why not, naming the
+    Debian package that provides the runtime (one probe per compiler and process)."""
+    compiler = host_compiler(cc)
+    if compiler not in _SANITIZER_PROBES:
+        _SANITIZER_PROBES[compiler] = _probe_sanitizers(compiler)
+    return _SANITIZER_PROBES[compiler]
+
+
+_SANITIZER_PROBES: dict[str, str | None] = {}
+
+
+def _probe_sanitizers(compiler: str) -> str | None:
+    with tempfile.TemporaryDirectory() as tmp:
+        src, exe = Path(tmp) / "probe.c", Path(tmp) / "probe"
+        src.write_text("int main(void) { return 0; }\n")
+        proc = subprocess.run([compiler, *SANITIZE, str(src), "-o", str(exe)], capture_output=True, text=True)
+        if proc.returncode == 0:
+            proc = subprocess.run([str(exe)], capture_output=True, text=True)
+        if proc.returncode == 0:
+            return None
+    name = Path(compiler).name
+    pkg = next((p for k, p in SANITIZER_PACKAGES.items() if name.startswith(k)), SANITIZER_PACKAGES["clang"])
+    first = (proc.stderr.strip().splitlines() or ["(no output)"])[-1]
+    return (
+        f"{name} cannot build programs with {' '.join(SANITIZE)}: its sanitizer runtime is missing "
+        f"(install the Debian package {pkg}: apt-get install {pkg}); {first}"
+    )

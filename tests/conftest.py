@@ -88,3 +88,18 @@ def write_config(tmp_path):
         return p
 
     return write
+
+
+def require_sanitizers(cc: str | None = None) -> None:
+    """Skip a sanitizer test where `cc` cannot link ASan/UBSan programs, with a message naming the
+    package to install; under CI (the `CI` environment variable set) fail instead: CI must have it."""
+    import os
+
+    from mrmgen.runtime.build import sanitizer_problem
+
+    problem = sanitizer_problem(cc)
+    if problem is None:
+        return
+    if os.environ.get("CI"):
+        pytest.fail(problem, pytrace=False)
+    pytest.skip(problem)

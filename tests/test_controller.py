@@ -18,7 +18,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
-from conftest import EXAMPLE
+from conftest import EXAMPLE, require_sanitizers
 
 from mrmgen.codegen.controller_c import controller_sources, table_i
 from mrmgen.codegen.folder import generate_folder
@@ -502,6 +502,7 @@ int main(void) {
 @pytest.mark.parametrize("key,prec", [("paper", "double"), ("paper", "float"), ("rnd7", "float")])
 def test_sanitizers(work, key, prec):
     """The driver above and example_main.c under AddressSanitizer and UndefinedBehaviorSanitizer."""
+    require_sanitizers()
     chain = _chain(key)
     folder = work["libs"][key, prec][0]
     base = work["base"] / f"san_{key}_{prec}"

@@ -11,7 +11,7 @@ import textwrap
 import casadi as ca
 import numpy as np
 import pytest
-from conftest import EXAMPLE, ROOT, run_cli
+from conftest import EXAMPLE, ROOT, require_sanitizers, run_cli
 
 from mrmgen.codegen.folder import generate_folder, generated_files
 from mrmgen.config import load
@@ -206,6 +206,7 @@ MODEL_DRIVER = textwrap.dedent("""\
 @pytest.mark.parametrize("precision", ["double", "float"])
 @pytest.mark.parametrize("cc", ["gcc", "clang"])
 def test_model_strict_build_and_sanitizers(tmp_path, precision, cc):
+    require_sanitizers(cc)
     chain = random_chain(4, 3, name="san")
     folder = generate_folder(chain, tmp_path / "gen", precision=precision).path
     (folder / "driver.c").write_text(MODEL_DRIVER.replace("NAME", "san").replace("NJ", "4"))
