@@ -29,6 +29,7 @@ def environment() -> jinja2.Environment:
         m4_sections=list(toolchain.M4_SECTIONS),
         qemu=list(toolchain.QEMU_MPS2),
         warnings=lambda precision: list(toolchain.warnings(precision)),
+        strict=lambda precision: list(toolchain.strict(precision)),
     )
     return env
 

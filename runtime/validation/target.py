@@ -22,7 +22,7 @@ from mrmgen.runtime.controller import ReferenceController
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.validation.verify import CHECKS, Row, relative_error, rows_table
 from mrmgen.stimuli import recorded_inputs
-from mrmgen.toolchain import QEMU_MPS2, STD
+from mrmgen.toolchain import QEMU_MPS2, STD, strict
 
 # Tolerances against the double reference (relative to the size of each output over the run).
 # Float: single-precision rounding of the model's few dozen operations, and the float bound of
@@ -71,10 +71,12 @@ def _as_precision(x, precision: str) -> np.ndarray:
     return x.astype(np.float32).astype(float) if precision == "float" else x
 
 
-def build_target_program(folder: Path) -> Path:
-    """`make` in the generated target/ folder; returns the ELF."""
+def build_target_program(folder: Path, precision: str = "double") -> Path:
+    """`make` in the generated target/ folder with the library's strict flags (warnings as
+    errors, whatever the folder's Makefile says); returns the ELF."""
     require_tool(TARGETS["cortex-m4"].cc)
-    run_command([require_tool("make"), "-s", "-C", str(Path(folder) / "target")])
+    warn = " ".join(strict(precision))
+    run_command([require_tool("make"), "-s", "-B", "-C", str(Path(folder) / "target"), f"WARN={warn}"])
     return Path(folder) / "target" / "target_test.elf"
 
 
@@ -169,7 +171,7 @@ def target_test(
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(work_dir) if work_dir is not None else Path(tmp) / chain.name
         generate_folder(chain, folder, precision=precision)
-        elf = build_target_program(folder)
+        elf = build_target_program(folder, precision)
         report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout)))
         report.footprint = object_sizes(folder, [f"{chain.name}_model.c", f"{chain.name}_controller.c"])
         return report
