@@ -76,7 +76,12 @@ def _cmd_verify(args) -> int:
 
     chain = load(args.config)
     report = verify_chain(
-        chain, out_dir=Path(args.output) if args.output else None, samples=args.samples, seed=args.seed, cc=args.cc
+        chain,
+        out_dir=Path(args.output) if args.output else None,
+        samples=args.samples,
+        seed=args.seed,
+        cc=args.cc,
+        precision=args.precision,
     )
     print(report.table())
     print(f"\n{chain.name}: {'all functions agree with the reference' if report.ok else 'MISMATCH'}")
@@ -235,6 +240,9 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--samples", type=_count, default=200, help="random states per function (default 200)")
     v.add_argument("--seed", type=_seed, default=0)
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    v.add_argument(
+        "--precision", choices=("double", "float"), default="double", help="the build to check (float: on the host)"
+    )
     v.set_defaults(run=_cmd_verify)
 
     t = sub.add_parser(

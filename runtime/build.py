@@ -55,7 +55,9 @@ _PACKAGES = {
 def require_tool(name: str) -> str:
     path = shutil.which(name)
     if path is None:
-        pkg = _PACKAGES.get(name, name)
+        if name not in _PACKAGES:  # a compiler the user named: no package to suggest
+            raise BuildError(f"{name} not found: no such executable on PATH")
+        pkg = _PACKAGES[name]
         what = "packages" if " " in pkg else "package"
         raise BuildError(f"{name} not found: install the Debian {what} {pkg} (apt-get install {pkg})")
     return path

@@ -20,16 +20,31 @@ from mrmgen.runtime.build import TARGETS, BuildError, compile_objects, require_t
 from mrmgen.runtime.build import object_sizes as text_data_bss
 from mrmgen.runtime.controller import ReferenceController
 from mrmgen.runtime.reference import ReferenceModel
-from mrmgen.runtime.validation.verify import CHECKS, Row, relative_error, rows_table
+from mrmgen.runtime.validation.floor import EPS, floor, term_magnitudes
+from mrmgen.runtime.validation.verify import (
+    CHECKS,
+    Row,
+    Worst,
+    as_precision,
+    output_labels,
+    relative_error,
+    rows_table,
+)
 from mrmgen.stimuli import recorded_inputs
 from mrmgen.toolchain import QEMU_MPS2, STD, strict
 
-# Tolerances against the double reference (relative to the size of each output over the run).
-# Float: single-precision rounding of the model's few dozen operations, and the float bound of
-# the controller over a recorded sequence.
+# Tolerances against the double reference (docs/validation.md): relative to the size of each output
+# over the run, plus an absolute floor. The model: single-precision rounding of its few dozen
+# operations. The controller: its inverse kinematics solves (J J^T + lambda I) y = r every step, and
+# a linear solve loses up to eps * cond(J J^T + lambda I) of relative accuracy; the recorded
+# path's worst condition number, times CONDITIONING_FACTOR, bounds the relative error of every
+# controller output (q_d, and tau through the impedance gains), with no step below TOLERANCE_MIN.
 DOUBLE_TOLERANCE = 1e-9
 MODEL_FLOAT_TOLERANCE = 1e-5
-CONTROLLER_FLOAT_TOLERANCE = 1e-4
+# measured in float, worst relative error / (eps * cond): 0.72 (anymal LF leg, cond 2150), 0.79 (RH
+# leg, cond 61), 3.5 (a random 7-joint chain, cond 32, where other rounding dominates); 16 > 4 x 3.5
+CONDITIONING_FACTOR = 16.0
+TOLERANCE_MIN = {"double": DOUBLE_TOLERANCE, "float": 1e-4}
 
 NS_PER_INSTRUCTION = 1.0  # -icount shift=0
 SYSTICK_HZ = 25e6  # mps2-an386 system clock, SysTick's processor clock source
@@ -64,11 +79,6 @@ class TargetReport:
             f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B"
         )
         return "\n".join(lines)
-
-
-def _as_precision(x, precision: str) -> np.ndarray:
-    x = np.asarray(x, dtype=float)
-    return x.astype(np.float32).astype(float) if precision == "float" else x
 
 
 def build_target_program(folder: Path, precision: str = "double") -> Path:
@@ -112,22 +122,48 @@ def parse_output(text: str) -> dict:
     return out
 
 
+def ik_condition(chain: Chain, qs) -> float:
+    """The worst condition number over `qs` of the matrix the IK step solves, J J^T + lambda I
+    (lambda: the configured ik_damping, the smallest damping the step uses)."""
+    ref = ReferenceModel(chain)
+    lam = float(chain.controller.ik_damping)
+    worst = 1.0
+    for q in qs:
+        # a chain of fewer than 3 joints moves in an n-dimensional range; J J^T is singular
+        # across it by construction, and the residual never points there: its n values count
+        sig = np.linalg.svd(np.asarray(ref.jacobian(q)), compute_uv=False)[: min(3, chain.n)]
+        worst = max(worst, float((sig[0] ** 2 + lam) / (sig[-1] ** 2 + lam)))
+    return worst
+
+
+def controller_tolerance(chain: Chain, precision: str, qs) -> float:
+    """The relative tolerance of the controller outputs on the path `qs` (see the constants)."""
+    return max(TOLERANCE_MIN[precision], CONDITIONING_FACTOR * EPS[precision] * ik_condition(chain, qs))
+
+
 def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
     rec = recorded_inputs(chain)
     report = TargetReport(chain.name, precision)
     model_tol = DOUBLE_TOLERANCE if precision == "double" else MODEL_FLOAT_TOLERANCE
     ref = ReferenceModel(chain)
-    samples = [{k: _as_precision(v, precision) for k, v in s.items()} for s in rec["model"]]
+    samples = [{k: as_precision(v, precision) for k, v in s.items()} for s in rec["model"]]
     for short, fn in MODEL_FUNCTIONS.items():
         rows = printed["model"].get(f"{chain.name}_{short}", [])
-        worst = 0.0 if len(rows) == len(samples) else float("inf")
-        for a, (rc, got) in zip(samples, rows):
-            want = np.asarray(fn(ref, a), dtype=float).ravel(order="F")
-            worst = max(worst, float("inf") if rc != 0 else relative_error(np.array(got), want))
-        report.rows.append(Row(f"{chain.name}_{short}", len(rows), worst, model_tol))
+        worst = Worst(model_tol)
+        floors = floor(term_magnitudes(chain, fn, samples), precision)
+        for k, (a, (rc, got)) in enumerate(zip(samples, rows)):
+            want_m = np.asarray(fn(ref, a), dtype=float)
+            if rc != 0:
+                worst.fail(f"sample {k}: status {rc}")
+                break
+            labels = output_labels(chain, want_m.shape)
+            worst.add(np.array(got), want_m.ravel(order="F"), floors[k], f"sample {k}", labels)
+        if len(rows) != len(samples):
+            worst.fail(f"{len(rows)} of {len(samples)} samples printed")
+        report.rows.append(worst.row(f"{chain.name}_{short}", len(rows)))
 
-    ctrl = {k: _as_precision(v, precision) for k, v in rec["ctrl"].items()}
-    rc = ReferenceController(chain, _as_precision(rec["q0"], precision))
+    ctrl = {k: as_precision(v, precision) for k, v in rec["ctrl"].items()}
+    rc = ReferenceController(chain, as_precision(rec["q0"], precision))
     want_tau, want_qd, want_xhd, want_status = [], [], [], []
     for k in range(len(ctrl["q"])):
         tau, status = rc.step(ctrl["q"][k], ctrl["qd"][k], ctrl["tau_c"][k], ctrl["force"][k])
@@ -135,17 +171,30 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
         want_tau.append(tau), want_qd.append(q_d), want_xhd.append(x_hd), want_status.append(status)
     got = np.array(printed["ctrl"])
     n = chain.n
-    ctrl_tol = DOUBLE_TOLERANCE if precision == "double" else CONTROLLER_FLOAT_TOLERANCE
+    ctrl_tol = controller_tolerance(chain, precision, ctrl["q"])
     steps = len(want_tau)
+    names = [j.name for j in chain.joints]
+    # absolute floors from each output's natural size: the torque limit, a half turn, the reach
+    reach = sum(float(np.linalg.norm(j.origin_xyz)) for j in chain.joints) + float(np.linalg.norm(chain.tool_xyz))
+    scales = {"tau": float(np.max(chain.controller.torque_limit)), "q_d": np.pi, "x_hd": reach}
     if got.shape != (steps, 2 * n + 3):
-        report.rows.append(Row("controller outputs", len(got), float("inf"), ctrl_tol))
+        report.rows.append(Row("controller outputs", len(got), float("inf"), ctrl_tol, ratio=float("inf")))
     else:
-        for label, cols, want in (
-            ("controller tau", slice(0, n), want_tau),
-            ("controller q_d", slice(n, 2 * n), want_qd),
-            ("controller x_hd", slice(2 * n, 2 * n + 3), want_xhd),
+        for label, cols, want, comp in (
+            ("tau", slice(0, n), np.array(want_tau), names),
+            ("q_d", slice(n, 2 * n), np.array(want_qd), names),
+            ("x_hd", slice(2 * n, 2 * n + 3), np.array(want_xhd), ["x", "y", "z"]),
         ):
-            report.rows.append(Row(label, steps, relative_error(got[:, cols], np.array(want)), ctrl_tol))
+            # the tolerance is relative to the output's size over the whole run, as before
+            worst = Worst(0.0)
+            bound_rel = ctrl_tol * float(np.max(np.abs(want), initial=0.0))
+            fl = float(floor(scales[label], precision))
+            for k in range(steps):
+                worst.add(got[k, cols], want[k], bound_rel + fl, f"step {k}", [f"{label}[{c}]" for c in comp])
+            row = worst.row(f"controller {label}", steps)
+            row.tolerance, row.floor = ctrl_tol, fl
+            row.max_rel_error = relative_error(got[:, cols], want)
+            report.rows.append(row)
     report.statuses_ok = printed["status"] == [int(s) for s in want_status]
     report.instructions_per_step = printed.get("ticks", 0) * INSTRUCTIONS_PER_TICK / max(printed.get("steps", 1), 1)
     report.step_stack_bytes = printed.get("step_stack_bytes", 0)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -16,10 +17,14 @@ import numpy as np
 from mrmgen.config import Chain
 from mrmgen.runtime.build import compile_shared
 from mrmgen.runtime.reference import ReferenceModel
+from mrmgen.runtime.validation.floor import floor, term_magnitudes
 from mrmgen.stimuli import random_inputs
 from mrmgen.toolchain import strict
 
 TOLERANCE = 1e-10  # relative, per sample, against the size of the reference output
+# float: single precision's eps (1.2e-7) times the few dozen rounding steps behind one output
+FLOAT_TOLERANCE = 1e-5
+TOLERANCES = {"double": TOLERANCE, "float": FLOAT_TOLERANCE}
 
 # Generated function -> how the reference computes the same thing from the same inputs.
 CHECKS = {
@@ -36,14 +41,21 @@ CHECKS = {
 
 @dataclass
 class Row:
+    """One compared output: passes when every sample's error <= tolerance * |reference| + floor."""
+
     function: str
     samples: int
-    max_rel_error: float
-    tolerance: float
+    max_rel_error: float  # at the worst sample: max |got - want| / max |want|
+    tolerance: float  # relative
+    floor: float = 0.0  # absolute, at the worst sample (floor.py)
+    ratio: float | None = None  # worst error / bound; None: relative error against tolerance only
+    worst: str = ""  # where the worst sample is and both values there
 
     @property
     def ok(self) -> bool:
-        return bool(self.max_rel_error <= self.tolerance)
+        if self.ratio is None:
+            return bool(self.max_rel_error <= self.tolerance)
+        return bool(self.ratio <= 1.0)
 
 
 @dataclass
@@ -51,6 +63,7 @@ class VerifyReport:
     robot: str
     library: Path
     rows: list[Row] = field(default_factory=list)
+    precision: str = "double"
 
     @property
     def ok(self) -> bool:
@@ -61,12 +74,16 @@ class VerifyReport:
 
 
 def rows_table(rows: list[Row], heading: str, prefix: str = "") -> str:
-    """The comparison table that verify and target-test print."""
-    lines = [f"{heading:<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10}  result", "-" * 78]
+    """The comparison table that verify and target-test print; a MISMATCH names where and both values."""
+    lines = [
+        f"{heading:<34} {'samples':>7} {'max rel. error':>15} {'tolerance':>10} {'abs. floor':>10}  result",
+        "-" * 89,
+    ]
     for r in rows:
+        result = "ok" if r.ok else "MISMATCH" + (f" at {r.worst}" if r.worst else "")
         lines.append(
             f"{prefix + r.function:<34} {r.samples:>7} {r.max_rel_error:>15.3e} "
-            f"{r.tolerance:>10.0e}  {'ok' if r.ok else 'MISMATCH'}"
+            f"{r.tolerance:>10.1e} {r.floor:>10.1e}  {result}"
         )
     return "\n".join(lines)
 
@@ -79,46 +96,195 @@ def relative_error(got: np.ndarray, want: np.ndarray) -> float:
     return diff / scale
 
 
+class Worst:
+    """The worst sample of one compared output: error against tolerance * |reference| + floor."""
+
+    def __init__(self, tolerance: float):
+        self.tolerance, self.ratio, self.rel, self.floor, self.worst = tolerance, 0.0, 0.0, 0.0, ""
+
+    def add(self, got, want, floor: float, where: str, labels: list[str] | None = None) -> None:
+        """One sample: `got` and `want` of the same shape (flattened alike), `where` names the
+        sample or step, `labels` each component (default: its index)."""
+        got, want = np.asarray(got, dtype=float).ravel(), np.asarray(want, dtype=float).ravel()
+        diff = np.abs(got - want)
+        diff[~np.isfinite(diff)] = np.inf
+        i = int(np.argmax(diff)) if diff.size else 0
+        d = float(diff[i]) if diff.size else 0.0
+        scale = float(np.max(np.abs(want), initial=0.0))
+        bound = self.tolerance * scale + float(floor)
+        ratio = d / bound if bound > 0 else (0.0 if d == 0.0 else float("inf"))
+        if ratio > self.ratio or (ratio == self.ratio == 0.0 and not self.worst):
+            self.ratio, self.floor = ratio, float(floor)
+            self.rel = d / scale if scale > 0 else (0.0 if d == 0.0 else float("inf"))
+            label = labels[i] if labels else f"[{i}]"
+            self.worst = f"{where}, {label}: got {got[i]:.9g}, reference {want[i]:.9g}" if diff.size else where
+
+    def row(self, name: str, samples: int) -> Row:
+        return Row(name, samples, self.rel, self.tolerance, self.floor, self.ratio, self.worst)
+
+    def fail(self, why: str) -> None:
+        self.ratio, self.rel, self.worst = float("inf"), float("inf"), why
+
+
+def output_labels(chain: Chain, shape: tuple[int, ...]) -> list[str]:
+    """Names of the components of an output of `shape` (column-major): joint names where a
+    dimension is the number of joints, indices elsewhere."""
+    names = [j.name for j in chain.joints]
+    shape = tuple(shape) if len(shape) == 2 else (int(np.prod(shape)), 1)
+    rows, cols = shape
+    out = []
+    for c in range(cols):
+        for r in range(rows):
+            if cols == 1:
+                out.append(names[r] if rows == chain.n else f"[{r}]")
+            elif cols == chain.n:
+                out.append(f"[{r}, {names[c]}]")
+            else:
+                out.append(f"[{names[r] if rows == chain.n else r}, {c}]")
+    return out
+
+
+def as_precision(x, precision: str) -> np.ndarray:
+    x = np.asarray(x, dtype=float)
+    return x.astype(np.float32).astype(float) if precision == "float" else x
+
+
 def compare_library(
-    chain: Chain, library: Path, samples: int = 200, seed: int = 0, tolerance: float = TOLERANCE
+    chain: Chain,
+    library: Path,
+    samples: int = 200,
+    seed: int = 0,
+    tolerance: float | None = None,
+    precision: str = "double",
 ) -> VerifyReport:
-    """Load every generated function from `library` and compare it with the reference."""
+    """Load every generated function from `library` and compare it with the reference; a float
+    library is called through ctypes (casadi.external expects double) on inputs rounded to float."""
     ref = ReferenceModel(chain)
     rng = np.random.default_rng(seed)
-    inputs = [random_inputs(chain.n, rng) for _ in range(samples)]
-    report = VerifyReport(chain.name, Path(library))
+    inputs = [{k: as_precision(v, precision) for k, v in random_inputs(chain.n, rng).items()} for _ in range(samples)]
+    report = VerifyReport(chain.name, Path(library), precision=precision)
+    rtol = TOLERANCES[precision] if tolerance is None else tolerance
     for short, want_fn in CHECKS.items():
-        f = ca.external(f"{chain.name}_{short}", str(library))
-        worst = 0.0
-        for a in inputs:
+        f: Any
+        if precision == "float":
+            f = FloatFunction(library, f"{chain.name}_{short}")
+        else:
+            f = ca.external(f"{chain.name}_{short}", str(library))
+        floors = floor(term_magnitudes(chain, want_fn, inputs, seed=seed), precision)
+        worst = Worst(rtol)
+        for s, a in enumerate(inputs):
             got = f(*[a[f.name_in(i)] for i in range(f.n_in())])
             got = [got] if f.n_out() == 1 else list(got)
             want = want_fn(ref, a)
             want = [want] if f.n_out() == 1 else list(want)
-            for g, w in zip(got, want):
-                w = np.asarray(w, dtype=float)
-                worst = max(worst, relative_error(np.array(g, dtype=float).reshape(w.shape), w))
-        report.rows.append(Row(short, samples, worst, tolerance))
+            g = np.concatenate([np.asarray(x, dtype=float).ravel(order="F") for x in got])
+            w = np.concatenate([np.asarray(x, dtype=float).ravel(order="F") for x in want])
+            labels = [
+                (f"{f.name_out(o)}" if f.n_out() > 1 else "") + lab
+                for o, x in enumerate(want)
+                for lab in output_labels(chain, np.shape(np.asarray(x)))
+            ]
+            worst.add(g, w, floors[s], f"sample {s}", labels)
+        report.rows.append(worst.row(short, samples))
     return report
 
 
+class FloatFunction:
+    """A generated function of a float build, called through ctypes the way CasADi's generated
+    code is called (arg, res, iw, w, mem), with casadi.external's call convention."""
+
+    def __init__(self, library: Path, name: str):
+        import ctypes
+
+        self._ct = ctypes
+        lib = ctypes.CDLL(str(Path(library).resolve()))
+        self._f = getattr(lib, name)
+        ll = ctypes.c_longlong
+        for suffix, res in (("n_in", ll), ("n_out", ll)):
+            getattr(lib, f"{name}_{suffix}").restype = res
+        self._n_in, self._n_out = int(getattr(lib, f"{name}_n_in")()), int(getattr(lib, f"{name}_n_out")())
+        for suffix in ("name_in", "name_out", "sparsity_in", "sparsity_out"):
+            getattr(lib, f"{name}_{suffix}").argtypes = [ll]
+        getattr(lib, f"{name}_name_in").restype = getattr(lib, f"{name}_name_out").restype = ctypes.c_char_p
+        getattr(lib, f"{name}_sparsity_in").restype = ctypes.POINTER(ll)
+        getattr(lib, f"{name}_sparsity_out").restype = ctypes.POINTER(ll)
+        self._names_in = [getattr(lib, f"{name}_name_in")(i).decode() for i in range(self._n_in)]
+        self._names_out = [getattr(lib, f"{name}_name_out")(i).decode() for i in range(self._n_out)]
+        self._shape_in = [self._shape(getattr(lib, f"{name}_sparsity_in")(i)) for i in range(self._n_in)]
+        self._shape_out = [self._shape(getattr(lib, f"{name}_sparsity_out")(i)) for i in range(self._n_out)]
+        sz = [ll() for _ in range(4)]
+        getattr(lib, f"{name}_work")(*[ctypes.byref(v) for v in sz])
+        self._sz = [int(v.value) for v in sz]
+
+    @staticmethod
+    def _shape(sp) -> tuple[int, int]:
+        rows, cols = int(sp[0]), int(sp[1])
+        if int(sp[2]) != 1:  # CasADi's compressed column storage; the generator writes dense outputs
+            nnz = int(sp[2 + cols])
+            if nnz != rows * cols:
+                raise ValueError("sparse outputs are not supported by the float verifier")
+        return rows, cols
+
+    def n_in(self) -> int:
+        return self._n_in
+
+    def n_out(self) -> int:
+        return self._n_out
+
+    def name_in(self, i: int) -> str:
+        return self._names_in[i]
+
+    def name_out(self, i: int) -> str:
+        return self._names_out[i]
+
+    def __call__(self, *args):
+        ct = self._ct
+        real = ct.c_float
+        ins = [np.ascontiguousarray(np.asarray(a, dtype=np.float32).ravel(order="F")) for a in args]
+        outs = [np.zeros(r * c, dtype=np.float32) for r, c in self._shape_out]
+        n_arg, n_res, n_iw, n_w = self._sz
+        arg = (ct.POINTER(real) * max(n_arg, 1))(*[x.ctypes.data_as(ct.POINTER(real)) for x in ins])
+        res = (ct.POINTER(real) * max(n_res, 1))(*[x.ctypes.data_as(ct.POINTER(real)) for x in outs])
+        iw = (ct.c_longlong * (n_iw + 1))()
+        w = (real * (n_w + 1))()
+        rc = self._f(arg, res, iw, w, ct.c_int(0))
+        if rc != 0:
+            raise RuntimeError(f"generated function returned {rc}")
+        got = [o.astype(float).reshape(shape, order="F") for o, shape in zip(outs, self._shape_out)]
+        return got[0] if self._n_out == 1 else tuple(got)
+
+
 def verify_chain(
-    chain: Chain, out_dir: Path | None = None, samples: int = 200, seed: int = 0, cc: str | None = None, mf=None
+    chain: Chain,
+    out_dir: Path | None = None,
+    samples: int = 200,
+    seed: int = 0,
+    cc: str | None = None,
+    mf=None,
+    precision: str = "double",
 ) -> VerifyReport:
-    """Generate (double), compile the model with the system compiler, compare with the reference.
-    `mf`: the chain's model functions if the caller has them already."""
+    """Generate (`precision`), compile the model with the system compiler, compare with the
+    reference. `mf`: the chain's model functions if the caller has them already."""
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
         lib = model_library(
-            chain, folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc, cflags=strict("double"), mf=mf
+            chain,
+            folder,
+            Path(tmp) / f"lib{chain.name}_model.so",
+            cc=cc,
+            cflags=strict(precision),
+            mf=mf,
+            precision=precision,
         )
-        return compare_library(chain, lib, samples=samples, seed=seed)
+        return compare_library(chain, lib, samples=samples, seed=seed, precision=precision)
 
 
-def model_library(chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None) -> Path:
-    """Generate `chain` (double) into `folder` and compile its `<name>_model.c` into the shared
-    library `lib`, which casadi.external loads."""
+def model_library(
+    chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None, precision: str = "double"
+) -> Path:
+    """Generate `chain` into `folder` and compile its `<name>_model.c` into the shared library
+    `lib`, which casadi.external (double) or FloatFunction (float) loads."""
     from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
 
-    generate_folder(chain, folder, precision="double", mf=mf)
+    generate_folder(chain, folder, precision=precision, mf=mf)
     return compile_shared(folder, lib, cc=cc, cflags=[*cflags, "-O2"], sources=[f"{chain.name}_model.c"])
