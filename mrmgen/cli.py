@@ -17,6 +17,18 @@ from mrmgen.config import ConfigError, load
 from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantError, SimulationInputError
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
+EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush cannot fail again."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def _bounded(kind: type, minimum: float, strict: bool, what: str):
@@ -310,12 +322,15 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
     try:
+        args = parser().parse_args(argv)
         return args.run(args)
     except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
+    except BrokenPipeError:  # the reader went away (`mrmgen derive X | head`): stop quietly, as
+        _silence_stdout()  # other commands do; the exit status of a process killed by SIGPIPE
+        return EXIT_PIPE
     except OSError as exc:  # an output folder that cannot be written, a file gone meanwhile
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
@@ -326,7 +341,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"mrmgen: error: the simulated plant diverged: {exc}", file=sys.stderr)
         return EXIT_MISMATCH
     except KeyboardInterrupt:
-        return 130
+        return EXIT_INTERRUPT
 
 
 if __name__ == "__main__":
