@@ -17,7 +17,15 @@ from typing import Any
 
 from mrmgen.options import SECTIONS, SIMULATION_ONLY, Section, parse_section
 
-_C_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_C_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: `$` would accept a trailing newline
+# The robot name prefixes every CasADi function (`<name>_idc`) and file (`<name>_controller.c`):
+# CasADi 3.8's Function::check_name wants a letter first, then letters, digits and single
+# underscores, and refuses the keywords null, jac, hess; a trailing '_' would make '<name>__idc'.
+_CASADI_NAME = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*")
+_CASADI_KEYWORDS = {"null", "jac", "hess"}
+# Robot and joint names: at most this many characters (file names stay far below the 255 bytes
+# of a file name: CasADi fails with "Error opening stream" from a 248-character robot name on)
+MAX_NAME_LENGTH = 64
 # C keywords and names the generated code uses itself: a robot named like one would not compile.
 _C_RESERVED = {
     "auto",
@@ -210,11 +218,21 @@ class _Checker:
         norm = math.sqrt(sum(x * x for x in v))
         return tuple(x / norm for x in v)  # type: ignore[return-value]
 
-    def identifier(self, value: Any, key: str) -> str:
-        if not isinstance(value, str) or not _C_IDENT.match(value):
+    def identifier(self, value: Any, key: str, casadi: bool = False) -> str:
+        """A C identifier of at most MAX_NAME_LENGTH characters; `casadi`: also a valid CasADi
+        function name prefix (see _CASADI_NAME)."""
+        if not isinstance(value, str) or not _C_IDENT.fullmatch(value):
             self.fail(key, f"must be a C identifier (letters, digits, _; not starting with a digit), got {value!r}")
+        if len(value) > MAX_NAME_LENGTH:
+            self.fail(key, f"must be at most {MAX_NAME_LENGTH} characters, got {len(value)}")
         if value in _C_RESERVED:
             self.fail(key, f"{value!r} is a reserved word in C")
+        if casadi and (not _CASADI_NAME.fullmatch(value) or value in _CASADI_KEYWORDS):
+            self.fail(
+                key,
+                "must start with a letter and use single underscores between letters and digits "
+                f"(no leading, trailing or double '_'; not null, jac, hess: CasADi's function names), got {value!r}",
+            )
         return value
 
 
@@ -297,7 +315,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     ck.unknown(robot, _ROBOT_KEYS, "robot")
     if "name" not in robot:
         ck.fail("robot.name", "missing key")
-    name = ck.identifier(robot["name"], "robot.name")
+    name = ck.identifier(robot["name"], "robot.name", casadi=True)
     gravity = ck.vector(robot.get("gravity", list(GRAVITY)), "robot.gravity", 3)
 
     joints_raw = data.get("joints")

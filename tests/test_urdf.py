@@ -307,7 +307,9 @@ def test_per_joint_arguments_and_name(hand_urdf):
         ("2dof_planar", "robot_2dof_planar"),
         ("UF ROBOT", "UF_ROBOT"),
         ("a--b", "a_b"),
-        ("double", "double_"),
+        ("double", "robot_double"),  # "double_" would make CasADi names like double__idc
+        ("jac", "robot_jac"),
+        ("a" * 70, "a" * 64),
         ("", "robot"),
         ("---", "robot"),
     ],

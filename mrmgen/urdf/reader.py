@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import _C_RESERVED, GRAVITY, ConfigError
+from mrmgen.config import _C_RESERVED, _CASADI_KEYWORDS, GRAVITY, MAX_NAME_LENGTH, ConfigError
 
 # Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
 # examples/paper_2dof.toml). Motor side, N m: friction = (viscous f_b, coulomb f_c, static f_s,
@@ -60,12 +60,13 @@ class _Import:
 
 
 def c_identifier(text: str, fallback: str) -> str:
-    """`text` made a C identifier: other characters become '_', a leading digit gets
-    `fallback_`, a C keyword gets a trailing '_'."""
+    """`text` made a name the configuration accepts (a C identifier and a CasADi name prefix, at
+    most MAX_NAME_LENGTH characters): other characters become single '_', none at either end; a
+    leading digit, a C keyword or CasADi keyword gets `fallback_` in front."""
     s = re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9_]", "_", text)).strip("_") or fallback
-    if s[0].isdigit():
+    if s[0].isdigit() or s in _C_RESERVED or s in _CASADI_KEYWORDS:
         s = f"{fallback}_{s}"
-    return s + "_" if s in _C_RESERVED else s
+    return s[:MAX_NAME_LENGTH].rstrip("_")
 
 
 # ----------------------------------------------------------------------------- parsing

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
+import tomllib
 from pathlib import Path
 
-from mrmgen.config import FRICTION_KEYS, from_dict
+from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
 from mrmgen.urdf.reader import _Import
 
 
@@ -51,9 +53,32 @@ def _as_dict(imp: _Import) -> dict:
     return data
 
 
+_ESCAPES = {'"': '\\"', "\\": "\\\\", "\b": "\\b", "\t": "\\t", "\n": "\\n", "\f": "\\f", "\r": "\\r"}
+
+
+def _toml_string(text: str) -> str:
+    """A TOML basic string: quotes, backslashes and every control character escaped."""
+    out = []
+    for ch in text:
+        if ch in _ESCAPES:
+            out.append(_ESCAPES[ch])
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
+            out.append(f"\\u{ord(ch):04x}")
+        else:
+            out.append(ch)
+    return '"' + "".join(out) + '"'
+
+
+def _c(text: object) -> str:
+    """A name inside a TOML comment: as is when printable, else its Python repr (a newline or
+    another control character would end the comment or make the file invalid)."""
+    s = str(text)
+    return s if s.isprintable() else repr(s)
+
+
 def _v(x) -> str:
     if isinstance(x, str):
-        return '"' + x.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        return _toml_string(x)
     if isinstance(x, (list, tuple)):
         return "[" + ", ".join(_v(e) for e in x) + "]"
     return repr(float(x))
@@ -67,7 +92,7 @@ def _line(key: str, value, comment: str = "") -> str:
 def _as_toml(imp: _Import) -> str:
     data = _as_dict(imp)
     out = [
-        f"# mrmgen configuration imported from {imp.file_name} (URDF robot {imp.robot!r}),",
+        f"# mrmgen configuration imported from {_c(imp.file_name)} (URDF robot {imp.robot!r}),",
         f"# the chain from link {imp.base!r} (base) to link {imp.tip!r} (tip).",
         "# From the URDF: joint axes and origins (fixed joints composed into the next joint's",
         "# origin) and link inertias (links fixed to a moving link, and everything past the tip with",
@@ -93,9 +118,9 @@ def _as_toml(imp: _Import) -> str:
             "[joints.friction]",
         ]
         out += [_line(k, j["friction"][k], note) for k, note in zip(FRICTION_KEYS, m.friction_note)]
-        out.append(f"[joints.link]{'':<27} # URDF link(s): {', '.join(m.links)}")
+        out.append(f"[joints.link]{'':<27} # URDF link(s): {', '.join(map(_c, m.links))}")
         if m.locked:
-            out.append(f"# + past the tip, locked at 0: {', '.join(m.locked)}")
+            out.append(f"# + past the tip, locked at 0: {', '.join(map(_c, m.locked))}")
         out += [
             _line("mass", j["link"]["mass"], "kg"),
             _line("com", j["link"]["com"], "link frame"),
@@ -107,4 +132,7 @@ def _as_toml(imp: _Import) -> str:
         f"# the point {_v(imp.tool_given)} in the tip link {imp.tip!r}, in the last joint's link frame",
         _line("origin_xyz", data["tool"]["origin_xyz"]),
     ]
-    return "\n".join(out) + "\n"
+    text = "\n".join(out) + "\n"
+    if tomllib.loads(text) != json.loads(json.dumps(data)):  # no URDF name can change what the file says
+        raise ConfigError(imp.file_name, "", "the configuration text does not read back as the imported chain")
+    return text
