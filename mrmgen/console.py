@@ -9,7 +9,23 @@ from __future__ import annotations
 import sys
 
 
+def _redeliver_interrupts(default=sys.unraisablehook):
+    """A Ctrl-C that lands in a callback Python cannot raise from (an import lock's weakref
+    callback, a finaliser) is printed as "Exception ignored" and lost; deliver it again instead,
+    to the main thread, where it stops the command like any other."""
+    import _thread
+
+    def hook(unraisable) -> None:
+        if unraisable.exc_type is not None and issubclass(unraisable.exc_type, KeyboardInterrupt):
+            _thread.interrupt_main()
+            return
+        default(unraisable)
+
+    sys.unraisablehook = hook
+
+
 def main(argv: list[str] | None = None) -> int:
+    _redeliver_interrupts()
     try:
         from mrmgen.cli import main as cli_main
     except KeyboardInterrupt:
