@@ -14,7 +14,8 @@ import pytest
 
 from mrmgen.config import ConfigError, from_dict, load
 from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
-from mrmgen.runtime.validation.verify import model_library, relative_error
+from mrmgen.runtime.validation.floor import floor, term_magnitudes
+from mrmgen.runtime.validation.verify import CHECKS, Worst, model_library, relative_error
 from mrmgen.urdf import DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, c_identifier, import_urdf, urdf_config_dict, write_config
 
 TOL = 1e-10
@@ -127,15 +128,26 @@ def test_generated_model_matches_pinocchio_on_the_urdf(built, rid):
     fk, jac, idc = (ca.external(f"{chain.name}_{f}", str(lib)) for f in ("fk", "jacobian", "idc"))
     im = np.array([j.rotor_inertia for j in chain.joints])
     rng = np.random.default_rng(len(rid))
-    worst = {"fk": 0.0, "jacobian": 0.0, "idc": 0.0}
+    inputs = []
     for _ in range(50):
         q, qd, qdd = rng.uniform(-np.pi, np.pi, chain.n), rng.uniform(-3, 3, chain.n), rng.uniform(-10, 10, chain.n)
+        inputs.append({"q": q, "qd": qd, "qdd": qdd})
+    # error <= TOL |want| + the absolute floor of the terms (docs/validation.md)
+    floors = {k: floor(term_magnitudes(chain, CHECKS[k], inputs)) for k in ("fk", "jacobian", "idc")}
+    worst = {k: Worst(TOL) for k in floors}
+    rel = dict.fromkeys(floors, 0.0)
+    for s, a in enumerate(inputs):
+        q, qd, qdd = a["q"], a["qd"], a["qdd"]
         p, J, wd = ref.evaluate(q, qd, qdd)
-        worst["fk"] = max(worst["fk"], relative_error(np.array(fk(q)).ravel(), p))
-        worst["jacobian"] = max(worst["jacobian"], relative_error(np.array(jac(q)), J))
-        worst["idc"] = max(worst["idc"], relative_error(np.array(idc(q, qd, qdd)).ravel(), im * wd))
-    print(rid, {k: f"{v:.1e}" for k, v in worst.items()})
-    assert max(worst.values()) <= TOL, worst
+        for k, got, want in (
+            ("fk", np.array(fk(q)).ravel(), p),
+            ("jacobian", np.array(jac(q)), J),
+            ("idc", np.array(idc(q, qd, qdd)).ravel(), im * wd),
+        ):
+            worst[k].add(got, want, floors[k][s], f"sample {s}")
+            rel[k] = max(rel[k], relative_error(got, want))
+    print(rid, {k: f"{v:.1e}" for k, v in rel.items()})
+    assert all(w.ratio <= 1.0 for w in worst.values()), {k: w.worst for k, w in worst.items()}
 
 
 # not z1: Pinocchio's buildReducedModel stops at its link and fixed joint both named 'gripperStator'
