@@ -84,7 +84,7 @@ class TargetReport:
 def build_target_program(folder: Path, precision: str = "double") -> Path:
     """`make` in the generated target/ folder with the library's strict flags (warnings as
     errors, whatever the folder's Makefile says); returns the ELF."""
-    require_tool(TARGETS["cortex-m4"].cc)
+    require_tool(TARGETS["cortex-m4"].cc or "arm-none-eabi-gcc")
     warn = " ".join(strict(precision))
     run_command([require_tool("make"), "-s", "-B", "-C", str(Path(folder) / "target"), f"WARN={warn}"])
     return Path(folder) / "target" / "target_test.elf"
@@ -168,7 +168,10 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
     for k in range(len(ctrl["q"])):
         tau, status = rc.step(ctrl["q"][k], ctrl["qd"][k], ctrl["tau_c"][k], ctrl["force"][k])
         q_d, x_hd = rc.desired()
-        want_tau.append(tau), want_qd.append(q_d), want_xhd.append(x_hd), want_status.append(status)
+        want_tau.append(tau)
+        want_qd.append(q_d)
+        want_xhd.append(x_hd)
+        want_status.append(status)
     got = np.array(printed["ctrl"])
     n = chain.n
     ctrl_tol = controller_tolerance(chain, precision, ctrl["q"])
