@@ -5,7 +5,7 @@
 CC      := arm-none-eabi-gcc   # make CC=... on the command line still wins
 ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 CFLAGS  ?= -O2
-WARN    := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow
+WARN    := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror   # the library's strict flags, warnings as errors
 SRCS := ../paper_2dof_controller.c ../paper_2dof_model.c target_test.c startup.c
 QEMU := qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -semihosting-config enable=on,target=native -icount shift=0
 

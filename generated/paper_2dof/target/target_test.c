@@ -39,7 +39,7 @@ static void print_row(const char *tag, int k, int status, const real *v, int cou
 #define MODEL_CALL(fn, count, ...) do { \
         const real *arg[fn##_SZ_ARG] = {__VA_ARGS__}; \
         real *res[fn##_SZ_RES] = {out}; \
-        int iw[fn##_SZ_IW + 1]; \
+        casadi_int iw[fn##_SZ_IW + 1]; \
         real w[fn##_SZ_W + 1]; \
         int rc = fn(arg, res, iw, w, 0); \
         print_row(#fn, k, rc, out, (count)); \
