@@ -18,6 +18,18 @@ from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantEr
 from mrmgen.hazards import DEFAULT_CLOCK_HZ
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
+EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush cannot fail again."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def _bounded(kind: type, minimum: float, strict: bool, what: str):
@@ -78,7 +90,12 @@ def _cmd_verify(args) -> int:
 
     chain = load(args.config)
     report = verify_chain(
-        chain, out_dir=Path(args.output) if args.output else None, samples=args.samples, seed=args.seed, cc=args.cc
+        chain,
+        out_dir=Path(args.output) if args.output else None,
+        samples=args.samples,
+        seed=args.seed,
+        cc=args.cc,
+        precision=args.precision,
     )
     print(report.table())
     print(f"\n{chain.name}: {'all functions agree with the reference' if report.ok else 'MISMATCH'}")
@@ -282,6 +299,9 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--samples", type=_count, default=200, help="random states per function (default 200)")
     v.add_argument("--seed", type=_seed, default=0)
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    v.add_argument(
+        "--precision", choices=("double", "float"), default="double", help="the build to check (float: on the host)"
+    )
     v.set_defaults(run=_cmd_verify)
 
     t = sub.add_parser(
@@ -360,12 +380,15 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
     try:
+        args = parser().parse_args(argv)
         return args.run(args)
     except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
+    except BrokenPipeError:  # the reader went away (`mrmgen derive X | head`): stop quietly, as
+        _silence_stdout()  # other commands do; the exit status of a process killed by SIGPIPE
+        return EXIT_PIPE
     except OSError as exc:  # an output folder that cannot be written, a file gone meanwhile
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
@@ -376,7 +399,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"mrmgen: error: the simulated plant diverged: {exc}", file=sys.stderr)
         return EXIT_MISMATCH
     except KeyboardInterrupt:
-        return 130
+        return EXIT_INTERRUPT
 
 
 if __name__ == "__main__":

@@ -18,7 +18,15 @@ from typing import Any, NoReturn
 from mrmgen.options import MAX_JOINTS, MAX_MAGNITUDE, MIN_MAGNITUDE, SECTIONS, SIMULATION_ONLY, Section, parse_section
 from mrmgen.soundness import check_chain
 
-_C_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_C_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: `$` would accept a trailing newline
+# The robot name prefixes every CasADi function (`<name>_idc`) and file (`<name>_controller.c`):
+# CasADi 3.8's Function::check_name wants a letter first, then letters, digits and single
+# underscores, and refuses the keywords null, jac, hess; a trailing '_' would make '<name>__idc'.
+_CASADI_NAME = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*")
+_CASADI_KEYWORDS = {"null", "jac", "hess"}
+# Robot and joint names: at most this many characters (file names stay far below the 255 bytes
+# of a file name: CasADi fails with "Error opening stream" from a 248-character robot name on)
+MAX_NAME_LENGTH = 64
 # C keywords and names the generated code uses itself: a robot named like one would not compile.
 _C_RESERVED = {
     "auto",
@@ -229,15 +237,25 @@ class _Checker:
         norm = math.sqrt(sum(x * x for x in s))
         return tuple(x / norm for x in s)  # type: ignore[return-value]
 
-    def identifier(self, value: Any, key: str) -> str:
-        if not isinstance(value, str) or not _C_IDENT.match(value):
+    def identifier(self, value: Any, key: str, casadi: bool = False) -> str:
+        """A C identifier of at most MAX_NAME_LENGTH characters; `casadi`: also a valid CasADi
+        function name prefix (see _CASADI_NAME)."""
+        if not isinstance(value, str) or not _C_IDENT.fullmatch(value):
             self.fail(key, f"must be a C identifier (letters, digits, _; not starting with a digit), got {value!r}")
+        if len(value) > MAX_NAME_LENGTH:
+            self.fail(key, f"must be at most {MAX_NAME_LENGTH} characters, got {len(value)}")
         if value in _C_RESERVED:
             self.fail(key, f"{value!r} is a reserved word in C")
+        if casadi and (not _CASADI_NAME.fullmatch(value) or value in _CASADI_KEYWORDS):
+            self.fail(
+                key,
+                "must start with a letter and use single underscores between letters and digits "
+                f"(no leading, trailing or double '_'; not null, jac, hess: CasADi's function names), got {value!r}",
+            )
         return value
 
     def robot_name(self, value: Any, key: str) -> str:
-        name = self.identifier(value, key)
+        name = self.identifier(value, key, casadi=True)
         if name in _C_COLLIDING:
             self.fail(key, f"{name!r} would collide with the generated code's own names ({name}_...)")
         return name
