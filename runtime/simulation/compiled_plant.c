@@ -1,0 +1,312 @@
+/* The compiled plant of mrmgen.runtime.simulation.compiled_plant (MODEL.md 7 and 9); the
+ * docstring there is the specification. M(q) and c + g of the true chain come from a
+ * CasADi-generated function (ADAM from the chain's URDF) called through `rigid`; this file holds
+ * what has no rigid-body library behind it: the kinematics of the true axes, the IDC of eq. (2),
+ * the friction and ripple, the human, the linear system, RK4 and the closed loop. */
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+/* CasADi's calling convention (casadi_int = long long int) */
+typedef int (*rigid_fn)(const double **arg, double **res, long long *iw, double *w, int mem);
+/* <name>_ctrl_* of a double-precision generated controller (INTERFACE.md) */
+typedef int (*step_fn)(void *s, const double *q, const double *qd, const double *tau_c, const double *force,
+                       double *tau);
+typedef void (*desired_fn)(const void *s, double *q_d, double *x_hd);
+typedef void (*internals_fn)(const void *s, double *q_t, double *qd_d, double *qdd_d, double *z, double *tau_jfl);
+typedef void (*weights_fn)(const void *s, double *w1, double *w2);
+
+typedef struct {
+    int n, nsub, link;            /* joints; RK4 steps per period; 1: interaction path "link" */
+    double h;                     /* RK4 step */
+    const double *origin, *rot;   /* 3n joint origins, 9n origin rotations (row-major), parent frame */
+    const double *axis, *motor;   /* 3n each: true unit joint / motor axes, joint frame */
+    const double *im, *beta;      /* n each: true rotor inertia, gear ratio */
+    const double *fric;           /* 4n: f_b f_c f_s f_t (true) */
+    const double *ripple;         /* 3n: amplitude, periods per revolution P, phase: A sin(P q + phase) */
+    const double *tool;           /* 3 */
+    double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
+    const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
+    rigid_fn rigid;               /* (q, qd) -> (M n x n, c + g n) of the true chain */
+    long long *iw;                /* its integer and real work arrays */
+    double *rw;
+    double *y;                    /* 2n: (q, qd) at the last sample instant */
+    double *work;                 /* 24 n + 2 n n + 12 doubles: accel 16 n + 2 n n, then RK4 */
+    double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
+    int xhd_valid;
+} cplant_t;
+
+typedef struct {                  /* the controller in the loop */
+    void *state;
+    step_fn step;
+    desired_fn desired;
+    internals_fn internals;       /* or NULL */
+    weights_fn weights;           /* or NULL */
+    double *w1;                   /* scratch for weights: 3 x rules */
+} cctrl_t;
+
+typedef struct {                  /* what the loop logs, N rows each (W2: one row per weight_every) */
+    double *q, *qd, *q_d, *tau, *tau_c, *force, *x, *x_hd, *x_hat, *z, *w2;
+    int *status;
+} clog_t;
+
+static void mat3_mul(const double *a, const double *b, double *c)      /* c = a b, 3 x 3 */
+{
+    int i, j;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 3; ++j)
+            c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+}
+
+static void mat3_vec(const double *a, const double *v, double *out)
+{
+    int i;
+    for (i = 0; i < 3; ++i)
+        out[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
+}
+
+static void cross(const double *a, const double *b, double *c)
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* World joint origins o, axes hq, hm (3n each, or NULL) and the tool point x (as ReferenceModel). */
+static void kinematics(const cplant_t *p, const double *q, double *o, double *hq, double *hm, double *x)
+{
+    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, T[9], Q[9], pos[3] = {0, 0, 0}, v[3];
+    int k, i;
+    for (k = 0; k < p->n; ++k) {
+        const double *a = p->axis + 3 * k;
+        const double s = sin(q[k]), c = cos(q[k]), u = 1 - c;
+        mat3_vec(R, p->origin + 3 * k, v);
+        for (i = 0; i < 3; ++i)
+            pos[i] += v[i];
+        mat3_mul(R, p->rot + 9 * k, T);
+        if (o)
+            memcpy(o + 3 * k, pos, sizeof pos);
+        if (hq)
+            mat3_vec(T, a, hq + 3 * k);
+        if (hm)
+            mat3_vec(T, p->motor + 3 * k, hm + 3 * k);
+        /* Rodrigues, rotation by q_k about the unit axis a: c I + s [a]x + (1 - c) a a^T */
+        Q[0] = c + u * a[0] * a[0];        Q[1] = u * a[0] * a[1] - s * a[2]; Q[2] = u * a[0] * a[2] + s * a[1];
+        Q[3] = u * a[1] * a[0] + s * a[2]; Q[4] = c + u * a[1] * a[1];        Q[5] = u * a[1] * a[2] - s * a[0];
+        Q[6] = u * a[2] * a[0] - s * a[1]; Q[7] = u * a[2] * a[1] + s * a[0]; Q[8] = c + u * a[2] * a[2];
+        mat3_mul(T, Q, R);
+    }
+    mat3_vec(R, p->tool, v);
+    for (i = 0; i < 3; ++i)
+        x[i] = pos[i] + v[i];
+}
+
+static double smooth_start(double t, double ramp)
+{
+    double u;
+    if (ramp <= 0)
+        return 1.0;
+    u = t / ramp;
+    u = u < 0 ? 0 : (u > 1 ? 1 : u);
+    return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+/* x_Hd(t) = fk(q_H(t)); the last value is kept, as RK4's two middle stages share their time. */
+static void intended_point(cplant_t *p, double t, double *xhd, double *qh)
+{
+    const double s = smooth_start(t, p->ramp);
+    int k;
+    if (p->xhd_valid && p->xhd_t == t) {
+        memcpy(xhd, p->xhd_last, sizeof p->xhd_last);
+        return;
+    }
+    for (k = 0; k < p->n; ++k) {
+        const double *hu = p->human + 4 * k;
+        qh[k] = hu[0] + s * hu[1] * sin(hu[2] * t + hu[3]);
+    }
+    kinematics(p, qh, NULL, NULL, NULL, xhd);
+    memcpy(p->xhd_last, xhd, sizeof p->xhd_last);
+    p->xhd_t = t;
+    p->xhd_valid = 1;
+}
+
+/* qdd of the linear system of MODEL.md 7 (path "motor") or 9 (path "link") at (t, q, qd) under
+ * tau; f, x, xd, xhd (3 each) and the torque sensor's reading tau_s (n) out. Returns 0, or 1 when
+ * the system is singular or the result not finite. */
+static int accel(cplant_t *p, double t, const double *q, const double *qd, const double *tau, double *qdd,
+                 double *tau_s, double *f, double *x, double *xd, double *xhd)
+{
+    const int n = p->n;
+    double *o = p->work, *hq = o + 3 * n, *hm = hq + 3 * n, *jac = hm + 3 * n, *rhs = jac + 3 * n,
+           *qh = rhs + n, *tjf = qh + n, *M = tjf + n, *nle = M + n * n, *S = nle + n;
+    double w[3] = {0, 0, 0}, wd[3] = {0, 0, 0}, d[3], c[3], tmp;
+    const double *arg[2];
+    double *res[2];
+    int i, j, k, piv;
+
+    arg[0] = q; arg[1] = qd; res[0] = M; res[1] = nle;
+    if (p->rigid(arg, res, p->iw, p->rw, 0))
+        return 1;
+    kinematics(p, q, o, hq, hm, x);
+    intended_point(p, t, xhd, qh);
+    for (i = 0; i < 3; ++i)
+        xd[i] = 0;
+    for (k = 0; k < n; ++k) {                       /* J column k = hq_k x (x - o_k) */
+        for (i = 0; i < 3; ++i)
+            d[i] = x[i] - o[3 * k + i];
+        cross(hq + 3 * k, d, jac + 3 * k);
+        for (i = 0; i < 3; ++i)
+            xd[i] += jac[3 * k + i] * qd[k];
+    }
+    for (i = 0; i < 3; ++i)                          /* the human, eq. (15) */
+        f[i] = p->gh * (xhd[i] - x[i]) - p->ch * xd[i];
+
+    for (i = 0; i < n; ++i) {
+        const double *fr = p->fric + 4 * i, *rp = p->ripple + 3 * i;
+        const double v = qd[i], sg = p->eps > 0 ? tanh(v / p->eps) : (v > 0) - (v < 0);
+        const double *hmi = hm + 3 * i;
+        /* eq. (4) with f_pos */
+        double fi = fr[0] * v + (fr[1] + fr[2] * exp(-fr[3] * v * v)) * sg + rp[0] * sin(rp[1] * q[i] + rp[2]);
+        /* IDC, eq. (2)-(3): L_i = I_m,i hm_i . (sum_{k<i} hq_k qdd_k + wd_{i-1}) */
+        double lqd = p->im[i] * (hmi[0] * wd[0] + hmi[1] * wd[1] + hmi[2] * wd[2]);
+        tjf[i] = jac[3 * i] * f[0] + jac[3 * i + 1] * f[1] + jac[3 * i + 2] * f[2];
+        if (p->link) /* MODEL.md 9: the human's torque reaches the motor through the links */
+            rhs[i] = tau[i] - fi - lqd - (nle[i] - tjf[i]) / p->beta[i];
+        else         /* the paper's eq. (1): tau_jf on the motor side */
+            rhs[i] = tau[i] + tjf[i] - fi - lqd - nle[i] / p->beta[i];
+        for (j = 0; j < n; ++j)
+            S[i * n + j] = M[j * n + i] / p->beta[i];   /* CasADi is column-major; M is symmetric */
+        S[i * n + i] += p->im[i] * p->beta[i];
+        for (k = 0; k < i; ++k)
+            S[i * n + k] += p->im[i] * (hmi[0] * hq[3 * k] + hmi[1] * hq[3 * k + 1] + hmi[2] * hq[3 * k + 2]);
+        /* recursion to link i: wd += w x hq_i qd_i, w += hq_i qd_i */
+        cross(w, hq + 3 * i, c);
+        for (j = 0; j < 3; ++j) {
+            wd[j] += c[j] * v;
+            w[j] += hq[3 * i + j] * v;
+        }
+    }
+    /* Gaussian elimination with partial pivoting */
+    for (k = 0; k < n; ++k) {
+        piv = k;
+        for (i = k + 1; i < n; ++i)
+            if (fabs(S[i * n + k]) > fabs(S[piv * n + k]))
+                piv = i;
+        if (!(fabs(S[piv * n + k]) > 0))
+            return 1;
+        if (piv != k) {
+            for (j = 0; j < n; ++j) {
+                tmp = S[k * n + j]; S[k * n + j] = S[piv * n + j]; S[piv * n + j] = tmp;
+            }
+            tmp = rhs[k]; rhs[k] = rhs[piv]; rhs[piv] = tmp;
+        }
+        for (i = k + 1; i < n; ++i) {
+            const double m = S[i * n + k] / S[k * n + k];
+            for (j = k; j < n; ++j)
+                S[i * n + j] -= m * S[k * n + j];
+            rhs[i] -= m * rhs[k];
+        }
+    }
+    for (i = n - 1; i >= 0; --i) {
+        tmp = rhs[i];
+        for (j = i + 1; j < n; ++j)
+            tmp -= S[i * n + j] * qdd[j];
+        qdd[i] = tmp / S[i * n + i];
+    }
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(qdd[i]))
+            return 1;
+        if (tau_s) { /* the torque sensor: M qdd + c + g, less J^T f where the links carry it */
+            double s = nle[i] - (p->link ? tjf[i] : 0.0);
+            for (j = 0; j < n; ++j)
+                s += M[j * n + i] * qdd[j];
+            tau_s[i] = s;
+        }
+    }
+    return 0;
+}
+
+/* The readings at the sample instant t (state y, torque tau held over the period that just
+ * ended): out = tau_s n, qdd n, f 3, x 3, xd 3, x_hd 3. */
+int cplant_sense(cplant_t *p, double t, const double *tau, double *out)
+{
+    const int n = p->n;
+    double *ts = out, *qdd = ts + n, *f = qdd + n, *x = f + 3, *xd = x + 3, *xhd = xd + 3;
+    return accel(p, t, p->y, p->y + n, tau, qdd, ts, f, x, xd, xhd);
+}
+
+/* One controller period from time t: nsub classical RK4 steps with tau held; y advances. */
+int cplant_period(cplant_t *p, double t, const double *tau)
+{
+    const int n = p->n;
+    double *y0 = p->work + 17 * n + 2 * n * n, *ys = y0 + 2 * n, *ks = ys + 2 * n, *qdd = ks + 2 * n,
+           *scr = qdd + n;
+    int sub, r, i;
+    for (sub = 0; sub < p->nsub; ++sub) {
+        memcpy(y0, p->y, (size_t)(2 * n) * sizeof(double));
+        memcpy(ys, p->y, (size_t)(2 * n) * sizeof(double));
+        for (r = 0; r < 4; ++r) {
+            const double cs = r == 0 ? 0.0 : (r == 3 ? 1.0 : 0.5), wk = (r == 0 || r == 3) ? 1.0 : 2.0;
+            const double ah = (r == 2) ? p->h : 0.5 * p->h;
+            /* as the next step's first stage writes it: the intended point there is reused */
+            const double ti = t + (sub + cs) * p->h;
+            if (accel(p, ti, ys, ys + n, tau, qdd, NULL, scr, scr + 3, scr + 6, scr + 9))
+                return 1;
+            for (i = 0; i < n; ++i) {               /* k = (qd, qdd) at the stage state */
+                const double kq = ys[n + i], kv = qdd[i];
+                ks[i] = (r == 0 ? 0.0 : ks[i]) + wk * kq;
+                ks[n + i] = (r == 0 ? 0.0 : ks[n + i]) + wk * kv;
+                if (r < 3) {
+                    ys[i] = y0[i] + ah * kq;
+                    ys[n + i] = y0[n + i] + ah * kv;
+                }
+            }
+        }
+        for (i = 0; i < 2 * n; ++i) {
+            p->y[i] = y0[i] + p->h / 6.0 * ks[i];
+            if (!isfinite(p->y[i]))
+                return 1;
+        }
+    }
+    return 0;
+}
+
+/* The closed loop of MODEL.md 7 for N periods of ts: sense at t_k, the controller reads
+ * q, qd, tau_s, f plus `noise` row k (N x (3n + 3), added to those readings in that order), its
+ * torque is held over the period. `tau` (n) holds the torque before t_0 (zeros) and the last
+ * command after. Returns -1 when done, or the period k at which the plant diverged. */
+int cplant_loop(cplant_t *p, const cctrl_t *c, int N, double ts, int weight_every, const double *noise,
+                double *tau, double *out, double *meas, clog_t *log)
+{
+    const int n = p->n, m = 3 * n + 3;
+    int k, i;
+    for (k = 0; k < N; ++k) {
+        const double t = k * ts;
+        const double *nz = noise + (size_t)k * (size_t)m;
+        if (cplant_sense(p, t, tau, out))
+            return k;
+        for (i = 0; i < n; ++i) {
+            meas[i] = p->y[i] + nz[i];
+            meas[n + i] = p->y[n + i] + nz[n + i];
+            meas[2 * n + i] = out[i] + nz[2 * n + i];
+        }
+        for (i = 0; i < 3; ++i)
+            meas[3 * n + i] = out[2 * n + i] + nz[3 * n + i];
+        log->status[k] = c->step(c->state, meas, meas + n, meas + 2 * n, meas + 3 * n, tau);
+        c->desired(c->state, log->q_d + (size_t)k * (size_t)n, log->x_hat + 3 * (size_t)k);
+        memcpy(log->q + (size_t)k * (size_t)n, p->y, (size_t)n * sizeof(double));
+        memcpy(log->qd + (size_t)k * (size_t)n, p->y + n, (size_t)n * sizeof(double));
+        memcpy(log->tau_c + (size_t)k * (size_t)n, out, (size_t)n * sizeof(double));
+        memcpy(log->tau + (size_t)k * (size_t)n, tau, (size_t)n * sizeof(double));
+        memcpy(log->force + 3 * (size_t)k, out + 2 * n, 3 * sizeof(double));
+        memcpy(log->x + 3 * (size_t)k, out + 2 * n + 3, 3 * sizeof(double));
+        memcpy(log->x_hd + 3 * (size_t)k, out + 2 * n + 9, 3 * sizeof(double));
+        if (c->internals)
+            c->internals(c->state, NULL, NULL, NULL, log->z + (size_t)k * (size_t)n, NULL);
+        if (c->weights && k % weight_every == 0)
+            c->weights(c->state, c->w1, log->w2 + (size_t)(k / weight_every) * (size_t)(25 * n));
+        if (cplant_period(p, t, tau))
+            return k;
+    }
+    return -1;
+}

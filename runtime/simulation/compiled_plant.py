@@ -1,0 +1,321 @@
+"""The compiled plant: MODEL.md 7 (path "motor") and 9 (path "link") with M(q) and c + g of the
+TRUE chain in compiled code, one call per controller period, or the whole closed loop in one call.
+
+- M(q), c + g: ADAM (adam-robotics, CasADi back-end) builds them from the true chain written as
+  URDF (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's; CasADi generates C for
+  `(q, qd) -> (M, c + g)`, compiled with the strict flags into a small library per true chain
+  (cached by its text in the temp folder: the same seed and [plant] section reuse it).
+- the rest (`compiled_plant.c`, compiled once per source version): true-axis kinematics, the IDC of
+  eq. (2), true friction with the ripple, the human at every RK4 stage, the linear system
+      link:  (diag(I_m beta) + L_qdd + M/beta) qdd = tau - f - L_qd - (c + g - J^T f)/beta,
+             sensor tau_s = M qdd + c + g - J^T f
+      motor: (diag(I_m beta) + L_qdd + M/beta) qdd = tau + J^T f - f - L_qd - (c + g)/beta,
+             sensor tau_c = M qdd + c + g
+  classical RK4 with the torque held over the period, and `cplant_loop`: the generated C
+  controller (double precision) and the plant in one compiled loop, the log handed back as arrays.
+The NumPy definition it is checked against is `Plant.accel_reference` (plant.py).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import re
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mrmgen.config import Chain
+from mrmgen.errors import PlantError
+from mrmgen.runtime.reference import ReferenceModel, rot_rpy
+from mrmgen.runtime.simulation.human import Human
+from mrmgen.runtime.simulation.perturb import perturbed_chain
+from mrmgen.toolchain import strict
+
+SOURCE = Path(__file__).with_name("compiled_plant.c")
+RIGID = "mrmgen_rigid"  # the generated function's C name
+
+_D = ctypes.POINTER(ctypes.c_double)
+_I = ctypes.POINTER(ctypes.c_int)
+
+
+class _CPlant(ctypes.Structure):
+    _fields_ = [
+        ("n", ctypes.c_int),
+        ("nsub", ctypes.c_int),
+        ("link", ctypes.c_int),
+        ("h", ctypes.c_double),
+        ("origin", _D),
+        ("rot", _D),
+        ("axis", _D),
+        ("motor", _D),
+        ("im", _D),
+        ("beta", _D),
+        ("fric", _D),
+        ("ripple", _D),
+        ("tool", _D),
+        ("eps", ctypes.c_double),
+        ("gh", ctypes.c_double),
+        ("ch", ctypes.c_double),
+        ("ramp", ctypes.c_double),
+        ("human", _D),
+        ("rigid", ctypes.c_void_p),
+        ("iw", ctypes.POINTER(ctypes.c_longlong)),
+        ("rw", _D),
+        ("y", _D),
+        ("work", _D),
+        ("xhd_t", ctypes.c_double),
+        ("xhd_last", ctypes.c_double * 3),
+        ("xhd_valid", ctypes.c_int),
+    ]
+
+
+class _CCtrl(ctypes.Structure):
+    _fields_ = [
+        ("state", ctypes.c_void_p),
+        ("step", ctypes.c_void_p),
+        ("desired", ctypes.c_void_p),
+        ("internals", ctypes.c_void_p),
+        ("weights", ctypes.c_void_p),
+        ("w1", _D),
+    ]
+
+
+_LOG_KEYS = ("q", "qd", "q_d", "tau", "tau_c", "force", "x", "x_hd", "x_hat", "z", "w2")
+
+
+class _CLog(ctypes.Structure):
+    _fields_ = [(k, _D) for k in _LOG_KEYS] + [("status", _I)]
+
+
+def _cache_dir(tag: str) -> Path:
+    uid = os.getuid() if hasattr(os, "getuid") else 0
+    return Path(tempfile.gettempdir()) / f"mrmgen-cplant-{uid}" / tag
+
+
+def _compiled(name: str, source: str) -> Path:
+    """`source` compiled with the strict flags into a shared library, once per text (atomic, so
+    that parallel workers race safely)."""
+    from mrmgen.runtime.build import compile_shared
+
+    tag = hashlib.sha256(source.encode()).hexdigest()[:16]
+    folder = _cache_dir(tag)
+    lib = folder / f"lib{name}.so"
+    if not lib.exists():
+        folder.mkdir(parents=True, exist_ok=True)
+        src = folder / f"{name}.{os.getpid()}.c"
+        src.write_text(source)
+        part = folder / f"lib{name}.{os.getpid()}.so"
+        compile_shared(folder, part, cflags=["-O2", *strict("double")], sources=[src])
+        os.replace(part, lib)
+        src.unlink(missing_ok=True)
+    return lib
+
+
+_KERNEL: ctypes.CDLL | None = None
+
+
+def kernel_library() -> ctypes.CDLL:
+    global _KERNEL
+    if _KERNEL is None:
+        from mrmgen.runtime.build import load_shared
+
+        lib = load_shared(_compiled("mrmgen_cplant", SOURCE.read_text()))
+        for name in ("cplant_sense", "cplant_period", "cplant_loop"):
+            getattr(lib, name).restype = ctypes.c_int
+        lib.cplant_sense.argtypes = [ctypes.c_void_p, ctypes.c_double, _D, _D]
+        lib.cplant_period.argtypes = [ctypes.c_void_p, ctypes.c_double, _D]
+        lib.cplant_loop.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_int]
+        lib.cplant_loop.argtypes += [_D] * 4 + [ctypes.c_void_p]
+        _KERNEL = lib
+    return _KERNEL
+
+
+# ----------------------------------------------------------------------------- M and c + g by ADAM
+
+
+def rigid_body_function(chain: Chain):
+    """casadi.Function `(q, qd) -> (M (n x n), c + g (n))` of `chain` by ADAM from its URDF."""
+    import adam.casadi
+    import casadi as ca
+
+    from mrmgen.urdf.export import BASE_LINK, chain_urdf
+
+    n = chain.n
+    gravity = np.array([*chain.gravity, 0.0, 0.0, 0.0], float)  # ADAM's default is 9.80665
+    kd = adam.casadi.KinDynComputations(chain_urdf(chain), [j.name for j in chain.joints], BASE_LINK, gravity=gravity)
+    q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
+    base = ca.SX.eye(4)  # the fixed base: identity pose, at rest
+    M = kd.mass_matrix(base, q)[6:, 6:]
+    h = kd.bias_force(base, q, ca.SX.zeros(6), qd)[6:]
+    return ca.Function(RIGID, [q, qd], [ca.densify(M), ca.densify(h)], ["q", "qd"], ["M", "nle"])
+
+
+_EVAL_DEF = re.compile(
+    r"^(static int casadi_f\d+\(const casadi_real\*\* arg, casadi_real\*\* res, "
+    r"casadi_int\* iw, casadi_real\* w, int mem\) \{)$",
+    re.M,
+)
+_MEM_ONLY_DEF = re.compile(r"^(\w[\w ]* \w+_(?:release|incref|decref)\((?:int mem|void)\) \{)$", re.M)
+
+
+def rigid_body_source(fn) -> str:
+    """C text of the CasADi function `fn`, clean under the strict flags (CasADi's evaluation
+    functions take iw, w, mem whether they use them or not)."""
+    import casadi as ca
+
+    opts: dict[str, Any] = {"with_header": False, "with_export": False, "casadi_int": "long long int", "verbose": False}
+    with tempfile.TemporaryDirectory() as tmp:
+        cg = ca.CodeGenerator(f"{RIGID}.c", opts)
+        cg.add(fn)
+        cg.generate(tmp + "/")
+        text = (Path(tmp) / f"{RIGID}.c").read_text()
+    text = _EVAL_DEF.sub(r"\1\n  (void)arg; (void)iw; (void)w; (void)mem;", text)
+    return _MEM_ONLY_DEF.sub(lambda m: m.group(1) + ("\n  (void)mem;" if "int mem" in m.group(1) else ""), text)
+
+
+class RigidBody:
+    """The compiled `(q, qd) -> (M, c + g)` of one chain, callable from Python for checks."""
+
+    def __init__(self, chain: Chain):
+        from mrmgen.runtime.build import load_shared
+
+        fn = rigid_body_function(chain)
+        self.n = chain.n
+        self.lib = load_shared(_compiled(RIGID, rigid_body_source(fn)))
+        self.address = ctypes.cast(getattr(self.lib, RIGID), ctypes.c_void_p).value
+        self.iw = np.zeros(max(1, int(fn.sz_iw())), np.int64)
+        self.rw = np.zeros(max(1, int(fn.sz_w())), float)
+        self._fn = getattr(self.lib, RIGID)
+        self._fn.restype = ctypes.c_int
+
+    def __call__(self, q, qd):
+        n = self.n
+        q, qd = (np.ascontiguousarray(v, float) for v in (q, qd))
+        M, nle = np.zeros((n, n)), np.zeros(n)
+        arg = (_D * 2)(q.ctypes.data_as(_D), qd.ctypes.data_as(_D))
+        res = (_D * 2)(M.ctypes.data_as(_D), nle.ctypes.data_as(_D))
+        iw = self.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
+        if self._fn(arg, res, iw, self.rw.ctypes.data_as(_D), 0):
+            raise PlantError("rigid-body function failed")
+        return M.T.copy(), nle  # column-major out
+
+
+# ----------------------------------------------------------------------------- the plant
+
+
+class CompiledPlant:
+    """The plant of MODEL.md 7 / 9 in compiled code, with the interface of `plant.Plant`
+    (`sense(t)`, `advance(tau)`, `y`, `human`, `ref`, `substeps`, `h`) plus `loop(...)`."""
+
+    def __init__(self, chain: Chain, q0=None, *, plant=None, human=None, seed: int = 0, substeps: int | None = None):
+        n = chain.n
+        self.chain, self.n = chain, n
+        sim = chain.simulation
+        sec = plant if plant is not None else chain.plant
+        self.true_chain, self.ripple = perturbed_chain(chain, sec, seed)
+        self.interaction_path = str(getattr(sec, "interaction_path", "link"))
+        self.eps = float(sec.sign_epsilon)
+        self.ref = ReferenceModel(self.true_chain, sign_epsilon=self.eps)
+        self.q0 = np.array(sim.initial_position if q0 is None else q0, float)
+        self.human = Human.from_section(human or chain.human, self.q0)
+        self.ts = float(chain.controller.sample_period)
+        self.substeps = int(sim.substeps if substeps is None else substeps)
+        self.h = self.ts / self.substeps
+        self.rigid = RigidBody(self.true_chain)
+        self._lib = kernel_library()
+        tc, hu = self.true_chain, self.human
+        self._par = {
+            "origin": np.array([j.origin_xyz for j in tc.joints], float).ravel(),
+            "rot": np.array([rot_rpy(j.origin_rpy) for j in tc.joints], float).ravel(),
+            "axis": self.ref.axis_local.T.ravel().copy(),
+            "motor": self.ref.motor_local.T.ravel().copy(),
+            "im": self.ref.im.copy(),
+            "beta": self.ref.beta.copy(),
+            "fric": self.ref.fr.ravel().copy(),
+            "ripple": self.ripple.ravel().copy(),
+            "tool": np.array(tc.tool_xyz, float),
+            "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
+        }
+        self.y = np.zeros(2 * n)
+        self.tau = np.zeros(n)
+        self.out = np.zeros(2 * n + 12)
+        self._work = np.zeros(24 * n + 2 * n * n + 12)
+        s = _CPlant()
+        s.n, s.nsub, s.link, s.h = n, self.substeps, int(self.interaction_path == "link"), self.h
+        for k, v in self._par.items():
+            setattr(s, k, v.ctypes.data_as(_D))
+        s.eps, s.gh, s.ch, s.ramp = self.eps, hu.stiffness, hu.damping, hu.ramp_time
+        s.rigid = self.rigid.address
+        s.iw = self.rigid.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
+        s.rw = self.rigid.rw.ctypes.data_as(_D)
+        s.y, s.work = self.y.ctypes.data_as(_D), self._work.ctypes.data_as(_D)
+        self._s = s
+        self._sref = ctypes.byref(s)
+        self._tau_p, self._out_p = self.tau.ctypes.data_as(_D), self.out.ctypes.data_as(_D)
+        self.reset()
+
+    def reset(self, q0=None, qd0=None) -> None:
+        n = self.n
+        if q0 is not None:
+            self.q0 = np.array(q0, float)
+        self.y[:n], self.y[n:] = self.q0, (0.0 if qd0 is None else qd0)
+        self.tau[:] = 0.0
+        self.t = 0.0
+
+    def sense(self, t: float) -> np.ndarray:
+        """[tau_s (n), qdd (n), f, x, xd, x_hd (3 each)] at t and the current state (a view)."""
+        self.t = t
+        if self._lib.cplant_sense(self._sref, t, self._tau_p, self._out_p):
+            raise PlantError(f"plant diverged at t = {t:.4f} s")
+        return self.out
+
+    def advance(self, tau) -> None:
+        """Hold `tau` over one controller period from the time of the last sense()."""
+        self.tau[:] = tau
+        if self._lib.cplant_period(self._sref, self.t, self._tau_p):
+            raise PlantError(f"plant diverged after t = {self.t:.4f} s")
+
+    def loop(self, ctrl, N: int, noise: np.ndarray, weight_every: int = 10) -> dict:
+        """The closed loop with a double-precision CController `ctrl` for N periods, in one
+        compiled call; returns the logged arrays (N rows each; w2 every `weight_every`)."""
+        n = self.n
+        wn = (N + weight_every - 1) // weight_every
+        logs: dict[str, Any] = {
+            k: np.zeros((N, 3 if k in ("force", "x", "x_hd", "x_hat") else n)) for k in _LOG_KEYS[:-1]
+        }
+        has_w2 = ctrl._weights is not None
+        logs["w2"] = np.zeros((wn if has_w2 else 0, n, 25))
+        logs["status"] = np.zeros(N, np.intc)
+        cl = _CLog(**{k: v.ctypes.data_as(_D) for k, v in logs.items() if k != "status"})
+        cl.status = logs["status"].ctypes.data_as(_I)
+        c = _CCtrl()
+        c.state = ctrl._sp.value
+        addr = lambda f: ctypes.cast(f, ctypes.c_void_p).value if f is not None else None  # noqa: E731
+        c.step, c.desired = addr(ctrl._step), addr(ctrl._desired)
+        c.internals, c.weights = addr(ctrl._internals), addr(ctrl._weights) if has_w2 else None
+        w1 = np.zeros(3 * max(1, ctrl.rules1))
+        c.w1 = w1.ctypes.data_as(_D)
+        noise = np.ascontiguousarray(noise, float)
+        assert noise.shape == (N, 3 * n + 3)
+        meas = np.zeros(3 * n + 3)
+        self.tau[:] = 0.0
+        k = self._lib.cplant_loop(
+            self._sref,
+            ctypes.byref(c),
+            N,
+            self.ts,
+            weight_every,
+            noise.ctypes.data_as(_D),
+            self._tau_p,
+            self._out_p,
+            meas.ctypes.data_as(_D),
+            ctypes.byref(cl),
+        )
+        if k >= 0:
+            raise PlantError(f"plant diverged at t = {k * self.ts:.4f} s")
+        logs["has_z"] = ctrl._internals is not None
+        return logs
