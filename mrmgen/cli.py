@@ -130,9 +130,11 @@ def _cmd_import_urdf(args) -> int:
 
 
 def _cmd_simulate(args) -> int:
+    from mrmgen.overrides import as_overrides, parse_assignment
     from mrmgen.runtime.simulation.simulate import simulate
 
     chain = load(args.config)
+    overrides = as_overrides(dict(parse_assignment(a, args.config) for a in args.set))
     m = simulate(
         chain,
         Path(args.out),
@@ -140,6 +142,8 @@ def _cmd_simulate(args) -> int:
         duration=args.duration,
         seed=args.seed,
         progress=not args.quiet,
+        overrides=overrides,
+        plant=args.plant,
     )
     _print_metrics(m)
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
@@ -197,6 +201,24 @@ def _cmd_run(args) -> int:
     m = simulate(chain, out / "simulation", controller=ctrl, duration=duration, progress=not args.quiet)
     _print_metrics(m)
     print(f"done: figures and metrics.json in {out / 'simulation'}")
+    return EXIT_OK
+
+
+def _cmd_campaign(args) -> int:
+    from mrmgen.runtime.campaign.runner import campaign
+
+    campaign(
+        load(args.config),
+        Path(args.output),
+        args.samples,
+        seed=args.seed,
+        duration=args.duration,
+        vary=args.vary,
+        scheduler=args.scheduler,
+        workers=args.workers,
+        progress=False if args.quiet else None,
+        echo=True,
+    )
     return EXIT_OK
 
 
@@ -285,7 +307,38 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
     s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
+    s.add_argument(
+        "--plant",
+        choices=("compiled", "reference"),
+        default="compiled",
+        help="the compiled plant (default) or the reference plant (Pinocchio from Python)",
+    )
+    s.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a key of an optional section, e.g. plant.coulomb_error=0.5 (repeatable)",
+    )
     s.set_defaults(run=_cmd_simulate)
+
+    c = sub.add_parser("campaign", help="many seeded closed loops with keys drawn, on Dask; results.parquet")
+    c.add_argument("config")
+    c.add_argument("-o", "--output", required=True, metavar="DIR")
+    c.add_argument("--samples", type=_count, required=True, help="number of samples")
+    c.add_argument("--seed", type=_seed, default=0, help="the campaign's draw (default 0)")
+    c.add_argument("--duration", type=_duration, help="simulated seconds per sample (default: [simulation] duration)")
+    c.add_argument(
+        "--vary",
+        action="append",
+        default=[],
+        metavar="KEY=LO:HI|KEY=V1,V2,...",
+        help="a key drawn per sample: uniform in a range, or one of a list (repeatable)",
+    )
+    c.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
+    c.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    c.add_argument("--quiet", action="store_true", help="no progress bar")
+    c.set_defaults(run=_cmd_campaign)
 
     r = sub.add_parser("run", help="the main job: derive, generate, build, verify and simulate")
     r.add_argument("config")

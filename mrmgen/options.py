@@ -182,6 +182,18 @@ SECTIONS: dict[str, dict[str, Key]] = {
             "smooth sign that keeps the ODE well-posed (rad/s)",
             positive=True,
         ),
+        # The sensors the controller reads (docs/campaigns.md): reading = true value + bias + noise,
+        # the noise white Gaussian per sample instant, drawn from the seed in its own stream.
+        "torque_noise": _pj(0.0, "standard deviation of the joint torque sensors' noise (N m, link side)", nonneg=True),
+        "torque_bias": _pj(0.0, "constant offset of the joint torque sensors (N m)"),
+        "force_noise": _num(0.0, "standard deviation of the force sensor's noise, per base axis (N)", nonneg=True),
+        "force_bias": Key(
+            [0.0, 0.0, 0.0], "list", "constant offset of the force sensor, base frame (N); 3 numbers", length=3
+        ),
+        "position_noise": _pj(0.0, "standard deviation of the joint encoders' noise (rad)", nonneg=True),
+        "position_bias": _pj(0.0, "constant offset of the joint encoders (rad)"),
+        "velocity_noise": _pj(0.0, "standard deviation of the joint velocity readings' noise (rad/s)", nonneg=True),
+        "velocity_bias": _pj(0.0, "constant offset of the joint velocity readings (rad/s)"),
     },
     "simulation": {
         "duration": _num(30.0, "simulated time (s); mrmgen simulate --duration overrides", positive=True),

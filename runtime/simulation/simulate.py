@@ -19,13 +19,18 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.errors import SimulationInputError
+from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
+from mrmgen.runtime.simulation.sensors import sensor_errors
+
+PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
 
 # ----------------------------------------------------------------------------- trajectory
 
@@ -99,7 +104,7 @@ def make_controller(chain: Chain, q0, kind: str, *, adaptation=True, intention=T
 def run(
     config,
     *,
-    controller: str = "python",
+    controller: Any = "python",
     duration: float | None = None,
     seed: int | None = None,
     progress: bool = False,
@@ -112,8 +117,11 @@ def run(
     work_dir=None,
     weight_every: int = 10,
     profile: bool = False,
+    plant: str = "compiled",
 ) -> Trajectory:
-    """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory."""
+    """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
+    `plant`: "compiled" (M, c + g by ADAM in compiled code; with a double-precision C controller
+    the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per RK4 stage)."""
     chain = with_overrides(as_chain(config), overrides)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
@@ -124,7 +132,14 @@ def run(
         raise SimulationInputError(f"duration must be at least 5 sample periods ({5 * ts:g} s), got {duration}")
     q0 = np.array(sim.initial_position, float)
 
-    plant = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
+    if plant not in PLANTS:
+        raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
+    plant_kind = plant
+    if plant_kind == "compiled":
+        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    else:
+        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
+    noise = sensor_errors(chain.plant, n, seed, N)  # added to what the controller reads
     if isinstance(controller, str):
         ctrl = make_controller(
             chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision, work_dir=work_dir
@@ -145,19 +160,51 @@ def run(
     W2 = np.zeros((wn, n, 25)) if has_w2 else np.zeros((0, n, 25))
     bar = _Progress(N, f"simulate {chain.name} ({kind})", progress)
 
-    out = plant.sense(0.0)
+    if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
+        t_start = time.perf_counter()
+        log = pl.loop(ctrl, N, noise, weight_every)  # one compiled call: controller and plant
+        wall = time.perf_counter() - t_start
+        t = np.arange(N) * ts
+        return Trajectory(
+            chain=chain,
+            controller=kind,
+            t=t,
+            q=log["q"],
+            qd=log["qd"],
+            q_d=log["q_d"],
+            q_h=pl.human.intended_joints(t),
+            tau=log["tau"],
+            tau_c=log["tau_c"],
+            force=log["force"],
+            x=log["x"],
+            x_hd=log["x_hd"],
+            x_hat=log["x_hat"],
+            status=log["status"].astype(int),
+            z=log["z"] if log["has_z"] else None,
+            w_t=t[::weight_every][: len(log["w2"])],
+            w2=log["w2"],
+            x0=log["x"][0].copy(),
+            settings=_settings(pl, t, N * ts, seed, adaptation, intention, kind, q0, plant_kind),
+            timing={"loop_s": wall},
+        )
+    out = pl.sense(0.0)
     lay = sense_layout(n)
     sl_tc, sl_f, sl_x, sl_xhd = lay["tau_c"], lay["f"], lay["x"], lay["x_hd"]
     x0 = out[sl_x].copy()
-    y, step, desired, sense, advance = plant.y, ctrl.step, ctrl.desired, plant.sense, plant.advance
+    y, step, desired, sense, advance = pl.y, ctrl.step, ctrl.desired, pl.sense, pl.advance
     tick = time.perf_counter
     tm = dict.fromkeys(("sense", "controller", "advance", "bookkeeping"), 0.0)
     t_start = tick()
+    noisy = bool(np.any(noise))
     for k in range(N):
         t0 = tick() if profile else 0.0
         out = sense(k * ts)
         t1 = tick() if profile else 0.0
-        tau, st = step(y[:n], y[n:], out[sl_tc], out[sl_f])
+        if noisy:  # what the controller reads: q, qd, tau_c, f plus sensors.sensor_errors
+            e = noise[k]
+            tau, st = step(y[:n] + e[:n], y[n:] + e[n : 2 * n], out[sl_tc] + e[2 * n : 3 * n], out[sl_f] + e[3 * n :])
+        else:
+            tau, st = step(y[:n], y[n:], out[sl_tc], out[sl_f])
         q_des, x_hat = desired()
         t2 = tick() if profile else 0.0
         Q[k], QD[k], TC[k], F[k], X[k], XHD[k] = y[:n], y[n:], out[sl_tc], out[sl_f], out[sl_x], out[sl_xhd]
@@ -186,7 +233,7 @@ def run(
         q=Q,
         qd=QD,
         q_d=QDES,
-        q_h=plant.human.intended_joints(t),
+        q_h=pl.human.intended_joints(t),
         tau=TAU,
         tau_c=TC,
         force=F,
@@ -198,23 +245,28 @@ def run(
         w_t=t[::weight_every][: len(W2)],
         w2=W2,
         x0=x0,
-        settings={
-            "intended_path_min_singular_value_m": _path_conditioning(plant, t),
-            "duration_s": N * ts,
-            "sample_period_s": ts,
-            "substeps": plant.substeps,
-            "rk4_step_s": plant.h,
-            "seed": seed,
-            "adaptation": bool(adaptation),
-            "intention": bool(intention),
-            "controller": kind,
-            "initial_position_rad": q0.tolist(),
-        },
+        settings=_settings(pl, t, N * ts, seed, adaptation, intention, kind, q0, plant_kind),
         timing=timing,
     )
 
 
-def _path_conditioning(plant: Plant, t) -> float:
+def _settings(plant, t, duration, seed, adaptation, intention, kind, q0, plant_kind) -> dict:
+    return {
+        "intended_path_min_singular_value_m": _path_conditioning(plant, t),
+        "duration_s": duration,
+        "sample_period_s": float(plant.ts),
+        "substeps": plant.substeps,
+        "rk4_step_s": plant.h,
+        "seed": seed,
+        "adaptation": bool(adaptation),
+        "intention": bool(intention),
+        "controller": kind,
+        "initial_position_rad": q0.tolist(),
+        "plant": plant_kind,
+    }
+
+
+def _path_conditioning(plant, t) -> float:
     """Smallest singular value of the true J (3 x n) along the human's intended path: how far the
     scenario stays from a singularity (m/rad)."""
     qh = plant.human.intended_joints(t[:: max(1, len(t) // 300)])
@@ -238,6 +290,7 @@ def simulate(
     figures: bool = True,
     precision: str = "double",
     work_dir=None,
+    plant: str = "compiled",
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (the folder is created)."""
@@ -252,6 +305,7 @@ def simulate(
         overrides=overrides,
         precision=precision,
         work_dir=work_dir,
+        plant=plant,
     )
     m = metrics(tr)
     if out_dir is not None:
