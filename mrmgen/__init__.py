@@ -2,10 +2,11 @@
 
 The Python API mirrors the command line: `load` a configuration, `derive` its symbolic model,
 `generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
-closed loop, `target_test` it on a Cortex-M4 under QEMU, `import_urdf` a real arm.
+closed loop, `campaign` it across
+what is uncertain, `target_test` it on a Cortex-M4 under QEMU, `import_urdf` a real arm.
 """
 
-from mrmgen.api import build, derive, generate, import_urdf, simulate, target_test, verify
+from mrmgen.api import build, campaign, derive, generate, import_urdf, simulate, target_test, verify
 from mrmgen.config import Chain, ConfigError, load
 from mrmgen.version import __version__
 
@@ -18,6 +19,7 @@ __all__ = [
     "build",
     "verify",
     "simulate",
+    "campaign",
     "target_test",
     "import_urdf",
     "__version__",

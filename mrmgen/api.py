@@ -73,6 +73,28 @@ def simulate(
     )
 
 
+def campaign(
+    config: Chain | str | Path,
+    out_dir: str | Path,
+    samples: int,
+    *,
+    seed: int = 0,
+    duration: float | None = None,
+    vary: list[str] | tuple[str, ...] = (),
+    scheduler: str | None = None,
+    **options: Any,
+) -> dict:
+    """Run `samples` seeded closed loops with the `vary` keys drawn ("plant.coulomb_error=-0.5:0.5",
+    "plant.interaction_path=link,motor") on Dask (a local cluster, or `scheduler`); writes
+    DIR/results.parquet and DIR/summary.json and returns the summary. A rerun completes a
+    campaign. `options`: `workers`, `processes`, `progress`, `plant`."""
+    from mrmgen.runtime.campaign.runner import campaign as run
+
+    return run(
+        as_chain(config), out_dir, samples, seed=seed, duration=duration, vary=vary, scheduler=scheduler, **options
+    )
+
+
 def target_test(
     config: Chain | str | Path, precision: Precision = "double", work_dir: str | Path | None = None
 ) -> TargetReport:

@@ -27,3 +27,8 @@ class BuildError(RuntimeError):
 
 class PlantError(RuntimeError):
     """The plant's linear system became singular or its state non-finite (a diverged run)."""
+
+
+class CampaignDirError(OutputDirError):
+    """A campaign folder made by another configuration, other --vary ranges, seed or duration:
+    refused (exit status 2) rather than mixed."""

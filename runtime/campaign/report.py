@@ -1,0 +1,182 @@
+"""The campaign's report: DIR/summary.json, a printed table and DIR/figures/.
+
+Acceptance rate overall, per criterion and per bin of each varied key (five equal bins of a
+range, one per value of a list); the worst samples by each metric with the `mrmgen simulate`
+command that reproduces each; acceptance against each varied key and a scatter of the intention
+error ratio against the force ratio coloured by the verdict.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import shlex
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from mrmgen.overrides import format_value
+from mrmgen.runtime.campaign.sample import VERDICT
+from mrmgen.runtime.campaign.spec import Vary
+from mrmgen.runtime.campaign.store import write_atomic
+
+BINS = 5
+WORST = 3  # samples listed per metric
+# metric, and whether larger is worse (all of these: errors, ratios, torque, failures)
+WORST_METRICS = (
+    "intention_error_ratio",
+    "force_ratio_end",
+    "max_abs_torque_nm",
+    "rms_joint_error_rad",
+    "status_errors",
+)
+
+
+def _clean(x: Any) -> Any:
+    """JSON-safe: NaN -> null, numpy scalars -> Python."""
+    if isinstance(x, dict):
+        return {str(k): _clean(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_clean(v) for v in x]
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def reproduce_command(identity: dict, row: dict, varies: list[Vary]) -> str:
+    """The `mrmgen simulate` command of one sample (seed, duration and the drawn values)."""
+    i = int(row["index"])
+    args = ["mrmgen", "simulate", identity["configuration"], "--out", f"reproduce/sample-{i:06d}"]
+    args += ["--seed", str(int(row["seed"])), "--duration", repr(float(identity["duration_s"]))]
+    args += ["--plant", identity["plant"]]
+    for v in varies:
+        value = row[v.key]
+        value = value.item() if isinstance(value, np.generic) else value
+        args += ["--set", f"{v.key}={format_value(value)}"]
+    return " ".join(shlex.quote(a) for a in args)
+
+
+def _rate(accepted: pd.Series) -> float | None:
+    return float(accepted.mean()) if len(accepted) else None
+
+
+def _bins(df: pd.DataFrame, v: Vary) -> list[dict[str, Any]]:
+    out = []
+    if v.is_range:
+        assert v.low is not None and v.high is not None
+        edges = np.linspace(v.low, v.high, BINS + 1)
+        col = df[v.key].astype(float)
+        idx = np.clip(np.searchsorted(edges, col, side="right") - 1, 0, BINS - 1)
+        for b in range(BINS):
+            sel = df["accepted"][idx == b]
+            out.append({"bin": [float(edges[b]), float(edges[b + 1])], "samples": int(len(sel)), "rate": _rate(sel)})
+    else:
+        for value in v.values:
+            sel = df["accepted"][df[v.key] == value] if len(df) else df["accepted"]
+            out.append({"value": value, "samples": int(len(sel)), "rate": _rate(sel)})
+    return out
+
+
+def summarize(df: pd.DataFrame, varies: list[Vary], identity: dict, samples: int, computed: int, wall_s: float):
+    n = len(df)
+    acc = df["accepted"].astype(bool) if n else pd.Series([], dtype=bool)
+    verdicts = sorted(c for c in df.columns if c.startswith(VERDICT))
+    worst = {}
+    for m in WORST_METRICS:
+        if m not in df.columns or not n:
+            continue
+        top = df.sort_values(m, ascending=False, na_position="first", kind="stable").head(WORST)
+        worst[m] = [
+            {"index": int(r["index"]), "value": r[m], "command": reproduce_command(identity, r, varies)}
+            for r in top.to_dict("records")
+        ]
+    summary = {
+        "campaign": identity,
+        "samples_requested": samples,
+        "samples_finished": n,
+        "computed_this_run": computed,
+        "wall_s_this_run": wall_s,
+        "accepted": int(acc.sum()),
+        "acceptance_rate": _rate(acc),
+        "diverged": int(df["diverged"].astype(bool).sum()) if "diverged" in df.columns else 0,
+        "criteria": {c[len(VERDICT) :]: _rate(df[c].astype(bool)) for c in verdicts},
+        "by_key": {v.key: _bins(df, v) for v in varies},
+        "worst": worst,
+        "sample_wall_s_mean": float(df["wall_s"].mean()) if n else None,
+    }
+    return _clean(summary)
+
+
+def table(summary: dict) -> str:
+    def pct(r):
+        return "-" if r is None else f"{100 * r:.1f} %"
+
+    lines = [
+        f"{summary['samples_finished']} of {summary['samples_requested']} samples finished "
+        f"({summary['computed_this_run']} run now), {summary['accepted']} accepted: "
+        f"{pct(summary['acceptance_rate'])}, {summary['diverged']} diverged",
+        "",
+        "| criterion | accepted |",
+        "| --- | --- |",
+    ]
+    lines += [f"| {k} | {pct(r)} |" for k, r in summary["criteria"].items()]
+    for key, bins in summary["by_key"].items():
+        lines += ["", f"| {key} | samples | accepted |", "| --- | --- | --- |"]
+        for b in bins:
+            label = f"[{b['bin'][0]:.4g}, {b['bin'][1]:.4g})" if "bin" in b else format_value(b["value"])
+            lines.append(f"| {label} | {b['samples']} | {pct(b['rate'])} |")
+    for m, rows in summary["worst"].items():
+        lines += ["", f"worst by {m}:"]
+        lines += [f"  #{r['index']}: {r['value']:.4g}  {r['command']}" for r in rows if r["value"] is not None]
+    return "\n".join(lines)
+
+
+def write(folder: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> None:
+    text = json.dumps(summary, indent=2, sort_keys=True) + "\n"
+    write_atomic(folder / "summary.json", lambda tmp: Path(tmp).write_text(text))
+    if len(df):
+        write_figures(folder / "figures", df, varies, summary)
+
+
+def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> list[str]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for v in varies:
+        fig = Figure(figsize=(5.0, 3.0), layout="constrained")
+        FigureCanvasAgg(fig)
+        ax = fig.subplots()
+        bins = summary["by_key"][v.key]
+        labels = [f"{b['bin'][0]:.3g}" if "bin" in b else format_value(b["value"]) for b in bins]
+        rates = [100 * b["rate"] if b["rate"] is not None else 0.0 for b in bins]
+        ax.bar(range(len(bins)), rates, color="tab:blue")
+        for k, b in enumerate(bins):
+            ax.text(k, rates[k] + 1, str(b["samples"]), ha="center", fontsize=7)
+        ax.set_xticks(range(len(bins)), labels)
+        ax.set_ylim(0, 110)
+        ax.set_xlabel(v.key + (" (bin start)" if v.is_range else ""))
+        ax.set_ylabel("accepted (%)")
+        name = f"acceptance_{v.key.replace('.', '_')}.png"
+        fig.savefig(out / name, dpi=80)
+        written.append(name)
+    if {"intention_error_ratio", "force_ratio_end"} <= set(df.columns):
+        fig = Figure(figsize=(5.0, 3.5), layout="constrained")
+        FigureCanvasAgg(fig)
+        ax = fig.subplots()
+        ok = df["accepted"].astype(bool)
+        for sel, colour, label in ((ok, "tab:green", "accepted"), (~ok, "tab:red", "refused")):
+            ax.scatter(df["force_ratio_end"][sel], df["intention_error_ratio"][sel], s=8, c=colour, label=label)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("force ratio, last fifth")
+        ax.set_ylabel("intention error ratio")
+        ax.legend(fontsize=7)
+        fig.savefig(out / "intention_vs_force.png", dpi=80)
+        written.append("intention_vs_force.png")
+    return written

@@ -1,0 +1,168 @@
+"""`mrmgen campaign`: draw the samples, compile each distinct controller once, run the missing
+samples on Dask distributed (a LocalCluster of one process per core, or the scheduler named by
+`scheduler`: the same code path), compact the parts and write the report.
+
+Workers need the campaign folder on a shared file system (they write the parts and load the
+compiled controllers from DIR/build/).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from mrmgen.config import Chain, as_chain, with_overrides
+from mrmgen.overrides import as_overrides
+from mrmgen.runtime.campaign import report
+from mrmgen.runtime.campaign.sample import run_sample
+from mrmgen.runtime.campaign.spec import Vary, draw, parse_vary
+from mrmgen.runtime.campaign.store import FORMAT, compact, finished, full_hash, open_folder
+from mrmgen.version import __version__
+
+
+class Progress:
+    """samples done / total, rate and time left, redrawn on a terminal only."""
+
+    def __init__(self, total: int, enabled: bool):
+        self.total, self.done, self.enabled = total, 0, enabled and total > 0
+        self.start = time.perf_counter()
+
+    def update(self) -> None:
+        self.done += 1
+        if not self.enabled:
+            return
+        wall = time.perf_counter() - self.start
+        rate = self.done / wall if wall > 0 else 0.0
+        left = (self.total - self.done) / rate if rate > 0 else 0.0
+        frac = self.done / self.total
+        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
+        sys.stderr.write(f"\rcampaign [{bar}] {self.done}/{self.total}  {rate:5.2f} samples/s, ~{left:5.0f} s left ")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
+    """One compiled controller per distinct controller configuration (Chain.config_hash), kept in
+    DIR/build/<hash>/ (reused by a rerun)."""
+    from mrmgen.runtime.ccontroller import build_c_controller
+
+    libs = {}
+    for h, chain in chains.items():
+        work = folder / "build" / h[:16]
+        lib = work / f"lib{chain.name}_ctrl.so"
+        if not lib.exists():
+            build_c_controller(chain, chain.simulation.initial_position, work_dir=work)
+        libs[h] = str(lib)
+    return libs
+
+
+def _client(scheduler: str | None, workers: int | None, processes: bool):
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler:
+        return Client(scheduler, timeout="30s"), None
+    n = workers or os.cpu_count() or 1
+    cluster = LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=processes,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
+    return Client(cluster), cluster
+
+
+def campaign(
+    config,
+    out_dir,
+    samples: int,
+    *,
+    seed: int = 0,
+    duration: float | None = None,
+    vary: list[str] | tuple[str, ...] = (),
+    scheduler: str | None = None,
+    workers: int | None = None,
+    processes: bool = True,
+    progress: bool | None = None,
+    plant: str = "compiled",
+    echo: bool = False,
+) -> dict[str, Any]:
+    """Run (or complete) a campaign in `out_dir`; returns the summary (also DIR/summary.json)."""
+    chain = as_chain(config)
+    source = Path(chain.source)
+    config_text = source.read_text(encoding="utf-8")
+    varies: list[Vary] = [parse_vary(v) for v in vary]
+    duration = float(chain.simulation.duration if duration is None else duration)
+    for v in varies:  # every bound and value is a valid configuration before anything is written
+        for value in (v.low, v.high) if v.is_range else v.values:
+            with_overrides(chain, as_overrides({v.key: value}))
+    folder = Path(out_dir)
+    identity: dict[str, Any] = {
+        "format": FORMAT,
+        "configuration": chain.source,
+        "configuration_hash": full_hash(chain),
+        "vary": [v.text() for v in varies],
+        "seed": int(seed),
+        "duration_s": duration,
+        "plant": plant,
+        "mrmgen": __version__,
+    }
+    open_folder(folder, identity)
+
+    done = finished(folder)
+    draws = {i: draw(varies, seed, i) for i in range(samples)}
+    todo = [i for i in range(samples) if i not in done]
+    chains = {i: with_overrides(chain, as_overrides(draws[i][1])) for i in todo}
+    distinct = {c.config_hash(): c for c in chains.values()}
+    libs = _controller_libs(distinct, folder)
+    tasks = [
+        {
+            "index": i,
+            "seed": draws[i][0],
+            "values": draws[i][1],
+            "folder": str(folder.resolve()),
+            "config_text": config_text,
+            "source": chain.source,
+            "duration": duration,
+            "plant": plant,
+            "lib": libs[chains[i].config_hash()],
+        }
+        for i in todo
+    ]
+    bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
+    t0 = time.perf_counter()
+    if tasks:
+        from dask.distributed import as_completed
+
+        client, cluster = _client(scheduler, workers, processes)
+        try:
+            keys = [f"mrmgen-sample-{identity['configuration_hash'][:12]}-{seed}-{t['index']}" for t in tasks]
+            futures = client.map(run_sample, tasks, key=keys, pure=False)
+            try:
+                for fut in as_completed(futures):
+                    fut.result()  # re-raises a sample's own error
+                    bar.update()
+            except BaseException:  # Ctrl-C or a failed sample: keep what finished
+                client.cancel(futures)
+                compact(folder, samples)
+                raise
+        finally:
+            bar.close()
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    wall = time.perf_counter() - t0
+    df = compact(folder, samples)
+    summary = report.summarize(df, varies, identity, samples, computed=len(tasks), wall_s=wall)
+    report.write(folder, df, varies, summary)
+    if echo:
+        print(report.table(summary))
+    return summary

@@ -1,0 +1,74 @@
+"""One campaign sample on a worker: the closed loop of `simulate` with the drawn keys, its row.
+
+The row holds exactly what `mrmgen simulate` computes for the same configuration, seed,
+duration and `--set` overrides (the same `run` and `metrics`, the controller compiled by the same
+`build_c_controller` with the same flags), so that the printed command reproduces it.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from mrmgen.config import from_dict, with_overrides
+from mrmgen.errors import PlantError
+from mrmgen.overrides import as_overrides
+from mrmgen.runtime.campaign.store import part_path, write_part
+from mrmgen.status import STATUS
+
+VERDICT = "verdict."  # column prefix of the per-criterion verdicts
+STATUS_PREFIX = "status."  # column prefix of the status counts
+
+
+def metric_columns(m: dict[str, Any]) -> dict[str, Any]:
+    """simulate's metrics as flat columns: lists become key[i], None becomes NaN, the acceptance
+    dict becomes verdict.<criterion> and `accepted`."""
+    row: dict[str, Any] = {}
+    for k, v in sorted(m.items()):
+        if k in ("acceptance", "figures"):
+            continue
+        if isinstance(v, list | tuple):
+            row.update({f"{k}[{i}]": float(x) for i, x in enumerate(v)})
+        elif v is None:
+            row[k] = math.nan
+        else:
+            row[k] = v
+    acc = m["acceptance"]
+    row.update({VERDICT + k: bool(v) for k, v in sorted(acc.items()) if isinstance(v, bool) and k != "passed"})
+    row["accepted"] = bool(acc["passed"])
+    return row
+
+
+def run_sample(task: dict[str, Any]) -> dict[str, Any]:
+    """Run sample task["index"] unless its part exists; write the part; return the row."""
+    from mrmgen.runtime.ccontroller import CController
+    from mrmgen.runtime.simulation.metrics import metrics
+    from mrmgen.runtime.simulation.simulate import run
+
+    folder = Path(task["folder"])
+    part = part_path(folder, task["index"])
+    if part.exists():  # a retried task or a rerun: finished rows are kept as they are
+        return pd.read_parquet(part).iloc[0].to_dict()
+    chain = from_dict(tomllib.loads(task["config_text"]), source=task["source"])
+    chain = with_overrides(chain, as_overrides(task["values"]))
+    row: dict[str, Any] = {"index": int(task["index"]), "seed": int(task["seed"])}
+    row.update(task["values"])
+    t0 = time.perf_counter()
+    try:
+        ctrl = CController(task["lib"], chain, chain.simulation.initial_position)
+        tr = run(chain, controller=ctrl, duration=task["duration"], seed=task["seed"], plant=task["plant"])
+        row.update(metric_columns(metrics(tr)))
+        codes = np.bincount(tr.status.clip(0), minlength=max(STATUS.values()) + 1)
+        row.update({STATUS_PREFIX + name: int(codes[c]) for name, c in STATUS.items()})
+        row["diverged"] = False
+    except PlantError as exc:  # a result, not a failure of the campaign: the row says so
+        row.update({"accepted": False, "diverged": True, "error": str(exc)})
+    row["wall_s"] = time.perf_counter() - t0
+    write_part(folder, row)
+    return row
