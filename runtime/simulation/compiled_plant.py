@@ -142,11 +142,12 @@ def rigid_body_function(chain: Chain):
     import adam.casadi
     import casadi as ca
 
-    from mrmgen.urdf.export import BASE_LINK, chain_urdf
+    from mrmgen.urdf.export import chain_urdf
 
     n = chain.n
     gravity = np.array([*chain.gravity, 0.0, 0.0, 0.0], float)  # ADAM's default is 9.80665
-    kd = adam.casadi.KinDynComputations(chain_urdf(chain), [j.name for j in chain.joints], BASE_LINK, gravity=gravity)
+    # the root is the URDF's link without a parent: BASE_LINK
+    kd = adam.casadi.KinDynComputations(chain_urdf(chain), [j.name for j in chain.joints], gravity=gravity)
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     base = ca.SX.eye(4)  # the fixed base: identity pose, at rest
     M = kd.mass_matrix(base, q)[6:, 6:]
