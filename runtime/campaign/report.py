@@ -129,9 +129,11 @@ def table(summary: dict) -> str:
         for b in bins:
             label = f"[{b['bin'][0]:.4g}, {b['bin'][1]:.4g})" if "bin" in b else format_value(b["value"])
             lines.append(f"| {label} | {b['samples']} | {pct(b['rate'])} |")
+    lines += ["", "worst sample by each metric (all in summary.json), and the command that reproduces it:"]
     for m, rows in summary["worst"].items():
-        lines += ["", f"worst by {m}:"]
-        lines += [f"  #{r['index']}: {r['value']:.4g}  {r['command']}" for r in rows if r["value"] is not None]
+        r = rows[0]
+        if r["value"] is not None:
+            lines.append(f"  {m} = {r['value']:.4g} (#{r['index']}): {r['command']}")
     return "\n".join(lines)
 
 
