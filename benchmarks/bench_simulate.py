@@ -7,8 +7,12 @@ controller, logging, plant advance), and to write the metrics and figures. The p
 split further by timing its two parts alone: the C kernel's RK4 stages and Pinocchio's crba +
 nonLinearEffects called from Python once per stage.
 
+Then the compiled plant (runtime/simulation/compiled_plant.py) against that reference plant in
+the same run, loop only, with the same compiled controller (targets: the two-joint 30 s loop at
+least 10x faster; a 7-joint arm's 30 s loop under 2 s; figures timed apart, made only by simulate).
+
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
-                                        [--python-duration 30] [--skip-python]
+                                        [--python-duration 30] [--skip-python] [--plants-only]
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ from pathlib import Path
 
 import pinocchio as pin
 
-from mrmgen.config import load
+from mrmgen.config import load, with_overrides
 from mrmgen.runtime.ccontroller import CController, build_c_controller
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.plant import Plant
@@ -64,16 +68,62 @@ def bench(chain, kind: str, duration: float, work: Path) -> dict:
         make = lambda: "python"  # noqa: E731
     row["build"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    tr = run(chain, controller=make(), duration=duration)
+    tr = run(chain, controller=make(), duration=duration, plant="reference")
     row["loop"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     m = metrics(tr)
     write_figures(tr, work / f"fig-{kind}")
     row["outputs"] = time.perf_counter() - t0
-    prof = run(chain, controller=make(), duration=duration, profile=True).timing
+    prof = run(chain, controller=make(), duration=duration, profile=True, plant="reference").timing
     row.update({f"t_{k}": prof[f"{k}_s"] for k in ("sense", "controller", "bookkeeping", "advance")})
     row["passed"] = m["acceptance"]["passed"]
     return row
+
+
+def plant_loops(chain, duration: float, work: Path, repeats: int = 2) -> dict:
+    """Loop seconds (best of `repeats`) of the reference and the compiled plant with one compiled
+    controller, and of the figures; the plant's interaction path is the controller's."""
+    q0 = chain.simulation.initial_position
+    lib = build_c_controller(chain, q0, work_dir=work / f"c{chain.n}").lib
+    row: dict = {"n": chain.n, "duration": duration}
+    for plant in ("reference", "compiled"):
+        best, tr = float("inf"), None
+        for _ in range(repeats):
+            tr = run(chain, controller=CController(lib, chain, q0), duration=duration, plant=plant)
+            best = min(best, tr.timing["loop_s"])
+        row[plant] = best
+        row[f"{plant}_passed"] = metrics(tr)["acceptance"]["passed"]
+    t0 = time.perf_counter()
+    write_figures(tr, work / f"fig-plant-{chain.n}")
+    row["figures"] = time.perf_counter() - t0
+    return row
+
+
+def plants_table(chain, duration: float, work: Path, path: str | None = None) -> None:
+    """`path`: the plant's interaction path (default: the controller's own, as it should be)."""
+    from mrmgen.runtime.testdata.chains import random_chain
+
+    seven = random_chain(7, 0)
+    rows = [
+        plant_loops(
+            with_overrides(c, {"plant": {"interaction_path": path or c.controller.interaction_path}}), duration, work
+        )
+        for c in (chain, seven)
+    ]
+    print(f"\nCompiled plant against the reference plant, {duration:g} s, C controller, loop only (best of 2):\n")
+    print("| joints | reference loop (s) | compiled loop (s) | speed-up | figures (s) | accepted (ref / compiled) |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print(
+            f"| {r['n']} | {r['reference']:.2f} | {r['compiled']:.3f} | {r['reference'] / r['compiled']:.1f}x | "
+            f"{r['figures']:.2f} | {r['reference_passed']} / {r['compiled_passed']} |"
+        )
+    two, sev = rows
+    ratio = two["reference"] / two["compiled"]
+    print(
+        f"\ntwo joints: {ratio:.1f}x ({'meets' if ratio >= 10 else 'MISSES'} the 10x target); seven joints: "
+        f"{sev['compiled']:.2f} s ({'meets' if sev['compiled'] < 2.0 else 'MISSES'} the 2 s target)"
+    )
 
 
 def main() -> None:
@@ -87,8 +137,16 @@ def main() -> None:
         help="simulated seconds for the Python controller (default: --duration)",
     )
     ap.add_argument("--skip-python", action="store_true")
+    ap.add_argument("--plants-only", action="store_true", help="only the compiled against the reference plant")
+    ap.add_argument(
+        "--path", choices=("link", "motor"), help="the plant's interaction path (default: the controller's)"
+    )
     args = ap.parse_args()
     chain = load(args.config)
+    if args.plants_only:
+        with tempfile.TemporaryDirectory() as tmp:
+            plants_table(chain, args.duration, Path(tmp), args.path)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         rows = [bench(chain, "c", args.duration, work)]
@@ -139,6 +197,8 @@ def main() -> None:
         f"{c['build'] + c['loop'] + c['outputs']:.2f} s with build and figures: {verdict} the 10 s "
         f"budget ({periods} periods)."
     )
+    with tempfile.TemporaryDirectory() as tmp:
+        plants_table(chain, args.duration, Path(tmp), args.path)
 
 
 if __name__ == "__main__":
