@@ -27,7 +27,7 @@ typedef struct {
     const double *tool;           /* 3 */
     double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
     const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
-    rigid_fn rigid;               /* (q, qd) -> (M n x n, c + g n) of the true chain */
+    rigid_fn rigid;               /* (q, qd, axis) -> (M n x n, c + g n) of the true chain */
     long long *iw;                /* its integer and real work arrays */
     double *rw;
     double *y;                    /* 2n: (q, qd) at the last sample instant */
@@ -140,11 +140,11 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
     double *o = p->work, *hq = o + 3 * n, *hm = hq + 3 * n, *jac = hm + 3 * n, *rhs = jac + 3 * n,
            *qh = rhs + n, *tjf = qh + n, *M = tjf + n, *nle = M + n * n, *S = nle + n;
     double w[3] = {0, 0, 0}, wd[3] = {0, 0, 0}, d[3], c[3], tmp;
-    const double *arg[2];
+    const double *arg[3];
     double *res[2];
     int i, j, k, piv;
 
-    arg[0] = q; arg[1] = qd; res[0] = M; res[1] = nle;
+    arg[0] = q; arg[1] = qd; arg[2] = p->axis; res[0] = M; res[1] = nle;
     if (p->rigid(arg, res, p->iw, p->rw, 0))
         return 1;
     kinematics(p, q, o, hq, hm, x);

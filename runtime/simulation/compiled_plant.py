@@ -1,10 +1,11 @@
 """The compiled plant: MODEL.md 7 (path "motor") and 9 (path "link") with M(q) and c + g of the
 TRUE chain in compiled code, one call per controller period, or the whole closed loop in one call.
 
-- M(q), c + g: ADAM (adam-robotics, CasADi back-end) builds them from the true chain written as
-  URDF (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's; CasADi generates C for
-  `(q, qd) -> (M, c + g)`, compiled with the strict flags into a small library per true chain
-  (cached by its text in the temp folder: the same seed and [plant] section reuse it).
+- M(q), c + g: ADAM (adam-robotics, CasADi back-end) builds them from the chain written as URDF
+  (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's, with the joint axes as symbols:
+  the true chain differs from the nominal one in its axes only (and in rotor inertia and
+  friction, which M and c + g do not see), so CasADi's C for `(q, qd, axes) -> (M, c + g)` is
+  compiled once per chain, not once per seed (cached by its text in the temp folder).
 - the rest (`compiled_plant.c`, compiled once per source version): true-axis kinematics, the IDC of
   eq. (2), true friction with the ripple, the human at every RK4 stage, the linear system
       link:  (diag(I_m beta) + L_qdd + M/beta) qdd = tau - f - L_qd - (c + g - J^T f)/beta,
@@ -23,6 +24,7 @@ import hashlib
 import os
 import re
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -138,21 +140,32 @@ def kernel_library() -> ctypes.CDLL:
 
 
 def rigid_body_function(chain: Chain):
-    """casadi.Function `(q, qd) -> (M (n x n), c + g (n))` of `chain` by ADAM from its URDF."""
+    """casadi.Function `(q, qd, axes (3 x n, unit, joint frames)) -> (M (n x n), c + g (n))` of
+    `chain` with its joint axes replaced by `axes`, by ADAM from its URDF."""
     import adam.casadi
     import casadi as ca
 
     from mrmgen.urdf.export import chain_urdf
 
     n = chain.n
+    placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
     gravity = np.array([*chain.gravity, 0.0, 0.0, 0.0], float)  # ADAM's default is 9.80665
     # the root is the URDF's link without a parent: BASE_LINK
-    kd = adam.casadi.KinDynComputations(chain_urdf(chain), [j.name for j in chain.joints], gravity=gravity)
+    kd = adam.casadi.KinDynComputations(chain_urdf(placeholder), [j.name for j in chain.joints], gravity=gravity)
+    axes = ca.SX.sym("axes", 3, n)
+    # ADAM 0.5.0 (pinned) keeps each joint's axis on the joint and its motion subspace in a cache
+    # built from it: set both symbolic (checked against Pinocchio by tests/test_compiled_plant.py)
+    algos = kd.rbdalgos
+    joints = {j.name: j for j in algos.model.joints.values()}
+    for k, j in enumerate(chain.joints):
+        joints[j.name].axis = algos.math.asarray(axes[:, k])
+    algos._prepare_tree_cache()
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     base = ca.SX.eye(4)  # the fixed base: identity pose, at rest
     M = kd.mass_matrix(base, q)[6:, 6:]
     h = kd.bias_force(base, q, ca.SX.zeros(6), qd)[6:]
-    return ca.Function(RIGID, [q, qd], [ca.densify(M), ca.densify(h)], ["q", "qd"], ["M", "nle"])
+    out = ca.cse([ca.densify(M), ca.densify(h)])  # M and h share the kinematics
+    return ca.Function(RIGID, [q, qd, axes], out, ["q", "qd", "axes"], ["M", "nle"])
 
 
 _EVAL_DEF = re.compile(
@@ -178,18 +191,33 @@ def rigid_body_source(fn) -> str:
     return _MEM_ONLY_DEF.sub(lambda m: m.group(1) + ("\n  (void)mem;" if "int mem" in m.group(1) else ""), text)
 
 
+_RIGID_LIBS: dict[str, tuple[ctypes.CDLL, int, int]] = {}  # this process's, by chain geometry
+
+
+def _rigid_library(chain: Chain) -> tuple[ctypes.CDLL, int, int]:
+    """(library, iw size, w size) of `chain`'s rigid-body function, built once per geometry."""
+    from mrmgen.runtime.build import load_shared
+    from mrmgen.urdf.export import chain_urdf
+
+    placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
+    key = hashlib.sha256((chain_urdf(placeholder) + repr(chain.gravity)).encode()).hexdigest()
+    if key not in _RIGID_LIBS:
+        fn = rigid_body_function(chain)
+        lib = load_shared(_compiled(RIGID, rigid_body_source(fn)))
+        _RIGID_LIBS[key] = (lib, int(fn.sz_iw()), int(fn.sz_w()))
+    return _RIGID_LIBS[key]
+
+
 class RigidBody:
     """The compiled `(q, qd) -> (M, c + g)` of one chain, callable from Python for checks."""
 
     def __init__(self, chain: Chain):
-        from mrmgen.runtime.build import load_shared
-
-        fn = rigid_body_function(chain)
         self.n = chain.n
-        self.lib = load_shared(_compiled(RIGID, rigid_body_source(fn)))
+        self.axes = np.array([np.asarray(j.axis, float) / np.linalg.norm(j.axis) for j in chain.joints]).ravel()
+        self.lib, sz_iw, sz_w = _rigid_library(chain)
         self.address = ctypes.cast(getattr(self.lib, RIGID), ctypes.c_void_p).value
-        self.iw = np.zeros(max(1, int(fn.sz_iw())), np.int64)
-        self.rw = np.zeros(max(1, int(fn.sz_w())), float)
+        self.iw = np.zeros(max(1, sz_iw), np.int64)
+        self.rw = np.zeros(max(1, sz_w), float)
         self._fn = getattr(self.lib, RIGID)
         self._fn.restype = ctypes.c_int
 
@@ -197,7 +225,7 @@ class RigidBody:
         n = self.n
         q, qd = (np.ascontiguousarray(v, float) for v in (q, qd))
         M, nle = np.zeros((n, n)), np.zeros(n)
-        arg = (_D * 2)(q.ctypes.data_as(_D), qd.ctypes.data_as(_D))
+        arg = (_D * 3)(q.ctypes.data_as(_D), qd.ctypes.data_as(_D), self.axes.ctypes.data_as(_D))
         res = (_D * 2)(M.ctypes.data_as(_D), nle.ctypes.data_as(_D))
         iw = self.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
         if self._fn(arg, res, iw, self.rw.ctypes.data_as(_D), 0):
