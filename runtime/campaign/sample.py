@@ -59,7 +59,7 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
     chain = with_overrides(chain, as_overrides(task["values"]))
     row: dict[str, Any] = {"index": int(task["index"]), "seed": int(task["seed"])}
     row.update(task["values"])
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     try:
         ctrl = CController(task["lib"], chain, chain.simulation.initial_position)
         tr = run(chain, controller=ctrl, duration=task["duration"], seed=task["seed"], plant=task["plant"])
@@ -70,5 +70,6 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
     except PlantError as exc:  # a result, not a failure of the campaign: the row says so
         row.update({"accepted": False, "diverged": True, "error": str(exc)})
     row["wall_s"] = time.perf_counter() - t0
+    row["cpu_s"] = time.process_time() - c0  # this worker's CPU: the cost on an idle core
     write_part(folder, row)
     return row
