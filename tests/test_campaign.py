@@ -156,3 +156,21 @@ def test_a_killed_worker_loses_nothing(tmp_path):
     df = pd.read_parquet(out / "results.parquet")
     assert list(df["index"]) == list(range(6)) and summary["samples_finished"] == 6
     assert len(list((out / "parts").glob("sample-*.parquet"))) == 6
+
+
+def test_ctrl_c_keeps_what_finished(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "c"
+    cmd = [sys.executable, "-m", "mrmgen.cli", "campaign", str(EXAMPLE), "-o", str(out), "--samples", "40"]
+    proc = subprocess.Popen([*cmd, "--duration", "0.5", "--workers", "1", "--quiet"], stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 300
+    while time.time() < deadline and len(list((out / "parts").glob("sample-*.parquet"))) < 2:
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    df = pd.read_parquet(out / "results.parquet")
+    parts = sorted(int(p.stem.split("-")[1]) for p in (out / "parts").glob("sample-*.parquet"))
+    assert 2 <= len(df) < 40 and sorted(df["index"]) == parts

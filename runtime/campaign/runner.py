@@ -143,6 +143,7 @@ def campaign(
         from dask.distributed import as_completed
 
         client, cluster = _client(scheduler, workers, processes)
+        stopped = False
         try:
             keys = [f"mrmgen-sample-{identity['configuration_hash'][:12]}-{seed}-{t['index']}" for t in tasks]
             futures = client.map(run_sample, tasks, key=keys, pure=False)
@@ -150,15 +151,17 @@ def campaign(
                 for fut in as_completed(futures):
                     fut.result()  # re-raises a sample's own error
                     bar.update()
-            except BaseException:  # Ctrl-C or a failed sample: keep what finished
+            except BaseException:  # Ctrl-C or a failed sample: stop the rest, keep what finished
                 client.cancel(futures)
-                compact(folder, samples)
+                stopped = True
                 raise
         finally:
             bar.close()
             client.close()
             if cluster is not None:
-                cluster.close()
+                cluster.close()  # its workers end here: no part appears after the compaction
+            if stopped:
+                compact(folder, samples)
     wall = time.perf_counter() - t0
     df = compact(folder, samples)
     summary = report.summarize(df, varies, identity, samples, computed=len(tasks), wall_s=wall)
