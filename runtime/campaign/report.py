@@ -147,6 +147,9 @@ def write(folder: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> 
 def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> list[str]:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
+    from matplotlib.ticker import NullFormatter
+
+    from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO
 
     out.mkdir(parents=True, exist_ok=True)
     written = []
@@ -174,8 +177,12 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
         ok = df["accepted"].astype(bool)
         for sel, colour, label in ((ok, "tab:green", "accepted"), (~ok, "tab:red", "refused")):
             ax.scatter(df["force_ratio_end"][sel], df["intention_error_ratio"][sel], s=8, c=colour, label=label)
+        ax.axhline(ACCEPT_INTENTION_RATIO, color="grey", ls="--", lw=0.8)  # the acceptance bounds
+        ax.axvline(ACCEPT_FORCE_RATIO, color="grey", ls="--", lw=0.8)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("force ratio, last fifth")
         ax.set_ylabel("intention error ratio")
         ax.legend(fontsize=7)
