@@ -96,6 +96,10 @@ def test_a_foreign_folder_is_refused(done, tmp_path):
     r = run_cli("campaign", EXAMPLE, "-o", tmp_path / "new", "--samples", "1", "--vary", "plant.nope=0:1")
     assert r.returncode == 2 and "plant.nope" in r.stderr and not (tmp_path / "new").exists()
     assert sorted(p.name for p in out.rglob("*")) == before
+    r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--set", "plant.nope=1")
+    assert r.returncode == 2 and "plant.nope" in r.stderr and not (tmp_path / "sim").exists()
+    r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--set", "plant.coulomb_error=-2")
+    assert r.returncode == 2 and "plant.coulomb_error" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_reproduce_a_stored_sample_by_its_command(done, tmp_path, monkeypatch):

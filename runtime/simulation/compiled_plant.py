@@ -108,12 +108,11 @@ def _compiled(name: str, source: str) -> Path:
     lib = folder / f"lib{name}.so"
     if not lib.exists():
         folder.mkdir(parents=True, exist_ok=True)
-        src = folder / f"{name}.{os.getpid()}.c"
-        src.write_text(source)
-        part = folder / f"lib{name}.{os.getpid()}.so"
-        compile_shared(folder, part, cflags=["-O2", *strict("double")], sources=[src])
-        os.replace(part, lib)
-        src.unlink(missing_ok=True)
+        with tempfile.TemporaryDirectory(dir=folder) as tmp:  # private to this process and thread
+            src, part = Path(tmp) / f"{name}.c", Path(tmp) / f"lib{name}.so"
+            src.write_text(source)
+            compile_shared(folder, part, cflags=["-O2", *strict("double")], sources=[src])
+            os.replace(part, lib)
     return lib
 
 
