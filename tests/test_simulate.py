@@ -105,8 +105,8 @@ def test_idc_of_the_plant_is_the_reference_idc_with_true_axes(chain):
 
 
 def test_numpy_and_c_plant_give_the_same_closed_loop(chain, c_lib):
-    a = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant_backend="c")
-    b = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant_backend="numpy")
+    a = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant="reference", plant_backend="c")
+    b = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant="reference", plant_backend="numpy")
     assert np.max(np.abs(a.q - b.q)) < 1e-12 and np.max(np.abs(a.tau - b.tau)) < 1e-10
 
 

@@ -271,16 +271,17 @@ int cplant_period(cplant_t *p, double t, const double *tau)
     return 0;
 }
 
-/* The closed loop of MODEL.md 7 for N periods of ts: sense at t_k, the controller reads
+/* The closed loop of MODEL.md 7, periods k0 .. k1 - 1 of ts: sense at t_k, the controller reads
  * q, qd, tau_s, f plus `noise` row k (N x (3n + 3), added to those readings in that order), its
- * torque is held over the period. `tau` (n) holds the torque before t_0 (zeros) and the last
- * command after. Returns -1 when done, or the period k at which the plant diverged. */
-int cplant_loop(cplant_t *p, const cctrl_t *c, int N, double ts, int weight_every, const double *noise,
+ * torque is held over the period. `tau` (n) holds the torque before t_k0 (zeros at t_0) and the
+ * last command after; the log rows are indexed by k. Returns -1 when done, or the period k at
+ * which the plant diverged. */
+int cplant_loop(cplant_t *p, const cctrl_t *c, int k0, int k1, double ts, int weight_every, const double *noise,
                 double *tau, double *out, double *meas, clog_t *log)
 {
     const int n = p->n, m = 3 * n + 3;
     int k, i;
-    for (k = 0; k < N; ++k) {
+    for (k = k0; k < k1; ++k) {
         const double t = k * ts;
         const double *nz = noise + (size_t)k * (size_t)m;
         if (cplant_sense(p, t, tau, out))

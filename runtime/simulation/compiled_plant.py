@@ -129,7 +129,8 @@ def kernel_library() -> ctypes.CDLL:
             getattr(lib, name).restype = ctypes.c_int
         lib.cplant_sense.argtypes = [ctypes.c_void_p, ctypes.c_double, _D, _D]
         lib.cplant_period.argtypes = [ctypes.c_void_p, ctypes.c_double, _D]
-        lib.cplant_loop.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_int]
+        lib.cplant_loop.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_double]
+        lib.cplant_loop.argtypes += [ctypes.c_int]
         lib.cplant_loop.argtypes += [_D] * 4 + [ctypes.c_void_p]
         _KERNEL = lib
     return _KERNEL
@@ -307,9 +308,10 @@ class CompiledPlant:
         if self._lib.cplant_period(self._sref, self.t, self._tau_p):
             raise PlantError(f"plant diverged after t = {self.t:.4f} s")
 
-    def loop(self, ctrl, N: int, noise: np.ndarray, weight_every: int = 10) -> dict:
+    def loop(self, ctrl, N: int, noise: np.ndarray, weight_every: int = 10, progress=None) -> dict:
         """The closed loop with a double-precision CController `ctrl` for N periods, in one
-        compiled call; returns the logged arrays (N rows each; w2 every `weight_every`)."""
+        compiled call (or, with `progress(k)`, in 100 calls with the callback between them);
+        returns the logged arrays (N rows each; w2 every `weight_every`)."""
         n = self.n
         wn = (N + weight_every - 1) // weight_every
         logs: dict[str, Any] = {
@@ -331,19 +333,13 @@ class CompiledPlant:
         assert noise.shape == (N, 3 * n + 3)
         meas = np.zeros(3 * n + 3)
         self.tau[:] = 0.0
-        k = self._lib.cplant_loop(
-            self._sref,
-            ctypes.byref(c),
-            N,
-            self.ts,
-            weight_every,
-            noise.ctypes.data_as(_D),
-            self._tau_p,
-            self._out_p,
-            meas.ctypes.data_as(_D),
-            ctypes.byref(cl),
-        )
-        if k >= 0:
-            raise PlantError(f"plant diverged at t = {k * self.ts:.4f} s")
+        bounds = np.linspace(0, N, 101 if progress else 2).round().astype(int)
+        args = (weight_every, noise.ctypes.data_as(_D), self._tau_p, self._out_p, meas.ctypes.data_as(_D))
+        for k0, k1 in zip(bounds[:-1], bounds[1:]):
+            k = self._lib.cplant_loop(self._sref, ctypes.byref(c), int(k0), int(k1), self.ts, *args, ctypes.byref(cl))
+            if k >= 0:
+                raise PlantError(f"plant diverged at t = {k * self.ts:.4f} s")
+            if progress:
+                progress(int(k1))
         logs["has_z"] = ctrl._internals is not None
         return logs

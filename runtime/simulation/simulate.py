@@ -161,9 +161,12 @@ def run(
     bar = _Progress(N, f"simulate {chain.name} ({kind})", progress)
 
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
+        bar = _Progress(N, f"simulate {chain.name} ({kind}, compiled loop)", progress)
         t_start = time.perf_counter()
-        log = pl.loop(ctrl, N, noise, weight_every)  # one compiled call: controller and plant
+        on_chunk = (lambda k: bar.update(k - k % bar.every)) if bar.enabled else None  # noqa: E731
+        log = pl.loop(ctrl, N, noise, weight_every, on_chunk)  # the controller and the plant, compiled
         wall = time.perf_counter() - t_start
+        bar.done()
         t = np.arange(N) * ts
         return Trajectory(
             chain=chain,
