@@ -2,8 +2,8 @@
 
 The Python API mirrors the command line: `load` a configuration, `derive` its symbolic model,
 `generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
-closed loop, `target_test` it on a Cortex-M4 under QEMU, `import_urdf` a real arm, `assemble` a robot
-from modules.
+closed loop, `campaign` it across what is uncertain, `target_test` it on a Cortex-M4 under QEMU,
+`import_urdf` a real arm, `assemble` a robot from modules.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ TYPE_CHECKING = False  # not typing's: `import typing` would cost more than all 
 if TYPE_CHECKING:
     from typing import Any
 
-    from mrmgen.api import assemble, build, derive, generate, import_urdf, simulate, target_test, verify
+    from mrmgen.api import assemble, build, campaign, derive, generate, import_urdf, simulate, target_test, verify
     from mrmgen.config import Chain, ConfigError, load
 
 __all__ = [
@@ -28,6 +28,7 @@ __all__ = [
     "build",
     "verify",
     "simulate",
+    "campaign",
     "target_test",
     "import_urdf",
     "assemble",
