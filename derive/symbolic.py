@@ -94,10 +94,10 @@ def _mul(*factors) -> sp.Expr:
 
 
 def _add(*terms) -> sp.Expr:
-    terms = [t for t in terms if t != 0]
-    if not terms:
+    nonzero = [t for t in terms if t != 0]
+    if not nonzero:
         return ZERO
-    return terms[0] if len(terms) == 1 else sp.Add(*terms, evaluate=False)
+    return nonzero[0] if len(nonzero) == 1 else sp.Add(*nonzero, evaluate=False)
 
 
 def _neg(x) -> sp.Expr:

@@ -19,6 +19,38 @@ from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantEr
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 
 
+class UsageError(ValueError):
+    """A combination of arguments argparse cannot check alone (exit status 2)."""
+
+
+class _Formatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows each option's default, except where there is none or the help names it already."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        text = action.help or ""
+        if (
+            action.default is None
+            or action.default is False
+            or action.default == argparse.SUPPRESS
+            or "default" in text
+        ):
+            return text
+        return super()._get_help_string(action)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Every verb's parser: the same help layout."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _Formatter)
+        super().__init__(*args, **kwargs)
+
+
+def _out(p: argparse.ArgumentParser, required: bool, metavar: str, help: str) -> None:
+    """-o/--out/--output: the one spelling of "write here" in every verb."""
+    p.add_argument("-o", "--out", "--output", dest="output", required=required, metavar=metavar, help=help)
+
+
 def _bounded(kind: type, minimum: float, strict: bool, what: str):
     """An argparse type: a finite `kind` number >= minimum (> minimum when strict)."""
 
@@ -38,6 +70,8 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
 _duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
 _count = _bounded(int, 1, False, "a whole number")  # --samples
 _seed = _bounded(int, 0, False, "a whole number")  # --seed
+_positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
+_nonneg = _bounded(float, 0.0, False, "a number")  # --friction
 
 
 def _cmd_derive(args) -> int:
@@ -72,12 +106,23 @@ def _cmd_build(args) -> int:
 
 
 def _cmd_verify(args) -> int:
-    from mrmgen.runtime.validation.verify import verify_chain
+    from mrmgen.api import verify
 
-    chain = load(args.config)
-    report = verify_chain(
-        chain, out_dir=Path(args.output) if args.output else None, samples=args.samples, seed=args.seed, cc=args.cc
-    )
+    source = Path(args.source)
+    if source.is_dir():
+        if args.config is None:
+            raise UsageError(f"verify {source}: a generated folder needs --config CONFIG (what it was generated from)")
+        if args.output is not None:
+            raise UsageError("verify: -o/--output keeps a generated folder; the folder given is used as it is")
+        chain = load(args.config)
+    else:
+        if args.config is not None:
+            raise UsageError("verify: --config goes with a generated folder; give either CONFIG or FOLDER --config")
+        chain = load(source)
+    if source.is_dir():
+        report = verify(source, samples=args.samples, seed=args.seed, config=chain, cc=args.cc)
+    else:
+        report = verify(chain, args.output, samples=args.samples, seed=args.seed, cc=args.cc)
     print(report.table())
     print(f"\n{chain.name}: {'all functions agree with the reference' if report.ok else 'MISMATCH'}")
     return EXIT_OK if report.ok else EXIT_MISMATCH
@@ -101,21 +146,45 @@ def _cmd_target_test(args) -> int:
     return EXIT_OK if ok else EXIT_MISMATCH
 
 
+# import-urdf's per-joint flags and the keyword arguments (and error keys) they fill
+_URDF_FLAGS = {"rotor_inertia": "--rotor-inertia", "gear_ratio": "--gear-ratio", "friction": "--friction"}
+
+
 def _cmd_import_urdf(args) -> int:
     import tomllib
 
-    from mrmgen.urdf import import_urdf, write_config
+    from mrmgen.urdf import import_urdf, link_tree, write_config
 
-    given = {k: getattr(args, k) for k in ("rotor_inertia", "gear_ratio", "friction") if getattr(args, k) is not None}
-    text = import_urdf(
-        args.urdf,
-        args.base,
-        args.tip,
-        tool_xyz=tuple(args.tool),
-        urdf_dynamics=not args.no_urdf_dynamics,
-        name=args.name,
-        **given,
-    )
+    if args.list:
+        print(link_tree(args.urdf), end="")
+        return EXIT_OK
+    missing = [flag for flag in ("--base", "--tip") if getattr(args, flag[2:]) is None]
+    if missing:
+        raise UsageError(f"import-urdf: {' and '.join(missing)} required (or --list to see the links)")
+    if args.output is not None and Path(args.output).exists() and not args.force:
+        raise UsageError(f"{args.output}: exists; refusing to overwrite it without --force")
+    given = {k: getattr(args, k) for k in _URDF_FLAGS if getattr(args, k) is not None}
+    for k, values in given.items():  # one value for every joint, or one per joint
+        given[k] = values[0] if len(values) == 1 else values
+    if "friction" in given:
+        f = args.friction
+        if len(f) % 4:
+            raise UsageError(f"--friction: give 4 values (FB FC FS FT) or 4 per joint, got {len(f)}")
+        given["friction"] = f if len(f) == 4 else [f[i : i + 4] for i in range(0, len(f), 4)]
+    try:
+        text = import_urdf(
+            args.urdf,
+            args.base,
+            args.tip,
+            tool_xyz=tuple(args.tool),
+            urdf_dynamics=not args.no_urdf_dynamics,
+            name=args.name,
+            **given,
+        )
+    except ConfigError as exc:
+        if exc.key in _URDF_FLAGS:  # what the flag filled: report it under the flag's name
+            raise UsageError(f"{_URDF_FLAGS[exc.key]}: {exc.problem}") from None
+        raise
     if args.output is None:
         print(text, end="")
         return EXIT_OK
@@ -135,14 +204,14 @@ def _cmd_simulate(args) -> int:
     chain = load(args.config)
     m = simulate(
         chain,
-        Path(args.out),
+        Path(args.output),
         controller=args.controller,
         duration=args.duration,
         seed=args.seed,
         progress=not args.quiet,
     )
     _print_metrics(m)
-    print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.out}")
+    print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")
     return EXIT_OK
 
 
@@ -163,40 +232,21 @@ def _print_metrics(m: dict) -> None:
 
 def _cmd_run(args) -> int:
     """The main job on one configuration: derive, generate, build, verify, simulate."""
-    from mrmgen.codegen.folder import generate_folder
-    from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
-    from mrmgen.runtime.build import build_folder
-    from mrmgen.runtime.ccontroller import build_c_controller, folder_controller
-    from mrmgen.runtime.simulation.simulate import simulate
-    from mrmgen.runtime.validation.verify import verify_chain
+    from mrmgen.api import run
 
-    chain = load(args.config)
-    out = Path(args.output)
-    t0 = time.perf_counter()
-    mf = model_functions(derive_model(chain))
-    print(
-        f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
-        f"({time.perf_counter() - t0:.2f} s)"
+    result = run(
+        load(args.config),
+        args.output,
+        precision=args.precision,
+        duration=args.duration,
+        cc=args.cc,
+        progress=not args.quiet,
+        log=print,
     )
-    folder = generate_folder(chain, out / "generated", precision=args.precision, mf=mf)
-    print(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({args.precision})")
-    lib = build_folder(folder.path, target="host", cc=args.cc)
-    print(f"[3/5] build     {lib} (strict warnings as errors)")
-    report = verify_chain(chain, out_dir=out / "verify", cc=args.cc, mf=mf)
-    print("[4/5] verify    generated C against the NumPy reference:")
-    print("      " + report.table().replace("\n", "\n      "))
-    if not report.ok:
+    if result.metrics is None:
         return EXIT_MISMATCH
-    duration = args.duration if args.duration is not None else chain.simulation.duration
-    print(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
-    q0 = chain.simulation.initial_position
-    if args.precision == "double":  # the controller of [2/5]: simulate would generate the same
-        ctrl = folder_controller(folder.path, chain, q0, cc=args.cc)
-    else:  # the simulation runs the double controller
-        ctrl = build_c_controller(chain, q0, cc=args.cc)
-    m = simulate(chain, out / "simulation", controller=ctrl, duration=duration, progress=not args.quiet)
-    _print_metrics(m)
-    print(f"done: figures and metrics.json in {out / 'simulation'}")
+    _print_metrics(result.metrics)
+    print(f"done: figures and metrics.json in {Path(args.output) / 'simulation'}")
     return EXIT_OK
 
 
@@ -208,32 +258,37 @@ def _cmd_keys(args) -> int:
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="mrmgen", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(prog="mrmgen", description=__doc__.split("\n")[0], formatter_class=_Formatter)
     p.add_argument("--version", action="version", version=f"mrmgen {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
 
     d = sub.add_parser("derive", help="derive the symbolic model and print a readable summary")
-    d.add_argument("config")
+    d.add_argument("config", help="configuration file (TOML)")
     d.add_argument("--latex", action="store_true", help="also print the expressions as LaTeX")
     d.set_defaults(run=_cmd_derive)
 
     g = sub.add_parser("generate", help="write model C, controller C, build files and manifest")
-    g.add_argument("config")
-    g.add_argument("-o", "--output", required=True, metavar="DIR")
-    g.add_argument("--precision", choices=("double", "float"), default="double")
+    g.add_argument("config", help="configuration file (TOML)")
+    _out(g, True, "DIR", "the generated folder (new, empty, or generated before)")
+    g.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
     g.set_defaults(run=_cmd_generate)
 
     b = sub.add_parser("build", help="compile a generated folder into a static library")
-    b.add_argument("folder")
-    b.add_argument("--target", choices=("host", "cortex-m4"), default="host")
+    b.add_argument("folder", help="a generated folder (mrmgen generate)")
+    b.add_argument("--target", choices=("host", "cortex-m4"), default="host", help="what to compile for")
     b.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     b.set_defaults(run=_cmd_build)
 
     v = sub.add_parser("verify", help="generate, compile and compare every function with the reference")
-    v.add_argument("config")
-    v.add_argument("-o", "--output", metavar="DIR", help="keep the generated folder here")
-    v.add_argument("--samples", type=_count, default=200, help="random states per function (default 200)")
-    v.add_argument("--seed", type=_seed, default=0)
+    v.add_argument(
+        "source",
+        metavar="CONFIG|FOLDER",
+        help="a configuration file (generated first) or an existing generated folder (then with --config)",
+    )
+    v.add_argument("--config", metavar="CONFIG", help="the configuration a FOLDER was generated from")
+    _out(v, False, "DIR", "keep the generated folder here (with CONFIG)")
+    v.add_argument("--samples", type=_count, default=200, help="random states per function")
+    v.add_argument("--seed", type=_seed, default=0, help="random state draw")
     v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     v.set_defaults(run=_cmd_verify)
 
@@ -241,16 +296,17 @@ def parser() -> argparse.ArgumentParser:
         "target-test",
         help="build the target test program for Cortex-M4, run it on QEMU mps2-an386 and compare with the reference",
     )
-    t.add_argument("config")
-    t.add_argument("--precision", choices=("double", "float", "both"), default="both")
+    t.add_argument("config", help="configuration file (TOML)")
+    t.add_argument("--precision", choices=("double", "float", "both"), default="both", help="C floating-point type")
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
     t.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
     t.set_defaults(run=_cmd_target_test)
 
     u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
-    u.add_argument("urdf")
-    u.add_argument("--base", required=True, metavar="LINK")
-    u.add_argument("--tip", required=True, metavar="LINK")
+    u.add_argument("urdf", help="the URDF file")
+    u.add_argument("--list", action="store_true", help="print the URDF's links and joints as a tree, and stop")
+    u.add_argument("--base", metavar="LINK", help="the link the chain starts from (required unless --list)")
+    u.add_argument("--tip", metavar="LINK", help="the link the chain ends at (required unless --list)")
     u.add_argument(
         "--tool",
         type=float,
@@ -259,23 +315,26 @@ def parser() -> argparse.ArgumentParser:
         metavar=("X", "Y", "Z"),
         help="interaction point in the tip link frame (m)",
     )
-    u.add_argument("--rotor-inertia", type=float, help="I_m for every joint (kg m^2)")
-    u.add_argument("--gear-ratio", type=float, help="beta for every joint")
+    u.add_argument(
+        "--rotor-inertia", type=_positive, nargs="+", metavar="I_M", help="I_m (kg m^2): one for all or one each"
+    )
+    u.add_argument("--gear-ratio", type=_positive, nargs="+", metavar="BETA", help="beta: one for all or one each")
     u.add_argument(
         "--friction",
-        type=float,
-        nargs=4,
-        metavar=("FB", "FC", "FS", "FT"),
-        help="nominal motor-side friction f_b f_c f_s f_t for every joint",
+        type=_nonneg,
+        nargs="+",
+        metavar="F",
+        help="nominal motor-side friction FB FC FS FT (f_b f_c f_s f_t): 4 values for all joints or 4 per joint",
     )
     u.add_argument("--no-urdf-dynamics", action="store_true", help="ignore the URDF's <dynamics damping friction>")
     u.add_argument("--name", help="robot name (a C identifier); default from the URDF")
-    u.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
+    _out(u, False, "CONFIG.toml", "write here instead of printing")
+    u.add_argument("--force", action="store_true", help="let -o replace an existing file")
     u.set_defaults(run=_cmd_import_urdf)
 
     s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
-    s.add_argument("config")
-    s.add_argument("--out", required=True, metavar="DIR")
+    s.add_argument("config", help="configuration file (TOML)")
+    _out(s, True, "DIR", "metrics.json and the figures (new, empty, or written by simulate before)")
     s.add_argument(
         "--controller",
         choices=("python", "c"),
@@ -284,16 +343,16 @@ def parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
     s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
-    s.add_argument("--quiet", action="store_true", help="no progress bar")
+    s.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
     s.set_defaults(run=_cmd_simulate)
 
     r = sub.add_parser("run", help="the main job: derive, generate, build, verify and simulate")
-    r.add_argument("config")
-    r.add_argument("-o", "--output", required=True, metavar="DIR")
-    r.add_argument("--precision", choices=("double", "float"), default="double")
+    r.add_argument("config", help="configuration file (TOML)")
+    _out(r, True, "DIR", "DIR/generated, DIR/verify, DIR/simulation")
+    r.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
     r.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
     r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
-    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
     r.set_defaults(run=_cmd_run)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
@@ -305,7 +364,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError) as exc:
+    except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError, UsageError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except OSError as exc:  # an output folder that cannot be written, a file gone meanwhile

@@ -13,7 +13,7 @@ import re
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from mrmgen.options import SECTIONS, SIMULATION_ONLY, Section, parse_section
 
@@ -169,7 +169,7 @@ class _Checker:
     def __init__(self, file: str | Path):
         self.file = str(file)
 
-    def fail(self, key: str, problem: str) -> None:
+    def fail(self, key: str, problem: str) -> NoReturn:
         raise ConfigError(self.file, key, problem)
 
     def table(self, value: Any, key: str) -> dict:
@@ -204,6 +204,10 @@ class _Checker:
         if nonzero and math.sqrt(sum(x * x for x in v)) < 1e-12:
             self.fail(key, "must not be the zero vector")
         return v
+
+    def vec3(self, value: Any, key: str) -> tuple[float, float, float]:
+        x, y, z = self.vector(value, key, 3)
+        return x, y, z
 
     def unit(self, value: Any, key: str) -> tuple[float, float, float]:
         v = self.vector(value, key, 3, nonzero=True)
@@ -298,7 +302,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     if "name" not in robot:
         ck.fail("robot.name", "missing key")
     name = ck.identifier(robot["name"], "robot.name")
-    gravity = ck.vector(robot.get("gravity", list(GRAVITY)), "robot.gravity", 3)
+    gravity = ck.vec3(robot.get("gravity", list(GRAVITY)), "robot.gravity")
 
     joints_raw = data.get("joints")
     if joints_raw is None:
@@ -318,7 +322,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
 
     tool = ck.table(data.get("tool", {}), "tool")
     ck.unknown(tool, _TOOL_KEYS, "tool")
-    tool_xyz = ck.vector(tool.get("origin_xyz", [0.0, 0.0, 0.0]), "tool.origin_xyz", 3)
+    tool_xyz = ck.vec3(tool.get("origin_xyz", [0.0, 0.0, 0.0]), "tool.origin_xyz")
 
     n = len(joints)
     sections = {}
@@ -331,7 +335,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         name=name,
         joints=tuple(joints),
         tool_xyz=tool_xyz,
-        gravity=gravity,  # type: ignore[arg-type]
+        gravity=gravity,
         source=source,
         sections=sections,
     )
@@ -346,8 +350,8 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
     name = ck.identifier(raw["name"], f"{key}.name")
     axis = ck.unit(raw["axis"], f"{key}.axis")
     motor_axis = ck.unit(raw["motor_axis"], f"{key}.motor_axis") if "motor_axis" in raw else axis
-    origin_xyz = ck.vector(raw.get("origin_xyz", [0.0, 0.0, 0.0]), f"{key}.origin_xyz", 3)
-    origin_rpy = ck.vector(raw.get("origin_rpy", [0.0, 0.0, 0.0]), f"{key}.origin_rpy", 3)
+    origin_xyz = ck.vec3(raw.get("origin_xyz", [0.0, 0.0, 0.0]), f"{key}.origin_xyz")
+    origin_rpy = ck.vec3(raw.get("origin_rpy", [0.0, 0.0, 0.0]), f"{key}.origin_rpy")
     rotor_inertia = ck.number(raw["rotor_inertia"], f"{key}.rotor_inertia", positive=True)
     gear_ratio = ck.number(raw["gear_ratio"], f"{key}.gear_ratio", positive=True)
 
@@ -358,8 +362,9 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
     lk = ck.table(raw.get("link", {}), f"{key}.link")
     ck.unknown(lk, _LINK_KEYS, f"{key}.link")
     mass = ck.number(lk.get("mass", 0.0), f"{key}.link.mass", nonneg=True)
-    com = ck.vector(lk.get("com", [0.0, 0.0, 0.0]), f"{key}.link.com", 3)
-    inertia = ck.vector(lk.get("inertia", [0.0] * 6), f"{key}.link.inertia", 6)
+    com = ck.vec3(lk.get("com", [0.0, 0.0, 0.0]), f"{key}.link.com")
+    ixx, iyy, izz, ixy, ixz, iyz = ck.vector(lk.get("inertia", [0.0] * 6), f"{key}.link.inertia", 6)
+    inertia = (ixx, iyy, izz, ixy, ixz, iyz)
     for k, label in enumerate(("ixx", "iyy", "izz")):
         if inertia[k] < 0:
             ck.fail(f"{key}.link.inertia[{k}]", f"{label} must be >= 0, got {inertia[k]}")
@@ -367,10 +372,10 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
         name=name,
         axis=axis,
         motor_axis=motor_axis,
-        origin_xyz=origin_xyz,  # type: ignore[arg-type]
+        origin_xyz=origin_xyz,
         origin_rpy=origin_rpy,
         rotor_inertia=rotor_inertia,
-        gear_ratio=gear_ratio,  # type: ignore[arg-type]
+        gear_ratio=gear_ratio,
         friction=friction,
         link=Link(mass=mass, com=com, inertia=inertia),
-    )  # type: ignore[arg-type]
+    )

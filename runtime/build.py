@@ -110,7 +110,8 @@ def build_folder(
 def object_sizes(objects: Sequence[Path], size_tool: str = "size") -> list[tuple[int, int, int]]:
     """(text, data, bss) of each object, in order, from binutils' `size`."""
     out = run_command([require_tool(size_tool), *map(str, objects)]).stdout
-    return [tuple(int(v) for v in line.split()[:3]) for line in out.splitlines()[1:]]
+    rows = [[int(v) for v in line.split()[:3]] for line in out.splitlines()[1:]]
+    return [(text, data, bss) for text, data, bss in rows]
 
 
 def library_sources(folder: Path) -> list[Path]:

@@ -52,11 +52,10 @@ def fuzzy_basis(values, centres, widths) -> np.ndarray:
     """zeta_k = prod_j mu_jk / sum_k prod_j mu_jk (eq. 13), Gaussian mu, every label combination a
     rule (first input slowest). Leading axes of `values` are batch axes."""
     values = np.asarray(values, float)
-    logs = None
+    logs = np.zeros((*values.shape[:-1], 1))  # log of the empty product: one rule, weight 1
     for j, (c, w) in enumerate(zip(centres, widths)):
         lj = -0.5 * ((values[..., j, None] - np.asarray(c, float)) / w) ** 2
-        logs = lj if logs is None else logs[..., :, None] + lj[..., None, :]
-        logs = logs.reshape(*values.shape[:-1], -1)
+        logs = (logs[..., :, None] + lj[..., None, :]).reshape(*values.shape[:-1], -1)
     top = logs.max(axis=-1, keepdims=True)
     ex = np.exp(logs - top)  # the log-domain shift cancels in the ratio
     return ex / ex.sum(axis=-1, keepdims=True)

@@ -223,3 +223,42 @@ def test_references_are_independent_of_what_they_check():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+_GENERATORS = ("mrmgen.derivation", "mrmgen.codegen", "jinja2", "sympy")
+
+
+def _loaded_after(code: str, prefixes: tuple[str, ...]) -> list[str]:
+    """The modules starting with `prefixes` that a fresh interpreter has loaded after `code`."""
+    import subprocess
+    import sys
+
+    probe = f"import sys\n{code}\nprint('LOADED', sorted(m for m in sys.modules if m.startswith({prefixes!r})))"
+    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    line = [ln for ln in r.stdout.splitlines() if ln.startswith("LOADED ")][-1]
+    return eval(line.removeprefix("LOADED "))
+
+
+@pytest.mark.parametrize("module", ["mrmgen.runtime.validation.verify", "mrmgen.runtime.validation.target"])
+def test_verifier_loads_no_generator(module):
+    """What checks the generated code does not load what generated it (SymPy, Jinja, the
+    generators): its inputs come from mrmgen.stimuli, its truth from the NumPy reference."""
+    assert _loaded_after(f"import {module}", _GENERATORS) == []
+
+
+@pytest.mark.parametrize("argv", [["keys"], ["--help"], ["verify", "--help"], ["import-urdf", "--help"]])
+def test_light_cli_commands_load_no_heavy_dependency(argv):
+    """`mrmgen keys` and the help texts answer without SymPy, CasADi or Pinocchio (each takes
+    tenths of a second to import)."""
+    code = (
+        "import contextlib, io\n"
+        "from mrmgen.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    try:\n"
+        f"        status = main({argv!r})\n"
+        "    except SystemExit as exc:\n"
+        "        status = exc.code\n"
+        "assert status == 0, status"
+    )
+    assert _loaded_after(code, ("sympy", "casadi", "pinocchio", "jinja2", "mrmgen.codegen")) == []

@@ -176,7 +176,8 @@ def uniform_terms(m: int, dd: float) -> dict:
     the labels: s_l = kappa^(j (j - 1) / 2) E^j, j = m - 1 - l. So s_l is a sum of at most two
     powers of E. Returns per label its terms {"power", "const"} (a coefficient the same for
     every top) or {"power", "index"} (column `index` of "table", whose rows are the tops)."""
-    labels, columns = [], []
+    labels: list[list[dict]] = []
+    columns: list[list[float]] = []
     for lab in range(m):
         by_power: dict[int, list[float]] = {}
         for top in range(m):

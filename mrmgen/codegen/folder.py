@@ -16,13 +16,13 @@ from pathlib import Path
 import casadi
 import sympy
 
-from mrmgen import __version__
 from mrmgen.codegen.model_c import CODEGEN_OPTIONS, model_sources
 from mrmgen.codegen.render import render
 from mrmgen.codegen.target_c import target_sources
 from mrmgen.config import Chain
 from mrmgen.derivation import ModelFunctions, derive_model, model_functions
 from mrmgen.errors import OutputDirError
+from mrmgen.version import __version__
 
 MANIFEST = "manifest.json"
 GENERATOR = "mrmgen"
@@ -73,7 +73,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "config_sha256": chain.config_hash(),
         "functions": functions,
         "files": sorted(list(files) + [MANIFEST]),
-        "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},
+        "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
     }
 

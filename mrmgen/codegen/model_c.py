@@ -12,12 +12,13 @@ from __future__ import annotations
 import re
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 
 from mrmgen.derivation import ModelFunctions
 
-CODEGEN_OPTIONS = {
+CODEGEN_OPTIONS: dict[str, Any] = {
     "with_header": True,  # declarations plus the <fn>_SZ_ARG/_RES/_IW/_W work-size macros
     "with_export": False,  # no CASADI_SYMBOL_EXPORT decorations
     "casadi_int": "long long int",  # CasADi's own: casadi.external reads the sparsity patterns as it

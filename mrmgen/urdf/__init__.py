@@ -30,7 +30,14 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 
-from mrmgen.urdf.reader import DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, DEFAULT_ROTOR_INERTIA, _import, c_identifier
+from mrmgen.urdf.reader import (
+    DEFAULT_FRICTION,
+    DEFAULT_GEAR_RATIO,
+    DEFAULT_ROTOR_INERTIA,
+    _import,
+    c_identifier,
+    link_tree,
+)
 from mrmgen.urdf.writer import _as_dict, _as_toml, write_config
 
 __all__ = [
@@ -39,6 +46,7 @@ __all__ = [
     "DEFAULT_ROTOR_INERTIA",
     "c_identifier",
     "import_urdf",
+    "link_tree",
     "urdf_config_dict",
     "write_config",
 ]

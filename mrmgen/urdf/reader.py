@@ -3,6 +3,7 @@ into configuration data and TOML, `mrmgen.urdf` is the public interface."""
 
 from __future__ import annotations
 
+import difflib
 import math
 import os
 import re
@@ -122,8 +123,43 @@ def _link(pin, model, path: Path, link: str, role: str) -> int:
     if model.existJointName(link) or model.getFrameId(link, pin.FrameType.FIXED_JOINT) < len(model.frames):
         raise ConfigError(path, link, f"is a joint, not a link: give the {role} as a link name")
     links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
-    shown = ", ".join(links[:12]) + (", ..." if len(links) > 12 else "")
-    raise ConfigError(path, link, f"no link of that name in the URDF (links: {shown})")
+    close = difflib.get_close_matches(link, links, n=3, cutoff=0.6)
+    if close:
+        hint = "did you mean " + " or ".join(repr(c) for c in close) + "?"
+    elif len(links) <= 12:
+        hint = "links: " + ", ".join(links)
+    else:
+        hint = f"{len(links)} links: see mrmgen import-urdf {path} --list"
+    raise ConfigError(path, link, f"no link of that name in the URDF ({hint})")
+
+
+def link_tree(urdf_path: str | os.PathLike) -> str:
+    """The URDF's links and joints as an indented tree: the root link, then per joint one line
+    `joint (kind) -> child link`, indented under its parent link (fixed joints included)."""
+    path = Path(urdf_path)
+    pin, model = _load_model(path)
+    data = model.createData()
+    children: dict[int, list[int]] = {}
+    for k, f in enumerate(model.frames):
+        if k:
+            children.setdefault(f.parentFrame, []).append(k)
+    lines: list[str] = []
+
+    def walk(link: int, depth: int) -> None:
+        for jf in children.get(link, []):
+            f = model.frames[jf]
+            if f.type == pin.FrameType.BODY:  # a link placed directly on another (no joint frame)
+                continue
+            kind = "fixed" if f.type == pin.FrameType.FIXED_JOINT else _kind(model, data, f.parentJoint)
+            for child in children.get(jf, []):
+                lines.append(f"{'  ' * depth}{f.name} ({kind}) -> {model.frames[child].name}")
+                walk(child, depth + 1)
+
+    for k in children.get(0, []):
+        if model.frames[k].type == pin.FrameType.BODY:
+            lines.append(model.frames[k].name)
+            walk(k, 1)
+    return "\n".join(lines) + "\n"
 
 
 def _kind(model, data, jid: int) -> str:

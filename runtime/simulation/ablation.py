@@ -4,6 +4,7 @@ stressed (README table; `benchmarks/ablation.py` prints it)."""
 from __future__ import annotations
 
 from mrmgen.config import as_chain, with_overrides
+from mrmgen.runtime.protocol import Controller
 from mrmgen.runtime.simulation.simulate import simulate
 
 #: "plant perturbations raised": every [plant] error several times its default.
@@ -79,7 +80,7 @@ def ablation(
         merged = {sec: dict(vals) for sec, vals in (overrides or {}).items()}
         for sec, vals in kw.pop("overrides", {}).items():
             merged.setdefault(sec, {}).update(vals)
-        ctrl = controller
+        ctrl: str | Controller = controller
         if controller == "c":
             # one build per generated configuration: the variants differ in switches and in the
             # simulation-only sections, which the generated code does not depend on

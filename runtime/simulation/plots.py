@@ -36,6 +36,12 @@ class _Decimated:
             setattr(self, name, getattr(tr, name)[::k])
 
 
+def position_figure(joint: int) -> str:
+    """The file of joint `joint`'s position figure (1-based): the paper's Fig. 1 and 2 for the
+    first two joints, named for the joint alone past them."""
+    return f"fig{joint}_joint{joint}_position.png" if joint <= 2 else f"joint{joint}_position.png"
+
+
 def _gauss(u, c, w):
     return np.exp(-0.5 * ((u - c) / w) ** 2)
 
@@ -52,17 +58,19 @@ def write_figures(tr, out_dir) -> list[str]:
     names = [j.name for j in chain.joints]
     written: list[str] = []
 
-    # Fig. 1-2: joint positions vs desired (one figure per joint; joints past 2 go to fig2_*)
+    # Fig. 1-2: joint positions vs desired, one figure per joint; a joint past 2 (no figure of
+    # the paper) is named for itself alone
     for i in range(n):
         fig, ax = _figure()
         a = ax[0, 0]
         a.plot(t, tr.q_d[:, i], label="desired $q_d$ (from the estimate)", lw=1.2)
         a.plot(t, tr.q[:, i], "--", label="actual $q$", lw=1.2)
         a.plot(t, tr.q_h[:, i], ":", color="gray", label="human's intended $q_H$ (unseen)", lw=1.0)
-        a.set(xlabel="t (s)", ylabel="rad", title=f"Fig. {min(i + 1, 2)}: joint {i + 1} ({names[i]}) position")
+        fig_no = f"Fig. {i + 1}: " if i < 2 else ""
+        a.set(xlabel="t (s)", ylabel="rad", title=f"{fig_no}joint {i + 1} ({names[i]}) position")
         a.legend(loc="best", fontsize=8)
         a.grid(alpha=0.3)
-        _save(fig, out, f"fig{min(i + 1, 2)}_joint{i + 1}_position.png", written)
+        _save(fig, out, position_figure(i + 1), written)
 
     # Fig. 3: tracking errors
     fig, ax = _figure()

@@ -24,7 +24,9 @@ import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.errors import SimulationInputError
+from mrmgen.runtime.protocol import Controller
 from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.outdir import claim, record
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
 
 # ----------------------------------------------------------------------------- trajectory
@@ -58,10 +60,12 @@ class Trajectory:
 
 
 class _Progress:
-    """A text progress bar on stderr, redrawn about 100 times per run."""
+    """A text progress bar on stderr, redrawn about 100 times per run; on a terminal only (a pipe or
+    a log file would collect every carriage-return update)."""
 
     def __init__(self, total: int, label: str, enabled: bool):
-        self.total, self.label, self.enabled = total, label, enabled and total > 0
+        self.total, self.label = total, label
+        self.enabled = enabled and total > 0 and sys.stderr.isatty()
         self.every = max(1, total // 100)
         self.start = time.perf_counter()
 
@@ -82,7 +86,9 @@ class _Progress:
             sys.stderr.flush()
 
 
-def make_controller(chain: Chain, q0, kind: str, *, adaptation=True, intention=True, precision="double", work_dir=None):
+def make_controller(
+    chain: Chain, q0, kind: str, *, adaptation=True, intention=True, precision="double", work_dir=None
+) -> Controller:
     if kind == "python":
         from mrmgen.runtime.controller import ReferenceController
 
@@ -99,7 +105,7 @@ def make_controller(chain: Chain, q0, kind: str, *, adaptation=True, intention=T
 def run(
     config,
     *,
-    controller: str = "python",
+    controller: str | Controller = "python",
     duration: float | None = None,
     seed: int | None = None,
     progress: bool = False,
@@ -126,7 +132,7 @@ def run(
 
     plant = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     if isinstance(controller, str):
-        ctrl = make_controller(
+        ctrl: Controller = make_controller(
             chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision, work_dir=work_dir
         )
     else:  # a ready controller object (e.g. a CController on a built library)
@@ -163,9 +169,9 @@ def run(
         Q[k], QD[k], TC[k], F[k], X[k], XHD[k] = y[:n], y[n:], out[sl_tc], out[sl_f], out[sl_x], out[sl_xhd]
         TAU[k], ST[k], QDES[k], XHAT[k] = tau, st, q_des, x_hat
         if has_z:
-            ZS[k] = ctrl.z
+            ZS[k] = getattr(ctrl, "z")  # noqa: B009 (optional, beyond the Controller protocol)
         if has_w2 and k % weight_every == 0:
-            W2[k // weight_every] = ctrl.W2
+            W2[k // weight_every] = getattr(ctrl, "W2")  # noqa: B009
         bar.update(k)
         t3 = tick() if profile else 0.0
         advance(tau)
@@ -228,7 +234,7 @@ def simulate(
     chain,
     out_dir=None,
     *,
-    controller: str = "python",
+    controller: str | Controller = "python",
     duration: float | None = None,
     seed: int | None = None,
     progress: bool = True,
@@ -256,10 +262,11 @@ def simulate(
     m = metrics(tr)
     if out_dir is not None:
         out = Path(out_dir)
-        out.mkdir(parents=True, exist_ok=True)
+        claim(out)
         if figures:
             from mrmgen.runtime.simulation.plots import write_figures
 
             m["figures"] = write_figures(tr, out)
         (out / "metrics.json").write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
+        record(out, [*m.get("figures", []), "metrics.json"])
     return m

@@ -73,7 +73,9 @@ def _as_precision(x, precision: str) -> np.ndarray:
 
 def build_target_program(folder: Path) -> Path:
     """`make` in the generated target/ folder; returns the ELF."""
-    require_tool(TARGETS["cortex-m4"].cc)
+    cc = TARGETS["cortex-m4"].cc
+    assert cc is not None  # the cross target always names its compiler
+    require_tool(cc)
     run_command([require_tool("make"), "-s", "-C", str(Path(folder) / "target")])
     return Path(folder) / "target" / "target_test.elf"
 
@@ -130,20 +132,23 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
     for k in range(len(ctrl["q"])):
         tau, status = rc.step(ctrl["q"][k], ctrl["qd"][k], ctrl["tau_c"][k], ctrl["force"][k])
         q_d, x_hd = rc.desired()
-        want_tau.append(tau), want_qd.append(q_d), want_xhd.append(x_hd), want_status.append(status)
-    got = np.array(printed["ctrl"])
+        want_tau.append(tau)
+        want_qd.append(q_d)
+        want_xhd.append(x_hd)
+        want_status.append(status)
+    outputs = np.array(printed["ctrl"])
     n = chain.n
     ctrl_tol = DOUBLE_TOLERANCE if precision == "double" else CONTROLLER_FLOAT_TOLERANCE
     steps = len(want_tau)
-    if got.shape != (steps, 2 * n + 3):
-        report.rows.append(Row("controller outputs", len(got), float("inf"), ctrl_tol))
+    if outputs.shape != (steps, 2 * n + 3):
+        report.rows.append(Row("controller outputs", len(outputs), float("inf"), ctrl_tol))
     else:
-        for label, cols, want in (
+        for label, cols, wanted in (
             ("controller tau", slice(0, n), want_tau),
             ("controller q_d", slice(n, 2 * n), want_qd),
             ("controller x_hd", slice(2 * n, 2 * n + 3), want_xhd),
         ):
-            report.rows.append(Row(label, steps, relative_error(got[:, cols], np.array(want)), ctrl_tol))
+            report.rows.append(Row(label, steps, relative_error(outputs[:, cols], np.array(wanted)), ctrl_tol))
     report.statuses_ok = printed["status"] == [int(s) for s in want_status]
     report.instructions_per_step = printed.get("ticks", 0) * INSTRUCTIONS_PER_TICK / max(printed.get("steps", 1), 1)
     report.step_stack_bytes = printed.get("step_stack_bytes", 0)

@@ -6,6 +6,7 @@ checks against is `reference.ReferenceModel`.
 
 from __future__ import annotations
 
+import json
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -14,6 +15,7 @@ import casadi as ca
 import numpy as np
 
 from mrmgen.config import Chain
+from mrmgen.errors import NotGeneratedError
 from mrmgen.runtime.build import compile_shared
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.stimuli import random_inputs
@@ -113,6 +115,38 @@ def verify_chain(
             chain, folder, Path(tmp) / f"lib{chain.name}_model.so", cc=cc, cflags=strict("double"), mf=mf
         )
         return compare_library(chain, lib, samples=samples, seed=seed)
+
+
+def verify_folder(chain: Chain, folder: Path, samples: int = 200, seed: int = 0, cc: str | None = None) -> VerifyReport:
+    """Compile the model of an existing generated folder (generated from `chain`, double) and
+    compare it with the reference; a folder of another configuration is refused."""
+    folder = Path(folder)
+    check_generated_from(chain, folder)
+    with tempfile.TemporaryDirectory() as tmp:
+        lib = compile_shared(
+            folder,
+            Path(tmp) / f"lib{chain.name}_model.so",
+            cc=cc,
+            cflags=[*strict("double"), "-O2"],
+            sources=[f"{chain.name}_model.c"],
+        )
+        return compare_library(chain, lib, samples=samples, seed=seed)
+
+
+def check_generated_from(chain: Chain, folder: Path) -> None:
+    """`folder` holds the double-precision generation of `chain` (its manifest says so)."""
+    try:
+        manifest = json.loads((folder / "manifest.json").read_text())
+        robot, digest, precision = manifest["robot"], manifest["config_sha256"], manifest["precision"]
+    except (OSError, ValueError, KeyError, TypeError):
+        raise NotGeneratedError(f"{folder}: not a generated folder (no readable manifest.json)") from None
+    if robot != chain.name or digest != chain.config_hash():
+        raise NotGeneratedError(
+            f"{folder}: generated from another configuration (robot {robot!r}) than {chain.source} "
+            f"(robot {chain.name!r}); generate it again or name its configuration"
+        )
+    if precision != "double":
+        raise NotGeneratedError(f"{folder}: generated in {precision}; verify compares the double generation")
 
 
 def model_library(chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None) -> Path:
