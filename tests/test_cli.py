@@ -6,9 +6,13 @@ import json
 import subprocess
 import sys
 
+import pytest
 from conftest import EXAMPLE, ROOT, run_cli
 
+import mrmgen
 
+
+@pytest.mark.slow
 def test_run_does_the_whole_job(tmp_path):
     out = tmp_path / "job"
     r = run_cli("run", EXAMPLE, "-o", out, "--duration", "3", "--quiet")
@@ -17,6 +21,9 @@ def test_run_does_the_whole_job(tmp_path):
         assert stage in r.stdout
     assert (out / "generated" / "libpaper_2dof.a").exists()
     m = json.loads((out / "simulation" / "metrics.json").read_text())
+    # the closed loop of [5/5] is the scenario's: the Python reference controller in the same
+    # scenario gives the same numbers (the two controllers agree to ~1e-10)
+    want = mrmgen.simulate(EXAMPLE, controller="python", duration=3)
     for key in (
         "rms_intention_error_m",
         "rms_force_start_n",
@@ -24,7 +31,9 @@ def test_run_does_the_whole_job(tmp_path):
         "max_abs_torque_nm",
         "rms_joint_error_rad",
     ):
-        assert key in m
+        assert m[key] > 0 and m[key] == pytest.approx(want[key], rel=1e-6), key
+        assert f"{key:<24} {m[key]:.4g}" in r.stdout
+    assert m["status_errors"] == 0 and m["duration_s"] == pytest.approx(3.0)
     assert len(list((out / "simulation").glob("*.png"))) >= 6
 
 
@@ -41,6 +50,7 @@ def test_keys_lists_every_optional_key():
         assert f"`{key}`" in r.stdout
 
 
+@pytest.mark.slow
 def test_api_tour_runs():
     r = subprocess.run([sys.executable, str(ROOT / "examples" / "api_tour.py")], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
@@ -63,3 +73,61 @@ def test_simulate_rejects_unusable_arguments_with_exit_2(tmp_path):
 def test_build_refuses_a_folder_that_was_not_generated(tmp_path):
     r = run_cli("build", tmp_path)
     assert r.returncode == 2 and "not a generated folder" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_api_run_returns_each_stage(tmp_path):
+    log: list[str] = []
+    result = mrmgen.run(EXAMPLE, tmp_path / "job", duration=0.05, log=log.append)
+    assert [line[:5] for line in log if line.startswith("[")] == ["[1/5]", "[2/5]", "[3/5]", "[4/5]", "[5/5]"]
+    assert result.ok and result.library.is_file() and result.folder.path == tmp_path / "job" / "generated"
+    assert result.metrics is not None and result.metrics["duration_s"] == pytest.approx(0.05)
+    assert json.loads((tmp_path / "job" / "simulation" / "metrics.json").read_text()) == result.metrics
+
+
+def test_verify_takes_a_generated_folder(tmp_path, write_config):
+    from conftest import base_config
+
+    folder = tmp_path / "gen"
+    assert run_cli("generate", EXAMPLE, "-o", folder).returncode == 0
+    r = run_cli("verify", folder, "--config", EXAMPLE, "--samples", "3")
+    assert r.returncode == 0, r.stderr
+    assert "paper_2dof_idc" in r.stdout and "all functions agree" in r.stdout
+    report = mrmgen.verify(folder, config=EXAMPLE, samples=3)
+    assert report.ok and len(report.rows) == 8 and all(row.samples == 3 for row in report.rows)
+
+    other = write_config(base_config())  # a folder is checked against its own configuration only
+    for args, words in (
+        ([folder], "needs --config"),
+        ([folder, "--config", other], "another configuration"),
+        ([tmp_path, "--config", EXAMPLE], "not a generated folder"),
+    ):
+        r = run_cli("verify", *args)
+        assert r.returncode == 2 and words in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize(
+    "verb, positional",
+    [
+        ("derive", "config"),
+        ("generate", "config"),
+        ("build", "folder"),
+        ("verify", "CONFIG|FOLDER"),
+        ("target-test", "config"),
+        ("import-urdf", "urdf"),
+        ("simulate", "config"),
+        ("run", "config"),
+    ],
+)
+def test_every_help_names_its_arguments_and_defaults(verb, positional, capsys):
+    from mrmgen.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main([verb, "--help"])
+    assert exc.value.code == 0
+    text = capsys.readouterr().out
+    section = text.split("positional arguments:\n")[1].split("\noptions:")[0]
+    name, _, description = section.strip().partition(" ")
+    assert name == positional and description.strip(), text  # named, with a description
+    if verb != "derive":  # every verb but derive has an option with a default
+        assert "(default:" in text
+    assert "-o" not in text or "-o DIR, --out DIR, --output DIR" in text or "--out CONFIG.toml" in text

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import sys
 
 import numpy as np
 import pytest
@@ -20,6 +21,7 @@ from mrmgen.runtime.pinocchio_model import rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.human import smooth_start
 from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics
+from mrmgen.runtime.simulation.outdir import MARKER
 from mrmgen.runtime.simulation.perturb import perturbed_chain
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.simulate import run, simulate
@@ -65,11 +67,33 @@ def test_true_parameters_are_the_configured_perturbations(chain):
         assert t.friction.coulomb == pytest.approx(j.friction.coulomb * (1 + p.coulomb_error[k]))
         assert t.friction.static == pytest.approx(j.friction.static * (1 + p.static_error[k]))
         assert t.rotor_inertia == pytest.approx(j.rotor_inertia * (1 + p.rotor_inertia_error[k]))
-    assert np.allclose(ripple[:, 0], p.ripple_amplitude)
     again, ripple2 = perturbed_chain(chain, seed=3)
     other, _ = perturbed_chain(chain, seed=4)
     assert again.joints == true.joints and np.array_equal(ripple, ripple2)  # reproducible
     assert other.joints[0].axis != true.joints[0].axis  # the seed matters
+
+
+def test_ripple_acts_with_the_configured_amplitude_and_periods(chain):
+    """The plant's ripple f_pos = A sin(P q + phi) (MODEL.md 7) is a motor-side torque: a plant
+    without it, driven by tau, accelerates like the plant with it driven by tau + f_pos(q), where
+    A and P are the configuration's (phi is the seed's draw)."""
+    p = chain.plant
+    assert max(p.ripple_amplitude) > 0
+    flat = with_overrides(chain, {"plant": {"ripple_amplitude": [0.0] * chain.n}})
+    rippled, smooth = Plant(chain, backend="c", seed=5), Plant(flat, backend="c", seed=5)
+    phase = perturbed_chain(chain, seed=5)[1][:, 2]
+    lay = sense_layout(chain.n)
+    rng = np.random.default_rng(2)
+    for _ in range(10):
+        q, qd, tau = rng.uniform(-2, 2, chain.n), rng.normal(size=chain.n), rng.normal(size=chain.n) * 0.2
+        f_pos = np.asarray(p.ripple_amplitude) * np.sin(np.asarray(p.ripple_periods) * q + phase)
+        for plant, torque in ((rippled, tau + f_pos), (smooth, tau)):
+            plant.reset(q, qd)
+            plant.tau[:] = torque
+        a, b = rippled.sense(1.0)[lay["qdd"]], smooth.sense(1.0)[lay["qdd"]]
+        assert np.allclose(a, b, rtol=1e-12, atol=1e-12)
+        rippled.tau[:] = tau  # and the ripple is felt: without the compensation they differ
+        assert not np.allclose(rippled.sense(1.0)[lay["qdd"]], b, rtol=1e-9, atol=1e-9)
 
 
 def test_kernel_matches_the_literal_reference(chain):
@@ -197,8 +221,9 @@ def test_acceptance_does_not_hang_on_one_draw_of_the_perturbations(chain, c_lib,
 # ----------------------------------------------------------------------------- outputs
 
 
-def test_metrics_json_and_figures(chain, tmp_path, capsys):
+def test_metrics_json_and_figures(chain, tmp_path, capsys, monkeypatch):
     out = tmp_path / "sim"
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # the captured stderr stands for a terminal
     m = simulate(EXAMPLE, out, controller="c", duration=1.5, seed=7, progress=True)
     data = json.loads((out / "metrics.json").read_text())
     for key in INTERFACE_KEYS:
@@ -220,6 +245,9 @@ def test_metrics_json_and_figures(chain, tmp_path, capsys):
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     err = capsys.readouterr().err
     assert "100%" in err and "[" in err  # the progress bar, on stderr
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: False)  # a pipe or a log: no bar
+    simulate(EXAMPLE, None, controller="python", duration=0.05, progress=True)
+    assert capsys.readouterr().err == ""
 
 
 def test_overrides_are_validated_like_the_file(chain):
@@ -232,11 +260,35 @@ def test_overrides_are_validated_like_the_file(chain):
 
 
 def test_cli_simulate(tmp_path):
-    probe = run_cli("simulate", "--help")
-    if probe.returncode != 0:
-        pytest.skip("mrmgen simulate is not wired into the CLI yet")
     out = tmp_path / "cli"
     r = run_cli("simulate", EXAMPLE, "--out", out, "--controller", "c", "--duration", "1", "--seed", "2")
     assert r.returncode == 0, r.stderr
     data = json.loads((out / "metrics.json").read_text())
-    assert data["seed"] == 2 and all(k in data for k in INTERFACE_KEYS)
+    assert data["seed"] == 2 and data["duration_s"] == pytest.approx(1.0) and data["controller"] == "c"
+    for key in INTERFACE_KEYS:
+        assert np.isfinite(data[key]) and data[key] >= 0
+        assert f"{key:<24} {data[key]:.4g}" in r.stdout  # what it printed is what it wrote
+    assert "\r" not in r.stderr  # not a terminal: no progress bar
+
+
+def test_cli_simulate_owns_its_folder(tmp_path):
+    """Like generate: a folder simulate wrote before is taken back, its stale files (here a
+    7-joint run's figure) removed, anything else kept; a foreign non-empty folder is refused."""
+    out = tmp_path / "sim"
+    argv = ("simulate", EXAMPLE, "--controller", "python", "--duration", "0.05", "--quiet")
+    assert run_cli(*argv, "-o", out).returncode == 0
+    marker = json.loads((out / MARKER).read_text())
+    assert "metrics.json" in marker["files"] and "fig1_joint1_position.png" in marker["files"]
+    (out / "joint7_position.png").write_bytes(b"old")
+    (out / MARKER).write_text(json.dumps({**marker, "files": [*marker["files"], "joint7_position.png"]}))
+    (out / "notes.txt").write_text("mine")
+    assert run_cli(*argv, "--output", out).returncode == 0
+    assert not (out / "joint7_position.png").exists() and (out / "notes.txt").read_text() == "mine"
+    assert (out / "metrics.json").exists()
+
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "thesis.tex").write_text("keep")
+    r = run_cli(*argv, "-o", foreign)
+    assert r.returncode == 2 and "refusing" in r.stderr and "Traceback" not in r.stderr
+    assert sorted(p.name for p in foreign.iterdir()) == ["thesis.tex"]

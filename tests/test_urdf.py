@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib.metadata
 import math
+import tomllib
 from pathlib import Path
 
 import casadi as ca
@@ -453,3 +454,77 @@ def test_refuses_bad_arguments(tmp_path):
     assert _error(p, "base", "l2", friction=(1, 2, 3)).key == "friction"
     assert _error(p, "base", "l2", friction=(1, -2, 3, 4)).key == "friction"
     assert _error(p, "base", "l2", tool_xyz=(0, 1)).key == "tool_xyz"
+
+
+# ----------------------------------------------------------------------------- the import-urdf command
+
+
+def _cli(capsys, *argv) -> tuple[int, str, str]:
+    """mrmgen's exit status, stdout and stderr (argparse's own refusals included)."""
+    from mrmgen.cli import main
+
+    try:
+        status = main([str(a) for a in argv])
+    except SystemExit as exc:
+        status = int(exc.code or 0)
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def test_cli_list_prints_the_tree(hand_urdf, capsys):
+    status, out, _ = _cli(capsys, "import-urdf", hand_urdf, "--list")
+    assert status == 0
+    assert out == (
+        "base\n"
+        "  mount_fix (fixed) -> mount\n"
+        "    j1 (revolute) -> l1\n"
+        "      l1b_fix (fixed) -> l1b\n"
+        "        j2 (continuous) -> l2\n"
+        "          flange_fix (fixed) -> flange\n"
+        "            finger_joint (revolute) -> finger\n"
+    )
+
+
+def test_cli_wrong_link_gets_suggestions(tmp_path, capsys):
+    p = _serial(tmp_path, ["revolute", "revolute"])
+    status, _, err = _cli(capsys, "import-urdf", p, "--base", "bsae", "--tip", "l2")
+    assert status == 2 and "did you mean 'base'" in err and "Traceback" not in err
+
+
+def test_cli_reports_a_bad_flag_under_its_name(tmp_path, capsys):
+    p = _serial(tmp_path, ["revolute", "revolute"])
+    for args, words in (
+        (["--gear-ratio", "0"], "--gear-ratio: must be positive, got 0"),
+        (["--rotor-inertia", "1e-5", "-1"], "--rotor-inertia: must be positive, got -1"),
+        (["--rotor-inertia", "1e-5", "2e-5", "3e-5"], "--rotor-inertia: must be one value or a list of 2"),
+        (["--friction", "1", "2", "3", "4", "5"], "--friction: give 4 values"),
+        (["--friction", "1", "-2", "3", "4"], "--friction: must be >= 0, got -2"),
+    ):
+        status, _, err = _cli(capsys, "import-urdf", p, "--base", "base", "--tip", "l2", *args)
+        assert status == 2 and words in err, err
+        assert "joints[" not in err and "Traceback" not in err  # not the TOML key the flag fills
+
+
+def test_cli_per_joint_values(tmp_path, capsys):
+    p = _serial(tmp_path, ["revolute", "revolute"])
+    argv = ["import-urdf", p, "--base", "base", "--tip", "l2", "--no-urdf-dynamics"]
+    status, out, _ = _cli(
+        capsys, *argv, "--gear-ratio", "80", "120", "--friction", "0", "0", "0", "0", "1", "2", "3", "4"
+    )
+    assert status == 0
+    chain = from_dict(tomllib.loads(out))
+    assert [j.gear_ratio for j in chain.joints] == [80.0, 120.0]
+    assert chain.joints[1].friction.as_tuple() == (1.0, 2.0, 3.0, 4.0)
+    status, out, _ = _cli(capsys, *argv, "--gear-ratio", "70")
+    assert [j.gear_ratio for j in from_dict(tomllib.loads(out)).joints] == [70.0, 70.0]
+
+
+def test_cli_output_needs_force_to_overwrite(tmp_path, capsys):
+    p = _serial(tmp_path, ["revolute"])
+    target = tmp_path / "arm.toml"
+    target.write_text("# mine\n")
+    argv = ["import-urdf", p, "--base", "base", "--tip", "l1", "-o", target]
+    status, _, err = _cli(capsys, *argv)
+    assert status == 2 and "--force" in err and target.read_text() == "# mine\n"
+    status, _, _ = _cli(capsys, *argv, "--force")
+    assert status == 0 and "[[joints]]" in target.read_text()
