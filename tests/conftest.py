@@ -74,6 +74,21 @@ def base_config() -> dict:
     }
 
 
+def under_hash_seeds(code: str, seeds: tuple[str, ...] = ("1", "2")) -> list[str]:
+    """What `code` prints in fresh interpreters with different PYTHONHASHSEED: equal outputs
+    show that no set or dict ordering of strings leaks into the result."""
+    import os
+
+    outs = []
+    for seed in seeds:
+        r = subprocess.run(
+            [sys.executable, "-c", code], env=dict(os.environ, PYTHONHASHSEED=seed), capture_output=True, text=True
+        )
+        assert r.returncode == 0, r.stdout + r.stderr
+        outs.append(r.stdout)
+    return outs
+
+
 def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd

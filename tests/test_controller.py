@@ -18,7 +18,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import pytest
-from conftest import EXAMPLE
+from conftest import EXAMPLE, under_hash_seeds
 
 from mrmgen.codegen.controller_c import controller_sources, table_i
 from mrmgen.codegen.folder import generate_folder
@@ -253,11 +253,22 @@ def test_switches_match_reference(work):
     w1, w2 = c.weights()
     chain = _chain("paper")
     scale = np.array(chain.controller.output_scale)[:, None]
-    assert np.array_equal(w2, scale * table_i_levels().ravel()[None, :])
-    assert np.array_equal(run["W2"], scale * table_i_levels().ravel()[None, :])
+    table_i = scale * table_i_levels().ravel()[None, :]
+    assert np.array_equal(w2, table_i)
+    assert np.array_equal(run["W2"], table_i)
     x0_c = c.desired()[1]
+    # held at the tool point of q0 (an independent forward kinematics), while the same inputs
+    # with the switches on move both: the switches, not an idle update, hold them
+    x0 = pm.fk(pm.build_pinocchio(chain), _q0("paper"))
+    np.testing.assert_allclose(run["x0"], x0, rtol=0, atol=1e-12)
     assert np.all(run["x_hd"] == run["x0"])
     np.testing.assert_allclose(x0_c, run["x0"], rtol=0, atol=1e-15)
+    on = _controller(work, "paper", "double")
+    on.adaptation = on.intention = True
+    for q, qd, tc, f in zip(run["q"], run["qd"], run["tau_c"], run["force"]):
+        on.step(q, qd, tc, f)
+    assert np.max(np.abs(on.weights()[1] - table_i)) > 1e-6
+    assert np.max(np.abs(on.desired()[1] - x0)) > 1e-6
     assert np.all(w1 == x0_c[:, None])
 
 
@@ -539,6 +550,16 @@ def test_example_builds_with_make(work):
 def test_generation_is_deterministic():
     chain = _chain("paper")
     assert controller_sources(chain, "float") == controller_sources(chain, "float")
+    code = (
+        "import hashlib, json\n"
+        "from mrmgen.codegen.controller_c import controller_sources\n"
+        "from mrmgen.runtime.testdata.chains import random_chain\n"
+        "for prec in ('double', 'float'):\n"
+        "    text = json.dumps(controller_sources(random_chain(4, 3), prec), sort_keys=True)\n"
+        "    print(prec, len(text), hashlib.sha256(text.encode()).hexdigest())\n"
+    )
+    first, second = under_hash_seeds(code)
+    assert first == second and first.count("\n") == 2
     text = "".join(controller_sources(chain, "double").values())
     assert "/" + "work" not in text and "tmp/" not in text  # no machine paths
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import EXAMPLE, run_cli
+from conftest import EXAMPLE, run_cli, under_hash_seeds
 
 from mrmgen.config import load
 from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
@@ -99,6 +99,17 @@ def test_derivation_is_deterministic():
     b = derive_model(random_chain(5, 2)).programs["jacobian"]
     assert [str(x) for x in a.assignments] == [str(x) for x in b.assignments]
     assert str(a.outputs) == str(b.outputs)
+    code = (
+        "import hashlib\n"
+        "from mrmgen.derivation import derive_model\n"
+        "from mrmgen.runtime.testdata.chains import random_chain\n"
+        "p = derive_model(random_chain(5, 2)).programs\n"
+        "for name in sorted(p):\n"
+        "    text = repr([str(x) for x in p[name].assignments]) + str(p[name].outputs)\n"
+        "    print(name, hashlib.sha256(text.encode()).hexdigest())\n"
+    )
+    first, second = under_hash_seeds(code)
+    assert first == second and "jacobian " in first
 
 
 def test_derive_cli_prints_summary():

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import filecmp
 import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -107,9 +107,15 @@ def test_generation_is_byte_identical_across_processes(tmp_path):
         )
         assert r.returncode == 0, r.stderr
         outs.append(out)
-    cmp = filecmp.dircmp(outs[0], outs[1])
-    assert not cmp.diff_files and not cmp.left_only and not cmp.right_only
-    assert sorted(p.name for p in outs[0].iterdir()) == sorted(p.name for p in outs[1].iterdir())
+    first, second = (_tree(out) for out in outs)
+    assert "target/target_test.c" in first and "target/target_inputs.h" in first  # subfolders too
+    assert sorted(first) == sorted(second)
+    assert [k for k in first if first[k] != second[k]] == []
+
+
+def _tree(folder: Path) -> dict[str, bytes]:
+    """Every file under `folder`, subfolders included, by relative path."""
+    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
 def test_committed_generated_folder_is_current():

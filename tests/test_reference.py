@@ -162,7 +162,11 @@ def test_sign_and_smooth_sign():
     big = np.array([0.5, -0.8])  # tanh(50) == 1 to rounding
     np.testing.assert_allclose(smooth.friction(None, big), sharp.friction(None, big), rtol=1e-14)
     np.testing.assert_allclose(smooth.friction_regressor(small)[:, 1], np.tanh(small / 0.01))
-    assert ReferenceModel(random_chain(2, 0), sign_epsilon=0.01).eps == 0.01
+    # the keyword gives the configured key's friction (not just its stored value)
+    keyword = ReferenceModel(random_chain(2, 0), sign_epsilon=0.01)
+    for qd in (small, big, np.array([-0.01, 0.004])):
+        np.testing.assert_array_equal(keyword.friction(None, qd), smooth.friction(None, qd))
+        np.testing.assert_array_equal(keyword.friction_regressor(qd), smooth.friction_regressor(qd))
 
 
 def test_pinocchio_dynamics_consistent():

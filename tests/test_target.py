@@ -11,7 +11,7 @@ from conftest import EXAMPLE, run_cli
 
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load
-from mrmgen.runtime.build import BuildError, build_folder
+from mrmgen.runtime.build import BuildError, build_folder, library_sources
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.runtime.validation.target import target_test
 
@@ -34,6 +34,8 @@ def example_reports():
     return get
 
 
+@pytest.mark.target
+@pytest.mark.slow
 @needs_target
 @pytest.mark.parametrize("precision", ["double", "float"])
 def test_example_on_target_matches_reference(example_reports, precision):
@@ -43,12 +45,16 @@ def test_example_on_target_matches_reference(example_reports, precision):
     assert report.instructions_per_step > 1000
 
 
+@pytest.mark.target
+@pytest.mark.slow
 @needs_target
 def test_seven_joint_chain_on_target_float():
     report = target_test(random_chain(7, 3, name="arm7"), "float")
     assert report.ok, report.table()
 
 
+@pytest.mark.target
+@pytest.mark.slow
 @needs_target
 def test_two_joint_float_controller_fits_the_budget(example_reports):
     """Target: < 16 KiB flash, < 2 KiB RAM for the 2-joint float controller on Cortex-M4.
@@ -65,8 +71,21 @@ def test_cross_build_static_library(tmp_path):
     folder = generate_folder(load(EXAMPLE), tmp_path / "g", precision="float").path
     lib = build_folder(folder, target="cortex-m4")
     assert lib.exists()
-    arch = subprocess.run(["arm-none-eabi-objdump", "-f", str(lib)], capture_output=True, text=True).stdout
-    assert "armv7e-m" in arch or "arm" in arch
+    # every object of the library is Cortex-M4F code: ARMv7E-M, Thumb-2, single-precision FPv4
+    # with the hard-float calling convention (what -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard make)
+    attrs = subprocess.run(["arm-none-eabi-readelf", "-A", str(lib)], capture_output=True, text=True).stdout
+    members = attrs.split("File: ")[1:]
+    assert len(members) == len(library_sources(folder)), attrs
+    for member in members:
+        for tag in (
+            "Tag_CPU_arch: v7E-M",
+            "Tag_CPU_arch_profile: Microcontroller",
+            "Tag_THUMB_ISA_use: Thumb-2",
+            "Tag_FP_arch: VFPv4-D16",
+            "Tag_ABI_HardFP_use: SP only",
+            "Tag_ABI_VFP_args: VFP registers",
+        ):
+            assert tag in member, member
 
 
 @needs_target
@@ -120,6 +139,8 @@ def test_build_cli_reports_missing_toolchain_with_exit_3(tmp_path):
     assert r.returncode == 3 and "apt-get install" in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.target
+@pytest.mark.slow
 @needs_target
 def test_target_test_cli():
     r = run_cli("target-test", EXAMPLE, "--precision", "float")
