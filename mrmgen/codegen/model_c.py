@@ -56,6 +56,8 @@ _EVAL_DEF = re.compile(
     r"casadi_int\* iw, casadi_real\* w, int mem\) \{)$",
     re.M,
 )
+# CasADi's runtime helpers (casadi_sq, ...), named through its prefix macro: internal to the file
+_HELPER_DEF = re.compile(r"^((?:casadi_real|casadi_int|void|int) casadi_\w+\()", re.M)
 _MEM_ONLY_DEF = re.compile(r"^(void \w+_(?:release|incref|decref)\((?:int mem|void)\) \{)$", re.M)
 
 
@@ -75,6 +77,7 @@ def model_sources(mf: ModelFunctions, precision: str = "double") -> dict[str, st
     c_text = _silence_unused(c_text)
     if precision == "float":
         c_text = _single_precision(c_text)
+    c_text, h_text = _prototyped(c_text, h_text, stem)
     h_text = _guard(h_text, stem)
     return {f"{stem}.c": c_text, f"{stem}.h": h_text}
 
@@ -87,6 +90,17 @@ def _silence_unused(text: str) -> str:
 def _single_precision(text: str) -> str:
     text = _MATH_CALL.sub(lambda m: m.group(1) + "f(", text)
     return _DOUBLE_LITERAL.sub(lambda m: m.group(1) + "f", text)
+
+
+def _prototyped(c_text: str, h_text: str, stem: str) -> tuple[str, str]:
+    """Every external symbol of the model file with a prototype (-Wmissing-prototypes clean,
+    MISRA C:2012 rule 8.4): the file includes its own header, which declares its functions and
+    CasADi's build facts; CasADi's runtime helpers (casadi_sq, ...) become static."""
+    c_text = _HELPER_DEF.sub(r"static \1", c_text)
+    include = "#include <math.h>\n"
+    if include not in c_text:
+        raise RuntimeError(f"CasADi's {stem}.c does not include <math.h> where its header can follow")
+    return c_text.replace(include, f'{include}#include "{stem}.h"\n', 1), h_text
 
 
 def _guard(header: str, stem: str) -> str:
