@@ -449,10 +449,16 @@ def test_refuses_tip_on_the_base_body_and_bad_files(tmp_path):
 
 def test_refuses_bad_arguments(tmp_path):
     p = _serial(tmp_path, ["revolute", "revolute"])
-    assert _error(p, "base", "l2", gear_ratio=0.0).key == "gear_ratio"
+    # ranges: checked once, by the configuration, naming the file, the key and the URDF joint
+    e = _error(p, "base", "l2", gear_ratio=0.0)
+    assert (e.file, e.key) == (str(p), "joints[0].gear_ratio") and "'j1'" in e.problem and "> 0" in e.problem
+    e = _error(p, "base", "l2", rotor_inertia=[1e-5, -1.0])
+    assert e.key == "joints[1].rotor_inertia" and "'j2'" in e.problem
+    e = _error(p, "base", "l2", friction=(1, -2, 3, 4))
+    assert e.key == "joints[0].friction.coulomb" and "'j1'" in e.problem
+    # shapes: the importer's (only it knows the number of joints)
     assert _error(p, "base", "l2", rotor_inertia=[1e-5]).key == "rotor_inertia"
     assert _error(p, "base", "l2", friction=(1, 2, 3)).key == "friction"
-    assert _error(p, "base", "l2", friction=(1, -2, 3, 4)).key == "friction"
     assert _error(p, "base", "l2", tool_xyz=(0, 1)).key == "tool_xyz"
 
 

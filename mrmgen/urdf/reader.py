@@ -49,6 +49,7 @@ class _Module:
 @dataclass
 class _Import:
     file_name: str
+    source: str  # the URDF path as given: what error messages name
     robot: str
     name: str
     base: str
@@ -272,16 +273,7 @@ def _import(
     rotor = _per_joint(rotor_inertia, n, "rotor_inertia", path)
     gear = _per_joint(gear_ratio, n, "gear_ratio", path)
     fric = _per_joint(friction, n, "friction", path, width=4)
-    for key, vals, test, what in (
-        ("rotor_inertia", rotor, lambda x: x > 0, "> 0"),
-        ("gear_ratio", gear, lambda x: x > 0, "> 0"),
-    ):
-        for v in vals:
-            if not test(v):
-                raise ConfigError(path, key, f"must be {what}, got {v}")
-    for f in fric:
-        if min(f) < 0:
-            raise ConfigError(path, "friction", f"each value must be >= 0, got {tuple(f)}")
+    # their ranges are the configuration's to check (writer._as_dict, naming the URDF joint)
     if not (
         isinstance(tool_xyz, (list, tuple, np.ndarray)) and len(tool_xyz) == 3 and all(_is_num(x) for x in tool_xyz)
     ):
@@ -311,7 +303,7 @@ def _import(
         if urdf_dynamics:
             iv = model.idx_vs[jid]
             for slot, value, label in ((0, model.damping[iv], "damping"), (1, model.friction[iv], "friction")):
-                if value > 0:
+                if value > 0 and gear[k] > 0:  # a gear ratio <= 0 is refused by the configuration check
                     f[slot] = float(value) / gear[k]
                     note[slot] = f'URDF <dynamics {label}="{float(value):g}"> / gear_ratio'
         modules.append(
@@ -345,6 +337,7 @@ def _import(
     }
     return _Import(
         file_name=path.name,
+        source=str(path),
         robot=robot,
         name=name if name is not None else c_identifier(re.sub(r"_description$", "", robot).lower(), "robot"),
         base=base_link,

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 from pathlib import Path
 
-from mrmgen.config import FRICTION_KEYS, from_dict
+from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
 from mrmgen.urdf.reader import _Import
 
 
@@ -47,7 +48,14 @@ def _as_dict(imp: _Import) -> dict:
         ],
         "tool": {"origin_xyz": imp.tool},
     }
-    from_dict(data, source=imp.file_name)  # what we hand out must be a valid configuration
+    try:
+        from_dict(data, source=imp.source)  # what we hand out must be a valid configuration
+    except ConfigError as exc:
+        m = re.match(r"joints\[(\d+)\]", exc.key)
+        if m is None:
+            raise
+        joint = imp.modules[int(m.group(1))].urdf_joint  # the element of the URDF it came from
+        raise ConfigError(exc.file, exc.key, f"{exc.problem} (URDF joint {joint!r})") from None
     return data
 
 
