@@ -75,6 +75,7 @@ def test_build_refuses_a_folder_that_was_not_generated(tmp_path):
     assert r.returncode == 2 and "not a generated folder" in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.slow
 def test_api_run_returns_each_stage(tmp_path):
     log: list[str] = []
     result = mrmgen.run(EXAMPLE, tmp_path / "job", duration=0.05, log=log.append)
@@ -84,6 +85,7 @@ def test_api_run_returns_each_stage(tmp_path):
     assert json.loads((tmp_path / "job" / "simulation" / "metrics.json").read_text()) == result.metrics
 
 
+@pytest.mark.slow
 def test_verify_takes_a_generated_folder(tmp_path, write_config):
     from conftest import base_config
 

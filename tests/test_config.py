@@ -124,6 +124,7 @@ def test_missing_file(tmp_path):
     assert r.returncode == 2 and "no such file" in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.slow
 def test_bad_config_leaves_existing_generated_folder_untouched(tmp_path, write_config):
     out = tmp_path / "out"
     good = write_config(base_config(), "good.toml")

@@ -49,6 +49,9 @@ STEPS_CLOSED = 10_000
 STEPS_RANDOM = 2_000
 HAVE_CLANG = shutil.which("clang") is not None
 
+# nearly every test here reads the `work` fixture: it builds and replays every controller (minutes)
+pytestmark = pytest.mark.slow
+
 
 def _chain(key: str):
     return load(EXAMPLE) if key == "paper" else random_chain(7, 0)

@@ -79,6 +79,7 @@ def _idc_ops(n: int) -> int:
     return arithmetic_operations(model_functions(derive_model(random_chain(n, 11)))["idc"])
 
 
+@pytest.mark.slow
 def test_idc_cost_is_linear_and_at_most_60_per_joint():
     """The generated IDC costs what the recursion costs (about 53 a joint), not the O(n^3) sum."""
     sizes = [6, 12, 24, 48]
@@ -94,6 +95,7 @@ def test_axis_aligned_chain_costs_less():
     assert arithmetic_operations(f) <= 2
 
 
+@pytest.mark.slow
 def test_derivation_is_deterministic():
     a = derive_model(random_chain(5, 2)).programs["jacobian"]
     b = derive_model(random_chain(5, 2)).programs["jacobian"]

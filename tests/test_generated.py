@@ -36,6 +36,7 @@ def libraries(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [n for n, _ in SIZES])
 def test_every_function_matches_reference(libraries, n):
     chain, lib = libraries[n]
@@ -93,6 +94,7 @@ def test_friction_regressor_first_order(libraries, n):
     assert np.allclose(f1 - f0, np.sum(Zq * dF, axis=1), atol=1e-14)
 
 
+@pytest.mark.slow
 def test_generation_is_byte_identical_across_processes(tmp_path):
     """Same configuration, fresh interpreters with different hash seeds: identical bytes."""
     outs = []
@@ -128,6 +130,7 @@ def test_committed_generated_folder_is_current():
     assert not stale and not extra, f"stale: {stale}, not generated: {extra}"
 
 
+@pytest.mark.slow
 def test_regenerating_over_own_folder_is_allowed(tmp_path):
     out = tmp_path / "g"
     assert run_cli("generate", EXAMPLE, "-o", out).returncode == 0
@@ -138,6 +141,7 @@ def test_regenerating_over_own_folder_is_allowed(tmp_path):
     assert '"precision": "float"' in (out / "manifest.json").read_text()
 
 
+@pytest.mark.slow
 def test_generates_into_an_empty_folder_and_restores_a_removed_subfolder(tmp_path):
     """INTERFACE.md refuses only other non-empty folders: an empty one is like a new one, and an
     earlier generation that lost its target/ subfolder is regenerated whole."""
@@ -249,6 +253,7 @@ def test_float_model_is_single_precision():
     assert not re.search(r"\d\.\d+e[+-]\d+(?!f)\b", body)
 
 
+@pytest.mark.slow
 def test_verify_cli_prints_table_and_passes():
     r = run_cli("verify", EXAMPLE, "--samples", "50")
     assert r.returncode == 0, r.stdout + r.stderr

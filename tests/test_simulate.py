@@ -128,12 +128,14 @@ def test_idc_of_the_plant_is_the_reference_idc_with_true_axes(chain):
     assert not np.allclose(ref.idc(q, qd, qdd), nominal.idc(q, qd, qdd))  # the axes are off
 
 
+@pytest.mark.slow
 def test_numpy_and_c_plant_give_the_same_closed_loop(chain, c_lib):
     a = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant_backend="c")
     b = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant_backend="numpy")
     assert np.max(np.abs(a.q - b.q)) < 1e-12 and np.max(np.abs(a.tau - b.tau)) < 1e-10
 
 
+@pytest.mark.slow
 def test_halving_the_step_changes_the_trajectory_by_less_than_the_tolerance(chain, c_lib):
     """Default h = T_s / 4 = 0.25 ms. Halving it changes q by < 1e-8 rad and qd by < 1e-6 rad/s
     over 5 s of the closed loop (measured ~7e-11 rad, ~8e-9 rad/s); the change shrinks by about
@@ -161,6 +163,7 @@ def test_smooth_start_and_intended_motion(chain):
 # ----------------------------------------------------------------------------- controller in the loop
 
 
+@pytest.mark.slow
 def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
     """Same plant, same human: the reference and the compiled C agree to rounding, in the loop."""
     a = run(chain, controller="python", duration=2.0)
@@ -172,6 +175,7 @@ def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
     assert np.all(a.status == 0) and np.all(b.status == 0)
 
 
+@pytest.mark.slow
 def test_the_estimate_converges_to_the_humans_intention(chain, c_lib):
     """The sign of the intention law (MODEL.md 3: W1dot = +a f zeta): the estimate follows x_Hd.
     With the opposite sign it runs away (MODEL.md 3: 6.5 times the motion)."""
@@ -207,11 +211,13 @@ def _assert_accepted(m):
     assert m["acceptance"]["passed"]
 
 
+@pytest.mark.slow
 def test_acceptance_of_the_bundled_example(chain, c_lib):
     """30 s, the example as configured, the C controller (~5 s)."""
     _assert_accepted(metrics(run(chain, controller=c_ctrl(chain, c_lib), duration=30.0)))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [1, 2])
 def test_acceptance_does_not_hang_on_one_draw_of_the_perturbations(chain, c_lib, seed):
     """Other misalignment directions and ripple phases (same magnitudes)."""
@@ -221,6 +227,7 @@ def test_acceptance_does_not_hang_on_one_draw_of_the_perturbations(chain, c_lib,
 # ----------------------------------------------------------------------------- outputs
 
 
+@pytest.mark.slow
 def test_metrics_json_and_figures(chain, tmp_path, capsys, monkeypatch):
     out = tmp_path / "sim"
     monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # the captured stderr stands for a terminal
@@ -259,6 +266,7 @@ def test_overrides_are_validated_like_the_file(chain):
     assert c.human.stiffness == 150.0 and chain.human.stiffness == 200.0
 
 
+@pytest.mark.slow
 def test_cli_simulate(tmp_path):
     out = tmp_path / "cli"
     r = run_cli("simulate", EXAMPLE, "--out", out, "--controller", "c", "--duration", "1", "--seed", "2")
@@ -271,6 +279,7 @@ def test_cli_simulate(tmp_path):
     assert "\r" not in r.stderr  # not a terminal: no progress bar
 
 
+@pytest.mark.slow
 def test_cli_simulate_owns_its_folder(tmp_path):
     """Like generate: a folder simulate wrote before is taken back, its stale files (here a
     7-joint run's figure) removed, anything else kept; a foreign non-empty folder is refused."""
