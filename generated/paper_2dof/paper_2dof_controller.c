@@ -160,7 +160,7 @@ static const ctl_real TINY = 1.0e-100;
 /* force: f_i (N), 3 labels centred at -5.0, 0.0, 5.0, width 5.0 */
 static void memberships_force(ctl_real x, ctl_real *out)
 {
-    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+    /* equally spaced (uniform_terms in codegen/controller_c.py): top is the nearest label, e the ratio of
      * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
      * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
      * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
@@ -196,7 +196,7 @@ static void memberships_force(ctl_real x, ctl_real *out)
 /* position: x_i - x0_i (m), 3 labels centred at -0.1, 0.0, 0.1, width 0.1 */
 static void memberships_position(ctl_real x, ctl_real *out)
 {
-    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+    /* equally spaced (uniform_terms in codegen/controller_c.py): top is the nearest label, e the ratio of
      * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
      * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
      * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
@@ -232,7 +232,7 @@ static void memberships_position(ctl_real x, ctl_real *out)
 /* velocity: xd_i (m/s), 3 labels centred at -0.2, 0.0, 0.2, width 0.5 */
 static void memberships_velocity(ctl_real x, ctl_real *out)
 {
-    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+    /* equally spaced (uniform_terms in codegen/controller_c.py): top is the nearest label, e the ratio of
      * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
      * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
      * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
@@ -268,7 +268,7 @@ static void memberships_velocity(ctl_real x, ctl_real *out)
 /* error: e (rad), 5 labels centred at -0.2, -0.1, 0.0, 0.1, 0.2, width 0.1 */
 static void memberships_error(ctl_real x, ctl_real *out)
 {
-    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+    /* equally spaced (uniform_terms in codegen/controller_c.py): top is the nearest label, e the ratio of
      * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
      * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
      * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
@@ -314,7 +314,7 @@ static void memberships_error(ctl_real x, ctl_real *out)
 /* rate: ed (rad/s), 5 labels centred at -1.0, -0.5, 0.0, 0.5, 1.0, width 0.5 */
 static void memberships_rate(ctl_real x, ctl_real *out)
 {
-    /* equally spaced (uniform_terms in controller_gen.py): top is the nearest label, e the ratio of
+    /* equally spaced (uniform_terms in codegen/controller_c.py): top is the nearest label, e the ratio of
      * label top + 1's membership to top's (of top - 1's at the last label, so that always e <= 1);
      * label l's membership times e^top / m_top is s_l, a polynomial in e whose coefficients
      * depend on top: one exp and one division per call. top is u / D rounded, clamped first (the
@@ -426,8 +426,8 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
     s->flags = PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION;
 }
 
-int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
-                        const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
+paper_2dof_ctrl_status paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
+    const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
     ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;
     /* memberships of the intention inputs per axis; zeta1[(a NX + b) NV + c] = mf[i][a] mx[i][b] mv[i][c] */

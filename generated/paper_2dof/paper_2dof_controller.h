@@ -52,10 +52,12 @@ typedef double paper_2dof_real;
  * safe output: motor torque off, applied at once, not rate limited) and the controller state is
  * not advanced; only the rate limiter's memory is set to the 0 actually commanded, so that
  * after recovery the torque ramps up from 0 at torque_rate_limit. */
-#define PAPER_2DOF_CTRL_OK 0
-#define PAPER_2DOF_CTRL_NONFINITE_INPUT 1      /* a q, qd, tau_c or force entry is NaN or Inf */
-#define PAPER_2DOF_CTRL_NONFINITE_INTERNAL 2   /* finite inputs, but an intermediate overflowed */
-#define PAPER_2DOF_CTRL_BAD_INIT 3             /* init got a non-finite q0: 0 until init again */
+typedef enum paper_2dof_ctrl_status {
+    PAPER_2DOF_CTRL_OK = 0,
+    PAPER_2DOF_CTRL_NONFINITE_INPUT = 1,      /* a q, qd, tau_c or force entry is NaN or Inf */
+    PAPER_2DOF_CTRL_NONFINITE_INTERNAL = 2,   /* finite inputs, but an intermediate overflowed */
+    PAPER_2DOF_CTRL_BAD_INIT = 3             /* init got a non-finite q0: 0 until init again */
+} paper_2dof_ctrl_status;
 
 /* Runtime switches (paper_2dof_ctrl_set_flags); init sets both. */
 #define PAPER_2DOF_CTRL_ADAPTATION 1u   /* W2 adapts; off: W2 frozen */
@@ -65,17 +67,17 @@ typedef double paper_2dof_real;
 typedef struct paper_2dof_ctrl_state {
     /* Two copies of each weight set: a step reads w1[w1_cur] and writes the adapted weights into
      * the other copy in the same pass; only a step that succeeds makes them current. */
-    paper_2dof_real w1[2][3][27];    /* W1_i: intention weights per Cartesian axis, rule (f*3 + x)*3 + xd */
-    paper_2dof_real w2[2][2][25];    /* W2_i: impedance fuzzy weights per joint, rule e*5 + ed (labels N..P) */
+    paper_2dof_real w1[2][3][PAPER_2DOF_CTRL_INTENTION_RULES];    /* W1_i: intention weights per Cartesian axis, rule (f*3 + x)*3 + xd */
+    paper_2dof_real w2[2][PAPER_2DOF_CTRL_N][PAPER_2DOF_CTRL_IMPEDANCE_RULES];    /* W2_i: impedance fuzzy weights per joint, rule e*5 + ed (labels N..P) */
     unsigned int w1_cur, w2_cur;  /* the current copies, 0 or 1 */
     paper_2dof_real x0[3];        /* tool point at init: position labels' centre and W1 projection centre */
     paper_2dof_real x_hd[3];      /* intention estimate x_Hd_hat of the last step */
-    paper_2dof_real q_t[2];       /* inverse kinematics solution: filter input, next warm start */
-    paper_2dof_real q_d[2];       /* reference filter output */
-    paper_2dof_real qd_d[2];
-    paper_2dof_real tau_jfl[2];   /* filtered interaction torque */
-    paper_2dof_real z[2];         /* z of the last step */
-    paper_2dof_real tau_prev[2];  /* last command, for the rate limit */
+    paper_2dof_real q_t[PAPER_2DOF_CTRL_N];       /* inverse kinematics solution: filter input, next warm start */
+    paper_2dof_real q_d[PAPER_2DOF_CTRL_N];       /* reference filter output */
+    paper_2dof_real qd_d[PAPER_2DOF_CTRL_N];
+    paper_2dof_real tau_jfl[PAPER_2DOF_CTRL_N];   /* filtered interaction torque */
+    paper_2dof_real z[PAPER_2DOF_CTRL_N];         /* z of the last step */
+    paper_2dof_real tau_prev[PAPER_2DOF_CTRL_N];  /* last command, for the rate limit */
     unsigned int flags;  /* PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION */
     int fault;           /* nonzero after init with a non-finite q0 */
 } paper_2dof_ctrl_state;
@@ -86,8 +88,8 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const paper_2dof_real *q0);
 
 /* One period: q, qd, tau_c (2 each), force (3: the force the human applies at the tool,
  * base frame) -> tau (2, motor torque commands). Returns a PAPER_2DOF_CTRL_* status. */
-int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const paper_2dof_real *q, const paper_2dof_real *qd,
-                        const paper_2dof_real *tau_c, const paper_2dof_real *force, paper_2dof_real *tau);
+paper_2dof_ctrl_status paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const paper_2dof_real *q, const paper_2dof_real *qd,
+    const paper_2dof_real *tau_c, const paper_2dof_real *force, paper_2dof_real *tau);
 
 /* q_d (2): filtered joint-space target; x_hd (3): estimated human intention. */
 void paper_2dof_ctrl_desired(const paper_2dof_ctrl_state *s, paper_2dof_real *q_d, paper_2dof_real *x_hd);

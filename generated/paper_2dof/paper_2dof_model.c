@@ -19,6 +19,7 @@ extern "C" {
 #endif
 
 #include <math.h>
+#include "paper_2dof_model.h"
 
 #ifndef casadi_real
 #define casadi_real double
@@ -43,7 +44,7 @@ extern "C" {
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_sq CASADI_PREFIX(sq)
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
 /* Configuration this file was compiled with */
 void paper_2dof_model_casadi_version(int* major, int* minor, int* patch) {
