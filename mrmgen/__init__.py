@@ -3,7 +3,8 @@
 The Python API mirrors the command line: `load` a configuration, `derive` its symbolic model,
 `generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
 closed loop, `campaign` it across what is uncertain, `target_test` it on a Cortex-M4 under QEMU,
-`import_urdf` a real arm, `assemble` a robot from modules.
+`import_urdf` a real arm, `assemble` a robot from modules; `run` chains derive, generate, build,
+verify and simulate.
 """
 
 from __future__ import annotations
@@ -16,7 +17,18 @@ TYPE_CHECKING = False  # not typing's: `import typing` would cost more than all 
 if TYPE_CHECKING:
     from typing import Any
 
-    from mrmgen.api import assemble, build, campaign, derive, generate, import_urdf, simulate, target_test, verify
+    from mrmgen.api import (
+        assemble,
+        build,
+        campaign,
+        derive,
+        generate,
+        import_urdf,
+        run,
+        simulate,
+        target_test,
+        verify,
+    )
     from mrmgen.config import Chain, ConfigError, load
 
 __all__ = [
@@ -32,6 +44,7 @@ __all__ = [
     "target_test",
     "import_urdf",
     "assemble",
+    "run",
     "__version__",
 ]
 

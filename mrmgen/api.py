@@ -11,11 +11,14 @@ from __future__ import annotations
 import math
 import os
 import shutil
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from numbers import Integral, Real
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
-from mrmgen.config import Chain, as_chain
+from mrmgen.config import Chain, ConfigError, as_chain
 
 if TYPE_CHECKING:
     from mrmgen.codegen.folder import GeneratedFolder
@@ -147,21 +150,31 @@ def build(out_dir: str | Path, target: Literal["host", "cortex-m4"] = "host", cc
 
 
 def verify(
-    config: Chain | str | Path,
+    source: Chain | str | Path,
     out_dir: str | Path | None = None,
     samples: int = 200,
     seed: int = 0,
     precision: Precision = "double",
     cc: str | None = None,
+    *,
+    config: Chain | str | Path | None = None,
 ) -> VerifyReport:
-    """Generate, compile with the system compiler, load with casadi.external, and compare every
-    generated function with the NumPy reference; `report.ok`, `report.table()`. `precision`:
-    "float" checks the single-precision build on the host (docs/validation.md)."""
-    from mrmgen.runtime.validation.verify import verify_chain
+    """Compile the generated model with the system compiler, load it with casadi.external, and
+    compare every generated function with the NumPy reference; `report.ok`, `report.table()`.
+    `source`: a configuration (generated first, into `out_dir` if given) or an existing generated
+    folder, then with `config`, the configuration it was generated from (checked by its hash).
+    `precision`: "float" checks the single-precision build on the host (docs/validation.md)."""
+    from mrmgen.runtime.validation.verify import verify_chain, verify_folder
 
-    chain, out = _config(config), _optional_path(out_dir, "out_dir")
     samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0)  # type: ignore[assignment]
     precision = _choice(precision, "precision", ("double", "float"))  # type: ignore[assignment]
+    if not isinstance(source, Chain) and isinstance(source, (str, os.PathLike)) and Path(source).is_dir():
+        if config is None:
+            raise ConfigError(str(source), "config", "a generated folder is verified against its configuration")
+        if precision != "double":
+            raise ValueError("precision: a generated folder is verified in double; verify its configuration for float")
+        return verify_folder(_config(config), Path(source), samples=samples, seed=seed, cc=_compiler(cc))
+    chain, out = _config(source), _optional_path(out_dir, "out_dir")
     return verify_chain(chain, out_dir=out, samples=samples, seed=seed, cc=_compiler(cc), precision=precision)
 
 
@@ -251,3 +264,76 @@ def import_urdf(urdf: str | Path, base_link: str, tip_link: str, **options: Any)
 
     path = _path(urdf, "urdf")
     return run(path, _link(base_link, "base_link"), _link(tip_link, "tip_link"), **options)
+
+
+@dataclass
+class RunResult:
+    """What `run` made: the generated folder, its library, the verification, the metrics (None
+    when the verification found a mismatch: the simulation is not run then)."""
+
+    folder: GeneratedFolder
+    library: Path
+    report: VerifyReport
+    metrics: dict | None
+
+    @property
+    def ok(self) -> bool:
+        return self.report.ok
+
+
+def run(
+    config: Chain | str | Path,
+    out_dir: str | Path,
+    precision: Precision = "double",
+    duration: float | None = None,
+    cc: str | None = None,
+    progress: bool = False,
+    log: Callable[[str], None] = lambda line: None,
+    warn: Callable[[str], None] = lambda line: None,
+) -> RunResult:
+    """The main job on one configuration: derive, generate (`out_dir/generated`), build, verify
+    (`out_dir/verify`) and, if the verification passed, simulate (`out_dir/simulation`) with the
+    generated C controller. `log` receives one line per stage, `warn` each warning of the
+    generation (docs/safety.md); a diverged simulation raises `mrmgen.errors.PlantError`."""
+    from mrmgen.codegen.folder import generate_folder
+    from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
+    from mrmgen.runtime.build import build_folder
+    from mrmgen.runtime.ccontroller import build_c_controller, folder_controller
+    from mrmgen.runtime.simulation.simulate import simulate as simulate_chain
+    from mrmgen.runtime.validation.verify import verify_chain
+
+    chain = as_chain(config)
+    if duration is not None:  # refused before the minutes of steps 1-4, not at step 5
+        from mrmgen.errors import SimulationInputError
+        from mrmgen.soundness import simulation_steps_problem
+
+        too_long = simulation_steps_problem(duration, chain.controller.sample_period, chain.n)
+        if too_long:
+            raise SimulationInputError(f"--duration: {too_long}")
+    out = Path(out_dir)
+    t0 = time.perf_counter()
+    mf = model_functions(derive_model(chain))
+    log(
+        f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
+        f"({time.perf_counter() - t0:.2f} s)"
+    )
+    folder = generate_folder(chain, out / "generated", precision=precision, mf=mf)
+    log(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({precision})")
+    for w in folder.manifest.get("warnings", []):
+        warn(w)
+    lib = build_folder(folder.path, target="host", cc=cc)
+    log(f"[3/5] build     {lib} (strict warnings as errors)")
+    report = verify_chain(chain, out_dir=out / "verify", cc=cc, mf=mf)
+    log("[4/5] verify    generated C against the NumPy reference:")
+    log("      " + report.table().replace("\n", "\n      "))
+    if not report.ok:
+        return RunResult(folder, lib, report, None)
+    duration = duration if duration is not None else chain.simulation.duration
+    log(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
+    q0 = chain.simulation.initial_position
+    if precision == "double":  # the controller of [2/5]: simulate would generate the same
+        ctrl = folder_controller(folder.path, chain, q0, cc=cc)
+    else:  # the simulation runs the double controller
+        ctrl = build_c_controller(chain, q0, cc=cc)
+    m = simulate_chain(chain, out / "simulation", controller=ctrl, duration=duration, progress=progress)
+    return RunResult(folder, lib, report, m)

@@ -226,6 +226,10 @@ class _Checker:
             self.fail(key, f"must have {length} entries, got {len(value)}")
         return tuple(self.number(x, f"{key}[{k}]", bounded=bounded) for k, x in enumerate(value))
 
+    def vec3(self, value: Any, key: str) -> tuple[float, float, float]:
+        x, y, z = self.vector(value, key, 3)
+        return x, y, z
+
     def unit(self, value: Any, key: str) -> tuple[float, float, float]:
         """A direction of any finite length, normalised; scaled by its largest component first,
         so that neither the squares of [0, 0, 1e200] overflow nor those of [0, 0, 1e-200] vanish."""
@@ -354,7 +358,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     if "name" not in robot:
         ck.fail("robot.name", "missing key")
     name = ck.robot_name(robot["name"], "robot.name")
-    gravity = ck.vector(robot.get("gravity", list(GRAVITY)), "robot.gravity", 3)
+    gravity = ck.vec3(robot.get("gravity", list(GRAVITY)), "robot.gravity")
 
     joints_raw = data.get("joints")
     if joints_raw is None:
@@ -376,7 +380,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
 
     tool = ck.table(data.get("tool", {}), "tool")
     ck.unknown(tool, _TOOL_KEYS, "tool")
-    tool_xyz = ck.vector(tool.get("origin_xyz", [0.0, 0.0, 0.0]), "tool.origin_xyz", 3)
+    tool_xyz = ck.vec3(tool.get("origin_xyz", [0.0, 0.0, 0.0]), "tool.origin_xyz")
 
     n = len(joints)
     sections = {}
@@ -390,8 +394,8 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     return Chain(
         name=name,
         joints=tuple(joints),
-        tool_xyz=tool_xyz,  # type: ignore[arg-type]
-        gravity=gravity,  # type: ignore[arg-type]
+        tool_xyz=tool_xyz,
+        gravity=gravity,
         source=source,
         sections=sections,
         catalogues=assembled.catalogues,
@@ -419,8 +423,8 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
     name = ck.identifier(raw["name"], f"{key}.name")
     axis = ck.unit(raw["axis"], f"{key}.axis")
     motor_axis = ck.unit(raw["motor_axis"], f"{key}.motor_axis") if "motor_axis" in raw else axis
-    origin_xyz = ck.vector(raw.get("origin_xyz", [0.0, 0.0, 0.0]), f"{key}.origin_xyz", 3)
-    origin_rpy = ck.vector(raw.get("origin_rpy", [0.0, 0.0, 0.0]), f"{key}.origin_rpy", 3)
+    origin_xyz = ck.vec3(raw.get("origin_xyz", [0.0, 0.0, 0.0]), f"{key}.origin_xyz")
+    origin_rpy = ck.vec3(raw.get("origin_rpy", [0.0, 0.0, 0.0]), f"{key}.origin_rpy")
     rotor_inertia = ck.number(raw["rotor_inertia"], f"{key}.rotor_inertia", positive=True)
     gear_ratio = ck.number(raw["gear_ratio"], f"{key}.gear_ratio", positive=True)
 
@@ -431,8 +435,9 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
     lk = ck.table(raw.get("link", {}), f"{key}.link")
     ck.unknown(lk, _LINK_KEYS, f"{key}.link")
     mass = ck.number(lk.get("mass", 0.0), f"{key}.link.mass", nonneg=True)
-    com = ck.vector(lk.get("com", [0.0, 0.0, 0.0]), f"{key}.link.com", 3)
-    inertia = ck.vector(lk.get("inertia", [0.0] * 6), f"{key}.link.inertia", 6)
+    com = ck.vec3(lk.get("com", [0.0, 0.0, 0.0]), f"{key}.link.com")
+    ixx, iyy, izz, ixy, ixz, iyz = ck.vector(lk.get("inertia", [0.0] * 6), f"{key}.link.inertia", 6)
+    inertia = (ixx, iyy, izz, ixy, ixz, iyz)
     for k, label in enumerate(("ixx", "iyy", "izz")):
         if inertia[k] < 0:
             ck.fail(f"{key}.link.inertia[{k}]", f"{label} must be >= 0, got {inertia[k]}")
@@ -440,10 +445,10 @@ def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
         name=name,
         axis=axis,
         motor_axis=motor_axis,
-        origin_xyz=origin_xyz,  # type: ignore[arg-type]
-        origin_rpy=origin_rpy,  # type: ignore[arg-type]
+        origin_xyz=origin_xyz,
+        origin_rpy=origin_rpy,
         rotor_inertia=rotor_inertia,
         gear_ratio=gear_ratio,
         friction=friction,
-        link=Link(mass=mass, com=com, inertia=inertia),  # type: ignore[arg-type]
+        link=Link(mass=mass, com=com, inertia=inertia),
     )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import EXAMPLE, run_cli
+from conftest import EXAMPLE, run_cli, under_hash_seeds
 
 from mrmgen.config import load
 from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
@@ -79,6 +79,7 @@ def _idc_ops(n: int) -> int:
     return arithmetic_operations(model_functions(derive_model(random_chain(n, 11)))["idc"])
 
 
+@pytest.mark.slow
 def test_idc_cost_is_linear_and_at_most_60_per_joint():
     """The generated IDC costs what the recursion costs (about 53 a joint), not the O(n^3) sum."""
     sizes = [6, 12, 24, 48]
@@ -94,11 +95,23 @@ def test_axis_aligned_chain_costs_less():
     assert arithmetic_operations(f) <= 2
 
 
+@pytest.mark.slow
 def test_derivation_is_deterministic():
     a = derive_model(random_chain(5, 2)).programs["jacobian"]
     b = derive_model(random_chain(5, 2)).programs["jacobian"]
     assert [str(x) for x in a.assignments] == [str(x) for x in b.assignments]
     assert str(a.outputs) == str(b.outputs)
+    code = (
+        "import hashlib\n"
+        "from mrmgen.derivation import derive_model\n"
+        "from mrmgen.runtime.testdata.chains import random_chain\n"
+        "p = derive_model(random_chain(5, 2)).programs\n"
+        "for name in sorted(p):\n"
+        "    text = repr([str(x) for x in p[name].assignments]) + str(p[name].outputs)\n"
+        "    print(name, hashlib.sha256(text.encode()).hexdigest())\n"
+    )
+    first, second = under_hash_seeds(code)
+    assert first == second and "jacobian " in first
 
 
 def test_derive_cli_prints_summary():

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import filecmp
 import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -36,6 +36,7 @@ def libraries(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [n for n, _ in SIZES])
 def test_every_function_matches_reference(libraries, n):
     chain, lib = libraries[n]
@@ -93,6 +94,7 @@ def test_friction_regressor_first_order(libraries, n):
     assert np.allclose(f1 - f0, np.sum(Zq * dF, axis=1), atol=1e-14)
 
 
+@pytest.mark.slow
 def test_generation_is_byte_identical_across_processes(tmp_path):
     """Same configuration, fresh interpreters with different hash seeds: identical bytes."""
     outs = []
@@ -107,9 +109,15 @@ def test_generation_is_byte_identical_across_processes(tmp_path):
         )
         assert r.returncode == 0, r.stderr
         outs.append(out)
-    cmp = filecmp.dircmp(outs[0], outs[1])
-    assert not cmp.diff_files and not cmp.left_only and not cmp.right_only
-    assert sorted(p.name for p in outs[0].iterdir()) == sorted(p.name for p in outs[1].iterdir())
+    first, second = (_tree(out) for out in outs)
+    assert "target/target_test.c" in first and "target/target_inputs.h" in first  # subfolders too
+    assert sorted(first) == sorted(second)
+    assert [k for k in first if first[k] != second[k]] == []
+
+
+def _tree(folder: Path) -> dict[str, bytes]:
+    """Every file under `folder`, subfolders included, by relative path."""
+    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
 def test_committed_generated_folder_is_current():
@@ -122,6 +130,7 @@ def test_committed_generated_folder_is_current():
     assert not stale and not extra, f"stale: {stale}, not generated: {extra}"
 
 
+@pytest.mark.slow
 def test_regenerating_over_own_folder_is_allowed(tmp_path):
     out = tmp_path / "g"
     assert run_cli("generate", EXAMPLE, "-o", out).returncode == 0
@@ -132,6 +141,7 @@ def test_regenerating_over_own_folder_is_allowed(tmp_path):
     assert '"precision": "float"' in (out / "manifest.json").read_text()
 
 
+@pytest.mark.slow
 def test_generates_into_an_empty_folder_and_restores_a_removed_subfolder(tmp_path):
     """INTERFACE.md refuses only other non-empty folders: an empty one is like a new one, and an
     earlier generation that lost its target/ subfolder is regenerated whole."""
@@ -244,6 +254,7 @@ def test_float_model_is_single_precision():
     assert not re.search(r"\d\.\d+e[+-]\d+(?!f)\b", body)
 
 
+@pytest.mark.slow
 def test_verify_cli_prints_table_and_passes():
     r = run_cli("verify", EXAMPLE, "--samples", "50")
     assert r.returncode == 0, r.stdout + r.stderr

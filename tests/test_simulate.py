@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import sys
 
 import numpy as np
 import pytest
@@ -21,6 +22,7 @@ from mrmgen.runtime.pinocchio_model import rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.human import smooth_start
 from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics
+from mrmgen.runtime.simulation.outdir import MARKER
 from mrmgen.runtime.simulation.perturb import perturbed_chain
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.simulate import run, simulate
@@ -66,11 +68,33 @@ def test_true_parameters_are_the_configured_perturbations(chain):
         assert t.friction.coulomb == pytest.approx(j.friction.coulomb * (1 + p.coulomb_error[k]))
         assert t.friction.static == pytest.approx(j.friction.static * (1 + p.static_error[k]))
         assert t.rotor_inertia == pytest.approx(j.rotor_inertia * (1 + p.rotor_inertia_error[k]))
-    assert np.allclose(ripple[:, 0], p.ripple_amplitude)
     again, ripple2 = perturbed_chain(chain, seed=3)
     other, _ = perturbed_chain(chain, seed=4)
     assert again.joints == true.joints and np.array_equal(ripple, ripple2)  # reproducible
     assert other.joints[0].axis != true.joints[0].axis  # the seed matters
+
+
+def test_ripple_acts_with_the_configured_amplitude_and_periods(chain):
+    """The plant's ripple f_pos = A sin(P q + phi) (MODEL.md 7) is a motor-side torque: a plant
+    without it, driven by tau, accelerates like the plant with it driven by tau + f_pos(q), where
+    A and P are the configuration's (phi is the seed's draw)."""
+    p = chain.plant
+    assert max(p.ripple_amplitude) > 0
+    flat = with_overrides(chain, {"plant": {"ripple_amplitude": [0.0] * chain.n}})
+    rippled, smooth = Plant(chain, backend="c", seed=5), Plant(flat, backend="c", seed=5)
+    phase = perturbed_chain(chain, seed=5)[1][:, 2]
+    lay = sense_layout(chain.n)
+    rng = np.random.default_rng(2)
+    for _ in range(10):
+        q, qd, tau = rng.uniform(-2, 2, chain.n), rng.normal(size=chain.n), rng.normal(size=chain.n) * 0.2
+        f_pos = np.asarray(p.ripple_amplitude) * np.sin(np.asarray(p.ripple_periods) * q + phase)
+        for plant, torque in ((rippled, tau + f_pos), (smooth, tau)):
+            plant.reset(q, qd)
+            plant.tau[:] = torque
+        a, b = rippled.sense(1.0)[lay["qdd"]], smooth.sense(1.0)[lay["qdd"]]
+        assert np.allclose(a, b, rtol=1e-12, atol=1e-12)
+        rippled.tau[:] = tau  # and the ripple is felt: without the compensation they differ
+        assert not np.allclose(rippled.sense(1.0)[lay["qdd"]], b, rtol=1e-9, atol=1e-9)
 
 
 @pytest.mark.parametrize("path", ["link", "motor"])
@@ -120,12 +144,14 @@ def test_idc_of_the_plant_is_the_reference_idc_with_true_axes(chain):
     assert not np.allclose(ref.idc(q, qd, qdd), nominal.idc(q, qd, qdd))  # the axes are off
 
 
+@pytest.mark.slow
 def test_numpy_and_c_plant_give_the_same_closed_loop(chain, c_lib):
     a = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant="reference", plant_backend="c")
     b = run(chain, controller=c_ctrl(chain, c_lib), duration=0.3, plant="reference", plant_backend="numpy")
     assert np.max(np.abs(a.q - b.q)) < 1e-12 and np.max(np.abs(a.tau - b.tau)) < 1e-10
 
 
+@pytest.mark.slow
 def test_halving_the_step_changes_the_trajectory_by_less_than_the_tolerance(chain, c_lib):
     """Default h = T_s / 4 = 0.25 ms. Halving it changes q by < 1e-8 rad and qd by < 1e-6 rad/s
     over 5 s of the closed loop (measured ~7e-11 rad, ~8e-9 rad/s); the change shrinks by about
@@ -153,6 +179,7 @@ def test_smooth_start_and_intended_motion(chain):
 # ----------------------------------------------------------------------------- controller in the loop
 
 
+@pytest.mark.slow
 def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
     """Same plant, same human: the reference and the compiled C agree to rounding, in the loop."""
     a = run(chain, controller="python", duration=2.0)
@@ -164,6 +191,7 @@ def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
     assert np.all(a.status == 0) and np.all(b.status == 0)
 
 
+@pytest.mark.slow
 def test_the_estimate_converges_to_the_humans_intention(chain, c_lib):
     """The sign of the intention law (MODEL.md 3: W1dot = +a f zeta): the estimate follows x_Hd.
     With the opposite sign it runs away (MODEL.md 3: 6.5 times the motion)."""
@@ -199,11 +227,13 @@ def _assert_accepted(m):
     assert m["acceptance"]["passed"]
 
 
+@pytest.mark.slow
 def test_acceptance_of_the_bundled_example(chain, c_lib):
     """30 s, the example as configured, the C controller (~5 s)."""
     _assert_accepted(metrics(run(chain, controller=c_ctrl(chain, c_lib), duration=30.0)))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [1, 2])
 def test_acceptance_does_not_hang_on_one_draw_of_the_perturbations(chain, c_lib, seed):
     """Other misalignment directions and ripple phases (same magnitudes)."""
@@ -213,8 +243,10 @@ def test_acceptance_does_not_hang_on_one_draw_of_the_perturbations(chain, c_lib,
 # ----------------------------------------------------------------------------- outputs
 
 
-def test_metrics_json_and_figures(chain, tmp_path, capsys):
+@pytest.mark.slow
+def test_metrics_json_and_figures(chain, tmp_path, capsys, monkeypatch):
     out = tmp_path / "sim"
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)  # the captured stderr stands for a terminal
     m = simulate(EXAMPLE, out, controller="c", duration=1.5, seed=7, progress=True)
     data = json.loads((out / "metrics.json").read_text())
     for key in INTERFACE_KEYS:
@@ -236,6 +268,9 @@ def test_metrics_json_and_figures(chain, tmp_path, capsys):
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     err = capsys.readouterr().err
     assert "100%" in err and "[" in err  # the progress bar, on stderr
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: False)  # a pipe or a log: no bar
+    simulate(EXAMPLE, None, controller="python", duration=0.05, progress=True)
+    assert capsys.readouterr().err == ""
 
 
 def test_overrides_are_validated_like_the_file(chain):
@@ -247,14 +282,40 @@ def test_overrides_are_validated_like_the_file(chain):
     assert c.human.stiffness == 150.0 and chain.human.stiffness == 200.0
 
 
+@pytest.mark.slow
 def test_cli_simulate(tmp_path):
-    probe = run_cli("simulate", "--help")
-    if probe.returncode != 0:
-        pytest.skip("mrmgen simulate is not wired into the CLI yet")
     out = tmp_path / "cli"
     r = run_cli("simulate", EXAMPLE, "--out", out, "--controller", "c", "--duration", "2", "--seed", "2")
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip().splitlines()[-1] == "accepted"  # the verdict, last (1 s is too short to be)
     assert "warning" not in r.stderr
     data = json.loads((out / "metrics.json").read_text())
-    assert data["seed"] == 2 and all(k in data for k in INTERFACE_KEYS)
+    assert data["seed"] == 2 and data["duration_s"] == pytest.approx(1.0) and data["controller"] == "c"
+    for key in INTERFACE_KEYS:
+        assert np.isfinite(data[key]) and data[key] >= 0
+        assert f"{key:<24} {data[key]:.4g}" in r.stdout  # what it printed is what it wrote
+    assert "\r" not in r.stderr  # not a terminal: no progress bar
+
+
+@pytest.mark.slow
+def test_cli_simulate_owns_its_folder(tmp_path):
+    """Like generate: a folder simulate wrote before is taken back, its stale files (here a
+    7-joint run's figure) removed, anything else kept; a foreign non-empty folder is refused."""
+    out = tmp_path / "sim"
+    argv = ("simulate", EXAMPLE, "--controller", "python", "--duration", "0.05", "--quiet")
+    assert run_cli(*argv, "-o", out).returncode == 0
+    marker = json.loads((out / MARKER).read_text())
+    assert "metrics.json" in marker["files"] and "fig1_joint1_position.png" in marker["files"]
+    (out / "joint7_position.png").write_bytes(b"old")
+    (out / MARKER).write_text(json.dumps({**marker, "files": [*marker["files"], "joint7_position.png"]}))
+    (out / "notes.txt").write_text("mine")
+    assert run_cli(*argv, "--output", out).returncode == 0
+    assert not (out / "joint7_position.png").exists() and (out / "notes.txt").read_text() == "mine"
+    assert (out / "metrics.json").exists()
+
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "thesis.tex").write_text("keep")
+    r = run_cli(*argv, "-o", foreign)
+    assert r.returncode == 2 and "refusing" in r.stderr and "Traceback" not in r.stderr
+    assert sorted(p.name for p in foreign.iterdir()) == ["thesis.tex"]

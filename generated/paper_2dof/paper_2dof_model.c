@@ -19,6 +19,7 @@ extern "C" {
 #endif
 
 #include <math.h>
+#include "paper_2dof_model.h"
 
 #ifndef casadi_real
 #define casadi_real double
@@ -44,9 +45,9 @@ extern "C" {
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_sq CASADI_PREFIX(sq)
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {

@@ -14,7 +14,6 @@ from pathlib import Path
 import casadi
 import sympy
 
-from mrmgen import __version__
 from mrmgen.codegen.model_c import CODEGEN_OPTIONS, model_sources
 from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, write_tree
 from mrmgen.codegen.render import render
@@ -22,6 +21,7 @@ from mrmgen.codegen.target_c import target_sources
 from mrmgen.config import Chain
 from mrmgen.derivation import ModelFunctions, derive_model, model_functions
 from mrmgen.hazards import generation_warnings
+from mrmgen.version import __version__
 
 GENERATOR = "mrmgen"
 __all__ = ["GeneratedFolder", "check_output_dir", "generate_folder", "generated_files"]
@@ -74,7 +74,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "config_sha256": chain.config_hash(),
         "functions": functions,
         "files": sorted(list(files) + [MANIFEST]),
-        "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},
+        "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
         "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
         "warnings": generation_warnings(chain),  # docs/safety.md

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import tempfile
 import tomllib
 from pathlib import Path
@@ -49,7 +50,14 @@ def _as_dict(imp: _Import) -> dict:
         ],
         "tool": {"origin_xyz": imp.tool},
     }
-    from_dict(data, source=imp.file_name)  # what we hand out must be a valid configuration
+    try:
+        from_dict(data, source=imp.source)  # what we hand out must be a valid configuration
+    except ConfigError as exc:
+        m = re.match(r"joints\[(\d+)\]", exc.key)
+        if m is None:
+            raise
+        joint = imp.modules[int(m.group(1))].urdf_joint  # the element of the URDF it came from
+        raise ConfigError(exc.file, exc.key, f"{exc.problem} (URDF joint {joint!r})") from None
     return data
 
 
