@@ -109,9 +109,9 @@ def test_reproduce_a_stored_sample_by_its_command(done, tmp_path, monkeypatch):
     assert argv[:2] == ["mrmgen", "simulate"]
     argv = argv[1:]
     argv[argv.index("--out") + 1] = str(tmp_path / "again")
-    assert main([*argv, "--quiet"]) == 0
-    m = json.loads((tmp_path / "again" / "metrics.json").read_text())
     row = pd.read_parquet(out / "results.parquet").set_index("index").loc[entry["index"]]
+    assert main([*argv, "--quiet"]) == (0 if row["accepted"] else 1)  # simulate's verdict, as stored
+    m = json.loads((tmp_path / "again" / "metrics.json").read_text())
     compared = 0
     for k, v in m.items():
         if isinstance(v, float):

@@ -33,7 +33,7 @@ def test_run_does_the_whole_job(tmp_path):
         "rms_joint_error_rad",
     ):
         assert m[key] > 0 and m[key] == pytest.approx(want[key], rel=1e-6), key
-        assert f"{key:<24} {m[key]:.4g}" in r.stdout
+        assert f"{key:<26} {m[key]:.4g}" in r.stdout
     assert m["status_errors"] == 0 and m["duration_s"] == pytest.approx(3.0)
     assert len(list((out / "simulation").glob("*.png"))) >= 6
 

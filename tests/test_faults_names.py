@@ -106,6 +106,8 @@ def test_newline_names_do_not_inject_toml(tmp_path):
     keep = tmp_path / "keep.toml"
     keep.write_text("# mine\n")
     r = run_cli("import-urdf", urdf, "--base", "base", "--tip", "tool\n[robot]", "-o", keep)
+    assert r.returncode == 2 and "--force" in r.stderr and keep.read_text() == "# mine\n"  # kept
+    r = run_cli("import-urdf", urdf, "--base", "base", "--tip", "tool\n[robot]", "-o", keep, "--force")
     assert r.returncode == 0, r.stderr
     data = tomllib.loads(keep.read_text())
     assert _keys(data) <= EXPECTED_KEYS, _keys(data) - EXPECTED_KEYS

@@ -290,10 +290,10 @@ def test_cli_simulate(tmp_path):
     assert r.stdout.strip().splitlines()[-1] == "accepted"  # the verdict, last (1 s is too short to be)
     assert "warning" not in r.stderr
     data = json.loads((out / "metrics.json").read_text())
-    assert data["seed"] == 2 and data["duration_s"] == pytest.approx(1.0) and data["controller"] == "c"
+    assert data["seed"] == 2 and data["duration_s"] == pytest.approx(2.0) and data["controller"] == "c"
     for key in INTERFACE_KEYS:
         assert np.isfinite(data[key]) and data[key] >= 0
-        assert f"{key:<24} {data[key]:.4g}" in r.stdout  # what it printed is what it wrote
+        assert f"{key:<26} {data[key]:.4g}" in r.stdout  # what it printed is what it wrote
     assert "\r" not in r.stderr  # not a terminal: no progress bar
 
 
@@ -303,13 +303,14 @@ def test_cli_simulate_owns_its_folder(tmp_path):
     7-joint run's figure) removed, anything else kept; a foreign non-empty folder is refused."""
     out = tmp_path / "sim"
     argv = ("simulate", EXAMPLE, "--controller", "python", "--duration", "0.05", "--quiet")
-    assert run_cli(*argv, "-o", out).returncode == 0
+    # 0.05 s is too short to be accepted (exit 1); the folder is written all the same
+    assert run_cli(*argv, "-o", out).returncode == 1
     marker = json.loads((out / MARKER).read_text())
     assert "metrics.json" in marker["files"] and "fig1_joint1_position.png" in marker["files"]
     (out / "joint7_position.png").write_bytes(b"old")
     (out / MARKER).write_text(json.dumps({**marker, "files": [*marker["files"], "joint7_position.png"]}))
     (out / "notes.txt").write_text("mine")
-    assert run_cli(*argv, "--output", out).returncode == 0
+    assert run_cli(*argv, "--output", out).returncode == 1
     assert not (out / "joint7_position.png").exists() and (out / "notes.txt").read_text() == "mine"
     assert (out / "metrics.json").exists()
 

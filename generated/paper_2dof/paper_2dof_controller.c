@@ -129,7 +129,7 @@ static int all_finite(const ctl_real *v, int m)
     int i;
     for (i = 0; i < m; ++i) {
         uint64_t bits;
-        memcpy(&bits, v + i, sizeof bits);
+        (void)memcpy(&bits, v + i, sizeof bits);
         if ((bits & UINT64_C(0x7ff0000000000000)) == UINT64_C(0x7ff0000000000000))
             return 0;
     }
