@@ -74,6 +74,31 @@ class ReferenceModel:
     def fk(self, q) -> np.ndarray:
         return self._frames(np.asarray(q, float))[3]
 
+    def _frames_many(self, qs):
+        """`_frames` of every row of `qs` (m x n) at once: origins o and axes h_q (m x 3 x n), tool
+        points p (m x 3); the same chain of frames, batched."""
+        qs = np.atleast_2d(np.asarray(qs, float))
+        m = len(qs)
+        R, p = np.broadcast_to(np.eye(3), (m, 3, 3)), np.zeros((m, 3))
+        o, hq = np.zeros((m, 3, self.n)), np.zeros((m, 3, self.n))
+        for k, (xyz, r0) in enumerate(self.origins):
+            p, R = p + R @ xyz, R @ r0
+            a = self.axis_local[:, k]
+            o[:, :, k], hq[:, :, k] = p, R @ a
+            kx = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+            s, c = np.sin(qs[:, k])[:, None, None], np.cos(qs[:, k])[:, None, None]
+            R = R @ (np.eye(3) + s * kx + (1 - c) * (kx @ kx))  # rot_axis, batched
+        return o, hq, p + R @ self.tool
+
+    def fk_many(self, qs) -> np.ndarray:
+        """`fk` of every row of `qs` (m x n): m x 3."""
+        return self._frames_many(qs)[2]
+
+    def jacobian_many(self, qs) -> np.ndarray:
+        """`jacobian` of every row of `qs` (m x n): m x 3 x n."""
+        o, hq, p = self._frames_many(qs)
+        return np.cross(hq, p[:, :, None] - o, axis=1)
+
     def jacobian(self, q) -> np.ndarray:
         o, hq, _, p = self._frames(np.asarray(q, float))
         return np.cross(hq.T, (p[:, None] - o).T).T  # column k: h_q,k x (p - o_k)

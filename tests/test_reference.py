@@ -32,6 +32,18 @@ def test_kinematics_match_pinocchio(n, seed):
 
 
 @pytest.mark.parametrize("n,seed", CASES)
+def test_batched_kinematics_row_by_row(n, seed):
+    """fk_many and jacobian_many (the metrics' batched kinematics) against Pinocchio, row by row."""
+    chain = random_chain(n, seed)
+    ref, pc = ReferenceModel(chain), pm.build_pinocchio(chain)
+    qs = np.random.default_rng(seed).uniform(-np.pi, np.pi, (7, n))
+    want = np.array([pm.fk(pc, q) for q in qs])
+    np.testing.assert_allclose(ref.fk_many(qs), want, rtol=0, atol=1e-12 * _scale(chain))
+    want = np.array([pm.jacobian(pc, q) for q in qs])
+    np.testing.assert_allclose(ref.jacobian_many(qs), want, rtol=0, atol=1e-12 * _scale(chain))
+
+
+@pytest.mark.parametrize("n,seed", CASES)
 def test_jacobian_is_derivative_of_fk(n, seed):
     ref = ReferenceModel(random_chain(n, seed))
     q, h = _state(n, seed)[0], 1e-6

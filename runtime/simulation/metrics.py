@@ -67,7 +67,7 @@ def metrics(tr: Trajectory) -> dict:
         "rms_torque_nm": _rms(tr.tau),
         "rms_impedance_error_z": _rms(tr.z) if tr.z is not None else None,
         # |fk_nominal(q) - x|: the floor of the intention error from the controller's kinematics
-        "rms_kinematic_model_error_m": _rms(np.array([nominal.fk(q) for q in tr.q[third][::10]]) - tr.x[third][::10]),
+        "rms_kinematic_model_error_m": _rms(nominal.fk_many(tr.q[third][::10]) - tr.x[third][::10]),
     }
     m["acceptance"] = acceptance(m)
     m.update(tr.settings)  # no wall time: the same run writes the same metrics.json

@@ -284,7 +284,7 @@ def _path_conditioning(plant, t) -> float:
     """Smallest singular value of the true J (3 x n) along the human's intended path: how far the
     scenario stays from a singularity (m/rad)."""
     qh = plant.human.intended_joints(t[:: max(1, len(t) // 300)])
-    return float(min(np.linalg.svd(plant.ref.jacobian(q), compute_uv=False)[-1] for q in qh))
+    return float(np.min(np.linalg.svd(plant.ref.jacobian_many(qh), compute_uv=False)[:, -1]))
 
 
 # ----------------------------------------------------------------------------- entry point
