@@ -11,7 +11,7 @@ int main(void)
     const paper_2dof_real force[3] = {1.0, -0.5, 0.0};   /* N, the human pushes the tool */
     paper_2dof_real q[2], qd[2], tau_c[2], tau[2], q_d[2], x_hd[3];
     int k, j;
-    paper_2dof_ctrl_status status;
+    int status;
 
     paper_2dof_ctrl_init(&state, q0);
     for (k = 0; k < 5; ++k) {
@@ -21,7 +21,7 @@ int main(void)
             tau_c[j] = 0.0;
         }
         status = paper_2dof_ctrl_step(&state, q, qd, tau_c, force, tau);
-        printf("step %d status %d tau [N m]:", k, (int)status);
+        printf("step %d status %d tau [N m]:", k, status);
         for (j = 0; j < 2; ++j)
             printf(" %+.6f", (double)tau[j]);
         printf("\n");

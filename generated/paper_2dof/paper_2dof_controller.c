@@ -457,7 +457,7 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
     s->flags = PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION;
 }
 
-paper_2dof_ctrl_status paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
+int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
     const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
     ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;

@@ -93,8 +93,9 @@ typedef struct paper_2dof_ctrl_state {
 void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const paper_2dof_real *q0);
 
 /* One period: q, qd, tau_c (2 each), force (3: the force the human applies at the tool,
- * base frame) -> tau (2, motor torque commands). Returns a PAPER_2DOF_CTRL_* status. */
-paper_2dof_ctrl_status paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const paper_2dof_real *q, const paper_2dof_real *qd,
+ * base frame) -> tau (2, motor torque commands). Returns a PAPER_2DOF_CTRL_* status (an
+ * int, the value of a paper_2dof_ctrl_status). */
+int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const paper_2dof_real *q, const paper_2dof_real *qd,
     const paper_2dof_real *tau_c, const paper_2dof_real *force, paper_2dof_real *tau);
 
 /* q_d (2): filtered joint-space target; x_hd (3): estimated human intention. */

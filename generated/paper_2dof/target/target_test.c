@@ -23,7 +23,7 @@ extern uint32_t __stack_limit__;
 
 static real out[8];        /* the longest model output */
 static real ctrl_out[CTRL_STEPS][2 * N + 3];
-static paper_2dof_ctrl_status ctrl_status[CTRL_STEPS];
+static int ctrl_status[CTRL_STEPS];
 static paper_2dof_ctrl_state state;
 static char stdout_buffer[4096];
 
@@ -97,7 +97,7 @@ int main(void) {
         paper_2dof_ctrl_desired(&state, ctrl_out[k] + N, ctrl_out[k] + 2 * N);
     }
     for (int k = 0; k < CTRL_STEPS; ++k) {
-        print_row("ctrl", k, (int)ctrl_status[k], ctrl_out[k], 2 * N + 3);
+        print_row("ctrl", k, ctrl_status[k], ctrl_out[k], 2 * N + 3);
     }
     printf("systick_ticks %lu %d\n", (unsigned long)ticks, CTRL_STEPS);
 
