@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
-import os
 import re
 import tempfile
 from dataclasses import replace
@@ -35,7 +34,6 @@ from mrmgen.errors import PlantError
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import perturbed_chain
-from mrmgen.toolchain import strict
 
 SOURCE = Path(__file__).with_name("compiled_plant.c")
 RIGID = "mrmgen_rigid"  # the generated function's C name
@@ -93,38 +91,15 @@ class _CLog(ctypes.Structure):
     _fields_ = [(k, _D) for k in _LOG_KEYS] + [("status", _I)]
 
 
-def _cache_dir(tag: str) -> Path:
-    uid = os.getuid() if hasattr(os, "getuid") else 0
-    return Path(tempfile.gettempdir()) / f"mrmgen-cplant-{uid}" / tag
-
-
-def _compiled(name: str, source: str) -> Path:
-    """`source` compiled with the strict flags into a shared library, once per text (atomic, so
-    that parallel workers race safely)."""
-    from mrmgen.runtime.build import compile_shared
-
-    tag = hashlib.sha256(source.encode()).hexdigest()[:16]
-    folder = _cache_dir(tag)
-    lib = folder / f"lib{name}.so"
-    if not lib.exists():
-        folder.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory(dir=folder) as tmp:  # private to this process and thread
-            src, part = Path(tmp) / f"{name}.c", Path(tmp) / f"lib{name}.so"
-            src.write_text(source)
-            compile_shared(folder, part, cflags=["-O2", *strict("double")], sources=[src])
-            os.replace(part, lib)
-    return lib
-
-
 _KERNEL: ctypes.CDLL | None = None
 
 
 def kernel_library() -> ctypes.CDLL:
     global _KERNEL
     if _KERNEL is None:
-        from mrmgen.runtime.build import load_shared
+        from mrmgen.runtime.build import cached_shared_library, load_shared
 
-        lib = load_shared(_compiled("mrmgen_cplant", SOURCE.read_text()))
+        lib = load_shared(cached_shared_library("mrmgen_cplant", SOURCE.read_text()))
         for name in ("cplant_sense", "cplant_period", "cplant_loop"):
             getattr(lib, name).restype = ctypes.c_int
         lib.cplant_sense.argtypes = [ctypes.c_void_p, ctypes.c_double, _D, _D]
@@ -196,14 +171,14 @@ _RIGID_LIBS: dict[str, tuple[ctypes.CDLL, int, int]] = {}  # this process's, by 
 
 def _rigid_library(chain: Chain) -> tuple[ctypes.CDLL, int, int]:
     """(library, iw size, w size) of `chain`'s rigid-body function, built once per geometry."""
-    from mrmgen.runtime.build import load_shared
+    from mrmgen.runtime.build import cached_shared_library, load_shared
     from mrmgen.urdf.export import chain_urdf
 
     placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
     key = hashlib.sha256((chain_urdf(placeholder) + repr(chain.gravity)).encode()).hexdigest()
     if key not in _RIGID_LIBS:
         fn = rigid_body_function(chain)
-        lib = load_shared(_compiled(RIGID, rigid_body_source(fn)))
+        lib = load_shared(cached_shared_library(RIGID, rigid_body_source(fn)))
         _RIGID_LIBS[key] = (lib, int(fn.sz_iw()), int(fn.sz_w()))
     return _RIGID_LIBS[key]
 

@@ -4,12 +4,7 @@ the same strict flags as the generated code, cached in the temp folder, driven t
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import os
-import tempfile
 from pathlib import Path
-
-from mrmgen.toolchain import strict
 
 KERNEL_SOURCE = Path(__file__).with_name("plant_kernel.c")
 
@@ -52,23 +47,13 @@ _KERNEL_LIB: ctypes.CDLL | None = None
 
 
 def kernel_library() -> ctypes.CDLL:
-    """Compile the kernel once per source version into the temp folder (cached across runs)."""
+    """The kernel, compiled once per source version (cached across runs, runtime.build)."""
     global _KERNEL_LIB
     if _KERNEL_LIB is not None:
         return _KERNEL_LIB
-    from mrmgen.runtime.build import compile_shared, load_shared
+    from mrmgen.runtime.build import cached_shared_library, load_shared
 
-    source = KERNEL_SOURCE.read_text()
-    tag = hashlib.sha256(source.encode()).hexdigest()[:12]
-    folder = Path(tempfile.gettempdir()) / f"mrmgen-plant-{tag}-{os.getuid() if hasattr(os, 'getuid') else 0}"
-    lib = folder / "libmrmgen_plant.so"
-    if not lib.exists():
-        folder.mkdir(parents=True, exist_ok=True)
-        src = folder / "plant_kernel.c"
-        src.write_text(source)
-        part = folder / f"libmrmgen_plant.{os.getpid()}.so"  # atomic: parallel runs race safely
-        compile_shared(folder, part, cflags=["-O2", *strict("double")], sources=[src])  # $CC, gcc, clang
-        os.replace(part, lib)
+    lib = cached_shared_library("mrmgen_plant", KERNEL_SOURCE.read_text())
     _KERNEL_LIB = load_shared(lib)
     for name in ("plant_sense", "plant_stage"):
         fn = getattr(_KERNEL_LIB, name)
