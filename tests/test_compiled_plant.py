@@ -89,7 +89,7 @@ def test_the_recursion_returns_the_kinematics_of_the_reference_model(example, n,
 
 def test_the_recursion_costs_fewer_operations_than_adam():
     """What the recursion is for: M and c + g of seven joints, its kinematics included, in fewer
-    operations than ADAM's M and c + g alone (3,954 against 7,021 for this chain)."""
+    operations than ADAM's M and c + g alone (3,664 against 7,021 for this chain)."""
     from mrmgen.derivation import arithmetic_operations
 
     chain = random_chain(7, 4)

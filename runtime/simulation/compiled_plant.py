@@ -6,8 +6,8 @@ TRUE chain in compiled code, one call per controller period, or the whole closed
   friction, which M and c + g do not see), so the C of `(q, qd, axes, ...) -> (M, c + g, ...)`
   is compiled once per chain, not once per seed (cached by its text in the temp folder):
   - "recursion" (the default): the composite-rigid-body and recursive Newton-Euler algorithms of
-    `rigid_body.py`, which return the kinematics of q as well (about 4,200 operations for seven
-    joints, kinematics included);
+    `rigid_body.py`, which return the kinematics of q as well (3,664 operations for seven joints,
+    kinematics included);
   - "adam": ADAM (adam-robotics, CasADi back-end) builds them from the chain written as URDF
     (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's (7,300 operations for seven
     joints, kinematics not included).

@@ -1,15 +1,17 @@
 """M(q), c + g and the kinematics of a chain with symbolic joint and motor axes, as one CasADi
 function for the compiled plant: `(q, qd, axes, motors) -> (M, nle, o, hq, hm, x)`.
 
-The algorithms are the composite-rigid-body algorithm (M) and the recursive Newton-Euler
-algorithm at qdd = 0 with gravity as a base acceleration (c + g) of Featherstone, Rigid Body
-Dynamics Algorithms (2008), ch. 6 and 5, in the base frame with spatial vectors taken at its
-origin: a motion is [w; v] (v the velocity of the body point at the origin), a force [n; f]
-(n the moment about the origin). Written out for a serial chain of revolute joints, they cost
-about 2,900 operations for seven joints against 7,300 for ADAM's 6 x 6 formulation (which stays
-available, `compiled_plant.rigid_body_function`). The numbers of the chain (origins, masses,
-inertias, tool point) are constants that CasADi folds; the axes are inputs, since the true
-chain of each seed has its own (one compile per chain, not per seed).
+- M: the composite-rigid-body algorithm (Featherstone, Rigid Body Dynamics Algorithms, 2008,
+  ch. 6) in the base frame, spatial vectors taken at its origin: a motion is [w; v] (v the
+  velocity of the body point at the origin), a force [n; f] (n the moment about the origin);
+- c + g: the Newton-Euler recursion at qdd = 0 with gravity as a base acceleration, in the
+  classical form (angular rates, accelerations of the joint origins and centres of mass, forces
+  and moments about the joint origins), which costs fewer operations here than the spatial one.
+Written out for a serial chain of revolute joints they cost 3,664 operations for seven joints
+(random_chain(7, 4)), kinematics included, against 7,021 for ADAM's 6 x 6 formulation of M and
+c + g alone (which stays available, `compiled_plant.rigid_body_function`). The numbers of the
+chain (origins, masses, inertias, tool point) are constants that CasADi folds; the axes are
+inputs, since the true chain of each seed has its own (one compile per chain, not per seed).
 
 Outputs: M (n x n), nle = c + g (n), the world joint origins o, joint axes hq and motor axes hm
 (3 x n each) and the tool point x (3), the kinematics ReferenceModel defines (joint k turns by q_k
@@ -51,11 +53,17 @@ def _cross(a, b):
     return ca.vertcat(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _inertia_at_origin(R, icom, m, com):
-    """R Icom R^T + m (|c|^2 E - c c^T): a link's rotational inertia about the base origin, from
-    its inertia Icom about its centre of mass c (base frame) in its own frame, turned by R."""
-    Ri, cc = R @ icom, ca.dot(com, com)
-    return _symmetric(lambda i, j: ca.dot(Ri[i, :].T, R[j, :].T) + m * ((cc if i == j else 0) - com[i] * com[j]))
+def _turned(R, icom):
+    """R Icom R^T: an inertia given in a link's frame, in the base frame."""
+    Ri = R @ icom
+    return _symmetric(lambda i, j: ca.dot(Ri[i, :].T, R[j, :].T))
+
+
+def _about_origin(Ic, m, com):
+    """Ic + m (|c|^2 E - c c^T): the rotational inertia about the base origin of a body with
+    inertia Ic about its centre of mass c (parallel axes)."""
+    cc = ca.dot(com, com)
+    return _symmetric(lambda i, j: Ic[i, j] + m * ((cc if i == j else 0) - com[i] * com[j]))
 
 
 def _inertia_times(m, h, J, w, v):
@@ -84,7 +92,7 @@ def rigid_kinematics_function(chain: Chain) -> ca.Function:
         icom = ca.DM([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
         m = float(j.link.mass)
         com = pos + R @ ca.DM(np.asarray(j.link.com, float))
-        links.append((m, m * com, _inertia_at_origin(R, icom, m, com)))
+        links.append((m, com, _turned(R, icom)))
     x = pos + R @ ca.DM(np.asarray(chain.tool_xyz, float))
     S = [(hq[k], _cross(o[k], hq[k])) for k in range(n)]  # rotation about hq_k through o_k
 
@@ -92,29 +100,36 @@ def rigid_kinematics_function(chain: Chain) -> ca.Function:
     M = ca.SX.zeros(n, n)
     mc, hc, Jc = 0.0, ca.SX.zeros(3), ca.SX.zeros(3, 3)
     for k in reversed(range(n)):
-        m, h, J = links[k]
-        mc, hc, Jc = mc + m, hc + h, Jc + J
+        m, com, Ic = links[k]
+        mc, hc, Jc = mc + m, hc + m * com, Jc + _about_origin(Ic, m, com)
         fn, ff = _inertia_times(mc, hc, Jc, *S[k])
         for jj in range(k + 1):
             M[jj, k] = M[k, jj] = ca.dot(S[jj][0], fn) + ca.dot(S[jj][1], ff)
 
-    # c + g: velocities and bias accelerations base to tip, the base accelerating at -g
-    w, v = ca.SX.zeros(3), ca.SX.zeros(3)
-    aw, av = ca.SX.zeros(3), ca.DM(-np.asarray(chain.gravity, float))
-    forces = []
+    # c + g: Newton-Euler at qdd = 0 with the base accelerating at -g (cheaper in this form than
+    # with spatial vectors): angular rates and the accelerations of the joint origins base to tip,
+    # the forces and moments about the joint origins tip to base
+    w, wd, ao = ca.SX.zeros(3), ca.SX.zeros(3), ca.DM(-np.asarray(chain.gravity, float))
+    own = []
     for k in range(n):
-        sw, sv = S[k]
-        w, v = w + sw * qd[k], v + sv * qd[k]
-        aw, av = aw + _cross(w, sw) * qd[k], av + (_cross(w, sv) + _cross(v, sw)) * qd[k]  # (v x s_k) qd_k
-        m, h, J = links[k]
-        an, af = _inertia_times(m, h, J, aw, av)
-        pn, pf = _inertia_times(m, h, J, w, v)
-        forces.append((an + _cross(w, pn) + _cross(v, pf), af + _cross(w, pf)))  # I a + v x* I v
+        if k:  # link k - 1 carries joint k's origin
+            d = o[k] - o[k - 1]
+            ao = ao + _cross(wd, d) + _cross(w, _cross(w, d))
+        wz = hq[k] * qd[k]
+        wd = wd + _cross(w, wz)
+        w = w + wz
+        m, com, Ic = links[k]
+        r = com - o[k]
+        ac = ao + _cross(wd, r) + _cross(w, _cross(w, r))
+        F = m * ac
+        own.append((F, Ic @ wd + _cross(w, Ic @ w) + _cross(r, F)))  # force, moment about o_k
     nle = ca.SX.zeros(n)
-    fn, ff = ca.SX.zeros(3), ca.SX.zeros(3)
+    f, nm = ca.SX.zeros(3), ca.SX.zeros(3)
     for k in reversed(range(n)):
-        fn, ff = fn + forces[k][0], ff + forces[k][1]
-        nle[k] = ca.dot(S[k][0], fn) + ca.dot(S[k][1], ff)
+        if k + 1 < n:
+            nm = nm + _cross(o[k + 1] - o[k], f)
+        f, nm = f + own[k][0], nm + own[k][1]
+        nle[k] = ca.dot(hq[k], nm)
 
     outs = ca.cse([ca.densify(e) for e in (M, nle, ca.horzcat(*o), ca.horzcat(*hq), ca.horzcat(*hm), x)])
     return ca.Function(NAME, [q, qd, axes, motors], outs, ["q", "qd", "axes", "motors"], list(OUTPUTS))
