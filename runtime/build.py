@@ -241,17 +241,17 @@ def _probe_sanitizers(compiler: str) -> str | None:
     )
 
 
-def cached_shared_library(name: str, source: str) -> Path:
-    """C `source` compiled with the strict flags into `lib<name>.so`, once per source text, in a
-    per-user cache under the temp folder (written privately and renamed: parallel workers race
-    safely)."""
+def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
+    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per source
+    text and `opt`, in a per-user cache under the temp folder (written privately and renamed:
+    parallel workers race safely)."""
     import hashlib
     import tempfile
 
     from mrmgen.toolchain import strict
 
     uid = os.getuid() if hasattr(os, "getuid") else 0
-    tag = hashlib.sha256(source.encode()).hexdigest()[:16]
+    tag = hashlib.sha256(f"{opt}\n{source}".encode()).hexdigest()[:16]
     folder = Path(tempfile.gettempdir()) / f"mrmgen-cache-{uid}" / tag
     lib = folder / f"lib{name}.so"
     if not lib.exists():
@@ -259,6 +259,6 @@ def cached_shared_library(name: str, source: str) -> Path:
         with tempfile.TemporaryDirectory(dir=folder) as tmp:  # private to this process and thread
             src, part = Path(tmp) / f"{name}.c", Path(tmp) / f"lib{name}.so"
             src.write_text(source)
-            compile_shared(folder, part, cflags=["-O2", *strict("double")], sources=[src])
+            compile_shared(folder, part, cflags=[opt, *strict("double")], sources=[src])
             os.replace(part, lib)
     return lib

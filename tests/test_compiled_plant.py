@@ -214,9 +214,9 @@ def test_sources_compile_clean_with_gcc_and_clang(example, tmp_path):
     for cc in ("gcc", "clang"):
         if shutil.which(cc) is None:
             continue
-        for s in srcs:
+        for s, extra in [(src, ()) for src in srcs] + [(SOURCE, ("-O3", "-DCPLANT_NJ=7"))]:
             r = subprocess.run(
-                [cc, "-O2", *strict("double"), "-fPIC", "-c", str(s), "-o", str(tmp_path / "x.o")],
+                [cc, "-O2", *extra, *strict("double"), "-fPIC", "-c", str(s), "-o", str(tmp_path / "x.o")],
                 capture_output=True,
                 text=True,
             )
@@ -307,6 +307,8 @@ def test_the_compiled_loop_runs_clean_under_sanitizers(example, path, kind, tmp_
     (tmp_path / "rigid.c").write_text(rigid_body_source(fn))
     exe = tmp_path / "loop"
     flags = [*strict("double"), "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
+    if kind == "recursion":  # as compiled_plant.py builds it: for this joint count (the ADAM case: any)
+        flags.append(f"-DCPLANT_NJ={n}")
     srcs = [str(SOURCE), str(tmp_path / "rigid.c"), str(tmp_path / "main.c")]
     r = subprocess.run(["gcc", *flags, *srcs, "-lm", "-o", str(exe)], capture_output=True, text=True)
     assert r.returncode == 0 and not r.stderr, r.stderr

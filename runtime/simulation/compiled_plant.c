@@ -8,6 +8,14 @@
 #include <stddef.h>
 #include <string.h>
 
+/* Compiled for one joint count (-DCPLANT_NJ=n, as compiled_plant.py does), the loops over the
+ * joints have a constant trip count the compiler unrolls; without it, p->n. */
+#ifdef CPLANT_NJ
+#define NJ(p) CPLANT_NJ
+#else
+#define NJ(p) ((p)->n)
+#endif
+
 /* CasADi's calling convention (casadi_int = long long int) */
 typedef int (*rigid_fn)(const double **arg, double **res, long long *iw, double *w, int mem);
 /* <name>_ctrl_* of a double-precision generated controller (INTERFACE.md) */
@@ -79,7 +87,7 @@ static void kinematics(const cplant_t *p, const double *q, double *o, double *hq
 {
     double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, T[9], Q[9], pos[3] = {0, 0, 0}, v[3];
     int k, i;
-    for (k = 0; k < p->n; ++k) {
+    for (k = 0; k < NJ(p); ++k) {
         const double *a = p->axis + 3 * k;
         const double s = sin(q[k]), c = cos(q[k]), u = 1 - c;
         mat3_vec(R, p->origin + 3 * k, v);
@@ -122,7 +130,7 @@ static void intended_point(cplant_t *p, double t, double *xhd, double *qh)
         memcpy(xhd, p->xhd_last, sizeof p->xhd_last);
         return;
     }
-    for (k = 0; k < p->n; ++k) {
+    for (k = 0; k < NJ(p); ++k) {
         const double *hu = p->human + 4 * k;
         qh[k] = hu[0] + s * hu[1] * sin(hu[2] * t + hu[3]);
     }
@@ -138,7 +146,7 @@ static void intended_point(cplant_t *p, double t, double *xhd, double *qh)
 static int accel(cplant_t *p, double t, const double *q, const double *qd, const double *tau, double *qdd,
                  double *tau_s, double *f, double *x, double *xd, double *xhd)
 {
-    const int n = p->n;
+    const int n = NJ(p);
     double *o = p->work, *hq = o + 3 * n, *hm = hq + 3 * n, *jac = hm + 3 * n, *rhs = jac + 3 * n,
            *qh = rhs + n, *tjf = qh + n, *M = tjf + n, *nle = M + n * n, *S = nle + n;
     double w[3] = {0, 0, 0}, wd[3] = {0, 0, 0}, d[3], c[3], tmp;
@@ -234,7 +242,7 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
  * ended): out = tau_s n, qdd n, f 3, x 3, xd 3, x_hd 3. */
 int cplant_sense(cplant_t *p, double t, const double *tau, double *out)
 {
-    const int n = p->n;
+    const int n = NJ(p);
     double *ts = out, *qdd = ts + n, *f = qdd + n, *x = f + 3, *xd = x + 3, *xhd = xd + 3;
     return accel(p, t, p->y, p->y + n, tau, qdd, ts, f, x, xd, xhd);
 }
@@ -242,7 +250,7 @@ int cplant_sense(cplant_t *p, double t, const double *tau, double *out)
 /* One controller period from time t: nsub classical RK4 steps with tau held; y advances. */
 int cplant_period(cplant_t *p, double t, const double *tau)
 {
-    const int n = p->n;
+    const int n = NJ(p);
     double *y0 = p->work + 17 * n + 2 * n * n, *ys = y0 + 2 * n, *ks = ys + 2 * n, *qdd = ks + 2 * n,
            *scr = qdd + n;
     int sub, r, i;
@@ -283,7 +291,7 @@ int cplant_period(cplant_t *p, double t, const double *tau)
 int cplant_loop(cplant_t *p, const cctrl_t *c, int k0, int k1, double ts, int weight_every, const double *noise,
                 double *tau, double *out, double *meas, clog_t *log)
 {
-    const int n = p->n, m = 3 * n + 3;
+    const int n = NJ(p), m = 3 * n + 3;
     int k, i;
     for (k = k0; k < k1; ++k) {
         const double t = k * ts;
