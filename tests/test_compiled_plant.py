@@ -232,7 +232,7 @@ typedef struct {
     const double *origin, *rot, *axis, *motor, *im, *beta, *fric, *ripple, *tool;
     double eps, gh, ch, ramp; const double *human;
     rigid_fn rigid; long long *iw; double *rw; double *y, *work;
-    double xhd_t, xhd_last[3]; int xhd_valid; int rigid_kin;
+    double xhd_t, xhd_last[3]; int xhd_valid; int rigid_kin; const double *zmotor;
 } cplant_t;
 typedef int (*step_fn)(void *, const double *, const double *, const double *, const double *, double *);
 typedef void (*desired_fn)(const void *, double *, double *);
@@ -265,7 +265,8 @@ int main(void)
     memset(&p, 0, sizeof p);
     p.n = N; p.nsub = @NSUB@; p.link = @LINK@; p.h = @H@;
     p.origin = origin; p.rot = rot; p.axis = axis; p.motor = motor; p.im = im; p.beta = beta; p.fric = fric;
-    p.ripple = ripple; p.tool = tool; p.eps = @EPS@; p.gh = @GH@; p.ch = @CH@; p.ramp = @RAMP@; p.human = human;
+    p.ripple = ripple; p.tool = tool; p.zmotor = zmotor;
+    p.eps = @EPS@; p.gh = @GH@; p.ch = @CH@; p.ramp = @RAMP@; p.human = human;
     p.rigid = @RIGID@; p.rigid_kin = @KIN@; p.iw = iw; p.rw = rw; p.y = y; p.work = work;
     memcpy(y, q0, sizeof q0);
     c.state = (void *)q0; c.step = pd; c.desired = desired; c.internals = NULL; c.weights = NULL;

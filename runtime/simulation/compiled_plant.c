@@ -28,12 +28,12 @@ typedef void (*weights_fn)(const void *s, double *w1, double *w2);
 typedef struct {
     int n, nsub, link;            /* joints; RK4 steps per period; 1: interaction path "link" */
     double h;                     /* RK4 step */
-    const double *origin, *rot;   /* 3n joint origins, 9n origin rotations (row-major), parent frame */
+    const double *origin, *rot;   /* z-frames (below): 3n joint origins r_k, 9n rotations K_k (row-major) */
     const double *axis, *motor;   /* 3n each: true unit joint / motor axes, joint frame */
     const double *im, *beta;      /* n each: true rotor inertia, gear ratio */
     const double *fric;           /* 4n: f_b f_c f_s f_t (true) */
     const double *ripple;         /* 3n: amplitude, periods per revolution P, phase: A sin(P q + phase) */
-    const double *tool;           /* 3 */
+    const double *tool;           /* 3, in z-frame n - 1 */
     double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
     const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
     rigid_fn rigid;               /* (q, qd, axis, motor) -> (M n x n, c + g n[, o, hq, hm, x]), true chain */
@@ -44,6 +44,7 @@ typedef struct {
     double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
     int xhd_valid;
     int rigid_kin;                /* 1: `rigid` also returns o, hq, hm (3 x n each) and x of q */
+    const double *zmotor;         /* 3n: motor axis k in z-frame k - 1 */
 } cplant_t;
 
 typedef struct {                  /* the controller in the loop */
@@ -82,29 +83,30 @@ static void cross(const double *a, const double *b, double *c)
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* World joint origins o, axes hq, hm (3n each, or NULL) and the tool point x (as ReferenceModel). */
+/* World joint origins o, axes hq, hm (3n each, or NULL) and the tool point x (as ReferenceModel),
+ * in z-frames: z-frame k is joint k's frame turned by a constant rotation A_k that takes z to its
+ * axis, so that Z_k = Z_(k-1) K_k Rz(q_k) with K_k = A_(k-1)^T rot_k A_k (compiled_plant.py). */
 static void kinematics(const cplant_t *p, const double *q, double *o, double *hq, double *hm, double *x)
 {
-    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, T[9], Q[9], pos[3] = {0, 0, 0}, v[3];
+    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, T[9], pos[3] = {0, 0, 0}, v[3];
     int k, i;
     for (k = 0; k < NJ(p); ++k) {
-        const double *a = p->axis + 3 * k;
-        const double s = sin(q[k]), c = cos(q[k]), u = 1 - c;
+        const double s = sin(q[k]), c = cos(q[k]);
         mat3_vec(R, p->origin + 3 * k, v);
         for (i = 0; i < 3; ++i)
             pos[i] += v[i];
+        if (hm)
+            mat3_vec(R, p->zmotor + 3 * k, hm + 3 * k);
         mat3_mul(R, p->rot + 9 * k, T);
         if (o)
             memcpy(o + 3 * k, pos, sizeof pos);
-        if (hq)
-            mat3_vec(T, a, hq + 3 * k);
-        if (hm)
-            mat3_vec(T, p->motor + 3 * k, hm + 3 * k);
-        /* Rodrigues, rotation by q_k about the unit axis a: c I + s [a]x + (1 - c) a a^T */
-        Q[0] = c + u * a[0] * a[0];        Q[1] = u * a[0] * a[1] - s * a[2]; Q[2] = u * a[0] * a[2] + s * a[1];
-        Q[3] = u * a[1] * a[0] + s * a[2]; Q[4] = c + u * a[1] * a[1];        Q[5] = u * a[1] * a[2] - s * a[0];
-        Q[6] = u * a[2] * a[0] - s * a[1]; Q[7] = u * a[2] * a[1] + s * a[0]; Q[8] = c + u * a[2] * a[2];
-        mat3_mul(T, Q, R);
+        for (i = 0; i < 3; ++i) {  /* R = T Rz(q_k); the joint axis is T's third column */
+            R[3 * i] = c * T[3 * i] + s * T[3 * i + 1];
+            R[3 * i + 1] = c * T[3 * i + 1] - s * T[3 * i];
+            R[3 * i + 2] = T[3 * i + 2];
+            if (hq)
+                hq[3 * k + i] = T[3 * i + 2];
+        }
     }
     mat3_vec(R, p->tool, v);
     for (i = 0; i < 3; ++i)

@@ -79,6 +79,7 @@ class _CPlant(ctypes.Structure):
         ("xhd_last", ctypes.c_double * 3),
         ("xhd_valid", ctypes.c_int),
         ("rigid_kin", ctypes.c_int),
+        ("zmotor", _D),
     ]
 
 
@@ -231,6 +232,35 @@ class RigidBody:
 # ----------------------------------------------------------------------------- the plant
 
 
+def _z_to(a: np.ndarray) -> np.ndarray:
+    """A rotation taking e_z to the unit vector a (about e_z x a; a half turn about x for -e_z)."""
+    c = float(a[2])
+    if c > 1.0 - 1e-12:
+        return np.eye(3)
+    if c < -1.0 + 1e-12:
+        return np.diag([1.0, -1.0, -1.0])
+    v = np.array([-a[1], a[0], 0.0])  # e_z x a
+    vx = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.eye(3) + vx + vx @ vx / (1.0 + c)
+
+
+def z_frames(chain: Chain, axes: np.ndarray, motors: np.ndarray) -> dict[str, np.ndarray]:
+    """The kernel's kinematic constants of `chain` with unit joint and motor axes (3 x n, joint
+    frames): with A_k taking z to axis k, joint origins r_k = A_(k-1)^T origin_k, rotations
+    K_k = A_(k-1)^T rot_k A_k, motor axes A_(k-1)^T rot_k motor_k and the tool A_(n-1)^T tool,
+    so that a joint costs the kernel one product with K_k and a turn about z."""
+    prev = np.eye(3)
+    r, K, m = [], [], []
+    for k, j in enumerate(chain.joints):
+        rot, A = rot_rpy(j.origin_rpy), _z_to(axes[:, k])
+        r.append(prev.T @ np.asarray(j.origin_xyz, float))
+        K.append(prev.T @ rot @ A)
+        m.append(prev.T @ rot @ motors[:, k])
+        prev = A
+    tool = prev.T @ np.asarray(chain.tool_xyz, float)
+    return {"origin": np.ravel(r), "rot": np.ravel(K), "zmotor": np.ravel(m), "tool": tool}
+
+
 class CompiledPlant:
     """The plant of MODEL.md 7 / 9 in compiled code, with the interface of `plant.Plant`
     (`sense(t)`, `advance(tau)`, `y`, `human`, `ref`, `substeps`, `h`) plus `loop(...)`."""
@@ -266,15 +296,13 @@ class CompiledPlant:
         self._lib = kernel_library(n)
         tc, hu = self.true_chain, self.human
         self._par = {
-            "origin": np.array([j.origin_xyz for j in tc.joints], float).ravel(),
-            "rot": np.array([rot_rpy(j.origin_rpy) for j in tc.joints], float).ravel(),
+            **z_frames(tc, self.ref.axis_local, self.ref.motor_local),
             "axis": self.ref.axis_local.T.ravel().copy(),
             "motor": self.ref.motor_local.T.ravel().copy(),
             "im": self.ref.im.copy(),
             "beta": self.ref.beta.copy(),
             "fric": self.ref.fr.ravel().copy(),
             "ripple": self.ripple.ravel().copy(),
-            "tool": np.array(tc.tool_xyz, float),
             "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
         }
         self.y = np.zeros(2 * n)

@@ -85,8 +85,7 @@ def rigid_kinematics_function(chain: Chain) -> ca.Function:
         o.append(pos)
         hq.append(T @ a)
         hm.append(T @ motors[:, k])
-        c, s = ca.cos(q[k]), ca.sin(q[k])
-        R = T @ _rodrigues(a, c, s)  # q_k about a
+        R = T @ _rodrigues(a, ca.cos(q[k]), ca.sin(q[k]))  # q_k about a
         # the link's inertia at the origin: (m, h = m c, R Icom R^T + m (|c|^2 E - c c^T)), c its com
         ixx, iyy, izz, ixy, ixz, iyz = j.link.inertia
         icom = ca.DM([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
