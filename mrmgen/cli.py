@@ -437,10 +437,9 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
     s.add_argument(
         "--plant",
-        choices=("compiled", "adam", "reference"),
+        choices=("compiled", "reference"),
         default="compiled",
-        help="the compiled plant (default), the compiled plant with ADAM's M and c + g, or the reference "
-        "plant (Pinocchio from Python)",
+        help="the compiled plant (default) or the reference plant (Pinocchio from Python)",
     )
     s.add_argument(
         "--set",

@@ -1,8 +1,7 @@
-"""The compiled plant (runtime/simulation/compiled_plant.py): M and c + g by its rigid-body
-recursion (rigid_body.py, with the kinematics) and by ADAM against Pinocchio, the right-hand
-side and one period against the NumPy definition (Plant.accel_reference, and the link path of
-MODEL.md 9 written out here), both paths, the sensor errors, and the compiled closed loop against
-the reference plant's loop."""
+"""The compiled plant (runtime/simulation/compiled_plant.py): M and c + g by ADAM against
+Pinocchio, the right-hand side and one period against the NumPy definition (Plant.accel_reference,
+and the link path of MODEL.md 9 written out here), both paths, the sensor errors, and the
+compiled closed loop against the reference plant's loop."""
 
 from __future__ import annotations
 
@@ -17,7 +16,6 @@ from conftest import EXAMPLE
 from mrmgen.config import load, with_overrides
 from mrmgen.runtime.ccontroller import CController, build_c_controller
 from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
-from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.compiled_plant import (
     SOURCE,
     CompiledPlant,
@@ -26,7 +24,6 @@ from mrmgen.runtime.simulation.compiled_plant import (
 )
 from mrmgen.runtime.simulation.perturb import perturbed_chain
 from mrmgen.runtime.simulation.plant import Plant
-from mrmgen.runtime.simulation.rigid_body import rigid_kinematics_function
 from mrmgen.runtime.simulation.simulate import run
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.toolchain import strict
@@ -57,45 +54,17 @@ def _states(n, seed, count=5):
     ]
 
 
-@pytest.mark.parametrize("kind", ["recursion", "adam"])
 @pytest.mark.parametrize("n, seed", [(2, 0), (7, 4)])
-def test_rigid_body_terms_match_pinocchio(example, n, seed, kind):
+def test_rigid_body_terms_match_pinocchio(example, n, seed):
     chain = example if n == 2 else random_chain(n, seed)
     true, _ = perturbed_chain(chain, seed=seed)
-    plant = CompiledPlant(chain, seed=seed, rigid_body=kind)
-    assert plant.rigid.kinematics == (kind == "recursion")
+    plant = CompiledPlant(chain, seed=seed)
     pc = build_pinocchio(true)
     for q, qd, _, _ in _states(n, seed):
         M, nle = plant.rigid(q, qd)
         Mp = mass_matrix(pc, q)
         assert np.max(np.abs(M - Mp)) < TOL * max(1.0, np.max(np.abs(Mp)))
         assert np.max(np.abs(nle - nonlinear_effects(pc, q, qd))) < TOL * max(1.0, np.max(np.abs(nle)))
-
-
-@pytest.mark.parametrize("n, seed", [(2, 1), (7, 5)])
-def test_the_recursion_returns_the_kinematics_of_the_reference_model(example, n, seed):
-    """o, hq, hm and x of the recursion's function are ReferenceModel's of the true chain."""
-    chain = example if n == 2 else random_chain(n, seed)
-    true, _ = perturbed_chain(chain, seed=seed)
-    ref, fn = ReferenceModel(true), rigid_kinematics_function(true)
-    for q, qd, _, _ in _states(n, seed):
-        _, _, o, hq, hm, x = (np.array(v) for v in fn(q, qd, ref.axis_local, ref.motor_local))
-        o_ref, hq_ref, hm_ref, x_ref = ref._frames(q)
-        for got, want in ((o, o_ref), (hq, hq_ref), (hm, hm_ref), (x.ravel(), x_ref)):
-            assert np.allclose(got, want, rtol=0, atol=1e-13)
-        J = np.column_stack([np.cross(hq[:, k], x.ravel() - o[:, k]) for k in range(n)])
-        assert np.allclose(J, ref.jacobian(q), rtol=0, atol=1e-13)
-
-
-def test_the_recursion_costs_fewer_operations_than_adam():
-    """What the recursion is for: M and c + g of seven joints, its kinematics included, in fewer
-    operations than ADAM's M and c + g alone (3,664 against 7,021 for this chain)."""
-    from mrmgen.derivation import arithmetic_operations
-
-    chain = random_chain(7, 4)
-    assert arithmetic_operations(rigid_kinematics_function(chain)) < 0.7 * arithmetic_operations(
-        rigid_body_function(chain)
-    )
 
 
 def test_urdf_export_is_the_chain(example):
@@ -207,14 +176,12 @@ def test_compiled_loop_matches_the_reference_plant(example, c_lib):
 
 
 def test_sources_compile_clean_with_gcc_and_clang(example, tmp_path):
-    srcs = [SOURCE]
-    for fn in (rigid_body_function(example), rigid_kinematics_function(example)):
-        srcs.append(tmp_path / f"{fn.name()}.c")
-        srcs[-1].write_text(rigid_body_source(fn))
+    src = tmp_path / "rigid.c"
+    src.write_text(rigid_body_source(rigid_body_function(example)))
     for cc in ("gcc", "clang"):
         if shutil.which(cc) is None:
             continue
-        for s, extra in [(src, ()) for src in srcs] + [(SOURCE, ("-O3", "-DCPLANT_NJ=7"))]:
+        for s, extra in ((SOURCE, ()), (src, ()), (SOURCE, ("-O3", "-DCPLANT_NJ=7"))):
             r = subprocess.run(
                 [cc, "-O2", *extra, *strict("double"), "-fPIC", "-c", str(s), "-o", str(tmp_path / "x.o")],
                 capture_output=True,
@@ -232,7 +199,7 @@ typedef struct {
     const double *origin, *rot, *axis, *motor, *im, *beta, *fric, *ripple, *tool;
     double eps, gh, ch, ramp; const double *human;
     rigid_fn rigid; long long *iw; double *rw; double *y, *work;
-    double xhd_t, xhd_last[3]; int xhd_valid; int rigid_kin; const double *zmotor;
+    double xhd_t, xhd_last[3]; int xhd_valid;
 } cplant_t;
 typedef int (*step_fn)(void *, const double *, const double *, const double *, const double *, double *);
 typedef void (*desired_fn)(const void *, double *, double *);
@@ -242,7 +209,7 @@ typedef struct {
     void *state; step_fn step; desired_fn desired; internals_fn internals; weights_fn weights; double *w1;
 } cctrl_t;
 typedef struct { double *q, *qd, *q_d, *tau, *tau_c, *force, *x, *x_hd, *x_hat, *z, *w2; int *status; } clog_t;
-int @RIGID@(const double **, double **, long long *, double *, int);
+int mrmgen_rigid(const double **, double **, long long *, double *, int);
 int cplant_loop(cplant_t *, const cctrl_t *, int, int, double, int, const double *, double *, double *, double *,
                 clog_t *);
 enum { N = @NJ@, P = @PERIODS@ };
@@ -265,9 +232,8 @@ int main(void)
     memset(&p, 0, sizeof p);
     p.n = N; p.nsub = @NSUB@; p.link = @LINK@; p.h = @H@;
     p.origin = origin; p.rot = rot; p.axis = axis; p.motor = motor; p.im = im; p.beta = beta; p.fric = fric;
-    p.ripple = ripple; p.tool = tool; p.zmotor = zmotor;
-    p.eps = @EPS@; p.gh = @GH@; p.ch = @CH@; p.ramp = @RAMP@; p.human = human;
-    p.rigid = @RIGID@; p.rigid_kin = @KIN@; p.iw = iw; p.rw = rw; p.y = y; p.work = work;
+    p.ripple = ripple; p.tool = tool; p.eps = @EPS@; p.gh = @GH@; p.ch = @CH@; p.ramp = @RAMP@; p.human = human;
+    p.rigid = mrmgen_rigid; p.iw = iw; p.rw = rw; p.y = y; p.work = work;
     memcpy(y, q0, sizeof q0);
     c.state = (void *)q0; c.step = pd; c.desired = desired; c.internals = NULL; c.weights = NULL;
     c.w1 = NULL;
@@ -280,23 +246,22 @@ int main(void)
 """
 
 
-@pytest.mark.parametrize("path, kind", [("link", "recursion"), ("motor", "recursion"), ("link", "adam")])
-def test_the_compiled_loop_runs_clean_under_sanitizers(example, path, kind, tmp_path):
+@pytest.mark.parametrize("path, fixed", [("link", True), ("motor", True), ("link", False)])
+def test_the_compiled_loop_runs_clean_under_sanitizers(example, path, fixed, tmp_path):
     """The plant's C and the generated rigid-body C in a C program under ASan and UBSan, against
     the same loop driven from Python (sense, the same PD law, advance)."""
     if shutil.which("gcc") is None:
         pytest.skip("needs gcc")
     chain = with_overrides(example, {"plant": {"interaction_path": path}})
-    cp = CompiledPlant(chain, seed=2, rigid_body=kind)
+    cp = CompiledPlant(chain, seed=2)
     n, periods = chain.n, 200
 
     def arr(name, v):
         return f"static const double {name}[] = {{{', '.join(repr(float(x)) for x in np.ravel(v))}}};"
 
     params = "\n".join(arr(k, v) for k, v in cp._par.items()) + "\n" + arr("q0", cp.q0)
-    fn = rigid_body_function(cp.true_chain) if kind == "adam" else rigid_kinematics_function(cp.true_chain)
+    fn = rigid_body_function(cp.true_chain)
     defs = {
-        "RIGID": fn.name(), "KIN": int(kind == "recursion"),
         "NJ": n, "PERIODS": periods, "NSUB": cp.substeps, "LINK": int(path == "link"), "H": repr(cp.h),
         "EPS": repr(cp.eps), "GH": repr(cp.human.stiffness), "CH": repr(cp.human.damping),
         "RAMP": repr(cp.human.ramp_time), "TS": repr(cp.ts), "SZ_W": int(fn.sz_w()), "SZ_IW": int(fn.sz_iw()),
@@ -307,9 +272,9 @@ def test_the_compiled_loop_runs_clean_under_sanitizers(example, path, kind, tmp_
     (tmp_path / "main.c").write_text(text)
     (tmp_path / "rigid.c").write_text(rigid_body_source(fn))
     exe = tmp_path / "loop"
+    # as compiled_plant.py builds it for this joint count (-DCPLANT_NJ), and for any count
     flags = [*strict("double"), "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
-    if kind == "recursion":  # as compiled_plant.py builds it: for this joint count (the ADAM case: any)
-        flags.append(f"-DCPLANT_NJ={n}")
+    flags += [f"-DCPLANT_NJ={n}"] if fixed else []
     srcs = [str(SOURCE), str(tmp_path / "rigid.c"), str(tmp_path / "main.c")]
     r = subprocess.run(["gcc", *flags, *srcs, "-lm", "-o", str(exe)], capture_output=True, text=True)
     assert r.returncode == 0 and not r.stderr, r.stderr

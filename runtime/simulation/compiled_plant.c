@@ -1,9 +1,8 @@
 /* The compiled plant of mrmgen.runtime.simulation.compiled_plant (MODEL.md 7 and 9); the
  * docstring there is the specification. M(q) and c + g of the true chain come from a
- * CasADi-generated function called through `rigid`: the rigid-body algorithms of rigid_body.py,
- * which also return the kinematics of q (`rigid_kin` 1), or ADAM's (`rigid_kin` 0). This file
- * holds the rest: the kinematics of the true axes (for the human, and with ADAM), the IDC of
- * eq. (2), the friction and ripple, the human, the linear system, RK4 and the closed loop. */
+ * CasADi-generated function (ADAM from the chain's URDF) called through `rigid`; this file holds
+ * what has no rigid-body library behind it: the kinematics of the true axes, the IDC of eq. (2),
+ * the friction and ripple, the human, the linear system, RK4 and the closed loop. */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -28,23 +27,21 @@ typedef void (*weights_fn)(const void *s, double *w1, double *w2);
 typedef struct {
     int n, nsub, link;            /* joints; RK4 steps per period; 1: interaction path "link" */
     double h;                     /* RK4 step */
-    const double *origin, *rot;   /* z-frames (below): 3n joint origins r_k, 9n rotations K_k (row-major) */
-    const double *axis, *motor;   /* 3n each: true unit joint / motor axes, joint frame */
+    const double *origin, *rot;   /* z-frames (kinematics): 3n joint origins r_k, 9n rotations K_k (row-major) */
+    const double *axis, *motor;   /* 3n each: true unit joint axes, joint frame; motor axis k, z-frame k - 1 */
     const double *im, *beta;      /* n each: true rotor inertia, gear ratio */
     const double *fric;           /* 4n: f_b f_c f_s f_t (true) */
     const double *ripple;         /* 3n: amplitude, periods per revolution P, phase: A sin(P q + phase) */
     const double *tool;           /* 3, in z-frame n - 1 */
     double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
     const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
-    rigid_fn rigid;               /* (q, qd, axis, motor) -> (M n x n, c + g n[, o, hq, hm, x]), true chain */
+    rigid_fn rigid;               /* (q, qd, axis) -> (M n x n, c + g n) of the true chain */
     long long *iw;                /* its integer and real work arrays */
     double *rw;
     double *y;                    /* 2n: (q, qd) at the last sample instant */
     double *work;                 /* 24 n + 2 n n + 12 doubles: accel 16 n + 2 n n, then RK4 */
     double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
     int xhd_valid;
-    int rigid_kin;                /* 1: `rigid` also returns o, hq, hm (3 x n each) and x of q */
-    const double *zmotor;         /* 3n: motor axis k in z-frame k - 1 */
 } cplant_t;
 
 typedef struct {                  /* the controller in the loop */
@@ -96,7 +93,7 @@ static void kinematics(const cplant_t *p, const double *q, double *o, double *hq
         for (i = 0; i < 3; ++i)
             pos[i] += v[i];
         if (hm)
-            mat3_vec(R, p->zmotor + 3 * k, hm + 3 * k);
+            mat3_vec(R, p->motor + 3 * k, hm + 3 * k);
         mat3_mul(R, p->rot + 9 * k, T);
         if (o)
             memcpy(o + 3 * k, pos, sizeof pos);
@@ -152,16 +149,14 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
     double *o = p->work, *hq = o + 3 * n, *hm = hq + 3 * n, *jac = hm + 3 * n, *rhs = jac + 3 * n,
            *qh = rhs + n, *tjf = qh + n, *M = tjf + n, *nle = M + n * n, *S = nle + n;
     double w[3] = {0, 0, 0}, wd[3] = {0, 0, 0}, d[3], c[3], tmp;
-    const double *arg[4];
-    double *res[6];
+    const double *arg[3];
+    double *res[2];
     int i, j, k, piv;
 
-    arg[0] = q; arg[1] = qd; arg[2] = p->axis; arg[3] = p->motor;
-    res[0] = M; res[1] = nle; res[2] = o; res[3] = hq; res[4] = hm; res[5] = x;
+    arg[0] = q; arg[1] = qd; arg[2] = p->axis; res[0] = M; res[1] = nle;
     if (p->rigid(arg, res, p->iw, p->rw, 0))
         return 1;
-    if (!p->rigid_kin)
-        kinematics(p, q, o, hq, hm, x);
+    kinematics(p, q, o, hq, hm, x);
     intended_point(p, t, xhd, qh);
     for (i = 0; i < 3; ++i)
         xd[i] = 0;

@@ -1,20 +1,14 @@
 """The compiled plant: MODEL.md 7 (path "motor") and 9 (path "link") with M(q) and c + g of the
 TRUE chain in compiled code, one call per controller period, or the whole closed loop in one call.
 
-- M(q), c + g (`rigid_body`), as CasADi-generated C with the joint (and motor) axes as inputs:
+- M(q), c + g: ADAM (adam-robotics, CasADi back-end) builds them from the chain written as URDF
+  (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's, with the joint axes as symbols:
   the true chain differs from the nominal one in its axes only (and in rotor inertia and
-  friction, which M and c + g do not see), so the C of `(q, qd, axes, ...) -> (M, c + g, ...)`
-  is compiled once per chain, not once per seed (cached by its text in the temp folder):
-  - "recursion" (the default): the composite-rigid-body and recursive Newton-Euler algorithms of
-    `rigid_body.py`, which return the kinematics of q as well (3,664 operations for seven joints,
-    kinematics included);
-  - "adam": ADAM (adam-robotics, CasADi back-end) builds them from the chain written as URDF
-    (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's (7,300 operations for seven
-    joints, kinematics not included).
-  tests/test_compiled_plant.py checks both against Pinocchio (`crba`, `nonLinearEffects`).
-- the rest (`compiled_plant.c`, compiled once per source version): true-axis kinematics (for
-  the human, and with ADAM), the IDC of eq. (2), true friction with the ripple, the human at
-  every RK4 stage, the linear system
+  friction, which M and c + g do not see), so CasADi's C for `(q, qd, axes) -> (M, c + g)` is
+  compiled once per chain, not once per seed (cached by its text in the temp folder).
+- the rest (`compiled_plant.c`, compiled once per source version and joint count): true-axis
+  kinematics (in z-frames, `z_frames`), the IDC of eq. (2), true friction with the ripple, the
+  human at every RK4 stage, the linear system
       link:  (diag(I_m beta) + L_qdd + M/beta) qdd = tau - f - L_qd - (c + g - J^T f)/beta,
              sensor tau_s = M qdd + c + g - J^T f
       motor: (diag(I_m beta) + L_qdd + M/beta) qdd = tau + J^T f - f - L_qd - (c + g)/beta,
@@ -43,8 +37,7 @@ from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import perturbed_chain
 
 SOURCE = Path(__file__).with_name("compiled_plant.c")
-RIGID = "mrmgen_rigid"  # the C name of ADAM's function
-RIGID_BODIES = ("recursion", "adam")  # where M and c + g come from (the module docstring)
+RIGID = "mrmgen_rigid"  # the generated function's C name
 
 _D = ctypes.POINTER(ctypes.c_double)
 _I = ctypes.POINTER(ctypes.c_int)
@@ -78,8 +71,6 @@ class _CPlant(ctypes.Structure):
         ("xhd_t", ctypes.c_double),
         ("xhd_last", ctypes.c_double * 3),
         ("xhd_valid", ctypes.c_int),
-        ("rigid_kin", ctypes.c_int),
-        ("zmotor", _D),
     ]
 
 
@@ -170,63 +161,54 @@ def rigid_body_source(fn) -> str:
 
     opts: dict[str, Any] = {"with_header": False, "with_export": False, "casadi_int": "long long int", "verbose": False}
     with tempfile.TemporaryDirectory() as tmp:
-        cg = ca.CodeGenerator(f"{fn.name()}.c", opts)
+        cg = ca.CodeGenerator(f"{RIGID}.c", opts)
         cg.add(fn)
         cg.generate(tmp + "/")
-        text = (Path(tmp) / f"{fn.name()}.c").read_text()
+        text = (Path(tmp) / f"{RIGID}.c").read_text()
     text = _EVAL_DEF.sub(r"\1\n  (void)arg; (void)iw; (void)w; (void)mem;", text)
     return _MEM_ONLY_DEF.sub(lambda m: m.group(1) + ("\n  (void)mem;" if "int mem" in m.group(1) else ""), text)
 
 
-_RIGID_LIBS: dict[str, tuple[ctypes.CDLL, str, int, int]] = {}  # this process's, by kind and geometry
+_RIGID_LIBS: dict[str, tuple[ctypes.CDLL, int, int]] = {}  # this process's, by chain geometry
 
 
-def _rigid_library(chain: Chain, kind: str) -> tuple[ctypes.CDLL, str, int, int]:
-    """(library, function name, iw size, w size) of `chain`'s rigid-body function of `kind`,
-    built once per geometry."""
+def _rigid_library(chain: Chain) -> tuple[ctypes.CDLL, int, int]:
+    """(library, iw size, w size) of `chain`'s rigid-body function, built once per geometry."""
     from mrmgen.runtime.build import cached_shared_library, load_shared
-    from mrmgen.runtime.simulation.rigid_body import rigid_kinematics_function
     from mrmgen.urdf.export import chain_urdf
 
     placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
-    key = hashlib.sha256(f"{kind}\n{chain_urdf(placeholder)}{chain.gravity!r}{chain.tool_xyz!r}".encode()).hexdigest()
+    key = hashlib.sha256((chain_urdf(placeholder) + repr(chain.gravity)).encode()).hexdigest()
     if key not in _RIGID_LIBS:
-        fn = rigid_body_function(chain) if kind == "adam" else rigid_kinematics_function(placeholder)
-        lib = load_shared(cached_shared_library(fn.name(), rigid_body_source(fn)))
-        _RIGID_LIBS[key] = (lib, fn.name(), int(fn.sz_iw()), int(fn.sz_w()))
+        fn = rigid_body_function(chain)
+        lib = load_shared(cached_shared_library(RIGID, rigid_body_source(fn)))
+        _RIGID_LIBS[key] = (lib, int(fn.sz_iw()), int(fn.sz_w()))
     return _RIGID_LIBS[key]
 
 
 class RigidBody:
-    """The compiled `(q, qd) -> (M, c + g)` of one chain (`kind` of RIGID_BODIES), callable from
-    Python for checks; `kinematics`: the function returns o, hq, hm, x of q as well."""
+    """The compiled `(q, qd) -> (M, c + g)` of one chain, callable from Python for checks."""
 
-    def __init__(self, chain: Chain, kind: str = "recursion"):
-        from mrmgen.runtime.simulation.rigid_body import OUTPUTS
-
+    def __init__(self, chain: Chain):
         self.n = chain.n
-        ref = ReferenceModel(chain)
-        self.axes = ref.axis_local.T.ravel().copy()
-        self.motors = ref.motor_local.T.ravel().copy()
-        self.lib, name, sz_iw, sz_w = _rigid_library(chain, kind)
-        self.kinematics = kind != "adam"
-        self.outputs = len(OUTPUTS) if self.kinematics else 2
-        self.address = ctypes.cast(getattr(self.lib, name), ctypes.c_void_p).value
+        self.axes = np.array([np.asarray(j.axis, float) / np.linalg.norm(j.axis) for j in chain.joints]).ravel()
+        self.lib, sz_iw, sz_w = _rigid_library(chain)
+        self.address = ctypes.cast(getattr(self.lib, RIGID), ctypes.c_void_p).value
         self.iw = np.zeros(max(1, sz_iw), np.int64)
         self.rw = np.zeros(max(1, sz_w), float)
-        self._fn = getattr(self.lib, name)
+        self._fn = getattr(self.lib, RIGID)
         self._fn.restype = ctypes.c_int
 
     def __call__(self, q, qd):
         n = self.n
         q, qd = (np.ascontiguousarray(v, float) for v in (q, qd))
-        out = [np.zeros((n, n)), np.zeros(n)] + [np.zeros(3 * n) for _ in range(3)] + [np.zeros(3)]
-        arg = (_D * 4)(*(v.ctypes.data_as(_D) for v in (q, qd, self.axes, self.motors)))
-        res = (_D * 6)(*(v.ctypes.data_as(_D) for v in out))
+        M, nle = np.zeros((n, n)), np.zeros(n)
+        arg = (_D * 3)(q.ctypes.data_as(_D), qd.ctypes.data_as(_D), self.axes.ctypes.data_as(_D))
+        res = (_D * 2)(M.ctypes.data_as(_D), nle.ctypes.data_as(_D))
         iw = self.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
         if self._fn(arg, res, iw, self.rw.ctypes.data_as(_D), 0):
             raise PlantError("rigid-body function failed")
-        return out[0].T.copy(), out[1]  # column-major out
+        return M.T.copy(), nle  # column-major out
 
 
 # ----------------------------------------------------------------------------- the plant
@@ -258,26 +240,14 @@ def z_frames(chain: Chain, axes: np.ndarray, motors: np.ndarray) -> dict[str, np
         m.append(prev.T @ rot @ motors[:, k])
         prev = A
     tool = prev.T @ np.asarray(chain.tool_xyz, float)
-    return {"origin": np.ravel(r), "rot": np.ravel(K), "zmotor": np.ravel(m), "tool": tool}
+    return {"origin": np.ravel(r), "rot": np.ravel(K), "motor": np.ravel(m), "tool": tool}
 
 
 class CompiledPlant:
     """The plant of MODEL.md 7 / 9 in compiled code, with the interface of `plant.Plant`
     (`sense(t)`, `advance(tau)`, `y`, `human`, `ref`, `substeps`, `h`) plus `loop(...)`."""
 
-    def __init__(
-        self,
-        chain: Chain,
-        q0=None,
-        *,
-        plant=None,
-        human=None,
-        seed: int = 0,
-        substeps: int | None = None,
-        rigid_body: str = "recursion",
-    ):
-        if rigid_body not in RIGID_BODIES:
-            raise ValueError(f"rigid_body must be one of {', '.join(RIGID_BODIES)}, got {rigid_body!r}")
+    def __init__(self, chain: Chain, q0=None, *, plant=None, human=None, seed: int = 0, substeps: int | None = None):
         n = chain.n
         self.chain, self.n = chain, n
         sim = chain.simulation
@@ -291,14 +261,12 @@ class CompiledPlant:
         self.ts = float(chain.controller.sample_period)
         self.substeps = int(sim.substeps if substeps is None else substeps)
         self.h = self.ts / self.substeps
-        self.rigid_body = rigid_body
-        self.rigid = RigidBody(self.true_chain, rigid_body)
+        self.rigid = RigidBody(self.true_chain)
         self._lib = kernel_library(n)
         tc, hu = self.true_chain, self.human
         self._par = {
             **z_frames(tc, self.ref.axis_local, self.ref.motor_local),
             "axis": self.ref.axis_local.T.ravel().copy(),
-            "motor": self.ref.motor_local.T.ravel().copy(),
             "im": self.ref.im.copy(),
             "beta": self.ref.beta.copy(),
             "fric": self.ref.fr.ravel().copy(),
@@ -314,7 +282,7 @@ class CompiledPlant:
         for k, v in self._par.items():
             setattr(s, k, v.ctypes.data_as(_D))
         s.eps, s.gh, s.ch, s.ramp = self.eps, hu.stiffness, hu.damping, hu.ramp_time
-        s.rigid, s.rigid_kin = self.rigid.address, int(self.rigid.kinematics)
+        s.rigid = self.rigid.address
         s.iw = self.rigid.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
         s.rw = self.rigid.rw.ctypes.data_as(_D)
         s.y, s.work = self.y.ctypes.data_as(_D), self._work.ctypes.data_as(_D)

@@ -32,8 +32,7 @@ from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.sensors import sensor_errors
 from mrmgen.soundness import simulation_steps_problem
 
-# compiled_plant.CompiledPlant (M, c + g by its recursion, or by ADAM), plant.Plant (Pinocchio from Python)
-PLANTS = ("compiled", "adam", "reference")
+PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
 
 # ----------------------------------------------------------------------------- trajectory
 
@@ -127,9 +126,8 @@ def run(
     plant: str = "compiled",
 ) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
-    `plant`: "compiled" (M, c + g by the rigid-body recursions in compiled code; with a
-    double-precision C controller the whole loop runs in one compiled call), "adam" (the same with
-    ADAM's M, c + g) or "reference" (Pinocchio from Python per RK4 stage)."""
+    `plant`: "compiled" (M, c + g by ADAM in compiled code; with a double-precision C controller
+    the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per RK4 stage)."""
     chain = with_overrides(as_chain(config), overrides)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
@@ -146,9 +144,8 @@ def run(
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
     plant_kind = plant
-    if plant_kind in ("compiled", "adam"):
-        rigid_body = "adam" if plant_kind == "adam" else "recursion"
-        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps, rigid_body=rigid_body)
+    if plant_kind == "compiled":
+        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
     else:
         pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     noise = sensor_errors(chain.plant, n, seed, N)  # added to what the controller reads
