@@ -19,6 +19,8 @@ from mrmgen.config import Chain
 from mrmgen.derivation import frames
 
 ZERO = sp.Integer(0)
+ONE = sp.Integer(1)
+MINUS_ONE = sp.Integer(-1)
 
 
 @dataclass
@@ -60,27 +62,36 @@ class _Builder:
 
 def _num(x: float) -> sp.Expr:
     """A numeric constant, with exact 0 and +-1 so that SymPy drops or folds them."""
+    x = float(x)  # a numpy scalar would go through SymPy's numpy conversion, at many times the cost
     if x == 0.0:
         return ZERO
     if x == 1.0:
-        return sp.Integer(1)
+        return ONE
     if x == -1.0:
-        return sp.Integer(-1)
+        return MINUS_ONE
     return sp.Float(x)  # 53-bit: exactly the configured double
 
 
+# The expressions are built unevaluated, straight from their arguments (what evaluate=False does,
+# without its cache look-up and argument conversion): SymPy's evaluated arithmetic (flattening,
+# and the assumption queries on every new Float) would cost several times the rest of the
+# derivation and change nothing but the order of the terms. All arguments are commutative.
+def _is_zero(x) -> bool:
+    return x is ZERO or (x.is_Number and x == 0)
+
+
+def _is_one(x) -> bool:
+    return x is ONE or (x.is_Number and x == 1)
+
+
 def _lin(row, vec) -> sp.Expr:
-    """Dot product of a constant row with a symbolic vector, skipping zero coefficients.
-    Built unevaluated: SymPy's flattening (and its assumption queries on every new Float)
-    would cost more than the whole rest of the derivation and change nothing."""
+    """Dot product of a constant row with a symbolic vector, skipping zero coefficients."""
     terms = []
     for c, v in zip(row, vec):
-        if c == 0.0 or v == 0:
+        if c == 0.0 or _is_zero(v):
             continue
-        terms.append(v if c == 1.0 else -v if c == -1.0 else sp.Mul(_num(c), v, evaluate=False))
-    if not terms:
-        return ZERO
-    return terms[0] if len(terms) == 1 else sp.Add(*terms, evaluate=False)
+        terms.append(v if c == 1.0 else _neg(v) if c == -1.0 else _mul(_num(c), v))
+    return _add(*terms)
 
 
 def _mat_vec(m: np.ndarray, vec) -> list[sp.Expr]:
@@ -88,20 +99,24 @@ def _mat_vec(m: np.ndarray, vec) -> list[sp.Expr]:
 
 
 def _mul(*factors) -> sp.Expr:
-    if any(f == 0 for f in factors):
+    """The product; exact 0 absorbs, exact 1 drops out."""
+    if any(_is_zero(f) for f in factors):
         return ZERO
-    return sp.Mul(*factors, evaluate=False)
+    rest = [f for f in factors if not _is_one(f)]
+    if not rest:
+        return ONE
+    return rest[0] if len(rest) == 1 else sp.Mul._from_args(rest, True)
 
 
 def _add(*terms) -> sp.Expr:
-    nonzero = [t for t in terms if t != 0]
+    nonzero = [t for t in terms if not _is_zero(t)]
     if not nonzero:
         return ZERO
-    return nonzero[0] if len(nonzero) == 1 else sp.Add(*nonzero, evaluate=False)
+    return nonzero[0] if len(nonzero) == 1 else sp.Add._from_args(nonzero, True)
 
 
 def _neg(x) -> sp.Expr:
-    return _mul(sp.Integer(-1), x)
+    return -x if x.is_Number else _mul(MINUS_ONE, x)
 
 
 def _rz_t(c, s, u) -> list[sp.Expr]:
@@ -114,9 +129,27 @@ def _rz(c, s, u) -> list[sp.Expr]:
     return [_add(_mul(c, u[0]), _neg(_mul(s, u[1]))), _add(_mul(s, u[0]), _mul(c, u[1])), u[2]]
 
 
+def _sq(x: sp.Expr) -> sp.Expr:
+    return sp.Pow(x, 2, evaluate=False)
+
+
 def _sgn(x: sp.Expr, eps: float) -> sp.Expr:
-    """sgn of eq. (4) (sgn(0) = 0), or the configured smooth tanh(x/eps)."""
-    return sp.sign(x) if eps == 0.0 else sp.tanh(x / _num(eps))
+    """sgn of eq. (4) (sgn(0) = 0), or the configured smooth tanh(x/eps), x/eps as x times the
+    double nearest 1/eps (what SymPy made of the division)."""
+    if eps == 0.0:
+        return sp.sign(x, evaluate=False)
+    return sp.tanh(_mul(_num(1.0 / eps), x), evaluate=False)
+
+
+def _stribeck(qd: sp.Expr, f_t: float) -> sp.Expr:
+    """exp(-f_t qd^2) of eq. (4) and (7)."""
+    return ONE if f_t == 0.0 else sp.exp(_mul(_num(-f_t), _sq(qd)), evaluate=False)
+
+
+def _trig(q: list[sp.Symbol]) -> list[tuple[sp.Expr, sp.Expr]]:
+    """(cos q_i, sin q_i) per joint, built once (unevaluated: SymPy's evaluation of cos of a real
+    symbol finds nothing to simplify, after a round of assumption queries)."""
+    return [(sp.cos(x, evaluate=False), sp.sin(x, evaluate=False)) for x in q]
 
 
 @dataclass
@@ -197,11 +230,12 @@ def derive_model(chain: Chain) -> SymbolicModel:
     m = SymbolicModel(chain, sym("q"), sym("qd"), sym("qdd"), sym("tau"), sym("tau_c"), sym("tau_jf"))
     geo = frames.chain_geometry(chain)
     eps = chain.model.sign_epsilon
+    trig = _trig(m.q)
 
-    m.programs["idc"] = _idc_program(m, geo, eps, qdd=m.qdd)
-    m.programs["subsystem"] = _idc_program(m, geo, eps, qdd=None)
+    m.programs["idc"] = _idc_program(m, geo, eps, trig, qdd=m.qdd)
+    m.programs["subsystem"] = _idc_program(m, geo, eps, trig, qdd=None)
     m.programs.update(_friction_programs(m, eps))
-    m.programs.update(_kinematics_programs(m, geo))
+    m.programs.update(_kinematics_programs(m, geo, trig))
     return m
 
 
@@ -209,10 +243,11 @@ def _friction_law(j, qd, eps) -> sp.Expr:
     """f_i of eq. (4) with the nominal parameters (f_pos is unknown to the model: 0)."""
     fr = j.friction
     s = _sgn(qd, eps)
-    return _num(fr.viscous) * qd + (_num(fr.coulomb) + _num(fr.static) * sp.exp(-_num(fr.stribeck) * qd**2)) * s
+    stiction = _add(_num(fr.coulomb), _mul(_num(fr.static), _stribeck(qd, fr.stribeck)))
+    return _add(_mul(_num(fr.viscous), qd), _mul(stiction, s))
 
 
-def _idc_program(m: SymbolicModel, geo, eps: float, qdd) -> Program:
+def _idc_program(m: SymbolicModel, geo, eps: float, trig, qdd) -> Program:
     """IDC (eq. 2) by the O(n) recursion of MODEL.md 1a; with qdd=None, the subsystem (eq. 1)
     instead: qdd_i solved joint by joint, base to tip, from the already known qdd_k, k < i."""
     chain, b = m.chain, _Builder()
@@ -225,15 +260,17 @@ def _idc_program(m: SymbolicModel, geo, eps: float, qdd) -> Program:
         L_i = b.bind(f"L_{i + 1}", _lin(j.rotor_inertia * g.motor_in_parent, wd))
         L_out.append(L_i)
         if qdd is None:  # eq. (1): I_m beta qdd + f + L + tau_c/beta = tau + tau_jf
-            rhs = m.tau[i] + m.tau_jf[i] - _friction_law(j, m.qd[i], eps) - L_i - m.tau_c[i] / _num(j.gear_ratio)
-            qdd_i = b.bind(f"qdd_{i + 1}", rhs / _num(j.rotor_inertia * j.gear_ratio))
+            # divisions as products with the double nearest the reciprocal, as SymPy made them
+            tau_c = _mul(_num(1.0 / j.gear_ratio), m.tau_c[i])
+            rhs = _add(m.tau[i], m.tau_jf[i], _neg(_friction_law(j, m.qd[i], eps)), _neg(L_i), _neg(tau_c))
+            qdd_i = b.bind(f"qdd_{i + 1}", _mul(_num(1.0 / (j.rotor_inertia * j.gear_ratio)), rhs))
             qdd_out.append(qdd_i)
         else:
             qdd_i = qdd[i]
         if i == chain.n - 1:
             break  # the tip link's motion feeds no motor
-        c = b.bind(f"c_{i + 1}", sp.cos(m.q[i]))
-        s = b.bind(f"s_{i + 1}", sp.sin(m.q[i]))
+        c = b.bind(f"c_{i + 1}", trig[i][0])
+        s = b.bind(f"s_{i + 1}", trig[i][1])
         u = b.bind_vec(f"u_{i + 1}", _mat_vec(g.K.T, w))  # parent rates in frame i, before q_i
         v = b.bind_vec(f"v_{i + 1}", _rz_t(c, s, u))
         a = b.bind_vec(f"a_{i + 1}", _mat_vec(g.K.T, wd))
@@ -260,11 +297,11 @@ def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
     rows = []
     for i, j in enumerate(chain.joints):  # eq. (7) at the nominal f_s, f_t
         qd, s = m.qd[i], _sgn(m.qd[i], eps)
-        e = sp.exp(-_num(j.friction.stribeck) * qd**2)
-        rows.append([qd, s, e * s, -_num(j.friction.static) * qd**2 * e * s])
+        e = _stribeck(qd, j.friction.stribeck)
+        rows.append([qd, s, _mul(e, s), _mul(_num(-j.friction.static), _sq(qd), e, s)])
     # eq. (10): C_i = -N_i (f_i + tau_c,i / beta_i), N_i = 1 / (I_m,i beta_i)
     C = [
-        -(f[i] + m.tau_c[i] / _num(j.gear_ratio)) / _num(j.rotor_inertia * j.gear_ratio)
+        _mul(_num(-1.0 / (j.rotor_inertia * j.gear_ratio)), _add(f[i], _mul(_num(1.0 / j.gear_ratio), m.tau_c[i])))
         for i, j in enumerate(chain.joints)
     ]
     return {
@@ -274,7 +311,7 @@ def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
     }
 
 
-def _world_rotations(m: SymbolicModel, geo, b: _Builder):
+def _world_rotations(m: SymbolicModel, geo, trig, b: _Builder):
     """Forward pass: rows of R_i = R_{i-1} K_i Rz(q_i) (z-frame i in the base) and, with R_{i-1},
     the world motor axes; R_0 = I, so joint 1 costs no matrix product."""
     R = [[_num(float(x)) for x in row] for row in np.eye(3)]
@@ -283,34 +320,34 @@ def _world_rotations(m: SymbolicModel, geo, b: _Builder):
         g = geo[i]
         motors.append([_lin(g.motor_in_parent, R[r]) for r in range(3)])
         M = [[b.bind(f"M_{i + 1}_{r}{k}", _lin(g.K[:, k], R[r])) for k in range(3)] for r in range(3)]
-        c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
-        s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
+        c = b.bind(f"kc_{i + 1}", trig[i][0])
+        s = b.bind(f"ks_{i + 1}", trig[i][1])
         R = [b.bind_vec(f"R_{i + 1}_{r}", _rz_t(c, s, M[r])) for r in range(3)]  # row r of M Rz
         rotations.append(R)
     return rotations, motors
 
 
-def _tool_offsets(m: SymbolicModel, geo, b: _Builder) -> list[list[sp.Expr]]:
+def _tool_offsets(m: SymbolicModel, geo, trig, b: _Builder) -> list[list[sp.Expr]]:
     """Backward pass: u_i = tool point relative to joint i, in z-frame i; u_0 is the tool point
     in the base. u_{i-1} = r_i + K_i Rz(q_i) u_i (24 operations a joint)."""
     u = [[_num(x) for x in geo.tool]]
     for i in reversed(range(m.n)):
         g = geo[i]
-        c = b.bind(f"kc_{i + 1}", sp.cos(m.q[i]))
-        s = b.bind(f"ks_{i + 1}", sp.sin(m.q[i]))
+        c = b.bind(f"kc_{i + 1}", trig[i][0])
+        s = b.bind(f"ks_{i + 1}", trig[i][1])
         rz = b.bind_vec(f"rz{i + 1}", _rz(c, s, u[0]))  # Rz(q_i) u_i
         u.insert(0, b.bind_vec(f"u{i}", [_add(_num(g.r[r]), _lin(g.K[r], rz)) for r in range(3)]))
     return u
 
 
-def _kinematics_programs(m: SymbolicModel, geo) -> dict[str, Program]:
+def _kinematics_programs(m: SymbolicModel, geo, trig) -> dict[str, Program]:
     """Tool point (eq. 24's chi), its Jacobian, and the world-frame joint and motor axes."""
     ins = [("q", m.q)]
     b = _Builder()
-    u = _tool_offsets(m, geo, b)
+    u = _tool_offsets(m, geo, trig, b)
     # fk is the backward pass alone; the forward pass below extends the same assignments
     fk = Program("fk", ins, list(b.assignments), [("p", sp.Matrix(u[0]))])
-    R, motors = _world_rotations(m, geo, b)
+    R, motors = _world_rotations(m, geo, trig, b)
     J = sp.zeros(3, m.n)
     for k in range(m.n):  # J_k = h_q,k x (p - o_k) = R_k (e_z x u_k)
         uk = u[k + 1]
