@@ -105,14 +105,15 @@ def program_function(robot: str, prog: Program) -> ca.Function:
 
 
 def model_functions(model: SymbolicModel, jacobian_from_kinematics: bool = True) -> ModelFunctions:
-    """The functions of FUNCTIONS. `<robot>_jacobian` is `<robot>_kinematics` with its J output
-    alone: a call of the same function, so the C code of the chain's Jacobian exists once (it was
-    half the model file's compile time); False translates its own copy (for benchmarks)."""
+    """The functions of FUNCTIONS. `<robot>_jacobian` and `<robot>_fk` are `<robot>_kinematics`
+    with its J or p output alone: calls of the same function, so the C code of the chain's
+    kinematics exists once (the Jacobian's copy was half the model file's compile time, fk's
+    another tenth); False translates their own copies (the pipeline before, for benchmarks)."""
     robot = model.chain.name
-    shared = {"jacobian"} if jacobian_from_kinematics else set()
+    shared = {"jacobian": "J", "fk": "p"} if jacobian_from_kinematics else {}
     out = {k: program_function(robot, model.programs[k]) for k in FUNCTIONS if k not in shared}
-    if shared:
-        out["jacobian"] = _output_of(out["kinematics"], f"{robot}_jacobian", "J")
+    for short, output in shared.items():
+        out[short] = _output_of(out["kinematics"], f"{robot}_{short}", output)
     return ModelFunctions(robot, {k: out[k] for k in FUNCTIONS})
 
 
@@ -137,6 +138,6 @@ def arithmetic_operations(f: ca.Function) -> int:
             ca.OP_ASSIGN,
             ca.OP_PARAMETER,
         }
-    if not f.is_a("SXFunction"):  # a function calling another (the Jacobian): count what it computes
+    if not f.is_a("SXFunction"):  # a function calling another (fk, the Jacobian): count what it computes
         f = f.expand()
     return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) in _ARITH)

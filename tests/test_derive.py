@@ -121,22 +121,29 @@ def test_derive_cli_prints_summary():
         assert needle in r.stdout
 
 
-def test_jacobian_calls_kinematics_instead_of_a_second_copy():
-    """<name>_jacobian is <name>_kinematics' J: the same numbers, and in the C one short wrapper
-    calling the kinematics code (the Jacobian's code exists once in the model file)."""
+def test_jacobian_and_fk_call_kinematics_instead_of_their_own_copies():
+    """<name>_jacobian and <name>_fk are <name>_kinematics' J and p: the same numbers, and in the
+    C each one short wrapper calling the kinematics code (which exists once in the model file)."""
     import re
 
     from mrmgen.codegen.model_c import model_sources
 
     chain = random_chain(6, 5, name="r6")
     mf = model_functions(derive_model(chain))
-    assert not mf["jacobian"].is_a("SXFunction")
     q = np.random.default_rng(1).uniform(-3, 3, 6)
-    np.testing.assert_array_equal(np.array(mf["jacobian"](q)), np.array(mf["kinematics"](q)[1]))
-    assert arithmetic_operations(mf["jacobian"]) > 0
+    p, J = (np.array(x) for x in mf["kinematics"](q))
+    for short, value in (("jacobian", J), ("fk", p)):
+        assert not mf[short].is_a("SXFunction")
+        np.testing.assert_array_equal(np.array(mf[short](q)), value)
+        assert arithmetic_operations(mf[short]) > 0
     text = model_sources(mf)["r6_model.c"]
-    body = text.split("/* r6_jacobian:", 1)[1].split("int r6_jacobian(", 1)[0]
-    assert body.count("\n") < 20 and re.search(r"if \(casadi_f\d+\(", body)
-    # the copy it replaced: the same model translated on its own is longer by about the Jacobian
-    alone = model_sources(model_functions(derive_model(chain), jacobian_from_kinematics=False))["r6_model.c"]
-    assert len(alone) > len(text) * 1.15
+    for short in ("jacobian", "fk"):
+        body = text.split(f"/* r6_{short}:", 1)[1].split(f"int r6_{short}(", 1)[0]
+        assert body.count("\n") < 20 and re.search(r"if \(casadi_f\d+\(", body), short
+    # the copies they replaced: the same model translated on its own is longer by about the
+    # Jacobian and fk; its fk gives the same tool point as the kinematics
+    before = model_functions(derive_model(chain), jacobian_from_kinematics=False)
+    assert before["fk"].is_a("SXFunction") and before["jacobian"].is_a("SXFunction")
+    np.testing.assert_array_equal(np.array(before["fk"](q)), p)
+    alone = model_sources(before)["r6_model.c"]
+    assert len(alone) > len(text) * 1.2

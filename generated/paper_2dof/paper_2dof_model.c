@@ -516,31 +516,64 @@ int paper_2dof_subsystem_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-/* paper_2dof_fk:(q[2])->(p[3]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* paper_2dof_kinematics:(q[2])->(p[3],J[3x2]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
   a0=arg[0]? arg[0][0] : 0;
   a1=cos(a0);
   a2=2.9999999999999999e-01;
   a3=2.5000000000000000e-01;
   a4=arg[0]? arg[0][1] : 0;
   a5=cos(a4);
-  a5=(a3*a5);
-  a2=(a2+a5);
-  a5=(a1*a2);
+  a6=(a3*a5);
+  a2=(a2+a6);
+  a6=(a1*a2);
   a0=sin(a0);
   a4=sin(a4);
-  a3=(a3*a4);
-  a4=(a0*a3);
+  a7=(a3*a4);
+  a8=(a0*a7);
+  a6=(a6-a8);
+  if (res[0]!=0) res[0][0]=a6;
+  a8=(a0*a2);
+  a7=(a1*a7);
+  a8=(a8+a7);
+  if (res[0]!=0) res[0][1]=a8;
+  a8=1.0000000000000001e-01;
+  if (res[0]!=0) res[0][2]=a8;
+  a2=(a0*a2);
+  a2=(a2+a7);
+  a2=(-a2);
+  if (res[1]!=0) res[1][0]=a2;
+  if (res[1]!=0) res[1][1]=a6;
+  a6=0.;
+  if (res[1]!=0) res[1][2]=a6;
+  a2=(a5*a0);
+  a7=(a4*a1);
+  a2=(a2+a7);
+  a2=(a3*a2);
+  a2=(-a2);
+  if (res[1]!=0) res[1][3]=a2;
+  a5=(a5*a1);
+  a4=(a4*a0);
   a5=(a5-a4);
-  if (res[0]!=0) res[0][0]=a5;
-  a0=(a0*a2);
-  a1=(a1*a3);
-  a0=(a0+a1);
-  if (res[0]!=0) res[0][1]=a0;
-  a0=1.0000000000000001e-01;
-  if (res[0]!=0) res[0][2]=a0;
+  a3=(a3*a5);
+  if (res[1]!=0) res[1][4]=a3;
+  if (res[1]!=0) res[1][5]=a6;
+  return 0;
+}
+
+/* paper_2dof_fk:(q[2])->(p[3]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)iw; (void)w; (void)mem;
+  casadi_real **res1=res+1, *w0=w+9, *w1=w+11;
+  const casadi_real **arg1=arg+1;
+  casadi_copy(arg[0], 2, w0);
+  arg1[0]=w0;
+  res1[0]=w1;
+  res1[1]=0;
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w1, 3, res[0]);
   return 0;
 }
 
@@ -601,70 +634,23 @@ const casadi_int* paper_2dof_fk_sparsity_out(casadi_int i) {
 }
 
 int paper_2dof_fk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 1;
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
+  if (sz_w) *sz_w = 14;
   return 0;
 }
 
 int paper_2dof_fk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
-/* paper_2dof_kinematics:(q[2])->(p[3],J[3x2]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=cos(a0);
-  a2=2.9999999999999999e-01;
-  a3=2.5000000000000000e-01;
-  a4=arg[0]? arg[0][1] : 0;
-  a5=cos(a4);
-  a6=(a3*a5);
-  a2=(a2+a6);
-  a6=(a1*a2);
-  a0=sin(a0);
-  a4=sin(a4);
-  a7=(a3*a4);
-  a8=(a0*a7);
-  a6=(a6-a8);
-  if (res[0]!=0) res[0][0]=a6;
-  a8=(a0*a2);
-  a7=(a1*a7);
-  a8=(a8+a7);
-  if (res[0]!=0) res[0][1]=a8;
-  a8=1.0000000000000001e-01;
-  if (res[0]!=0) res[0][2]=a8;
-  a2=(a0*a2);
-  a2=(a2+a7);
-  a2=(-a2);
-  if (res[1]!=0) res[1][0]=a2;
-  if (res[1]!=0) res[1][1]=a6;
-  a6=0.;
-  if (res[1]!=0) res[1][2]=a6;
-  a2=(a5*a0);
-  a7=(a4*a1);
-  a2=(a2+a7);
-  a2=(a3*a2);
-  a2=(-a2);
-  if (res[1]!=0) res[1][3]=a2;
-  a5=(a5*a1);
-  a4=(a4*a0);
-  a5=(a5-a4);
-  a3=(a3*a5);
-  if (res[1]!=0) res[1][4]=a3;
-  if (res[1]!=0) res[1][5]=a6;
+  if (sz_w) *sz_w = 14*sizeof(casadi_real);
   return 0;
 }
 
 /* paper_2dof_jacobian:(q[2])->(J[3x2]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
   casadi_real **res1=res+1, *w0=w+9, *w1=w+11;
   const casadi_real **arg1=arg+1;
@@ -672,13 +658,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[0]=w0;
   res1[0]=0;
   res1[1]=w1;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w1, 6, res[0]);
   return 0;
 }
 
 int paper_2dof_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 int paper_2dof_jacobian_checkout(void) {
@@ -869,7 +855,7 @@ int paper_2dof_known_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 int paper_2dof_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_2dof_kinematics_checkout(void) {

@@ -106,10 +106,10 @@ const casadi_int* paper_2dof_fk_sparsity_in(casadi_int i);
 const casadi_int* paper_2dof_fk_sparsity_out(casadi_int i);
 int paper_2dof_fk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int paper_2dof_fk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define paper_2dof_fk_SZ_ARG 1
-#define paper_2dof_fk_SZ_RES 1
+#define paper_2dof_fk_SZ_ARG 2
+#define paper_2dof_fk_SZ_RES 3
 #define paper_2dof_fk_SZ_IW 0
-#define paper_2dof_fk_SZ_W 0
+#define paper_2dof_fk_SZ_W 14
 int paper_2dof_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int paper_2dof_jacobian_checkout(void);
 void paper_2dof_jacobian_release(int mem);
