@@ -17,7 +17,13 @@ from mrmgen.derivation.symbolic import Program, SymbolicModel
 # INTERFACE.md functions first, in its order, then the documented extensions.
 FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobian", "known_dynamics", "kinematics")
 
-_UNARY = {sp.sin: ca.sin, sp.cos: ca.cos, sp.exp: ca.exp, sp.tanh: ca.tanh, sp.sign: ca.sign, sp.Abs: ca.fabs}
+# CasADi's own operation codes: SX.binary/SX.unary build the node that x * y, sin(x), ... build,
+# without the operators' overload resolution, which costs several times the node (the translation
+# of a 24-joint model calls them some 6000 times).
+_UNARY = {sp.sin: ca.OP_SIN, sp.cos: ca.OP_COS, sp.exp: ca.OP_EXP, sp.tanh: ca.OP_TANH, sp.sign: ca.OP_SIGN}
+_BINARY, _UNARY_OP = ca.SX.binary, ca.SX.unary
+_ADD, _SUB, _MUL, _NEG = ca.OP_ADD, ca.OP_SUB, ca.OP_MUL, ca.OP_NEG
+_MINUS_ONE = sp.S.NegativeOne  # a singleton: every -1 of SymPy is this object
 
 
 @dataclass
@@ -35,8 +41,15 @@ class ModelFunctions:
 class _Translator:
     def __init__(self, env: dict[sp.Symbol, ca.SX]):
         self.memo: dict[sp.Basic, ca.SX] = dict(env)
+        self.numbers: dict[object, ca.SX] = {}  # one node per value, keyed without hashing a Float
 
     def __call__(self, e: sp.Basic) -> ca.SX:
+        if e.is_Number:
+            key = e._mpf_ if e.is_Float else e
+            hit = self.numbers.get(key)
+            if hit is None:
+                hit = self.numbers[key] = ca.SX(float(e))
+            return hit
         hit = self.memo.get(e)
         if hit is not None:
             return hit
@@ -45,27 +58,25 @@ class _Translator:
         return out
 
     def _convert(self, e: sp.Basic) -> ca.SX:
-        if e.is_Number:
-            return ca.SX(float(e))
         if e.is_Symbol:
             raise KeyError(f"free symbol {e} is neither an input nor assigned")
         if e.is_Add:
-            args = list(e.args)
+            args = e.args
             acc = self(args[0])
             for a in args[1:]:
                 # a - b reads better and costs the same as a + (-1*b)
-                if a.is_Mul and a.args[0] == -1:
-                    acc = acc - self(sp.Mul(*a.args[1:]))
+                if a.is_Mul and a.args[0] is _MINUS_ONE:
+                    acc = _BINARY(_SUB, acc, self(_rest(a)))
                 else:
-                    acc = acc + self(a)
+                    acc = _BINARY(_ADD, acc, self(a))
             return acc
         if e.is_Mul:
-            args = list(e.args)
-            if args[0] == -1:
-                return -self(sp.Mul(*args[1:]))
+            args = e.args
+            if args[0] is _MINUS_ONE:
+                return _UNARY_OP(_NEG, self(_rest(e)))
             acc = self(args[0])
             for a in args[1:]:
-                acc = acc * self(a)
+                acc = _BINARY(_MUL, acc, self(a))
             return acc
         if e.is_Pow:
             base, ex = e.args
@@ -79,10 +90,17 @@ class _Translator:
             if ex.is_Integer and ex > 0:
                 return ca.power(b, float(ex))
             return ca.power(b, self(ex))
-        fn = _UNARY.get(e.func)
-        if fn is not None:
-            return fn(self(e.args[0]))
+        if e.func is sp.Abs:
+            return ca.fabs(self(e.args[0]))
+        op = _UNARY.get(e.func)
+        if op is not None:
+            return _UNARY_OP(op, self(e.args[0]))
         raise NotImplementedError(f"no CasADi translation for {e.func.__name__}")
+
+
+def _rest(m: sp.Mul) -> sp.Expr:
+    """-1 * rest: the rest."""
+    return m.args[1] if len(m.args) == 2 else sp.Mul(*m.args[1:])
 
 
 def program_function(robot: str, prog: Program) -> ca.Function:
