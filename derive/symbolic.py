@@ -77,11 +77,11 @@ def _num(x: float) -> sp.Expr:
 # and the assumption queries on every new Float) would cost several times the rest of the
 # derivation and change nothing but the order of the terms. All arguments are commutative.
 def _is_zero(x) -> bool:
-    return x is ZERO or (x.is_Number and x == 0)
+    return x is ZERO  # _num makes every exact 0 (and 1) SymPy's singleton; nothing folds Floats
 
 
 def _is_one(x) -> bool:
-    return x is ONE or (x.is_Number and x == 1)
+    return x is ONE
 
 
 def _lin(row, vec) -> sp.Expr:

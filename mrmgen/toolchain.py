@@ -8,9 +8,14 @@ STD = "-std=c99"
 WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow")
 FLOAT_WARNINGS = ("-Wdouble-promotion",)  # float builds: no silent promotion to double
 # The host builds mrmgen compiles for itself to check the model (verify, the model benchmark):
-# -O1 compiles the model file in about half the time of -O2 at per-call times within a few per
-# cent (benchmarks/bench_model.py --compare). The generated Makefile's flags stay the user's.
-MODEL_CHECK_OPT = "-O1"
+# -O0. Verify calls each function a few hundred times, so the compile is what counts: gcc -O0
+# compiles the 24-joint model file in about half the time of -O1 (0.7-0.9 s against 1.4-1.6 s,
+# a quarter of -O2) and the example's verify gives the same table; on x86-64 (SSE2 arithmetic,
+# no FMA instructions in the baseline ISA, no -ffast-math) every level computes the same IEEE
+# results (bit for bit, checked on the 24-joint file).
+# The calls are a few times slower than at -O2 (benchmarks/bench_model.py --compare), which
+# verify does not feel. The generated Makefile's flags stay the user's (-O2).
+MODEL_CHECK_OPT = "-O0"
 M4_ARCH = ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16")
 M4_SECTIONS = ("-ffunction-sections", "-fdata-sections")  # lets the linker drop unused functions
 
