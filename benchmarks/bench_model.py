@@ -6,11 +6,12 @@ the generated IDC function and their increment per added joint, and the IDC time
 (a timing loop compiled with -O2) next to Pinocchio computing the same quantity (second-order
 forward kinematics, then I_m h_m . omegadot_{i-1}) in the same run.
 
---compare also runs the pipeline as it was before (`<name>_jacobian` translated on its own
-instead of calling `<name>_kinematics`, compile at -O2) in the same run, and prints before and
+--compare also runs the pipeline as it was before (`<name>_jacobian` and `<name>_fk` translated
+on their own instead of calling `<name>_kinematics`, compile at -O2) in the same run, and prints before and
 after side by side: total seconds (wall) and the CPU seconds of compiling (load-independent),
 with their ratios, and the IDC and kinematics times per call of the model file compiled at each
-level.
+level. Both derive and translate with today's code (built unevaluated, CasADi's operation codes):
+before is the model file's shape and compile level of before, not its derivation's speed.
 
     python benchmarks/bench_model.py [--sizes 2 4 7 12 24 48] [--cc gcc] [--compare]
 """
@@ -105,7 +106,7 @@ def _children_cpu() -> float:
 
 def pipeline(n: int, cc: str, folder: Path, before: bool = False) -> dict:
     """derive, generate and compile one random n-joint chain into `folder`: seconds per stage
-    (wall) and the compiler's CPU seconds; `before`: the Jacobian translated on its own, -O2."""
+    (wall) and the compiler's CPU seconds; `before`: the Jacobian and fk translated on their own, -O2."""
     chain = random_chain(n, 1, name=f"bench{n}")
     clear_cache()  # every run derives from a cold SymPy cache, as a fresh `mrmgen generate` does
     p0 = time.process_time() + _children_cpu()
@@ -191,7 +192,7 @@ def main() -> None:
 
 
 def compare(sizes: list[int], cc: str) -> None:
-    """Before (Jacobian on its own, -O2) and after, alternating in one run."""
+    """Before (Jacobian and fk on their own, -O2) and after, alternating in one run."""
     print(
         f"{'n':>3} | {'total s':>7} {'after':>6} {'ratio':>5} | {'total cpu s':>11} {'after':>6} {'ratio':>5} | "
         f"{'compile cpu s':>13} {'after':>6} {'ratio':>5} | {'idc us -O2':>10} {MODEL_CHECK_OPT:>6} {'ratio':>5} | "
@@ -211,7 +212,7 @@ def compare(sizes: list[int], cc: str) -> None:
         cols += [f"{1e6 * a2:>10.3f} {1e6 * a1:>6.3f} {a1 / a2:>5.2f}" for a2, a1 in ((idc2, idc1), (kin2, kin1))]
         print(f"{n:>3} | " + " | ".join(cols), flush=True)
     print(
-        "\nbefore: <name>_jacobian translated on its own, model file at -O2; after: <name>_jacobian calls "
+        "\nbefore: <name>_jacobian and <name>_fk translated on their own, model file at -O2; after: both call "
         f"<name>_kinematics, {MODEL_CHECK_OPT}.\ntotal: derive + generate + compile, wall seconds; cpu: this "
         "process's and the compiler's user + system seconds (what other load on the machine does not stretch);\n"
         "us per call: the after model file compiled with its timing loop at each level, best of 7 taking turns."
