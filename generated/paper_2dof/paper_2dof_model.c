@@ -384,62 +384,55 @@ int paper_2dof_friction_regressor_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 /* paper_2dof_subsystem:(q[2],qd[2],tau[2],tau_c[2],tau_jf[2])->(qdd[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10;
-  a00=200.;
-  a01=arg[2]? arg[2][0] : 0;
-  a01=(a00*a01);
-  a02=arg[4]? arg[4][0] : 0;
-  a02=(a00*a02);
-  a01=(a01+a02);
-  a02=-2.;
-  a03=arg[3]? arg[3][0] : 0;
-  a03=(a02*a03);
-  a01=(a01+a03);
-  a03=-4.0000000000000002e-01;
-  a04=arg[1]? arg[1][0] : 0;
-  a05=(a03*a04);
-  a01=(a01+a05);
-  a05=-200.;
-  a06=1.0000000000000000e-02;
-  a07=5.0000000000000001e-03;
-  a08=-20.;
-  a09=casadi_sq(a04);
-  a09=(a08*a09);
-  a09=exp(a09);
-  a09=(a07*a09);
-  a09=(a06+a09);
-  a09=(a05*a09);
-  a10=100.;
-  a04=(a10*a04);
-  a04=tanh(a04);
-  a09=(a09*a04);
-  a01=(a01+a09);
-  if (res[0]!=0) res[0][0]=a01;
-  a09=arg[2]? arg[2][1] : 0;
-  a09=(a00*a09);
-  a04=arg[4]? arg[4][1] : 0;
-  a00=(a00*a04);
-  a09=(a09+a00);
-  a00=arg[3]? arg[3][1] : 0;
-  a02=(a02*a00);
-  a09=(a09+a02);
-  a02=-1.0000000000000000e-02;
-  a02=(a02*a01);
-  a09=(a09+a02);
-  a02=arg[1]? arg[1][1] : 0;
-  a03=(a03*a02);
-  a09=(a09+a03);
-  a03=casadi_sq(a02);
-  a08=(a08*a03);
-  a08=exp(a08);
-  a07=(a07*a08);
-  a06=(a06+a07);
-  a05=(a05*a06);
-  a10=(a10*a02);
-  a10=tanh(a10);
-  a05=(a05*a10);
-  a09=(a09+a05);
-  if (res[0]!=0) res[0][1]=a09;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
+  a0=200.;
+  a1=arg[2]? arg[2][0] : 0;
+  a2=arg[4]? arg[4][0] : 0;
+  a1=(a1+a2);
+  a2=2.0000000000000000e-03;
+  a3=arg[1]? arg[1][0] : 0;
+  a4=(a2*a3);
+  a5=1.0000000000000000e-02;
+  a6=5.0000000000000001e-03;
+  a7=-20.;
+  a8=casadi_sq(a3);
+  a8=(a7*a8);
+  a8=exp(a8);
+  a8=(a6*a8);
+  a8=(a5+a8);
+  a9=100.;
+  a3=(a9*a3);
+  a3=tanh(a3);
+  a8=(a8*a3);
+  a4=(a4+a8);
+  a1=(a1-a4);
+  a4=arg[3]? arg[3][0] : 0;
+  a4=(a5*a4);
+  a1=(a1-a4);
+  a4=(a0*a1);
+  if (res[0]!=0) res[0][0]=a4;
+  a4=arg[2]? arg[2][1] : 0;
+  a8=arg[4]? arg[4][1] : 0;
+  a4=(a4+a8);
+  a8=arg[1]? arg[1][1] : 0;
+  a2=(a2*a8);
+  a3=casadi_sq(a8);
+  a7=(a7*a3);
+  a7=exp(a7);
+  a6=(a6*a7);
+  a6=(a5+a6);
+  a9=(a9*a8);
+  a9=tanh(a9);
+  a6=(a6*a9);
+  a2=(a2+a6);
+  a4=(a4-a2);
+  a1=(a5*a1);
+  a4=(a4-a1);
+  a1=arg[3]? arg[3][1] : 0;
+  a5=(a5*a1);
+  a4=(a4-a5);
+  a0=(a0*a4);
+  if (res[0]!=0) res[0][1]=a0;
   return 0;
 }
 
@@ -523,31 +516,64 @@ int paper_2dof_subsystem_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casa
   return 0;
 }
 
-/* paper_2dof_fk:(q[2])->(p[3]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* paper_2dof_kinematics:(q[2])->(p[3],J[3x2]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5;
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
   a0=arg[0]? arg[0][0] : 0;
   a1=cos(a0);
   a2=2.9999999999999999e-01;
   a3=2.5000000000000000e-01;
   a4=arg[0]? arg[0][1] : 0;
   a5=cos(a4);
-  a5=(a3*a5);
-  a2=(a2+a5);
-  a5=(a1*a2);
+  a6=(a3*a5);
+  a2=(a2+a6);
+  a6=(a1*a2);
   a0=sin(a0);
   a4=sin(a4);
-  a3=(a3*a4);
-  a4=(a0*a3);
+  a7=(a3*a4);
+  a8=(a0*a7);
+  a6=(a6-a8);
+  if (res[0]!=0) res[0][0]=a6;
+  a8=(a0*a2);
+  a7=(a1*a7);
+  a8=(a8+a7);
+  if (res[0]!=0) res[0][1]=a8;
+  a8=1.0000000000000001e-01;
+  if (res[0]!=0) res[0][2]=a8;
+  a2=(a0*a2);
+  a2=(a2+a7);
+  a2=(-a2);
+  if (res[1]!=0) res[1][0]=a2;
+  if (res[1]!=0) res[1][1]=a6;
+  a6=0.;
+  if (res[1]!=0) res[1][2]=a6;
+  a2=(a5*a0);
+  a7=(a4*a1);
+  a2=(a2+a7);
+  a2=(a3*a2);
+  a2=(-a2);
+  if (res[1]!=0) res[1][3]=a2;
+  a5=(a5*a1);
+  a4=(a4*a0);
   a5=(a5-a4);
-  if (res[0]!=0) res[0][0]=a5;
-  a0=(a0*a2);
-  a1=(a1*a3);
-  a0=(a0+a1);
-  if (res[0]!=0) res[0][1]=a0;
-  a0=1.0000000000000001e-01;
-  if (res[0]!=0) res[0][2]=a0;
+  a3=(a3*a5);
+  if (res[1]!=0) res[1][4]=a3;
+  if (res[1]!=0) res[1][5]=a6;
+  return 0;
+}
+
+/* paper_2dof_fk:(q[2])->(p[3]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)iw; (void)w; (void)mem;
+  casadi_real **res1=res+1, *w0=w+9, *w1=w+11;
+  const casadi_real **arg1=arg+1;
+  casadi_copy(arg[0], 2, w0);
+  arg1[0]=w0;
+  res1[0]=w1;
+  res1[1]=0;
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w1, 3, res[0]);
   return 0;
 }
 
@@ -608,74 +634,23 @@ const casadi_int* paper_2dof_fk_sparsity_out(casadi_int i) {
 }
 
 int paper_2dof_fk_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 1;
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 3;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
+  if (sz_w) *sz_w = 14;
   return 0;
 }
 
 int paper_2dof_fk_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
-/* paper_2dof_kinematics:(q[2])->(p[3],J[3x2]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
-  a0=arg[0]? arg[0][0] : 0;
-  a1=cos(a0);
-  a2=2.9999999999999999e-01;
-  a3=2.5000000000000000e-01;
-  a4=arg[0]? arg[0][1] : 0;
-  a5=cos(a4);
-  a6=(a3*a5);
-  a2=(a2+a6);
-  a6=(a1*a2);
-  a0=sin(a0);
-  a4=sin(a4);
-  a7=(a3*a4);
-  a8=(a0*a7);
-  a6=(a6-a8);
-  if (res[0]!=0) res[0][0]=a6;
-  a6=(a0*a2);
-  a8=(a1*a7);
-  a6=(a6+a8);
-  if (res[0]!=0) res[0][1]=a6;
-  a6=1.0000000000000001e-01;
-  if (res[0]!=0) res[0][2]=a6;
-  a6=(a0*a2);
-  a8=(a1*a7);
-  a6=(a6+a8);
-  a6=(-a6);
-  if (res[1]!=0) res[1][0]=a6;
-  a2=(a1*a2);
-  a7=(a0*a7);
-  a2=(a2-a7);
-  if (res[1]!=0) res[1][1]=a2;
-  a2=0.;
-  if (res[1]!=0) res[1][2]=a2;
-  a7=(a5*a0);
-  a6=(a4*a1);
-  a7=(a7+a6);
-  a7=(a3*a7);
-  a7=(-a7);
-  if (res[1]!=0) res[1][3]=a7;
-  a5=(a5*a1);
-  a4=(a4*a0);
-  a5=(a5-a4);
-  a3=(a3*a5);
-  if (res[1]!=0) res[1][4]=a3;
-  if (res[1]!=0) res[1][5]=a2;
+  if (sz_w) *sz_w = 14*sizeof(casadi_real);
   return 0;
 }
 
 /* paper_2dof_jacobian:(q[2])->(J[3x2]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
   casadi_real **res1=res+1, *w0=w+9, *w1=w+11;
   const casadi_real **arg1=arg+1;
@@ -683,13 +658,13 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[0]=w0;
   res1[0]=0;
   res1[1]=w1;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w1, 6, res[0]);
   return 0;
 }
 
 int paper_2dof_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 int paper_2dof_jacobian_checkout(void) {
@@ -763,45 +738,44 @@ int paper_2dof_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casad
 /* paper_2dof_known_dynamics:(qd[2],tau_c[2])->(C[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)iw; (void)w; (void)mem;
-  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
-  a0=-2.;
-  a1=arg[1]? arg[1][0] : 0;
-  a1=(a0*a1);
-  a2=-4.0000000000000002e-01;
-  a3=arg[0]? arg[0][0] : 0;
-  a4=(a2*a3);
-  a1=(a1+a4);
-  a4=-200.;
-  a5=1.0000000000000000e-02;
-  a6=5.0000000000000001e-03;
-  a7=-20.;
-  a8=casadi_sq(a3);
-  a8=(a7*a8);
-  a8=exp(a8);
-  a8=(a6*a8);
-  a8=(a5+a8);
-  a8=(a4*a8);
-  a9=100.;
-  a3=(a9*a3);
-  a3=tanh(a3);
-  a8=(a8*a3);
-  a1=(a1+a8);
-  if (res[0]!=0) res[0][0]=a1;
-  a1=arg[1]? arg[1][1] : 0;
-  a0=(a0*a1);
-  a1=arg[0]? arg[0][1] : 0;
-  a2=(a2*a1);
-  a0=(a0+a2);
-  a2=casadi_sq(a1);
-  a7=(a7*a2);
+  casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
+  a0=-200.;
+  a1=2.0000000000000000e-03;
+  a2=arg[0]? arg[0][0] : 0;
+  a3=(a1*a2);
+  a4=1.0000000000000000e-02;
+  a5=5.0000000000000001e-03;
+  a6=-20.;
+  a7=casadi_sq(a2);
+  a7=(a6*a7);
   a7=exp(a7);
+  a7=(a5*a7);
+  a7=(a4+a7);
+  a8=100.;
+  a2=(a8*a2);
+  a2=tanh(a2);
+  a7=(a7*a2);
+  a3=(a3+a7);
+  a7=arg[1]? arg[1][0] : 0;
+  a7=(a4*a7);
+  a3=(a3+a7);
+  a3=(a0*a3);
+  if (res[0]!=0) res[0][0]=a3;
+  a3=arg[0]? arg[0][1] : 0;
+  a1=(a1*a3);
+  a7=casadi_sq(a3);
   a6=(a6*a7);
-  a5=(a5+a6);
+  a6=exp(a6);
+  a5=(a5*a6);
+  a5=(a4+a5);
+  a8=(a8*a3);
+  a8=tanh(a8);
+  a5=(a5*a8);
+  a1=(a1+a5);
+  a5=arg[1]? arg[1][1] : 0;
   a4=(a4*a5);
-  a9=(a9*a1);
-  a9=tanh(a9);
-  a4=(a4*a9);
-  a0=(a0+a4);
+  a1=(a1+a4);
+  a0=(a0*a1);
   if (res[0]!=0) res[0][1]=a0;
   return 0;
 }
@@ -881,7 +855,7 @@ int paper_2dof_known_dynamics_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 int paper_2dof_kinematics(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 int paper_2dof_kinematics_checkout(void) {
