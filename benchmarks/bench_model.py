@@ -32,7 +32,7 @@ from sympy.core.cache import clear_cache
 
 from mrmgen.codegen.model_c import model_sources
 from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
-from mrmgen.runtime.build import compile_program, compile_shared, host_compiler
+from mrmgen.runtime.build import check_compiler, compile_program, compile_shared
 from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.toolchain import MODEL_CHECK_OPT
@@ -161,7 +161,7 @@ def main() -> None:
     ap.add_argument("--cc", default=None)
     ap.add_argument("--compare", action="store_true", help="also the pipeline before, in the same run")
     args = ap.parse_args()
-    cc = host_compiler(args.cc)
+    cc = check_compiler(args.cc)
     if args.compare:
         compare(args.sizes, cc)
         return

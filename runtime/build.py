@@ -75,6 +75,16 @@ def host_compiler(cc: str | None = None) -> str:
     return require_tool("gcc")
 
 
+def check_compiler(cc: str | None = None) -> str:
+    """The compiler of mrmgen's own check builds of the model file (verify, bench_model.py): `cc`
+    or $CC when given, else clang when installed (it compiles the 24-joint model file at -O0 in
+    0.52 s against gcc's 0.81-0.95 s, `benchmarks/bench_model.py --sizes 24 --cc ...`), else the
+    host compiler. Both compile the generated C warning-free with the strict flags."""
+    if cc or os.environ.get("CC") or not shutil.which("clang"):
+        return host_compiler(cc)
+    return "clang"
+
+
 def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:

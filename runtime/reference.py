@@ -111,12 +111,12 @@ class ReferenceModel:
         """A[i, k] = h_m,i . h_q,k (k < i); B[i, s, k] = h_m,i . (h_q,s x h_q,k) (s < k < i)."""
         _, hq, hm, _ = self._frames(np.asarray(q, float))
         n = self.n
-        A, B = np.zeros((n, n)), np.zeros((n, n, n))
-        for i in range(n):
-            for k in range(i):
-                A[i, k] = hm[:, i] @ hq[:, k]
-                for s in range(k):
-                    B[i, s, k] = hm[:, i] @ np.cross(hq[:, s], hq[:, k])
+        below = np.tril(np.ones((n, n), bool), -1)  # [i, k]: k < i
+        A = np.where(below, hm.T @ hq, 0.0)
+        # every h_q,s x h_q,k at once (one np.cross per entry made verify of 24 joints take minutes)
+        cross = np.cross(hq.T[:, None, :], hq.T[None, :, :])  # [s, k, :]
+        B = np.einsum("ai,ska->isk", hm, cross)
+        B[~(below.T[None, :, :] & below[:, None, :])] = 0.0  # keep s < k < i
         return A, B
 
     def idc(self, q, qd, qdd) -> np.ndarray:

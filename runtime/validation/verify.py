@@ -17,7 +17,7 @@ import numpy as np
 
 from mrmgen.config import Chain
 from mrmgen.errors import NotGeneratedError
-from mrmgen.runtime.build import compile_shared
+from mrmgen.runtime.build import check_compiler, compile_shared
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.validation.floor import floor, term_magnitudes
 from mrmgen.stimuli import random_inputs
@@ -265,7 +265,7 @@ def verify_chain(
     mf=None,
     precision: str = "double",
 ) -> VerifyReport:
-    """Generate (`precision`), compile the model with the system compiler, compare with the
+    """Generate (`precision`), compile the model (`check_compiler`), compare with the
     reference. `mf`: the chain's model functions if the caller has them already."""
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
@@ -290,7 +290,7 @@ def verify_folder(chain: Chain, folder: Path, samples: int = 200, seed: int = 0,
         lib = compile_shared(
             folder,
             Path(tmp) / f"lib{chain.name}_model.so",
-            cc=cc,
+            cc=check_compiler(cc),
             cflags=[*strict("double"), MODEL_CHECK_OPT],
             sources=[f"{chain.name}_model.c"],
         )
@@ -321,4 +321,5 @@ def model_library(
     from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
 
     generate_folder(chain, folder, precision=precision, mf=mf)
+    cc = check_compiler(cc)
     return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=[f"{chain.name}_model.c"])
