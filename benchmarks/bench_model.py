@@ -1,8 +1,9 @@
 """Scale and speed of the model pipeline (target: derive + generate + compile under 1 s at n = 24).
 
 For each chain size: seconds to derive (SymPy), to generate (CasADi functions + C text), to
-compile (system compiler, the -O level verify uses, shared library), the arithmetic operations of
-the generated IDC function and their increment per added joint, and the IDC time per call from C
+compile (the check build's compiler, `check_compiler`, at the -O level verify uses, shared
+library), the arithmetic operations of the generated IDC function and their increment per added
+joint, and the IDC time per call from C
 (a timing loop compiled with -O2) next to Pinocchio computing the same quantity (second-order
 forward kinematics, then I_m h_m . omegadot_{i-1}) in the same run.
 
@@ -176,7 +177,7 @@ def main() -> None:
             c_us = 1e6 * c_times_per_call(Path(tmp), r["chain"].name, n, cc)[0]
         pin_us, fk2_us = (1e6 * t for t in pinocchio_times(r["chain"]))
         ops = arithmetic_operations(r["mf"]["idc"])
-        per = "" if prev is None else f"{(ops - prev[1]) / (n - prev[0]):.1f}"
+        per = "" if prev is None or n == prev[0] else f"{(ops - prev[1]) / (n - prev[0]):.1f}"
         prev = (n, ops)
         print(
             f"{n:>3} {r['derive']:>9.2f} {r['generate']:>10.2f} {r['compile']:>9.2f} {r['total']:>8.2f} {ops:>8} "
