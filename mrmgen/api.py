@@ -159,7 +159,8 @@ def verify(
     *,
     config: Chain | str | Path | None = None,
 ) -> VerifyReport:
-    """Compile the generated model with the system compiler, load it with casadi.external, and
+    """Compile the generated model (`cc`, else $CC, else clang when installed, else the system
+    compiler: `runtime.build.check_compiler`), load it with casadi.external, and
     compare every generated function with the NumPy reference; `report.ok`, `report.table()`.
     `source`: a configuration (generated first, into `out_dir` if given) or an existing generated
     folder, then with `config`, the configuration it was generated from (checked by its hash).
