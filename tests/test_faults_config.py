@@ -329,6 +329,16 @@ def test_schema_property_refused_or_sound(changes):
         assert all(_finite_literals(t) for t in src.values())
 
 
+def test_labels_closer_than_float_can_divide_generate_finite_literals():
+    """Found by the property above: force labels 1e-300 apart give a spacing whose reciprocal has
+    no float literal; the float build then evaluates them without dividing by the spacing."""
+    data = copy.deepcopy(one_joint())
+    data["intention"] = {"force_centres": [0.0, 1e-300]}
+    chain = from_dict(data, "M.toml")
+    for prec in ("double", "float"):
+        assert all(_finite_literals(t) for t in controller_sources(chain, prec).values())
+
+
 # ----------------------------------------------------------------------------- 5h: URDF
 
 

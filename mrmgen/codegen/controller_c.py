@@ -148,6 +148,7 @@ def membership_set(key: str, centres, width: float, doc: str, precision: str) ->
     uniform = (
         m > 1
         and max(abs(d - steps[0]) for d in steps) <= 1e-12 * abs(steps[0])
+        and in_range(1.0 / dd, precision)  # the template divides by the spacing (labels 1e-300 apart)
         and dd * dd * (m - 1) <= math.log(1.0 / tiny)
         and dd * dd * ((m - 1) * (m - 2) // 2) <= math.log(tiny / (m * MIN_NORMAL[precision]))
     )
