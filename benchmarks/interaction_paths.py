@@ -12,18 +12,14 @@ from pathlib import Path
 
 from mrmgen.config import load, with_overrides
 from mrmgen.runtime.ccontroller import build_c_controller
+from mrmgen.runtime.simulation.ablation import ABLATION_COLUMNS
 from mrmgen.runtime.simulation.simulate import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 PATHS = ("link", "motor")
-COLUMNS = (
-    ("intention_error_ratio", "intention err / motion", "{:.3f}"),
-    ("rms_force_end_n", "force end (N)", "{:.3f}"),
-    ("force_ratio_end", "force end / frozen", "{:.3f}"),
-    ("max_abs_torque_nm", "max abs tau (N m)", "{:.3f}"),
-    ("torque_saturation_fraction", "time at torque limit", "{:.3f}"),
-    ("rms_joint_error_rad", "joint err (rad)", "{:.4f}"),
-)
+_SHOWN = ("intention_error_ratio", "rms_force_end_n", "force_ratio_end", "max_abs_torque_nm")
+_SHOWN += ("torque_saturation_fraction", "rms_joint_error_rad")
+COLUMNS = tuple(c for key in _SHOWN for c in ABLATION_COLUMNS if c[0] == key)  # the ablation's labels
 
 
 def main() -> None:

@@ -20,7 +20,14 @@ FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobi
 # CasADi's own operation codes: SX.binary/SX.unary build the node that x * y, sin(x), ... build,
 # without the operators' overload resolution, which costs several times the node (the translation
 # of a 24-joint model calls them some 6000 times).
-_UNARY = {sp.sin: ca.OP_SIN, sp.cos: ca.OP_COS, sp.exp: ca.OP_EXP, sp.tanh: ca.OP_TANH, sp.sign: ca.OP_SIGN}
+_UNARY = {
+    sp.sin: ca.OP_SIN,
+    sp.cos: ca.OP_COS,
+    sp.exp: ca.OP_EXP,
+    sp.tanh: ca.OP_TANH,
+    sp.sign: ca.OP_SIGN,
+    sp.Abs: ca.OP_FABS,
+}
 _BINARY, _UNARY_OP = ca.SX.binary, ca.SX.unary
 _ADD, _SUB, _MUL, _NEG = ca.OP_ADD, ca.OP_SUB, ca.OP_MUL, ca.OP_NEG
 _MINUS_ONE = sp.S.NegativeOne  # a singleton: every -1 of SymPy is this object
@@ -90,8 +97,6 @@ class _Translator:
             if ex.is_Integer and ex > 0:
                 return ca.power(b, float(ex))
             return ca.power(b, self(ex))
-        if e.func is sp.Abs:
-            return ca.fabs(self(e.args[0]))
         op = _UNARY.get(e.func)
         if op is not None:
             return _UNARY_OP(op, self(e.args[0]))

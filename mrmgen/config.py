@@ -122,6 +122,20 @@ class Joint:
     friction: Friction
     link: Link
 
+    def as_dict(self) -> dict[str, Any]:
+        """The joint as configuration data (a `[[joints]]` table, friction as its table)."""
+        return {
+            "name": self.name,
+            "axis": list(self.axis),
+            "motor_axis": list(self.motor_axis),
+            "origin_xyz": list(self.origin_xyz),
+            "origin_rpy": list(self.origin_rpy),
+            "rotor_inertia": self.rotor_inertia,
+            "gear_ratio": self.gear_ratio,
+            "friction": dict(zip(FRICTION_KEYS, self.friction.as_tuple())),
+            "link": {"mass": self.link.mass, "com": list(self.link.com), "inertia": list(self.link.inertia)},
+        }
+
 
 @dataclass(frozen=True)
 class Chain:
@@ -153,20 +167,8 @@ class Chain:
             "name": self.name,
             "gravity": list(self.gravity),
             "tool_xyz": list(self.tool_xyz),
-            "joints": [
-                {
-                    "name": j.name,
-                    "axis": list(j.axis),
-                    "motor_axis": list(j.motor_axis),
-                    "origin_xyz": list(j.origin_xyz),
-                    "origin_rpy": list(j.origin_rpy),
-                    "rotor_inertia": j.rotor_inertia,
-                    "gear_ratio": j.gear_ratio,
-                    "friction": list(j.friction.as_tuple()),
-                    "link": {"mass": j.link.mass, "com": list(j.link.com), "inertia": list(j.link.inertia)},
-                }
-                for j in self.joints
-            ],
+            # friction as the list it has always been hashed as
+            "joints": [{**j.as_dict(), "friction": list(j.friction.as_tuple())} for j in self.joints],
             "sections": {k: v.as_dict() for k, v in sorted(self.sections.items()) if k not in SIMULATION_ONLY},
         }
 
@@ -301,22 +303,32 @@ _LINK_KEYS = {"mass", "com", "inertia"}
 _TOOL_KEYS = {"origin_xyz"}
 
 
-def load(path: str | Path) -> Chain:
-    """Read and validate a configuration file."""
-    path = Path(path)
+def read_text(path: Path, shown: str | Path | None = None) -> str:
+    """The text of `path`, or a ConfigError naming `shown` (default: the path)."""
+    shown = path if shown is None else shown
     try:
-        text = path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ConfigError(path, "", "no such file") from None
+        raise ConfigError(shown, "", "no such file") from None
     except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(path, "", f"cannot read: {exc}") from None
+        raise ConfigError(shown, "", f"cannot read: {exc}") from None
+
+
+def read_toml(path: Path) -> dict[str, Any]:
+    """The TOML data of `path`, or a ConfigError naming it."""
+    text = read_text(path)
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
     except RecursionError:  # tomllib parses nested arrays and inline tables recursively
         raise ConfigError(path, "", "TOML syntax error: arrays or tables nested too deeply") from None
-    return from_dict(data, source=str(path))
+
+
+def load(path: str | Path) -> Chain:
+    """Read and validate a configuration file."""
+    path = Path(path)
+    return from_dict(read_toml(path), source=str(path))
 
 
 def with_overrides(chain: Chain, overrides: dict | None) -> Chain:

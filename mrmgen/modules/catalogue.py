@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from mrmgen.config import FRICTION_KEYS, _Checker
+from mrmgen.config import _JOINT_KEYS, FRICTION_KEYS, _Checker
 from mrmgen.modules.poses import FLIP, pose, rpy_matrix
 
 
@@ -79,16 +79,7 @@ class ModuleType:
 _MODULE_KEYS = {"body", "joints", "proximal", "distal"}
 _BODY_KEYS = {"mass", "com", "inertia"}
 _CONNECTOR_KEYS = {"xyz", "rpy", "type"}
-_MODULE_JOINT_KEYS = {
-    "axis",
-    "motor_axis",
-    "origin_xyz",
-    "origin_rpy",
-    "rotor_inertia",
-    "gear_ratio",
-    "friction",
-    "link",
-}
+_MODULE_JOINT_KEYS = _JOINT_KEYS - {"name"}  # a `[[joints]]` table's keys; the instance names it
 # Defaults: the proximal connector at the module frame's origin facing -z, the distal one at the
 # last frame's origin facing +z, so that modules with both defaults stack frame on frame.
 _PROXIMAL_DEFAULT = pose(rotation=FLIP[:3, :3])

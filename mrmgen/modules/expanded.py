@@ -3,11 +3,10 @@
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 from typing import Any
 
-from mrmgen.config import FRICTION_KEYS, Chain, ConfigError, _Checker, from_dict
+from mrmgen.config import Chain, _Checker, from_dict, read_toml
 from mrmgen.modules import expand
 
 
@@ -16,14 +15,7 @@ def expanded_toml(config: Chain | str | Path) -> str:
     if isinstance(config, Chain):
         return _toml(_chain_data(config), [f"the chain {config.name!r} from {config.source}"], [])
     path = Path(config)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ConfigError(path, "", "no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(path, "", f"cannot read: {exc}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
+    data = read_toml(path)
     ck = _Checker(str(path))
     ck.table(data, "")
     assembled = expand(data, ck)
@@ -42,21 +34,8 @@ def _entry_name(e: Any) -> str:
 
 
 def _chain_data(chain: Chain) -> dict[str, Any]:
-    data: dict[str, Any] = {"robot": {"name": chain.name, "gravity": list(chain.gravity)}, "joints": []}
-    for j in chain.joints:
-        data["joints"].append(
-            {
-                "name": j.name,
-                "axis": list(j.axis),
-                "motor_axis": list(j.motor_axis),
-                "origin_xyz": list(j.origin_xyz),
-                "origin_rpy": list(j.origin_rpy),
-                "rotor_inertia": j.rotor_inertia,
-                "gear_ratio": j.gear_ratio,
-                "friction": dict(zip(FRICTION_KEYS, j.friction.as_tuple())),
-                "link": {"mass": j.link.mass, "com": list(j.link.com), "inertia": list(j.link.inertia)},
-            }
-        )
+    data: dict[str, Any] = {"robot": {"name": chain.name, "gravity": list(chain.gravity)}}
+    data["joints"] = [j.as_dict() for j in chain.joints]
     data["tool"] = {"origin_xyz": list(chain.tool_xyz)}
     for name, sec in sorted(chain.sections.items()):
         data[name] = sec.as_dict()

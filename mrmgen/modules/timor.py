@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from mrmgen.config import ConfigError, _Checker
+from mrmgen.config import ConfigError, _Checker, read_text
 from mrmgen.modules.catalogue import Body, Connector, ModuleJoint, ModuleType, Value
 
 _JOINT_NAMES = {"rotor_inertia": "motorInertia", "gear_ratio": "gearRatio"}
@@ -33,12 +33,9 @@ class TimorCatalogue:
 
     def __init__(self, path: Path, shown: str):
         self.ck = _Checker(shown)
+        text = read_text(path, shown)
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise ConfigError(shown, "", "no such file") from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ConfigError(shown, "", f"cannot read: {exc}") from None
+            data = json.loads(text)
         except json.JSONDecodeError as exc:
             raise ConfigError(shown, "", f"JSON syntax error: {exc}") from None
         modules = data.get("modules") if isinstance(data, dict) else None
