@@ -128,8 +128,13 @@ def test_metrics_record_each_criterion_with_its_threshold(chain, libs):
     assert crit["force"]["threshold"] == ACCEPT_FORCE_RATIO
     assert crit["saturation"]["threshold"] == ACCEPT_SATURATION_FRACTION
     for c in crit.values():
-        assert c["value"] == m[c["metric"]] and isinstance(c["passed"], bool)
-    assert m["acceptance"]["passed"] == all(c["passed"] for c in crit.values())
+        if c.get("measured_against") == "kinematic_floor":  # the floor alone reaches the threshold
+            assert c["value"] == max(0.0, m[c["metric"]] - c["kinematic_floor_ratio"])
+        else:
+            assert c["value"] == m[c["metric"]]
+        assert isinstance(c["passed"], bool)
+    assert not m["acceptance"]["judged"]  # 1 s is inside the 2 s motion ramp
+    assert m["acceptance"]["passed"] is False and m["acceptance"]["verdict"].startswith("not judged: ")
 
 
 def _config_with(tmp_path, text: str):
@@ -146,7 +151,7 @@ def test_cli_simulate_judges_a_legal_bad_tuning(tmp_path):
     """k_g1 = 500 with M_d = 0.001 is a legal configuration: simulated and judged, exit 1."""
     cfg = _config_with(tmp_path, "[controller]\nk_g1 = 500.0\nimpedance_inertia = 0.001\n")
     out = tmp_path / "sim"
-    r = run_cli("simulate", cfg, "--out", out, "--duration", "1", "--quiet", "--controller", "python")
+    r = run_cli("simulate", cfg, "--out", out, "--duration", "2", "--quiet", "--controller", "python")
     assert r.returncode == 1, r.stdout + r.stderr
     last = r.stdout.strip().splitlines()[-1]
     assert last.startswith("not accepted: ") and "fraction of time at the torque limit" in last, last
@@ -154,8 +159,11 @@ def test_cli_simulate_judges_a_legal_bad_tuning(tmp_path):
     data = json.loads((out / "metrics.json").read_text())
     assert not data["acceptance"]["passed"] and data["acceptance"]["verdict"] == last
     # the loop is unstable: the joints swing past the plausible speed (status 4, zero torque, in
-    # 537 of the 1000 periods), and in between the torque sits at its limit (0.23 of the time)
+    # 945 of the 2000 periods), in between the torque sits at its limit (0.245 of the time) and
+    # the command changes at its rate limit in 39 % of the periods; the verdict says so
     assert data["torque_saturation_fraction"] > 0.1 and data["status_errors"] > 0
+    assert data["status_counts"]["IMPLAUSIBLE_INPUT"] == data["status_errors"]
+    assert "the loop oscillates" in last and "controller.k_g1" in last and "controller.impedance_inertia" in last
 
 
 def test_cli_simulate_warns_when_the_paths_differ(tmp_path):

@@ -13,34 +13,43 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import pandas as pd
 
 from mrmgen.config import from_dict, with_overrides
 from mrmgen.errors import PlantError
 from mrmgen.overrides import as_overrides
 from mrmgen.runtime.campaign.store import part_path, write_part
-from mrmgen.status import STATUS
 
 VERDICT = "verdict."  # column prefix of the per-criterion verdicts
 STATUS_PREFIX = "status."  # column prefix of the status counts
+MARGIN = "margin."  # column prefix of the criteria's relative margins (NaN for the status count)
+
+
+def _nan(x: Any) -> float:
+    return math.nan if x is None else float(x)
 
 
 def metric_columns(m: dict[str, Any]) -> dict[str, Any]:
-    """simulate's metrics as flat columns: lists become key[i], None becomes NaN, the acceptance
-    dict becomes verdict.<criterion> and `accepted`."""
+    """simulate's metrics as flat columns: lists become key[i], None becomes NaN, the status counts
+    status.<code>, the other tables key.<entry>, the acceptance dict becomes verdict.<criterion>,
+    margin.<criterion> (its relative margin) and `accepted`."""
     row: dict[str, Any] = {}
     for k, v in sorted(m.items()):
-        if k in ("acceptance", "figures"):
+        if k in ("acceptance", "figures", "warnings"):
             continue
-        if isinstance(v, list | tuple):
+        if k == "status_counts":
+            row.update({STATUS_PREFIX + name: int(count) for name, count in v.items()})
+        elif isinstance(v, dict):
+            row.update({f"{k}.{sub}": math.nan if x is None else x for sub, x in sorted(v.items())})
+        elif isinstance(v, list | tuple):
             row.update({f"{k}[{i}]": float(x) for i, x in enumerate(v)})
         elif v is None:
             row[k] = math.nan
         else:
             row[k] = v
     acc = m["acceptance"]
-    row.update({VERDICT + k: bool(v) for k, v in sorted(acc.items()) if isinstance(v, bool) and k != "passed"})
+    row.update({VERDICT + k: bool(acc[k]) for k in sorted(acc["criteria"])})
+    row.update({MARGIN + k: _nan(c["relative_margin"]) for k, c in sorted(acc["criteria"].items())})
     row["accepted"] = bool(acc["passed"])
     return row
 
@@ -64,8 +73,6 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
         ctrl = CController(task["lib"], chain, chain.simulation.initial_position)
         tr = run(chain, controller=ctrl, duration=task["duration"], seed=task["seed"], plant=task["plant"])
         row.update(metric_columns(metrics(tr)))
-        codes = np.bincount(tr.status.clip(0), minlength=max(STATUS.values()) + 1)
-        row.update({STATUS_PREFIX + name: int(codes[c]) for name, c in STATUS.items()})
         row["diverged"] = False
     except PlantError as exc:  # a result, not a failure of the campaign: the row says so
         row.update({"accepted": False, "diverged": True, "error": str(exc)})

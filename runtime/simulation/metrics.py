@@ -1,4 +1,5 @@
-"""The closed loop's metrics and acceptance criteria (INTERFACE.md keys and the ratios behind them)."""
+"""The closed loop's metrics (INTERFACE.md keys and the ratios behind them); the acceptance
+criteria and the verdict are in `verdict.py`."""
 
 from __future__ import annotations
 
@@ -9,16 +10,17 @@ import numpy as np
 
 from mrmgen.hazards import path_mismatch_warning, singularity_warning
 from mrmgen.runtime.reference import ReferenceModel
+from mrmgen.runtime.simulation.verdict import (  # noqa: F401 (the thresholds, read from here too)
+    ACCEPT_FORCE_RATIO,
+    ACCEPT_INTENTION_RATIO,
+    ACCEPT_SATURATION_FRACTION,
+    CRITERIA,
+    acceptance,
+    run_diagnostics,
+)
 
 if TYPE_CHECKING:
     from mrmgen.runtime.simulation.simulate import Trajectory
-
-#: Acceptance of the bundled example; not loosened per run.
-ACCEPT_INTENTION_RATIO = 0.10  # rms |x_hd_hat - x_Hd| / rms |x_Hd - x_Hd(0)|, after the first third
-ACCEPT_FORCE_RATIO = 0.30  # rms |f| / rms |G_H (x_Hd - x(0))|, over the last fifth
-#: Fraction of the samples with some joint's command at its torque limit: a controller that leans
-#: on the limit has no authority left (the paper's torques stay within about a fifth of it).
-ACCEPT_SATURATION_FRACTION = 0.01
 
 
 def _rms(v) -> float:
@@ -69,8 +71,9 @@ def metrics(tr: Trajectory) -> dict:
         # |fk_nominal(q) - x|: the floor of the intention error from the controller's kinematics
         "rms_kinematic_model_error_m": _rms(nominal.fk_many(tr.q[third][::10]) - tr.x[third][::10]),
     }
-    m["acceptance"] = acceptance(m)
     m.update(tr.settings)  # no wall time: the same run writes the same metrics.json
+    m.update(run_diagnostics(tr, m))
+    m["acceptance"] = acceptance(m)
     m["warnings"] = run_warnings(m)
     return m
 
@@ -83,31 +86,3 @@ def run_warnings(m: dict) -> list[str]:
         singularity_warning(m["intended_path_min_singular_value_m"]),
     ]
     return [w for w in found if w]
-
-
-#: The acceptance criteria: (name, metric, threshold, what the metric is); each holds when the
-#: metric is below its threshold (status errors: at most 0).
-CRITERIA = (
-    ("intention", "intention_error_ratio", ACCEPT_INTENTION_RATIO, "intention error / motion"),
-    ("force", "force_ratio_end", ACCEPT_FORCE_RATIO, "force at the end / a frozen robot's"),
-    ("saturation", "torque_saturation_fraction", ACCEPT_SATURATION_FRACTION, "fraction of time at the torque limit"),
-    ("status", "status_errors", 0, "controller status errors"),
-)
-
-
-def acceptance(m: dict) -> dict:
-    """Each criterion with its threshold, value and outcome; `passed` and the one-line `verdict`."""
-    out: dict = {"criteria": {}}
-    failed = []
-    for name, key, threshold, doc in CRITERIA:
-        value = m[key]
-        ok = bool(value <= threshold) if name == "status" else bool(value < threshold)
-        rel = "<=" if name == "status" else "<"
-        out["criteria"][name] = {"metric": key, "value": value, "threshold": threshold, "relation": rel, "passed": ok}
-        out[name] = ok
-        if not ok:
-            by = f", {value / threshold:.3g} times the threshold" if threshold > 0 and math.isfinite(value) else ""
-            failed.append(f"{doc} {value:.4g}, must be {rel} {threshold:g}{by}")
-    out["passed"] = not failed
-    out["verdict"] = "accepted" if not failed else "not accepted: " + "; ".join(failed)
-    return out

@@ -30,6 +30,7 @@ from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.outdir import claim, record
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.sensors import sensor_errors
+from mrmgen.runtime.simulation.verdict import json_safe
 from mrmgen.soundness import simulation_steps_problem
 
 PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
@@ -329,6 +330,7 @@ def simulate(
             from mrmgen.runtime.simulation.plots import write_figures
 
             m["figures"] = write_figures(tr, out)
-        (out / "metrics.json").write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
+        text = json.dumps(json_safe(m), indent=2, sort_keys=True, allow_nan=False)  # strict JSON: null, no NaN
+        (out / "metrics.json").write_text(text + "\n")
         record(out, [*m.get("figures", []), "metrics.json"])
     return m
