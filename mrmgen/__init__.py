@@ -2,7 +2,7 @@
 
 The Python API mirrors the command line: `load` a configuration, `derive` its symbolic model,
 `generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
-closed loop, `campaign` it across what is uncertain, `target_test` it on a Cortex-M4 under QEMU,
+closed loop, `campaign` it across what is uncertain, `tune` its gains, `target_test` it on a Cortex-M4 under QEMU,
 `import_urdf` a real arm, `assemble` a robot from modules; `run` chains derive, generate, build,
 verify and simulate.
 """
@@ -27,6 +27,7 @@ if TYPE_CHECKING:
         run,
         simulate,
         target_test,
+        tune,
         verify,
     )
     from mrmgen.config import Chain, ConfigError, load
@@ -41,6 +42,7 @@ __all__ = [
     "verify",
     "simulate",
     "campaign",
+    "tune",
     "target_test",
     "import_urdf",
     "assemble",

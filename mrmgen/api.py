@@ -228,6 +228,48 @@ def campaign(
     )
 
 
+def tune(
+    config: Chain | str | Path,
+    out_file: str | Path,
+    budget: int = 27,
+    *,
+    plants: int = 9,
+    duration: float | None = None,
+    margin: float = 0.2,
+    seed: int = 0,
+    scheduler: str | None = None,
+    force: bool = False,
+    **options: Any,
+):
+    """Search `budget` controller gain sets in closed loop, each judged on up to `plants` plant
+    perturbations of `duration` s (successive halving on Dask, docs/tuning.md), and write the
+    configuration with the best [controller] table to `out_file` (never the input; an existing
+    file only with `force`). Returns a `runtime.tuning.search.TuneResult`. `options`: `workers`,
+    `processes`, `log`."""
+    from mrmgen.runtime.tuning.search import tune as run
+
+    chain, out = _config(config), _path(out_file, "out_file")
+    budget, plants, seed = (
+        _whole(v, arg, m) or 0 for v, arg, m in ((budget, "budget", 1), (plants, "plants", 1), (seed, "seed", 0))
+    )
+    if isinstance(margin, bool) or not isinstance(margin, Real):
+        raise TypeError(f"margin: must be a number, got {margin!r}")
+    if not 0 <= margin < 1:
+        raise ValueError(f"margin: must be in [0, 1), got {margin!r}")
+    return run(
+        chain,
+        out,
+        budget,
+        plants=plants,
+        duration=_seconds(duration, "duration"),
+        margin=float(margin),
+        seed=seed,
+        scheduler=scheduler,
+        force=_flag(force, "force"),
+        **options,
+    )
+
+
 def target_test(
     config: Chain | str | Path,
     precision: Precision = "double",

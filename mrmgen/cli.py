@@ -327,6 +327,47 @@ def _cmd_campaign(args) -> int:
     return EXIT_OK
 
 
+def _cmd_tune(args) -> int:
+    from mrmgen.api import tune
+
+    result = tune(
+        load(args.config),
+        Path(args.output),
+        args.budget,
+        plants=args.plants,
+        duration=args.duration,
+        margin=args.margin,
+        seed=args.seed,
+        scheduler=args.scheduler,
+        workers=args.workers,
+        force=args.force,
+        log=(lambda line: None) if args.quiet else (lambda line: print(line, file=sys.stderr)),
+    )
+    print(result.table())
+    m = result.margins
+    worst = ", ".join(f"{k} {v:.3g}" for k, v in m.items() if k != "status")
+    print(f"wrote {result.path}: worst relative margins over {result.plants} plants: {worst}")
+    print(f"status errors: {int(m['status'])}")
+    if not result.accepted:
+        print(
+            "not accepted on every plant: see docs/tuning.md (longer --duration, larger --budget, the verdict's keys)"
+        )
+        return EXIT_MISMATCH
+    if not result.met:
+        print(f"accepted on every plant, below the target margin {result.target_margin:g}")
+    else:
+        print("accepted on every plant")
+    return EXIT_OK
+
+
+def _margin(text: str) -> float:
+    """--margin: a relative margin in [0, 1)."""
+    value = _bounded(float, 0.0, False, "a number")(text)
+    if not value < 1:
+        raise argparse.ArgumentTypeError(f"must be in [0, 1), got {text}")
+    return value
+
+
 def _cmd_keys(args) -> int:
     from mrmgen.options import key_reference
 
@@ -476,6 +517,20 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     r.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
     r.set_defaults(run=_cmd_run)
+
+    tu = sub.add_parser("tune", help="search the controller gains in closed loop across plant perturbations, on Dask")
+    tu.add_argument("config", help="configuration file (TOML)")
+    _out(tu, True, "FILE", "the configuration with the [controller] table found (never the input)")
+    tu.add_argument("--budget", type=_count, default=27, help="gain sets to try (successive halving)")
+    tu.add_argument("--plants", type=_count, default=9, help="plant perturbations the final gain set is judged on")
+    tu.add_argument("--duration", type=_duration, help="simulated seconds per loop (default: [simulation] duration)")
+    tu.add_argument("--margin", type=_margin, default=0.2, help="relative margin to reach on every criterion")
+    tu.add_argument("--seed", type=_seed, default=0, help="the draw of the gain sets and plants")
+    tu.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
+    tu.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    tu.add_argument("--force", action="store_true", help="let -o replace an existing file (never the input)")
+    tu.add_argument("--quiet", action="store_true", help="no line per rung")
+    tu.set_defaults(run=_cmd_tune)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
     k.set_defaults(run=_cmd_keys)

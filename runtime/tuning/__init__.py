@@ -1,0 +1,1 @@
+"""`mrmgen tune`: the controller gains searched in closed loop (docs/tuning.md)."""

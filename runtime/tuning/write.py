@@ -1,0 +1,80 @@
+"""The configuration `mrmgen tune` writes: the input file with its [controller] table replaced by
+the gains found (the user's other [controller] keys kept), the margins achieved as comments.
+
+Everything outside the [controller] table is the input's text, comments included. The result is
+checked before it replaces anything: it must load, and give the input's chain with the gains found.
+"""
+
+from __future__ import annotations
+
+import re
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from mrmgen.config import Chain, ConfigError, load, with_overrides
+from mrmgen.urdf import write_config
+
+_HEADER = re.compile(r'^\s*\[\[?\s*[A-Za-z0-9_."\-]+(\s*\.\s*[A-Za-z0-9_."\-]+)*\s*\]\]?\s*(#.*)?$')
+_CONTROLLER = re.compile(r"^\s*\[\s*controller\s*\]\s*(#.*)?$")
+
+
+def _value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, list | tuple):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
+
+
+def without_controller(text: str) -> str:
+    """`text` without its [controller] table (header to the next table header)."""
+    lines = text.splitlines(keepends=True)
+    out, skipping = [], False
+    for line in lines:
+        if _CONTROLLER.match(line):
+            skipping = True
+            continue
+        if skipping and _HEADER.match(line):
+            skipping = False
+        if not skipping:
+            out.append(line)
+    return "".join(out)
+
+
+def tuned_text(text: str, controller: dict[str, Any], notes: list[str]) -> str:
+    """The configuration text with [controller] = `controller`, `notes` as comments above it."""
+    head = without_controller(text).rstrip("\n") + "\n\n"
+    block = "".join(f"# {n}\n" if n else "#\n" for n in notes) + "[controller]\n"
+    block += "".join(f"{k} = {_value(v)}\n" for k, v in controller.items())
+    return head + block
+
+
+def tuned_config(chain: Chain, text: str, out: Path, gains: dict[str, Any], notes: list[str]) -> str:
+    """The tuned configuration text, checked: it loads (from beside `out`) as `chain` with `gains`
+    in [controller]. A file this cannot rewrite is refused (ConfigError); `tune` asks before the
+    search, with the configured gains, so that the refusal costs nothing."""
+    data = tomllib.loads(text)
+    controller = {**data.get("controller", {}), **gains}
+    new = tuned_text(text, controller, notes)
+    refused = ConfigError(chain.source, "controller", "this file's [controller] table cannot be rewritten in place")
+    try:
+        rest = {k: v for k, v in tomllib.loads(new).items() if k != "controller"}
+    except tomllib.TOMLDecodeError:  # e.g. controller keys written as dotted keys elsewhere
+        raise refused from None
+    if rest != {k: v for k, v in data.items() if k != "controller"}:
+        raise refused
+    want = with_overrides(chain, {"controller": gains})
+    check = out.with_name(f".{out.name}.check.toml")  # beside `out`: relative catalogue paths resolve alike
+    try:
+        write_config(new, check)
+        got = load(check)
+    finally:
+        check.unlink(missing_ok=True)
+    if got.config_hash() != want.config_hash():
+        raise refused
+    return new
