@@ -5,6 +5,7 @@ change; short runs not judged; metrics.json strict JSON."""
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 from conftest import EXAMPLE, run_cli
@@ -175,3 +176,18 @@ def test_metrics_json_has_null_for_an_undefined_ratio(tmp_path):
     data = _strict((out / "metrics.json").read_text())
     assert data["intention_error_ratio"] is None and data["acceptance"]["criteria"]["intention"]["value"] is None
     assert "human.amplitude" in r.stdout.strip().splitlines()[-1]
+
+
+def test_campaign_rows_carry_the_breakdown():
+    from mrmgen.runtime.campaign.sample import metric_columns
+
+    counts = {**dict.fromkeys(STATUS, 0), "OK": 10}
+    m = _metrics(warnings=["paths differ", "near a singularity"], status_counts=counts)
+    m["acceptance"] = acceptance(m)
+    row = metric_columns(m)
+    assert row["status.OK"] == 10 and row["status.IMPLAUSIBLE_INPUT"] == 0
+    assert row["warnings"] == "paths differ; near a singularity"
+    assert row["margin.intention"] == pytest.approx(0.5) and math.isnan(row["margin.status"])
+    assert row["first_exceeded_s.force"] == 25.0
+    assert row["verdict.intention"] is True and row["accepted"] is True
+    assert "verdict.judged" not in row  # only the criteria are verdict columns

@@ -31,13 +31,15 @@ def _nan(x: Any) -> float:
 
 def metric_columns(m: dict[str, Any]) -> dict[str, Any]:
     """simulate's metrics as flat columns: lists become key[i], None becomes NaN, the status counts
-    status.<code>, the other tables key.<entry>, the acceptance dict becomes verdict.<criterion>,
+    status.<code>, the other tables key.<entry>, the warnings one text, the acceptance dict becomes verdict.<criterion>,
     margin.<criterion> (its relative margin) and `accepted`."""
     row: dict[str, Any] = {}
     for k, v in sorted(m.items()):
-        if k in ("acceptance", "figures", "warnings"):
+        if k in ("acceptance", "figures"):
             continue
-        if k == "status_counts":
+        if k == "warnings":  # the hazards' sentences, one text column
+            row[k] = "; ".join(v)
+        elif k == "status_counts":
             row.update({STATUS_PREFIX + name: int(count) for name, count in v.items()})
         elif isinstance(v, dict):
             row.update({f"{k}.{sub}": math.nan if x is None else x for sub, x in sorted(v.items())})
