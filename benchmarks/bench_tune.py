@@ -79,7 +79,8 @@ def main() -> None:
         " (a busy machine stretches the wall time, not them)"
     )
     for row in rows:
-        print(f"\n{row['chain']}:\n{row['result'].table()}")
+        r = row["result"]
+        print(f"\n{row['chain']}: {r.gains}\n{r.table()}")
 
 
 if __name__ == "__main__":

@@ -180,7 +180,8 @@ def _search(chain, text, out, sets, draws, duration, margin, work, scheduler, wo
             alive.sort(key=lambda c: (-scores[c], c))
             rungs.append(Rung(len(alive), n_plants, scores[alive[0]], time.perf_counter() - t0))
             r = rungs[-1]
-            log(f"rung {len(rungs) - 1}: {r.gain_sets} gain sets on {r.plants} plants, best worst {r.best_score:.3g}")
+            on = f"{r.plants} plant" + ("s" if r.plants > 1 else "")
+            log(f"rung {len(rungs) - 1}: {r.gain_sets} gain sets on {on}, best worst margin {r.best_score:.3g}")
             if n_plants == len(draws):
                 break
             alive = alive[: max(1, math.ceil(len(alive) / ETA))]
