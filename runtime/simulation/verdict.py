@@ -103,9 +103,10 @@ def _first(t: np.ndarray, hit: np.ndarray) -> float | None:
 
 
 def run_diagnostics(tr: Trajectory, m: dict) -> dict:
-    """What the verdict needs from the trajectory besides the metrics: status counts, the time at
-    the torque rate limit, the kinematic floor, the motion ramp, and for each criterion the first sample at which
-    its instantaneous quantity exceeded what the criterion allows (over the criterion's window)."""
+    """What the verdict needs from the trajectory besides the metrics: the status counts, the time
+    at the torque rate limit, the kinematic floor, the motion ramp, and per criterion the first
+    sample at which its instantaneous quantity exceeded what the criterion allows (within the
+    window the criterion is measured over; docs/verdicts.md)."""
     t, T = tr.t, tr.settings["duration_s"]
     third, last5 = t >= T / 3, t >= 4 * T / 5
     limits = np.array(tr.chain.controller.torque_limit, float)
