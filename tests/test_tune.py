@@ -38,6 +38,13 @@ def test_a_small_tune_of_the_example_is_accepted_by_simulate(tmp_path):
     assert sim.stdout.strip().splitlines()[-1] == "accepted"
 
 
+def test_the_same_tune_writes_the_same_bytes(tmp_path):
+    files = [tmp_path / "a.toml", tmp_path / "b.toml"]
+    for f in files:
+        tune(load(EXAMPLE), f, 2, plants=1, duration=2.5, workers=1, processes=False)
+    assert files[0].read_bytes() == files[1].read_bytes()
+
+
 def test_candidates_start_from_the_configuration_and_keep_the_damping_real():
     chain = load(EXAMPLE)
     sets = candidates(chain, 20, seed=1)
