@@ -23,6 +23,7 @@ from mrmgen.config import Chain, ConfigError, as_chain
 if TYPE_CHECKING:
     from mrmgen.codegen.folder import GeneratedFolder
     from mrmgen.derivation.symbolic import SymbolicModel
+    from mrmgen.runtime.tuning.search import TuneResult
     from mrmgen.runtime.validation.target import TargetReport
     from mrmgen.runtime.validation.verify import VerifyReport
 
@@ -240,7 +241,7 @@ def tune(
     scheduler: str | None = None,
     force: bool = False,
     **options: Any,
-):
+) -> TuneResult:
     """Search `budget` controller gain sets in closed loop, each judged on up to `plants` plant
     perturbations of `duration` s (successive halving on Dask, docs/tuning.md), and write the
     configuration with the best [controller] table to `out_file` (never the input; an existing
