@@ -1,6 +1,7 @@
-"""Robots from modules: the IMPROV assemblies against Pinocchio built from a URDF written here
-straight from modules.json, the native catalogue against the equivalent [[joints]] file, the
-parallel-axis merge, the assemble verb, the manifest's catalogue hash, and the refusals."""
+"""Robots from modules: the IMPROV masses and friction, the native catalogue against the
+equivalent [[joints]] file, the parallel-axis merge, the assemble verb, the manifest's catalogue
+hash, and the refusals. The expansion of CoBRA/Timor module sets is checked against Timor's own
+numbers in test_timor_fixtures.py."""
 
 from __future__ import annotations
 
@@ -11,127 +12,16 @@ import tomllib
 from pathlib import Path
 
 import numpy as np
-import pinocchio as pin
 import pytest
 from conftest import EXAMPLE, ROOT, run_cli
 
 import mrmgen
 from mrmgen.config import ConfigError, from_dict, load
-from mrmgen.derivation import derive_model, model_functions
 from mrmgen.modules.poses import matrix_rpy, rpy_matrix
 
 TOL = 1e-9
 IMPROV = ROOT / "examples" / "improv" / "modules.json"
 ASSEMBLIES = {"improv6": ROOT / "examples" / "improv6.toml", "improv4": ROOT / "examples" / "improv4.toml"}
-
-
-# ----------------------------------------------------------------------------- independent URDF
-
-
-def _origin(T: np.ndarray) -> str:
-    xyz = " ".join(repr(float(x)) for x in T[:3, 3])
-    rpy = " ".join(repr(float(x)) for x in pin.rpy.matrixToRpy(T[:3, :3]))
-    return f'<origin xyz="{xyz}" rpy="{rpy}"/>'
-
-
-def _rx_pi() -> np.ndarray:
-    return np.diag([1.0, -1.0, -1.0, 1.0])
-
-
-def _rz(a: float) -> np.ndarray:
-    T = np.eye(4)
-    T[:2, :2] = [[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]]
-    return T
-
-
-def improv_urdf(entries: list) -> tuple[str, list[str]]:
-    """A URDF of the assembly, one link per database body, composed directly from the JSON:
-    fixed joints world -> base (Rx(pi) inv(c_proximal)), distal -> next proximal body (c_distal
-    Rz(twist) Rx(pi) inv(c_proximal)), a revolute joint about z at poseParent into a joint-frame
-    link, fixed inv(poseChild) from there to the child body; tool link at the last distal connector."""
-    db = {m["header"]["ID"]: m for m in json.loads(IMPROV.read_text())["modules"]}
-    links, joints, revolute = ['<link name="world"/>'], [], []
-
-    def fixed(name, parent, child, T):
-        joints.append(
-            f'<joint name="{name}" type="fixed"><parent link="{parent}"/><child link="{child}"/>{_origin(T)}</joint>'
-        )
-
-    prev_link, prev_pose = "world", np.eye(4)
-    for i, e in enumerate(entries):
-        mid = e if isinstance(e, str) else e["module"]
-        twist = 0.0 if isinstance(e, str) else math.radians(e.get("twist_deg", 0.0))
-        m = db[mid]
-        conns = {c["ID"]: (b["ID"], c) for b in m["bodies"] for c in b.get("connectors", [])}
-        prox = next(v for v in conns.values() if v[1]["gender"] == "f")
-        dist = [v for v in conns.values() if v[1]["gender"] == "m"]
-        name = lambda bid, i=i: f"m{i}_{bid}"  # noqa: E731
-        for b in m["bodies"]:
-            I = [[float(x) for x in row] for row in b["inertia"]]
-            com = " ".join(repr(float(x)) for x in b["r_com"])
-            links.append(
-                f'<link name="{name(b["ID"])}"><inertial><origin xyz="{com}" rpy="0 0 0"/>'
-                f'<mass value="{float(b["mass"])!r}"/><inertia ixx="{I[0][0]!r}" iyy="{I[1][1]!r}" izz="{I[2][2]!r}" '
-                f'ixy="{I[0][1]!r}" ixz="{I[0][2]!r}" iyz="{I[1][2]!r}"/></inertial></link>'
-            )
-        fixed(
-            f"mate{i}",
-            prev_link,
-            name(prox[0]),
-            prev_pose @ _rz(twist) @ _rx_pi() @ np.linalg.inv(np.array(prox[1]["pose"])),
-        )
-        for j in m["joints"]:
-            jl = f"m{i}_{j['ID']}_frame"
-            links.append(f'<link name="{jl}"/>')
-            revolute.append(f"m{i}_{j['ID']}")
-            joints.append(
-                f'<joint name="m{i}_{j["ID"]}" type="revolute"><parent link="{name(j["parent"])}"/><child link="{jl}"/>'
-                f'{_origin(np.array(j["poseParent"]))}<axis xyz="0 0 1"/>'
-                f'<limit lower="-3" upper="3" effort="1" velocity="1"/></joint>'
-            )
-            fixed(f"m{i}_{j['ID']}_child", jl, name(j["child"]), np.linalg.inv(np.array(j["poseChild"])))
-        if dist:
-            prev_link, prev_pose = name(dist[0][0]), np.array(dist[0][1]["pose"])
-    links.append('<link name="tool"/>')
-    fixed("tool_joint", prev_link, "tool", prev_pose)
-    return '<robot name="a">' + "".join(links + joints) + "</robot>", revolute
-
-
-def _pinocchio(entries):
-    text, revolute = improv_urdf(entries)
-    model = pin.buildModelFromXML(text)
-    assert [model.names[k] for k in range(1, model.njoints)] == revolute  # a serial chain, in order
-    return model, model.createData(), model.getFrameId("tool", pin.FrameType.BODY)
-
-
-def _nrel(a, b) -> float:
-    return float(np.linalg.norm(np.asarray(a) - np.asarray(b)) / np.linalg.norm(b))
-
-
-@pytest.mark.parametrize("name", sorted(ASSEMBLIES))
-def test_improv_assembly_matches_pinocchio_from_the_json(name):
-    path = ASSEMBLIES[name]
-    chain = load(path)
-    entries = tomllib.loads(path.read_text())["assembly"]["modules"]
-    model, data, tool = _pinocchio(entries)
-    assert model.nq == chain.n
-    mf = model_functions(derive_model(chain))
-    rng = np.random.default_rng(14)
-    for _ in range(20):
-        q, qd, qdd = (rng.uniform(-2.5, 2.5, chain.n) for _ in range(3))
-        pin.forwardKinematics(model, data, q, qd, qdd)
-        pin.updateFramePlacements(model, data)
-        assert _nrel(np.array(mf["fk"](q)).ravel(), data.oMf[tool].translation) < TOL
-        J = pin.computeFrameJacobian(model, data, q, tool, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)[:3]
-        assert _nrel(np.array(mf["jacobian"](q)), J) < TOL
-        # IDC, eq. (2): L_i = I_m,i h_m,i . omegadot_{i-1}; h_m = h_q = the joint frame's z
-        pin.forwardKinematics(model, data, q, qd, qdd)
-        L = np.zeros(chain.n)
-        for k in range(chain.n):
-            jid, par = k + 1, model.parents[k + 1]
-            wd = data.oMi[par].rotation @ data.a[par].angular
-            L[k] = chain.joints[k].rotor_inertia * (data.oMi[jid].rotation[:, 2] @ wd)
-        assert _nrel(np.array(mf["idc"](q, qd, qdd)).ravel(), L) < TOL
 
 
 def test_improv_masses_and_motor_side_friction():

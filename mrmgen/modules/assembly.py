@@ -139,7 +139,7 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
             notes.append(f"module {mid!r} ({ekey}), joint {mj.id!r}")
             link = _Link()
             links.append(link)
-            T = inverse(mj.pose_child)
+            T = mj.pose_child.copy()  # poseChild: the child body's frame in the joint frame (Timor's joint2child)
             body_id = mj.child
         left = sorted(set(mt.bodies) - visited)
         if left:

@@ -51,7 +51,8 @@ class Value:
 @dataclass(frozen=True)
 class ModuleJoint:
     """A revolute joint: joint frame = parent body frame * pose_parent; child body frame = joint
-    frame * Rot(axis, q) * inv(pose_child). axis (h_q) and motor_axis (h_m) in the joint frame."""
+    frame * Rot(axis, q) * pose_child (Timor's parent2joint and joint2child). axis (h_q) and
+    motor_axis (h_m) in the joint frame."""
 
     id: str
     parent: str

@@ -5,8 +5,9 @@ Schema (as in Timor's IMPROV, PROMODULAR and MODRob databases): `{"modules": [{"
 about the com) in its frame, and `connectors` with `ID`, a 4x4 `pose` in the body frame (z out of
 the body), `gender` ("f" proximal, "m" distal), `type` and `size`. A joint has `ID`, `parent` and
 `child` body IDs, `type` ("revolute"), 4x4 `poseParent` and `poseChild`: the joint frame is
-parent frame * poseParent, its axis is the joint frame's z, and the child body frame is joint
-frame * Rz(q) * inv(poseChild). `gearRatio`, `motorInertia`, `frictionCoulomb` and
+parent frame * poseParent (Timor's parent2joint), its axis is the joint frame's z, and the child
+body frame is joint frame * Rz(q) * poseChild (Timor's joint2child: the child body's pose in the
+joint frame). `gearRatio`, `motorInertia`, `frictionCoulomb` and
 `frictionViscous` are joint-side values; mrmgen's friction is motor side, so the two friction
 values are divided by the gear ratio (the rule of import-urdf). The format has no static or
 Stribeck friction, no motor axis and no torque sensor: they default to 0, the joint axis and
@@ -23,6 +24,7 @@ import numpy as np
 
 from mrmgen.config import ConfigError, _Checker, read_text
 from mrmgen.modules.catalogue import Body, Connector, ModuleJoint, ModuleType, Value
+from mrmgen.soundness import _inertia as rigid_inertia
 
 _JOINT_NAMES = {"rotor_inertia": "motorInertia", "gear_ratio": "gearRatio"}
 
@@ -78,10 +80,21 @@ def _matrix(ck: _Checker, value: Any, key: str, rows: int, cols: int) -> np.ndar
     return np.array([ck.vector(row, f"{key}[{r}]", cols) for r, row in enumerate(value)])
 
 
+POSE_TOL = 1e-9  # how far a pose's rotation may be from orthonormal (rounded database values)
+
+
 def _pose(ck: _Checker, value: Any, key: str) -> np.ndarray:
+    """A rigid transform: the rotation orthonormal to POSE_TOL with determinant +1 (a reflection,
+    det -1, is no placement of a body), the last row 0 0 0 1."""
     T = _matrix(ck, value, key, 4, 4)
-    if not np.allclose(T[3], [0.0, 0.0, 0.0, 1.0]) or not np.allclose(T[:3, :3].T @ T[:3, :3], np.eye(3), atol=1e-9):
-        ck.fail(key, "must be a homogeneous transform (orthonormal rotation, last row 0 0 0 1)")
+    R = T[:3, :3]
+    off = float(np.abs(R.T @ R - np.eye(3)).max())
+    if off > POSE_TOL:
+        ck.fail(key, f"rotation is not orthonormal (|R^T R - I| = {off:.3g} > {POSE_TOL:g}): not a rigid transform")
+    if np.linalg.det(R) < 0:
+        ck.fail(key, "rotation has determinant -1 (a reflection): not a rigid transform")
+    if float(np.abs(T[3] - [0.0, 0.0, 0.0, 1.0]).max()) > POSE_TOL:
+        ck.fail(key, "last row must be 0 0 0 1: not a homogeneous transform")
     T[3] = [0.0, 0.0, 0.0, 1.0]
     return T
 
@@ -113,7 +126,14 @@ def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
             ck.fail(f"{bkey}.inertia", "must be symmetric")
         if min(np.diag(inertia)) < 0:
             ck.fail(f"{bkey}.inertia", "diagonal entries must be >= 0")
-        bodies[bid] = Body(bid, mass, com, (inertia + inertia.T) / 2)
+        inertia = (inertia + inertia.T) / 2
+        # a body no rigid mass distribution has is refused where it is defined, whatever it merges with
+        rigid_inertia(
+            ck,
+            [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]],
+            f"{bkey}.inertia",
+        )
+        bodies[bid] = Body(bid, mass, com, inertia)
         for c in b.get("connectors", []):
             cid = _id(ck, ck.table(c, f"{bkey}.connectors[]"), f"{bkey}.connectors[]")
             ckey = f"{bkey}.connectors[{cid}]"
