@@ -216,14 +216,21 @@ def _cmd_import_urdf(args) -> int:
 
 
 def _cmd_assemble(args) -> int:
-    from mrmgen.modules.expanded import expanded_toml
+    from mrmgen.modules.expanded import expanded_toml, input_files
     from mrmgen.urdf import write_config
 
+    out = Path(args.output) if args.output is not None else None
+    if out is not None and out.exists():
+        for f in input_files(args.config):
+            if f.exists() and out.samefile(f):
+                raise UsageError(f"{args.output}: is an input of {args.config}; refusing to overwrite it")
+        if not args.force:
+            raise UsageError(f"{args.output}: exists; refusing to overwrite it without --force")
     text = expanded_toml(args.config)
-    if args.output is None:
+    if out is None:
         print(text, end="")
         return EXIT_OK
-    write_config(text, Path(args.output))
+    write_config(text, out)
     print(f"wrote {args.output}: the per-joint configuration of {args.config}")
     return EXIT_OK
 
@@ -421,6 +428,7 @@ def parser() -> argparse.ArgumentParser:
     a = sub.add_parser("assemble", help="print the per-joint configuration a module [assembly] expands to")
     a.add_argument("config")
     a.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
+    a.add_argument("--force", action="store_true", help="let -o replace an existing file (never an input)")
     a.set_defaults(run=_cmd_assemble)
 
     s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")

@@ -98,7 +98,12 @@ SECTIONS: dict[str, dict[str, Key]] = {
             nonneg=True,
         ),
         "weight_bound": _pj(2.0, "projection bound |W2_k| <= bound (N m)", positive=True),
-        "torque_limit": _pj(2.0, "|tau| <= limit (N m)", positive=True),
+        "torque_limit": _pj(
+            2.0,
+            "|tau| <= limit (N m, motor side); an assembly from a modules.json: the joint's "
+            "limits.peakTorque / gearRatio",
+            positive=True,
+        ),
         "torque_rate_limit": _pj(200.0, "|dtau/dt| <= limit (N m/s)", positive=True),
         "ik_iterations": Key(
             2,
@@ -134,6 +139,23 @@ SECTIONS: dict[str, dict[str, Key]] = {
             0.0,
             "plausibility bound of each measured joint speed |qd_i| (rad/s), as force_limit; 0: derived, "
             "10 * (max |rate_centres| + rate_width), 15 rad/s by default",
+            nonneg=True,
+        ),
+        "position_lower": _pj(
+            -MAX_MAGNITUDE,
+            "plausibility bound of each measured joint angle: q_i below it gives IMPLAUSIBLE_INPUT, "
+            "like a non-finite sample (rad); the default is no bound; an assembly from a modules.json: "
+            "the joint's limits.positionLower",
+        ),
+        "position_upper": _pj(
+            MAX_MAGNITUDE,
+            "as position_lower, q_i above it (rad); must be > position_lower; an assembly from a "
+            "modules.json: limits.positionUpper",
+        ),
+        "velocity_limit": _pj(
+            0.0,
+            "plausibility bound of each measured |qd_i| beside joint_speed_limit, the smaller applies "
+            "(rad/s); 0: none; an assembly from a modules.json: the joint's limits.velocity",
             nonneg=True,
         ),
         "reference_bandwidth": _num(
@@ -286,6 +308,10 @@ def parse_section(name: str, raw: dict, n: int, ck) -> Section:
     values = {}
     for key, spec in schema.items():
         values[key] = _value(spec, raw.get(key, spec.default), f"{name}.{key}", n, ck)
+    if name == "controller":
+        for k, (lo, hi) in enumerate(zip(values["position_lower"], values["position_upper"])):
+            if not lo < hi:
+                ck.fail(f"controller.position_upper[{k}]", f"must be > position_lower[{k}] = {lo:g}, got {hi:g}")
     return Section(name, values)
 
 

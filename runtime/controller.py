@@ -8,7 +8,8 @@ model from `ReferenceModel`. It follows the order of operations documented in th
 `<name>_controller.h`, so that the C and this agree step by step to rounding:
 
  0. inputs checked finite, else status NONFINITE_INPUT; |qd_j| <= joint_speed_limit and
-    |f_i| <= force_limit (plausible), else IMPLAUSIBLE_INPUT;
+    |f_i| <= force_limit (plausible), then position_lower_j <= q_j <= position_upper_j and
+    |qd_j| <= velocity_limit_j (where > 0), else IMPLAUSIBLE_INPUT;
  1. x = fk(q), J = J(q), xd = J qd, tau_jf = J^T f;
  2. x_hd_i = W1_i^T zeta1_i(f_i, x_i, xd_i) with the W1 of the start of the step (x0 if intention off);
  3. q_t: `ik_iterations` damped least-squares steps towards x_hd, from the last q_t (damping
@@ -127,6 +128,9 @@ class ReferenceController:
         self.w_bound = np.array(c.weight_bound)
         self.tau_limit, self.tau_rate = np.array(c.torque_limit), np.array(c.torque_rate_limit)
         self.force_limit, self.speed_limit = c.force_limit, c.joint_speed_limit
+        # the joints' own ranges and speed bounds (a module database's limits)
+        self.q_lower, self.q_upper = np.array(c.position_lower), np.array(c.position_upper)
+        self.qd_limit = np.array([v if v > 0 else np.inf for v in c.velocity_limit])
         self.s1_centres = (np.array(c.error_centres), np.array(c.rate_centres))
         self.s1_widths = (c.error_width, c.rate_width)
         self.ik_iterations, self.ik_damping = c.ik_iterations, c.ik_damping
@@ -187,6 +191,8 @@ class ReferenceController:
         if not all(np.all(np.isfinite(v)) for v in (q, qd, tau_c, f)):
             return self._safe(NONFINITE_INPUT)
         if np.any(np.abs(qd) > self.speed_limit) or np.any(np.abs(f) > self.force_limit):
+            return self._safe(IMPLAUSIBLE_INPUT)
+        if np.any(q < self.q_lower) or np.any(q > self.q_upper) or np.any(np.abs(qd) > self.qd_limit):
             return self._safe(IMPLAUSIBLE_INPUT)
         with np.errstate(all="ignore"):
             # 1. kinematics

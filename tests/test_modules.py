@@ -232,6 +232,18 @@ BAD_DB = {
         "",  # reported on the assembly entry, in the configuration
     ),
     "prismatic": (lambda m: _first_joint(m, "23").update(type="prismatic"), "module 23.joints[23_joint_1].type"),
+    "reflection": (
+        lambda m: m["4"]["bodies"][0]["connectors"][0].update(pose=np.diag([1.0, 1.0, -1.0, 1.0]).tolist()),
+        "module 4.bodies[4].connectors[4_distal_connector].pose: rotation has determinant -1",
+    ),
+    "not_orthonormal": (
+        lambda m: _first_joint(m, "22")["poseParent"][0].__setitem__(0, 1.0 + 2e-9),
+        "module 22.joints[22_joint_1].poseParent: rotation is not orthonormal",
+    ),
+    "not_rigid_inertia": (
+        lambda m: m["5"]["bodies"][0].update(inertia=[[1e-3, 0.0, 0.0], [0.0, 1e-3, 0.0], [0.0, 0.0, 3e-3]]),
+        "module 5.bodies[5].inertia: [0.001, 0.001, 0.003, 0.0, 0.0, 0.0] is not the inertia of a rigid body",
+    ),
 }
 
 
@@ -297,3 +309,164 @@ def test_mixed_or_missing_parts_are_refused():
         from_dict({k: v for k, v in data.items() if k != "assembly"})
     with pytest.raises(ConfigError, match=r"robot.catalogue: no such file"):
         from_dict({**data, "robot": {**data["robot"], "catalogue": "nope.json"}}, source="arm.toml")
+
+
+# ----------------------------------------------------------------------------- joint limits
+
+
+def _limits_db(tmp_path, edit=None) -> Path:
+    shutil.copytree(ROOT / "examples" / "improv", tmp_path / "improv")
+    db_path = tmp_path / "improv" / "modules.json"
+    if edit is not None:
+        db = json.loads(db_path.read_text())
+        edit({m["header"]["ID"]: m for m in db["modules"]})
+        db_path.write_text(json.dumps(db))
+    cfg = tmp_path / "improv4.toml"
+    shutil.copy(ASSEMBLIES["improv4"], cfg)
+    return cfg
+
+
+def test_database_limits_reach_the_configuration():
+    """improv4's joints: 21's two (peakTorque 75.504 N m, gear 160) and 23's two (40 N m, gear 100)."""
+    c = load(ASSEMBLIES["improv4"]).controller
+    assert c.torque_limit == (75.504 / 160.0, 75.504 / 160.0, 40.0 / 100.0, 40.0 / 100.0)
+    assert c.position_lower == (-2.9671,) * 4 and c.position_upper == (2.9671,) * 4
+    assert c.velocity_limit == (1.2566,) * 4
+    text = mrmgen.assemble(ASSEMBLIES["improv4"])
+    assert tomllib.loads(text)["controller"]["torque_limit"] == list(c.torque_limit)
+    assert "the catalogue's joint limits" in text
+
+
+def test_a_limit_in_modules_json_changes_the_generated_limit(tmp_path):
+    def edit(mods):
+        mods["21"]["joints"][0]["limits"].update(peakTorque=80.0, positionUpper=1.5, velocity=0.75)
+
+    base, changed = tmp_path / "a", tmp_path / "b"
+    for where, e in ((base, None), (changed, edit)):
+        cfg = _limits_db(where, e)
+        r = run_cli("generate", cfg, "-o", where / "out")
+        assert r.returncode == 0, r.stderr
+    c_base = (base / "out" / "improv4_controller.c").read_text()
+    c_new = (changed / "out" / "improv4_controller.c").read_text()
+    assert "TAU_LIM[NJ] = {0.47190000000000004, 0.47190000000000004, 0.4, 0.4}" in c_base
+    assert "TAU_LIM[NJ] = {0.5, 0.47190000000000004, 0.4, 0.4}" in c_new  # 80 / 160
+    assert "Q_HI[NJ] = {2.9671, 2.9671, 2.9671, 2.9671}" in c_base
+    assert "Q_HI[NJ] = {1.5, 2.9671, 2.9671, 2.9671}" in c_new
+    assert "QD_LIM[NJ] = {0.75, 1.2566, 1.2566, 1.2566}" in c_new
+    header = (changed / "out" / "improv4_controller.h").read_text()
+    assert "joint 0: -2.9671 .. 1.5" in header and "(0.5, 0.47190000000000004, 0.4, 0.4 N m)" in header
+
+
+def test_the_configuration_wins_over_the_database_limits(tmp_path):
+    cfg = _limits_db(tmp_path)
+    cfg.write_text(cfg.read_text() + "\n[controller]\ntorque_limit = 0.3\nposition_upper = [1.0, 2.0, 2.5, 2.9]\n")
+    c = load(cfg).controller
+    assert c.torque_limit == (0.3,) * 4 and c.position_upper == (1.0, 2.0, 2.5, 2.9)
+    assert c.position_lower == (-2.9671,) * 4  # not given: still the database's
+
+
+BAD_LIMITS = {
+    "range": (lambda j: j["limits"].update(positionLower=1.0, positionUpper=-1.0), "limits.positionUpper: must be >"),
+    "torque": (lambda j: j["limits"].update(peakTorque=0.0), "limits.peakTorque: must be > 0"),
+    "velocity": (lambda j: j["limits"].update(velocity="fast"), "limits.velocity: must be a number"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_LIMITS))
+def test_unusable_limits_exit_2(tmp_path, case):
+    edit, message = BAD_LIMITS[case]
+    cfg = _limits_db(tmp_path, lambda m: edit(m["23"]["joints"][1]))
+    r = run_cli("assemble", cfg)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
+    assert f"improv/modules.json: module 23.joints[23_joint_2].{message}" in r.stderr, r.stderr
+
+
+def test_joint_ranges_are_plausibility_checks_in_c_and_reference(tmp_path):
+    from mrmgen.codegen.folder import generate_folder
+    from mrmgen.config import with_overrides
+    from mrmgen.runtime.ccontroller import folder_controller
+    from mrmgen.runtime.controller import ReferenceController
+    from mrmgen.status import IMPLAUSIBLE_INPUT, OK
+
+    chain = with_overrides(
+        load(EXAMPLE),
+        {"controller": {"position_lower": [-1.0, -2.0], "position_upper": [1.0, 2.0], "velocity_limit": [0.0, 0.5]}},
+    )
+    generate_folder(chain, tmp_path / "out")
+    q0 = np.array([0.4, 1.2])
+    for ctrl in (ReferenceController(chain, q0), folder_controller(tmp_path / "out", chain, q0)):
+        ctrl.reset(q0)
+        zero, f = np.zeros(2), np.zeros(3)
+        cases = {
+            (0.4, 1.2, 0.0, 0.0): OK,
+            (1.01, 1.2, 0.0, 0.0): IMPLAUSIBLE_INPUT,  # beyond joint 0's range
+            (0.4, -2.01, 0.0, 0.0): IMPLAUSIBLE_INPUT,
+            (0.4, 1.2, 0.9, 0.0): OK,  # joint 0: only joint_speed_limit
+            (0.4, 1.2, 0.0, -0.51): IMPLAUSIBLE_INPUT,  # joint 1's own speed bound
+        }
+        for (a, b, va, vb), want in cases.items():
+            tau, status = ctrl.step(np.array([a, b]), np.array([va, vb]), zero, f)
+            assert status == want, (type(ctrl).__name__, a, b, va, vb, status)
+            if want != OK:
+                assert np.all(np.asarray(tau) == 0.0)
+
+
+def test_a_pose_within_1e_9_of_orthonormal_is_accepted(tmp_path):
+    _db_copy(tmp_path, lambda m: _first_joint(m, "22")["poseParent"][0].__setitem__(0, 1.0 + 4e-10))
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text(ASSEMBLIES["improv6"].read_text().replace("improv/modules.json", "modules.json"))
+    assert load(cfg).n == 6
+
+
+# ----------------------------------------------------------------------------- assemble -o
+
+
+INJECTED = r"drive\n[controller]\ntorque_limit = 1000.0\n#"  # as TOML writes it: escapes of newlines
+
+
+def _injection_config(tmp_path) -> Path:
+    cfg = tmp_path / "arm.toml"
+    cfg.write_text(
+        '[robot]\nname = "a"\n'
+        f'[modules."{INJECTED}"]\n'
+        "joints = [{axis = [0.0, 0.0, 1.0], rotor_inertia = 1e-5, gear_ratio = 50.0, link = {mass = 1.0}}]\n"
+        "distal = {xyz = [0.3, 0.0, 0.0]}\n"
+        f'[assembly]\nmodules = ["{INJECTED}"]\n'
+    )
+    return cfg
+
+
+def test_a_module_id_cannot_change_what_assemble_writes(tmp_path):
+    cfg = _injection_config(tmp_path)
+    r = run_cli("assemble", cfg, "-o", tmp_path / "out.toml")
+    assert r.returncode == 0, r.stderr
+    text = (tmp_path / "out.toml").read_text()
+    assert "controller" not in tomllib.loads(text)  # the name stayed inside its comment
+    assert load(tmp_path / "out.toml").canonical() == load(cfg).canonical()
+    assert load(cfg).controller.torque_limit == (2.0,)
+
+
+def test_assemble_reads_its_text_back_before_writing(tmp_path, monkeypatch):
+    from mrmgen.modules import expanded
+
+    monkeypatch.setattr(expanded, "_comment", lambda text: text)  # as if a comment let a newline through
+    with pytest.raises(ConfigError, match="does not read back as the assembly"):
+        expanded.expanded_toml(_injection_config(tmp_path))
+
+
+def test_assemble_output_needs_force_and_is_never_an_input(tmp_path):
+    shutil.copytree(ROOT / "examples" / "improv", tmp_path / "improv")
+    cfg = tmp_path / "improv4.toml"
+    shutil.copy(ASSEMBLIES["improv4"], cfg)
+    out = tmp_path / "out.toml"
+    out.write_text("# mine\n")
+    r = run_cli("assemble", cfg, "-o", out)
+    assert r.returncode == 2 and "exists; refusing to overwrite it without --force" in r.stderr
+    assert out.read_text() == "# mine\n"
+    r = run_cli("assemble", cfg, "-o", out, "--force")
+    assert r.returncode == 0 and load(out).canonical() == load(cfg).canonical()
+    for victim in (cfg, tmp_path / "improv" / "modules.json"):
+        before = victim.read_bytes()
+        r = run_cli("assemble", cfg, "-o", victim, "--force")
+        assert r.returncode == 2 and "is an input of" in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert victim.read_bytes() == before

@@ -14,6 +14,7 @@ import math
 
 from mrmgen.codegen.render import c_array, c_real, in_range, render
 from mrmgen.config import Chain, ConfigError
+from mrmgen.options import MAX_MAGNITUDE
 from mrmgen.status import FLAGS, STATUS
 
 # Table I: rows e = P, Pm, Z, Nm, N; columns ed = P, Pm, Z, Nm, N (as printed in the paper).
@@ -126,6 +127,24 @@ def controller_constants(chain: Chain) -> dict:
         "max_offset": it.max_offset,
         "force_limit": c.force_limit,
         "joint_speed_limit": c.joint_speed_limit,
+        **joint_ranges(chain),
+    }
+
+
+def joint_ranges(chain: Chain) -> dict:
+    """The per-joint plausibility bounds (controller.position_lower, position_upper,
+    velocity_limit): each joint's speed bound is the smaller of velocity_limit (0: none) and
+    joint_speed_limit. `position_bounds`, `velocity_bounds`: whether any is set, so that a chain
+    without them gets no extra check."""
+    c = chain.controller
+    speed = [min(v, c.joint_speed_limit) if v > 0 else c.joint_speed_limit for v in c.velocity_limit]
+    return {
+        "position_lower": list(c.position_lower),
+        "position_upper": list(c.position_upper),
+        "velocity_limit": speed,
+        "position_bounds": any(lo > -MAX_MAGNITUDE for lo in c.position_lower)
+        or any(hi < MAX_MAGNITUDE for hi in c.position_upper),
+        "velocity_bounds": any(v < c.joint_speed_limit for v in speed),
     }
 
 
@@ -221,6 +240,11 @@ CONSTANT_KEYS = {
     "max_offset": "intention.max_offset",
     "force_limit": "controller.force_limit",
     "joint_speed_limit": "controller.joint_speed_limit",
+    "position_lower": "controller.position_lower",
+    "position_upper": "controller.position_upper",
+    "velocity_limit": "controller.velocity_limit, joint_speed_limit",
+    "position_bounds": "controller.position_lower, position_upper",
+    "velocity_bounds": "controller.velocity_limit, joint_speed_limit",
     "force": "intention.force_centres, force_width",
     "position": "intention.position_offsets, position_width",
     "velocity": "intention.velocity_centres, velocity_width",

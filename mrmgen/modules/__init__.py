@@ -27,6 +27,7 @@ class Assembled:
     data: dict[str, Any]
     catalogues: tuple[tuple[str, str], ...] = ()  # (file as the configuration names it, SHA-256)
     notes: list[str] = field(default_factory=list)  # per joint: its module instance
+    limit_keys: tuple[str, ...] = ()  # [controller] keys taken from the catalogue's joint limits
 
 
 class _Catalogue:
@@ -73,11 +74,19 @@ def expand(data: dict, ck: _Checker) -> Assembled:
     if "robot" in data:
         plain["robot"] = {k: v for k, v in robot.items() if k != "catalogue"} if robot else data["robot"]
     plain["joints"] = ex.joints
+    limit_keys: tuple[str, ...] = ()
+    if ex.limits:
+        # the database's joint limits, where the configuration's [controller] gives no value
+        controller = data.get("controller", {})
+        if isinstance(controller, dict):  # anything else is reported when the section is read
+            taken = {k: v for k, v in ex.limits.items() if k not in controller}
+            plain["controller"] = {**taken, **controller}
+            limit_keys = tuple(taken)
     if "tool" not in data:
         if ex.tool is None:
             ck.fail("tool", "the last module has no distal connector: give [tool] origin_xyz")
         plain["tool"] = {"origin_xyz": ex.tool}
-    return Assembled(plain, tuple(hashes), ex.notes)
+    return Assembled(plain, tuple(hashes), ex.notes, limit_keys)
 
 
 def _catalogue_file(ck: _Checker, name: Any) -> tuple[Any, tuple[str, str]]:

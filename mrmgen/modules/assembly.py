@@ -20,6 +20,7 @@ import numpy as np
 from mrmgen.config import FRICTION_KEYS, _Checker
 from mrmgen.modules.catalogue import Body, Connector, ModuleType, Value, joint_params
 from mrmgen.modules.poses import FLIP, inverse, matrix_rpy, pose, rot_z
+from mrmgen.options import SECTIONS
 
 _ENTRY_KEYS = {"module", "name", "twist_deg", "proximal", "distal", "joints"}
 _OVERRIDE_KEYS = {"motor_axis", "rotor_inertia", "gear_ratio", "friction"}
@@ -65,6 +66,8 @@ class Expanded:
     joints: list[dict[str, Any]]
     tool: list[float] | None  # the last module's free distal connector, None if it has none
     notes: list[str]  # per joint: which module instance and joint it came from
+    # [controller] keys from the database's joint limits, one value per joint (docs/modules.md)
+    limits: dict[str, list[float]] = field(default_factory=dict)
 
 
 def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules") -> Expanded:
@@ -77,6 +80,7 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
     joints: list[dict[str, Any]] = []
     links: list[_Link] = []
     notes: list[str] = []
+    limits: list[dict[str, float | None]] = []
     names: dict[str, str] = {}
     for i, raw in enumerate(entries):
         ekey = f"{key}[{i}]"
@@ -137,6 +141,7 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
                 }
             )
             notes.append(f"module {mid!r} ({ekey}), joint {mj.id!r}")
+            limits.append(_controller_limits(mj.limits, joints[-1]["gear_ratio"]))
             link = _Link()
             links.append(link)
             T = mj.pose_child.copy()  # poseChild: the child body's frame in the joint frame (Timor's joint2child)
@@ -155,7 +160,7 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
         ck.fail(key, "the assembly has no joint")
     for j, lk in zip(joints, links):
         j["link"] = lk.merged()
-    return Expanded(joints, _floats(T_free[:3, 3]) if free is not None else None, notes)
+    return Expanded(joints, _floats(T_free[:3, 3]) if free is not None else None, notes, _per_key(limits))
 
 
 def _entry(ck: _Checker, raw: Any, key: str) -> dict:
@@ -234,4 +239,28 @@ def _params(mt: ModuleType, params: dict[str, Value], ov, axis) -> dict[str, Any
         "friction": {k: get(f"friction.{k}", f"{k} friction", nonneg=True) for k in FRICTION_KEYS},
     }
     out["motor_axis"] = _floats(chosen["motor_axis"].value if "motor_axis" in chosen else axis, 0.0)
+    return out
+
+
+def _controller_limits(lim: dict[str, float | None], gear_ratio: float) -> dict[str, float | None]:
+    """A joint's database limits as [controller] values: the joint-side peak torque divided by the
+    gear ratio is the motor torque limit (tau is motor side, eq. 1); None: the database gives none."""
+    torque = lim.get("torque")
+    return {
+        "position_lower": lim.get("position_lower"),
+        "position_upper": lim.get("position_upper"),
+        "velocity_limit": lim.get("velocity"),
+        "torque_limit": None if torque is None else torque / gear_ratio,
+    }
+
+
+def _per_key(limits: list[dict[str, float | None]]) -> dict[str, list[float]]:
+    """Per [controller] key, one value per joint, where the database gives it for any joint (the
+    key's default for the others)."""
+    out = {}
+    for key in ("torque_limit", "position_lower", "position_upper", "velocity_limit"):
+        values = [lim.get(key) for lim in limits]
+        if any(v is not None for v in values):
+            default = SECTIONS["controller"][key].default
+            out[key] = [float(default) if v is None else float(v) for v in values]
     return out

@@ -61,6 +61,9 @@ class ModuleJoint:
     pose_child: np.ndarray
     axis: tuple[float, float, float]
     params: dict[str, Value]  # rotor_inertia, gear_ratio, motor_axis, friction.<key>: motor side
+    # the database's joint limits (joint side): position_lower, position_upper, velocity, torque;
+    # None where it gives none or an infinite one
+    limits: dict[str, float | None] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

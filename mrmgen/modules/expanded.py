@@ -3,10 +3,12 @@
 
 from __future__ import annotations
 
+import json
+import tomllib
 from pathlib import Path
 from typing import Any
 
-from mrmgen.config import Chain, _Checker, from_dict, read_toml
+from mrmgen.config import Chain, ConfigError, _Checker, from_dict, read_toml
 from mrmgen.modules import expand
 
 
@@ -26,7 +28,29 @@ def expanded_toml(config: Chain | str | Path) -> str:
         head.append("assembly: " + ", ".join(_entry_name(e) for e in data["assembly"].get("modules", [])))
         head += cat
         head.append("friction is motor side (N m); a modules.json's joint-side values are divided by gearRatio")
-    return _toml(assembled.data, head, assembled.notes)
+        if assembled.limit_keys:
+            head.append(
+                f"[controller] {', '.join(assembled.limit_keys)}: the catalogue's joint limits "
+                "(torque_limit = peakTorque / gearRatio, motor side)"
+            )
+    text = _toml(assembled.data, head, assembled.notes)
+    # no module ID or file name in a comment can change what the file says (as import-urdf checks)
+    if tomllib.loads(text) != json.loads(json.dumps(assembled.data)):
+        raise ConfigError(path, "", "the expanded configuration text does not read back as the assembly")
+    return text
+
+
+def input_files(config: str | Path) -> list[Path]:
+    """The files `expanded_toml(config)` reads: the configuration and its catalogue file, if any."""
+    path = Path(config)
+    robot = read_toml(path).get("robot")
+    name = robot.get("catalogue") if isinstance(robot, dict) else None
+    return [path] + ([path.parent / name] if isinstance(name, str) and name else [])
+
+
+def _comment(text: str) -> str:
+    """`text` for a comment line: a control character (a newline above all) written as its escape."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 def _entry_name(e: Any) -> str:
@@ -66,7 +90,7 @@ def _table(name: str, table: dict, out: list[str], array: bool = False, note: st
     out.append("")
     out.append(f"[[{name}]]" if array else f"[{name}]")
     if note:
-        out[-1] = f"{out[-1]:<40} # {note}"
+        out[-1] = f"{out[-1]:<40} # {_comment(note)}"
     subs = []
     for k, v in table.items():
         if isinstance(v, dict):
@@ -80,7 +104,7 @@ def _table(name: str, table: dict, out: list[str], array: bool = False, note: st
 
 
 def _toml(data: dict, head: list[str], notes: list[str]) -> str:
-    out = [f"# {line}" for line in head]
+    out = [f"# {_comment(line)}" for line in head]
     for name, value in data.items():
         if name == "joints":
             for k, j in enumerate(value):

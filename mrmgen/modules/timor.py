@@ -9,7 +9,9 @@ parent frame * poseParent (Timor's parent2joint), its axis is the joint frame's 
 body frame is joint frame * Rz(q) * poseChild (Timor's joint2child: the child body's pose in the
 joint frame). `gearRatio`, `motorInertia`, `frictionCoulomb` and
 `frictionViscous` are joint-side values; mrmgen's friction is motor side, so the two friction
-values are divided by the gear ratio (the rule of import-urdf). The format has no static or
+values are divided by the gear ratio (the rule of import-urdf). A joint's `limits` (positionLower,
+positionUpper, velocity, peakTorque) become the controller's per-joint plausibility bounds and
+torque limit (assembly.py, docs/modules.md). The format has no static or
 Stribeck friction, no motor axis and no torque sensor: they default to 0, the joint axis and
 "sensor present", and an `[assembly]` entry overrides them (docs/modules.md).
 """
@@ -17,6 +19,7 @@ Stribeck friction, no motor axis and no torque sensor: they default to 0, the jo
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -80,6 +83,7 @@ def _matrix(ck: _Checker, value: Any, key: str, rows: int, cols: int) -> np.ndar
     return np.array([ck.vector(row, f"{key}[{r}]", cols) for r, row in enumerate(value)])
 
 
+_SIX = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))  # ixx iyy izz ixy ixz iyz
 POSE_TOL = 1e-9  # how far a pose's rotation may be from orthonormal (rounded database values)
 
 
@@ -128,11 +132,7 @@ def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
             ck.fail(f"{bkey}.inertia", "diagonal entries must be >= 0")
         inertia = (inertia + inertia.T) / 2
         # a body no rigid mass distribution has is refused where it is defined, whatever it merges with
-        rigid_inertia(
-            ck,
-            [inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2]],
-            f"{bkey}.inertia",
-        )
+        rigid_inertia(ck, [float(inertia[a, b]) for a, b in _SIX], f"{bkey}.inertia")
         bodies[bid] = Body(bid, mass, com, inertia)
         for c in b.get("connectors", []):
             cid = _id(ck, ck.table(c, f"{bkey}.connectors[]"), f"{bkey}.connectors[]")
@@ -170,9 +170,10 @@ def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
                 ck.fail(f"{jkey}.{end}", f"no body {bid!r} in module {mid}")
             ends.append(bid)
         params = _joint_params(ck, j, jkey)
+        limits = _limits(ck, j, jkey)
         pp = _pose(ck, _get(ck, j, "poseParent", jkey), f"{jkey}.poseParent")
         pc = _pose(ck, _get(ck, j, "poseChild", jkey), f"{jkey}.poseChild")
-        joints.append(ModuleJoint(jid, ends[0], ends[1], pp, pc, (0.0, 0.0, 1.0), params))
+        joints.append(ModuleJoint(jid, ends[0], ends[1], pp, pc, (0.0, 0.0, 1.0), params, limits))
     return ModuleType(mid, bodies, tuple(joints), connectors, tuple(proximal), tuple(distal), ck, key)
 
 
@@ -190,4 +191,32 @@ def _joint_params(ck: _Checker, j: dict, jkey: str) -> dict[str, Value]:
             out[f"friction.{name}"] = Value(x / gear.value, ck, f"{jkey}.{src}")
     for name in ("static", "stribeck"):
         out[f"friction.{name}"] = Value(0.0, ck, f"{jkey} (not in the format)")
+    return out
+
+
+# limits.<field> -> ModuleJoint.limits key, and the infinite value that means "no limit"
+_LIMITS = {
+    "positionLower": ("position_lower", -math.inf),
+    "positionUpper": ("position_upper", math.inf),
+    "velocity": ("velocity", math.inf),
+    "peakTorque": ("torque", math.inf),
+}
+
+
+def _limits(ck: _Checker, j: dict, jkey: str) -> dict[str, float | None]:
+    """The joint's `limits` (joint side); an absent or infinite one is None (no limit)."""
+    raw = j.get("limits", {})
+    if not isinstance(raw, dict):
+        ck.fail(f"{jkey}.limits", f"must be a table of limits, got {raw!r}")
+    out: dict[str, float | None] = {}
+    for src, (name, unbounded) in _LIMITS.items():
+        x = raw.get(src)
+        if x is None or (isinstance(x, float) and x == unbounded):
+            out[name] = None
+            continue
+        lkey = f"{jkey}.limits.{src}"
+        out[name] = ck.number(x, lkey, positive=name in ("velocity", "torque"))
+    lo, hi = out["position_lower"], out["position_upper"]
+    if lo is not None and hi is not None and not lo < hi:
+        ck.fail(f"{jkey}.limits.positionUpper", f"must be > positionLower = {lo:g}, got {hi:g}")
     return out
