@@ -30,8 +30,9 @@ imported, and fails without a network; it and cobra-io also write `~/.config/tim
 pre-seeded configuration files (caches and the log in that directory, the schema folder holding
 placeholder schemas, so that nothing is downloaded), replaces cobra-io's
 `get_available_module_dbs` (the CoBRA list) by one that returns no set, and loads the databases
-with `validate=False` (the placeholders validate nothing). Nothing outside the temporary directory
-and the output folder is written.
+with `validate=False` (the placeholders validate nothing). The temporary directory is removed at
+the end; besides the output folder, only the (empty) cache folder timor-python keeps inside its
+own installation is written.
 """
 
 from __future__ import annotations
@@ -86,7 +87,7 @@ import numpy as np  # noqa: E402
 import pinocchio as pin  # noqa: E402
 import timor  # noqa: E402
 from timor import ModuleAssembly, ModulesDB  # noqa: E402
-from timor.utilities import file_locations, spatial  # noqa: E402
+from timor.utilities import file_locations  # noqa: E402
 
 
 def _rz(t: float) -> np.ndarray:
@@ -372,9 +373,11 @@ def main() -> int:
         (OUT / f"{set_name}.json").write_text(json.dumps(fixture, indent=1) + "\n")
         n_ref = sum("refusal" in a for a in fixture["assemblies"])
         print(f"{set_name}: {len(fixture['assemblies'])} assemblies ({n_ref} refused by mrmgen)")
-    assert spatial is not None
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    finally:
+        shutil.rmtree(HOME, ignore_errors=True)
