@@ -51,7 +51,8 @@ class Value:
 @dataclass(frozen=True)
 class ModuleJoint:
     """A revolute joint: joint frame = parent body frame * pose_parent; child body frame = joint
-    frame * Rot(axis, q) * inv(pose_child). axis (h_q) and motor_axis (h_m) in the joint frame."""
+    frame * Rot(axis, q) * pose_child (Timor's parent2joint and joint2child). axis (h_q) and
+    motor_axis (h_m) in the joint frame."""
 
     id: str
     parent: str
@@ -60,6 +61,9 @@ class ModuleJoint:
     pose_child: np.ndarray
     axis: tuple[float, float, float]
     params: dict[str, Value]  # rotor_inertia, gear_ratio, motor_axis, friction.<key>: motor side
+    # the database's joint limits (joint side): position_lower, position_upper, velocity, torque;
+    # None where it gives none or an infinite one
+    limits: dict[str, float | None] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
