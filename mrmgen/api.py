@@ -220,12 +220,20 @@ def campaign(
     """Run `samples` seeded closed loops with the `vary` keys drawn ("plant.coulomb_error=-0.5:0.5",
     "plant.interaction_path=link,motor") on Dask (a local cluster, or `scheduler`); writes
     DIR/results.parquet and DIR/summary.json and returns the summary. A rerun completes a
-    campaign. `options`: `workers`, `processes`, `progress`, `plant`."""
+    campaign. A Chain is run as it is (with_overrides and from_dict chains too): its snapshot is
+    DIR/configuration.toml. `options`: `workers`, `processes`, `progress`, `plant`."""
     from mrmgen.runtime.campaign.runner import campaign as run
 
-    return run(
-        as_chain(config), out_dir, samples, seed=seed, duration=duration, vary=vary, scheduler=scheduler, **options
-    )
+    chain, out = _config(config), _path(out_dir, "out_dir")
+    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0)  # type: ignore[assignment]
+    if isinstance(vary, str) or not isinstance(vary, (list, tuple)) or not all(isinstance(v, str) for v in vary):
+        raise TypeError(f"vary: must be a list of 'KEY=LO:HI' or 'KEY=V1,V2' strings, got {vary!r}")
+    if scheduler is not None and not isinstance(scheduler, str):
+        raise TypeError(f"scheduler: must be an address such as 'tcp://host:8786', got {scheduler!r}")
+    if "workers" in options:
+        options["workers"] = _whole(options["workers"], "workers", 1, optional=True)
+    duration = _seconds(duration, "duration")
+    return run(chain, out, samples, seed=seed, duration=duration, vary=vary, scheduler=scheduler, **options)
 
 
 def target_test(

@@ -14,7 +14,15 @@ from pathlib import Path
 
 from mrmgen import __version__
 from mrmgen.config import ConfigError, load
-from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantError, SimulationInputError
+from mrmgen.errors import (
+    BuildError,
+    NotGeneratedError,
+    OutputDirError,
+    PlantError,
+    SchedulerError,
+    SimulationInputError,
+    Terminated,
+)
 from mrmgen.hazards import DEFAULT_CLOCK_HZ
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
@@ -81,7 +89,19 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
 
 
 _duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
-_count = _bounded(int, 1, False, "a whole number")  # --samples
+_count = _bounded(int, 1, False, "a whole number")  # --samples, --workers
+
+
+def _samples(text: str) -> int:
+    """campaign --samples: a whole number from 1 to the campaign's maximum (spec.MAX_SAMPLES)."""
+    from mrmgen.runtime.campaign.spec import MAX_SAMPLES
+
+    n = _count(text)
+    if n > MAX_SAMPLES:
+        raise argparse.ArgumentTypeError(f"at most {MAX_SAMPLES} (docs/limits.md), got {text}")
+    return n
+
+
 _seed = _bounded(int, 0, False, "a whole number")  # --seed
 _positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
 _nonneg = _bounded(float, 0.0, False, "a number")  # --friction
@@ -453,7 +473,7 @@ def parser() -> argparse.ArgumentParser:
     c = sub.add_parser("campaign", help="many seeded closed loops with keys drawn, on Dask; results.parquet")
     c.add_argument("config")
     c.add_argument("-o", "--output", required=True, metavar="DIR")
-    c.add_argument("--samples", type=_count, required=True, help="number of samples")
+    c.add_argument("--samples", type=_samples, required=True, help="number of samples")
     c.add_argument("--seed", type=_seed, default=0, help="the campaign's draw (default 0)")
     c.add_argument("--duration", type=_duration, help="simulated seconds per sample (default: [simulation] duration)")
     c.add_argument(
@@ -486,7 +506,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args = parser().parse_args(argv)
         return args.run(args)
-    except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError, UsageError) as exc:
+    except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError, SchedulerError, UsageError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BrokenPipeError:  # the reader went away (`mrmgen derive X | head`): stop quietly, as
@@ -501,6 +521,8 @@ def main(argv: list[str] | None = None) -> int:
     except PlantError as exc:
         print(f"mrmgen: error: the simulated plant diverged: {exc}", file=sys.stderr)
         return EXIT_MISMATCH
+    except Terminated as exc:  # SIGTERM, SIGHUP: stopped as by Ctrl-C
+        return 128 + exc.signum
     except KeyboardInterrupt:
         return EXIT_INTERRUPT
 

@@ -32,3 +32,17 @@ class PlantError(RuntimeError):
 class CampaignDirError(OutputDirError):
     """A campaign folder made by another configuration, other --vary ranges, seed or duration:
     refused (exit status 2) rather than mixed."""
+
+
+class SchedulerError(ValueError):
+    """`--scheduler` names no usable Dask scheduler (a bad address, silence, not Dask's answer, no
+    worker) or the cluster stopped answering: exit status 2, the address named."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (or SIGHUP) received: stop like Ctrl-C, keep what finished; `signum` gives the exit
+    status 128 + signum."""
+
+    def __init__(self, signum: int):
+        super().__init__(f"signal {signum}")
+        self.signum = signum

@@ -1,27 +1,51 @@
-"""`mrmgen campaign`: draw the samples, compile each distinct controller once, run the missing
-samples on Dask distributed (a LocalCluster of one process per core, or the scheduler named by
-`scheduler`: the same code path), compact the parts and write the report.
+"""`mrmgen campaign`: check every sample, snapshot the inputs into the campaign folder, compile
+each distinct controller once, run the missing samples on Dask distributed (a LocalCluster of one
+process per core, or the scheduler named by `scheduler`: the same code path), compact the parts
+and write the report.
 
-Workers need the campaign folder on a shared file system (they write the parts and load the
-compiled controllers from DIR/build/).
+Workers get the configuration's text with each task and the campaign folder as an absolute path:
+they need it on a shared file system (they write the parts and load the compiled controllers
+from DIR/build/).
 """
 
 from __future__ import annotations
 
 import logging
 import os
+import signal
 import sys
+import threading
 import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from mrmgen.config import Chain, as_chain, with_overrides
+from mrmgen.config import Chain, ConfigError, as_chain, from_dict, with_overrides
+from mrmgen.errors import SchedulerError, SimulationInputError, Terminated
+from mrmgen.modules.expanded import expanded_toml
 from mrmgen.overrides import as_overrides
 from mrmgen.runtime.campaign import report
 from mrmgen.runtime.campaign.sample import run_sample
-from mrmgen.runtime.campaign.spec import Vary, draw, parse_vary
-from mrmgen.runtime.campaign.store import FORMAT, compact, finished, full_hash, open_folder
+from mrmgen.runtime.campaign.spec import MAX_SAMPLES, Vary, draw, parse_varies
+from mrmgen.runtime.campaign.store import (
+    FORMAT,
+    SNAPSHOT,
+    campaign_id,
+    check_folder,
+    compact,
+    full_hash,
+    locked,
+    open_folder,
+    remove_leftovers,
+    scan,
+)
+from mrmgen.soundness import simulation_steps_problem
 from mrmgen.version import __version__
+
+CONNECT_TIMEOUT_S = 30.0  # --scheduler: connecting and its first answer
+WORKERS_TIMEOUT_S = 120.0  # --scheduler: until one worker is there
+STALL_S = 600.0  # no sample finished for this long (plus 20 x the simulated seconds): stopped
 
 
 class Progress:
@@ -64,25 +88,154 @@ def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
     return libs
 
 
-def _client(scheduler: str | None, workers: int | None, processes: bool):
+def _scheduler_address(scheduler: str) -> str:
+    """The address with its scheme (tcp:// when none), or SchedulerError for an unknown scheme."""
+    from distributed.comm.addressing import parse_address
+    from distributed.comm.registry import backends
+
+    try:
+        scheme, _ = parse_address(scheduler)
+    except ValueError as exc:
+        raise SchedulerError(f"--scheduler {scheduler!r}: {exc}") from None
+    if scheme not in backends:
+        known = ", ".join(sorted(backends))
+        raise SchedulerError(f"--scheduler {scheduler!r}: unknown scheme {scheme!r} (known: {known})")
+    return scheduler if "://" in scheduler else f"{scheme}://{scheduler}"
+
+
+def _probe(address: str, timeout: float) -> None:
+    """Connect and ask for the scheduler's identity, each step bounded by `timeout`: a port that
+    accepts and never answers, or answers garbage, is named instead of hanging or tracing back."""
+    import asyncio
+
+    from distributed.comm import connect
+
+    async def identity() -> Any:
+        comm = await asyncio.wait_for(connect(address, timeout=timeout), timeout)
+        try:
+            await asyncio.wait_for(comm.write({"op": "identity", "reply": True}), timeout)
+            return await asyncio.wait_for(comm.read(), timeout)
+        finally:
+            comm.abort()
+
+    try:
+        reply = asyncio.run(identity())
+    except TimeoutError:
+        raise SchedulerError(f"--scheduler {address}: no answer within {timeout:g} s") from None
+    except Exception as exc:  # refused, reset, or bytes that are not Dask's protocol
+        raise SchedulerError(f"--scheduler {address}: not a Dask scheduler ({type(exc).__name__}: {exc})") from None
+    if not (isinstance(reply, dict) and reply.get("type") == "Scheduler"):
+        raise SchedulerError(f"--scheduler {address}: not a Dask scheduler (it answered {str(reply)[:80]!r})")
+
+
+@contextmanager
+def _main_not_reimported() -> Iterator[None]:
+    """Spawned worker processes re-run the script that started them (multiprocessing imports
+    `__main__` by its path or module name), which runs a campaign again in every worker unless the
+    script has an `if __name__ == "__main__":` guard. The workers need nothing from the script, so
+    it is hidden from multiprocessing while the local cluster lives."""
+    main = sys.modules.get("__main__")
+    saved = {k: main.__dict__[k] for k in ("__file__", "__spec__") if main is not None and k in main.__dict__}
+    try:
+        if main is not None:
+            main.__dict__.pop("__file__", None)
+            main.__dict__["__spec__"] = None
+        yield
+    finally:
+        if main is not None:
+            main.__dict__.update(saved)
+            if "__spec__" not in saved:
+                main.__dict__.pop("__spec__", None)
+
+
+@contextmanager
+def _client(scheduler: str | None, workers: int | None, processes: bool) -> Iterator[Any]:
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        return Client(scheduler, timeout="30s"), None
+        address = _scheduler_address(scheduler)
+        _probe(address, CONNECT_TIMEOUT_S)
+        try:
+            client = Client(address, timeout=f"{CONNECT_TIMEOUT_S}s")
+        except (OSError, TimeoutError) as exc:
+            raise SchedulerError(f"--scheduler {address}: {exc}") from None
+        try:
+            try:
+                client.wait_for_workers(1, timeout=WORKERS_TIMEOUT_S)
+            except TimeoutError:
+                raise SchedulerError(f"--scheduler {address}: no worker within {WORKERS_TIMEOUT_S:g} s") from None
+            yield client
+        finally:
+            client.close()
+        return
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=processes,
-        dashboard_address=None,
-        silence_logs=logging.ERROR,
-    )
-    return Client(cluster), cluster
+    with _main_not_reimported():
+        cluster = LocalCluster(
+            n_workers=n,
+            threads_per_worker=1,
+            processes=processes,
+            dashboard_address=None,
+            silence_logs=logging.ERROR,
+        )
+        try:
+            client = Client(cluster)
+            try:
+                yield client
+            finally:
+                client.close()
+        finally:
+            cluster.close()  # its workers end here: no part appears after the compaction
+
+
+@contextmanager
+def _terminations_interrupt() -> Iterator[None]:
+    """SIGTERM and SIGHUP stop the campaign as Ctrl-C does (the rest cancelled, what finished
+    compacted), raising Terminated in the main thread."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, _frame: Any) -> None:
+        raise Terminated(signum)
+
+    saved = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        yield
+    finally:
+        for s, handler in saved.items():
+            signal.signal(s, handler)
+
+
+def _check_samples(samples: Any) -> int:
+    if isinstance(samples, bool) or not isinstance(samples, int):
+        raise TypeError(f"samples: must be a whole number, got {samples!r}")
+    if not 1 <= samples <= MAX_SAMPLES:
+        raise ValueError(f"samples: must be from 1 to {MAX_SAMPLES}, got {samples}")
+    return samples
+
+
+def _sample_hashes(chain: Chain, varies: list[Vary], seed: int, samples: int) -> tuple[list[str], dict[str, Chain]]:
+    """Every sample's controller hash and one chain per distinct hash; a sample whose drawn values
+    are not a valid configuration is refused here, naming the --vary options and the values."""
+    hashes: list[str] = []
+    distinct: dict[str, Chain] = {}
+    for i in range(samples):
+        values = draw(varies, seed, i)[1]
+        try:
+            c = with_overrides(chain, as_overrides(values))
+        except ConfigError as exc:
+            given = " ".join(f"--vary {v.text()}" for v in varies)
+            drawn = ", ".join(f"{k}={v!r}" for k, v in values.items())
+            raise ConfigError("--vary", exc.key, f"sample {i} draws {drawn}: {exc.problem} ({given})") from None
+        h = c.config_hash()
+        hashes.append(h)
+        distinct.setdefault(h, c)
+    return hashes, distinct
 
 
 def campaign(
-    config,
-    out_dir,
+    config: Chain | str | os.PathLike,
+    out_dir: str | os.PathLike,
     samples: int,
     *,
     seed: int = 0,
@@ -94,20 +247,30 @@ def campaign(
     progress: bool | None = None,
     plant: str = "compiled",
     echo: bool = False,
+    say: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
-    """Run (or complete) a campaign in `out_dir`; returns the summary (also DIR/summary.json)."""
-    chain = as_chain(config)
-    source = Path(chain.source)
-    config_text = source.read_text(encoding="utf-8")
-    varies: list[Vary] = [parse_vary(v) for v in vary]
-    duration = float(chain.simulation.duration if duration is None else duration)
-    for v in varies:  # every bound and value is a valid configuration before anything is written
-        for value in (v.low, v.high) if v.is_range else v.values:
-            with_overrides(chain, as_overrides({v.key: value}))
-    folder = Path(out_dir)
+    """Run (or complete) a campaign of the chain `config` in `out_dir`; returns the summary (also
+    DIR/summary.json). `say` receives one line per repaired fault (default: stderr)."""
+    if say is None:
+        say = _stderr
+    config = as_chain(config if isinstance(config, Chain) else Path(config))
+    samples = _check_samples(samples)
+    varies: list[Vary] = parse_varies(vary)
+    duration = float(config.simulation.duration if duration is None else duration)
+    too_long = simulation_steps_problem(duration, config.controller.sample_period, config.n)
+    if too_long:
+        raise SimulationInputError(f"--duration: {too_long}")
+    if scheduler is not None:
+        scheduler = _scheduler_address(scheduler)
+    folder = Path(os.path.abspath(out_dir))  # the same path for workers started elsewhere
+    snapshot = expanded_toml(config)  # every input in one text: catalogues are read once, here
+    chain = from_dict(_parse(snapshot), source=str(folder / SNAPSHOT))
+    if full_hash(chain) != full_hash(config):
+        raise RuntimeError("the configuration's snapshot does not load as the same chain")
+    hashes, distinct = _sample_hashes(chain, varies, seed, samples)  # before anything is written
     identity: dict[str, Any] = {
         "format": FORMAT,
-        "configuration": chain.source,
+        "configuration": SNAPSHOT,
         "configuration_hash": full_hash(chain),
         "vary": [v.text() for v in varies],
         "seed": int(seed),
@@ -115,57 +278,95 @@ def campaign(
         "plant": plant,
         "mrmgen": __version__,
     }
-    open_folder(folder, identity)
-
-    done = finished(folder)
-    draws = {i: draw(varies, seed, i) for i in range(samples)}
-    todo = [i for i in range(samples) if i not in done]
-    chains = {i: with_overrides(chain, as_overrides(draws[i][1])) for i in todo}
-    distinct = {c.config_hash(): c for c in chains.values()}
-    libs = _controller_libs(distinct, folder)
-    tasks = [
-        {
-            "index": i,
-            "seed": draws[i][0],
-            "values": draws[i][1],
-            "folder": str(folder.resolve()),
-            "config_text": config_text,
-            "source": chain.source,
-            "duration": duration,
-            "plant": plant,
-            "lib": libs[chains[i].config_hash()],
-        }
-        for i in todo
-    ]
-    bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
-    t0 = time.perf_counter()
-    if tasks:
-        from dask.distributed import as_completed
-
-        client, cluster = _client(scheduler, workers, processes)
-        stopped = False
+    ident = campaign_id(identity)
+    with locked_folder(folder, identity, snapshot, say):
+        snapshot = (folder / SNAPSHOT).read_text(encoding="utf-8")  # the run reads only the snapshot
+        rows = scan(folder, ident, lambda i: draw(varies, seed, i), say)
+        todo = [i for i in range(samples) if i not in rows]
+        needed = {hashes[i] for i in todo}
+        libs = _controller_libs({h: c for h, c in distinct.items() if h in needed}, folder)
+        tasks = [
+            {
+                "index": i,
+                "seed": draw(varies, seed, i)[0],
+                "values": draw(varies, seed, i)[1],
+                "folder": str(folder),
+                "campaign": ident,
+                "config_text": snapshot,
+                "source": str(folder / SNAPSHOT),
+                "duration": duration,
+                "plant": plant,
+                "lib": libs[hashes[i]],
+            }
+            for i in todo
+        ]
+        bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
+        t0 = time.perf_counter()
         try:
-            keys = [f"mrmgen-sample-{identity['configuration_hash'][:12]}-{seed}-{t['index']}" for t in tasks]
-            futures = client.map(run_sample, tasks, key=keys, pure=False)
-            try:
-                for fut in as_completed(futures):
-                    fut.result()  # re-raises a sample's own error
-                    bar.update()
-            except BaseException:  # Ctrl-C or a failed sample: stop the rest, keep what finished
-                client.cancel(futures)
-                stopped = True
-                raise
-        finally:
-            bar.close()
-            client.close()
-            if cluster is not None:
-                cluster.close()  # its workers end here: no part appears after the compaction
-            if stopped:
-                compact(folder, samples)
-    wall = time.perf_counter() - t0
-    df = compact(folder, samples)
-    summary = report.summarize(df, varies, identity, samples, computed=len(tasks), wall_s=wall)
-    report.write(folder, df, varies, summary)
+            with _terminations_interrupt():
+                if tasks:
+                    _run(tasks, scheduler, workers, processes, bar, ident, seed, duration)
+        except BaseException:  # Ctrl-C, SIGTERM or a failed sample: keep what finished
+            compact(folder, scan(folder, ident, lambda i: draw(varies, seed, i), say), samples)
+            remove_leftovers(folder)
+            raise
+        wall = time.perf_counter() - t0
+        df = compact(folder, scan(folder, ident, lambda i: draw(varies, seed, i), say), samples)
+        remove_leftovers(folder)
+        shown = {**identity, "configuration": str(Path(out_dir) / SNAPSHOT)}  # reproduce commands
+        summary = report.summarize(df, varies, shown, samples, computed=len(tasks), wall_s=wall)
+        report.write(folder, df, varies, summary)
     if echo:
         print(report.table(summary))
     return summary
+
+
+def _parse(text: str) -> dict[str, Any]:
+    import tomllib
+
+    return tomllib.loads(text)
+
+
+def _stderr(line: str) -> None:
+    print(f"mrmgen: campaign: {line}", file=sys.stderr)
+
+
+@contextmanager
+def locked_folder(folder: Path, identity: dict[str, Any], snapshot: str, say: Callable[[str], None]) -> Iterator[None]:
+    """The folder checked (nothing written if it is refused), locked for the run, opened, and the
+    leftovers of a killed run removed (nothing else writes in it while the lock is held)."""
+    check_folder(folder, identity)
+    with locked(folder):
+        open_folder(folder, identity, snapshot, say)
+        remove_leftovers(folder)
+        yield
+
+
+def _run(
+    tasks: list[dict[str, Any]],
+    scheduler: str | None,
+    workers: int | None,
+    processes: bool,
+    bar: Progress,
+    ident: str,
+    seed: int,
+    duration: float,
+) -> None:
+    from dask.distributed import as_completed
+
+    stall = STALL_S + 20.0 * duration
+    try:
+        with _client(scheduler, workers, processes) as client:
+            keys = [f"mrmgen-sample-{ident[:12]}-{seed}-{t['index']}" for t in tasks]
+            futures = client.map(run_sample, tasks, key=keys, pure=False)
+            try:
+                for fut in as_completed(futures, timeout=stall):
+                    fut.result()  # re-raises a sample's own error
+                    bar.update()
+            except TimeoutError:
+                raise SchedulerError(f"no sample finished within {stall:g} s: the cluster stopped answering") from None
+            except BaseException:
+                client.cancel(futures)
+                raise
+    finally:
+        bar.close()

@@ -14,24 +14,24 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from mrmgen.config import from_dict, with_overrides
 from mrmgen.errors import PlantError
 from mrmgen.overrides import as_overrides
-from mrmgen.runtime.campaign.store import part_path, write_part
+from mrmgen.runtime.campaign.store import BadPart, part_path, read_part, write_part
 from mrmgen.status import STATUS
 
 VERDICT = "verdict."  # column prefix of the per-criterion verdicts
 STATUS_PREFIX = "status."  # column prefix of the status counts
+WARNINGS = "warnings"  # the hazards a run shows (metrics()["warnings"]), one line each
 
 
 def metric_columns(m: dict[str, Any]) -> dict[str, Any]:
     """simulate's metrics as flat columns: lists become key[i], None becomes NaN, the acceptance
-    dict becomes verdict.<criterion> and `accepted`."""
-    row: dict[str, Any] = {}
+    dict becomes verdict.<criterion> and `accepted`, the warnings one text (a line each)."""
+    row: dict[str, Any] = {WARNINGS: "\n".join(m.get(WARNINGS, []))}
     for k, v in sorted(m.items()):
-        if k in ("acceptance", "figures"):
+        if k in ("acceptance", "figures", WARNINGS):
             continue
         if isinstance(v, list | tuple):
             row.update({f"{k}[{i}]": float(x) for i, x in enumerate(v)})
@@ -53,8 +53,11 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
 
     folder = Path(task["folder"])
     part = part_path(folder, task["index"])
-    if part.exists():  # a retried task or a rerun: finished rows are kept as they are
-        return pd.read_parquet(part).iloc[0].to_dict()
+    if part.exists():  # a retried task: a sound part is kept as it is
+        try:
+            return read_part(part, task["campaign"], task["seed"], task["values"])
+        except BadPart:
+            pass
     chain = from_dict(tomllib.loads(task["config_text"]), source=task["source"])
     chain = with_overrides(chain, as_overrides(task["values"]))
     row: dict[str, Any] = {"index": int(task["index"]), "seed": int(task["seed"])}
@@ -68,8 +71,8 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
         row.update({STATUS_PREFIX + name: int(codes[c]) for name, c in STATUS.items()})
         row["diverged"] = False
     except PlantError as exc:  # a result, not a failure of the campaign: the row says so
-        row.update({"accepted": False, "diverged": True, "error": str(exc)})
+        row.update({"accepted": False, "diverged": True, "error": str(exc), WARNINGS: ""})
     row["wall_s"] = time.perf_counter() - t0
     row["cpu_s"] = time.process_time() - c0  # this worker's CPU: the cost on an idle core
-    write_part(folder, row)
+    write_part(folder, row, task["campaign"])
     return row

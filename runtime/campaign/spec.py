@@ -17,6 +17,12 @@ from mrmgen.config import ConfigError
 from mrmgen.overrides import check_key, format_value, parse_value
 
 SEED_RANGE = 2**31 - 1
+MAX_SAMPLES = 100_000  # every sample's configuration is checked before the run (about 1 ms each)
+#: keys a campaign sets itself: the duration is --duration, the plant seed is drawn per sample
+NOT_VARIED = {
+    "simulation.duration": "a campaign's duration is --duration",
+    "simulation.seed": "the plant seed is drawn per sample (--seed sets the campaign's draw)",
+}
 
 
 @dataclass(frozen=True)
@@ -48,6 +54,8 @@ def parse_vary(text: str, source: str = "--vary") -> Vary:
     if not eq or not rhs.strip():
         raise ConfigError(source, text, "expected KEY=LO:HI or KEY=V1,V2,...")
     check_key(key, source)
+    if key in NOT_VARIED:
+        raise ConfigError(source, key, f"cannot be varied: {NOT_VARIED[key]}")
     if ":" in rhs and "," not in rhs:
         lo_text, _, hi_text = rhs.partition(":")
         try:
@@ -57,7 +65,21 @@ def parse_vary(text: str, source: str = "--vary") -> Vary:
         if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
             raise ConfigError(source, key, f"range needs finite LO < HI, got {rhs!r}")
         return Vary(key, lo, hi)
-    return Vary(key, values=tuple(parse_value(v.strip()) for v in rhs.split(",")))
+    texts = [v.strip() for v in rhs.split(",")]
+    if "" in texts:
+        raise ConfigError(source, key, f"an empty value in the list {rhs!r}")
+    return Vary(key, values=tuple(parse_value(v) for v in texts))
+
+
+def parse_varies(texts: list[str] | tuple[str, ...]) -> list[Vary]:
+    """Every --vary option, each key at most once."""
+    varies: list[Vary] = []
+    for text in texts:
+        v = parse_vary(text)
+        if any(v.key == seen.key for seen in varies):
+            raise ConfigError("--vary", v.key, "given twice; give each key once")
+        varies.append(v)
+    return varies
 
 
 def draw(varies: list[Vary], seed: int, index: int) -> tuple[int, dict[str, Any]]:

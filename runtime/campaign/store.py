@@ -1,32 +1,53 @@
 """The campaign folder: nothing finished is lost, nothing is mixed.
 
     DIR/campaign.json      what the campaign is (configuration hash, --vary, seed, duration, plant)
+    DIR/configuration.toml the configuration as run: every input (catalogues too) in one text
     DIR/parts/sample-000042.parquet   one row per finished sample, written atomically by its worker
     DIR/results.parquet    the parts compacted, sorted by index (rewritten after every run)
     DIR/build/<hash>/      the compiled controller per distinct controller configuration
 
-A part is written to a temporary name and renamed, so a killed worker leaves no half row; a
-sample whose part exists is not run again (a retried task, a rerun of the campaign). A folder
-whose campaign.json describes another campaign is refused.
+A part is written to a temporary name, flushed to the disk and renamed, so a killed worker or a
+lost power leaves no half row. Each part carries the campaign's identity and a SHA-256 of its row
+in its Parquet metadata; a part that is unreadable, from another campaign, damaged or holding
+another sample than its name says is removed on the next run and its sample computed again. A
+folder whose campaign.json describes another campaign is refused.
 """
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
+import math
 import os
+import re
 import tempfile
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from mrmgen.config import Chain
 from mrmgen.errors import CampaignDirError
 
 MANIFEST = "campaign.json"
+SNAPSHOT = "configuration.toml"
 RESULTS = "results.parquet"
-FORMAT = 1
+LOCK = ".lock"
+FORMAT = 2
+#: what a campaign folder may hold besides its manifest: a folder holding only these and a
+#: damaged manifest is a damaged campaign (repaired), anything else is someone else's
+ENTRIES = {MANIFEST, SNAPSHOT, RESULTS, LOCK, "summary.json", "parts", "build", "figures"}
+PART_NAME = re.compile(r"sample-(\d{6,})\.parquet")
+META_CAMPAIGN, META_ROW = b"mrmgen.campaign", b"mrmgen.row_sha256"
+REQUIRED = ("index", "seed", "accepted", "diverged", "wall_s", "cpu_s")  # every row has these
+
+
+class BadPart(ValueError):
+    """A part that cannot be trusted; the message says why."""
 
 
 def full_hash(chain: Chain) -> str:
@@ -37,58 +58,207 @@ def full_hash(chain: Chain) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
+def campaign_id(identity: dict[str, Any]) -> str:
+    """The SHA-256 of the manifest's content: what each part is checked against."""
+    return hashlib.sha256(json.dumps(identity, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
 def part_path(folder: Path, index: int) -> Path:
     return folder / "parts" / f"sample-{index:06d}.parquet"
 
 
-def write_atomic(path: Path, write) -> None:
-    """`write(tmp_path)`, then rename onto `path`: readers see the whole file or none."""
+def _fsync_dir(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def write_atomic(path: Path, write: Callable[[str], Any]) -> None:
+    """`write(tmp_path)`, flushed to the disk, then renamed onto `path` and the folder flushed:
+    readers see the whole file or none, before and after a crash."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
         write(tmp)
+        fd = os.open(tmp, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    _fsync_dir(path.parent)
 
 
-def write_part(folder: Path, row: dict[str, Any]) -> Path:
+def _plain(value: Any) -> Any:
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def row_digest(row: dict[str, Any]) -> str:
+    """SHA-256 of a row's names and values (floats by repr, which is exact)."""
+    text = json.dumps({k: _plain(v) for k, v in row.items()}, sort_keys=True, allow_nan=True, default=repr)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def write_part(folder: Path, row: dict[str, Any], campaign: str) -> Path:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
     path = part_path(folder, int(row["index"]))
-    write_atomic(path, lambda tmp: pd.DataFrame([row]).to_parquet(tmp, index=False))
+    table = pa.Table.from_pylist([{k: _plain(v) for k, v in row.items()}])
+    table = table.replace_schema_metadata({META_CAMPAIGN: campaign.encode(), META_ROW: row_digest(row).encode()})
+    write_atomic(path, lambda tmp: pq.write_table(table, tmp))
     return path
 
 
-def open_folder(folder: Path, identity: dict[str, Any]) -> None:
-    """Create the campaign folder, or accept it when it holds this same campaign."""
+def read_part(path: Path, campaign: str, seed: int, values: dict[str, Any]) -> dict[str, Any]:
+    """The row of a part, checked: readable, this campaign's, undamaged, and the sample its name
+    says (index, plant seed and drawn values); else BadPart saying why."""
+    import pyarrow.parquet as pq
+
+    m = PART_NAME.fullmatch(path.name)
+    if m is None or path.name != part_path(path.parent.parent, int(m.group(1))).name:
+        raise BadPart("not a part's name (sample-NNNNNN.parquet)")
+    try:
+        table = pq.read_table(path)
+    except Exception as exc:  # pyarrow's errors for a truncated or foreign file vary
+        raise BadPart(f"unreadable ({type(exc).__name__}: {str(exc)[:120]})") from None
+    meta = table.schema.metadata or {}
+    if meta.get(META_CAMPAIGN) != campaign.encode():
+        raise BadPart("not written by this campaign")
+    if table.num_rows != 1:
+        raise BadPart(f"{table.num_rows} rows instead of 1")
+    row = table.to_pylist()[0]
+    if meta.get(META_ROW) != row_digest(row).encode():
+        raise BadPart("damaged (its SHA-256 differs from the one written with it)")
+    missing = [k for k in (*REQUIRED, *values) if k not in row]
+    if missing:
+        raise BadPart(f"no column {missing[0]!r}")
+    index = int(m.group(1))
+    if row["index"] != index:
+        raise BadPart(f"holds sample {row['index']!r}, not {index}")
+    if row["seed"] != seed or any(not _same(row[k], v) for k, v in values.items()):
+        raise BadPart(f"holds another draw than sample {index}'s")
+    return row
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return True
+    return bool(a == b) and type(a) is type(b)
+
+
+def _is_campaign_folder(folder: Path) -> bool:
+    return all(p.name in ENTRIES for p in folder.iterdir())
+
+
+def _read_manifest(man: Path) -> dict[str, Any] | None:
+    """The manifest's content, or None when it is damaged (not a JSON object)."""
+    try:
+        stored = json.loads(man.read_bytes())
+    except (ValueError, UnicodeDecodeError):
+        return None
+    return stored if isinstance(stored, dict) else None
+
+
+def check_folder(folder: Path, identity: dict[str, Any], say: Callable[[str], None] | None = None) -> None:
+    """Refuse a folder that is not this campaign's, writing nothing: another campaign's manifest,
+    or files that are not a campaign's. A damaged manifest (not a JSON object) in a folder holding
+    only a campaign's entries is accepted (`say` is told): every part is checked against the
+    identity anyway."""
     man = folder / MANIFEST
     if man.exists():
-        try:
-            stored = json.loads(man.read_text())
-        except ValueError:
-            raise CampaignDirError(f"{man}: not a campaign manifest") from None
+        stored = _read_manifest(man)
+        if stored is None:
+            if not _is_campaign_folder(folder):
+                raise CampaignDirError(f"{man}: not a campaign manifest, and the folder holds other files")
+            if say is not None:
+                say(f"{man}: damaged (not a JSON object); rewritten, and every part checked against this campaign")
+            return
         diff = [k for k in sorted(set(identity) | set(stored)) if stored.get(k) != identity.get(k)]
         if diff:
             what = ", ".join(f"{k} ({stored.get(k)!r} there, {identity.get(k)!r} now)" for k in diff)
             raise CampaignDirError(f"{folder}: made by another campaign: {what}; use another -o DIR")
-        return
-    if folder.exists() and (not folder.is_dir() or any(folder.iterdir())):
+    elif folder.exists() and (not folder.is_dir() or any(p.name != LOCK for p in folder.iterdir())):
         raise CampaignDirError(f"{folder}: exists and is not a campaign folder (no {MANIFEST}); use another -o DIR")
+
+
+def open_folder(folder: Path, identity: dict[str, Any], snapshot: str, say: Callable[[str], None]) -> None:
+    """Create the campaign folder, or accept it when it holds this same campaign (check_folder);
+    the snapshot of the inputs is written before the manifest, which makes the folder a campaign."""
+    check_folder(folder, identity, say)
     folder.mkdir(parents=True, exist_ok=True)
+    snap = folder / SNAPSHOT
+    if not snap.is_file() or snap.read_bytes() != snapshot.encode():
+        write_atomic(snap, lambda tmp: Path(tmp).write_text(snapshot, encoding="utf-8"))
+    man = folder / MANIFEST
     text = json.dumps(identity, indent=2, sort_keys=True) + "\n"
-    write_atomic(man, lambda tmp: Path(tmp).write_text(text))
+    if not man.is_file() or man.read_bytes() != text.encode():
+        write_atomic(man, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
 
 
-def finished(folder: Path) -> set[int]:
-    return {int(p.stem.split("-")[1]) for p in (folder / "parts").glob("sample-*.parquet")}
+@contextmanager
+def locked(folder: Path) -> Iterator[None]:
+    """An advisory lock on the campaign folder for one run: a second campaign on the same folder
+    is refused instead of mixing with the first (and removing its temporary files)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    fd = os.open(folder / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise CampaignDirError(f"{folder}: another campaign is running on this folder") from None
+        yield
+    finally:
+        os.close(fd)
 
 
-def compact(folder: Path, samples: int) -> pd.DataFrame:
-    """results.parquet from the parts of indices < samples, sorted by index; returns it."""
-    parts = sorted(i for i in finished(folder) if i < samples)
-    frames = [pd.read_parquet(part_path(folder, i)) for i in parts]
-    df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame({"index": pd.Series([], dtype="int64")})
-    df = df.sort_values("index", kind="stable").reset_index(drop=True)
+def remove_leftovers(folder: Path) -> None:
+    """The temporary files of writes that a killed process left (write_atomic's `.NAME.*.tmp`)."""
+    for where in (folder, folder / "parts"):
+        if where.is_dir():
+            for p in where.glob(".*.tmp"):
+                p.unlink(missing_ok=True)
+
+
+def scan(
+    folder: Path, campaign: str, draw: Callable[[int], tuple[int, dict[str, Any]]], say: Callable[[str], None]
+) -> dict[int, dict[str, Any]]:
+    """{index: row} of the parts that pass read_part; every other file in DIR/parts is removed,
+    with one line saying which and why."""
+    rows: dict[int, dict[str, Any]] = {}
+    parts = folder / "parts"
+    if not parts.is_dir():
+        return rows
+    for p in sorted(parts.iterdir()):
+        m = PART_NAME.fullmatch(p.name)
+        try:
+            if not p.is_file() or p.is_symlink():
+                raise BadPart("not a regular file")
+            if m is None:
+                raise BadPart("not a part's name (sample-NNNNNN.parquet)")
+            seed, values = draw(int(m.group(1)))
+            rows[int(m.group(1))] = read_part(p, campaign, seed, values)
+        except BadPart as exc:
+            say(f"{p}: {exc}; removed, its sample is computed again")
+            if p.is_dir() and not p.is_symlink():
+                import shutil
+
+                shutil.rmtree(p)
+            else:
+                p.unlink()
+    return rows
+
+
+def compact(folder: Path, rows: dict[int, dict[str, Any]], samples: int) -> pd.DataFrame:
+    """results.parquet from the rows of indices < samples, sorted by index; returns it."""
+    kept = [rows[i] for i in sorted(rows) if i < samples]
+    df = pd.DataFrame(kept) if kept else pd.DataFrame({"index": pd.Series([], dtype="int64")})
+    df = df.reset_index(drop=True)
     write_atomic(folder / RESULTS, lambda tmp: df.to_parquet(tmp, index=False))
     return df
