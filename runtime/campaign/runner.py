@@ -352,21 +352,26 @@ def _run(
     seed: int,
     duration: float,
 ) -> None:
-    from dask.distributed import as_completed
+    from dask.distributed import wait
 
     stall = STALL_S + 20.0 * duration
     try:
         with _client(scheduler, workers, processes) as client:
             keys = [f"mrmgen-sample-{ident[:12]}-{seed}-{t['index']}" for t in tasks]
-            futures = client.map(run_sample, tasks, key=keys, pure=False)
+            pending = set(client.map(run_sample, tasks, key=keys, pure=False))
             try:
-                for fut in as_completed(futures, timeout=stall):
-                    fut.result()  # re-raises a sample's own error
-                    bar.update()
-            except TimeoutError:
-                raise SchedulerError(f"no sample finished within {stall:g} s: the cluster stopped answering") from None
+                while pending:  # each wait is bounded: a cluster that stops answering is named
+                    try:
+                        done, pending = wait(pending, timeout=stall, return_when="FIRST_COMPLETED")
+                    except TimeoutError:
+                        raise SchedulerError(
+                            f"no sample finished within {stall:g} s: the cluster stopped answering"
+                        ) from None
+                    for fut in done:
+                        fut.result()  # re-raises a sample's own error
+                        bar.update()
             except BaseException:
-                client.cancel(futures)
+                client.cancel(list(pending))
                 raise
     finally:
         bar.close()
