@@ -154,7 +154,8 @@ def _client(scheduler: str | None, workers: int | None, processes: bool) -> Iter
 
     if scheduler:
         address = _scheduler_address(scheduler)
-        _probe(address, CONNECT_TIMEOUT_S)
+        if address.startswith("tcp://"):  # the others need their security settings to connect
+            _probe(address, CONNECT_TIMEOUT_S)
         try:
             client = Client(address, timeout=f"{CONNECT_TIMEOUT_S}s")
         except (OSError, TimeoutError) as exc:
@@ -279,40 +280,39 @@ def campaign(
         "mrmgen": __version__,
     }
     ident = campaign_id(identity)
-    with locked_folder(folder, identity, snapshot, say):
+    with locked_folder(folder, identity, snapshot, say), _terminations_interrupt():
         snapshot = (folder / SNAPSHOT).read_text(encoding="utf-8")  # the run reads only the snapshot
         rows = scan(folder, ident, lambda i: draw(varies, seed, i), say)
         todo = [i for i in range(samples) if i not in rows]
-        needed = {hashes[i] for i in todo}
-        libs = _controller_libs({h: c for h, c in distinct.items() if h in needed}, folder)
-        tasks = [
-            {
-                "index": i,
-                "seed": draw(varies, seed, i)[0],
-                "values": draw(varies, seed, i)[1],
-                "folder": str(folder),
-                "campaign": ident,
-                "config_text": snapshot,
-                "source": str(folder / SNAPSHOT),
-                "duration": duration,
-                "plant": plant,
-                "lib": libs[hashes[i]],
-            }
-            for i in todo
-        ]
-        bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
-        t0 = time.perf_counter()
         try:
-            with _terminations_interrupt():
-                if tasks:
-                    _run(tasks, scheduler, workers, processes, bar, ident, seed, duration)
-        except BaseException:  # Ctrl-C, SIGTERM or a failed sample: keep what finished
-            compact(folder, scan(folder, ident, lambda i: draw(varies, seed, i), say), samples)
+            needed = {hashes[i] for i in todo}
+            libs = _controller_libs({h: c for h, c in distinct.items() if h in needed}, folder)
+            tasks = []
+            for i in todo:
+                plant_seed, values = draw(varies, seed, i)
+                tasks.append(
+                    {
+                        "index": i,
+                        "seed": plant_seed,
+                        "values": values,
+                        "folder": str(folder),
+                        "campaign": ident,
+                        "config_text": snapshot,
+                        "source": str(folder / SNAPSHOT),
+                        "duration": duration,
+                        "plant": plant,
+                        "lib": libs[hashes[i]],
+                    }
+                )
+            bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
+            t0 = time.perf_counter()
+            if tasks:
+                _run(tasks, scheduler, workers, processes, bar, ident, seed, duration)
+            wall = time.perf_counter() - t0
+        finally:  # also after Ctrl-C, SIGTERM or a failed sample: keep what finished
+            rows.update(scan(folder, ident, lambda i: draw(varies, seed, i), say, only=todo))
+            df = compact(folder, rows, samples)
             remove_leftovers(folder)
-            raise
-        wall = time.perf_counter() - t0
-        df = compact(folder, scan(folder, ident, lambda i: draw(varies, seed, i), say), samples)
-        remove_leftovers(folder)
         shown = {**identity, "configuration": str(Path(out_dir) / SNAPSHOT)}  # reproduce commands
         summary = report.summarize(df, varies, shown, samples, computed=len(tasks), wall_s=wall)
         report.write(folder, df, varies, summary)

@@ -21,6 +21,7 @@ import json
 import math
 import os
 import re
+import shutil
 import tempfile
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -227,15 +228,22 @@ def remove_leftovers(folder: Path) -> None:
 
 
 def scan(
-    folder: Path, campaign: str, draw: Callable[[int], tuple[int, dict[str, Any]]], say: Callable[[str], None]
+    folder: Path,
+    campaign: str,
+    draw: Callable[[int], tuple[int, dict[str, Any]]],
+    say: Callable[[str], None],
+    only: list[int] | None = None,
 ) -> dict[int, dict[str, Any]]:
-    """{index: row} of the parts that pass read_part; every other file in DIR/parts is removed,
-    with one line saying which and why."""
+    """{index: row} of the parts that pass read_part (of the indices `only`, else all); every
+    other file in DIR/parts is removed, with one line saying which and why."""
     rows: dict[int, dict[str, Any]] = {}
     parts = folder / "parts"
     if not parts.is_dir():
         return rows
-    for p in sorted(parts.iterdir()):
+    paths = sorted(parts.iterdir()) if only is None else [part_path(folder, i) for i in only]
+    for p in paths:
+        if only is not None and not p.exists():
+            continue
         m = PART_NAME.fullmatch(p.name)
         try:
             if not p.is_file() or p.is_symlink():
@@ -247,8 +255,6 @@ def scan(
         except BadPart as exc:
             say(f"{p}: {exc}; removed, its sample is computed again")
             if p.is_dir() and not p.is_symlink():
-                import shutil
-
                 shutil.rmtree(p)
             else:
                 p.unlink()
