@@ -98,9 +98,11 @@ def test_the_inputs_are_snapshot_and_the_run_reads_only_them(tmp_path, monkeypat
 def test_the_same_file_by_another_path_is_the_same_campaign(baseline, tmp_path, monkeypatch):
     out = tmp_path / "c"
     shutil.copytree(baseline, out)
+    snapshot = (out / "configuration.toml").read_bytes()
     monkeypatch.chdir(ROOT)
     again = quick(Path("examples") / EXAMPLE.name, out, 3)
     assert again["computed_this_run"] == 0
+    assert (out / "configuration.toml").read_bytes() == snapshot  # the inputs as first run
 
 
 # ----------------------------------------------------------------------------- the API's chain

@@ -189,13 +189,28 @@ def check_folder(folder: Path, identity: dict[str, Any], say: Callable[[str], No
         raise CampaignDirError(f"{folder}: exists and is not a campaign folder (no {MANIFEST}); use another -o DIR")
 
 
+def snapshot_hash(path: Path) -> str | None:
+    """full_hash of the configuration a snapshot holds, or None when it is damaged."""
+    import tomllib
+
+    from mrmgen.config import from_dict
+
+    try:
+        return full_hash(from_dict(tomllib.loads(path.read_text(encoding="utf-8")), source=str(path)))
+    except (OSError, ValueError, RecursionError):  # unreadable, not TOML, not a configuration
+        return None
+
+
 def open_folder(folder: Path, identity: dict[str, Any], snapshot: str, say: Callable[[str], None]) -> None:
-    """Create the campaign folder, or accept it when it holds this same campaign (check_folder);
-    the snapshot of the inputs is written before the manifest, which makes the folder a campaign."""
+    """Create the campaign folder, or accept it when it holds this same campaign (check_folder).
+    The snapshot of the inputs is written before the manifest, which makes the folder a
+    campaign; a snapshot of the same configuration is kept as it is, a damaged one rewritten."""
     check_folder(folder, identity, say)
     folder.mkdir(parents=True, exist_ok=True)
     snap = folder / SNAPSHOT
-    if not snap.is_file() or snap.read_bytes() != snapshot.encode():
+    if snap.is_symlink() or not snap.is_file() or snapshot_hash(snap) != identity["configuration_hash"]:
+        if snap.exists() or snap.is_symlink():
+            say(f"{snap}: not the campaign's configuration; written again")
         write_atomic(snap, lambda tmp: Path(tmp).write_text(snapshot, encoding="utf-8"))
     man = folder / MANIFEST
     text = json.dumps(identity, indent=2, sort_keys=True) + "\n"
