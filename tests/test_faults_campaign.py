@@ -41,6 +41,12 @@ def quick(config, out, samples, **kw):
     return campaign(config, out, samples, seed=3, workers=1, processes=False, progress=False, **kw)
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def table(out: Path) -> pd.DataFrame:
     return pd.read_parquet(out / "results.parquet").drop(columns=TIMING)
 
@@ -64,6 +70,9 @@ def test_a_warning_goes_into_its_row(tmp_path):
     df = pd.read_parquet(out / "results.parquet")
     assert summary["samples_finished"] == 2 and list(df["index"]) == [0, 1]
     assert all("plant.interaction_path" in w and "motor" in w for w in df["warnings"])
+    assert {oct((out / f).stat().st_mode & 0o777) for f in ("results.parquet", "campaign.json")} == {
+        oct(0o666 & ~_umask())
+    }  # the mode of any file written, not mkstemp's 0600
     plain = quick(EXAMPLE, tmp_path / "plain", 1)
     assert (
         plain["samples_finished"] == 1 and pd.read_parquet(tmp_path / "plain" / "results.parquet")["warnings"][0] == ""
