@@ -136,7 +136,7 @@ def read_part(path: Path, campaign: str, seed: int, values: dict[str, Any]) -> d
     if m is None or path.name != part_path(path.parent.parent, int(m.group(1))).name:
         raise BadPart("not a part's name (sample-NNNNNN.parquet)")
     try:
-        table = pq.read_table(path)
+        table = pq.ParquetFile(path).read(use_threads=False)  # one row: threads cost more
     except Exception as exc:  # pyarrow's errors for a truncated or foreign file vary
         raise BadPart(f"unreadable ({type(exc).__name__}: {str(exc)[:120]})") from None
     meta = table.schema.metadata or {}
