@@ -90,6 +90,9 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
 
 _duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
 _count = _bounded(int, 1, False, "a whole number")  # --samples, --workers
+_seed = _bounded(int, 0, False, "a whole number")  # --seed
+_positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
+_nonneg = _bounded(float, 0.0, False, "a number")  # --friction
 
 
 def _samples(text: str) -> int:
@@ -100,11 +103,6 @@ def _samples(text: str) -> int:
     if n > MAX_SAMPLES:
         raise argparse.ArgumentTypeError(f"at most {MAX_SAMPLES} (docs/limits.md), got {text}")
     return n
-
-
-_seed = _bounded(int, 0, False, "a whole number")  # --seed
-_positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
-_nonneg = _bounded(float, 0.0, False, "a number")  # --friction
 
 
 def _cmd_derive(args) -> int:

@@ -291,6 +291,7 @@ def test_any_damage_then_resume_gives_the_undamaged_table(baseline, tmp_path_fac
 # ----------------------------------------------------------------------------- signals
 
 
+@pytest.mark.slow
 def test_sigterm_compacts_what_finished_and_resume_completes(tmp_path):
     out, tmp = tmp_path / "c", tmp_path / "tmp"
     tmp.mkdir()
@@ -425,6 +426,7 @@ def test_a_scheduler_that_is_not_one_is_named(tmp_path, scheduler, said):
     assert len(r.stderr.strip().splitlines()) == 1
 
 
+@pytest.mark.slow
 def test_relative_paths_work_for_workers_started_elsewhere(tmp_path):
     """A scheduler and a worker started in another folder; the campaign's -o is relative."""
     elsewhere, here = tmp_path / "elsewhere", tmp_path / "here"
