@@ -391,6 +391,19 @@ def test_a_scheduler_that_never_answers_times_out(tmp_path, monkeypatch):
     assert time.perf_counter() - t0 < 60
 
 
+def test_a_scheduler_without_workers_is_named(tmp_path, monkeypatch):
+    from dask.distributed import LocalCluster
+
+    monkeypatch.setattr(runner, "WORKERS_TIMEOUT_S", 2.0)
+    cluster = LocalCluster(n_workers=0, processes=False, dashboard_address=None)
+    try:
+        with pytest.raises(SchedulerError, match="no worker within 2 s"):
+            campaign(EXAMPLE, tmp_path / "c", 1, duration=0.1, scheduler=cluster.scheduler_address, progress=False)
+    finally:
+        cluster.close()
+    assert len(pd.read_parquet(tmp_path / "c" / "results.parquet")) == 0  # compacted: nothing ran
+
+
 def test_a_cluster_that_stops_answering_is_named(tmp_path, monkeypatch):
     """No sample finishes within the stall time: the campaign stops, naming it, and compacts."""
 
