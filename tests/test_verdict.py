@@ -186,7 +186,7 @@ def test_campaign_rows_carry_the_breakdown():
     m["acceptance"] = acceptance(m)
     row = metric_columns(m)
     assert row["status.OK"] == 10 and row["status.IMPLAUSIBLE_INPUT"] == 0
-    assert row["warnings"] == "paths differ; near a singularity"
+    assert row["warnings"] == "paths differ\nnear a singularity"
     assert row["margin.intention"] == pytest.approx(0.5) and math.isnan(row["margin.status"])
     assert row["first_exceeded_s.force"] == 25.0
     assert row["verdict.intention"] is True and row["accepted"] is True

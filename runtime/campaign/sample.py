@@ -13,16 +13,15 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-import pandas as pd
-
 from mrmgen.config import from_dict, with_overrides
 from mrmgen.errors import PlantError
 from mrmgen.overrides import as_overrides
-from mrmgen.runtime.campaign.store import part_path, write_part
+from mrmgen.runtime.campaign.store import BadPart, part_path, read_part, write_part
 
 VERDICT = "verdict."  # column prefix of the per-criterion verdicts
 STATUS_PREFIX = "status."  # column prefix of the status counts
 MARGIN = "margin."  # column prefix of the criteria's relative margins (NaN for the status count)
+WARNINGS = "warnings"  # the hazards a run shows (metrics()["warnings"]), one line each
 
 
 def _nan(x: Any) -> float:
@@ -31,15 +30,13 @@ def _nan(x: Any) -> float:
 
 def metric_columns(m: dict[str, Any]) -> dict[str, Any]:
     """simulate's metrics as flat columns: lists become key[i], None becomes NaN, the status counts
-    status.<code>, the other tables key.<entry>, the warnings one text, the acceptance dict becomes verdict.<criterion>,
-    margin.<criterion> (its relative margin) and `accepted`."""
-    row: dict[str, Any] = {}
+    status.<code>, the other tables key.<entry>, the warnings one text (a line each), the acceptance
+    dict becomes verdict.<criterion>, margin.<criterion> (its relative margin) and `accepted`."""
+    row: dict[str, Any] = {WARNINGS: "\n".join(m.get(WARNINGS, []))}
     for k, v in sorted(m.items()):
-        if k in ("acceptance", "figures"):
+        if k in ("acceptance", "figures", WARNINGS):
             continue
-        if k == "warnings":  # the hazards' sentences, one text column
-            row[k] = "; ".join(v)
-        elif k == "status_counts":
+        if k == "status_counts":
             row.update({STATUS_PREFIX + name: int(count) for name, count in v.items()})
         elif isinstance(v, dict):
             row.update({f"{k}.{sub}": math.nan if x is None else x for sub, x in sorted(v.items())})
@@ -64,8 +61,11 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
 
     folder = Path(task["folder"])
     part = part_path(folder, task["index"])
-    if part.exists():  # a retried task or a rerun: finished rows are kept as they are
-        return pd.read_parquet(part).iloc[0].to_dict()
+    if part.exists():  # a retried task: a sound part is kept as it is
+        try:
+            return read_part(part, task["campaign"], task["seed"], task["values"])
+        except BadPart:
+            pass
     chain = from_dict(tomllib.loads(task["config_text"]), source=task["source"])
     chain = with_overrides(chain, as_overrides(task["values"]))
     row: dict[str, Any] = {"index": int(task["index"]), "seed": int(task["seed"])}
@@ -77,8 +77,8 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
         row.update(metric_columns(metrics(tr)))
         row["diverged"] = False
     except PlantError as exc:  # a result, not a failure of the campaign: the row says so
-        row.update({"accepted": False, "diverged": True, "error": str(exc)})
+        row.update({"accepted": False, "diverged": True, "error": str(exc), WARNINGS: ""})
     row["wall_s"] = time.perf_counter() - t0
     row["cpu_s"] = time.process_time() - c0  # this worker's CPU: the cost on an idle core
-    write_part(folder, row)
+    write_part(folder, row, task["campaign"])
     return row

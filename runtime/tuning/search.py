@@ -150,6 +150,7 @@ def _task(chain: Chain, text: str, work: Path, sets, draws, duration: float, c: 
         "seed": plant_seed,
         "values": values,
         "folder": str(work.resolve()),
+        "campaign": "tune",  # the parts' identity (campaign.store); the work folder is this search's own
         "config_text": text,
         "source": chain.source,
         "duration": duration,
@@ -165,8 +166,7 @@ def _search(chain, text, out, sets, draws, duration, margin, work, scheduler, wo
 
     rows: dict[tuple[int, int], dict[str, Any]] = {}
     alive, want, rungs = list(range(len(sets))), 1, []
-    client, cluster = _client(scheduler, workers, processes)
-    try:
+    with _client(scheduler, workers, processes) as client:
         while True:
             t0 = time.perf_counter()
             n_plants = min(want, len(draws))
@@ -186,10 +186,6 @@ def _search(chain, text, out, sets, draws, duration, margin, work, scheduler, wo
                 break
             alive = alive[: max(1, math.ceil(len(alive) / ETA))]
             want *= ETA
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     best = alive[0]
     mine = [rows[best, p] for p in range(len(draws))]
     margins = {name: min(float(r.get(MARGIN + name, -math.inf)) for r in mine) for name in RATIO_CRITERIA}
