@@ -233,19 +233,22 @@ def target_test(
     precision: Precision = "double",
     work_dir: str | Path | None = None,
     clock_hz: float | None = None,
+    target: str = "cortex-m4",
 ) -> TargetReport:
-    """Build the generated target program for Cortex-M4, run it on QEMU mps2-an386, compare
-    with the reference; the report also holds footprint and instructions per step, and in
-    `warnings` whether a step exceeds T_s at `clock_hz` (default 168 MHz, docs/safety.md)."""
-    from mrmgen.hazards import DEFAULT_CLOCK_HZ
+    """Build the generated target program for `target` (mrmgen.targets.TARGETS), run it on its
+    emulator, compare with the reference; the report also holds footprint and cost per step, and
+    in `warnings` whether a step exceeds T_s at `clock_hz` (default: the target's clock,
+    docs/safety.md)."""
     from mrmgen.runtime.validation.target import target_test as run
+    from mrmgen.targets import TARGETS
 
     chain, work = _config(config), _optional_path(work_dir, "work_dir")
     return run(
         chain,
         precision=_choice(precision, "precision", ("double", "float")),
         work_dir=work,
-        clock_hz=DEFAULT_CLOCK_HZ if clock_hz is None else clock_hz,
+        clock_hz=clock_hz,
+        target_name=_choice(target, "target", tuple(TARGETS)),
     )
 
 

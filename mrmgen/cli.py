@@ -15,7 +15,7 @@ from pathlib import Path
 from mrmgen import __version__
 from mrmgen.config import ConfigError, load
 from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError, PlantError, SimulationInputError
-from mrmgen.hazards import DEFAULT_CLOCK_HZ
+from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
@@ -145,22 +145,35 @@ def _cmd_verify(args) -> int:
 
 
 def _cmd_target_test(args) -> int:
-    from mrmgen.runtime.validation.target import target_test
+    from mrmgen.runtime.validation.target import precision_advice, target_test
 
     chain = load(args.config)
     precisions = ("double", "float") if args.precision == "both" else (args.precision,)
-    ok = True
+    t = TARGETS[args.target]
+    ok, reports = True, []
     for p in precisions:
         work = Path(args.keep) / p if args.keep else None
-        report = target_test(chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz)
+        report = target_test(
+            chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz, target_name=t.name
+        )
         print(report.table())
         _warn(f"{chain.name} ({p}): {w}" for w in report.warnings)
         for src, sz in report.footprint.items():
-            print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B (arm-none-eabi-gcc -O2)")
+            print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B ({t.cc} -O2)")
         print()
         ok = ok and report.ok
-    print(f"{chain.name}: {'target outputs agree with the reference' if ok else 'MISMATCH on target'}")
+        reports.append(report)
+    _warn(precision_advice(reports))
+    print(f"{chain.name}: {'target outputs agree with the reference' if ok else 'MISMATCH on target'} ({t.name})")
     return EXIT_OK if ok else EXIT_MISMATCH
+
+
+def _cmd_targets(args) -> int:
+    print(f"{'target':<14} {'CPU':<38} {'FPU':<7} {'board':<30} {'clock':>10}  counts")
+    for name, t in TARGETS.items():
+        default = " (default)" if name == DEFAULT_TARGET else ""
+        print(f"{name:<14} {t.cpu:<38} {t.fpu:<7} {t.board:<30} {t.clock_hz / 1e6:>6g} MHz  {t.counter}{default}")
+    return EXIT_OK
 
 
 # import-urdf's per-joint flags and the keyword arguments (and error keys) they fill
@@ -352,7 +365,7 @@ def parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("build", help="compile a generated folder into a static library")
     b.add_argument("folder", help="a generated folder (mrmgen generate)")
-    b.add_argument("--target", choices=("host", "cortex-m4"), default="host", help="what to compile for")
+    b.add_argument("--target", choices=("host", *TARGETS), default="host", help="what to compile for (mrmgen targets)")
     b.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     b.set_defaults(run=_cmd_build)
 
@@ -374,19 +387,22 @@ def parser() -> argparse.ArgumentParser:
 
     t = sub.add_parser(
         "target-test",
-        help="build the target test program for Cortex-M4, run it on QEMU mps2-an386 and compare with the reference",
+        help="build the target test program for a target, run it on its emulator and compare with the reference",
     )
     t.add_argument("config", help="configuration file (TOML)")
+    t.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="where to run (mrmgen targets)")
     t.add_argument("--precision", choices=("double", "float", "both"), default="both", help="C floating-point type")
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
     t.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
     t.add_argument(
         "--clock-hz",
         type=_duration,
-        default=DEFAULT_CLOCK_HZ,
-        help=f"target clock for the timing check of a step against T_s (default {DEFAULT_CLOCK_HZ:g}, a Cortex-M4)",
+        help="target clock for the timing check of a step against T_s (default: the target's, mrmgen targets)",
     )
     t.set_defaults(run=_cmd_target_test)
+
+    ts = sub.add_parser("targets", help="list the targets: CPU, FPU, board, clock, what the test program counts")
+    ts.set_defaults(run=_cmd_targets)
 
     u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
     u.add_argument("urdf", help="the URDF file")

@@ -1,8 +1,10 @@
 """Compiler flags shared by the generated build files (templates) and the build driver
 (`mrmgen.runtime.build`): the C standard and the strict warnings every generated source compiles
-clean with, the Cortex-M4F code generation options, and the QEMU machine the target test runs on."""
+clean with, and the default target's code generation options (every target's: mrmgen.targets)."""
 
 from __future__ import annotations
+
+from mrmgen.targets import DEFAULT_TARGET, SECTIONS, TARGETS
 
 STD = "-std=c99"
 WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow")
@@ -16,25 +18,9 @@ FLOAT_WARNINGS = ("-Wdouble-promotion",)  # float builds: no silent promotion to
 # The calls are a few times slower than at -O2 (benchmarks/bench_model.py --compare), which
 # verify does not feel. The generated Makefile's flags stay the user's (-O2).
 MODEL_CHECK_OPT = "-O0"
-M4_ARCH = ("-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16")
-M4_SECTIONS = ("-ffunction-sections", "-fdata-sections")  # lets the linker drop unused functions
-
-
-# mps2-an386 (Cortex-M4F) with semihosting for output; -icount shift=0: one instruction per virtual ns
-QEMU_MPS2 = (
-    "qemu-system-arm",
-    "-M",
-    "mps2-an386",
-    "-nographic",
-    "-monitor",
-    "none",
-    "-serial",
-    "none",
-    "-semihosting-config",
-    "enable=on,target=native",
-    "-icount",
-    "shift=0",
-)
+M4_ARCH = TARGETS[DEFAULT_TARGET].arch
+M4_SECTIONS = SECTIONS
+QEMU_MPS2 = TARGETS[DEFAULT_TARGET].run[:-1]  # the emulator command, but for -kernel PROGRAM
 
 
 def warnings(precision: str) -> tuple[str, ...]:

@@ -1,4 +1,4 @@
-"""Compiler driver: build a generated folder for the host or a Cortex-M4 target, and compile
+"""Compiler driver: build a generated folder for the host or a target (mrmgen.targets), and compile
 its sources into shared libraries, programs or objects for tests and benchmarks.
 
 The generated Makefile is the build description for users; this module picks the toolchain,
@@ -18,7 +18,8 @@ from pathlib import Path
 from typing import NamedTuple
 
 from mrmgen.errors import BuildError, NotGeneratedError
-from mrmgen.toolchain import M4_ARCH, M4_SECTIONS
+from mrmgen.targets import TARGETS as CROSS_TARGETS
+from mrmgen.targets import tool_packages
 
 
 class Target(NamedTuple):
@@ -32,22 +33,14 @@ class Target(NamedTuple):
 
 TARGETS = {
     "host": Target(None, None, ["-O2"], "gcc"),
-    "cortex-m4": Target(
-        "arm-none-eabi-gcc",
-        "arm-none-eabi-ar",
-        [*M4_ARCH, "-O2", *M4_SECTIONS],
-        "gcc-arm-none-eabi libnewlib-arm-none-eabi",
-    ),
+    **{name: Target(t.cc, t.ar, list(t.cflags), t.packages) for name, t in CROSS_TARGETS.items()},
 }
 _PACKAGES = {
     "gcc": "gcc",
     "cc": "gcc",
     "clang": "clang",
-    "arm-none-eabi-gcc": TARGETS["cortex-m4"].package,
-    "arm-none-eabi-ar": "binutils-arm-none-eabi",
-    "arm-none-eabi-size": "binutils-arm-none-eabi",
+    **tool_packages(),
     "size": "binutils",
-    "qemu-system-arm": "qemu-system-arm",
     "make": "make",
 }
 

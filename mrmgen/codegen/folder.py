@@ -17,10 +17,11 @@ import sympy
 from mrmgen.codegen.model_c import CODEGEN_OPTIONS, model_sources
 from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, write_tree
 from mrmgen.codegen.render import render
-from mrmgen.codegen.target_c import target_sources
+from mrmgen.codegen.target_c import target_sources, toolchain_files
 from mrmgen.config import Chain
 from mrmgen.derivation import ModelFunctions, derive_model, model_functions
 from mrmgen.hazards import generation_warnings
+from mrmgen.targets import DEFAULT_TARGET, target
 from mrmgen.version import __version__
 
 GENERATOR = "mrmgen"
@@ -34,26 +35,30 @@ class GeneratedFolder:
     manifest: dict
 
 
-def generated_files(chain: Chain, precision: str = "double", mf: ModelFunctions | None = None) -> dict[str, str]:
-    """Every file of the generated folder as {relative name: text}, nothing written."""
+def generated_files(
+    chain: Chain, precision: str = "double", mf: ModelFunctions | None = None, target_name: str = DEFAULT_TARGET
+) -> dict[str, str]:
+    """Every file of the generated folder as {relative name: text}, nothing written; `target/`
+    holds the test program of `target_name`."""
     if precision not in ("double", "float"):
         raise ValueError(f"precision must be double or float, got {precision!r}")
+    t = target(target_name)
     mf = mf or model_functions(derive_model(chain))
     files = dict(model_sources(mf, precision))
     from mrmgen.codegen.controller_c import controller_sources  # the controller needs the model's names only
 
     files.update(controller_sources(chain, precision))
     sources = sorted(f for f in files if f.endswith(".c") and f != "example_main.c")
-    files.update(target_sources(chain, precision, sources, mf))
+    files.update(target_sources(chain, precision, sources, mf, t))
     ctx = {"name": chain.name, "precision": precision, "sources": sources}
     files["Makefile"] = render("Makefile.j2", **ctx)
     files["CMakeLists.txt"] = render("CMakeLists.txt.j2", **ctx)
-    files["cortex-m4.cmake"] = render("cortex-m4.cmake.j2", **ctx)
-    files[MANIFEST] = json.dumps(_manifest(chain, precision, mf, files), indent=2, sort_keys=True) + "\n"
+    files.update(toolchain_files())
+    files[MANIFEST] = json.dumps(_manifest(chain, precision, mf, files, t.name), indent=2, sort_keys=True) + "\n"
     return dict(sorted(files.items()))
 
 
-def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str, str]) -> dict:
+def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str, str], target_name: str) -> dict:
     functions = []
     for f in mf.functions.values():
         functions.append(
@@ -71,6 +76,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "robot": chain.name,
         "joints": [j.name for j in chain.joints],
         "precision": precision,
+        "target": target_name,  # whose test program target/ holds (docs/targets.md)
         "config_sha256": chain.config_hash(),
         "functions": functions,
         "files": sorted(list(files) + [MANIFEST]),
@@ -82,12 +88,16 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
 
 
 def generate_folder(
-    chain: Chain, out: Path, precision: str = "double", mf: ModelFunctions | None = None
+    chain: Chain,
+    out: Path,
+    precision: str = "double",
+    mf: ModelFunctions | None = None,
+    target_name: str = DEFAULT_TARGET,
 ) -> GeneratedFolder:
     """Write the generated folder (`generated_files`) into `out`; `mf`: the chain's model
     functions if the caller has them already."""
     out = Path(out)
     old = check_output_dir(out)
-    files = generated_files(chain, precision, mf)
+    files = generated_files(chain, precision, mf, target_name)
     write_tree(out, files, old)
     return GeneratedFolder(out, list(files), json.loads(files[MANIFEST]))

@@ -28,7 +28,6 @@ def environment() -> jinja2.Environment:
         std=toolchain.STD,
         m4_arch=list(toolchain.M4_ARCH),
         m4_sections=list(toolchain.M4_SECTIONS),
-        qemu=list(toolchain.QEMU_MPS2),
         warnings=lambda precision: list(toolchain.warnings(precision)),
         strict=lambda precision: list(toolchain.strict(precision)),
     )

@@ -1,7 +1,8 @@
-"""Run the generated target test program on QEMU's mps2-an386 and check it against the reference.
+"""Run the generated target test program on a target's emulator and check it against the reference.
 
-The program (generated into `target/` by `generate`) replays `recorded_inputs(chain)`; this
-module builds it with arm-none-eabi-gcc, runs it under `qemu-system-arm -icount shift=0`,
+The program (generated into `target/` by `generate`, for the target it names) replays
+`recorded_inputs(chain)`; this module builds it with the target's compiler, runs it under the
+target's emulator (mrmgen.targets: QEMU with -icount shift=0 where it counts instructions),
 parses what it printed, and compares with `ReferenceModel` and `ReferenceController` fed the
 same inputs (rounded to float first for a float build).
 """
@@ -16,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain
-from mrmgen.hazards import DEFAULT_CLOCK_HZ, timing_warning
-from mrmgen.runtime.build import TARGETS, BuildError, compile_objects, require_tool, run_command
+from mrmgen.hazards import timing_warning
+from mrmgen.runtime.build import BuildError, compile_objects, require_tool, run_command
 from mrmgen.runtime.build import object_sizes as text_data_bss
 from mrmgen.runtime.controller import ReferenceController
 from mrmgen.runtime.reference import ReferenceModel
@@ -32,7 +33,8 @@ from mrmgen.runtime.validation.verify import (
     rows_table,
 )
 from mrmgen.stimuli import recorded_inputs
-from mrmgen.toolchain import QEMU_MPS2, STD, strict
+from mrmgen.targets import DEFAULT_TARGET, TARGETS, Target, target
+from mrmgen.toolchain import STD, strict
 
 # Tolerances against the double reference (docs/validation.md): relative to the size of each output
 # over the run, plus an absolute floor. The model: single-precision rounding of its few dozen
@@ -47,10 +49,6 @@ MODEL_FLOAT_TOLERANCE = 1e-5
 CONDITIONING_FACTOR = 16.0
 TOLERANCE_MIN = {"double": DOUBLE_TOLERANCE, "float": 1e-4}
 
-NS_PER_INSTRUCTION = 1.0  # -icount shift=0
-SYSTICK_HZ = 25e6  # mps2-an386 system clock, SysTick's processor clock source
-INSTRUCTIONS_PER_TICK = 1e9 / SYSTICK_HZ / NS_PER_INSTRUCTION
-
 
 # the functions the target program evaluates: verify's checks but for kinematics (fk and jacobian
 # cover it); matrices print column-major
@@ -63,56 +61,104 @@ class TargetReport:
     precision: str
     rows: list[Row] = field(default_factory=list)
     statuses_ok: bool = True
-    instructions_per_step: float = float("nan")
+    instructions_per_step: float = float("nan")  # where the target counts instructions
     step_stack_bytes: int = 0
     state_bytes: int = 0
     footprint: dict[str, dict[str, int]] = field(default_factory=dict)
-    clock_hz: float = DEFAULT_CLOCK_HZ
+    clock_hz: float = TARGETS[DEFAULT_TARGET].clock_hz
     sample_period: float = float("nan")
+    target: str = DEFAULT_TARGET
+    cost_per_step: float = float("nan")  # in the target's unit
+
+    @property
+    def fits(self) -> bool:
+        """Whether a step fits in T_s: its instructions at clock_hz, or its emulated time."""
+        t = TARGETS[self.target]
+        seconds = self.cost_per_step / self.clock_hz if t.counts_cycles else self.cost_per_step * 1e-9
+        return not seconds > self.sample_period
 
     @property
     def warnings(self) -> list[str]:
-        """A step longer than T_s at clock_hz (docs/safety.md); the instructions QEMU counts are
-        a lower bound of the Cortex-M4's cycles (no instruction takes less than one)."""
-        w = timing_warning(self.instructions_per_step, self.clock_hz, self.sample_period)
-        return [w] if w else []
+        """A step longer than T_s at clock_hz (docs/safety.md): the instructions QEMU counts are a
+        lower bound of the cycles (no instruction takes less than one); where the target counts
+        time (qemu-user), the emulated time against T_s."""
+        t = TARGETS[self.target]
+        if t.counts_cycles:
+            w = timing_warning(self.cost_per_step, self.clock_hz, self.sample_period)
+            return [w] if w else []
+        if self.fits:
+            return []
+        return [
+            f"one controller step takes {self.cost_per_step / 1e3:.4g} us of emulated time on {t.board}, "
+            f"more than the sample period T_s = {self.sample_period * 1e3:g} ms"
+        ]
 
     @property
     def ok(self) -> bool:
         return self.statuses_ok and all(r.ok for r in self.rows)
 
     def table(self) -> str:
-        lines = [f"{self.robot} on Cortex-M4 (QEMU mps2-an386), {self.precision}", rows_table(self.rows, "output")]
+        t = TARGETS[self.target]
+        lines = [f"{self.robot} on {t.cpu} ({t.board}), {self.precision}", rows_table(self.rows, "output")]
         lines.append(f"controller status codes as the reference: {'yes' if self.statuses_ok else 'NO'}")
         lines.append(
-            f"instructions per controller step: {self.instructions_per_step:.0f}; "
+            f"{t.unit} per controller step: {self.cost_per_step:.0f}; "
             f"deepest stack of one step: {self.step_stack_bytes} B; state struct: {self.state_bytes} B"
         )
-        lines.append(
-            f"at {self.clock_hz / 1e6:g} MHz: at least {self.instructions_per_step / self.clock_hz * 1e6:.1f} us "
-            f"per step, T_s = {self.sample_period * 1e6:g} us"
-        )
+        if t.counts_cycles:
+            lines.append(
+                f"at {self.clock_hz / 1e6:g} MHz: at least {self.cost_per_step / self.clock_hz * 1e6:.1f} us "
+                f"per step, T_s = {self.sample_period * 1e6:g} us"
+            )
+        else:
+            per_step = f"{self.cost_per_step / 1e3:.1f} us"
+            lines.append(f"{per_step} per step on {t.board}, T_s = {self.sample_period * 1e6:g} us")
         return "\n".join(lines)
 
 
-def build_target_program(folder: Path, precision: str = "double") -> Path:
+def precision_advice(reports: list[TargetReport]) -> list[str]:
+    """For a double step that does not fit in T_s: the float build (its measured cost when it
+    was run too) and the targets whose FPU computes double, where the paper's precision is
+    hardware arithmetic."""
+    advice = []
+    for r in reports:
+        if r.precision != "double" or r.fits:
+            continue
+        t = TARGETS[r.target]
+        floats = [f for f in reports if f.precision == "float" and f.target == r.target]
+        if floats and floats[0].fits:
+            how = f"the float build fits: {floats[0].cost_per_step:.0f} {t.unit} per step"
+        else:
+            how = "try --precision float"
+        if t.fpu != "double":
+            doubles = [n for n, o in TARGETS.items() if o.fpu == "double" and o.counts_cycles and o.family == t.family]
+            doubles = doubles or [n for n, o in TARGETS.items() if o.fpu == "double" and o.counts_cycles]
+            how += f", or a target with a double-precision FPU ({', '.join(f'--target {n}' for n in doubles)})"
+        advice.append(f"{r.robot}: the double step does not fit T_s on {r.target} ({t.fpu}-precision FPU); {how}")
+    return advice
+
+
+def build_target_program(folder: Path, precision: str = "double", target_name: str = DEFAULT_TARGET) -> Path:
     """`make` in the generated target/ folder with the library's strict flags (warnings as
     errors, whatever the folder's Makefile says); returns the ELF."""
-    require_tool(TARGETS["cortex-m4"].cc or "arm-none-eabi-gcc")
+    require_tool(target(target_name).cc)
     warn = " ".join(strict(precision))
     run_command([require_tool("make"), "-s", "-B", "-C", str(Path(folder) / "target"), f"WARN={warn}"])
     return Path(folder) / "target" / "target_test.elf"
 
 
-def run_on_qemu(elf: Path, timeout: float = 300.0) -> str:
-    require_tool("qemu-system-arm")
+def run_on_qemu(elf: Path, timeout: float = 300.0, target_name: str = DEFAULT_TARGET) -> str:
+    """What the program printed, run under the target's emulator."""
+    t = target(target_name)
+    require_tool(t.run[0])
     try:
-        proc = subprocess.run([*QEMU_MPS2, "-kernel", str(elf)], capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run([*t.run, str(elf)], capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
-        raise BuildError(f"{elf.name} did not finish on QEMU within {timeout:.0f} s") from None
-    if proc.returncode != 0 or "done" not in proc.stdout:
-        raise BuildError(f"{elf.name} failed on QEMU (exit {proc.returncode}):\n{proc.stdout[-2000:]}{proc.stderr}")
-    return proc.stdout
+        raise BuildError(f"{elf.name} did not finish on {t.run[0]} within {timeout:.0f} s") from None
+    out = proc.stdout if t.output == "stdout" else proc.stderr
+    if proc.returncode != 0 or "done" not in out.split():
+        raise BuildError(f"{elf.name} failed on {t.run[0]} (exit {proc.returncode}):\n{out[-2000:]}{proc.stderr}")
+    return out
 
 
 def parse_output(text: str) -> dict:
@@ -125,7 +171,7 @@ def parse_output(text: str) -> dict:
         if tag == "ctrl":
             out["status"].append(int(parts[2]))
             out["ctrl"].append([float(v) for v in parts[3:]])
-        elif tag in ("systick_ticks",):
+        elif tag == "counter_ticks":
             out["ticks"], out["steps"] = int(parts[1]), int(parts[2])
         elif tag in ("step_stack_bytes", "state_size"):
             out[tag] = int(parts[1])
@@ -155,9 +201,10 @@ def controller_tolerance(chain: Chain, precision: str, qs) -> float:
     return max(TOLERANCE_MIN[precision], CONDITIONING_FACTOR * EPS[precision] * ik_condition(chain, qs))
 
 
-def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
+def compare(chain: Chain, precision: str, printed: dict, target_name: str = DEFAULT_TARGET) -> TargetReport:
     rec = recorded_inputs(chain)
-    report = TargetReport(chain.name, precision)
+    t = target(target_name)
+    report = TargetReport(chain.name, precision, target=t.name, clock_hz=t.clock_hz)
     model_tol = DOUBLE_TOLERANCE if precision == "double" else MODEL_FLOAT_TOLERANCE
     ref = ReferenceModel(chain)
     samples = [{k: as_precision(v, precision) for k, v in s.items()} for s in rec["model"]]
@@ -213,18 +260,20 @@ def compare(chain: Chain, precision: str, printed: dict) -> TargetReport:
             row.max_rel_error = relative_error(got[:, cols], want)
             report.rows.append(row)
     report.statuses_ok = printed["status"] == [int(s) for s in want_status]
-    report.instructions_per_step = printed.get("ticks", 0) * INSTRUCTIONS_PER_TICK / max(printed.get("steps", 1), 1)
+    report.cost_per_step = printed.get("ticks", 0) * t.unit_per_tick / max(printed.get("steps", 1), 1)
+    if t.counts_cycles:
+        report.instructions_per_step = report.cost_per_step
     report.step_stack_bytes = printed.get("step_stack_bytes", 0)
     report.state_bytes = printed.get("state_size", 0)
     return report
 
 
-def object_sizes(folder: Path, sources: list[str]) -> dict[str, dict[str, int]]:
-    """text/data/bss of each generated object compiled for Cortex-M4 as a user's firmware would."""
-    m4 = TARGETS["cortex-m4"]
+def object_sizes(folder: Path, sources: list[str], target_name: str = DEFAULT_TARGET) -> dict[str, dict[str, int]]:
+    """text/data/bss of each generated object compiled for the target as a user's firmware would."""
+    t = target(target_name)
     with tempfile.TemporaryDirectory() as tmp:
-        objs = compile_objects(folder, Path(tmp), cc=m4.cc, cflags=[*m4.cflags, STD], sources=sources)
-        sizes = text_data_bss(objs, "arm-none-eabi-size")
+        objs = compile_objects(folder, Path(tmp), cc=t.cc, cflags=[*t.cflags, STD], sources=sources)
+        sizes = text_data_bss(objs, t.size)
     return {src: dict(zip(("text", "data", "bss"), row)) for src, row in zip(sources, sizes)}
 
 
@@ -233,17 +282,21 @@ def target_test(
     precision: str = "double",
     work_dir: Path | None = None,
     timeout: float = 300.0,
-    clock_hz: float = DEFAULT_CLOCK_HZ,
+    clock_hz: float | None = None,
+    target_name: str = DEFAULT_TARGET,
 ) -> TargetReport:
-    """Generate, build for Cortex-M4, run under QEMU, compare with the Python reference; the
-    report's `warnings` say whether a step fits in T_s at `clock_hz`."""
+    """Generate, build for the target, run under its emulator, compare with the Python reference;
+    the report's `warnings` say whether a step fits in T_s at `clock_hz` (default: the target's)."""
     from mrmgen.codegen.folder import generate_folder
 
+    t: Target = target(target_name)
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(work_dir) if work_dir is not None else Path(tmp) / chain.name
-        generate_folder(chain, folder, precision=precision)
-        elf = build_target_program(folder, precision)
-        report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout)))
-        report.footprint = object_sizes(folder, [f"{chain.name}_model.c", f"{chain.name}_controller.c"])
-        report.clock_hz, report.sample_period = float(clock_hz), float(chain.controller.sample_period)
+        generate_folder(chain, folder, precision=precision, target_name=t.name)
+        elf = build_target_program(folder, precision, t.name)
+        report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout, t.name)), t.name)
+        sources = [f"{chain.name}_model.c", f"{chain.name}_controller.c"]
+        report.footprint = object_sizes(folder, sources, t.name)
+        report.clock_hz = float(t.clock_hz if clock_hz is None else clock_hz)
+        report.sample_period = float(chain.controller.sample_period)
         return report
