@@ -113,9 +113,11 @@ def _overrides(value: Any) -> dict | None:
 
 def _controller(value: Any) -> Any:
     if isinstance(value, str):
-        return _choice(value, "controller", ("c", "python"))
+        return _choice(value, "controller", ("c", "python", "target"))
     if not (hasattr(value, "step") and hasattr(value, "reset")):
-        raise TypeError(f"controller: must be 'c', 'python' or a controller object (step, reset), got {value!r}")
+        raise TypeError(
+            f"controller: must be 'c', 'python', 'target' or a controller object (step, reset), got {value!r}"
+        )
     return value
 
 
@@ -182,7 +184,7 @@ def verify(
 def simulate(
     config: Chain | str | Path,
     out_dir: str | Path | None = None,
-    controller: Literal["c", "python"] = "c",
+    controller: Literal["c", "python", "target"] = "c",
     duration: float | None = None,
     seed: int | None = None,
     progress: bool = False,
@@ -190,7 +192,8 @@ def simulate(
 ) -> dict:
     """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
-    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`."""
+    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`, and `target`
+    (with controller "target": the processor in the loop, docs/targets.md)."""
     from mrmgen.runtime.simulation.simulate import simulate as run
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
@@ -203,6 +206,10 @@ def simulate(
             _flag(options[switch], switch)
     if "precision" in options:
         _choice(options["precision"], "precision", ("double", "float"))
+    if options.get("target") is not None:
+        from mrmgen.targets import TARGETS
+
+        _choice(options["target"], "target", tuple(TARGETS))
     return run(chain, out, controller=controller, duration=duration, seed=seed, progress=progress, **options)
 
 

@@ -245,6 +245,12 @@ def _cmd_simulate(args) -> int:
     from mrmgen.overrides import as_overrides, parse_assignment
     from mrmgen.runtime.simulation.simulate import simulate
 
+    if args.target is not None and args.controller != "target":
+        raise UsageError(f"simulate: --target goes with --controller target, not --controller {args.controller}")
+    if args.precision == "float" and args.controller == "python":
+        raise UsageError(
+            "simulate: the Python reference controller computes in double; --precision float is for c or target"
+        )
     chain = load(args.config)
     overrides = as_overrides(dict(parse_assignment(a, args.config) for a in args.set))
     try:
@@ -257,10 +263,21 @@ def _cmd_simulate(args) -> int:
             progress=not args.quiet,
             overrides=overrides,
             plant=args.plant,
+            precision=args.precision,
+            target=args.target,
         )
     except PlantError as exc:
         return _diverged(exc)
     _print_metrics(m)
+    if "target" in m:  # processor in the loop: the measured cost per step against T_s
+        c = m["target"]
+        print(
+            f"  on {c['target']} ({c['precision']}): {c['mean_per_step']:.0f} {c['unit']} per step on average, "
+            f"{c['max_per_step']:.0f} at most = {100 * c['max_fraction_of_period']:.3g} % of T_s"
+            + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else " (emulated time)")
+        )
+        if c["max_fraction_of_period"] > 1:
+            _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")
     return _verdict(m)
 
@@ -444,9 +461,18 @@ def parser() -> argparse.ArgumentParser:
     _out(s, True, "DIR", "metrics.json and the figures (new, empty, or written by simulate before)")
     s.add_argument(
         "--controller",
-        choices=("python", "c"),
+        choices=("python", "c", "target"),
         default="c",
-        help="the compiled generated C controller (default) or the Python reference",
+        help="the compiled generated C controller (default), the Python reference, or the generated C on an "
+        "emulated target (processor in the loop, --target)",
+    )
+    s.add_argument(
+        "--target",
+        choices=tuple(TARGETS),
+        help=f"with --controller target: where the controller runs (default {DEFAULT_TARGET}; mrmgen targets)",
+    )
+    s.add_argument(
+        "--precision", choices=("double", "float"), default="double", help="C floating-point type (c, target)"
     )
     s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
     s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")

@@ -59,6 +59,7 @@ def target_sources(chain: Chain, precision: str, sources: list[str], mf: ModelFu
         **{f"target/{f}": render(f"target/{t.family}/{f}.j2", **ctx) for f in family},
         "target/Makefile": render("target/Makefile.j2", **ctx),
         "target/target_test.c": render("target/target_test.c.j2", **ctx),
+        "target/pil.c": render("target/pil.c.j2", **ctx),
         "target/target_inputs.h": render(
             "target/target_inputs.h.j2",
             samples=len(rec["model"]),

@@ -92,7 +92,7 @@ class _Progress:
 
 
 def make_controller(
-    chain: Chain, q0, kind: str, *, adaptation=True, intention=True, precision="double", work_dir=None
+    chain: Chain, q0, kind: str, *, adaptation=True, intention=True, precision="double", work_dir=None, target=None
 ) -> Controller:
     if kind == "python":
         from mrmgen.runtime.controller import ReferenceController
@@ -104,7 +104,14 @@ def make_controller(
         return build_c_controller(
             chain, q0, work_dir=work_dir, precision=precision, adaptation=adaptation, intention=intention
         )
-    raise SimulationInputError(f"controller must be python or c, got {kind!r}")
+    if kind == "target":  # processor in the loop (docs/targets.md)
+        from mrmgen.runtime.pil import TargetController
+        from mrmgen.targets import DEFAULT_TARGET
+
+        return TargetController(
+            chain, q0, target or DEFAULT_TARGET, precision, adaptation, intention, work_dir=work_dir
+        )
+    raise SimulationInputError(f"controller must be python, c or target, got {kind!r}")
 
 
 def run(
@@ -124,6 +131,7 @@ def run(
     weight_every: int = 10,
     profile: bool = False,
     plant: str = "compiled",
+    target: str | None = None,
 ) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
     `plant`: "compiled" (M, c + g by ADAM in compiled code; with a double-precision C controller
@@ -151,7 +159,14 @@ def run(
     noise = sensor_errors(chain.plant, n, seed, N)  # added to what the controller reads
     if isinstance(controller, str):
         ctrl: Controller = make_controller(
-            chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision, work_dir=work_dir
+            chain,
+            q0,
+            controller,
+            adaptation=adaptation,
+            intention=intention,
+            precision=precision,
+            work_dir=work_dir,
+            target=target,
         )
     else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
@@ -238,6 +253,10 @@ def run(
     bar.done()
     t = np.arange(N) * ts
     timing = {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
+    if hasattr(ctrl, "cost_summary"):  # a controller on a target: its measured cost per step
+        timing["target"] = ctrl.cost_summary()
+        if isinstance(controller, str):  # made here: stop its emulator
+            getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
     return Trajectory(
         chain=chain,
         controller=kind,
@@ -305,6 +324,7 @@ def simulate(
     precision: str = "double",
     work_dir=None,
     plant: str = "compiled",
+    target: str | None = None,
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (the folder is created)."""
@@ -320,8 +340,11 @@ def simulate(
         precision=precision,
         work_dir=work_dir,
         plant=plant,
+        target=target,
     )
     m = metrics(tr)
+    if "target" in tr.timing:
+        m["target"] = tr.timing["target"]
     if out_dir is not None:
         out = Path(out_dir)
         claim(out)

@@ -1,0 +1,130 @@
+"""Processor in the loop: the generated controller executing on an emulated target closes the
+loop with the host's plant, and gives the metrics the host-compiled controller gives."""
+
+from __future__ import annotations
+
+import math
+import shutil
+
+import numpy as np
+import pytest
+from conftest import EXAMPLE, run_cli
+
+from mrmgen.errors import BuildError
+from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.simulate import run
+from mrmgen.targets import TARGETS
+
+DURATION = 0.5  # s: 500 periods, enough for every metric to move
+SKIP = {"figures", "controller", "target", "warnings"}
+
+
+def needs(name):
+    t = TARGETS[name]
+    return pytest.mark.skipif(
+        not (shutil.which(t.cc) and shutil.which(t.run[0])),
+        reason=f"needs {t.packages} and {t.emulator_package} (.ci/install)",
+    )
+
+
+def numbers(m: dict, prefix: str = "") -> dict[str, float]:
+    """Every numeric value of a metrics dict, by its dotted key."""
+    out: dict[str, float] = {}
+    for k, v in m.items():
+        if k in SKIP:
+            continue
+        if isinstance(v, dict):
+            out.update(numbers(v, f"{prefix}{k}."))
+        elif isinstance(v, (int, float)) and not isinstance(v, bool):
+            out[prefix + k] = float(v)
+        elif isinstance(v, list) and all(isinstance(x, (int, float)) for x in v):
+            out.update({f"{prefix}{k}[{i}]": float(x) for i, x in enumerate(v)})
+    return out
+
+
+@pytest.fixture(scope="module")
+def host_runs():
+    runs = {}
+
+    def get(precision):
+        if precision not in runs:
+            runs[precision] = run(EXAMPLE, controller="c", precision=precision, duration=DURATION)
+        return runs[precision]
+
+    return get
+
+
+@pytest.mark.target
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "name,precision",
+    [
+        pytest.param("cortex-m4", "float", marks=needs("cortex-m4")),
+        pytest.param("cortex-m4", "double", marks=needs("cortex-m4")),
+        pytest.param("rv32imafc", "float", marks=needs("rv32imafc")),
+        pytest.param("aarch64-linux", "double", marks=needs("aarch64-linux")),
+    ],
+)
+def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision):
+    """Same verdict and every metric within 1 % of `--controller c --precision` on the host
+    (the differences are the targets' libm: newlib's and picolibc's expf/sinf/tanhf against
+    glibc's; the generated C has no contracted multiply-adds under -std=c99)."""
+    host = host_runs(precision)
+    pil = run(EXAMPLE, controller="target", target=name, precision=precision, duration=DURATION)
+    assert pil.controller == "target" and len(pil.t) == len(host.t)
+    mh, mp = metrics(host), metrics(pil)
+    assert mp["acceptance"]["verdict"] == mh["acceptance"]["verdict"]
+    a, b = numbers(mh), numbers(mp)
+    assert a.keys() == b.keys()
+    for k in a:
+        assert math.isclose(b[k], a[k], rel_tol=0.01, abs_tol=1e-9), (k, a[k], b[k])
+    assert np.array_equal(pil.status, host.status)
+    cost = pil.timing["target"]
+    assert cost["target"] == name and cost["steps"] == len(pil.t) and cost["unit"] == TARGETS[name].unit
+    assert 1000 < cost["mean_per_step"] <= cost["max_per_step"]
+    assert cost["max_fraction_of_period"] > 0
+
+
+@pytest.mark.target
+@needs("cortex-m4")
+def test_a_target_that_dies_is_reported_not_waited_for():
+    from mrmgen.config import load
+    from mrmgen.runtime.pil import TargetController
+
+    chain = load(EXAMPLE)
+    ctrl = TargetController(chain, [0.3, 1.2], "cortex-m4", "float")
+    try:
+        tau, status = ctrl.step([0.3, 1.2], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0, 0.0])
+        assert status == 0 and np.all(np.isfinite(tau))
+        ctrl._proc.kill()
+        with pytest.raises(BuildError, match="stopped answering"):
+            ctrl.step([0.3, 1.2], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0, 0.0])
+    finally:
+        ctrl.close()
+
+
+@pytest.mark.target
+@pytest.mark.slow
+@needs("cortex-m7")
+def test_simulate_cli_on_target(tmp_path):
+    out = tmp_path / "s"
+    r = run_cli(
+        "simulate", EXAMPLE, "-o", out, "--controller", "target", "--target", "cortex-m7",
+        "--precision", "float", "--duration", "0.2", "--quiet",
+    )  # fmt: skip
+    assert r.returncode in (0, 1) and "Traceback" not in r.stderr, r.stderr
+    assert "on cortex-m7 (float):" in r.stdout and "instructions per step on average" in r.stdout
+    assert '"target": "cortex-m7"' in (out / "metrics.json").read_text()
+
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        (("--controller", "c", "--target", "cortex-m7"), "--target goes with --controller target"),
+        (("--controller", "python", "--precision", "float"), "computes in double"),
+    ],
+)
+def test_simulate_cli_refuses_contradicting_flags(tmp_path, args, message):
+    r = run_cli("simulate", EXAMPLE, "-o", tmp_path / "s", *args)
+    assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert not (tmp_path / "s").exists()
