@@ -273,10 +273,10 @@ def _cmd_simulate(args) -> int:
         c = m["target"]
         print(
             f"  on {c['target']} ({c['precision']}): {c['mean_per_step']:.0f} {c['unit']} per step on average, "
-            f"{c['max_per_step']:.0f} at most = {100 * c['max_fraction_of_period']:.3g} % of T_s"
-            + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else " (emulated time)")
+            f"{c['max_per_step']:.0f} at most; {c['fraction_of']}: {100 * c['fraction_of_period']:.3g} % of T_s"
+            + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else "")
         )
-        if c["max_fraction_of_period"] > 1:
+        if c["fraction_of_period"] > 1:
             _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")
     return _verdict(m)

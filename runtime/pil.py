@@ -170,21 +170,27 @@ class TargetController:
         return self._last[3 * n + 3 :].reshape(n, 25).copy()
 
     def cost_summary(self) -> dict:
-        """The measured cost per step against T_s at the target's clock (docs/targets.md)."""
+        """The measured cost per step against T_s at the target's clock (docs/targets.md): the
+        worst step where the target counts instructions (repeatable), the median where it counts
+        emulated time (whose worst is the host's scheduling, not the step)."""
         t, ts = self.target, float(self.chain.controller.sample_period)
         costs = np.asarray(self.costs, float)
-        worst = float(costs.max(initial=0.0))
-        seconds = (lambda c: c / t.clock_hz) if t.counts_cycles else (lambda c: c * 1e-9)
+        if not len(costs):
+            costs = np.full(1, np.nan)
+        judged = float(costs.max()) if t.counts_cycles else float(np.median(costs))
+        seconds = judged / t.clock_hz if t.counts_cycles else judged * 1e-9
         return {
             "target": t.name,
             "precision": self.precision,
             "unit": t.unit,
-            "steps": len(costs),
-            "mean_per_step": float(costs.mean()) if len(costs) else float("nan"),
-            "max_per_step": worst,
+            "steps": len(self.costs),
+            "mean_per_step": float(costs.mean()),
+            "median_per_step": float(np.median(costs)),
+            "max_per_step": float(costs.max()),
             "clock_hz": t.clock_hz,
             "sample_period_s": ts,
-            "max_fraction_of_period": seconds(worst) / ts,  # > 1: a step does not fit T_s
+            "fraction_of_period": seconds / ts,  # > 1: a step does not fit T_s
+            "fraction_of": "worst step at the clock" if t.counts_cycles else "median step, emulated time",
         }
 
 

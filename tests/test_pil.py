@@ -57,18 +57,21 @@ def host_runs():
 @pytest.mark.target
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "name,precision",
+    "name,precision,identical",
     [
-        pytest.param("cortex-m4", "float", marks=needs("cortex-m4")),
-        pytest.param("cortex-m4", "double", marks=needs("cortex-m4")),
-        pytest.param("rv32imafc", "float", marks=needs("rv32imafc")),
-        pytest.param("aarch64-linux", "double", marks=needs("aarch64-linux")),
+        pytest.param("cortex-m4", "float", False, marks=needs("cortex-m4")),
+        pytest.param("cortex-m4", "double", False, marks=needs("cortex-m4")),
+        pytest.param("cortex-m7", "float", True, marks=needs("cortex-m7")),
+        pytest.param("rv32imafc", "float", False, marks=needs("rv32imafc")),
+        pytest.param("aarch64-linux", "double", True, marks=needs("aarch64-linux")),
     ],
 )
-def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision):
-    """Same verdict and every metric within 1 % of `--controller c --precision` on the host
-    (the differences are the targets' libm: newlib's and picolibc's expf/sinf/tanhf against
-    glibc's; the generated C has no contracted multiply-adds under -std=c99)."""
+def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision, identical):
+    """Same verdict and every metric within 1 % of `--controller c --precision` on the host.
+    The generated C has no contracted multiply-adds on any target (-std=c99: GCC's default is
+    -ffp-contract=off), so what differs is the C library: where the target's exp, sin, cos give
+    glibc's bits (glibc on aarch64-linux; newlib's float functions for the M7), the loop is
+    identical to the bit; newlib's and picolibc's differ by one ulp on some arguments elsewhere."""
     host = host_runs(precision)
     pil = run(EXAMPLE, controller="target", target=name, precision=precision, duration=DURATION)
     assert pil.controller == "target" and len(pil.t) == len(host.t)
@@ -82,7 +85,10 @@ def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision):
     cost = pil.timing["target"]
     assert cost["target"] == name and cost["steps"] == len(pil.t) and cost["unit"] == TARGETS[name].unit
     assert 1000 < cost["mean_per_step"] <= cost["max_per_step"]
-    assert cost["max_fraction_of_period"] > 0
+    assert cost["fraction_of_period"] > 0
+    if identical:  # the target's libm gives glibc's bits (benchmarks/check_libm.py): so does the loop
+        for k in ("tau", "q", "qd", "q_d", "x_hat", "force"):
+            assert np.array_equal(getattr(pil, k), getattr(host, k)), k
 
 
 @pytest.mark.target

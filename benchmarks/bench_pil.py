@@ -1,0 +1,77 @@
+"""Processor in the loop against the host: wall time of `simulate --controller target` and how
+close its metrics come to `--controller c` of the same precision on the host.
+
+Per target and precision: the wall time of the whole run (generate, build, emulator start and
+the loop; no figures), the target's cost per step against T_s, and the largest relative
+difference of any metric from the host-compiled controller's, with the verdicts of both.
+
+    python benchmarks/bench_pil.py [--target cortex-m4] [--precision float] [--duration 30]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from mrmgen.runtime.simulation.simulate import simulate
+from mrmgen.targets import DEFAULT_TARGET, TARGETS
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_2dof.toml"
+SKIP = {"figures", "controller", "target", "warnings"}
+
+
+def numbers(m: dict, prefix: str = "") -> dict[str, float]:
+    out: dict[str, float] = {}
+    for k, v in m.items():
+        if k in SKIP:
+            continue
+        if isinstance(v, dict):
+            out.update(numbers(v, f"{prefix}{k}."))
+        elif isinstance(v, (int, float)) and not isinstance(v, bool):
+            out[prefix + k] = float(v)
+        elif isinstance(v, list) and all(isinstance(x, (int, float)) for x in v):
+            out.update({f"{prefix}{k}[{i}]": float(x) for i, x in enumerate(v)})
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--target", nargs="+", choices=list(TARGETS), default=[DEFAULT_TARGET])
+    ap.add_argument("--precision", nargs="+", choices=("float", "double"), default=["float"])
+    ap.add_argument("--duration", type=float, default=30.0, help="simulated seconds")
+    args = ap.parse_args()
+    for precision in args.precision:
+        t0 = time.perf_counter()
+        host = simulate(EXAMPLE, controller="c", precision=precision, duration=args.duration, progress=False)
+        print(f"host c ({precision}), {args.duration:g} s: {time.perf_counter() - t0:.1f} s wall", flush=True)
+        for name in args.target:
+            t0 = time.perf_counter()
+            pil = simulate(
+                EXAMPLE,
+                controller="target",
+                target=name,
+                precision=precision,
+                duration=args.duration,
+                progress=False,
+            )
+            wall = time.perf_counter() - t0
+            a, b = numbers(host), numbers(pil)
+            rel = {k: abs(b[k] - a[k]) / max(abs(a[k]), 1e-300) for k in a if a[k] != b[k]}
+            worst = max(rel, key=rel.__getitem__) if rel else None
+            c = pil["target"]
+            same = {k: v["passed"] for k, v in pil["acceptance"]["criteria"].items()} == {
+                k: v["passed"] for k, v in host["acceptance"]["criteria"].items()
+            }
+            print(
+                f"{name} ({precision}), {args.duration:g} s: {wall:.1f} s wall; {c['mean_per_step']:.0f} {c['unit']} "
+                f"per step, {c['fraction_of']} {100 * c['fraction_of_period']:.3g} % of T_s; "
+                f"metrics identical: {len(a) - len(rel)} of {len(a)}, "
+                + (f"largest difference {rel[worst]:.2e} ({worst})" if worst else "all bits equal")
+                + f"; verdict {'same' if same else 'DIFFERENT'}",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()
