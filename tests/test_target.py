@@ -252,6 +252,20 @@ def test_build_cli_reports_missing_toolchain_with_exit_3(tmp_path):
     assert r.returncode == 3 and "apt-get install" in r.stderr and "Traceback" not in r.stderr
 
 
+def test_target_test_cli_names_the_packages_of_a_missing_target_toolchain(tmp_path):
+    import sys
+
+    env = dict(os.environ, PATH=os.path.dirname(sys.executable))
+    r = subprocess.run(
+        [sys.executable, "-m", "mrmgen.cli", "target-test", str(EXAMPLE), "--target", "rv32imafc"],
+        capture_output=True,
+        text=True,
+        env=env,
+    )
+    assert r.returncode == 3 and "Traceback" not in r.stderr, r.stderr
+    assert "apt-get install gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf" in r.stderr, r.stderr
+
+
 @pytest.mark.target
 @pytest.mark.slow
 @needs_target
