@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 from mrmgen.config import Chain
+from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 #: The last joint moves the tool point at |r| m/rad, r its distance from the joint's axis; below
 #: this (m) a rotation of that joint hardly moves the point the human holds (URDF tips often
@@ -18,8 +19,9 @@ TOOL_AXIS_DISTANCE_M = 0.01
 #: passes near a singularity: 1 cm/s of tool speed there needs more than 1 rad/s of joint speed.
 PATH_SINGULAR_VALUE_M = 0.01
 
-#: Cortex-M4 clock of the target-test timing check (Hz), as on an STM32F4 at full speed.
-DEFAULT_CLOCK_HZ = 168e6
+#: The default target's clock of the target-test timing check (Hz): a Cortex-M4 as on an STM32F4
+#: at full speed (each target's: mrmgen.targets).
+DEFAULT_CLOCK_HZ = TARGETS[DEFAULT_TARGET].clock_hz
 
 
 def tool_axis_distance(chain: Chain) -> float:
@@ -70,7 +72,7 @@ def singularity_warning(min_singular_value_m: float) -> str | None:
 
 
 def timing_warning(instructions_per_step: float, clock_hz: float, sample_period: float) -> str | None:
-    """A step's measured instructions (each at least one Cortex-M4 cycle) against T_s at clock_hz."""
+    """A step's measured instructions (each at least one cycle of the target) against T_s at clock_hz."""
     step_s = instructions_per_step / clock_hz
     if not step_s > sample_period:
         return None
