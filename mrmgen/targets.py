@@ -204,8 +204,11 @@ TARGETS: dict[str, Target] = {
 DEFAULT_TARGET = "cortex-m4"
 
 
-def target(name: str) -> Target:
-    """The target called `name`; a KeyError names the choices."""
+def target(name: str | Target) -> Target:
+    """The target called `name` (or `name` itself, a description not in TARGETS); a KeyError
+    names the choices."""
+    if isinstance(name, Target):
+        return name
     try:
         return TARGETS[name]
     except KeyError:

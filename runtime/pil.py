@@ -25,19 +25,19 @@ from mrmgen.config import Chain
 from mrmgen.errors import BuildError
 from mrmgen.runtime.build import require_tool, run_command
 from mrmgen.status import FLAGS
-from mrmgen.targets import DEFAULT_TARGET, target
+from mrmgen.targets import DEFAULT_TARGET, Target, target
 from mrmgen.toolchain import strict
 
 _CMD_STEP, _CMD_INIT, _CMD_QUIT = 0, 1, 2
 REPLY_TIMEOUT_S = 60.0  # one step of the slowest target (software double) takes milliseconds
 
 
-def build_pil_program(chain: Chain, folder: Path, precision: str, target_name: str) -> Path:
+def build_pil_program(chain: Chain, folder: Path, precision: str, target_name: str | Target) -> Path:
     """Generate `chain`'s folder for the target and `make pil.elf` with the strict flags."""
     from mrmgen.codegen.folder import generate_folder
 
     t = target(target_name)
-    generate_folder(chain, folder, precision=precision, target_name=t.name)
+    generate_folder(chain, folder, precision=precision, target_name=t)
     require_tool(t.cc)
     warn = " ".join(strict(precision))
     run_command([require_tool("make"), "-s", "-B", "-C", str(folder / "target"), f"WARN={warn}", "pil.elf"])
@@ -54,7 +54,7 @@ class TargetController:
         self,
         chain: Chain,
         q0,
-        target_name: str = DEFAULT_TARGET,
+        target_name: str | Target = DEFAULT_TARGET,
         precision: str = "double",
         adaptation: bool = True,
         intention: bool = True,
@@ -64,7 +64,7 @@ class TargetController:
         self._real = np.dtype({"double": "<f8", "float": "<f4"}[precision])
         self._tmp = None if work_dir is not None else tempfile.mkdtemp(prefix="mrmgen-pil-")
         folder = Path(work_dir) / chain.name if work_dir is not None else Path(str(self._tmp)) / chain.name
-        elf = build_pil_program(chain, folder, precision, self.target.name)
+        elf = build_pil_program(chain, folder, precision, self.target)
         self._dir = elf.parent
         n = self.n
         self._out_reals = 3 * n + 3 + 25 * n
@@ -81,13 +81,14 @@ class TargetController:
             if path.exists():
                 path.unlink()
             os.mkfifo(path)
-        require_tool(self.target.run[0])
+        if self.target.run:  # an emulator (none for a program the host runs itself)
+            require_tool(self.target.run[0])
         # read-write: neither open waits for the target, and a dead target cannot make them EOF
         self._fd_in = os.open(self._dir / "pil.in", os.O_RDWR)
         self._fd_out = os.open(self._dir / "pil.out", os.O_RDWR)
         self._log = open(self._dir / "pil.log", "wb")  # the program's own stdout (errors only)
         self._proc = subprocess.Popen(
-            [*self.target.run, elf.name], cwd=self._dir, stdin=subprocess.DEVNULL, stdout=self._log, stderr=self._log
+            [*self.target.run, str(elf)], cwd=self._dir, stdin=subprocess.DEVNULL, stdout=self._log, stderr=self._log
         )
         quit_msg = np.zeros(3 * self.n + 3, self._real).tobytes() + self._head(_CMD_QUIT)
         self._finalizer = weakref.finalize(
@@ -114,7 +115,7 @@ class TargetController:
                 log = (self._dir / "pil.log").read_text(errors="replace")[-2000:]
                 self.close()
                 raise BuildError(
-                    f"the processor-in-the-loop program stopped answering on {self.target.run[0]} "
+                    f"the processor-in-the-loop program stopped answering on {self.target.board} "
                     f"(exit {self._proc.returncode}){': ' + log if log else ''}"
                 )
         return data

@@ -8,7 +8,7 @@ import shutil
 
 import numpy as np
 import pytest
-from conftest import EXAMPLE, run_cli
+from conftest import EXAMPLE, require_sanitizers, run_cli
 
 from mrmgen.errors import BuildError
 from mrmgen.runtime.simulation.metrics import metrics
@@ -134,3 +134,31 @@ def test_simulate_cli_refuses_contradicting_flags(tmp_path, args, message):
     r = run_cli("simulate", EXAMPLE, "-o", tmp_path / "s", *args)
     assert r.returncode == 2 and message in r.stderr and "Traceback" not in r.stderr, r.stderr
     assert not (tmp_path / "s").exists()
+
+
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+def test_pil_program_runs_clean_under_sanitizers_on_the_host(host_runs, cc):
+    """pil.c (the Linux family's) and the controller built for the host with ASan and UBSan, run
+    as a target in the loop: no finding, and the host controller's trajectory to the bit."""
+    from dataclasses import replace
+
+    from mrmgen.runtime.build import SANITIZE
+
+    if not shutil.which(cc):
+        pytest.skip(f"{cc} not installed")
+    require_sanitizers(cc)
+    t = TARGETS["aarch64-linux"]
+    host = replace(t, name=f"host-{cc}", cc=cc, arch=(), link=(*SANITIZE, "-g"), run=(), unit_per_tick=1.0)
+    from mrmgen.config import load
+    from mrmgen.runtime.pil import TargetController
+
+    chain = load(EXAMPLE)
+    ctrl = TargetController(chain, chain.simulation.initial_position, host, "double")
+    try:
+        pil = run(EXAMPLE, controller=ctrl, duration=DURATION)
+    finally:
+        ctrl.close()
+    assert ctrl._proc.returncode == 0, (ctrl._dir / "pil.log").read_text()
+    ref = host_runs("double")
+    for k in ("tau", "q", "q_d", "x_hat"):
+        assert np.array_equal(getattr(pil, k), getattr(ref, k)), k

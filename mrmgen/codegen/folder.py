@@ -21,7 +21,7 @@ from mrmgen.codegen.target_c import target_sources, toolchain_files
 from mrmgen.config import Chain
 from mrmgen.derivation import ModelFunctions, derive_model, model_functions
 from mrmgen.hazards import generation_warnings
-from mrmgen.targets import DEFAULT_TARGET, target
+from mrmgen.targets import DEFAULT_TARGET, Target, target
 from mrmgen.version import __version__
 
 GENERATOR = "mrmgen"
@@ -36,7 +36,10 @@ class GeneratedFolder:
 
 
 def generated_files(
-    chain: Chain, precision: str = "double", mf: ModelFunctions | None = None, target_name: str = DEFAULT_TARGET
+    chain: Chain,
+    precision: str = "double",
+    mf: ModelFunctions | None = None,
+    target_name: str | Target = DEFAULT_TARGET,
 ) -> dict[str, str]:
     """Every file of the generated folder as {relative name: text}, nothing written; `target/`
     holds the test program of `target_name`."""
@@ -92,7 +95,7 @@ def generate_folder(
     out: Path,
     precision: str = "double",
     mf: ModelFunctions | None = None,
-    target_name: str = DEFAULT_TARGET,
+    target_name: str | Target = DEFAULT_TARGET,
 ) -> GeneratedFolder:
     """Write the generated folder (`generated_files`) into `out`; `mf`: the chain's model
     functions if the caller has them already."""
