@@ -103,7 +103,7 @@ def _cmd_generate(args) -> int:
     from mrmgen.codegen.folder import generate_folder
 
     chain = load(args.config)
-    folder = generate_folder(chain, Path(args.output), precision=args.precision)
+    folder = generate_folder(chain, Path(args.output), precision=args.precision, target_name=args.target)
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
         print(f"  {f}")
@@ -378,6 +378,7 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("config", help="configuration file (TOML)")
     _out(g, True, "DIR", "the generated folder (new, empty, or generated before)")
     g.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
+    g.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="whose test programs target/ holds")
     g.set_defaults(run=_cmd_generate)
 
     b = sub.add_parser("build", help="compile a generated folder into a static library")

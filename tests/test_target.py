@@ -191,6 +191,16 @@ def test_folder_holds_every_toolchain_file_and_the_named_target_program(tmp_path
     }
 
 
+def test_generate_for_another_target_replaces_the_target_folder(tmp_path):
+    out = tmp_path / "g"
+    r = run_cli("generate", EXAMPLE, "-o", out)
+    assert r.returncode == 0 and (out / "target" / "link.ld").is_file(), r.stderr
+    r = run_cli("generate", EXAMPLE, "-o", out, "--target", "rv32imafc")
+    assert r.returncode == 0, r.stderr
+    assert not (out / "target" / "link.ld").exists() and not (out / "target" / "startup.c").exists()
+    assert "mcycle" in (out / "target" / "platform.h").read_text()
+
+
 def test_precision_advice_names_float_and_a_double_fpu():
     """A double step over T_s (the M4's measured 148,231 instructions at 100 MHz) is told to use
     the float build, whose measured cost is quoted when it fits, or a double-precision FPU."""
