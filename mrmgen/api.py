@@ -114,9 +114,11 @@ def _overrides(value: Any) -> dict | None:
 
 def _controller(value: Any) -> Any:
     if isinstance(value, str):
-        return _choice(value, "controller", ("c", "python"))
+        return _choice(value, "controller", ("c", "python", "target"))
     if not (hasattr(value, "step") and hasattr(value, "reset")):
-        raise TypeError(f"controller: must be 'c', 'python' or a controller object (step, reset), got {value!r}")
+        raise TypeError(
+            f"controller: must be 'c', 'python', 'target' or a controller object (step, reset), got {value!r}"
+        )
     return value
 
 
@@ -183,7 +185,7 @@ def verify(
 def simulate(
     config: Chain | str | Path,
     out_dir: str | Path | None = None,
-    controller: Literal["c", "python"] = "c",
+    controller: Literal["c", "python", "target"] = "c",
     duration: float | None = None,
     seed: int | None = None,
     progress: bool = False,
@@ -191,7 +193,8 @@ def simulate(
 ) -> dict:
     """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
-    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`."""
+    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`, and `target`
+    (with controller "target": the processor in the loop, docs/targets.md)."""
     from mrmgen.runtime.simulation.simulate import simulate as run
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
@@ -204,6 +207,10 @@ def simulate(
             _flag(options[switch], switch)
     if "precision" in options:
         _choice(options["precision"], "precision", ("double", "float"))
+    if options.get("target") is not None:
+        from mrmgen.targets import TARGETS
+
+        _choice(options["target"], "target", tuple(TARGETS))
     return run(chain, out, controller=controller, duration=duration, seed=seed, progress=progress, **options)
 
 
@@ -284,19 +291,22 @@ def target_test(
     precision: Precision = "double",
     work_dir: str | Path | None = None,
     clock_hz: float | None = None,
+    target: str = "cortex-m4",
 ) -> TargetReport:
-    """Build the generated target program for Cortex-M4, run it on QEMU mps2-an386, compare
-    with the reference; the report also holds footprint and instructions per step, and in
-    `warnings` whether a step exceeds T_s at `clock_hz` (default 168 MHz, docs/safety.md)."""
-    from mrmgen.hazards import DEFAULT_CLOCK_HZ
+    """Build the generated target program for `target` (mrmgen.targets.TARGETS), run it on its
+    emulator, compare with the reference; the report also holds footprint and cost per step, and
+    in `warnings` whether a step exceeds T_s at `clock_hz` (default: the target's clock,
+    docs/safety.md)."""
     from mrmgen.runtime.validation.target import target_test as run
+    from mrmgen.targets import TARGETS
 
     chain, work = _config(config), _optional_path(work_dir, "work_dir")
     return run(
         chain,
         precision=_choice(precision, "precision", ("double", "float")),
         work_dir=work,
-        clock_hz=DEFAULT_CLOCK_HZ if clock_hz is None else clock_hz,
+        clock_hz=clock_hz,
+        target_name=_choice(target, "target", tuple(TARGETS)),
     )
 
 

@@ -23,7 +23,7 @@ from mrmgen.errors import (
     SimulationInputError,
     Terminated,
 )
-from mrmgen.hazards import DEFAULT_CLOCK_HZ
+from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
 EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
@@ -121,7 +121,7 @@ def _cmd_generate(args) -> int:
     from mrmgen.codegen.folder import generate_folder
 
     chain = load(args.config)
-    folder = generate_folder(chain, Path(args.output), precision=args.precision)
+    folder = generate_folder(chain, Path(args.output), precision=args.precision, target_name=args.target)
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
         print(f"  {f}")
@@ -163,22 +163,35 @@ def _cmd_verify(args) -> int:
 
 
 def _cmd_target_test(args) -> int:
-    from mrmgen.runtime.validation.target import target_test
+    from mrmgen.runtime.validation.target import precision_advice, target_test
 
     chain = load(args.config)
     precisions = ("double", "float") if args.precision == "both" else (args.precision,)
-    ok = True
+    t = TARGETS[args.target]
+    ok, reports = True, []
     for p in precisions:
         work = Path(args.keep) / p if args.keep else None
-        report = target_test(chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz)
+        report = target_test(
+            chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz, target_name=t.name
+        )
         print(report.table())
         _warn(f"{chain.name} ({p}): {w}" for w in report.warnings)
         for src, sz in report.footprint.items():
-            print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B (arm-none-eabi-gcc -O2)")
+            print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B ({t.cc} -O2)")
         print()
         ok = ok and report.ok
-    print(f"{chain.name}: {'target outputs agree with the reference' if ok else 'MISMATCH on target'}")
+        reports.append(report)
+    _warn(precision_advice(reports))
+    print(f"{chain.name}: {'target outputs agree with the reference' if ok else 'MISMATCH on target'} ({t.name})")
     return EXIT_OK if ok else EXIT_MISMATCH
+
+
+def _cmd_targets(args) -> int:
+    print(f"{'target':<14} {'CPU':<38} {'FPU':<7} {'board':<30} {'clock':>10}  counts")
+    for name, t in TARGETS.items():
+        default = " (default)" if name == DEFAULT_TARGET else ""
+        print(f"{name:<14} {t.cpu:<38} {t.fpu:<7} {t.board:<30} {t.clock_hz / 1e6:>6g} MHz  {t.counter}{default}")
+    return EXIT_OK
 
 
 # import-urdf's per-joint flags and the keyword arguments (and error keys) they fill
@@ -257,6 +270,12 @@ def _cmd_simulate(args) -> int:
     from mrmgen.overrides import as_overrides, parse_assignment
     from mrmgen.runtime.simulation.simulate import simulate
 
+    if args.target is not None and args.controller != "target":
+        raise UsageError(f"simulate: --target goes with --controller target, not --controller {args.controller}")
+    if args.precision == "float" and args.controller == "python":
+        raise UsageError(
+            "simulate: the Python reference controller computes in double; --precision float is for c or target"
+        )
     chain = load(args.config)
     overrides = as_overrides(dict(parse_assignment(a, args.config) for a in args.set))
     try:
@@ -269,10 +288,21 @@ def _cmd_simulate(args) -> int:
             progress=not args.quiet,
             overrides=overrides,
             plant=args.plant,
+            precision=args.precision,
+            target=args.target,
         )
     except PlantError as exc:
         return _diverged(exc)
     _print_metrics(m)
+    if "target" in m:  # processor in the loop: the measured cost per step against T_s
+        c = m["target"]
+        print(
+            f"  on {c['target']} ({c['precision']}): {c['mean_per_step']:.0f} {c['unit']} per step on average, "
+            f"{c['max_per_step']:.0f} at most; {c['fraction_of']}: {100 * c['fraction_of_period']:.3g} % of T_s"
+            + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else "")
+        )
+        if c["fraction_of_period"] > 1:
+            _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")
     return _verdict(m)
 
@@ -414,11 +444,12 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("config", help="configuration file (TOML)")
     _out(g, True, "DIR", "the generated folder (new, empty, or generated before)")
     g.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
+    g.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="whose test programs target/ holds")
     g.set_defaults(run=_cmd_generate)
 
     b = sub.add_parser("build", help="compile a generated folder into a static library")
     b.add_argument("folder", help="a generated folder (mrmgen generate)")
-    b.add_argument("--target", choices=("host", "cortex-m4"), default="host", help="what to compile for")
+    b.add_argument("--target", choices=("host", *TARGETS), default="host", help="what to compile for (mrmgen targets)")
     b.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     b.set_defaults(run=_cmd_build)
 
@@ -440,19 +471,22 @@ def parser() -> argparse.ArgumentParser:
 
     t = sub.add_parser(
         "target-test",
-        help="build the target test program for Cortex-M4, run it on QEMU mps2-an386 and compare with the reference",
+        help="build the target test program for a target, run it on its emulator and compare with the reference",
     )
     t.add_argument("config", help="configuration file (TOML)")
+    t.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="where to run (mrmgen targets)")
     t.add_argument("--precision", choices=("double", "float", "both"), default="both", help="C floating-point type")
     t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
     t.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
     t.add_argument(
         "--clock-hz",
         type=_duration,
-        default=DEFAULT_CLOCK_HZ,
-        help=f"target clock for the timing check of a step against T_s (default {DEFAULT_CLOCK_HZ:g}, a Cortex-M4)",
+        help="target clock for the timing check of a step against T_s (default: the target's, mrmgen targets)",
     )
     t.set_defaults(run=_cmd_target_test)
+
+    ts = sub.add_parser("targets", help="list the targets: CPU, FPU, board, clock, what the test program counts")
+    ts.set_defaults(run=_cmd_targets)
 
     u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
     u.add_argument("urdf", help="the URDF file")
@@ -495,9 +529,18 @@ def parser() -> argparse.ArgumentParser:
     _out(s, True, "DIR", "metrics.json and the figures (new, empty, or written by simulate before)")
     s.add_argument(
         "--controller",
-        choices=("python", "c"),
+        choices=("python", "c", "target"),
         default="c",
-        help="the compiled generated C controller (default) or the Python reference",
+        help="the compiled generated C controller (default), the Python reference, or the generated C on an "
+        "emulated target (processor in the loop, --target)",
+    )
+    s.add_argument(
+        "--target",
+        choices=tuple(TARGETS),
+        help=f"with --controller target: where the controller runs (default {DEFAULT_TARGET}; mrmgen targets)",
+    )
+    s.add_argument(
+        "--precision", choices=("double", "float"), default="double", help="C floating-point type (c, target)"
     )
     s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
     s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
