@@ -32,3 +32,8 @@ class PlantError(RuntimeError):
 class CampaignDirError(OutputDirError):
     """A campaign folder made by another configuration, other --vary ranges, seed or duration:
     refused (exit status 2) rather than mixed."""
+
+
+class CacheDirError(OutputDirError):
+    """The compiled-library cache is not private to this user (a symlink, another user's folder,
+    writable by others): refused (exit status 2) rather than loading code from it."""

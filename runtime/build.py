@@ -252,23 +252,20 @@ def _probe_sanitizers(compiler: str) -> str | None:
 
 
 def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
-    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per source
-    text and `opt`, in a per-user cache under the temp folder (written privately and renamed:
-    parallel workers race safely)."""
+    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
+    source text, `opt` and compiler, in the user's private cache (runtime/cache.py: built
+    beside, published by a rename, its SHA-256 checked before every use)."""
     import hashlib
-    import tempfile
 
+    from mrmgen.runtime.cache import cached_file
     from mrmgen.toolchain import strict
 
-    uid = os.getuid() if hasattr(os, "getuid") else 0
-    tag = hashlib.sha256(f"{opt}\n{source}".encode()).hexdigest()[:16]
-    folder = Path(tempfile.gettempdir()) / f"mrmgen-cache-{uid}" / tag
-    lib = folder / f"lib{name}.so"
-    if not lib.exists():
-        folder.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory(dir=folder) as tmp:  # private to this process and thread
-            src, part = Path(tmp) / f"{name}.c", Path(tmp) / f"lib{name}.so"
-            src.write_text(source)
-            compile_shared(folder, part, cflags=[opt, *strict("double")], sources=[src])
-            os.replace(part, lib)
-    return lib
+    compiler = host_compiler()
+    key = hashlib.sha256(f"{name}\n{opt}\n{compiler}\n{source}".encode()).hexdigest()[:32]
+
+    def build(out: Path) -> None:
+        src = out.parent / f"{name}.c"
+        src.write_text(source)
+        compile_shared(out.parent, out, cc=compiler, cflags=[opt, *strict("double")], sources=[src])
+
+    return cached_file(key, f"lib{name}.so", build)
