@@ -15,7 +15,7 @@ import casadi
 import sympy
 
 from mrmgen.codegen.model_c import CODEGEN_OPTIONS, model_sources
-from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, write_tree
+from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, locked, write_tree
 from mrmgen.codegen.render import render
 from mrmgen.codegen.target_c import target_sources
 from mrmgen.config import Chain
@@ -87,7 +87,9 @@ def generate_folder(
     """Write the generated folder (`generated_files`) into `out`; `mf`: the chain's model
     functions if the caller has them already."""
     out = Path(out)
-    old = check_output_dir(out)
-    files = generated_files(chain, precision, mf)
-    write_tree(out, files, old)
+    check_output_dir(out)  # before the lock, which creates a new folder
+    with locked(out):
+        old = check_output_dir(out)
+        files = generated_files(chain, precision, mf)
+        write_tree(out, files, old)
     return GeneratedFolder(out, list(files), json.loads(files[MANIFEST]))

@@ -8,6 +8,8 @@ renames with SIGINT and SIGTERM held back between them. An interruption before t
 untouched; after it, DIR is the new generation. SIGTERM is handled like SIGINT (KeyboardInterrupt)
 while the write runs, and the temporary folders are removed on every exit Python sees.
 Nothing is ever deleted from DIR itself: the old tree is removed only once it is no longer DIR.
+An advisory lock on DIR (`locked`) refuses a second writer while one runs. A symbolic link in DIR
+is never written through: where mrmgen writes a file, the new tree holds the file.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import contextlib
 import ctypes
 import ctypes.util
 import errno
+import fcntl
 import json
 import os
 import shutil
@@ -23,7 +26,7 @@ import signal
 import stat
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from pathlib import Path, PurePosixPath
 
 from mrmgen.errors import OutputDirError
@@ -69,6 +72,53 @@ def check_output_dir(out: Path) -> list[str]:
         if not (out / rel).resolve().is_relative_to(root):
             raise _foreign(out, f"its {MANIFEST} lists {rel!r}, which leads outside the folder")
     return list(files)
+
+
+@contextlib.contextmanager
+def locked(out: Path) -> Iterator[None]:
+    """Hold an advisory lock (flock) on the folder `out` while the body runs: a second mrmgen
+    writing the same folder meanwhile is refused rather than mixed with this one. A new `out`
+    is created empty to hold the lock, and removed again if the body leaves it so. The folder
+    is replaced by a swap (write_tree), so the lock is taken on what `out` is once locked."""
+    out = Path(out)
+    created = False
+    fd = -1
+    for _ in range(10):
+        if not os.path.lexists(out):
+            out.parent.mkdir(parents=True, exist_ok=True)
+            with contextlib.suppress(FileExistsError):
+                os.mkdir(out)
+                created = True
+        try:
+            fd = os.open(out, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW)
+        except FileNotFoundError:
+            continue  # swapped away meanwhile: again
+        except OSError:
+            raise OutputDirError(f"{out}: exists and is not a folder") from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            raise OutputDirError(
+                f"{out}: another mrmgen is writing this folder now; refusing to mix two runs in it "
+                "(run again when it has finished)"
+            ) from None
+        here, now = os.fstat(fd), os.stat(out, follow_symlinks=False)
+        if (here.st_dev, here.st_ino) == (now.st_dev, now.st_ino):
+            break
+        os.close(fd)  # the folder we locked was swapped out before we got the lock: again
+        fd = -1
+    if fd < 0:
+        raise OutputDirError(f"{out}: changed while waiting to write it; run again")
+    try:
+        yield
+    finally:
+        if created:
+            with contextlib.suppress(OSError):
+                st = os.stat(out, follow_symlinks=False)
+                if (st.st_dev, st.st_ino) == (os.fstat(fd).st_dev, os.fstat(fd).st_ino):
+                    os.rmdir(out)  # still the empty folder made for the lock (fails if not empty)
+        os.close(fd)
 
 
 @contextlib.contextmanager
@@ -152,9 +202,22 @@ def _carry_over(old: Path, new: Path, ours: set[str], generated: set[str]) -> No
                     shutil.copy2(src, dst, follow_symlinks=False)
 
 
-def write_tree(out: Path, files: dict[str, str], old: list[str]) -> None:
-    """Replace `out` with exactly `files` ({relative path: text}) plus the user's own files
-    there, all at once; `old`: the files of the earlier generation (check_output_dir)."""
+def write_file(path: Path, content: str | bytes, name: Path | None = None) -> None:
+    """Write `content` (text as UTF-8 with LF line ends) to `path`; an OSError (a full disk)
+    names `name`, the file the user will look for, where Python's own names none."""
+    try:
+        if isinstance(content, str):
+            path.write_text(content, encoding="utf-8", newline="\n")
+        else:
+            path.write_bytes(content)
+    except OSError as exc:
+        raise OSError(exc.errno, exc.strerror, str(name or path)) from None
+
+
+def write_tree(out: Path, files: Mapping[str, str | bytes], old: list[str], manifest: str = MANIFEST) -> None:
+    """Replace `out` with exactly `files` ({relative path: text or bytes}) plus the user's own
+    files there, all at once; `old`: the files of the earlier generation (check_output_dir),
+    `manifest`: the file that lists them."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with _sigterm_as_interrupt():
@@ -168,14 +231,14 @@ def write_tree(out: Path, files: dict[str, str], old: list[str]) -> None:
                 os.umask(umask)
                 mode = 0o777 & ~umask  # mkdtemp's 0700 would become the folder's mode
             tmp.chmod(mode)
-            for rel, text in files.items():
+            for rel, content in files.items():
                 p = tmp / rel
                 p.parent.mkdir(parents=True, exist_ok=True)
-                p.write_text(text, encoding="utf-8", newline="\n")
+                write_file(p, content, out / rel)
             if not out.is_dir():
                 os.rename(tmp, out)
                 return
-            _carry_over(out, tmp, set(old) | {MANIFEST}, set(files))
+            _carry_over(out, tmp, set(old) | {manifest}, set(files))
             if not any(out.iterdir()):
                 with _signals_held():
                     os.rmdir(out)

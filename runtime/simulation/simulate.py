@@ -13,9 +13,9 @@ study in `ablation.py`.
 
 from __future__ import annotations
 
-import json
 import math
 import sys
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,7 +27,7 @@ from mrmgen.errors import SimulationInputError
 from mrmgen.runtime.protocol import Controller
 from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
 from mrmgen.runtime.simulation.metrics import metrics
-from mrmgen.runtime.simulation.outdir import claim, record
+from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.sensors import sensor_errors
 from mrmgen.soundness import simulation_steps_problem
@@ -307,28 +307,32 @@ def simulate(
     plant: str = "compiled",
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
-    with `out_dir`, write `metrics.json` and the PNG figures there (the folder is created)."""
-    tr = run(
-        chain,
-        controller=controller,
-        duration=duration,
-        seed=seed,
-        progress=progress,
-        adaptation=adaptation,
-        intention=intention,
-        overrides=overrides,
-        precision=precision,
-        work_dir=work_dir,
-        plant=plant,
-    )
-    m = metrics(tr)
-    if out_dir is not None:
-        out = Path(out_dir)
-        claim(out)
-        if figures:
-            from mrmgen.runtime.simulation.plots import write_figures
+    with `out_dir`, write `metrics.json` and the PNG figures there (outdir.py: the folder is
+    checked and locked first, and the files are swapped in at once)."""
+    out = None if out_dir is None else Path(out_dir)
+    with owned(out) as old:
+        tr = run(
+            chain,
+            controller=controller,
+            duration=duration,
+            seed=seed,
+            progress=progress,
+            adaptation=adaptation,
+            intention=intention,
+            overrides=overrides,
+            precision=precision,
+            work_dir=work_dir,
+            plant=plant,
+        )
+        m = metrics(tr)
+        if out is not None:
+            files: dict[str, str | bytes] = {}
+            if figures:
+                from mrmgen.runtime.simulation.plots import write_figures
 
-            m["figures"] = write_figures(tr, out)
-        (out / "metrics.json").write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
-        record(out, [*m.get("figures", []), "metrics.json"])
+                with tempfile.TemporaryDirectory(prefix="mrmgen-figures-") as tmp:
+                    m["figures"] = write_figures(tr, Path(tmp))
+                    files = {name: (Path(tmp) / name).read_bytes() for name in m["figures"]}
+            files["metrics.json"] = strict_json(m)
+            publish(out, files, old)
     return m
