@@ -144,6 +144,11 @@ def write(folder: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> 
         write_figures(folder / "figures", df, varies, summary)
 
 
+def _save(fig, path: Path) -> None:
+    """A PNG written beside and renamed onto `path`: a link at `path` is replaced, not followed."""
+    write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
+
+
 def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> list[str]:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -151,6 +156,8 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
 
     from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO
 
+    if out.is_symlink():  # ours to write: a link there is replaced, never followed
+        out.unlink()
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for v in varies:
@@ -168,7 +175,7 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
         ax.set_xlabel(v.key + (" (bin start)" if v.is_range else ""))
         ax.set_ylabel("accepted (%)")
         name = f"acceptance_{v.key.replace('.', '_')}.png"
-        fig.savefig(out / name, dpi=80)
+        _save(fig, out / name)
         written.append(name)
     if {"intention_error_ratio", "force_ratio_end"} <= set(df.columns):
         fig = Figure(figsize=(5.0, 3.5), layout="constrained")
@@ -186,6 +193,6 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
         ax.set_xlabel("force ratio, last fifth")
         ax.set_ylabel("intention error ratio")
         ax.legend(fontsize=7)
-        fig.savefig(out / "intention_vs_force.png", dpi=80)
+        _save(fig, out / "intention_vs_force.png")
         written.append("intention_vs_force.png")
     return written

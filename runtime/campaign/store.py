@@ -15,7 +15,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
+import secrets
 from pathlib import Path
 from typing import Any
 
@@ -44,8 +44,8 @@ def part_path(folder: Path, index: int) -> Path:
 def write_atomic(path: Path, write) -> None:
     """`write(tmp_path)`, then rename onto `path`: readers see the whole file or none."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+    open(tmp, "xb").close()  # created as open() creates files (0666 less the umask), not 0600
     try:
         write(tmp)
         os.replace(tmp, path)
