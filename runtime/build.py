@@ -146,23 +146,48 @@ def compile_shared(
     sources: Iterable[str | Path] | None = None,
 ) -> Path:
     """`cc -shared -fPIC cflags sources -lm -o out` (for casadi.external or ctypes); sources are
-    relative to `folder` and default to its library sources."""
+    relative to `folder` and default to its library sources. The library is linked under a
+    temporary name beside `out` and renamed onto it, then its SHA-256 is recorded beside it
+    (`intact_library`): an interrupted or killed build never leaves a torn `out` that looks
+    finished."""
+    from mrmgen.runtime.cache import DIGEST_SUFFIX, file_digest
+
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    run_command(
-        [
-            host_compiler(cc),
-            "-shared",
-            "-fPIC",
-            *cflags,
-            f"-I{folder}",
-            *_sources(folder, sources),
-            "-o",
-            str(out),
-            "-lm",
-        ]
-    )
+    digest = out.with_name(out.name + DIGEST_SUFFIX)
+    digest.unlink(missing_ok=True)  # no record of a library that is being replaced
+    with tempfile.TemporaryDirectory(prefix=f".{out.name}.", dir=out.parent) as tmp:
+        part = Path(tmp) / out.name
+        run_command(
+            [
+                host_compiler(cc),
+                "-shared",
+                "-fPIC",
+                *cflags,
+                f"-I{folder}",
+                *_sources(folder, sources),
+                "-o",
+                str(part),
+                "-lm",
+            ]
+        )
+        with open(part, "rb") as f:
+            os.fsync(f.fileno())
+        os.replace(part, out)
+        (Path(tmp) / digest.name).write_text(file_digest(out) + "\n")
+        os.replace(Path(tmp) / digest.name, digest)
     return out
+
+
+def intact_library(path: Path) -> bool:
+    """`path` is a library compile_shared finished: its SHA-256 is the one recorded beside it."""
+    from mrmgen.runtime.cache import DIGEST_SUFFIX, file_digest
+
+    path = Path(path)
+    try:
+        return path.with_name(path.name + DIGEST_SUFFIX).read_text().strip() == file_digest(path)
+    except OSError:
+        return False
 
 
 def compile_program(

@@ -52,13 +52,14 @@ class Progress:
 def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
     """One compiled controller per distinct controller configuration (Chain.config_hash), kept in
     DIR/build/<hash>/ (reused by a rerun)."""
+    from mrmgen.runtime.build import intact_library
     from mrmgen.runtime.ccontroller import build_c_controller
 
     libs = {}
     for h, chain in chains.items():
         work = folder / "build" / h[:16]
         lib = work / f"lib{chain.name}_ctrl.so"
-        if not lib.exists():
+        if not intact_library(lib):  # missing, or torn by an interrupted build: again
             build_c_controller(chain, chain.simulation.initial_position, work_dir=work)
         libs[h] = str(lib)
     return libs
