@@ -96,7 +96,9 @@ def test_verify_takes_a_generated_folder(tmp_path, write_config):
     assert r.returncode == 0, r.stderr
     assert "paper_2dof_idc" in r.stdout and "all functions agree" in r.stdout
     report = mrmgen.verify(folder, config=EXAMPLE, samples=3)
-    assert report.ok and len(report.rows) == 8 and all(row.samples == 3 for row in report.rows)
+    model = [row for row in report.rows if not row.function.startswith("ctrl_step")]
+    assert report.ok and len(model) == 8 and all(row.samples == 3 for row in model)
+    assert len(report.rows) == 12  # and the controller's tau, q_d, x_hd and status, step by step
 
     other = write_config(base_config())  # a folder is checked against its own configuration only
     for args, words in (

@@ -6,6 +6,7 @@ checks against is `reference.ReferenceModel`.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import tempfile
 from dataclasses import dataclass, field
@@ -66,13 +67,16 @@ class VerifyReport:
     library: Path
     rows: list[Row] = field(default_factory=list)
     precision: str = "double"
+    files: list[str] = field(default_factory=list)  # a generated folder's files that differ from its manifest
 
     @property
     def ok(self) -> bool:
-        return all(r.ok for r in self.rows)
+        return all(r.ok for r in self.rows) and not self.files
 
     def table(self) -> str:
-        return rows_table(self.rows, "function", prefix=self.robot + "_")
+        lines = [rows_table(self.rows, "function", prefix=self.robot + "_")]
+        lines += [f"MISMATCH: {why}" for why in self.files]
+        return "\n".join(lines)
 
 
 def rows_table(rows: list[Row], heading: str, prefix: str = "") -> str:
@@ -282,23 +286,52 @@ def verify_chain(
 
 
 def verify_folder(chain: Chain, folder: Path, samples: int = 200, seed: int = 0, cc: str | None = None) -> VerifyReport:
-    """Compile the model of an existing generated folder (generated from `chain`, double) and
-    compare it with the reference; a folder of another configuration is refused."""
+    """Check every file of an existing generated folder (generated from `chain`, double) against
+    the SHA-256 its manifest records, compile its model and controller, and compare both with
+    the references (the model's functions; the controller step by step, controller_check.py);
+    a folder of another configuration is refused."""
+    from mrmgen.runtime.validation.controller_check import compare_controller
+
     folder = Path(folder)
-    check_generated_from(chain, folder)
+    manifest = check_generated_from(chain, folder)
+    changed = changed_files(folder, manifest)
     with tempfile.TemporaryDirectory() as tmp:
         lib = compile_shared(
             folder,
-            Path(tmp) / f"lib{chain.name}_model.so",
+            Path(tmp) / f"lib{chain.name}.so",
             cc=check_compiler(cc),
             cflags=[*strict("double"), MODEL_CHECK_OPT],
-            sources=[f"{chain.name}_model.c"],
+            sources=[f"{chain.name}_model.c", f"{chain.name}_controller.c"],
         )
-        return compare_library(chain, lib, samples=samples, seed=seed)
+        report = compare_library(chain, lib, samples=samples, seed=seed)
+        report.rows += compare_controller(chain, lib, seed=seed)
+    report.files = changed
+    return report
 
 
-def check_generated_from(chain: Chain, folder: Path) -> None:
-    """`folder` holds the double-precision generation of `chain` (its manifest says so)."""
+def changed_files(folder: Path, manifest: dict) -> list[str]:
+    """What differs between `folder` and the SHA-256 of each file its manifest records."""
+    digests = manifest.get("sha256")
+    if not isinstance(digests, dict) or not digests:
+        raise NotGeneratedError(
+            f"{folder}: its manifest.json records no SHA-256 of the files (an older mrmgen); generate it again"
+        )
+    out = []
+    for rel, want in sorted(digests.items()):
+        path = folder / rel
+        try:
+            got = hashlib.sha256(path.read_bytes()).hexdigest()
+        except OSError as exc:
+            out.append(f"{rel}: cannot be read ({exc.strerror})")
+            continue
+        if got != want:
+            out.append(f"{rel}: SHA-256 {got[:16]}... differs from the manifest's {str(want)[:16]}... (changed)")
+    return out
+
+
+def check_generated_from(chain: Chain, folder: Path) -> dict:
+    """`folder` holds the double-precision generation of `chain` (its manifest says so); returns
+    the manifest."""
     try:
         manifest = json.loads((folder / "manifest.json").read_text())
         robot, digest, precision = manifest["robot"], manifest["config_sha256"], manifest["precision"]
@@ -311,6 +344,7 @@ def check_generated_from(chain: Chain, folder: Path) -> None:
         )
     if precision != "double":
         raise NotGeneratedError(f"{folder}: generated in {precision}; verify compares the double generation")
+    return manifest
 
 
 def model_library(
