@@ -6,10 +6,13 @@ Every unusable value raises `ConfigError`, which names the file, the key path
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import math
+import os
 import re
+import stat
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -303,14 +306,36 @@ _LINK_KEYS = {"mass", "com", "inertia"}
 _TOOL_KEYS = {"origin_xyz"}
 
 
+# Input files (configurations, catalogues, URDFs) are read whole: beyond this they are refused
+# rather than read until memory runs out (/dev/zero); the largest real ones are a few hundred KB.
+MAX_INPUT_BYTES = 64 * 1024 * 1024
+
+
+def read_input(path: Path) -> bytes:
+    """The bytes of the regular file `path`; OSError for what cannot be read, and for a FIFO, a
+    device or a file over MAX_INPUT_BYTES (opened without blocking: a FIFO with no writer would
+    hang the read)."""
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise OSError(errno.EINVAL, "not a regular file (a FIFO, a device or a folder)", str(path))
+        data = f.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise OSError(errno.EFBIG, f"larger than {MAX_INPUT_BYTES // (1024 * 1024)} MiB", str(path))
+    return data
+
+
 def read_text(path: Path, shown: str | Path | None = None) -> str:
     """The text of `path`, or a ConfigError naming `shown` (default: the path)."""
     shown = path if shown is None else shown
     try:
-        return path.read_text(encoding="utf-8")
+        return read_input(path).decode("utf-8")
     except FileNotFoundError:
         raise ConfigError(shown, "", "no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
+    except OSError as exc:
+        raise ConfigError(shown, "", f"cannot read: {exc.strerror or exc}") from None
+    except UnicodeDecodeError as exc:
         raise ConfigError(shown, "", f"cannot read: {exc}") from None
 
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from mrmgen.config import ConfigError, _Checker
+from mrmgen.config import ConfigError, _Checker, read_input
 from mrmgen.modules.assembly import Expanded, compose
 from mrmgen.modules.catalogue import ModuleType, native_catalogue
 from mrmgen.modules.timor import TimorCatalogue
@@ -87,11 +87,11 @@ def _catalogue_file(ck: _Checker, name: Any) -> tuple[Any, tuple[str, str]]:
     path = here / name  # an absolute name stays absolute
     shown = str(Path(ck.file).parent / name) if ck.file != "<memory>" else name
     try:
-        raw = path.read_bytes()
+        raw = read_input(path)
     except FileNotFoundError:
         ck.fail("robot.catalogue", f"no such file {shown}")
     except OSError as exc:
-        ck.fail("robot.catalogue", f"cannot read {shown}: {exc}")
+        ck.fail("robot.catalogue", f"cannot read {shown}: {exc.strerror or exc}")
     digest = (name, hashlib.sha256(raw).hexdigest())
     if path.suffix.lower() == ".json":
         return TimorCatalogue(path, shown), digest
@@ -100,5 +100,7 @@ def _catalogue_file(ck: _Checker, name: Any) -> tuple[Any, tuple[str, str]]:
         tables = tomllib.loads(raw.decode("utf-8"))
     except (UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
         raise ConfigError(shown, "", f"TOML syntax error: {exc}") from None
+    except RecursionError:  # tomllib parses nested arrays and inline tables recursively
+        raise ConfigError(shown, "", "TOML syntax error: arrays or tables nested too deeply") from None
     fck.unknown(tables, {"modules"}, "")
     return native_catalogue(fck, tables.get("modules", {})), digest

@@ -38,6 +38,8 @@ class TimorCatalogue:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
             raise ConfigError(shown, "", f"JSON syntax error: {exc}") from None
+        except RecursionError:  # json parses nested arrays and objects recursively
+            raise ConfigError(shown, "", "JSON syntax error: arrays or objects nested too deeply") from None
         modules = data.get("modules") if isinstance(data, dict) else None
         if not isinstance(modules, list):
             self.ck.fail("modules", "must be a list of modules (a CoBRA/Timor modules.json)")

@@ -7,6 +7,7 @@ import difflib
 import math
 import os
 import re
+import stat
 import sys
 import tempfile
 from contextlib import contextmanager
@@ -15,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import _C_RESERVED, _CASADI_KEYWORDS, GRAVITY, MAX_NAME_LENGTH, ConfigError
+from mrmgen.config import _C_RESERVED, _CASADI_KEYWORDS, GRAVITY, MAX_INPUT_BYTES, MAX_NAME_LENGTH, ConfigError
 from mrmgen.urdf.sanity import check_urdf
 
 # Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
@@ -94,8 +95,16 @@ def _stderr_to(buf: list[str]):
 def _load_model(path: Path):
     import pinocchio as pin
 
-    if not path.is_file():
-        raise ConfigError(path, "", "no such file")
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise ConfigError(path, "", "no such file") from None
+    except OSError as exc:
+        raise ConfigError(path, "", f"cannot read: {exc.strerror}") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise ConfigError(path, "", "cannot read: not a regular file (a FIFO, a device or a folder)")
+    if st.st_size > MAX_INPUT_BYTES:
+        raise ConfigError(path, "", f"cannot read: larger than {MAX_INPUT_BYTES // (1024 * 1024)} MiB")
     check_urdf(path)
     captured: list[str] = []
     try:

@@ -10,6 +10,10 @@ from pathlib import Path
 
 from mrmgen.config import ConfigError
 
+# Pinocchio's URDF parser recurses once per link along a branch: a chain 4,000 links deep
+# overflows the default 8 MiB stack (exit 139), 3,000 parse. No robot comes near this bound.
+MAX_URDF_DEPTH = 1000
+
 # The numeric attributes the import uses, per element path below <link> or <joint>.
 _LINK_NUMBERS = {
     "inertial/mass": ("value",),
@@ -37,6 +41,7 @@ def check_urdf(path: Path) -> None:
                             raise ConfigError(
                                 path, f"{kind} {name!r}: <{sub.split('/')[-1]} {attr}>", f"must be finite, got {text!r}"
                             )
+    _check_depth(path, root)
     parents: dict[str, str] = {}
     joints = {j.get("name") for j in root.iter("joint")}
     for j in root.iter("joint"):
@@ -64,3 +69,31 @@ def _finite_numbers(text: str) -> bool:
         return all(math.isfinite(float(x)) for x in text.split())
     except ValueError:
         return False
+
+
+def _check_depth(path: Path, root: ET.Element) -> None:
+    """Refuse a link tree deeper than MAX_URDF_DEPTH (counted without recursion; a loop of
+    joints is left to the checks and the parser that report it)."""
+    parent: dict[str, str] = {}
+    for j in root.iter("joint"):
+        p, c = j.find("parent"), j.find("child")
+        if p is not None and c is not None and p.get("link") and c.get("link"):
+            parent.setdefault(str(c.get("link")), str(p.get("link")))
+    depth: dict[str, int] = {}
+    for start in parent:
+        walk: list[str] = []
+        link = start
+        while link in parent and link not in depth and len(walk) <= len(parent):
+            walk.append(link)
+            link = parent[link]
+        d = depth.get(link, 0)
+        for name in reversed(walk):
+            d += 1
+            depth[name] = d
+        if d > MAX_URDF_DEPTH:
+            raise ConfigError(
+                path,
+                f"link {start!r}",
+                f"is {d} links below the root; more than {MAX_URDF_DEPTH} are refused (Pinocchio's parser "
+                "would overflow its stack)",
+            )
