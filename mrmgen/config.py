@@ -425,7 +425,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         raw = data.get(sec_name, {})
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
-    sections["controller"] = _derived_bounds(sections["controller"], sections["intention"])
+    sections["controller"] = _derived_bounds(sections["controller"], sections["intention"], joints)
     check_chain(ck, joints, sections)
 
     return Chain(
@@ -439,15 +439,20 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     )
 
 
-def _derived_bounds(c: Section, it: Section) -> Section:
+def _derived_bounds(c: Section, it: Section, joints: list[Joint]) -> Section:
     """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
     joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
-    memberships no longer change and no hand-guided motion goes."""
+    memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what
+    the motor can hold through the gear (tau_c / beta against tau, MODEL.md 1), ten times over."""
     values = c.as_dict()
     if values["force_limit"] == 0.0:
         values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)
     if values["joint_speed_limit"] == 0.0:
         values["joint_speed_limit"] = 10.0 * (max(abs(x) for x in c.rate_centres) + c.rate_width)
+    values["torque_sensor_limit"] = [
+        lim if lim > 0.0 else 10.0 * j.gear_ratio * tau
+        for lim, j, tau in zip(c.torque_sensor_limit, joints, c.torque_limit)
+    ]
     return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
 
 

@@ -136,6 +136,18 @@ SECTIONS: dict[str, dict[str, Key]] = {
             "10 * (max |rate_centres| + rate_width), 15 rad/s by default",
             nonneg=True,
         ),
+        "torque_sensor_limit": _pj(
+            0.0,
+            "plausibility bound of each joint torque sensor reading |tau_c_j| (N m), as force_limit; 0: derived, "
+            "10 * gear_ratio_j * torque_limit_j (tau_c / gear_ratio meets the motor torque, eq. (1))",
+            nonneg=True,
+        ),
+        "joint_angle_limit": _num(
+            100.0,
+            "plausibility bound of each measured joint angle |q_j| (rad), as force_limit, and of init's q0: "
+            "a q0 beyond it is BAD_INIT",
+            positive=True,
+        ),
         "reference_bandwidth": _num(
             20.0,
             "natural frequency of the critically damped reference filter giving q_d, qd_d, qdd_d (rad/s)",

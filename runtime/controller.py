@@ -7,8 +7,9 @@ the log domain), solves the inverse kinematics in the 3 x 3 form for every chain
 model from `ReferenceModel`. It follows the order of operations documented in the generated
 `<name>_controller.h`, so that the C and this agree step by step to rounding:
 
- 0. inputs checked finite, else status NONFINITE_INPUT; |qd_j| <= joint_speed_limit and
-    |f_i| <= force_limit (plausible), else IMPLAUSIBLE_INPUT;
+ 0. inputs checked finite, else status NONFINITE_INPUT; |qd_j| <= joint_speed_limit,
+    |f_i| <= force_limit, |q_j| <= joint_angle_limit and |tau_c_j| <= torque_sensor_limit_j
+    (plausible), else IMPLAUSIBLE_INPUT; a q0 beyond joint_angle_limit is BAD_INIT;
  1. x = fk(q), J = J(q), xd = J qd, tau_jf = J^T f;
  2. x_hd_i = W1_i^T zeta1_i(f_i, x_i, xd_i) with the W1 of the start of the step (x0 if intention off);
  3. q_t: `ik_iterations` damped least-squares steps towards x_hd, from the last q_t (damping
@@ -127,6 +128,7 @@ class ReferenceController:
         self.w_bound = np.array(c.weight_bound)
         self.tau_limit, self.tau_rate = np.array(c.torque_limit), np.array(c.torque_rate_limit)
         self.force_limit, self.speed_limit = c.force_limit, c.joint_speed_limit
+        self.angle_limit, self.tau_c_limit = c.joint_angle_limit, np.array(c.torque_sensor_limit, float)
         self.s1_centres = (np.array(c.error_centres), np.array(c.rate_centres))
         self.s1_widths = (c.error_width, c.rate_width)
         self.ik_iterations, self.ik_damping = c.ik_iterations, c.ik_damping
@@ -148,7 +150,7 @@ class ReferenceController:
         """Back to rest at q0 (the C init)."""
         n = self.n
         q0 = np.array(q0, float)
-        self.fault = not np.all(np.isfinite(q0))
+        self.fault = not np.all(np.isfinite(q0)) or bool(np.any(np.abs(q0) > self.angle_limit))
         if self.fault:
             q0 = np.zeros(n)
         self.q_t, self.q_d, self.q_rest = q0.copy(), q0.copy(), q0.copy()
@@ -186,7 +188,12 @@ class ReferenceController:
         q, qd, tau_c, f = (np.asarray(v, float) for v in (q, qd, tau_c, force))
         if not all(np.all(np.isfinite(v)) for v in (q, qd, tau_c, f)):
             return self._safe(NONFINITE_INPUT)
-        if np.any(np.abs(qd) > self.speed_limit) or np.any(np.abs(f) > self.force_limit):
+        if (
+            np.any(np.abs(qd) > self.speed_limit)
+            or np.any(np.abs(f) > self.force_limit)
+            or np.any(np.abs(q) > self.angle_limit)
+            or np.any(np.abs(tau_c) > self.tau_c_limit)
+        ):
             return self._safe(IMPLAUSIBLE_INPUT)
         with np.errstate(all="ignore"):
             # 1. kinematics

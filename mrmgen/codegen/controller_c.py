@@ -126,6 +126,8 @@ def controller_constants(chain: Chain) -> dict:
         "max_offset": it.max_offset,
         "force_limit": c.force_limit,
         "joint_speed_limit": c.joint_speed_limit,
+        "torque_sensor_limit": list(c.torque_sensor_limit),
+        "joint_angle_limit": c.joint_angle_limit,
     }
 
 
@@ -221,6 +223,8 @@ CONSTANT_KEYS = {
     "max_offset": "intention.max_offset",
     "force_limit": "controller.force_limit",
     "joint_speed_limit": "controller.joint_speed_limit",
+    "torque_sensor_limit": "controller.torque_sensor_limit, torque_limit, joints[].gear_ratio",
+    "joint_angle_limit": "controller.joint_angle_limit",
     "force": "intention.force_centres, force_width",
     "position": "intention.position_offsets, position_width",
     "velocity": "intention.velocity_centres, velocity_width",
