@@ -37,3 +37,10 @@ class CampaignDirError(OutputDirError):
 class CacheDirError(OutputDirError):
     """The compiled-library cache is not private to this user (a symlink, another user's folder,
     writable by others): refused (exit status 2) rather than loading code from it."""
+
+
+def naming(exc: OSError, path: object) -> OSError:
+    """`exc` with the file `path` in its message: a failed write() (a full disk) names none."""
+    if exc.errno is None:
+        return OSError(f"{exc}: {str(path)!r}")
+    return OSError(exc.errno, exc.strerror or str(exc), str(path))

@@ -248,3 +248,30 @@ def test_a_full_disk_names_the_file_generate(full_disk, tiny_config):
     err = r.stderr.strip().splitlines()[-1]
     assert "No space left on device" in err and f"{out}/" in err, err
     assert list(full_disk.iterdir()) == []
+
+
+@pytest.fixture
+def filled_disk(full_disk):
+    """The small tmpfs, filled to the last block."""
+    with open(full_disk / "fill", "wb", buffering=0) as f:
+        try:
+            while True:
+                f.write(b"\0" * 4096)
+        except OSError as exc:
+            assert exc.errno == errno.ENOSPC
+    return full_disk
+
+
+def test_a_full_disk_names_the_file_assemble(filled_disk):
+    out = filled_disk / "improv4_joints.toml"
+    r = run_cli("assemble", EXAMPLE.parent / "improv4.toml", "-o", out)
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert f"No space left on device: '{out}'" in r.stderr, r.stderr
+    assert sorted(p.name for p in filled_disk.iterdir()) == ["fill"]  # no temporary file left
+
+
+def test_a_full_disk_names_the_file_campaign(filled_disk):
+    out = filled_disk / "camp"
+    r = run_cli("campaign", EXAMPLE, "-o", out, "--samples", "2", "--duration", "0.1", "--quiet")
+    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert f"No space left on device: '{out}/" in r.stderr, r.stderr

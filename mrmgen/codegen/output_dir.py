@@ -29,7 +29,7 @@ import threading
 from collections.abc import Iterator, Mapping
 from pathlib import Path, PurePosixPath
 
-from mrmgen.errors import OutputDirError
+from mrmgen.errors import OutputDirError, naming
 
 MANIFEST = "manifest.json"
 GENERATOR = "mrmgen"
@@ -211,7 +211,7 @@ def write_file(path: Path, content: str | bytes, name: Path | None = None) -> No
         else:
             path.write_bytes(content)
     except OSError as exc:
-        raise OSError(exc.errno, exc.strerror, str(name or path)) from None
+        raise naming(exc, name or path) from None
 
 
 def write_tree(out: Path, files: Mapping[str, str | bytes], old: list[str], manifest: str = MANIFEST) -> None:

@@ -10,6 +10,7 @@ import tomllib
 from pathlib import Path
 
 from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
+from mrmgen.errors import naming
 from mrmgen.urdf.reader import _Import
 
 
@@ -26,6 +27,9 @@ def write_config(text: str, path: str | os.PathLike) -> Path:
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would become the file's mode
         os.replace(tmp, path)
+    except OSError as exc:  # a full disk: name the file the user asked for (write() names none)
+        Path(tmp).unlink(missing_ok=True)
+        raise naming(exc, path) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

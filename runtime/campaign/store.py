@@ -22,7 +22,7 @@ from typing import Any
 import pandas as pd
 
 from mrmgen.config import Chain
-from mrmgen.errors import CampaignDirError
+from mrmgen.errors import CampaignDirError, naming
 
 MANIFEST = "campaign.json"
 RESULTS = "results.parquet"
@@ -49,6 +49,9 @@ def write_atomic(path: Path, write) -> None:
     try:
         write(tmp)
         os.replace(tmp, path)
+    except OSError as exc:  # a full disk: name the file being written (write() names none)
+        Path(tmp).unlink(missing_ok=True)
+        raise naming(exc, path) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
