@@ -116,7 +116,8 @@ def test_a_rerun_that_fails_while_writing_leaves_the_earlier_files(tmp_path, ear
     assert sorted(p.name for p in tmp_path.iterdir()) == ["sim"]
 
 
-def test_simulate_killed_while_writing_leaves_the_earlier_files(tmp_path, earlier):
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM, signal.SIGINT])
+def test_simulate_killed_while_writing_leaves_the_earlier_files(tmp_path, earlier, sig):
     out = copy_of(earlier, tmp_path / "sim")
     before = files(out)
     child = (
@@ -132,12 +133,24 @@ def test_simulate_killed_while_writing_leaves_the_earlier_files(tmp_path, earlie
         f"sys.exit(main(['simulate', {str(EXAMPLE)!r}, '-o', {str(out)!r}, '--duration', '0.05', "
         "'--controller', 'python', '--quiet']))\n"
     )
-    proc = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    proc = subprocess.Popen(
+        [sys.executable, "-c", child],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=dict(os.environ, TMPDIR=str(tmp)),
+    )
     assert proc.stdout is not None
     assert proc.stdout.readline() == "writing\n", proc.communicate()[1]
-    proc.send_signal(signal.SIGKILL)
-    proc.communicate(timeout=60)
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
     assert files(out) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sim", "tmp"]
+    if sig != signal.SIGKILL:  # handled: exit 130, no traceback, the temporary figures removed
+        assert proc.returncode == 130 and "Traceback" not in err, err
+        assert list(tmp.iterdir()) == []
 
 
 def test_metrics_json_is_strict_json(tmp_path, monkeypatch):

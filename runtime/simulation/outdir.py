@@ -4,7 +4,8 @@ empty, or one a simulation wrote before (a marker lists its files); anything els
 A rerun is all or nothing: the metrics, the figures and the marker are rendered into a folder
 beside and swapped in at once (mrmgen.codegen.output_dir.write_tree), so an interruption or a
 full disk leaves the earlier run's files as they were; links in the folder are replaced, never
-written through; the folder is locked while the simulation runs.
+written through; the folder is locked while the simulation runs, and SIGTERM is handled like
+Ctrl-C meanwhile.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import math
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
-from mrmgen.codegen.output_dir import locked, write_tree
+from mrmgen.codegen.output_dir import _sigterm_as_interrupt, locked, write_tree
 from mrmgen.errors import OutputDirError
 
 MARKER = "mrmgen_simulation.json"
@@ -49,13 +50,14 @@ def check(out: Path) -> list[str]:
 
 @contextlib.contextmanager
 def owned(out: Path | None) -> Iterator[list[str]]:
-    """While the body runs, `out` is locked and checked to be ours; yields its earlier files
-    (nothing happens for None)."""
+    """While the body runs, `out` is locked and checked to be ours, and SIGTERM ends the run as
+    Ctrl-C does (the temporary files are removed); yields its earlier files (nothing happens for
+    None)."""
     if out is None:
         yield []
         return
     check(out)  # before the lock, which creates a new folder
-    with locked(out):
+    with _sigterm_as_interrupt(), locked(out):
         yield check(out)
 
 
