@@ -288,3 +288,24 @@ def test_a_full_disk_names_the_file_campaign(filled_disk):
     r = run_cli("campaign", EXAMPLE, "-o", out, "--samples", "2", "--duration", "0.1", "--quiet")
     assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
     assert f"No space left on device: '{out}/" in r.stderr, r.stderr
+
+
+def test_two_generates_at_once_leave_one_robot(tmp_path, tiny_config):
+    """Started together: each either writes the whole folder or is refused; the folder then
+    holds one robot, every file as its manifest records it."""
+    from mrmgen.runtime.validation.verify import changed_files
+
+    out = tmp_path / "out"
+    other = tmp_path / "other.toml"
+    other.write_text(to_toml(random_config(2, 2, name="other")))
+    assert run_cli("generate", tiny_config, "-o", out).returncode == 0  # an earlier generation
+    argv = [sys.executable, "-m", "mrmgen.cli", "generate"]
+    procs = [subprocess.Popen([*argv, str(c), "-o", str(out)], stderr=subprocess.PIPE) for c in (tiny_config, other)]
+    results = [(p.wait(timeout=300), p.stderr.read().decode() if p.stderr else "") for p in procs]
+    for rc, err in results:
+        assert rc == 0 or (rc == 2 and "another mrmgen is writing this folder" in err), err
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert changed_files(out, manifest) == []
+    names = {p.name.split("_")[0] for p in out.glob("*_model.c")}
+    assert names == {manifest["robot"]}
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["other.toml", "out", "tiny.toml"]
