@@ -6,10 +6,13 @@ Every unusable value raises `ConfigError`, which names the file, the key path
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import math
+import os
 import re
+import stat
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -303,14 +306,36 @@ _LINK_KEYS = {"mass", "com", "inertia"}
 _TOOL_KEYS = {"origin_xyz"}
 
 
+# Input files (configurations, catalogues, URDFs) are read whole: beyond this they are refused
+# rather than read until memory runs out (/dev/zero); the largest real ones are a few hundred KB.
+MAX_INPUT_BYTES = 64 * 1024 * 1024
+
+
+def read_input(path: Path) -> bytes:
+    """The bytes of the regular file `path`; OSError for what cannot be read, and for a FIFO, a
+    device or a file over MAX_INPUT_BYTES (opened without blocking: a FIFO with no writer would
+    hang the read)."""
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise OSError(errno.EINVAL, "not a regular file (a FIFO, a device or a folder)", str(path))
+        data = f.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise OSError(errno.EFBIG, f"larger than {MAX_INPUT_BYTES // (1024 * 1024)} MiB", str(path))
+    return data
+
+
 def read_text(path: Path, shown: str | Path | None = None) -> str:
     """The text of `path`, or a ConfigError naming `shown` (default: the path)."""
     shown = path if shown is None else shown
     try:
-        return path.read_text(encoding="utf-8")
+        return read_input(path).decode("utf-8")
     except FileNotFoundError:
         raise ConfigError(shown, "", "no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
+    except OSError as exc:
+        raise ConfigError(shown, "", f"cannot read: {exc.strerror or exc}") from None
+    except UnicodeDecodeError as exc:
         raise ConfigError(shown, "", f"cannot read: {exc}") from None
 
 
@@ -400,7 +425,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         raw = data.get(sec_name, {})
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
-    sections["controller"] = _derived_bounds(sections["controller"], sections["intention"])
+    sections["controller"] = _derived_bounds(sections["controller"], sections["intention"], joints)
     check_chain(ck, joints, sections)
 
     return Chain(
@@ -414,15 +439,20 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
     )
 
 
-def _derived_bounds(c: Section, it: Section) -> Section:
+def _derived_bounds(c: Section, it: Section, joints: list[Joint]) -> Section:
     """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
     joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
-    memberships no longer change and no hand-guided motion goes."""
+    memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what
+    the motor can hold through the gear (tau_c / beta against tau, MODEL.md 1), ten times over."""
     values = c.as_dict()
     if values["force_limit"] == 0.0:
         values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)
     if values["joint_speed_limit"] == 0.0:
         values["joint_speed_limit"] = 10.0 * (max(abs(x) for x in c.rate_centres) + c.rate_width)
+    values["torque_sensor_limit"] = [
+        lim if lim > 0.0 else 10.0 * j.gear_ratio * tau
+        for lim, j, tau in zip(c.torque_sensor_limit, joints, c.torque_limit)
+    ]
     return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
 
 

@@ -139,23 +139,48 @@ def compile_shared(
     sources: Iterable[str | Path] | None = None,
 ) -> Path:
     """`cc -shared -fPIC cflags sources -lm -o out` (for casadi.external or ctypes); sources are
-    relative to `folder` and default to its library sources."""
+    relative to `folder` and default to its library sources. The library is linked under a
+    temporary name beside `out` and renamed onto it, then its SHA-256 is recorded beside it
+    (`intact_library`): an interrupted or killed build never leaves a torn `out` that looks
+    finished."""
+    from mrmgen.runtime.cache import DIGEST_SUFFIX, file_digest
+
     folder, out = Path(folder), Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    run_command(
-        [
-            host_compiler(cc),
-            "-shared",
-            "-fPIC",
-            *cflags,
-            f"-I{folder}",
-            *_sources(folder, sources),
-            "-o",
-            str(out),
-            "-lm",
-        ]
-    )
+    digest = out.with_name(out.name + DIGEST_SUFFIX)
+    digest.unlink(missing_ok=True)  # no record of a library that is being replaced
+    with tempfile.TemporaryDirectory(prefix=f".{out.name}.", dir=out.parent) as tmp:
+        part = Path(tmp) / out.name
+        run_command(
+            [
+                host_compiler(cc),
+                "-shared",
+                "-fPIC",
+                *cflags,
+                f"-I{folder}",
+                *_sources(folder, sources),
+                "-o",
+                str(part),
+                "-lm",
+            ]
+        )
+        with open(part, "rb") as f:
+            os.fsync(f.fileno())
+        os.replace(part, out)
+        (Path(tmp) / digest.name).write_text(file_digest(out) + "\n")
+        os.replace(Path(tmp) / digest.name, digest)
     return out
+
+
+def intact_library(path: Path) -> bool:
+    """`path` is a library compile_shared finished: its SHA-256 is the one recorded beside it."""
+    from mrmgen.runtime.cache import DIGEST_SUFFIX, file_digest
+
+    path = Path(path)
+    try:
+        return path.with_name(path.name + DIGEST_SUFFIX).read_text().strip() == file_digest(path)
+    except OSError:
+        return False
 
 
 def compile_program(
@@ -245,23 +270,20 @@ def _probe_sanitizers(compiler: str) -> str | None:
 
 
 def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
-    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per source
-    text and `opt`, in a per-user cache under the temp folder (written privately and renamed:
-    parallel workers race safely)."""
+    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
+    source text, `opt` and compiler, in the user's private cache (runtime/cache.py: built
+    beside, published by a rename, its SHA-256 checked before every use)."""
     import hashlib
-    import tempfile
 
+    from mrmgen.runtime.cache import cached_file
     from mrmgen.toolchain import strict
 
-    uid = os.getuid() if hasattr(os, "getuid") else 0
-    tag = hashlib.sha256(f"{opt}\n{source}".encode()).hexdigest()[:16]
-    folder = Path(tempfile.gettempdir()) / f"mrmgen-cache-{uid}" / tag
-    lib = folder / f"lib{name}.so"
-    if not lib.exists():
-        folder.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory(dir=folder) as tmp:  # private to this process and thread
-            src, part = Path(tmp) / f"{name}.c", Path(tmp) / f"lib{name}.so"
-            src.write_text(source)
-            compile_shared(folder, part, cflags=[opt, *strict("double")], sources=[src])
-            os.replace(part, lib)
-    return lib
+    compiler = host_compiler()
+    key = hashlib.sha256(f"{name}\n{opt}\n{compiler}\n{source}".encode()).hexdigest()[:32]
+
+    def build(out: Path) -> None:
+        src = out.parent / f"{name}.c"
+        src.write_text(source)
+        compile_shared(out.parent, out, cc=compiler, cflags=[opt, *strict("double")], sources=[src])
+
+    return cached_file(key, f"lib{name}.so", build)

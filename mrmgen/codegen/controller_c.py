@@ -127,6 +127,8 @@ def controller_constants(chain: Chain) -> dict:
         "max_offset": it.max_offset,
         "force_limit": c.force_limit,
         "joint_speed_limit": c.joint_speed_limit,
+        "torque_sensor_limit": list(c.torque_sensor_limit),
+        "joint_angle_limit": c.joint_angle_limit,
         **joint_ranges(chain),
     }
 
@@ -245,6 +247,8 @@ CONSTANT_KEYS = {
     "velocity_limit": "controller.velocity_limit, joint_speed_limit",
     "position_bounds": "controller.position_lower, position_upper",
     "velocity_bounds": "controller.velocity_limit, joint_speed_limit",
+    "torque_sensor_limit": "controller.torque_sensor_limit, torque_limit, joints[].gear_ratio",
+    "joint_angle_limit": "controller.joint_angle_limit",
     "force": "intention.force_centres, force_width",
     "position": "intention.position_offsets, position_width",
     "velocity": "intention.velocity_centres, velocity_width",

@@ -7,6 +7,7 @@ configuration gives byte-identical files.
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,7 +16,7 @@ import casadi
 import sympy
 
 from mrmgen.codegen.model_c import CODEGEN_OPTIONS, model_sources
-from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, write_tree
+from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, locked, write_tree
 from mrmgen.codegen.render import render
 from mrmgen.codegen.target_c import target_sources, toolchain_files
 from mrmgen.config import Chain
@@ -83,6 +84,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "config_sha256": chain.config_hash(),
         "functions": functions,
         "files": sorted(list(files) + [MANIFEST]),
+        "sha256": {rel: hashlib.sha256(text.encode("utf-8")).hexdigest() for rel, text in sorted(files.items())},
         "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
         "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
@@ -100,7 +102,9 @@ def generate_folder(
     """Write the generated folder (`generated_files`) into `out`; `mf`: the chain's model
     functions if the caller has them already."""
     out = Path(out)
-    old = check_output_dir(out)
-    files = generated_files(chain, precision, mf, target_name)
-    write_tree(out, files, old)
+    check_output_dir(out)  # before the lock, which creates a new folder
+    with locked(out):
+        old = check_output_dir(out)
+        files = generated_files(chain, precision, mf, target_name)
+        write_tree(out, files, old)
     return GeneratedFolder(out, list(files), json.loads(files[MANIFEST]))

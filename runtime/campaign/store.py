@@ -21,8 +21,8 @@ import json
 import math
 import os
 import re
+import secrets
 import shutil
-import tempfile
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -32,7 +32,7 @@ import numpy as np
 import pandas as pd
 
 from mrmgen.config import Chain
-from mrmgen.errors import CampaignDirError
+from mrmgen.errors import CampaignDirError, naming
 
 MANIFEST = "campaign.json"
 SNAPSHOT = "configuration.toml"
@@ -80,30 +80,23 @@ def write_atomic(path: Path, write: Callable[[str], Any]) -> None:
     """`write(tmp_path)`, flushed to the disk, then renamed onto `path` and the folder flushed:
     readers see the whole file or none, before and after a crash."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+    open(tmp, "xb").close()  # created as open() creates files (0666 less the umask), not 0600
     try:
-        write(tmp)
-        os.chmod(tmp, 0o666 & ~_UMASK)  # as a plain open() would make it, not mkstemp's 0600
+        write(str(tmp))
         fd = os.open(tmp, os.O_RDONLY)
         try:
             os.fsync(fd)
         finally:
             os.close(fd)
         os.replace(tmp, path)
+    except OSError as exc:  # a full disk: name the file being written (write() names none)
+        Path(tmp).unlink(missing_ok=True)
+        raise naming(exc, path) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     _fsync_dir(path.parent)
-
-
-def _read_umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-_UMASK = _read_umask()  # once, at import: os.umask is process-wide, and workers may be threads
 
 
 def _plain(value: Any) -> Any:
