@@ -341,9 +341,15 @@ def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
     for name, values in overrides.items():
         if name not in sections:
             ck.fail(name, "no such section")
-        raw = sections[name].as_dict()
+        derived = sections[name].derived  # left out of the file: chosen again from the new values
+        raw = {k: v for k, v in sections[name].as_dict().items() if k not in derived}
         raw.update(values)
         sections[name] = parse_section(name, raw, chain.n, ck)
+    if "controller" in overrides:
+        written = set(chain.controller.as_dict()) - set(chain.controller.derived) | set(overrides.get("controller", {}))
+        sections["controller"] = derived_gains(replace(chain, sections=sections), written)
+    else:
+        sections["controller"] = chain.controller
     check_chain(ck, chain.joints, sections)
     return replace(chain, sections=sections)
 
@@ -401,9 +407,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
     sections["controller"] = _derived_bounds(sections["controller"], sections["intention"])
-    check_chain(ck, joints, sections)
-
-    return Chain(
+    chain = Chain(
         name=name,
         joints=tuple(joints),
         tool_xyz=tool_xyz,
@@ -412,6 +416,16 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         sections=sections,
         catalogues=assembled.catalogues,
     )
+    sections["controller"] = derived_gains(chain, set(data.get("controller", {})))
+    check_chain(ck, joints, sections)
+    return chain
+
+
+def derived_gains(chain: Chain, written: set[str]) -> Section:
+    """[controller] with the gains the file leaves out chosen from the arm (mrmgen.defaults)."""
+    from mrmgen.defaults import apply
+
+    return apply(chain, written)
 
 
 def _derived_bounds(c: Section, it: Section) -> Section:

@@ -73,7 +73,12 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "impedance_stiffness": _pj(
             10.0, "G_d per joint, eq. (23); needs C_d^2 >= 4 M_d G_d so that g, h of eq. (28) are real", positive=True
         ),
-        "k_g1": _pj(1.0, "K_g1 per joint, eq. (35); UUB needs > 0.5", minimum=0.5),
+        "k_g1": _pj(
+            1.0,
+            "K_g1 per joint, eq. (35); UUB needs > 0 (Young's inequality weighted by K_g1; the paper's "
+            "> 0.5 is its unit weight)",
+            positive=True,
+        ),
         "adaptation_gain": _pj(5.0, "Lambda per joint, eq. (36)", positive=True),
         "sigma": _pj(0.01, "delta per joint (sigma modification), eq. (36)", positive=True),
         "error_centres": Key(
@@ -259,9 +264,11 @@ SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
 class Section:
     """The validated values of one optional section, read as attributes."""
 
-    def __init__(self, name: str, values: dict[str, Any]):
+    def __init__(self, name: str, values: dict[str, Any], derived: dict[str, str] | None = None):
         object.__setattr__(self, "_name", name)
         object.__setattr__(self, "_values", dict(values))
+        # key -> why, for the values the configuration left out and mrmgen.defaults chose
+        object.__setattr__(self, "derived", dict(derived or {}))
 
     def __getattr__(self, key: str) -> Any:
         try:
@@ -332,8 +339,13 @@ def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
 
 def key_reference() -> str:
     """Markdown table of every optional key (for the README)."""
+    from mrmgen.defaults import DERIVED_KEYS
+
     rows = ["| key | default | meaning |", "| --- | --- | --- |"]
     for sec, schema in SECTIONS.items():
         for key, spec in schema.items():
-            rows.append(f"| `{sec}.{key}` | `{spec.default}` | {spec.doc} |")
+            default = f"`{spec.default}`"
+            if sec == "controller" and key in DERIVED_KEYS:
+                default = f"from the arm (docs/stability.md; paper: `{spec.default}`)"
+            rows.append(f"| `{sec}.{key}` | {default} | {spec.doc} |")
     return "\n".join(rows)

@@ -14,6 +14,7 @@ import math
 
 from mrmgen.codegen.render import c_array, c_real, in_range, render
 from mrmgen.config import Chain, ConfigError
+from mrmgen.defaults import explain
 from mrmgen.status import FLAGS, STATUS
 
 # Table I: rows e = P, Pm, Z, Nm, N; columns ed = P, Pm, Z, Nm, N (as printed in the paper).
@@ -293,6 +294,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "dls_dim": min(chain.n, 3),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
         "interaction_path": c.interaction_path,  # MODEL.md 9: "motor" keeps the - tau_jf of eq. (35)
+        "derived_gains": explain(chain),  # the gains the configuration left out, chosen from the arm
     }
     return {
         f"{chain.name}_controller.h": render("controller.h.j2", **ctx),

@@ -1,0 +1,153 @@
+"""The controller's gains from the chain's dynamics, for every key the configuration leaves out
+(docs/stability.md gives the derivation and the measurements; values the user writes win).
+
+The rule, per joint i, with J_r = I_m beta (rotor side), a = max_q M_ii(q) / beta (the link
+inertia reflected to the motor side, over the workspace, stability.postures), C_h = C_H max_q
+(J^T J)_ii (the design human's damping, stability.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
+
+- inner loop, eq. (37) I_m beta zdot = -K_g1 z: rate K_g1 / J_r = INNER_RATE / T_s, i.e.
+  K_g1 = INNER_RATE J_r / T_s (1 for the paper's motor at 1 ms);
+- adaptation and the fuzzy term scale with K_g1 (Lambda = 5 K_g1, output_scale = 0.05 K_g1), so
+  that their share of the torque stays the paper's;
+- impedance, eq. (23): the paper's (M_d, C_d, G_d) = (0.05, 2, 10) slowed by s >= 1 to
+  (0.05 s, 2, 10 / s), which divides g, h and K_a by s and keeps the target's damping ratio. s is
+  the smallest value that keeps the delay number Gamma = a T_s (g + K_a C_h) / J_r (the torque
+  sensor's one-period lag against the loop's damping, docs/stability.md) below DELAY_NUMBER and
+  the outer rate g + K_a C_h below OUTER_RATIO K_g1 / J_r;
+- weight_bound = torque_limit, torque_rate_limit = 100 / s * torque_limit (the paper's 2 N m and
+  200 N m/s for its 2 N m).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: K_g1 T_s / (I_m beta): the inner loop's rate times the period (the paper's motor at 1 ms: 0.2)
+INNER_RATE = 0.2
+#: largest delay number Gamma = a T_s (g + K_a C_h) / J_r of a default design; the sampled loop
+#: loses stability near Gamma = 1 (docs/stability.md), so this leaves a factor 4
+DELAY_NUMBER = 0.25
+#: largest (g + K_a C_h) / (K_g1 / J_r): the impedance's rate against the inner loop's
+OUTER_RATIO = 0.5
+
+# the paper's values (MODEL.md 8), the base the rule scales
+BASE_IMPEDANCE = (0.05, 2.0, 10.0)  # M_d, C_d, G_d
+BASE_ADAPTATION = 5.0  # Lambda per unit of K_g1
+BASE_OUTPUT_SCALE = 0.05  # output_scale per unit of K_g1 (rad/s)
+RATE_PER_LIMIT = 100.0  # torque_rate_limit / torque_limit (1/s)
+
+#: the keys the rule sets when the configuration leaves them out
+DERIVED_KEYS = (
+    "k_g1",
+    "adaptation_gain",
+    "output_scale",
+    "impedance_inertia",
+    "impedance_damping",
+    "impedance_stiffness",
+    "weight_bound",
+    "torque_rate_limit",
+)
+
+
+@dataclass(frozen=True)
+class ArmData:
+    """What the rule reads from the chain, per joint."""
+
+    rotor: np.ndarray  # J_r = I_m beta
+    reflected: np.ndarray  # a = max sum_j |M_ij| / beta
+    human_damping: np.ndarray  # C_h = C_H max (J^T J)_ii
+
+
+def arm_data(chain) -> ArmData:
+    from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix
+    from mrmgen.runtime.reference import ReferenceModel
+    from mrmgen.stability import DESIGN_HUMAN, postures
+
+    pc, ref = build_pinocchio(chain), ReferenceModel(chain)
+    qs = postures(chain)
+    m = np.max([np.abs(mass_matrix(pc, q)).sum(axis=1) for q in qs], axis=0)
+    jj = np.max([np.sum(ref.jacobian(q) ** 2, axis=0) for q in qs], axis=0)
+    return ArmData(ref.im * ref.beta, m / ref.beta, DESIGN_HUMAN[1] * jj)
+
+
+def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
+    """key -> (per-joint values, why) for every key of DERIVED_KEYS, from the arm and the
+    [controller] values the rule depends on (T_s, torque_limit, sigma and, where the
+    configuration writes them, weight_bound)."""
+    jr, a, ch = data.rotor, data.reflected, data.human_damping
+    ts = controller.sample_period
+    k_g1 = INNER_RATE * jr / ts
+    md0, cd0, gd0 = BASE_IMPEDANCE
+    kb, kc = cd0 / md0, gd0 / md0
+    g0 = kb / 2 + np.sqrt(kb * kb / 4 - kc)
+    outer0 = g0 + ch / md0  # g + K_a C_h at s = 1
+    gamma0 = a * ts * outer0 / jr
+    s = np.maximum.reduce([np.ones_like(jr), gamma0 / DELAY_NUMBER, outer0 / (OUTER_RATIO * k_g1 / jr)])
+    tl = np.asarray(controller.torque_limit, float)
+    bound = np.asarray(controller.weight_bound, float) if "weight_bound" in controller.written else tl
+    # the checks of soundness.py hold for the chosen values too: the initial W2 within its bound,
+    # a W2 decay factor 1 - T_s Lambda delta in (0, 1)
+    lam = np.minimum(BASE_ADAPTATION * k_g1, 0.5 / (ts * np.asarray(controller.sigma, float)))
+    scale = np.minimum(BASE_OUTPUT_SCALE * k_g1, bound)
+
+    def t(x) -> tuple[float, ...]:
+        return tuple(float(f"{v:.6g}") for v in np.broadcast_to(x, jr.shape))
+
+    why_s = f"s = max(1, Gamma / {DELAY_NUMBER:g}, (g + K_a C_h) / ({OUTER_RATIO:g} K_g1 / (I_m beta))) = " + ", ".join(
+        f"{v:.3g}" for v in s
+    )
+    return {
+        "k_g1": (t(k_g1), f"{INNER_RATE:g} I_m beta / T_s"),
+        "adaptation_gain": (t(lam), f"{BASE_ADAPTATION:g} K_g1"),
+        "output_scale": (t(scale), f"{BASE_OUTPUT_SCALE:g} K_g1, at most weight_bound"),
+        "impedance_inertia": (t(md0 * s), f"{md0:g} s; " + why_s),
+        "impedance_damping": (t(np.full_like(jr, cd0)), f"{cd0:g} (s divides g, h by s)"),
+        "impedance_stiffness": (t(gd0 / s), f"{gd0:g} / s"),
+        "weight_bound": (t(tl), "torque_limit"),
+        "torque_rate_limit": (t(RATE_PER_LIMIT * tl), f"{RATE_PER_LIMIT:g} / s * torque_limit"),
+    }
+
+
+def apply(chain, written: set[str]):
+    """The chain's [controller] Section with every DERIVED_KEYS key not in `written` set by
+    `rule`, its reason in `Section.derived`; bounded like a configured value (options)."""
+    from mrmgen.options import MAX_MAGNITUDE, MIN_MAGNITUDE, Section
+
+    c = chain.controller
+    missing = [k for k in DERIVED_KEYS if k not in written]
+    impedance = {"impedance_inertia", "impedance_damping", "impedance_stiffness"}
+    if impedance & written:  # a target the file sets in part keeps the paper's other values
+        missing = [k for k in missing if k not in impedance]
+    if not missing:
+        return c
+    chosen = rule(arm_data(chain), _Written(c, written))
+    values = c.as_dict()
+    derived = {}
+    for key in missing:
+        v, why = chosen[key]
+        values[key] = tuple(min(max(x, MIN_MAGNITUDE), MAX_MAGNITUDE) for x in v)
+        derived[key] = why
+    return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()}, derived)
+
+
+class _Written:
+    """A [controller] Section that also says which keys the file writes."""
+
+    def __init__(self, section, written: set[str]):
+        self._section, self.written = section, written
+
+    def __getattr__(self, key: str):
+        return getattr(self._section, key)
+
+
+def explain(chain) -> list[str]:
+    """One line per derived key: its values and why (mrmgen keys CONFIG, the generated header)."""
+    c = chain.controller
+    out = []
+    for key in DERIVED_KEYS:
+        if key in c.derived:
+            vals = ", ".join(f"{v:.6g}" for v in getattr(c, key))
+            out.append(f"controller.{key} = [{vals}]: {c.derived[key]}")
+    return out
