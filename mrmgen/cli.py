@@ -212,6 +212,11 @@ def _cmd_import_urdf(args) -> int:
         f"wrote {args.output}: robot '{data['robot']['name']}', {len(names)} joints ({names[0]} .. {names[-1]}) "
         f"from {Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'"
     )
+    if "estimated from the URDF" in text:
+        print(
+            "motor data estimated from the URDF's effort and velocity limits (gear ratio, rotor inertia, "
+            "torque limit; marked 'estimated', docs/stability.md): --gear-ratio and --rotor-inertia set them"
+        )
     return EXIT_OK
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from mrmgen.options import MAX_JOINTS, MAX_MAGNITUDE, MIN_MAGNITUDE, SECTIONS, SIMULATION_ONLY, Section, parse_section
-from mrmgen.soundness import check_chain
+from mrmgen.soundness import check_chain, check_joints
 
 _C_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: `$` would accept a trailing newline
 # The robot name prefixes every CasADi function (`<name>_idc`) and file (`<name>_controller.c`):
@@ -416,6 +416,7 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         sections=sections,
         catalogues=assembled.catalogues,
     )
+    check_joints(ck, joints)  # before the dynamics the gains are chosen from
     sections["controller"] = derived_gains(chain, set(data.get("controller", {})))
     check_chain(ck, joints, sections)
     return chain

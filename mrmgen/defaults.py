@@ -1,19 +1,21 @@
 """The controller's gains from the chain's dynamics, for every key the configuration leaves out
 (docs/stability.md gives the derivation and the measurements; values the user writes win).
 
-The rule, per joint i, with J_r = I_m beta (rotor side), a = max_q M_ii(q) / beta (the link
-inertia reflected to the motor side, over the workspace, stability.postures), C_h = C_H max_q
-(J^T J)_ii (the design human's damping, stability.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
+The rule, per joint i, with J_r = I_m beta (rotor side), a = max_q sum_j |M_ij(q)| / beta (the
+link inertia reflected to the motor side, coupling included, over the workspace of
+stability.postures), C_h = C_H max_q (J^T J)_ii (the design human's damping,
+stability.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
 
 - inner loop, eq. (37) I_m beta zdot = -K_g1 z: rate K_g1 / J_r = INNER_RATE / T_s, i.e.
   K_g1 = INNER_RATE J_r / T_s (1 for the paper's motor at 1 ms);
 - adaptation and the fuzzy term scale with K_g1 (Lambda = 5 K_g1, output_scale = 0.05 K_g1), so
   that their share of the torque stays the paper's;
 - impedance, eq. (23): the paper's (M_d, C_d, G_d) = (0.05, 2, 10) slowed by s >= 1 to
-  (0.05 s, 2, 10 / s), which divides g, h and K_a by s and keeps the target's damping ratio. s is
-  the smallest value that keeps the delay number Gamma = a T_s (g + K_a C_h) / J_r (the torque
-  sensor's one-period lag against the loop's damping, docs/stability.md) below DELAY_NUMBER and
-  the outer rate g + K_a C_h below OUTER_RATIO K_g1 / J_r;
+  (0.05 s^2, 2 s, 10), which divides g and h by s and K_a by s^2 and keeps the target's damping
+  ratio and its static stiffness G_d (how far a push moves the robot off the estimate of the
+  human's intention). s is the smallest value that keeps the delay number
+  Gamma = a T_s (g + K_a C_h) / J_r (the torque sensor's one-period lag against the loop's
+  damping, docs/stability.md) below DELAY_NUMBER and g + K_a C_h below OUTER_RATIO K_g1 / J_r;
 - weight_bound = torque_limit, torque_rate_limit = 100 / s * torque_limit (the paper's 2 N m and
   200 N m/s for its 2 N m).
 """
@@ -26,9 +28,11 @@ import numpy as np
 
 #: K_g1 T_s / (I_m beta): the inner loop's rate times the period (the paper's motor at 1 ms: 0.2)
 INNER_RATE = 0.2
-#: largest delay number Gamma = a T_s (g + K_a C_h) / J_r of a default design; the sampled loop
-#: loses stability near Gamma = 1 (docs/stability.md), so this leaves a factor 4
-DELAY_NUMBER = 0.25
+#: largest delay number Gamma = a T_s (g + K_a C_h) / J_r of a default design. One joint alone
+#: loses stability near Gamma = 1 (docs/stability.md); the coupling of a long chain's joints
+#: through M(q) needs more room: 0.125 keeps every arm of tests/test_stability.py stable at
+#: 1.5 T_s, 0.25 did not (7 joints, 5 kg m^2)
+DELAY_NUMBER = 0.125
 #: largest (g + K_a C_h) / (K_g1 / J_r): the impedance's rate against the inner loop's
 OUTER_RATIO = 0.5
 
@@ -82,9 +86,16 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
     md0, cd0, gd0 = BASE_IMPEDANCE
     kb, kc = cd0 / md0, gd0 / md0
     g0 = kb / 2 + np.sqrt(kb * kb / 4 - kc)
-    outer0 = g0 + ch / md0  # g + K_a C_h at s = 1
-    gamma0 = a * ts * outer0 / jr
-    s = np.maximum.reduce([np.ones_like(jr), gamma0 / DELAY_NUMBER, outer0 / (OUTER_RATIO * k_g1 / jr)])
+    # at scale s: g -> g / s, K_a -> K_a / s^2, so g + K_a C_h = g0 / s + (K_a0 C_h) / s^2
+    ka_ch = ch / md0
+
+    def smallest_scale(limit):  # the s >= 1 that brings g0 / s + ka_ch / s^2 down to `limit`
+        return np.maximum(1.0, (g0 + np.sqrt(g0 * g0 + 4.0 * limit * ka_ch)) / (2.0 * limit))
+
+    s = np.maximum(
+        smallest_scale(DELAY_NUMBER * jr / (a * ts)),  # Gamma <= DELAY_NUMBER
+        smallest_scale(OUTER_RATIO * k_g1 / jr),
+    )
     tl = np.asarray(controller.torque_limit, float)
     bound = np.asarray(controller.weight_bound, float) if "weight_bound" in controller.written else tl
     # the checks of soundness.py hold for the chosen values too: the initial W2 within its bound,
@@ -102,9 +113,9 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
         "k_g1": (t(k_g1), f"{INNER_RATE:g} I_m beta / T_s"),
         "adaptation_gain": (t(lam), f"{BASE_ADAPTATION:g} K_g1"),
         "output_scale": (t(scale), f"{BASE_OUTPUT_SCALE:g} K_g1, at most weight_bound"),
-        "impedance_inertia": (t(md0 * s), f"{md0:g} s; " + why_s),
-        "impedance_damping": (t(np.full_like(jr, cd0)), f"{cd0:g} (s divides g, h by s)"),
-        "impedance_stiffness": (t(gd0 / s), f"{gd0:g} / s"),
+        "impedance_inertia": (t(md0 * s * s), f"{md0:g} s^2; " + why_s),
+        "impedance_damping": (t(cd0 * s), f"{cd0:g} s (g, h divided by s)"),
+        "impedance_stiffness": (t(np.full_like(jr, gd0)), f"{gd0:g} (the target's static stiffness kept)"),
         "weight_bound": (t(tl), "torque_limit"),
         "torque_rate_limit": (t(RATE_PER_LIMIT * tl), f"{RATE_PER_LIMIT:g} / s * torque_limit"),
     }

@@ -17,8 +17,7 @@ MAX_SPAN_WIDTHS = 1e4
 
 def check_chain(ck, joints, sections: dict[str, Any]) -> None:
     """Raise (through `ck.fail`) for the first unsound combination of keys."""
-    for i, j in enumerate(joints):
-        _inertia(ck, j.link.inertia, f"joints[{i}].link.inertia")
+    check_joints(ck, joints)
     c, it = sections["controller"], sections["intention"]
     n = len(joints)
     ts = c.sample_period
@@ -90,6 +89,13 @@ def check_chain(ck, joints, sections: dict[str, Any]) -> None:
     problem = simulation_steps_problem(sections["simulation"].duration, ts, n)
     if problem:
         ck.fail("simulation.duration", problem)
+
+
+def check_joints(ck, joints) -> None:
+    """The joints' own data: each link inertia that of a rigid body (what the dynamics of the
+    chain, and the gains chosen from it, need)."""
+    for i, j in enumerate(joints):
+        _inertia(ck, j.link.inertia, f"joints[{i}].link.inertia")
 
 
 def simulation_steps_problem(duration: float, ts: float, n: int) -> str | None:

@@ -290,7 +290,28 @@ def test_hand_worked_values(hand_urdf):
     assert j1["gear_ratio"] == 50.0
     off = urdf_config_dict(hand_urdf, "base", "flange", urdf_dynamics=False)
     assert off["joints"][0]["friction"]["viscous"] == DEFAULT_FRICTION[0]
-    assert off["joints"][0]["gear_ratio"] == DEFAULT_GEAR_RATIO
+    # motor data left out: from <limit effort="10" velocity="2">, by urdf.motors' documented rule
+    assert off["joints"][0]["gear_ratio"] == 150.0  # 300 rad/s of motor speed at 2 rad/s
+    assert off["joints"][0]["rotor_inertia"] == pytest.approx(5e-5 * (10 / 200) ** (5 / 3), rel=1e-3)
+    # the continuous joint 2 has no <limit>: the defaults, and the controller's default torque limit
+    assert off["joints"][1]["gear_ratio"] == DEFAULT_GEAR_RATIO
+    assert off["controller"]["torque_limit"] == [pytest.approx(10 / 150, rel=1e-3), 2.0]
+
+
+def test_motor_estimates_are_marked_and_flags_win(hand_urdf):
+    """Estimated motor data say so in the TOML; explicit values replace the estimates, and the
+    torque limit follows the gear ratio given."""
+    text = import_urdf(hand_urdf, "base", "flange")
+    lines = [ln for ln in text.splitlines() if ln.startswith(("rotor_inertia", "gear_ratio", "torque_limit"))]
+    assert len(lines) == 5 and all("estimated" in ln for ln in lines[:2]), lines
+    assert all("default" in ln for ln in lines[2:4]), lines  # joint 2: no <limit>
+    assert "estimated: URDF <limit effort> / gear_ratio" in text
+    given = urdf_config_dict(hand_urdf, "base", "flange", gear_ratio=50.0, rotor_inertia=2e-5)
+    assert [j["gear_ratio"] for j in given["joints"]] == [50.0, 50.0]
+    assert [j["rotor_inertia"] for j in given["joints"]] == [2e-5, 2e-5]
+    assert given["controller"]["torque_limit"] == [0.2, 2.0]  # effort 10 / 50; joint 2 has none
+    text = import_urdf(hand_urdf, "base", "flange", gear_ratio=50.0, rotor_inertia=2e-5)
+    assert "estimated from the URDF <limit" not in text
 
 
 def test_per_joint_arguments_and_name(hand_urdf):

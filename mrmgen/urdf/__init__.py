@@ -17,8 +17,10 @@ placement and merged the inertia of fixed links into the moving link they hang f
 - tool: `tool_xyz` is a point in the tip link's frame (the tip may be fixed to the last moving
   link through fixed joints; that placement is composed).
 - what a URDF has no word for (rotor inertia, gear ratio, Stribeck friction) comes from the
-  arguments, and the TOML says so next to each value. A URDF <dynamics damping friction> (joint
-  side) becomes the motor-side viscous and Coulomb friction divided by the gear ratio, unless
+  arguments, or is estimated from the joint's <limit effort velocity> (`motors`: the gear ratio,
+  rotor inertia and motor torque limit), and the TOML says so next to each value. A URDF
+  <dynamics damping friction> (joint side) becomes the motor-side viscous and Coulomb friction
+  divided by the gear ratio, unless
   `urdf_dynamics=False`; a zero there counts as absent.
 - mimic joints in the chain are refused (a module is driven on its own); past the tip they are
   locked like any other joint. Where Pinocchio cannot resolve a mimic joint (its primary joint
@@ -58,15 +60,17 @@ def urdf_config_dict(
     tip_link: str,
     *,
     tool_xyz: Sequence[float] = (0.0, 0.0, 0.0),
-    rotor_inertia: float | Sequence[float] = DEFAULT_ROTOR_INERTIA,
-    gear_ratio: float | Sequence[float] = DEFAULT_GEAR_RATIO,
+    rotor_inertia: float | Sequence[float] | None = None,
+    gear_ratio: float | Sequence[float] | None = None,
     friction: Sequence[float] | Sequence[Sequence[float]] = DEFAULT_FRICTION,
     urdf_dynamics: bool = True,
     name: str | None = None,
 ) -> dict:
     """The chain from `base_link` to `tip_link` as plain configuration data (`config.from_dict`).
 
-    `rotor_inertia` and `gear_ratio` are one number or one per joint; `friction` is
+    `rotor_inertia` and `gear_ratio` are one number or one per joint; left out (None), they are
+    estimated from the URDF's <limit effort velocity> where it has them (`motors`), else
+    DEFAULT_ROTOR_INERTIA and DEFAULT_GEAR_RATIO; `friction` is
     (f_b, f_c, f_s, f_t) or one such 4-tuple per joint. `name` defaults to a C identifier made
     from the URDF robot name. Raises `ConfigError(urdf_path, joint or link, problem)`.
     """
@@ -81,8 +85,8 @@ def import_urdf(
     tip_link: str,
     *,
     tool_xyz: Sequence[float] = (0.0, 0.0, 0.0),
-    rotor_inertia: float | Sequence[float] = DEFAULT_ROTOR_INERTIA,
-    gear_ratio: float | Sequence[float] = DEFAULT_GEAR_RATIO,
+    rotor_inertia: float | Sequence[float] | None = None,
+    gear_ratio: float | Sequence[float] | None = None,
     friction: Sequence[float] | Sequence[Sequence[float]] = DEFAULT_FRICTION,
     urdf_dynamics: bool = True,
     name: str | None = None,

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import _C_RESERVED, _CASADI_KEYWORDS, GRAVITY, MAX_NAME_LENGTH, ConfigError
+from mrmgen.urdf import motors
 from mrmgen.urdf.sanity import check_urdf
 
 # Placeholders for what a URDF lacks: a small harmonic-drive module (the values of
@@ -45,6 +46,10 @@ class _Module:
     friction: list[float]
     friction_note: list[str]
     locked: list[str] = field(default_factory=list)  # joints past the tip merged here
+    effort: float = 0.0  # URDF <limit effort> (N m), 0: none
+    velocity: float = 0.0  # URDF <limit velocity> (rad/s), 0: none
+    torque_limit: float | None = None  # effort / gear_ratio: the motor torque limit
+    notes: dict[str, str] = field(default_factory=dict)  # rotor_inertia / gear_ratio: "estimated" or "default"
 
 
 @dataclass
@@ -273,8 +278,23 @@ def _import(
                 )
 
     n = len(chain)
+    # motor data left out: estimated from the URDF's <limit effort velocity> where it has them
+    efforts = [float(model.effortLimit[model.idx_vs[j]]) for j in chain]
+    speeds = [float(model.velocityLimit[model.idx_vs[j]]) for j in chain]
+    estimated: dict[str, list[bool]] = {}
+    if gear_ratio is None:
+        guesses = [motors.gear_ratio(v) for v in speeds]
+        estimated["gear_ratio"] = [g is not None for g in guesses]
+        gear_ratio = [DEFAULT_GEAR_RATIO if g is None else g for g in guesses]
+    if rotor_inertia is None:
+        guesses = [motors.rotor_inertia(e) for e in efforts]
+        estimated["rotor_inertia"] = [g is not None for g in guesses]
+        rotor_inertia = [DEFAULT_ROTOR_INERTIA if g is None else g for g in guesses]
     rotor = _per_joint(rotor_inertia, n, "rotor_inertia", path)
     gear = _per_joint(gear_ratio, n, "gear_ratio", path)
+    limits = [
+        motors.torque_limit(e, b) if isinstance(b, (int, float)) and b > 0 else None for e, b in zip(efforts, gear)
+    ]
     fric = _per_joint(friction, n, "friction", path, width=4)
     # their ranges are the configuration's to check (writer._as_dict, naming the URDF joint)
     if not (
@@ -323,6 +343,9 @@ def _import(
                 inertia=_inertia6(inertia),
                 rotor_inertia=rotor[k],
                 gear_ratio=gear[k],
+                effort=efforts[k],
+                velocity=speeds[k],
+                torque_limit=limits[k],
                 friction=f,
                 friction_note=note,
                 locked=[model.names[c] for c in past] if jid == jt else [],
@@ -338,6 +361,9 @@ def _import(
             ("gear_ratio", gear, DEFAULT_GEAR_RATIO),
         )
     }
+    for key, flags in estimated.items():  # per joint: estimated from the URDF, or the default
+        for m, flag in zip(modules, flags):
+            m.notes[key] = "estimated" if flag else "default"
     return _Import(
         file_name=path.name,
         source=str(path),

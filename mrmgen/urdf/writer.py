@@ -10,7 +10,10 @@ import tomllib
 from pathlib import Path
 
 from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
+from mrmgen.options import SECTIONS
 from mrmgen.urdf.reader import _Import
+
+TORQUE_LIMIT = SECTIONS["controller"]["torque_limit"].default  # where a joint has no <limit effort>
 
 
 def write_config(text: str, path: str | os.PathLike) -> Path:
@@ -50,6 +53,9 @@ def _as_dict(imp: _Import) -> dict:
         ],
         "tool": {"origin_xyz": imp.tool},
     }
+    limits = [m.torque_limit for m in imp.modules]
+    if any(v is not None for v in limits):  # the motor torque that gives the URDF's effort
+        data["controller"] = {"torque_limit": [TORQUE_LIMIT if v is None else v for v in limits]}
     try:
         from_dict(data, source=imp.source)  # what we hand out must be a valid configuration
     except ConfigError as exc:
@@ -97,6 +103,14 @@ def _line(key: str, value, comment: str = "") -> str:
     return f"{text:<40} # {comment}" if comment else text
 
 
+def _motor_note(imp: _Import, m, key: str) -> str:
+    note = m.notes.get(key, imp.notes[key])
+    if note == "estimated":
+        limit = f"effort {m.effort:g} N m" if key == "rotor_inertia" else f"velocity {m.velocity:g} rad/s"
+        return f"estimated from the URDF <limit {limit}> (docs/stability.md)"
+    return f"not in a URDF: {note}"
+
+
 def _as_toml(imp: _Import) -> str:
     data = _as_dict(imp)
     out = [
@@ -105,7 +119,8 @@ def _as_toml(imp: _Import) -> str:
         "# From the URDF: joint axes and origins (fixed joints composed into the next joint's",
         "# origin) and link inertias (links fixed to a moving link, and everything past the tip with",
         "# its joints locked at zero, merged into that link). A URDF has no motor data: the values",
-        "# marked 'default' are placeholders for your drives, edit them. Friction is motor side",
+        "# marked 'default' are placeholders for your drives and those marked 'estimated' follow from",
+        "# the URDF's joint limits (docs/stability.md): edit both for your drives. Friction is motor side",
         "# (N m); a URDF <dynamics> value is joint side, so it is divided by the gear ratio.",
         "",
         "[robot]",
@@ -121,8 +136,8 @@ def _as_toml(imp: _Import) -> str:
             "# motor_axis: a URDF has none; it defaults to axis (an aligned module)",
             _line("origin_xyz", j["origin_xyz"], "in the parent link frame"),
             _line("origin_rpy", j["origin_rpy"]),
-            _line("rotor_inertia", j["rotor_inertia"], f"kg m^2, not in a URDF: {imp.notes['rotor_inertia']}"),
-            _line("gear_ratio", j["gear_ratio"], f"not in a URDF: {imp.notes['gear_ratio']}"),
+            _line("rotor_inertia", j["rotor_inertia"], "kg m^2, " + _motor_note(imp, m, "rotor_inertia")),
+            _line("gear_ratio", j["gear_ratio"], _motor_note(imp, m, "gear_ratio")),
             "[joints.friction]",
         ]
         out += [_line(k, j["friction"][k], note) for k, note in zip(FRICTION_KEYS, m.friction_note)]
@@ -133,6 +148,14 @@ def _as_toml(imp: _Import) -> str:
             _line("mass", j["link"]["mass"], "kg"),
             _line("com", j["link"]["com"], "link frame"),
             _line("inertia", j["link"]["inertia"], "ixx iyy izz ixy ixz iyz about the com"),
+        ]
+    if "controller" in data:
+        out += [
+            "",
+            "[controller]",
+            "# estimated: URDF <limit effort> / gear_ratio per joint (docs/stability.md), "
+            f"{TORQUE_LIMIT:g} where the URDF has none",
+            _line("torque_limit", data["controller"]["torque_limit"], "N m, motor side"),
         ]
     out += [
         "",
