@@ -335,7 +335,15 @@ def _cmd_campaign(args) -> int:
 def _cmd_keys(args) -> int:
     from mrmgen.options import key_reference
 
-    print(key_reference())
+    if args.config is None:
+        print(key_reference())
+        return EXIT_OK
+    from mrmgen.defaults import explain
+
+    chain = load(args.config)
+    lines = explain(chain)
+    print(f"{Path(args.config).name}: the [controller] gains chosen from the arm (docs/stability.md)")
+    print("\n".join(lines) if lines else "none: the file writes every one of them")
     return EXIT_OK
 
 
@@ -483,6 +491,7 @@ def parser() -> argparse.ArgumentParser:
     r.set_defaults(run=_cmd_run)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
+    k.add_argument("config", nargs="?", help="a configuration: print the gains chosen for it from the arm, and why")
     k.set_defaults(run=_cmd_keys)
     return p
 

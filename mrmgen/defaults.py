@@ -106,8 +106,9 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
     def t(x) -> tuple[float, ...]:
         return tuple(float(f"{v:.6g}") for v in np.broadcast_to(x, jr.shape))
 
-    why_s = f"s = max(1, Gamma / {DELAY_NUMBER:g}, (g + K_a C_h) / ({OUTER_RATIO:g} K_g1 / (I_m beta))) = " + ", ".join(
-        f"{v:.3g}" for v in s
+    why_s = (
+        f"s >= 1 smallest with Gamma = a T_s (g + K_a C_h) / (I_m beta) <= {DELAY_NUMBER:g} and "
+        f"g + K_a C_h <= {OUTER_RATIO:g} K_g1 / (I_m beta): s = " + ", ".join(f"{v:.3g}" for v in s)
     )
     return {
         "k_g1": (t(k_g1), f"{INNER_RATE:g} I_m beta / T_s"),

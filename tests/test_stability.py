@@ -126,3 +126,17 @@ def test_the_bundled_examples_parse_the_same_way_twice():
     text = (EXAMPLES / "paper_2dof.toml").read_text()
     a, b = from_dict(tomllib.loads(text)), from_dict(copy.deepcopy(tomllib.loads(text)))
     assert a.config_hash() == b.config_hash()
+
+
+def test_keys_prints_the_chosen_gains(capsys, tmp_path):
+    from mrmgen import cli
+
+    assert cli.main(["keys", str(EXAMPLES / "paper_2dof.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "controller.k_g1 = [1, 1]: 0.2 I_m beta / T_s" in out
+    assert "controller.impedance_inertia = [0.05, 0.05]" in out
+    written = tmp_path / "w.toml"
+    text = (EXAMPLES / "paper_2dof.toml").read_text()
+    written.write_text(text + "\n[controller]\nk_g1 = 2.0\n")
+    assert cli.main(["keys", str(written)]) == 0
+    assert "controller.k_g1" not in capsys.readouterr().out
