@@ -90,12 +90,15 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
     ka_ch = ch / md0
 
     def smallest_scale(limit):  # the s >= 1 that brings g0 / s + ka_ch / s^2 down to `limit`
-        return np.maximum(1.0, (g0 + np.sqrt(g0 * g0 + 4.0 * limit * ka_ch)) / (2.0 * limit))
+        with np.errstate(all="ignore"):
+            s = (g0 + np.sqrt(g0 * g0 + 4.0 * limit * ka_ch)) / (2.0 * limit)
+        return np.where(np.isfinite(limit), np.maximum(1.0, s), 1.0)  # no limit (a = 0): s = 1
 
-    s = np.maximum(
-        smallest_scale(DELAY_NUMBER * jr / (a * ts)),  # Gamma <= DELAY_NUMBER
-        smallest_scale(OUTER_RATIO * k_g1 / jr),
-    )
+    with np.errstate(divide="ignore"):
+        s = np.maximum(
+            smallest_scale(DELAY_NUMBER * jr / (a * ts)),  # Gamma <= DELAY_NUMBER
+            smallest_scale(OUTER_RATIO * k_g1 / jr),
+        )
     tl = np.asarray(controller.torque_limit, float)
     bound = np.asarray(controller.weight_bound, float) if "weight_bound" in controller.written else tl
     # the checks of soundness.py hold for the chosen values too: the initial W2 within its bound,

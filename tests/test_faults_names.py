@@ -97,7 +97,13 @@ def _keys(data, prefix=""):
     return out
 
 
-EXPECTED_KEYS = _keys(tomllib.loads(to_toml(base_config()))) | {"robot.gravity", "joints.origin_rpy"}
+# import-urdf also writes the motor torque limits estimated from the URDF's <limit effort>
+EXPECTED_KEYS = _keys(tomllib.loads(to_toml(base_config()))) | {
+    "robot.gravity",
+    "joints.origin_rpy",
+    "controller",
+    "controller.torque_limit",
+}
 
 
 def test_newline_names_do_not_inject_toml(tmp_path):

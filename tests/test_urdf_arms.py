@@ -1,0 +1,55 @@
+"""Real arms and legs of example-robot-data, imported with import-urdf's defaults (motor data
+estimated from the URDF's limits) and simulated with the defaults (gains chosen from the arm,
+docs/stability.md): each is accepted. Heavy and light, long and short reach, 3 to 7 joints."""
+
+from __future__ import annotations
+
+import importlib.metadata
+from pathlib import Path
+
+import pytest
+
+from mrmgen.config import load
+from mrmgen.runtime.simulation.metrics import acceptance
+from mrmgen.runtime.simulation.simulate import simulate
+from mrmgen.stability import Analysis
+from mrmgen.urdf import import_urdf, write_config
+
+# id: (file inside example-robot-data's robots/, base link, tip link, tool point in the tip link)
+ARMS = {
+    "ur3": ("ur_description/urdf/ur3_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6 joints, light
+    "ur5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6, 0.85 m reach
+    "kinova": (  # 6 joints, continuous
+        "kinova_description/robots/kinova.urdf",
+        "j2s6s200_link_base",
+        "j2s6s200_end_effector",
+        (0.0, 0.0, 0.02),
+    ),
+    "z1": ("z1_description/urdf/z1.urdf", "link00", "gripperStator", (0.05, 0.0, 0.0)),  # 6, short
+    "go1_leg": ("go1_description/urdf/go1.urdf", "trunk", "FL_foot", (0.0, 0.0, 0.0)),  # 3 joints, a leg
+    "so100": ("so_arm_description/urdf/so100.urdf", "base", "gripper", (0.0, -0.05, 0.0)),  # 5, tiny
+}
+DURATION = 8.0  # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth)
+
+
+def robot_file(rel: str) -> Path:
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.fail("the test dependency example-robot-data is not installed (pip install example-robot-data)")
+    for f in dist.files or []:
+        if f.as_posix().endswith("robots/" + rel):
+            return Path(dist.locate_file(f))
+    pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("arm", sorted(ARMS))
+def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
+    rel, base, tip, tool = ARMS[arm]
+    path = write_config(import_urdf(robot_file(rel), base, tip, tool_xyz=tool), tmp_path / f"{arm}.toml")
+    chain = load(path)
+    assert Analysis(chain).stable()
+    m = simulate(chain, controller="c", duration=DURATION, progress=False, figures=False)
+    verdict = acceptance(m)
+    assert verdict["passed"], (arm, verdict["verdict"], {k: m[k] for k in ("intention_error_ratio", "force_ratio_end")})
