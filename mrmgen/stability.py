@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import expm
+from threadpoolctl import threadpool_limits
 
 from mrmgen.config import Chain
 from mrmgen.runtime.controller import fuzzy_basis, table_i_levels
@@ -180,6 +181,12 @@ class Analysis:
     def spectral_radius(self, ts: float | None = None, gains: Gains | None = None) -> float:
         ts = self.chain.controller.sample_period if ts is None else ts
         gains = gains or Gains.of(self.chain)
+        # matrices of 5n: a threaded BLAS only waits for its threads (50 times slower on a busy
+        # machine at 24 joints)
+        with threadpool_limits(1):
+            return self._radius(ts, gains)
+
+    def _radius(self, ts: float, gains: Gains) -> float:
         return max(
             float(np.max(np.abs(np.linalg.eigvals(one_period_map(self.chain, p, ts, gains, self.ref, q)))))
             for p, q in zip(self.points, self.qs)

@@ -28,8 +28,12 @@ ARMS = {
     "z1": ("z1_description/urdf/z1.urdf", "link00", "gripperStator", (0.05, 0.0, 0.0)),  # 6, short
     "go1_leg": ("go1_description/urdf/go1.urdf", "trunk", "FL_foot", (0.0, 0.0, 0.0)),  # 3 joints, a leg
     "so100": ("so_arm_description/urdf/so100.urdf", "base", "gripper", (0.0, -0.05, 0.0)),  # 5, tiny
+    "ur10": ("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6, heavy, 1.3 m
 }
-DURATION = 8.0  # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth)
+# s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
+# slowed impedance (docs/stability.md) needs the paper's 30 s: its intention error is 0.127 of
+# the motion over 8 s, 0.110 over 15 s, 0.076 over 30 s.
+DURATION = {"ur10": 30.0}
 
 
 def robot_file(rel: str) -> Path:
@@ -50,6 +54,6 @@ def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
     path = write_config(import_urdf(robot_file(rel), base, tip, tool_xyz=tool), tmp_path / f"{arm}.toml")
     chain = load(path)
     assert Analysis(chain).stable()
-    m = simulate(chain, controller="c", duration=DURATION, progress=False, figures=False)
+    m = simulate(chain, controller="c", duration=DURATION.get(arm, 8.0), progress=False, figures=False)
     verdict = acceptance(m)
     assert verdict["passed"], (arm, verdict["verdict"], {k: m[k] for k in ("intention_error_ratio", "force_ratio_end")})
