@@ -126,7 +126,7 @@ def one_period_map(chain: Chain, p: Posture, ts: float, gains: Gains, ref: Refer
     """The 5n x 5n matrix X_{k+1} = Phi X_k of the sampled loop, X = (q, qd, tau_prev, tau_jfl, w)."""
     n = chain.n
     link = chain.controller.interaction_path == "link"
-    plant_link = chain.plant.interaction_path == "link" if "plant" in chain.sections else True
+    plant_link = link  # the robot the controller is configured for (a mismatch is a hazard of its own)
     im, beta = ref.im, ref.beta
     fb = ref.fr[:, 0]
     A_idc, _ = ref.idc_coefficients(np.asarray(q, float))
