@@ -243,6 +243,11 @@ def _cmd_import_urdf(args) -> int:
         f"wrote {args.output}: robot '{data['robot']['name']}', {len(names)} joints ({names[0]} .. {names[-1]}) "
         f"from {Path(args.urdf).name}, {args.base} -> {args.tip}; edit the values marked 'default'"
     )
+    if "estimated from the URDF" in text:
+        print(
+            "motor data estimated from the URDF's effort and velocity limits (gear ratio, rotor inertia, "
+            "torque limit; marked 'estimated', docs/stability.md): --gear-ratio and --rotor-inertia set them"
+        )
     return EXIT_OK
 
 
@@ -426,7 +431,15 @@ def _margin(text: str) -> float:
 def _cmd_keys(args) -> int:
     from mrmgen.options import key_reference
 
-    print(key_reference())
+    if args.config is None:
+        print(key_reference())
+        return EXIT_OK
+    from mrmgen.defaults import explain
+
+    chain = load(args.config)
+    lines = explain(chain)
+    print(f"{Path(args.config).name}: the [controller] gains chosen from the arm (docs/stability.md)")
+    print("\n".join(lines) if lines else "none: the file writes every one of them")
     return EXIT_OK
 
 
@@ -602,6 +615,7 @@ def parser() -> argparse.ArgumentParser:
     tu.set_defaults(run=_cmd_tune)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")
+    k.add_argument("config", nargs="?", help="a configuration: print the gains chosen for it from the arm, and why")
     k.set_defaults(run=_cmd_keys)
     return p
 

@@ -1,0 +1,59 @@
+"""Real arms and legs of example-robot-data, imported with import-urdf's defaults (motor data
+estimated from the URDF's limits) and simulated with the defaults (gains chosen from the arm,
+docs/stability.md): each is accepted. Heavy and light, long and short reach, 5 and 6 joints
+(docs/stability.md lists the arms tried that are not accepted yet, and why)."""
+
+from __future__ import annotations
+
+import importlib.metadata
+from pathlib import Path
+
+import pytest
+
+from mrmgen.config import load
+from mrmgen.runtime.simulation.metrics import acceptance
+from mrmgen.runtime.simulation.simulate import simulate
+from mrmgen.stability import Analysis
+from mrmgen.urdf import import_urdf, write_config
+
+# id: (file inside example-robot-data's robots/, base link, tip link, tool point in the tip link)
+ARMS = {
+    "ur3": ("ur_description/urdf/ur3_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6 joints, light
+    "ur5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6, 0.85 m reach
+    "kinova": (  # 6 joints, continuous
+        "kinova_description/robots/kinova.urdf",
+        "j2s6s200_link_base",
+        "j2s6s200_end_effector",
+        (0.0, 0.0, 0.02),
+    ),
+    "z1": ("z1_description/urdf/z1.urdf", "link00", "gripperStator", (0.05, 0.0, 0.0)),  # 6, short
+    "so100": ("so_arm_description/urdf/so100.urdf", "base", "gripper", (0.0, -0.05, 0.0)),  # 5, tiny
+    "ur10": ("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6, heavy, 1.3 m
+}
+# s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
+# slowed impedance (docs/stability.md) needs the paper's 30 s: its intention error is 0.127 of
+# the motion over 8 s, 0.110 over 15 s, 0.076 over 30 s.
+DURATION = {"ur10": 30.0}
+
+
+def robot_file(rel: str) -> Path:
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.fail("the test dependency example-robot-data is not installed (pip install example-robot-data)")
+    for f in dist.files or []:
+        if f.as_posix().endswith("robots/" + rel):
+            return Path(dist.locate_file(f))
+    pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("arm", sorted(ARMS))
+def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
+    rel, base, tip, tool = ARMS[arm]
+    path = write_config(import_urdf(robot_file(rel), base, tip, tool_xyz=tool), tmp_path / f"{arm}.toml")
+    chain = load(path)
+    assert Analysis(chain).stable()
+    m = simulate(chain, controller="c", duration=DURATION.get(arm, 8.0), progress=False, figures=False)
+    verdict = acceptance(m)
+    assert verdict["passed"], (arm, verdict["verdict"], {k: m[k] for k in ("intention_error_ratio", "force_ratio_end")})
