@@ -10,7 +10,8 @@ import math
 import pytest
 from conftest import EXAMPLE, run_cli
 
-from mrmgen.config import load
+from mrmgen.config import load, with_overrides
+from mrmgen.overrides import as_overrides
 from mrmgen.runtime.simulation.simulate import simulate
 from mrmgen.runtime.simulation.verdict import (
     ACCEPT_FORCE_RATIO,
@@ -127,11 +128,26 @@ def _strict(text: str) -> dict:
     return json.loads(text, parse_constant=refuse)
 
 
+# the paper's 2-joint gains, written out: on a heavy 7-joint arm at 1 ms they are unstable (docs/stability.md)
+PAPER_GAINS = {
+    "controller.impedance_inertia": 0.05,
+    "controller.impedance_damping": 2.0,
+    "controller.impedance_stiffness": 10.0,
+    "controller.k_g1": 1.0,
+    "controller.adaptation_gain": 5.0,
+    "controller.output_scale": 0.05,
+    "controller.weight_bound": 2.0,
+    "controller.torque_rate_limit": 200.0,
+}
+
+
 def test_an_unstable_seven_joint_arm_is_told_when_and_what_to_change(tmp_path):
-    """A random 7-joint arm at the default 1 ms oscillates from about 4 s into the run (measured:
-    at the torque limit 0.18 of the time, the command at its rate limit in 25 % of the periods)."""
+    """A random 7-joint arm at 1 ms with the paper's gains written out oscillates from about 4 s
+    into the run (measured: at the torque limit 0.18 of the time, the command at its rate limit in
+    25 % of the periods)."""
     out = tmp_path / "sim"
-    m = simulate(random_chain(7, 0), out, controller="c", duration=10.0, progress=False, figures=False)
+    chain = with_overrides(random_chain(7, 0), as_overrides(PAPER_GAINS))
+    m = simulate(chain, out, controller="c", duration=10.0, progress=False, figures=False)
     data = _strict((out / "metrics.json").read_text())
     a = data["acceptance"]
     assert a["verdict"] == m["acceptance"]["verdict"] and not a["passed"] and a["judged"]
