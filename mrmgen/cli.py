@@ -419,8 +419,8 @@ def parser() -> argparse.ArgumentParser:
     u.set_defaults(run=_cmd_import_urdf)
 
     a = sub.add_parser("assemble", help="print the per-joint configuration a module [assembly] expands to")
-    a.add_argument("config")
-    a.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
+    a.add_argument("config", help="configuration file (TOML) with an [assembly] of modules")
+    _out(a, False, "CONFIG.toml", "write here instead of printing")
     a.set_defaults(run=_cmd_assemble)
 
     s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
@@ -451,8 +451,8 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(run=_cmd_simulate)
 
     c = sub.add_parser("campaign", help="many seeded closed loops with keys drawn, on Dask; results.parquet")
-    c.add_argument("config")
-    c.add_argument("-o", "--output", required=True, metavar="DIR")
+    c.add_argument("config", help="configuration file (TOML): the nominal robot and scenario")
+    _out(c, True, "DIR", "the campaign folder (new, empty, or a campaign to complete)")
     c.add_argument("--samples", type=_count, required=True, help="number of samples")
     c.add_argument("--seed", type=_seed, default=0, help="the campaign's draw (default 0)")
     c.add_argument("--duration", type=_duration, help="simulated seconds per sample (default: [simulation] duration)")

@@ -1,13 +1,11 @@
-"""The main job and the API tour work end to end, as the README promises."""
+"""The main job works end to end, as the README promises (the API tour: test_docs.py)."""
 
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
-from conftest import EXAMPLE, ROOT, run_cli
+from conftest import EXAMPLE, run_cli
 
 import mrmgen
 
@@ -49,14 +47,6 @@ def test_keys_lists_every_optional_key():
         "model.sign_epsilon",
     ):
         assert f"`{key}`" in r.stdout
-
-
-@pytest.mark.slow
-def test_api_tour_runs():
-    r = subprocess.run([sys.executable, str(ROOT / "examples" / "api_tour.py")], capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-    assert "5 s closed loop" in r.stdout and "MISMATCH" not in r.stdout
-    assert "paper_2dof_idc" in r.stdout
 
 
 def test_simulate_rejects_unusable_arguments_with_exit_2(tmp_path):

@@ -1,0 +1,55 @@
+site_name: mrmgen
+site_description: Modular robot manipulator model and adaptive fuzzy impedance controller generator
+docs_dir: docs
+# outside the repository's tracked files (.gitignore); `mkdocs build --strict` fails on any warning
+site_dir: site
+strict: true
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - navigation.indexes
+    - content.code.copy
+markdown_extensions:
+  - tables
+  - toc:
+      permalink: true
+  - admonition
+  - pymdownx.superfences
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
+
+nav:
+  - Home: index.md
+  - Tutorials:
+      - The paper's example: tutorial/paper-example.md
+      - An arm from a URDF: tutorial/urdf-arm.md
+      - A robot from modules: tutorial/modules-robot.md
+  # How-to guides: a new target (targets.md) and tuning (tuning.md) join here
+  - How-to guides:
+      - A campaign on a cluster: how-to/campaign-on-a-cluster.md
+  # Reference: verdicts (verdicts.md) joins here
+  - Reference:
+      - Configuration file: reference/configuration.md
+      - Configuration keys: reference/configuration-keys.md
+      - Command line: reference/cli.md
+      - Exit codes: reference/exit-codes.md
+      - Python API: reference/python-api.md
+      - Generated folder: reference/generated-folder.md
+      - Controller C API: reference/c-api.md
+      - Output folders: output.md
+      - Limits: limits.md
+      - MISRA C deviations: misra.md
+  # Explanation: stability (stability.md) joins here
+  - Explanation:
+      - The model and its equations: explanation/model.md
+      - Validation: validation.md
+      - What the tests check: explanation/tests.md
+      - Safety on the physical robot: safety.md
+      - Modules: modules.md
+      - Campaigns: campaigns.md
+      - Benchmarks: explanation/benchmarks.md
+      - Layout: explanation/layout.md
