@@ -11,8 +11,14 @@ Then the compiled plant (runtime/simulation/compiled_plant.py) against that refe
 the same run, loop only, with the same compiled controller (targets: the two-joint 30 s loop at
 least 10x faster; a 7-joint arm's 30 s loop under 2 s; figures timed apart, made only by simulate).
 
+`--stages` times what `mrmgen simulate` does, stage by stage, in one process (target: 30 s of
+the two-joint experiment under 1 s in all, interpreter start-up and imports apart): the
+controller's build through the content-addressed cache (a first run compiles, a rerun loads),
+the plant's set-up and the loop, the metrics, and the figures.
+
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python] [--plants-only]
+                                        [--stages [--repeats 3]]
 """
 
 from __future__ import annotations
@@ -80,6 +86,32 @@ def bench(chain, kind: str, duration: float, work: Path) -> dict:
     return row
 
 
+def simulate_stages(chain, duration: float, work: Path, repeats: int) -> None:
+    """Seconds of each stage of `simulate` with the C controller, `repeats` times in a row."""
+    import numpy as np
+
+    from mrmgen.runtime.ccontroller import cached_c_controller
+
+    q0 = np.array(chain.simulation.initial_position, float)
+    print(f"\n`mrmgen simulate` of {chain.name}, {duration:g} s, C controller, compiled plant, by stage (s):\n")
+    print("| run | controller (cache) | plant set-up + loop | of which loop | metrics | figures | total |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for k in range(repeats):
+        t0 = time.perf_counter()
+        ctrl = cached_c_controller(chain, q0)
+        t1 = time.perf_counter()
+        tr = run(chain, controller=ctrl, duration=duration)
+        t2 = time.perf_counter()
+        m = metrics(tr)
+        t3 = time.perf_counter()
+        write_figures(tr, work / f"stages-{k}", m)
+        t4 = time.perf_counter()
+        print(
+            f"| {k + 1} | {t1 - t0:.3f} | {t2 - t1:.3f} | {tr.timing['loop_s']:.3f} | {t3 - t2:.3f} | "
+            f"{t4 - t3:.3f} | {t4 - t0:.2f} |"
+        )
+
+
 def plant_loops(chain, duration: float, work: Path, repeats: int = 2) -> dict:
     """Loop seconds (best of `repeats`) of the reference and the compiled plant with one compiled
     controller, and of the figures; the plant's interaction path is the controller's."""
@@ -141,8 +173,14 @@ def main() -> None:
     ap.add_argument(
         "--path", choices=("link", "motor"), help="the plant's interaction path (default: the controller's)"
     )
+    ap.add_argument("--stages", action="store_true", help="only the stages of `mrmgen simulate`")
+    ap.add_argument("--repeats", type=int, default=3, help="runs of --stages (the first may compile)")
     args = ap.parse_args()
     chain = load(args.config)
+    if args.stages:
+        with tempfile.TemporaryDirectory() as tmp:
+            simulate_stages(chain, args.duration, Path(tmp), args.repeats)
+        return
     if args.plants_only:
         with tempfile.TemporaryDirectory() as tmp:
             plants_table(chain, args.duration, Path(tmp), args.path)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain
-from mrmgen.runtime.build import compile_shared, load_shared
+from mrmgen.runtime.build import cached_shared_library, compile_shared, load_shared
 from mrmgen.status import FLAGS
 
 _FLAG_ADAPTATION, _FLAG_INTENTION = FLAGS["ADAPTATION"], FLAGS["INTENTION"]  # the header's switches
@@ -179,6 +179,40 @@ def build_c_controller(
         work = Path(work_dir if work_dir is not None else tmp)
         generate_folder(chain, work / "generated", precision)
         return folder_controller(work / "generated", chain, q0, precision, cc, cflags, lib_dir=work, **switches)
+
+
+def controller_translation_unit(files: dict[str, str], sources: tuple[str, ...]) -> str:
+    """The `sources` of a generated folder (`files`: name -> text) as one C text, each local
+    header inlined where it is first included: one source text to compile, hash and cache."""
+    seen: set[str] = set()
+
+    def expand(name: str) -> list[str]:
+        lines = []
+        for line in files[name].splitlines():
+            head = line.strip()
+            if head.startswith('#include "') and head.endswith('"') and head[10:-1] in files:
+                header = head[10:-1]
+                if header not in seen:
+                    seen.add(header)
+                    lines += expand(header)
+                continue
+            lines.append(line)
+        return lines
+
+    return "\n".join(line for src in sources for line in expand(src)) + "\n"
+
+
+def cached_c_controller(chain: Chain, q0, precision: str = "double", **switches) -> CController:
+    """The generated controller of `chain`, compiled once per generated source text (the build
+    cache of runtime.build.cached_shared_library): a rerun of the same configuration only loads it."""
+    from mrmgen.codegen.controller_c import controller_sources
+    from mrmgen.codegen.model_c import model_sources
+    from mrmgen.derivation import derive_model, model_functions
+
+    files = dict(model_sources(model_functions(derive_model(chain)), precision))
+    files.update(controller_sources(chain, precision))
+    source = controller_translation_unit(files, (f"{chain.name}_model.c", f"{chain.name}_controller.c"))
+    return CController(cached_shared_library(f"{chain.name}_ctrl", source), chain, q0, precision=precision, **switches)
 
 
 def folder_controller(

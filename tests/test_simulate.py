@@ -254,14 +254,18 @@ def test_metrics_json_and_figures(chain, tmp_path, capsys, monkeypatch):
     assert data["seed"] == 7 and data["duration_s"] == pytest.approx(1.5)
     assert data["controller"] == "c" and data["status_errors"] == 0
     names = {
-        "fig1_joint1_position.png",
-        "fig2_joint2_position.png",
+        "fig1_joint_positions.png",
+        "fig2_intention_error.png",
         "fig3_tracking_errors.png",
         "fig4_control_torques.png",
         "fig5_fuzzy_weights.png",
         "fig6_membership_functions.png",
         "fig7_intention_estimate.png",
         "fig8_interaction_force.png",
+        "fig9_impedance_error.png",
+        "fig10_status_codes.png",
+        "fig11_tool_path.png",
+        "fig12_verdict.png",
     }
     assert names <= set(data["figures"])
     for name in names:
@@ -306,7 +310,7 @@ def test_cli_simulate_owns_its_folder(tmp_path):
     # 0.05 s is too short to be accepted (exit 1); the folder is written all the same
     assert run_cli(*argv, "-o", out).returncode == 1
     marker = json.loads((out / MARKER).read_text())
-    assert "metrics.json" in marker["files"] and "fig1_joint1_position.png" in marker["files"]
+    assert "metrics.json" in marker["files"] and "fig1_joint_positions.png" in marker["files"]
     (out / "joint7_position.png").write_bytes(b"old")
     (out / MARKER).write_text(json.dumps({**marker, "files": [*marker["files"], "joint7_position.png"]}))
     (out / "notes.txt").write_text("mine")

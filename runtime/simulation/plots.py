@@ -1,7 +1,14 @@
-"""The figures of a closed-loop run, numbered like the paper's Section IV (Fig. 1-6), plus the
-intention estimate against the human's real intention and the interaction force.
+"""The figures of a closed-loop run: each answers one question at a glance.
 
-Uses matplotlib's object API with the Agg canvas (no pyplot, no display, no global state).
+Fig. 1-6 follow the paper's Section IV (joint positions, tracking errors, control torques, fuzzy
+weights, membership functions), with one panel per joint where lines would overlap; Fig. 7-11
+show what the acceptance is judged on (intention estimate and its error, interaction force,
+impedance error z of eq. 30, status codes, tool path), with the metric windows shaded and the
+thresholds drawn; Fig. 12 sums the verdict up.
+
+Uses matplotlib's object API with the Agg canvas (no pyplot, no display, no global state), a
+fixed layout (no constrained-layout solver) and at most `MAX_POINTS` samples per line, so that
+the whole set takes a fraction of a second.
 """
 
 from __future__ import annotations
@@ -11,160 +18,346 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator, NullLocator
+
+from mrmgen.status import STATUS
 
 _LABELS = ("N", "Nm", "Z", "Pm", "P")
+MAX_POINTS = 1500  # per line: a 7.5 in wide figure at 100 dpi has 750 pixel columns
+_DPI = 100
+_WIDTH = 7.5  # in
+_ROW = 1.3  # in per small-multiple row: 7 joints stay under 1,000 px
+_C_Q, _C_D, _C_H, _C_E = "#1f77b4", "#ff7f0e", "0.55", "#2ca02c"  # actual, target, human, estimate
+_WINDOW = {"color": "#fff3c4", "zorder": 0}  # the shading of a metric's time window
+_THRESHOLD = {"color": "#d62728", "ls": "--", "lw": 1.0}
 
 
-def _figure(rows: int = 1, cols: int = 1, height: float = 3.2):
-    fig = Figure(figsize=(7.5, height * rows), layout="constrained")
+def _figure(rows: int, title: str, row_height: float = _ROW, cols: int = 1, legend=True, span=None):
+    """A figure of `rows` x `cols` panels with room for a title and (`legend`) a legend on top.
+    `span`: the time axis (t0, t1) of every panel, with ticks on the bottom row only (not
+    matplotlib's sharex, whose shared locator would tick every row)."""
+    top_in, bottom_in = (0.75 if legend else 0.45), 0.45
+    height = rows * row_height + top_in + bottom_in
+    fig = Figure(figsize=(_WIDTH, height), dpi=_DPI)
     FigureCanvasAgg(fig)
     axes = fig.subplots(rows, cols, squeeze=False)
+    fig.subplots_adjust(
+        left=0.11, right=0.98, top=1 - top_in / height, bottom=bottom_in / height, hspace=0.5 if span is None else 0.25
+    )
+    fig.suptitle(title, x=0.01, y=1 - 0.08 / height, ha="left", va="top", fontsize=10, fontweight="bold")
+    for a in axes.flat:
+        _style(a)
+    if span is not None:
+        for a in axes.flat:
+            a.set_xlim(*span)
+        for a in axes[:-1].flat:
+            a.xaxis.set_major_locator(NullLocator())
     return fig, axes
 
 
+def _style(a) -> None:
+    """Few ticks: each one is five artists, and ticks are most of the drawing time."""
+    a.xaxis.set_major_locator(MaxNLocator(6))
+    a.yaxis.set_major_locator(MaxNLocator(3))
+    a.grid(alpha=0.3, lw=0.5)
+    a.tick_params(labelsize=7)
+
+
+def _legend(fig, axes, ncol: int = 4) -> None:
+    """One legend for the figure, above the panels, never over the data."""
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    if handles:
+        height = fig.get_figheight()
+        fig.legend(
+            handles, labels, loc="upper left", bbox_to_anchor=(0.1, 1 - 0.32 / height), ncol=ncol, fontsize=7.5,
+            frameon=False,
+        )  # fmt: skip
+
+
+def _note(a, text: str) -> None:
+    """A panel's numbers, above it on the right, never over the data."""
+    a.set_title(text, loc="right", fontsize=7, pad=2)
+
+
 def _save(fig, out: Path, name: str, written: list[str]) -> None:
-    fig.savefig(out / name, dpi=110)
+    fig.savefig(out / name, dpi=_DPI, pil_kwargs={"compress_level": 1})  # zlib's fastest: 1/4 of the time
     written.append(name)
 
 
+def _joint_rows(axes, names, ylabel: str) -> None:
+    for i, a in enumerate(axes[:, 0]):
+        a.set_ylabel(f"{i + 1} {names[i]}\n{ylabel}", fontsize=7)
+    axes[-1, 0].set_xlabel("t (s)", fontsize=8)
+
+
+def _windows(tr) -> dict[str, tuple[float, float]]:
+    """The metrics' time windows (metrics.py): the intention error after the first third, the
+    force in the first and in the last fifth."""
+    T = float(tr.settings.get("duration_s", tr.t[-1] if len(tr.t) else 0.0))
+    return {"intention": (T / 3, T), "start": (0.0, T / 5), "end": (4 * T / 5, T)}
+
+
 class _Decimated:
-    """Every k-th sample of the logged signals of a Trajectory (weights are already sparse)."""
+    """Every k-th sample of the logged signals of a Trajectory (the weights are already sparse)."""
 
     def __init__(self, tr, k: int):
-        self.chain, self.x0, self.w_t, self.w2 = tr.chain, tr.x0, tr.w_t, tr.w2
-        for name in ("t", "q", "q_d", "q_h", "tau", "force", "x", "x_hd", "x_hat"):
+        self.chain, self.x0, self.w_t, self.w2, self.settings = tr.chain, tr.x0, tr.w_t, tr.w2, tr.settings
+        for name in ("t", "q", "q_d", "q_h", "tau", "force", "x", "x_hd", "x_hat", "status"):
             setattr(self, name, getattr(tr, name)[::k])
+        self.z = tr.z[::k] if tr.z is not None else None
 
 
-def position_figure(joint: int) -> str:
-    """The file of joint `joint`'s position figure (1-based): the paper's Fig. 1 and 2 for the
-    first two joints, named for the joint alone past them."""
-    return f"fig{joint}_joint{joint}_position.png" if joint <= 2 else f"joint{joint}_position.png"
+def _span(tr) -> tuple[float, float]:
+    return (float(tr.t[0]), float(tr.t[-1])) if len(tr.t) > 1 else (0.0, 1.0)
 
 
 def _gauss(u, c, w):
     return np.exp(-0.5 * ((u - c) / w) ** 2)
 
 
-def write_figures(tr, out_dir) -> list[str]:
-    """Write the PNGs of Trajectory `tr` into `out_dir`; returns the file names."""
+def _fmt(v) -> str:
+    return f"{v:.3g}" if isinstance(v, float) else str(v)
+
+
+def write_figures(tr, out_dir, m: dict | None = None) -> list[str]:
+    """Write the PNGs of Trajectory `tr` into `out_dir`; returns the file names. `m`: its metrics
+    (computed when not given), for the thresholds and the verdict."""
+    if m is None:
+        from mrmgen.runtime.simulation.metrics import metrics
+
+        m = metrics(tr)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    chain, n = tr.chain, tr.chain.n
-    # at most ~5000 points per line: the figures stay legible and take a second, not several
-    k = max(1, len(tr.t) // 5000)
-    t = tr.t[::k]
-    tr = _Decimated(tr, k)
-    names = [j.name for j in chain.joints]
+    # status codes are drawn from every sample: a single fault must not be decimated away
+    status_t, status = tr.t, tr.status
+    tr = _Decimated(tr, max(1, len(tr.t) // MAX_POINTS))
     written: list[str] = []
+    for draw in (
+        _joint_positions,
+        _intention_error,
+        _tracking_errors,
+        _control_torques,
+        _fuzzy_weights,
+        _membership_functions,
+        _intention_estimate,
+        _interaction_force,
+        _impedance_error,
+    ):
+        draw(tr, m, out, written)
+    _status_codes(status_t, status, tr, out, written)
+    _tool_path(tr, m, out, written)
+    _verdict(m, out, written)
+    return written
 
-    # Fig. 1-2: joint positions vs desired, one figure per joint; a joint past 2 (no figure of
-    # the paper) is named for itself alone
-    for i in range(n):
-        fig, ax = _figure()
-        a = ax[0, 0]
-        a.plot(t, tr.q_d[:, i], label="desired $q_d$ (from the estimate)", lw=1.2)
-        a.plot(t, tr.q[:, i], "--", label="actual $q$", lw=1.2)
-        a.plot(t, tr.q_h[:, i], ":", color="gray", label="human's intended $q_H$ (unseen)", lw=1.0)
-        fig_no = f"Fig. {i + 1}: " if i < 2 else ""
-        a.set(xlabel="t (s)", ylabel="rad", title=f"{fig_no}joint {i + 1} ({names[i]}) position")
-        a.legend(loc="best", fontsize=8)
-        a.grid(alpha=0.3)
-        _save(fig, out, position_figure(i + 1), written)
 
-    # Fig. 3: tracking errors
-    fig, ax = _figure()
-    for i in range(n):
-        ax[0, 0].plot(t, tr.q_d[:, i] - tr.q[:, i], label=f"joint {i + 1}", lw=1.0)
-    ax[0, 0].set(xlabel="t (s)", ylabel="$e = q_d - q$ (rad)", title="Fig. 3: tracking errors")
-    ax[0, 0].legend(fontsize=8)
-    ax[0, 0].grid(alpha=0.3)
+def _joint_positions(tr, m, out, written) -> None:
+    n, names = tr.chain.n, [j.name for j in tr.chain.joints]
+    fig, ax = _figure(n, "Fig. 1: joint positions: does the robot follow the human's intended motion?", span=_span(tr))
+    for i, a in enumerate(ax[:, 0]):
+        a.plot(tr.t, tr.q_h[:, i], color=_C_H, lw=2.4, alpha=0.6, label="human's intended $q_H$ (unseen)")
+        a.plot(tr.t, tr.q_d[:, i], color=_C_D, lw=1.0, label="target $q_d$ (from the estimate)")
+        a.plot(tr.t, tr.q[:, i], color=_C_Q, lw=1.0, ls="--", label="actual $q$")
+    _joint_rows(ax, names, "rad")
+    _legend(fig, ax)
+    _save(fig, out, "fig1_joint_positions.png", written)
+
+
+def _intention_error(tr, m, out, written) -> None:
+    t0, t1 = _windows(tr)["intention"]
+    fig, ax = _figure(1, "Fig. 2: intention error: is the estimate close to the human's intended point?", 2.4,
+                      span=_span(tr))  # fmt: skip
+    a = ax[0, 0]
+    a.axvspan(t0, t1, label="metric window (after the first third)", **_WINDOW)
+    motion = np.linalg.norm(tr.x_hd - tr.x0, axis=1) * 1e3
+    a.semilogy(tr.t, np.maximum(motion, 1e-3), color=_C_H, lw=1.0, label="motion $|x_{Hd} - x_0|$")
+    error = np.linalg.norm(tr.x_hat - tr.x_hd, axis=1) * 1e3
+    a.semilogy(tr.t, np.maximum(error, 1e-3), color=_C_E, lw=1.0, label=r"error $|\hat x_{Hd} - x_{Hd}|$")
+    c = m["acceptance"]["criteria"].get("intention")
+    if c:
+        limit = c["threshold"] * m["rms_intention_motion_m"] * 1e3
+        a.hlines(limit, t0, t1, label=f"threshold: {c['threshold']:g} x rms motion", **_THRESHOLD)
+        a.hlines(m["rms_intention_error_m"] * 1e3, t0, t1, color=_C_E, lw=2.0, alpha=0.5, label="rms error")
+    a.set(xlabel="t (s)", ylabel="mm")
+    a.set_ylim(bottom=max(1e-3, 0.3 * float(np.min(error[len(error) // 3 :]))) if len(error) else 1e-3)
+    _legend(fig, ax, 3)
+    _save(fig, out, "fig2_intention_error.png", written)
+
+
+def _tracking_errors(tr, m, out, written) -> None:
+    n, names = tr.chain.n, [j.name for j in tr.chain.joints]
+    fig, ax = _figure(n, "Fig. 3: tracking errors $e = q_d - q$: how closely does each joint follow its target?",
+                      legend=False, span=_span(tr))  # fmt: skip
+    rms = m.get("rms_joint_error_per_joint_rad", [None] * n)
+    for i, a in enumerate(ax[:, 0]):
+        a.plot(tr.t, (tr.q_d[:, i] - tr.q[:, i]) * 1e3, color=_C_Q, lw=0.8, label="$e$")
+        if rms[i] is not None:
+            _note(a, f"rms {rms[i] * 1e3:.3g} mrad")
+    _joint_rows(ax, names, "mrad")
     _save(fig, out, "fig3_tracking_errors.png", written)
 
-    # Fig. 4: control torques with the configured limits
-    fig, ax = _figure()
-    lim = np.array(chain.controller.torque_limit, float)
-    for i in range(n):
-        ax[0, 0].plot(t, tr.tau[:, i], label=f"joint {i + 1}", lw=1.0)
-    top = float(np.max(np.abs(tr.tau))) if tr.tau.size else 1.0
-    ax[0, 0].set_ylim(-1.2 * max(top, 1e-6), 1.2 * max(top, 1e-6))
-    ax[0, 0].set(
-        xlabel="t (s)",
-        ylabel=r"$\tau$ (N m)",
-        title=f"Fig. 4: control torques (configured limit $\\pm${lim.min():g} N m, dashed when in view)",
-    )
-    for v in np.unique(lim):
-        if v <= 1.2 * top:
-            ax[0, 0].axhline(v, color="k", ls="--", lw=0.7)
-            ax[0, 0].axhline(-v, color="k", ls="--", lw=0.7)
-    ax[0, 0].legend(fontsize=8)
-    ax[0, 0].grid(alpha=0.3)
+
+def _control_torques(tr, m, out, written) -> None:
+    n, names = tr.chain.n, [j.name for j in tr.chain.joints]
+    limits = np.broadcast_to(np.asarray(tr.chain.controller.torque_limit, float), (n,))
+    fig, ax = _figure(n, r"Fig. 4: motor-side control torques $\tau$: how far from the torque limit?", legend=False,
+                      span=_span(tr))  # fmt: skip
+    share = m.get("torque_saturation_fraction_per_joint", [0.0] * n)
+    for i, a in enumerate(ax[:, 0]):
+        a.plot(tr.t, tr.tau[:, i], color=_C_Q, lw=0.8, label=r"$\tau$ (motor side)")
+        top = float(np.max(np.abs(tr.tau[:, i]))) if len(tr.t) else 0.0
+        if limits[i] <= 1.5 * top:
+            a.axhline(limits[i], **_THRESHOLD)
+            a.axhline(-limits[i], **_THRESHOLD)
+        note = f"limit $\\pm${limits[i]:g} N m" + ("" if limits[i] <= 1.5 * top else " (off scale)")
+        _note(a, f"{note}; at the limit {100 * share[i]:.2g} % of the time")
+    _joint_rows(ax, names, "N m")
     _save(fig, out, "fig4_control_torques.png", written)
 
-    # Fig. 5: fuzzy weights W2 (25 per joint)
-    if len(tr.w2):
-        fig, ax = _figure(n, 1, 2.6)
-        for i in range(n):
-            ax[i, 0].plot(tr.w_t, tr.w2[:, i, :], lw=0.8)
-            ax[i, 0].set(ylabel=f"$W_2$ joint {i + 1}", xlabel="t (s)" if i == n - 1 else None)
-            ax[i, 0].grid(alpha=0.3)
-        ax[0, 0].set_title("Fig. 5: fuzzy weights $W_2$ (25 rules per joint)")
-        _save(fig, out, "fig5_fuzzy_weights.png", written)
 
-    # Fig. 6: membership functions of the controller's inputs (e, ed) and of the intention inputs
-    c, it = chain.controller, chain.intention
-    fig, ax = _figure(2, 3, 2.6)
+def _fuzzy_weights(tr, m, out, written) -> None:
+    if not len(tr.w2):
+        return
+    n, names = tr.chain.n, [j.name for j in tr.chain.joints]
+    fig, ax = _figure(n, "Fig. 5: fuzzy weights $W_2$ (eq. 36): how much has each joint's adaptation moved?",
+                      span=_span(tr))  # fmt: skip
+    for i, a in enumerate(ax[:, 0]):
+        drift = tr.w2[:, i, :] - tr.w2[:1, i, :]
+        a.fill_between(tr.w_t, drift.min(axis=1), drift.max(axis=1), color=_C_Q, alpha=0.25, lw=0,
+                       label="range of the 25 rules")  # fmt: skip
+        a.plot(tr.w_t, np.linalg.norm(drift, axis=1), color=_C_Q, lw=1.0, label=r"$|W_2 - W_2(0)|$")
+    _joint_rows(ax, names, "N m")
+    _legend(fig, ax)
+    _save(fig, out, "fig5_fuzzy_weights.png", written)
+
+
+def _membership_functions(tr, m, out, written) -> None:
+    c, it = tr.chain.controller, tr.chain.intention
+    fig, ax = _figure(2, "Fig. 6: membership functions (top: impedance fuzzy system $S_1$; bottom: intention "
+                      r"estimator $\zeta_1$)", 1.7, cols=3, legend=False)  # fmt: skip
     specs = [
         (ax[0, 0], c.error_centres, c.error_width, "e (rad)", _LABELS),
         (ax[0, 1], c.rate_centres, c.rate_width, r"$\dot e$ (rad/s)", _LABELS),
-        (ax[1, 0], it.force_centres, it.force_width, "f (N), intention", None),
-        (ax[1, 1], it.position_offsets, it.position_width, "$x - x_0$ (m), intention", None),
-        (ax[1, 2], it.velocity_centres, it.velocity_width, r"$\dot x$ (m/s), intention", None),
+        (ax[1, 0], it.force_centres, it.force_width, "f (N)", None),
+        (ax[1, 1], it.position_offsets, it.position_width, "$x - x_0$ (m)", None),
+        (ax[1, 2], it.velocity_centres, it.velocity_width, r"$\dot x$ (m/s)", None),
     ]
     for a, centres, width, label, labels in specs:
         centres = np.asarray(centres, float)
-        u = np.linspace(centres[0] - 3 * width, centres[-1] + 3 * width, 400)
+        u = np.linspace(centres[0] - 3 * width, centres[-1] + 3 * width, 200)
         for k, cc in enumerate(centres):
-            a.plot(u, _gauss(u, cc, width), label=labels[k] if labels else None)
-        a.set(xlabel=label, ylabel=r"$\mu$", ylim=(0, 1.05))
-        a.grid(alpha=0.3)
+            a.plot(u, _gauss(u, cc, width), lw=1.0, label=labels[k] if labels else None)
+        a.set_ylim(0, 1.05)
+        a.set_xlabel(label, fontsize=8)
+    ax[0, 0].set_ylabel(r"$\mu$", fontsize=8)
+    ax[1, 0].set_ylabel(r"$\mu$", fontsize=8)
     ax[0, 2].axis("off")
-    ax[0, 2].legend(
-        *ax[0, 0].get_legend_handles_labels(), title="labels of e, $\\dot e$ (Table I)", loc="center", fontsize=8
-    )
-    fig.suptitle(
-        "Fig. 6: membership functions (top: impedance fuzzy system $S_1$; bottom: intention estimator $\\zeta_1$)",
-        fontsize=10,
-    )
+    ax[0, 2].legend(*ax[0, 0].get_legend_handles_labels(), title="labels (Table I)", loc="center", fontsize=7)
     _save(fig, out, "fig6_membership_functions.png", written)
 
-    # intention estimate against the human's real intention
-    fig, ax = _figure(3, 1, 2.2)
-    for d, lab in enumerate("xyz"):
-        ax[d, 0].plot(t, tr.x_hd[:, d], label=r"human's intention $x_{Hd}$", lw=1.2)
-        ax[d, 0].plot(t, tr.x_hat[:, d], "--", label=r"estimate $\hat x_{Hd}$", lw=1.2)
-        ax[d, 0].plot(t, tr.x[:, d], ":", label="tool point $x$", lw=1.0)
-        ax[d, 0].set(ylabel=f"{lab} (m)")
-        ax[d, 0].grid(alpha=0.3)
-    ax[2, 0].set(xlabel="t (s)")
-    ax[0, 0].legend(fontsize=8, ncol=3)
-    ax[0, 0].set_title("Intention estimate vs the human's intended point")
+
+def _intention_estimate(tr, m, out, written) -> None:
+    fig, ax = _figure(3, "Fig. 7: intention estimate per base axis against the human's intended point", span=_span(tr))
+    t0, t1 = _windows(tr)["intention"]
+    for d, a in enumerate(ax[:, 0]):
+        a.axvspan(t0, t1, **_WINDOW)
+        a.plot(tr.t, tr.x_hd[:, d], color=_C_H, lw=2.4, alpha=0.6, label=r"human's intention $x_{Hd}$")
+        a.plot(tr.t, tr.x_hat[:, d], color=_C_E, lw=1.0, label=r"estimate $\hat x_{Hd}$")
+        a.plot(tr.t, tr.x[:, d], color=_C_Q, lw=0.8, ls="--", label="tool point $x$")
+        a.set_ylabel(f"{'xyz'[d]} (m)", fontsize=8)
+    ax[-1, 0].set_xlabel("t (s)", fontsize=8)
+    _legend(fig, ax, 3)
     _save(fig, out, "fig7_intention_estimate.png", written)
 
-    # interaction force, and against what a robot frozen at its start would give (log scale)
-    fig, ax = _figure(2, 1, 2.6)
-    for d, lab in enumerate("xyz"):
-        ax[0, 0].plot(t, tr.force[:, d], lw=0.9, label=f"$f_{lab}$")
-    ax[0, 0].set(ylabel="N", title="Interaction force the human applies at the handle")
-    ax[0, 0].legend(fontsize=8, ncol=3)
-    frozen = chain.human.stiffness * np.linalg.norm(tr.x_hd - tr.x0, axis=1)
-    ax[1, 0].semilogy(
-        t, np.maximum(frozen, 1e-4), color="gray", lw=0.9, label=r"robot frozen at its start: $|G_H (x_{Hd} - x(0))|$"
-    )
-    ax[1, 0].semilogy(t, np.maximum(np.linalg.norm(tr.force, axis=1), 1e-4), lw=0.9, label="$|f|$")
-    ax[1, 0].set(xlabel="t (s)", ylabel="N")
-    ax[1, 0].legend(fontsize=8)
-    for a in ax[:, 0]:
-        a.grid(alpha=0.3)
+
+def _interaction_force(tr, m, out, written) -> None:
+    fig, ax = _figure(1, "Fig. 8: interaction force: how hard must the human push, against a frozen robot?", 2.6,
+                      span=_span(tr))  # fmt: skip
+    a = ax[0, 0]
+    w = _windows(tr)
+    a.axvspan(*w["end"], label="metric window (last fifth)", **_WINDOW)
+    frozen = tr.chain.human.stiffness * np.linalg.norm(tr.x_hd - tr.x0, axis=1)
+    a.semilogy(tr.t, np.maximum(frozen, 1e-4), color=_C_H, lw=1.0, label=r"frozen robot $|G_H (x_{Hd} - x_0)|$")
+    a.semilogy(tr.t, np.maximum(np.linalg.norm(tr.force, axis=1), 1e-4), color=_C_Q, lw=0.8, label="$|f|$")
+    c = m["acceptance"]["criteria"].get("force")
+    if c:
+        a.hlines(c["threshold"] * m["rms_frozen_force_end_n"], *w["end"],
+                 label=f"threshold: {c['threshold']:g} x frozen rms", **_THRESHOLD)  # fmt: skip
+    a.set(xlabel="t (s)", ylabel="N")
+    _legend(fig, ax, 2)
     _save(fig, out, "fig8_interaction_force.png", written)
-    return written
+
+
+def _impedance_error(tr, m, out, written) -> None:
+    if tr.z is None:
+        return
+    n, names = tr.chain.n, [j.name for j in tr.chain.joints]
+    fig, ax = _figure(n, r"Fig. 9: impedance error $z = \dot e + g e + \tau_{jfl}$ (eq. 30): is the target "
+                      "impedance met?", legend=False, span=_span(tr))  # fmt: skip
+    for i, a in enumerate(ax[:, 0]):
+        a.plot(tr.t, tr.z[:, i], color=_C_Q, lw=0.8, label="$z$")
+    _joint_rows(ax, names, "rad/s")
+    _save(fig, out, "fig9_impedance_error.png", written)
+
+
+def _status_codes(t, status, tr, out, written) -> None:
+    fig, ax = _figure(1, "Fig. 10: controller status codes: did any step fault?", 1.6, legend=False,
+                      span=_span(tr))  # fmt: skip
+    a = ax[0, 0]
+    a.step(t, status, where="post", color="#d62728" if np.any(status) else _C_Q, lw=1.0)
+    codes = sorted(STATUS.items(), key=lambda kv: kv[1])
+    a.set_yticks([v for _, v in codes], [k for k, _ in codes], fontsize=6)
+    a.set_ylim(-0.4, max(v for _, v in codes) + 0.4)
+    _note(a, f"{int(np.count_nonzero(status))} of {len(status)} steps not OK")
+    a.set_xlabel("t (s)", fontsize=8)
+    fig.subplots_adjust(left=0.22)
+    _save(fig, out, "fig10_status_codes.png", written)
+
+
+def _tool_path(tr, m, out, written) -> None:
+    """The tool path in the plane of its largest motion (the two principal directions)."""
+    centred = tr.x_hd - tr.x_hd.mean(axis=0)
+    _, _, vt = np.linalg.svd(centred, full_matrices=False)
+    basis = vt[:2].T  # 3 x 2
+    fig = Figure(figsize=(5.0, 5.0), dpi=_DPI)
+    FigureCanvasAgg(fig)
+    a = fig.subplots()
+    fig.subplots_adjust(left=0.15, right=0.97, top=0.86, bottom=0.11)
+
+    def plane(xs):
+        return (xs - tr.x0) @ basis * 1e3
+
+    a.plot(*plane(tr.x_hd).T, color=_C_H, lw=2.4, alpha=0.6, label=r"human's intention $x_{Hd}$")
+    a.plot(*plane(tr.x_hat).T, color=_C_E, lw=1.0, label=r"estimate $\hat x_{Hd}$")
+    a.plot(*plane(tr.x).T, color=_C_Q, lw=0.8, ls="--", label="tool point $x$")
+    a.plot([0], [0], "ko", ms=4, label="start $x_0$")
+    a.set_aspect("equal", adjustable="datalim")
+    a.set(xlabel="mm, first principal direction", ylabel="mm, second principal direction")
+    _style(a)
+    fig.suptitle("Fig. 11: tool path in the plane of the motion", x=0.01, ha="left", fontsize=10, fontweight="bold")
+    fig.legend(*a.get_legend_handles_labels(), loc="upper left", bbox_to_anchor=(0.12, 0.95), ncol=2, fontsize=7.5,
+               frameon=False)  # fmt: skip
+    _save(fig, out, "fig11_tool_path.png", written)
+
+
+def _verdict(m, out, written) -> None:
+    """Each criterion's value as a fraction of its threshold: the bar must end left of 1."""
+    crit = m["acceptance"]["criteria"]
+    fig, ax = _figure(1, f"Fig. 12: verdict: {m['acceptance']['verdict']}"[:110], 0.45 * len(crit) + 0.4, legend=False)
+    a = ax[0, 0]
+    names = list(crit)
+    shares = []
+    for c in crit.values():
+        v, th = float(c["value"]), float(c["threshold"])
+        shares.append(v / th if th > 0 else (0.0 if v <= th else 2.0))
+    a.barh(range(len(names)), np.minimum(shares, 2.0), color=["#2ca02c" if c["passed"] else "#d62728"
+           for c in crit.values()], height=0.6)  # fmt: skip
+    a.axvline(1.0, **_THRESHOLD)
+    a.set_yticks(range(len(names)), [f"{k} ({c['metric']})" for k, c in crit.items()], fontsize=7)
+    a.invert_yaxis()
+    a.set_xlim(0, 2.05)
+    a.set_xlabel("value / threshold (passes left of the dashed line; cut at 2)", fontsize=8)
+    for y, c in enumerate(crit.values()):
+        a.text(2.0, y, f"{_fmt(c['value'])} {c['relation']} {_fmt(c['threshold'])}", va="center", ha="right",
+               fontsize=7)  # fmt: skip
+    fig.subplots_adjust(left=0.36)
+    _save(fig, out, "fig12_verdict.png", written)

@@ -98,6 +98,10 @@ def make_controller(
         from mrmgen.runtime.controller import ReferenceController
 
         return ReferenceController(chain, q0, adaptation=adaptation, intention=intention)
+    if kind == "c" and work_dir is None:  # compiled once per generated source text
+        from mrmgen.runtime.ccontroller import cached_c_controller
+
+        return cached_c_controller(chain, q0, precision=precision, adaptation=adaptation, intention=intention)
     if kind == "c":
         from mrmgen.runtime.ccontroller import build_c_controller
 
@@ -328,7 +332,7 @@ def simulate(
         if figures:
             from mrmgen.runtime.simulation.plots import write_figures
 
-            m["figures"] = write_figures(tr, out)
+            m["figures"] = write_figures(tr, out, m)
         (out / "metrics.json").write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
         record(out, [*m.get("figures", []), "metrics.json"])
     return m
