@@ -64,16 +64,13 @@ def summary(model: SymbolicModel, mf: ModelFunctions, latex: bool = False, secon
             out.append(f"Z_{i + 1} = {list(Z.row(i))}")
         for i in range(ch.n):
             out.append(f"C_{i + 1} = {C[i]}")
-        if latex:
-            out.append("")
-            out.append("LaTeX:")
-            for i in range(ch.n):
-                out.append(f"L_{{{i + 1}}} = {sp.latex(_short(idc[i]))}")
-            for i in range(ch.n):
-                out.append(f"f_{{{i + 1}}} = {sp.latex(f[i])}")
     else:
         out.append(
             f"(expanded expressions are printed for chains of up to {_EXPAND_UP_TO} joints; "
-            "use the Python API, mrmgen.derive(CONFIG).programs[...], for more)"
+            "--latex prints every program at any size, mrmgen.derive(CONFIG).programs[...] holds them)"
         )
+    if latex:
+        from mrmgen.derivation.latex import latex_lines
+
+        out += ["", "LaTeX, in the paper's notation:", *latex_lines(model)]
     return "\n".join(out)

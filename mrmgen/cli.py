@@ -87,11 +87,27 @@ _positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-iner
 _nonneg = _bounded(float, 0.0, False, "a number")  # --friction
 
 
+def _load(path):
+    """The configuration at `path`; a URDF is pointed to import-urdf instead of failing as TOML."""
+    head = ""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(512).decode("utf-8", "replace").lstrip()
+    except OSError:
+        pass  # load reports the file itself
+    if str(path).lower().endswith(".urdf") or head.startswith(("<?xml", "<robot")):
+        raise UsageError(
+            f"{path}: a URDF, not a configuration; make one with `mrmgen import-urdf {path} --base LINK --tip LINK "
+            "-o CONFIG.toml` (`--list` shows the links)"
+        )
+    return load(path)
+
+
 def _cmd_derive(args) -> int:
     from mrmgen.derivation import derive_model, model_functions
     from mrmgen.derivation.summary import summary
 
-    chain = load(args.config)
+    chain = _load(args.config)
     t0 = time.perf_counter()
     model = derive_model(chain)
     mf = model_functions(model)
@@ -102,7 +118,7 @@ def _cmd_derive(args) -> int:
 def _cmd_generate(args) -> int:
     from mrmgen.codegen.folder import generate_folder
 
-    chain = load(args.config)
+    chain = _load(args.config)
     folder = generate_folder(chain, Path(args.output), precision=args.precision)
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
@@ -128,11 +144,11 @@ def _cmd_verify(args) -> int:
             raise UsageError(f"verify {source}: a generated folder needs --config CONFIG (what it was generated from)")
         if args.output is not None:
             raise UsageError("verify: -o/--output keeps a generated folder; the folder given is used as it is")
-        chain = load(args.config)
+        chain = _load(args.config)
     else:
         if args.config is not None:
             raise UsageError("verify: --config goes with a generated folder; give either CONFIG or FOLDER --config")
-        chain = load(source)
+        chain = _load(source)
     if source.is_dir():
         report = verify(
             source, samples=args.samples, seed=args.seed, precision=args.precision, config=chain, cc=args.cc
@@ -147,17 +163,20 @@ def _cmd_verify(args) -> int:
 def _cmd_target_test(args) -> int:
     from mrmgen.runtime.validation.target import target_test
 
-    chain = load(args.config)
+    chain = _load(args.config)
     precisions = ("double", "float") if args.precision == "both" else (args.precision,)
     ok = True
     for p in precisions:
         work = Path(args.keep) / p if args.keep else None
+        print(f"target-test {chain.name} ({p}): generating, building, running on QEMU ...", file=sys.stderr)
+        t0 = time.perf_counter()
         report = target_test(chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz)
+        print(f"target-test {chain.name} ({p}): done in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
         print(report.table())
         _warn(f"{chain.name} ({p}): {w}" for w in report.warnings)
         for src, sz in report.footprint.items():
             print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B (arm-none-eabi-gcc -O2)")
-        print()
+        print(flush=True)  # each precision's result as soon as it is known, also into a pipe
         ok = ok and report.ok
     print(f"{chain.name}: {'target outputs agree with the reference' if ok else 'MISMATCH on target'}")
     return EXIT_OK if ok else EXIT_MISMATCH
@@ -229,11 +248,16 @@ def _cmd_assemble(args) -> int:
 
 
 def _cmd_simulate(args) -> int:
+    from mrmgen.config import with_overrides
     from mrmgen.overrides import as_overrides, parse_assignment
     from mrmgen.runtime.simulation.simulate import simulate
 
-    chain = load(args.config)
-    overrides = as_overrides(dict(parse_assignment(a, args.config) for a in args.set))
+    chain = _load(args.config)
+    overrides = as_overrides(dict(parse_assignment(a, "--set") for a in args.set))
+    try:  # a value the key refuses is the option's fault, not the file's
+        with_overrides(chain, overrides)
+    except ConfigError as exc:
+        raise UsageError(f"--set {exc.key}: {exc.problem}") from None
     try:
         m = simulate(
             chain,
@@ -291,21 +315,25 @@ def _cmd_run(args) -> int:
 
     try:
         result = run(
-            load(args.config),
+            _load(args.config),
             args.output,
             precision=args.precision,
             duration=args.duration,
             cc=args.cc,
             progress=not args.quiet,
-            log=print,
+            log=(lambda line: None) if args.quiet else print,
             warn=lambda w: _warn([f"{Path(args.config).name}: {w}"]),
         )
     except PlantError as exc:
         return _diverged(exc)
     if result.metrics is None:
+        if args.quiet:  # the table that shows the mismatch was not printed
+            print(result.report.table())
+        print("not accepted: the generated C does not agree with the reference")
         return EXIT_MISMATCH
-    _print_metrics(result.metrics)
-    print(f"done: figures and metrics.json in {Path(args.output) / 'simulation'}")
+    if not args.quiet:
+        _print_metrics(result.metrics)
+        print(f"done: figures and metrics.json in {Path(args.output) / 'simulation'}")
     return _verdict(result.metrics)
 
 
@@ -313,7 +341,7 @@ def _cmd_campaign(args) -> int:
     from mrmgen.runtime.campaign.runner import campaign
 
     campaign(
-        load(args.config),
+        _load(args.config),
         Path(args.output),
         args.samples,
         seed=args.seed,
@@ -474,7 +502,7 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
     r.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
     r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
-    r.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
+    r.add_argument("--quiet", action="store_true", help="print the verdict only (and warnings, errors)")
     r.set_defaults(run=_cmd_run)
 
     k = sub.add_parser("keys", help="print every optional configuration key with its default")

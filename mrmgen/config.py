@@ -6,6 +6,7 @@ Every unusable value raises `ConfigError`, which names the file, the key path
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import json
 import math
@@ -198,7 +199,9 @@ class _Checker:
         extra = sorted(set(table) - allowed)
         if extra:
             where = f"{key}." if key else ""
-            self.fail(f"{where}{extra[0]}", "unknown key (allowed: " + ", ".join(sorted(allowed)) + ")")
+            close = difflib.get_close_matches(extra[0], sorted(allowed), n=1, cutoff=0.6)
+            hint = f"did you mean {where}{close[0]}? " if close else ""
+            self.fail(f"{where}{extra[0]}", f"unknown key ({hint}allowed: " + ", ".join(sorted(allowed)) + ")")
 
     def number(
         self, value: Any, key: str, *, positive: bool = False, nonneg: bool = False, bounded: bool = True

@@ -7,6 +7,7 @@ that a printed command reproduces a run bit for bit.
 
 from __future__ import annotations
 
+import difflib
 import json
 from typing import Any
 
@@ -19,7 +20,10 @@ def check_key(key: str, source: str = "<command line>") -> tuple[str, str]:
     section, dot, name = key.partition(".")
     if not dot or section not in SECTIONS or name not in SECTIONS[section]:
         known = ", ".join(sorted(SECTIONS))
-        raise ConfigError(source, key, f"not a key of the optional sections ({known}); see `mrmgen keys`")
+        keys = [f"{s}.{k}" for s, schema in SECTIONS.items() for k in schema]
+        close = difflib.get_close_matches(key, keys, n=1, cutoff=0.6)
+        hint = f"did you mean {close[0]}? " if close else ""
+        raise ConfigError(source, key, f"{hint}not a key of the optional sections ({known}); see `mrmgen keys`")
     return section, name
 
 

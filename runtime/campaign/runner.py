@@ -69,14 +69,25 @@ def _client(scheduler: str | None, workers: int | None, processes: bool):
 
     if scheduler:
         return Client(scheduler, timeout="30s"), None
+    import signal
+    import threading
+
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(
-        n_workers=n,
-        threads_per_worker=1,
-        processes=processes,
-        dashboard_address=None,
-        silence_logs=logging.ERROR,
-    )
+    # Ctrl-C reaches the whole process group: the worker processes, started while SIGINT is
+    # ignored, inherit that and leave the interrupt to this process, which stops them quietly
+    main = threading.current_thread() is threading.main_thread()  # signal handlers are the main thread's
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if processes and main else None
+    try:
+        cluster = LocalCluster(
+            n_workers=n,
+            threads_per_worker=1,
+            processes=processes,
+            dashboard_address=":0",  # any free port: a busy 8787 (another cluster) is no warning
+            silence_logs=logging.CRITICAL,  # a worker cut off by the shutdown would log its lost heartbeat
+        )
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
     return Client(cluster), cluster
 
 
