@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import logging
 import os
-import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -21,32 +20,8 @@ from mrmgen.runtime.campaign import report
 from mrmgen.runtime.campaign.sample import run_sample
 from mrmgen.runtime.campaign.spec import Vary, draw, parse_vary
 from mrmgen.runtime.campaign.store import FORMAT, compact, finished, full_hash, open_folder
+from mrmgen.runtime.progress import progress_bar
 from mrmgen.version import __version__
-
-
-class Progress:
-    """samples done / total, rate and time left, redrawn on a terminal only."""
-
-    def __init__(self, total: int, enabled: bool):
-        self.total, self.done, self.enabled = total, 0, enabled and total > 0
-        self.start = time.perf_counter()
-
-    def update(self) -> None:
-        self.done += 1
-        if not self.enabled:
-            return
-        wall = time.perf_counter() - self.start
-        rate = self.done / wall if wall > 0 else 0.0
-        left = (self.total - self.done) / rate if rate > 0 else 0.0
-        frac = self.done / self.total
-        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
-        sys.stderr.write(f"\rcampaign [{bar}] {self.done}/{self.total}  {rate:5.2f} samples/s, ~{left:5.0f} s left ")
-        sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
 
 
 def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
@@ -148,7 +123,7 @@ def campaign(
         }
         for i in todo
     ]
-    bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
+    bar = progress_bar(len(tasks), "campaign", progress, unit="sample")
     t0 = time.perf_counter()
     if tasks:
         from dask.distributed import as_completed

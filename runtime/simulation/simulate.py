@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +23,7 @@ import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.errors import SimulationInputError
+from mrmgen.runtime.progress import progress_bar
 from mrmgen.runtime.protocol import Controller
 from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
 from mrmgen.runtime.simulation.metrics import metrics
@@ -62,33 +62,6 @@ class Trajectory:
     x0: np.ndarray  # the true tool point at t = 0
     settings: dict = field(default_factory=dict)
     timing: dict = field(default_factory=dict)
-
-
-class _Progress:
-    """A text progress bar on stderr, redrawn about 100 times per run; on a terminal only (a pipe or
-    a log file would collect every carriage-return update)."""
-
-    def __init__(self, total: int, label: str, enabled: bool):
-        self.total, self.label = total, label
-        self.enabled = enabled and total > 0 and sys.stderr.isatty()
-        self.every = max(1, total // 100)
-        self.start = time.perf_counter()
-
-    def update(self, k: int) -> None:
-        if not self.enabled or k % self.every:
-            return
-        frac = k / self.total
-        wall = time.perf_counter() - self.start
-        eta = wall / frac - wall if frac > 0 else 0.0
-        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
-        sys.stderr.write(f"\r{self.label} [{bar}] {100 * frac:3.0f}%  {wall:5.1f} s, ~{eta:4.0f} s left ")
-        sys.stderr.flush()
-
-    def done(self) -> None:
-        if self.enabled:
-            wall = time.perf_counter() - self.start
-            sys.stderr.write(f"\r{self.label} [{'#' * 30}] 100%  {wall:5.1f} s{' ' * 14}\n")
-            sys.stderr.flush()
 
 
 def make_controller(
@@ -171,15 +144,16 @@ def run(
     wn = (N + weight_every - 1) // weight_every
     has_w2 = getattr(ctrl, "W2", None) is not None
     W2 = np.zeros((wn, n, 25)) if has_w2 else np.zeros((0, n, 25))
-    bar = _Progress(N, f"simulate {chain.name} ({kind})", progress)
+    shown = None if progress else False  # on a terminal only
 
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
-        bar = _Progress(N, f"simulate {chain.name} ({kind}, compiled loop)", progress)
+        bar = progress_bar(N, f"simulate {chain.name} ({kind}, compiled loop)", shown, unit="period")
         t_start = time.perf_counter()
-        on_chunk = (lambda k: bar.update(k - k % bar.every)) if bar.enabled else None  # noqa: E731
+        on_chunk = (lambda k: bar.update(k - bar.n)) if not bar.disable else None  # noqa: E731
         log = pl.loop(ctrl, N, noise, weight_every, on_chunk)  # the controller and the plant, compiled
         wall = time.perf_counter() - t_start
-        bar.done()
+        bar.update(N - bar.n)
+        bar.close()
         t = np.arange(N) * ts
         return Trajectory(
             chain=chain,
@@ -203,6 +177,7 @@ def run(
             settings=_settings(pl, t, N * ts, seed, adaptation, intention, kind, q0, plant_kind),
             timing={"loop_s": wall},
         )
+    bar = progress_bar(N, f"simulate {chain.name} ({kind})", shown, unit="period")
     out = pl.sense(0.0)
     lay = sense_layout(n)
     sl_tc, sl_f, sl_x, sl_xhd = lay["tau_c"], lay["f"], lay["x"], lay["x_hd"]
@@ -229,7 +204,7 @@ def run(
             ZS[k] = getattr(ctrl, "z")  # noqa: B009 (optional, beyond the Controller protocol)
         if has_w2 and k % weight_every == 0:
             W2[k // weight_every] = getattr(ctrl, "W2")  # noqa: B009
-        bar.update(k)
+        bar.update()
         t3 = tick() if profile else 0.0
         advance(tau)
         if profile:
@@ -239,7 +214,7 @@ def run(
             tm["bookkeeping"] += t3 - t2
             tm["advance"] += t4 - t3
     wall = tick() - t_start
-    bar.done()
+    bar.close()
     t = np.arange(N) * ts
     timing = {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
     return Trajectory(
