@@ -64,6 +64,24 @@ def _rate(accepted: pd.Series) -> float | None:
     return float(accepted.mean()) if len(accepted) else None
 
 
+CONFIDENCE = 0.95  # of the acceptance rates' intervals
+
+
+def wilson_interval(accepted: int, samples: int) -> list[float] | None:
+    """The Wilson score interval of an acceptance rate: a bin often holds a few samples, where the
+    plain rate's normal approximation fails (0 of 3 is not "0 %, certainly")."""
+    if samples == 0:
+        return None
+    from scipy.stats import binomtest
+
+    ci = binomtest(int(accepted), int(samples)).proportion_ci(confidence_level=CONFIDENCE, method="wilson")
+    return [float(ci.low), float(ci.high)]
+
+
+def _rated(sel: pd.Series) -> dict[str, Any]:
+    return {"samples": int(len(sel)), "rate": _rate(sel), "interval": wilson_interval(int(sel.sum()), len(sel))}
+
+
 def _bins(df: pd.DataFrame, v: Vary) -> list[dict[str, Any]]:
     out = []
     if v.is_range:
@@ -73,11 +91,11 @@ def _bins(df: pd.DataFrame, v: Vary) -> list[dict[str, Any]]:
         idx = np.clip(np.searchsorted(edges, col, side="right") - 1, 0, BINS - 1)
         for b in range(BINS):
             sel = df["accepted"][idx == b]
-            out.append({"bin": [float(edges[b]), float(edges[b + 1])], "samples": int(len(sel)), "rate": _rate(sel)})
+            out.append({"bin": [float(edges[b]), float(edges[b + 1])], **_rated(sel)})
     else:
         for value in v.values:
             sel = df["accepted"][df[v.key] == value] if len(df) else df["accepted"]
-            out.append({"value": value, "samples": int(len(sel)), "rate": _rate(sel)})
+            out.append({"value": value, **_rated(sel)})
     return out
 
 
@@ -102,6 +120,7 @@ def summarize(df: pd.DataFrame, varies: list[Vary], identity: dict, samples: int
         "wall_s_this_run": wall_s,
         "accepted": int(acc.sum()),
         "acceptance_rate": _rate(acc),
+        "acceptance_interval": wilson_interval(int(acc.sum()), n),
         "diverged": int(df["diverged"].astype(bool).sum()) if "diverged" in df.columns else 0,
         "criteria": {c[len(VERDICT) :]: _rate(df[c].astype(bool)) for c in verdicts},
         "by_key": {v.key: _bins(df, v) for v in varies},
@@ -115,20 +134,25 @@ def table(summary: dict) -> str:
     def pct(r):
         return "-" if r is None else f"{100 * r:.1f} %"
 
+    def ci(b):  # the rate with its Wilson interval
+        iv = b.get("interval")
+        return pct(b["rate"]) + ("" if iv is None else f" ({100 * iv[0]:.0f}-{100 * iv[1]:.0f} %)")
+
     lines = [
         f"{summary['samples_finished']} of {summary['samples_requested']} samples finished "
         f"({summary['computed_this_run']} run now), {summary['accepted']} accepted: "
-        f"{pct(summary['acceptance_rate'])}, {summary['diverged']} diverged",
+        f"{ci({'rate': summary['acceptance_rate'], 'interval': summary.get('acceptance_interval')})}, "
+        f"{summary['diverged']} diverged",
         "",
         "| criterion | accepted |",
         "| --- | --- |",
     ]
     lines += [f"| {k} | {pct(r)} |" for k, r in summary["criteria"].items()]
     for key, bins in summary["by_key"].items():
-        lines += ["", f"| {key} | samples | accepted |", "| --- | --- | --- |"]
+        lines += ["", f"| {key} | samples | accepted ({100 * CONFIDENCE:.0f} % interval) |", "| --- | --- | --- |"]
         for b in bins:
             label = f"[{b['bin'][0]:.4g}, {b['bin'][1]:.4g})" if "bin" in b else format_value(b["value"])
-            lines.append(f"| {label} | {b['samples']} | {pct(b['rate'])} |")
+            lines.append(f"| {label} | {b['samples']} | {ci(b)} |")
     lines += ["", "worst sample by each metric (all in summary.json), and the command that reproduces it:"]
     for m, rows in summary["worst"].items():
         r = rows[0]
@@ -160,13 +184,15 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
         bins = summary["by_key"][v.key]
         labels = [f"{b['bin'][0]:.3g}" if "bin" in b else format_value(b["value"]) for b in bins]
         rates = [100 * b["rate"] if b["rate"] is not None else 0.0 for b in bins]
-        ax.bar(range(len(bins)), rates, color="tab:blue")
+        lo = [r - 100 * b["interval"][0] if b.get("interval") else 0.0 for r, b in zip(rates, bins)]
+        hi = [100 * b["interval"][1] - r if b.get("interval") else 0.0 for r, b in zip(rates, bins)]
+        ax.bar(range(len(bins)), rates, color="tab:blue", yerr=[lo, hi], capsize=3, ecolor="0.3")
         for k, b in enumerate(bins):
-            ax.text(k, rates[k] + 1, str(b["samples"]), ha="center", fontsize=7)
+            ax.text(k, rates[k] + hi[k] + 1, str(b["samples"]), ha="center", fontsize=7)
         ax.set_xticks(range(len(bins)), labels)
         ax.set_ylim(0, 110)
         ax.set_xlabel(v.key + (" (bin start)" if v.is_range else ""))
-        ax.set_ylabel("accepted (%)")
+        ax.set_ylabel(f"accepted (%), {100 * CONFIDENCE:.0f} % Wilson interval")
         name = f"acceptance_{v.key.replace('.', '_')}.png"
         fig.savefig(out / name, dpi=80)
         written.append(name)
