@@ -93,7 +93,7 @@ def test_readme_run_output_is_what_run_prints(tmp_path):
     """The README's `mrmgen run` lines, with its output folder, are lines the command prints."""
     (shown,) = [b for b in _blocks(README, "text") if b.startswith("[1/5]")]
     done = subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", "run", "examples/paper_2dof.toml", "-o", str(tmp_path / "o"), "--quiet"],
+        [sys.executable, "-m", "mrmgen.cli", "run", "examples/paper_2dof.toml", "-o", str(tmp_path / "o")],
         cwd=ROOT,
         env=_env(),
         capture_output=True,
