@@ -105,11 +105,27 @@ def _samples(text: str) -> int:
     return n
 
 
+def _load(path):
+    """The configuration at `path`; a URDF is pointed to import-urdf instead of failing as TOML."""
+    head = ""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(512).decode("utf-8", "replace").lstrip()
+    except OSError:
+        pass  # load reports the file itself
+    if str(path).lower().endswith(".urdf") or head.startswith(("<?xml", "<robot")):
+        raise UsageError(
+            f"{path}: a URDF, not a configuration; make one with `mrmgen import-urdf {path} --base LINK --tip LINK "
+            "-o CONFIG.toml` (`--list` shows the links)"
+        )
+    return load(path)
+
+
 def _cmd_derive(args) -> int:
     from mrmgen.derivation import derive_model, model_functions
     from mrmgen.derivation.summary import summary
 
-    chain = load(args.config)
+    chain = _load(args.config)
     t0 = time.perf_counter()
     model = derive_model(chain)
     mf = model_functions(model)
@@ -120,7 +136,7 @@ def _cmd_derive(args) -> int:
 def _cmd_generate(args) -> int:
     from mrmgen.codegen.folder import generate_folder
 
-    chain = load(args.config)
+    chain = _load(args.config)
     folder = generate_folder(chain, Path(args.output), precision=args.precision, target_name=args.target)
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
@@ -146,11 +162,11 @@ def _cmd_verify(args) -> int:
             raise UsageError(f"verify {source}: a generated folder needs --config CONFIG (what it was generated from)")
         if args.output is not None:
             raise UsageError("verify: -o/--output keeps a generated folder; the folder given is used as it is")
-        chain = load(args.config)
+        chain = _load(args.config)
     else:
         if args.config is not None:
             raise UsageError("verify: --config goes with a generated folder; give either CONFIG or FOLDER --config")
-        chain = load(source)
+        chain = _load(source)
     if source.is_dir():
         report = verify(
             source, samples=args.samples, seed=args.seed, precision=args.precision, config=chain, cc=args.cc
@@ -165,20 +181,23 @@ def _cmd_verify(args) -> int:
 def _cmd_target_test(args) -> int:
     from mrmgen.runtime.validation.target import precision_advice, target_test
 
-    chain = load(args.config)
+    chain = _load(args.config)
     precisions = ("double", "float") if args.precision == "both" else (args.precision,)
     t = TARGETS[args.target]
     ok, reports = True, []
     for p in precisions:
         work = Path(args.keep) / p if args.keep else None
+        print(f"target-test {chain.name} ({p}, {t.name}): generating, building, running on QEMU ...", file=sys.stderr)
+        t0 = time.perf_counter()
         report = target_test(
             chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz, target_name=t.name
         )
+        print(f"target-test {chain.name} ({p}, {t.name}): done in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
         print(report.table())
         _warn(f"{chain.name} ({p}): {w}" for w in report.warnings)
         for src, sz in report.footprint.items():
             print(f"  {src}: text {sz['text']} B, data {sz['data']} B, bss {sz['bss']} B ({t.cc} -O2)")
-        print()
+        print(flush=True)  # each precision's result as soon as it is known, also into a pipe
         ok = ok and report.ok
         reports.append(report)
     _warn(precision_advice(reports))
@@ -272,6 +291,7 @@ def _cmd_assemble(args) -> int:
 
 
 def _cmd_simulate(args) -> int:
+    from mrmgen.config import with_overrides
     from mrmgen.overrides import as_overrides, parse_assignment
     from mrmgen.runtime.simulation.simulate import simulate
 
@@ -281,8 +301,12 @@ def _cmd_simulate(args) -> int:
         raise UsageError(
             "simulate: the Python reference controller computes in double; --precision float is for c or target"
         )
-    chain = load(args.config)
-    overrides = as_overrides(dict(parse_assignment(a, args.config) for a in args.set))
+    chain = _load(args.config)
+    overrides = as_overrides(dict(parse_assignment(a, "--set") for a in args.set))
+    try:  # a value the key refuses is the option's fault, not the file's
+        with_overrides(chain, overrides)
+    except ConfigError as exc:
+        raise UsageError(f"--set {exc.key}: {exc.problem}") from None
     try:
         m = simulate(
             chain,
@@ -351,21 +375,25 @@ def _cmd_run(args) -> int:
 
     try:
         result = run(
-            load(args.config),
+            _load(args.config),
             args.output,
             precision=args.precision,
             duration=args.duration,
             cc=args.cc,
             progress=not args.quiet,
-            log=print,
+            log=(lambda line: None) if args.quiet else print,
             warn=lambda w: _warn([f"{Path(args.config).name}: {w}"]),
         )
     except PlantError as exc:
         return _diverged(exc)
     if result.metrics is None:
+        if args.quiet:  # the table that shows the mismatch was not printed
+            print(result.report.table())
+        print("not accepted: the generated C does not agree with the reference")
         return EXIT_MISMATCH
-    _print_metrics(result.metrics)
-    print(f"done: figures and metrics.json in {Path(args.output) / 'simulation'}")
+    if not args.quiet:
+        _print_metrics(result.metrics)
+        print(f"done: figures and metrics.json in {Path(args.output) / 'simulation'}")
     return _verdict(result.metrics)
 
 
@@ -373,7 +401,7 @@ def _cmd_campaign(args) -> int:
     from mrmgen.runtime.campaign.runner import campaign
 
     campaign(
-        load(args.config),
+        _load(args.config),
         Path(args.output),
         args.samples,
         seed=args.seed,
@@ -532,8 +560,8 @@ def parser() -> argparse.ArgumentParser:
     u.set_defaults(run=_cmd_import_urdf)
 
     a = sub.add_parser("assemble", help="print the per-joint configuration a module [assembly] expands to")
-    a.add_argument("config")
-    a.add_argument("-o", "--output", metavar="CONFIG.toml", help="write here instead of printing")
+    a.add_argument("config", help="configuration file (TOML) with an [assembly] of modules")
+    _out(a, False, "CONFIG.toml", "write here instead of printing")
     a.add_argument("--force", action="store_true", help="let -o replace an existing file (never an input)")
     a.set_defaults(run=_cmd_assemble)
 
@@ -574,9 +602,9 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(run=_cmd_simulate)
 
     c = sub.add_parser("campaign", help="many seeded closed loops with keys drawn, on Dask; results.parquet")
-    c.add_argument("config")
-    c.add_argument("-o", "--output", required=True, metavar="DIR")
-    c.add_argument("--samples", type=_samples, required=True, help="number of samples")
+    c.add_argument("config", help="configuration file (TOML): the nominal robot and scenario")
+    _out(c, True, "DIR", "the campaign folder (new, empty, or a campaign to complete)")
+    c.add_argument("--samples", type=_samples, required=True, help="number of samples (at most 100,000)")
     c.add_argument("--seed", type=_seed, default=0, help="the campaign's draw (default 0)")
     c.add_argument("--duration", type=_duration, help="simulated seconds per sample (default: [simulation] duration)")
     c.add_argument(
@@ -597,7 +625,7 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
     r.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
     r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
-    r.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
+    r.add_argument("--quiet", action="store_true", help="print the verdict only (and warnings, errors)")
     r.set_defaults(run=_cmd_run)
 
     tu = sub.add_parser("tune", help="search the controller gains in closed loop across plant perturbations, on Dask")

@@ -40,37 +40,13 @@ from mrmgen.runtime.campaign.store import (
     remove_leftovers,
     scan,
 )
+from mrmgen.runtime.progress import progress_bar
 from mrmgen.soundness import simulation_steps_problem
 from mrmgen.version import __version__
 
 CONNECT_TIMEOUT_S = 30.0  # --scheduler: connecting and its first answer
 WORKERS_TIMEOUT_S = 120.0  # --scheduler: until one worker is there
 STALL_S = 600.0  # no sample finished for this long (plus 20 x the simulated seconds): stopped
-
-
-class Progress:
-    """samples done / total, rate and time left, redrawn on a terminal only."""
-
-    def __init__(self, total: int, enabled: bool):
-        self.total, self.done, self.enabled = total, 0, enabled and total > 0
-        self.start = time.perf_counter()
-
-    def update(self) -> None:
-        self.done += 1
-        if not self.enabled:
-            return
-        wall = time.perf_counter() - self.start
-        rate = self.done / wall if wall > 0 else 0.0
-        left = (self.total - self.done) / rate if rate > 0 else 0.0
-        frac = self.done / self.total
-        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
-        sys.stderr.write(f"\rcampaign [{bar}] {self.done}/{self.total}  {rate:5.2f} samples/s, ~{left:5.0f} s left ")
-        sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
 
 
 def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
@@ -171,14 +147,22 @@ def _client(scheduler: str | None, workers: int | None, processes: bool) -> Iter
             client.close()
         return
     n = workers or os.cpu_count() or 1
+    # Ctrl-C reaches the whole process group: the worker processes, started while SIGINT is
+    # ignored, inherit that and leave the interrupt to this process, which stops them quietly
+    main = threading.current_thread() is threading.main_thread()  # signal handlers are the main thread's
     with _main_not_reimported():
-        cluster = LocalCluster(
-            n_workers=n,
-            threads_per_worker=1,
-            processes=processes,
-            dashboard_address=None,
-            silence_logs=logging.ERROR,
-        )
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if processes and main else None
+        try:
+            cluster = LocalCluster(
+                n_workers=n,
+                threads_per_worker=1,
+                processes=processes,
+                dashboard_address=":0",  # any free port: a busy 8787 (another cluster) is no warning
+                silence_logs=logging.CRITICAL,  # a worker cut off by the shutdown would log its lost heartbeat
+            )
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGINT, previous)
         try:
             client = Client(cluster)
             try:
@@ -305,7 +289,7 @@ def campaign(
                         "lib": libs[hashes[i]],
                     }
                 )
-            bar = Progress(len(tasks), sys.stderr.isatty() if progress is None else progress)
+            bar = progress_bar(len(tasks), "campaign", progress, unit="sample")
             t0 = time.perf_counter()
             if tasks:
                 _run(tasks, scheduler, workers, processes, bar, ident, seed, duration)
@@ -348,7 +332,7 @@ def _run(
     scheduler: str | None,
     workers: int | None,
     processes: bool,
-    bar: Progress,
+    bar: Any,  # runtime.progress.progress_bar
     ident: str,
     seed: int,
     duration: float,
