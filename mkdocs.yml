@@ -28,24 +28,25 @@ nav:
       - The paper's example: tutorial/paper-example.md
       - An arm from a URDF: tutorial/urdf-arm.md
       - A robot from modules: tutorial/modules-robot.md
-  # How-to guides: a new target (targets.md) and tuning (tuning.md) join here
   - How-to guides:
+      - Targets and the controller in the loop: targets.md
+      - Tuning the gains: tuning.md
       - A campaign on a cluster: how-to/campaign-on-a-cluster.md
-  # Reference: verdicts (verdicts.md) joins here
   - Reference:
       - Configuration file: reference/configuration.md
       - Configuration keys: reference/configuration-keys.md
       - Command line: reference/cli.md
       - Exit codes: reference/exit-codes.md
+      - Verdicts and metrics: verdicts.md
       - Python API: reference/python-api.md
       - Generated folder: reference/generated-folder.md
       - Controller C API: reference/c-api.md
       - Output folders: output.md
       - Limits: limits.md
       - MISRA C deviations: misra.md
-  # Explanation: stability (stability.md) joins here
   - Explanation:
       - The model and its equations: explanation/model.md
+      - Stability of the sampled loop: stability.md
       - Validation: validation.md
       - What the tests check: explanation/tests.md
       - Safety on the physical robot: safety.md

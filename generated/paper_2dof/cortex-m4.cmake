@@ -1,4 +1,4 @@
-# CMake toolchain file: Cortex-M4F with Debian's gcc-arm-none-eabi and libnewlib-arm-none-eabi.
+# CMake toolchain file: Cortex-M4F with Debian's gcc-arm-none-eabi libnewlib-arm-none-eabi.
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)

@@ -31,9 +31,12 @@ typedef char paper_2dof_ctrl_real_is_casadi_real[sizeof(ctl_real) == sizeof(casa
 static const ctl_real ZERO = 0.0;
 static const ctl_real ONE = 1.0;
 
-/* plausibility bounds of the inputs: |force_i| and |qd_j| beyond them give IMPLAUSIBLE_INPUT */
+/* plausibility bounds of the inputs: |force_i|, |qd_j|, |q_j| and |tau_c_j| beyond them give
+ * IMPLAUSIBLE_INPUT; a q0 beyond ANGLE_LIM gives BAD_INIT */
 static const ctl_real FORCE_LIM = 200.0;
 static const ctl_real SPEED_LIM = 15.0;
+static const ctl_real ANGLE_LIM = 100.0;
+static const ctl_real TAU_C_LIM[NJ] = {2000.0, 2000.0};
 
 /* intention, eq. (17)-(22): a T_s (update gain), projection radius of W1 around x0 */
 static const ctl_real TS_RATE = 0.008;
@@ -142,6 +145,16 @@ static int all_within(const ctl_real *v, int m, ctl_real lim)
     int i;
     for (i = 0; i < m; ++i)
         if (v[i] > lim || v[i] < -lim)
+            return 0;
+    return 1;
+}
+
+/* every |v_j| <= lim[j] */
+static int each_within(const ctl_real *v, const ctl_real *lim)
+{
+    int j;
+    for (j = 0; j < NJ; ++j)
+        if (v[j] > lim[j] || v[j] < -lim[j])
             return 0;
     return 1;
 }
@@ -435,7 +448,7 @@ static void safe_output(paper_2dof_ctrl_state *s, ctl_real *tau)
 void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
 {
     int i, j, r;
-    s->fault = !all_finite(q0, NJ);
+    s->fault = !all_finite(q0, NJ) || !all_within(q0, NJ, ANGLE_LIM);
     for (j = 0; j < NJ; ++j) {
         s->q_t[j] = s->fault ? ZERO : q0[j];
         s->q_d[j] = s->q_t[j];
@@ -479,7 +492,8 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
     }
     /* a finite but absurd sample (a force or speed spike) would move the estimate and the weights
      * for a long time: treated like a non-finite one */
-    if (!all_within(qd, NJ, SPEED_LIM) || !all_within(force, 3, FORCE_LIM)) {
+    if (!all_within(qd, NJ, SPEED_LIM) || !all_within(force, 3, FORCE_LIM) || !all_within(q, NJ, ANGLE_LIM)
+        || !each_within(tau_c, TAU_C_LIM)) {
         safe_output(s, tau);
         return PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT;
     }

@@ -7,8 +7,9 @@
  * One call of paper_2dof_ctrl_step, in this order (the Python reference, mrmgen.runtime.controller,
  * follows the same order):
  *  0. inputs q, qd, tau_c, force checked: any NaN/Inf -> status NONFINITE_INPUT; a |qd_j| above
- *     joint_speed_limit (15.0 rad/s) or |force_i| above force_limit (200.0 N)
- *     -> IMPLAUSIBLE_INPUT (below);
+ *     joint_speed_limit (15.0 rad/s), |force_i| above force_limit (200.0 N),
+ *     |q_j| above joint_angle_limit (100.0 rad) or |tau_c_j| above
+ *     torque_sensor_limit (2000.0, 2000.0 N m) -> IMPLAUSIBLE_INPUT (below);
  *  1. kinematics at the measured q: x = fk(q), J = J(q), xd = J qd, tau_jf = J^T force;
  *  2. intention (eq. 17): x_hd_i = W1_i^T zeta1_i(b_i), b_i = (force_i, x_i, xd_i), with the W1 of
  *     the start of the step (x_hd = x0, the tool point at init, while INTENTION is off);
@@ -26,7 +27,8 @@
  *     the human's torque in tau_c, which C already feeds forward; on a plant where the human's torque
  *     enters on the motor side, unseen by the sensors, the path must be "motor";
  *  8. everything computed above checked finite, else status NONFINITE_INTERNAL;
- *  9. safety: tau limited to tau_prev +- torque_rate_limit * T_s, then to +- torque_limit;
+ *  9. safety: tau limited to tau_prev +- torque_rate_limit * T_s, then to +- torque_limit
+ *     (2.0, 2.0 N m);
  * 10. adaptive laws, forward Euler, then projection:
  *     W1_i += T_s a force_i zeta1_i, each weight kept within x0_i +- max_offset (eq. 21 with the
  *     sign of MODEL.md 3: + for the force the human applies), only while INTENTION is on;
@@ -36,6 +38,16 @@
  *     here: a step that fails at 8. changes nothing);
  *     then the new filter states, q_t, x_hd, z and tau_prev = tau are stored.
  * desired() returns the filtered q_d and the x_hd of the last successful step (q0 and x0 after init).
+ *
+ * Gains the configuration leaves out, chosen from the arm's dynamics (docs/stability.md):
+ *   controller.k_g1 = [1, 1]: 0.2 I_m beta / T_s
+ *   controller.adaptation_gain = [5, 5]: 5 K_g1
+ *   controller.output_scale = [0.05, 0.05]: 0.05 K_g1, at most weight_bound
+ *   controller.impedance_inertia = [0.05, 0.05]: 0.05 s^2; s >= 1 smallest with Gamma = a T_s (g + K_a C_h) / (I_m beta) <= 0.125 and g + K_a C_h <= 0.5 K_g1 / (I_m beta): s = 1, 1
+ *   controller.impedance_damping = [2, 2]: 2 s (g, h divided by s)
+ *   controller.impedance_stiffness = [10, 10]: 10 (the target's static stiffness kept)
+ *   controller.weight_bound = [2, 2]: torque_limit
+ *   controller.torque_rate_limit = [200, 200]: 100 / s * torque_limit
  */
 #ifndef PAPER_2DOF_CONTROLLER_H
 #define PAPER_2DOF_CONTROLLER_H
@@ -61,8 +73,8 @@ typedef enum paper_2dof_ctrl_status {
     PAPER_2DOF_CTRL_OK = 0,
     PAPER_2DOF_CTRL_NONFINITE_INPUT = 1,      /* a q, qd, tau_c or force entry is NaN or Inf */
     PAPER_2DOF_CTRL_NONFINITE_INTERNAL = 2,   /* finite inputs, but an intermediate overflowed */
-    PAPER_2DOF_CTRL_BAD_INIT = 3,            /* init got a non-finite q0: 0 until init again */
-    PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT = 4   /* a qd or force entry beyond its plausibility bound */
+    PAPER_2DOF_CTRL_BAD_INIT = 3,            /* init got a non-finite q0, or one beyond joint_angle_limit: 0 until init again */
+    PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT = 4   /* a q, qd, tau_c or force entry beyond its plausibility bound */
 } paper_2dof_ctrl_status;
 
 /* Runtime switches (paper_2dof_ctrl_set_flags); init sets both. */
