@@ -9,7 +9,6 @@ error ratio against the force ratio coloured by the verdict.
 from __future__ import annotations
 
 import json
-import math
 import shlex
 from pathlib import Path
 from typing import Any
@@ -21,6 +20,7 @@ from mrmgen.overrides import format_value
 from mrmgen.runtime.campaign.sample import VERDICT
 from mrmgen.runtime.campaign.spec import Vary
 from mrmgen.runtime.campaign.store import write_atomic
+from mrmgen.runtime.simulation.verdict import json_safe
 
 BINS = 5
 WORST = 3  # samples listed per metric
@@ -32,19 +32,6 @@ WORST_METRICS = (
     "rms_joint_error_rad",
     "status_errors",
 )
-
-
-def _clean(x: Any) -> Any:
-    """JSON-safe: NaN -> null, numpy scalars -> Python."""
-    if isinstance(x, dict):
-        return {str(k): _clean(v) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_clean(v) for v in x]
-    if isinstance(x, np.generic):
-        x = x.item()
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
 
 
 def reproduce_command(identity: dict, row: dict, varies: list[Vary]) -> str:
@@ -127,7 +114,7 @@ def summarize(df: pd.DataFrame, varies: list[Vary], identity: dict, samples: int
         "worst": worst,
         "sample_wall_s_mean": float(df["wall_s"].mean()) if n else None,
     }
-    return _clean(summary)
+    return json_safe(summary)
 
 
 def table(summary: dict) -> str:
