@@ -8,6 +8,8 @@ toolchain or a failed build.
 from __future__ import annotations
 
 import argparse
+import os
+import stat
 import sys
 import time
 from pathlib import Path
@@ -109,8 +111,9 @@ def _load(path):
     """The configuration at `path`; a URDF is pointed to import-urdf instead of failing as TOML."""
     head = ""
     try:
-        with open(path, "rb") as f:
-            head = f.read(512).decode("utf-8", "replace").lstrip()
+        if stat.S_ISREG(os.stat(path).st_mode):  # a FIFO or a device is load's to refuse, unread
+            with open(path, "rb") as f:
+                head = f.read(512).decode("utf-8", "replace").lstrip()
     except OSError:
         pass  # load reports the file itself
     if str(path).lower().endswith(".urdf") or head.startswith(("<?xml", "<robot")):

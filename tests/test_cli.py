@@ -13,7 +13,7 @@ import mrmgen
 @pytest.mark.slow
 def test_run_does_the_whole_job(tmp_path):
     out = tmp_path / "job"
-    r = run_cli("run", EXAMPLE, "-o", out, "--duration", "3", "--quiet")
+    r = run_cli("run", EXAMPLE, "-o", out, "--duration", "3")  # not --quiet: that prints the verdict only
     assert r.returncode == 0, r.stdout + r.stderr
     assert r.stdout.strip().splitlines()[-1] == "accepted"  # simulate's verdict ends the job
     for stage in ("[1/5] derive", "[2/5] generate", "[3/5] build", "[4/5] verify", "[5/5] simulate"):

@@ -30,6 +30,7 @@ from mrmgen.runtime.build import compile_objects, compile_program, compile_share
 from mrmgen.runtime.ccontroller import CController
 from mrmgen.runtime.controller import (
     BAD_INIT,
+    IMPLAUSIBLE_INPUT,
     NONFINITE_INPUT,
     NONFINITE_INTERNAL,
     OK,
@@ -344,18 +345,20 @@ def test_nonfinite_inputs_give_safe_torque(work, prec):
         assert np.all(np.abs(t_c - t_r) <= tol * np.maximum(np.abs(run["tau"]).max(axis=0), 1e-3))
 
 
-def test_internal_overflow_and_bad_init(work):
+def test_overflowing_input_and_bad_init(work):
     key = "paper"
     chain, q0 = _chain(key), _q0(key)
     c = _controller(work, key, "double")
     c.reset(q0)
     ref = ReferenceController(chain, q0)
-    # qd beyond joint_speed_limit is IMPLAUSIBLE_INPUT now: overflow I_m beta C through tau_c / beta
+    # a sensor reading that would overflow I_m beta C through tau_c / beta is refused before any
+    # arithmetic: every input is bounded (torque_sensor_limit, joint_angle_limit, ...), so the
+    # NONFINITE_INTERNAL guard is a second line that no finite, plausible input reaches
     huge = [q0, np.zeros(chain.n), np.full(chain.n, 1e308), np.zeros(3)]
     before = snapshot(c)
     t_c, s_c = c.step(*huge)
     t_r, s_r = ref.step(*huge)
-    assert s_c == s_r == NONFINITE_INTERNAL
+    assert s_c == s_r == IMPLAUSIBLE_INPUT != NONFINITE_INTERNAL
     assert np.all(t_c == 0.0) and np.all(t_r == 0.0)
     assert snapshot(c) == before  # tau_prev was 0 already: nothing changed
     # init with a non-finite q0: every step is BAD_INIT with zero torque until a good init
