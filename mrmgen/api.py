@@ -313,7 +313,7 @@ def target_test(
 def assemble(config: Chain | str | Path) -> str:
     """The per-joint configuration TOML of a configuration (typically a module `[assembly]`,
     docs/modules.md): what the assembly became, loadable, giving the same Chain."""
-    from mrmgen.modules.expanded import expanded_toml
+    from mrmgen.expanded import expanded_toml
 
     return expanded_toml(config)
 

@@ -23,6 +23,7 @@ from mrmgen.errors import (
     SimulationInputError,
     Terminated,
 )
+from mrmgen.inputs import read_input
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
@@ -109,8 +110,7 @@ def _load(path):
     """The configuration at `path`; a URDF is pointed to import-urdf instead of failing as TOML."""
     head = ""
     try:
-        with open(path, "rb") as f:
-            head = f.read(512).decode("utf-8", "replace").lstrip()
+        head = read_input(Path(path))[:512].decode("utf-8", "replace").lstrip()  # a FIFO refused, not waited on
     except OSError:
         pass  # load reports the file itself
     if str(path).lower().endswith(".urdf") or head.startswith(("<?xml", "<robot")):
@@ -271,7 +271,7 @@ def _cmd_import_urdf(args) -> int:
 
 
 def _cmd_assemble(args) -> int:
-    from mrmgen.modules.expanded import expanded_toml, input_files
+    from mrmgen.expanded import expanded_toml, input_files
     from mrmgen.urdf import write_config
 
     out = Path(args.output) if args.output is not None else None

@@ -6,84 +6,40 @@ Every unusable value raises `ConfigError`, which names the file, the key path
 
 from __future__ import annotations
 
-import difflib
-import errno
 import hashlib
 import json
-import math
-import os
-import re
-import stat
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any
 
-from mrmgen.options import MAX_JOINTS, MAX_MAGNITUDE, MIN_MAGNITUDE, SECTIONS, SIMULATION_ONLY, Section, parse_section
+from mrmgen.checker import MAX_NAME_LENGTH, Checker, ConfigError
+from mrmgen.inputs import MAX_INPUT_BYTES, read_input, read_text, read_toml
+from mrmgen.modules import expand
+from mrmgen.options import FRICTION_KEYS, JOINT_KEYS, MAX_JOINTS, SECTIONS, SIMULATION_ONLY, Section, parse_section
 from mrmgen.soundness import check_chain, check_joints
 
-_C_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")  # used with fullmatch: `$` would accept a trailing newline
-# The robot name prefixes every CasADi function (`<name>_idc`) and file (`<name>_controller.c`):
-# CasADi 3.8's Function::check_name wants a letter first, then letters, digits and single
-# underscores, and refuses the keywords null, jac, hess; a trailing '_' would make '<name>__idc'.
-_CASADI_NAME = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*")
-_CASADI_KEYWORDS = {"null", "jac", "hess"}
-# Robot and joint names: at most this many characters (file names stay far below the 255 bytes
-# of a file name: CasADi fails with "Error opening stream" from a 248-character robot name on)
-MAX_NAME_LENGTH = 64
-# C keywords and names the generated code uses itself: a robot named like one would not compile.
-_C_RESERVED = {
-    "auto",
-    "break",
-    "case",
-    "char",
-    "const",
-    "continue",
-    "default",
-    "do",
-    "double",
-    "else",
-    "enum",
-    "extern",
-    "float",
-    "for",
-    "goto",
-    "if",
-    "inline",
-    "int",
-    "long",
-    "register",
-    "restrict",
-    "return",
-    "short",
-    "signed",
-    "sizeof",
-    "static",
-    "struct",
-    "switch",
-    "typedef",
-    "union",
-    "unsigned",
-    "void",
-    "volatile",
-    "while",
-    "casadi",
-}
-
-# Robot names N for which a generated name N_<suffix> is one the templates or CasADi emit on their
-# own (ctl_real, model_fk, casadi_real): the build would fail on a redefinition.
-# tests/test_faults_config.py recomputes this set from the generated sources.
-_C_COLLIDING = {"casadi", "ctl", "model"}
+# Re-exported: callers read the loader's errors, limits and readers from mrmgen.config.
+__all__ = [
+    "FRICTION_KEYS",
+    "GRAVITY",
+    "MAX_INPUT_BYTES",
+    "MAX_NAME_LENGTH",
+    "Chain",
+    "ConfigError",
+    "Friction",
+    "Joint",
+    "Link",
+    "as_chain",
+    "derived_gains",
+    "from_dict",
+    "load",
+    "read_input",
+    "read_text",
+    "read_toml",
+    "with_overrides",
+]
 
 GRAVITY = (0.0, 0.0, -9.81)  # robot.gravity by default: the base's z axis points up (m/s^2)
-
-
-class ConfigError(ValueError):
-    """An unusable configuration: `str()` is the one-line message shown to the user."""
-
-    def __init__(self, file: str | Path, key: str, problem: str):
-        self.file, self.key, self.problem = str(file), key, problem
-        super().__init__(f"{self.file}: {key}: {problem}" if key else f"{self.file}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -97,9 +53,6 @@ class Friction:
 
     def as_tuple(self) -> tuple[float, float, float, float]:
         return tuple(getattr(self, k) for k in FRICTION_KEYS)
-
-
-FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")  # the order of f_b, f_c, f_s, f_t
 
 
 @dataclass(frozen=True)
@@ -181,176 +134,12 @@ class Chain:
         return hashlib.sha256(text.encode()).hexdigest()
 
 
-# ----------------------------------------------------------------------------- value checks
-
-
-class _Checker:
-    """Value checks that raise ConfigError naming the file and key path."""
-
-    def __init__(self, file: str | Path):
-        self.file = str(file)
-
-    def fail(self, key: str, problem: str) -> NoReturn:
-        raise ConfigError(self.file, key, problem)
-
-    def table(self, value: Any, key: str) -> dict:
-        if not isinstance(value, dict):
-            self.fail(key, f"must be a table, got {_kind(value)}")
-        return value
-
-    def unknown(self, table: dict, allowed: set[str], key: str) -> None:
-        extra = sorted(set(table) - allowed)
-        if extra:
-            where = f"{key}." if key else ""
-            close = difflib.get_close_matches(extra[0], sorted(allowed), n=1, cutoff=0.6)
-            hint = f"did you mean {where}{close[0]}? " if close else ""
-            self.fail(f"{where}{extra[0]}", f"unknown key ({hint}allowed: " + ", ".join(sorted(allowed)) + ")")
-
-    def number(
-        self, value: Any, key: str, *, positive: bool = False, nonneg: bool = False, bounded: bool = True
-    ) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(key, f"must be a number, got {_kind(value)}")
-        try:
-            x = float(value)
-        except OverflowError:  # an integer beyond the range of double
-            x = math.inf
-        if not math.isfinite(x):
-            self.fail(key, f"must be finite, got {_short(value)}")
-        if positive and not x > 0:
-            self.fail(key, f"must be > 0, got {value}")
-        if nonneg and x < 0:
-            self.fail(key, f"must be >= 0, got {value}")
-        if bounded and abs(x) > MAX_MAGNITUDE:
-            self.fail(key, f"must be within +-{MAX_MAGNITUDE:g} (docs/limits.md), got {x:g}")
-        if bounded and (positive or nonneg) and 0 < x < MIN_MAGNITUDE:
-            self.fail(key, f"must be 0 or at least {MIN_MAGNITUDE:g} (docs/limits.md), got {x:g}")
-        return x
-
-    def vector(self, value: Any, key: str, length: int, *, bounded: bool = True) -> tuple[float, ...]:
-        if not isinstance(value, list):
-            self.fail(key, f"must be a list of {length} numbers, got {_kind(value)}")
-        if len(value) != length:
-            self.fail(key, f"must have {length} entries, got {len(value)}")
-        return tuple(self.number(x, f"{key}[{k}]", bounded=bounded) for k, x in enumerate(value))
-
-    def vec3(self, value: Any, key: str) -> tuple[float, float, float]:
-        x, y, z = self.vector(value, key, 3)
-        return x, y, z
-
-    def unit(self, value: Any, key: str) -> tuple[float, float, float]:
-        """A direction of any finite length, normalised; scaled by its largest component first,
-        so that neither the squares of [0, 0, 1e200] overflow nor those of [0, 0, 1e-200] vanish."""
-        v = self.vector(value, key, 3, bounded=False)
-        big = max(abs(x) for x in v)
-        if big == 0.0:
-            self.fail(key, "must not be the zero vector")
-        s = tuple(x / big for x in v)
-        norm = math.sqrt(sum(x * x for x in s))
-        return tuple(x / norm for x in s)  # type: ignore[return-value]
-
-    def identifier(self, value: Any, key: str, casadi: bool = False) -> str:
-        """A C identifier of at most MAX_NAME_LENGTH characters; `casadi`: also a valid CasADi
-        function name prefix (see _CASADI_NAME)."""
-        if not isinstance(value, str) or not _C_IDENT.fullmatch(value):
-            self.fail(key, f"must be a C identifier (letters, digits, _; not starting with a digit), got {value!r}")
-        if len(value) > MAX_NAME_LENGTH:
-            self.fail(key, f"must be at most {MAX_NAME_LENGTH} characters, got {len(value)}")
-        if value in _C_RESERVED:
-            self.fail(key, f"{value!r} is a reserved word in C")
-        if casadi and (not _CASADI_NAME.fullmatch(value) or value in _CASADI_KEYWORDS):
-            self.fail(
-                key,
-                "must start with a letter and use single underscores between letters and digits "
-                f"(no leading, trailing or double '_'; not null, jac, hess: CasADi's function names), got {value!r}",
-            )
-        return value
-
-    def robot_name(self, value: Any, key: str) -> str:
-        name = self.identifier(value, key, casadi=True)
-        if name in _C_COLLIDING:
-            self.fail(key, f"{name!r} would collide with the generated code's own names ({name}_...)")
-        return name
-
-
-def _short(value: Any) -> str:
-    """A value for a message: an integer of 309 digits as its length, not its digits."""
-    text = str(value)
-    return text if len(text) <= 40 else f"{text[:12]}... ({len(text)} digits)"
-
-
-def _kind(value: Any) -> str:
-    return {
-        bool: "a boolean",
-        str: "a string",
-        list: "a list",
-        dict: "a table",
-        int: "a number",
-        float: "a number",
-    }.get(type(value), type(value).__name__)
-
-
 # ----------------------------------------------------------------------------- loading
 
 _TOP_KEYS = {"robot", "joints", "tool", "modules", "assembly"} | set(SECTIONS)
 _ROBOT_KEYS = {"name", "gravity", "catalogue"}
-_JOINT_KEYS = {
-    "name",
-    "axis",
-    "motor_axis",
-    "origin_xyz",
-    "origin_rpy",
-    "rotor_inertia",
-    "gear_ratio",
-    "friction",
-    "link",
-}
 _LINK_KEYS = {"mass", "com", "inertia"}
 _TOOL_KEYS = {"origin_xyz"}
-
-
-# Input files (configurations, catalogues, URDFs) are read whole: beyond this they are refused
-# rather than read until memory runs out (/dev/zero); the largest real ones are a few hundred KB.
-MAX_INPUT_BYTES = 64 * 1024 * 1024
-
-
-def read_input(path: Path) -> bytes:
-    """The bytes of the regular file `path`; OSError for what cannot be read, and for a FIFO, a
-    device or a file over MAX_INPUT_BYTES (opened without blocking: a FIFO with no writer would
-    hang the read)."""
-    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
-    with os.fdopen(fd, "rb") as f:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):
-            raise OSError(errno.EINVAL, "not a regular file (a FIFO, a device or a folder)", str(path))
-        data = f.read(MAX_INPUT_BYTES + 1)
-    if len(data) > MAX_INPUT_BYTES:
-        raise OSError(errno.EFBIG, f"larger than {MAX_INPUT_BYTES // (1024 * 1024)} MiB", str(path))
-    return data
-
-
-def read_text(path: Path, shown: str | Path | None = None) -> str:
-    """The text of `path`, or a ConfigError naming `shown` (default: the path)."""
-    shown = path if shown is None else shown
-    try:
-        return read_input(path).decode("utf-8")
-    except FileNotFoundError:
-        raise ConfigError(shown, "", "no such file") from None
-    except OSError as exc:
-        raise ConfigError(shown, "", f"cannot read: {exc.strerror or exc}") from None
-    except UnicodeDecodeError as exc:
-        raise ConfigError(shown, "", f"cannot read: {exc}") from None
-
-
-def read_toml(path: Path) -> dict[str, Any]:
-    """The TOML data of `path`, or a ConfigError naming it."""
-    text = read_text(path)
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
-    except RecursionError:  # tomllib parses nested arrays and inline tables recursively
-        raise ConfigError(path, "", "TOML syntax error: arrays or tables nested too deeply") from None
 
 
 def load(path: str | Path) -> Chain:
@@ -364,7 +153,7 @@ def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
     {"plant": {"axis_misalignment_deg": 5.0}, "human": {...}, ...}."""
     if not overrides:
         return chain
-    ck = _Checker(chain.source)
+    ck = Checker(chain.source)
     sections = dict(chain.sections)
     for name, values in overrides.items():
         if name not in sections:
@@ -389,11 +178,9 @@ def as_chain(config: Chain | str | Path) -> Chain:
 
 def from_dict(data: dict, source: str = "<memory>") -> Chain:
     """Validate plain data (as parsed from TOML) into a Chain."""
-    ck = _Checker(source)
+    ck = Checker(source)
     ck.table(data, "")
-    from mrmgen.modules import expand  # an [assembly] of modules -> the plain joints/tool data
-
-    assembled = expand(data, ck)
+    assembled = expand(data, ck)  # an [assembly] of modules -> the plain joints/tool data, then checked
     data = assembled.data
     ck.unknown(data, _TOP_KEYS, "")
 
@@ -474,9 +261,9 @@ def _derived_bounds(c: Section, it: Section, joints: list[Joint]) -> Section:
     return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
 
 
-def _joint(ck: _Checker, raw: Any, key: str) -> Joint:
+def _joint(ck: Checker, raw: Any, key: str) -> Joint:
     raw = ck.table(raw, key)
-    ck.unknown(raw, _JOINT_KEYS, key)
+    ck.unknown(raw, JOINT_KEYS, key)
     for required in ("name", "axis", "rotor_inertia", "gear_ratio"):
         if required not in raw:
             ck.fail(f"{key}.{required}", "missing key")

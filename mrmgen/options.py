@@ -47,6 +47,13 @@ MAX_SUBSTEPS = 100  # RK4 steps of the plant per period
 MAX_SIMULATION_STEPS = 10**6  # controller periods of one simulation (1000 s at 1 kHz)
 MAX_SIMULATION_VALUES = 10**7  # periods times joints: the size of the logged trajectory
 
+# The keys of a `[[joints]]` table and of its friction table (in the order f_b, f_c, f_s, f_t
+# of eq. (4)); a catalogue's module joints take the same keys but the name.
+FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")
+JOINT_KEYS = frozenset(
+    {"name", "axis", "motor_axis", "origin_xyz", "origin_rpy", "rotor_inertia", "gear_ratio", "friction", "link"}
+)
+
 # Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
 INTERACTION_PATHS = ("link", "motor")
 
@@ -321,7 +328,7 @@ class Section:
 
 
 def parse_section(name: str, raw: dict, n: int, ck) -> Section:
-    """Validate one section's table (`ck` is config._Checker) and fill defaults."""
+    """Validate one section's table (`ck` is a checker.Checker) and fill defaults."""
     schema = SECTIONS[name]
     ck.unknown(raw, set(schema), name)
     values = {}

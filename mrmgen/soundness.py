@@ -95,7 +95,7 @@ def check_joints(ck, joints) -> None:
     """The joints' own data: each link inertia that of a rigid body (what the dynamics of the
     chain, and the gains chosen from it, need)."""
     for i, j in enumerate(joints):
-        _inertia(ck, j.link.inertia, f"joints[{i}].link.inertia")
+        rigid_inertia(ck, j.link.inertia, f"joints[{i}].link.inertia")
 
 
 def simulation_steps_problem(duration: float, ts: float, n: int) -> str | None:
@@ -111,7 +111,7 @@ def simulation_steps_problem(duration: float, ts: float, n: int) -> str | None:
     return None
 
 
-def _inertia(ck, inertia, key: str) -> None:
+def rigid_inertia(ck, inertia, key: str) -> None:
     """A rigid body's inertia about its com: I = tr(S) E - S with S the second-moment matrix of the
     mass, which must be positive semidefinite. S = tr(I)/2 E - I has the eigenvalues
     (l_a + l_b - l_c) / 2 of the principal moments l: S >= 0 is the triangle inequality, and with it

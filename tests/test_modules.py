@@ -8,6 +8,8 @@ from __future__ import annotations
 import json
 import math
 import shutil
+import subprocess
+import sys
 import tomllib
 from pathlib import Path
 
@@ -447,7 +449,7 @@ def test_a_module_id_cannot_change_what_assemble_writes(tmp_path):
 
 
 def test_assemble_reads_its_text_back_before_writing(tmp_path, monkeypatch):
-    from mrmgen.modules import expanded
+    from mrmgen import expanded
 
     monkeypatch.setattr(expanded, "_comment", lambda text: text)  # as if a comment let a newline through
     with pytest.raises(ConfigError, match="does not read back as the assembly"):
@@ -470,3 +472,10 @@ def test_assemble_output_needs_force_and_is_never_an_input(tmp_path):
         r = run_cli("assemble", cfg, "-o", victim, "--force")
         assert r.returncode == 2 and "is an input of" in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert victim.read_bytes() == before
+
+
+def test_modules_and_the_checker_do_not_import_the_loader():
+    # one arrow: mrmgen.config expands assemblies through mrmgen.modules, never the other way
+    code = "import sys, mrmgen.modules, mrmgen.checker, mrmgen.inputs; print('mrmgen.config' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
+    assert out.stdout.strip() == "False"

@@ -10,7 +10,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from mrmgen.config import ConfigError, _Checker, read_input
+from mrmgen.checker import Checker, ConfigError
+from mrmgen.inputs import read_input
 from mrmgen.modules.assembly import Expanded, compose
 from mrmgen.modules.catalogue import ModuleType, native_catalogue
 from mrmgen.modules.timor import TimorCatalogue
@@ -43,7 +44,7 @@ class _Catalogue:
         return next(s[mid] for s in self.sources if mid in s)
 
 
-def expand(data: dict, ck: _Checker) -> Assembled:
+def expand(data: dict, ck: Checker) -> Assembled:
     """`data` with `[modules]`, `[assembly]` and `robot.catalogue` replaced by `joints` (and
     `tool`, unless given); `data` unchanged when it has no assembly."""
     robot: dict = data["robot"] if isinstance(data.get("robot"), dict) else {}
@@ -89,7 +90,7 @@ def expand(data: dict, ck: _Checker) -> Assembled:
     return Assembled(plain, tuple(hashes), ex.notes, limit_keys)
 
 
-def _catalogue_file(ck: _Checker, name: Any) -> tuple[Any, tuple[str, str]]:
+def _catalogue_file(ck: Checker, name: Any) -> tuple[Any, tuple[str, str]]:
     if not isinstance(name, str) or not name:
         ck.fail("robot.catalogue", f"must be a file name, got {name!r}")
     here = Path(ck.file).parent if ck.file != "<memory>" else Path.cwd()
@@ -104,7 +105,7 @@ def _catalogue_file(ck: _Checker, name: Any) -> tuple[Any, tuple[str, str]]:
     digest = (name, hashlib.sha256(raw).hexdigest())
     if path.suffix.lower() == ".json":
         return TimorCatalogue(path, shown), digest
-    fck = _Checker(shown)
+    fck = Checker(shown)
     try:
         tables = tomllib.loads(raw.decode("utf-8"))
     except (UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:

@@ -17,10 +17,10 @@ from typing import Any
 
 import numpy as np
 
-from mrmgen.config import FRICTION_KEYS, _Checker
+from mrmgen.checker import Checker
 from mrmgen.modules.catalogue import Body, Connector, ModuleType, Value, joint_params
 from mrmgen.modules.poses import FLIP, inverse, matrix_rpy, pose, rot_z
-from mrmgen.options import SECTIONS
+from mrmgen.options import FRICTION_KEYS, SECTIONS
 
 _ENTRY_KEYS = {"module", "name", "twist_deg", "proximal", "distal", "joints"}
 _OVERRIDE_KEYS = {"motor_axis", "rotor_inertia", "gear_ratio", "friction"}
@@ -70,7 +70,7 @@ class Expanded:
     limits: dict[str, list[float]] = field(default_factory=dict)
 
 
-def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules") -> Expanded:
+def compose(ck: Checker, entries: Any, catalogue, key: str = "assembly.modules") -> Expanded:
     """`entries`: the assembly list (type names, or tables with `module` and overrides)."""
     if not isinstance(entries, list) or not entries:
         ck.fail(key, "must be a non-empty list of module types (base first)")
@@ -163,7 +163,7 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
     return Expanded(joints, _floats(T_free[:3, 3]) if free is not None else None, notes, _per_key(limits))
 
 
-def _entry(ck: _Checker, raw: Any, key: str) -> dict:
+def _entry(ck: Checker, raw: Any, key: str) -> dict:
     if isinstance(raw, (str, int)) and not isinstance(raw, bool):
         return {"module": str(raw)}
     raw = ck.table(raw, key)
@@ -176,7 +176,7 @@ def _entry(ck: _Checker, raw: Any, key: str) -> dict:
     return {**raw, "module": str(m)}
 
 
-def _pick(ck: _Checker, mt: ModuleType, entry: dict, role: str, key: str, candidates: tuple[str, ...]) -> Connector:
+def _pick(ck: Checker, mt: ModuleType, entry: dict, role: str, key: str, candidates: tuple[str, ...]) -> Connector:
     """The instance's proximal or distal connector: the one the entry names, else the module's only one."""
     if role in entry:
         cid = entry[role]
@@ -194,7 +194,7 @@ def _pick(ck: _Checker, mt: ModuleType, entry: dict, role: str, key: str, candid
     return mt.connectors[candidates[0]]
 
 
-def _overrides(ck: _Checker, entry: dict, key: str, n: int) -> list[tuple[dict[str, Value], str | None]]:
+def _overrides(ck: Checker, entry: dict, key: str, n: int) -> list[tuple[dict[str, Value], str | None]]:
     """Per joint of the instance: the parameters the entry overrides, and the joint's name if given."""
     common = joint_params(ck, entry, key)
     per = entry.get("joints")
@@ -212,7 +212,7 @@ def _overrides(ck: _Checker, entry: dict, key: str, n: int) -> list[tuple[dict[s
     return out
 
 
-def _joint_name(ck: _Checker, entry: dict, ov, k: int, n_module: int, n_before: int, key: str) -> str:
+def _joint_name(ck: Checker, entry: dict, ov, k: int, n_module: int, n_before: int, key: str) -> str:
     if ov[1] is not None:
         return ov[1]
     if "name" in entry:

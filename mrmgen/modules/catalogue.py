@@ -13,8 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from mrmgen.config import _JOINT_KEYS, FRICTION_KEYS, _Checker
+from mrmgen.checker import Checker
 from mrmgen.modules.poses import FLIP, pose, rpy_matrix
+from mrmgen.options import FRICTION_KEYS, JOINT_KEYS
 
 
 @dataclass(frozen=True)
@@ -44,7 +45,7 @@ class Value:
     """A parameter as the catalogue gives it, with the checker and key that report it if unusable."""
 
     value: Any
-    ck: _Checker
+    ck: Checker
     key: str
 
 
@@ -74,7 +75,7 @@ class ModuleType:
     connectors: dict[str, Connector]
     proximal: tuple[str, ...]  # candidate connector IDs (an instance may name one)
     distal: tuple[str, ...]
-    ck: _Checker = field(compare=False)
+    ck: Checker = field(compare=False)
     key: str = ""  # "modules.<type>" or 'module "<ID>"': where the type is defined
 
 
@@ -83,7 +84,7 @@ class ModuleType:
 _MODULE_KEYS = {"body", "joints", "proximal", "distal"}
 _BODY_KEYS = {"mass", "com", "inertia"}
 _CONNECTOR_KEYS = {"xyz", "rpy", "type"}
-_MODULE_JOINT_KEYS = _JOINT_KEYS - {"name"}  # a `[[joints]]` table's keys; the instance names it
+_MODULEJOINT_KEYS = JOINT_KEYS - {"name"}  # a `[[joints]]` table's keys; the instance names it
 # Defaults: the proximal connector at the module frame's origin facing -z, the distal one at the
 # last frame's origin facing +z, so that modules with both defaults stack frame on frame.
 _PROXIMAL_DEFAULT = pose(rotation=FLIP[:3, :3])
@@ -96,7 +97,7 @@ def inertia_matrix(six) -> np.ndarray:
     return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
 
 
-def body(ck: _Checker, raw: Any, key: str, body_id: str) -> Body:
+def body(ck: Checker, raw: Any, key: str, body_id: str) -> Body:
     raw = ck.table(raw, key)
     ck.unknown(raw, _BODY_KEYS, key)
     mass = ck.number(raw.get("mass", 0.0), f"{key}.mass", nonneg=True)
@@ -108,7 +109,7 @@ def body(ck: _Checker, raw: Any, key: str, body_id: str) -> Body:
     return Body(body_id, mass, np.array(com), inertia_matrix(inertia))
 
 
-def _connector(ck: _Checker, raw: Any, key: str, body_id: str, default: np.ndarray) -> Connector:
+def _connector(ck: Checker, raw: Any, key: str, body_id: str, default: np.ndarray) -> Connector:
     if raw is None:
         return Connector(key.rsplit(".", 1)[-1], body_id, default, key=key)
     raw = ck.table(raw, key)
@@ -122,7 +123,7 @@ def _connector(ck: _Checker, raw: Any, key: str, body_id: str, default: np.ndarr
     return Connector(key.rsplit(".", 1)[-1], body_id, pose(xyz, rotation), kind, key)
 
 
-def joint_params(ck: _Checker, raw: dict, key: str, names: dict[str, str] | None = None) -> dict[str, Value]:
+def joint_params(ck: Checker, raw: dict, key: str, names: dict[str, str] | None = None) -> dict[str, Value]:
     """The motor-side parameters of a joint (or of an override) that are present in `raw`,
     type-checked; their bounds are checked where the final value is chosen (assembly.py).
     `names` maps mrmgen's names to the source's (the JSON's `motorInertia`, ...)."""
@@ -144,7 +145,7 @@ def joint_params(ck: _Checker, raw: dict, key: str, names: dict[str, str] | None
     return out
 
 
-def native_module(ck: _Checker, type_name: str, raw: Any, key: str) -> ModuleType:
+def native_module(ck: Checker, type_name: str, raw: Any, key: str) -> ModuleType:
     """`[modules.<type>]`: an optional `body` fixed to the proximal side, `[[...joints]]` base to
     tip (the keys of a `[[joints]]` table but `name`; each origin in the previous joint's link
     frame, the first in the module frame), `proximal` in the module frame, `distal` in the last
@@ -160,7 +161,7 @@ def native_module(ck: _Checker, type_name: str, raw: Any, key: str) -> ModuleTyp
     for k, jr in enumerate(joints_raw):
         jkey = f"{key}.joints[{k}]"
         jr = ck.table(jr, jkey)
-        ck.unknown(jr, _MODULE_JOINT_KEYS, jkey)
+        ck.unknown(jr, _MODULEJOINT_KEYS, jkey)
         for required in ("axis", "rotor_inertia", "gear_ratio"):
             if required not in jr:
                 ck.fail(f"{jkey}.{required}", "missing key")
@@ -181,7 +182,7 @@ def native_module(ck: _Checker, type_name: str, raw: Any, key: str) -> ModuleTyp
     return ModuleType(type_name, bodies, tuple(joints), connectors, ("proximal",), ("distal",), ck, key)
 
 
-def native_catalogue(ck: _Checker, tables: Any, key: str = "modules") -> dict[str, ModuleType]:
+def native_catalogue(ck: Checker, tables: Any, key: str = "modules") -> dict[str, ModuleType]:
     tables = ck.table(tables, key)
     out = {}
     for name, raw in tables.items():

@@ -25,9 +25,10 @@ from typing import Any
 
 import numpy as np
 
-from mrmgen.config import ConfigError, _Checker, read_text
+from mrmgen.checker import Checker, ConfigError
+from mrmgen.inputs import read_text
 from mrmgen.modules.catalogue import Body, Connector, ModuleJoint, ModuleType, Value
-from mrmgen.soundness import _inertia as rigid_inertia
+from mrmgen.soundness import rigid_inertia
 
 _JOINT_NAMES = {"rotor_inertia": "motorInertia", "gear_ratio": "gearRatio"}
 
@@ -37,7 +38,7 @@ class TimorCatalogue:
     an entry mrmgen cannot use only matters to an assembly that uses it."""
 
     def __init__(self, path: Path, shown: str):
-        self.ck = _Checker(shown)
+        self.ck = Checker(shown)
         text = read_text(path, shown)
         try:
             data = json.loads(text)
@@ -73,13 +74,13 @@ class TimorCatalogue:
         return self.parsed[mid]
 
 
-def _get(ck: _Checker, raw: dict, name: str, key: str) -> Any:
+def _get(ck: Checker, raw: dict, name: str, key: str) -> Any:
     if name not in raw:
         ck.fail(f"{key}.{name}", "missing field")
     return raw[name]
 
 
-def _matrix(ck: _Checker, value: Any, key: str, rows: int, cols: int) -> np.ndarray:
+def _matrix(ck: Checker, value: Any, key: str, rows: int, cols: int) -> np.ndarray:
     if not (isinstance(value, list) and len(value) == rows):
         ck.fail(key, f"must be a {rows}x{cols} matrix (a list of {rows} rows)")
     return np.array([ck.vector(row, f"{key}[{r}]", cols) for r, row in enumerate(value)])
@@ -89,7 +90,7 @@ _SIX = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))  # ixx iyy izz ixy ixz i
 POSE_TOL = 1e-9  # how far a pose's rotation may be from orthonormal (rounded database values)
 
 
-def _pose(ck: _Checker, value: Any, key: str) -> np.ndarray:
+def _pose(ck: Checker, value: Any, key: str) -> np.ndarray:
     """A rigid transform: the rotation orthonormal to POSE_TOL with determinant +1 (a reflection,
     det -1, is no placement of a body), the last row 0 0 0 1."""
     T = _matrix(ck, value, key, 4, 4)
@@ -105,14 +106,14 @@ def _pose(ck: _Checker, value: Any, key: str) -> np.ndarray:
     return T
 
 
-def _id(ck: _Checker, raw: dict, key: str) -> str:
+def _id(ck: Checker, raw: dict, key: str) -> str:
     v = _get(ck, raw, "ID", key)
     if not isinstance(v, (str, int)) or isinstance(v, bool):
         ck.fail(f"{key}.ID", f"must be a string, got {v!r}")
     return str(v)
 
 
-def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
+def _module(ck: Checker, mid: str, raw: dict) -> ModuleType:
     key = f"module {mid}"
     bodies: dict[str, Body] = {}
     connectors: dict[str, Connector] = {}
@@ -179,7 +180,7 @@ def _module(ck: _Checker, mid: str, raw: dict) -> ModuleType:
     return ModuleType(mid, bodies, tuple(joints), connectors, tuple(proximal), tuple(distal), ck, key)
 
 
-def _joint_params(ck: _Checker, j: dict, jkey: str) -> dict[str, Value]:
+def _joint_params(ck: Checker, j: dict, jkey: str) -> dict[str, Value]:
     """Motor-side values; an absent or unusable one is reported when the assembly needs it."""
     out: dict[str, Value] = {}
     for name, src in _JOINT_NAMES.items():
@@ -205,7 +206,7 @@ _LIMITS = {
 }
 
 
-def _limits(ck: _Checker, j: dict, jkey: str) -> dict[str, float | None]:
+def _limits(ck: Checker, j: dict, jkey: str) -> dict[str, float | None]:
     """The joint's `limits` (joint side); an absent or infinite one is None (no limit)."""
     raw = j.get("limits", {})
     if not isinstance(raw, dict):

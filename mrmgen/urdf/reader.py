@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.config import _C_RESERVED, _CASADI_KEYWORDS, GRAVITY, MAX_INPUT_BYTES, MAX_NAME_LENGTH, ConfigError
+from mrmgen.checker import C_RESERVED, CASADI_KEYWORDS
+from mrmgen.config import GRAVITY, MAX_INPUT_BYTES, MAX_NAME_LENGTH, ConfigError
 from mrmgen.urdf import motors
 from mrmgen.urdf.sanity import check_urdf
 
@@ -73,7 +74,7 @@ def c_identifier(text: str, fallback: str) -> str:
     most MAX_NAME_LENGTH characters): other characters become single '_', none at either end; a
     leading digit, a C keyword or CasADi keyword gets `fallback_` in front."""
     s = re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9_]", "_", text)).strip("_") or fallback
-    if s[0].isdigit() or s in _C_RESERVED or s in _CASADI_KEYWORDS:
+    if s[0].isdigit() or s in C_RESERVED or s in CASADI_KEYWORDS:
         s = f"{fallback}_{s}"
     return s[:MAX_NAME_LENGTH].rstrip("_")
 

@@ -23,7 +23,7 @@ from typing import Any
 
 from mrmgen.config import Chain, ConfigError, as_chain, from_dict, with_overrides
 from mrmgen.errors import SchedulerError, SimulationInputError, Terminated
-from mrmgen.modules.expanded import expanded_toml
+from mrmgen.expanded import expanded_toml
 from mrmgen.overrides import as_overrides
 from mrmgen.runtime.campaign import report
 from mrmgen.runtime.campaign.sample import run_sample

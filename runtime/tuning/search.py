@@ -87,7 +87,7 @@ def _source_text(chain: Chain) -> str:
     source = Path(chain.source)
     if source.is_file():
         return source.read_text(encoding="utf-8")
-    from mrmgen.modules.expanded import expanded_toml
+    from mrmgen.expanded import expanded_toml
 
     return expanded_toml(chain)
 

@@ -8,7 +8,8 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-from mrmgen.config import Chain, ConfigError, _Checker, from_dict, read_toml
+from mrmgen.checker import Checker
+from mrmgen.config import Chain, ConfigError, from_dict, read_toml
 from mrmgen.modules import expand
 
 
@@ -18,7 +19,7 @@ def expanded_toml(config: Chain | str | Path) -> str:
         return _toml(_chain_data(config), [f"the chain {config.name!r} from {config.source}"], [])
     path = Path(config)
     data = read_toml(path)
-    ck = _Checker(str(path))
+    ck = Checker(str(path))
     ck.table(data, "")
     assembled = expand(data, ck)
     from_dict(data, source=str(path))  # everything else checked as `load` does
