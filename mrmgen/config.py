@@ -10,12 +10,13 @@ import hashlib
 import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from mrmgen.checker import MAX_NAME_LENGTH, Checker, ConfigError
 from mrmgen.inputs import MAX_INPUT_BYTES, read_input, read_text, read_toml
 from mrmgen.modules import expand
 from mrmgen.options import FRICTION_KEYS, JOINT_KEYS, MAX_JOINTS, SECTIONS, SIMULATION_ONLY, Section, parse_section
+from mrmgen.sections import ControllerSection, IntentionSection, Sections
 from mrmgen.soundness import check_chain, check_joints
 
 # Re-exported: callers read the loader's errors, limits and readers from mrmgen.config.
@@ -95,8 +96,9 @@ class Joint:
 
 
 @dataclass(frozen=True)
-class Chain:
-    """A validated modular chain, base to tip, plus the optional sections with defaults filled."""
+class Chain(Sections):
+    """A validated modular chain, base to tip, plus the optional sections with defaults filled
+    (chain.controller, chain.intention, ...: typed properties from mrmgen.sections)."""
 
     name: str
     joints: tuple[Joint, ...]
@@ -109,13 +111,6 @@ class Chain:
     @property
     def n(self) -> int:
         return len(self.joints)
-
-    def __getattr__(self, name: str) -> Any:
-        # chain.controller, chain.intention, ...: the optional sections by name.
-        sections = self.__dict__.get("sections", {})
-        if name in sections:
-            return sections[name]
-        raise AttributeError(name)
 
     def canonical(self) -> dict[str, Any]:
         """Plain-data form of everything that determines generated output (hashed in manifests):
@@ -221,7 +216,9 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         raw = data.get(sec_name, {})
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
-    sections["controller"] = _derived_bounds(sections["controller"], sections["intention"], joints)
+    sections["controller"] = _derived_bounds(
+        cast(ControllerSection, sections["controller"]), cast(IntentionSection, sections["intention"]), joints
+    )
     chain = Chain(
         name=name,
         joints=tuple(joints),
@@ -244,7 +241,7 @@ def derived_gains(chain: Chain, written: set[str]) -> Section:
     return apply(chain, written)
 
 
-def _derived_bounds(c: Section, it: Section, joints: list[Joint]) -> Section:
+def _derived_bounds(c: ControllerSection, it: IntentionSection, joints: list[Joint]) -> Section:
     """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
     joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
     memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what

@@ -8,7 +8,7 @@ Per-joint keys accept a scalar (used for every joint) or a list of one value per
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 
 @dataclass(frozen=True)
@@ -303,7 +303,12 @@ SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
 
 
 class Section:
-    """The validated values of one optional section, read as attributes."""
+    """The validated values of one optional section, read as attributes (typed per section in
+    mrmgen.sections, which mypy reads instead of the open `__getattr__`)."""
+
+    _name: str
+    _values: dict[str, Any]
+    derived: dict[str, str]
 
     def __init__(self, name: str, values: dict[str, Any], derived: dict[str, str] | None = None):
         object.__setattr__(self, "_name", name)
@@ -311,11 +316,13 @@ class Section:
         # key -> why, for the values the configuration left out and mrmgen.defaults chose
         object.__setattr__(self, "derived", dict(derived or {}))
 
-    def __getattr__(self, key: str) -> Any:
-        try:
-            return self._values[key]
-        except KeyError:
-            raise AttributeError(f"[{self._name}] has no key {key!r}") from None
+    if not TYPE_CHECKING:  # hidden from mypy, so that a misspelt key is an error there
+
+        def __getattr__(self, key: str) -> Any:
+            try:
+                return self._values[key]
+            except KeyError:
+                raise AttributeError(f"[{self._name}] has no key {key!r}") from None
 
     def __setattr__(self, key: str, value: Any) -> None:
         raise AttributeError("configuration sections are read-only")
@@ -394,3 +401,75 @@ def key_reference() -> str:
                 default = f"from the arm (docs/stability.md; paper: `{spec.default}`)"
             rows.append(f"| `{sec}.{key}` | {default} | {spec.doc} |")
     return "\n".join(rows)
+
+
+# ----------------------------------------------------------------------------- typed sections
+
+_PY_TYPES = {
+    "number": "float",
+    "per_joint": "tuple[float, ...]",
+    "list": "tuple[float, ...]",
+    "int": "int",
+    "choice": "str",
+}
+
+
+def section_class(name: str) -> str:
+    """The class name of section `name` in mrmgen.sections: plant -> PlantSection."""
+    return "".join(part.capitalize() for part in name.split("_")) + "Section"
+
+
+def sections_source() -> str:
+    """The text of mrmgen/sections.py: one typed Section class per entry of SECTIONS, and the
+    `Sections` base that gives Chain a typed property per section."""
+    out = [
+        '"""Typed views of the optional sections, written from the options table by',
+        "`python -m mrmgen.options --write-sections` (tests check it is current): edit SECTIONS, not this.",
+        "",
+        "At run time every section is an options.Section; these classes only tell mypy each key's type,",
+        'so that `chain.controller.torque_limt` is an error there."""',
+        "",
+        "from __future__ import annotations",
+        "",
+        "from typing import cast",
+        "",
+        "from mrmgen.options import Section",
+    ]
+    for sec, schema in SECTIONS.items():
+        out += ["", "", f"class {section_class(sec)}(Section):", f'    """[{sec}]"""', ""]
+        out += [f"    {key}: {_PY_TYPES[spec.kind]}" for key, spec in schema.items()]
+    out += [
+        "",
+        "",
+        "class Sections:",
+        '    """The optional sections of a Chain by name, typed: chain.controller, chain.plant, ..."""',
+        "",
+        "    sections: dict[str, Section]",
+    ]
+    for sec in SECTIONS:
+        cls = section_class(sec)
+        out += [
+            "",
+            "    @property",
+            f"    def {sec}(self) -> {cls}:",
+            f'        return cast({cls}, self.sections["{sec}"])',
+        ]
+    return "\n".join(out) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+    from pathlib import Path
+
+    parser = argparse.ArgumentParser(prog="python -m mrmgen.options")
+    parser.add_argument("--write-sections", action="store_true", help="rewrite mrmgen/sections.py from SECTIONS")
+    args = parser.parse_args(argv)
+    if not args.write_sections:
+        parser.print_help()
+        return 0
+    Path(__file__).with_name("sections.py").write_text(sections_source())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -247,6 +247,7 @@ class ReferenceController:
             tau = np.clip(tau, -self.tau_limit, self.tau_limit)
             # 10. adaptive laws, forward Euler, projection
             if self.intention:
+                assert zeta1 is not None  # step 2 sets it whenever the intention is on
                 W1 = self.W1 + self.ts * self.a * f[:, None] * zeta1  # +a f zeta1 (MODEL.md 3)
                 self.W1 = np.clip(W1, self.x0[:, None] - self.max_offset, self.x0[:, None] + self.max_offset)
             if self.adaptation:

@@ -56,8 +56,7 @@ class ReferenceModel:
         self.origins = [(np.array(j.origin_xyz, float), rot_rpy(j.origin_rpy)) for j in js]
         self.tool = np.array(chain.tool_xyz, dtype=float)
         if sign_epsilon is None:
-            model = chain.sections.get("model")
-            sign_epsilon = model.sign_epsilon if model is not None else 0.0
+            sign_epsilon = chain.model.sign_epsilon if "model" in chain.sections else 0.0
         self.eps = float(sign_epsilon)
 
     # ------------------------------------------------------------------ kinematics

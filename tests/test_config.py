@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import copy
 import math
+import os
+import subprocess
+import sys
 
 import pytest
-from conftest import EXAMPLE, base_config, run_cli, to_toml
+from conftest import EXAMPLE, ROOT, base_config, run_cli, to_toml
 
 from mrmgen.config import ConfigError, from_dict, load
 
@@ -145,3 +148,44 @@ def test_refuses_foreign_nonempty_folder(tmp_path, write_config):
     r = run_cli("generate", write_config(base_config()), "-o", out)
     assert r.returncode == 2 and "refusing" in r.stderr and "Traceback" not in r.stderr
     assert [p.name for p in out.iterdir()] == ["notes.txt"]
+
+
+def test_committed_sections_module_is_what_the_options_table_writes():
+    # mrmgen/sections.py is written by `python -m mrmgen.options --write-sections`
+    from mrmgen.options import sections_source
+
+    assert (ROOT / "mrmgen" / "sections.py").read_text() == sections_source()
+
+
+def test_each_section_is_a_typed_property_of_the_chain_reading_the_same_object():
+    from mrmgen.options import SECTIONS
+
+    chain = load(EXAMPLE)
+    for name in SECTIONS:
+        assert getattr(chain, name) is chain.sections[name]
+    with pytest.raises(AttributeError, match="has no key 'torque_limt'"):
+        chain.controller.torque_limt  # noqa: B018 - the attribute access is the test
+    with pytest.raises(AttributeError):
+        chain.controllr  # noqa: B018
+
+
+def test_mypy_reports_a_misspelt_section_key(tmp_path):
+    snippet = tmp_path / "typo.py"
+    snippet.write_text(
+        "from mrmgen.config import load\n"
+        "chain = load('robot.toml')\n"
+        "limit: tuple[float, ...] = chain.controller.torque_limit\n"
+        "chain.controller.torque_limt\n"
+        "chain.plant.axis_misalignment_degs\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-m", "mypy", "--follow-imports=silent", "--ignore-missing-imports", str(snippet)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+    )
+    errors = [line for line in out.stdout.splitlines() if ": error:" in line]
+    assert [line.split(":")[1] for line in errors] == ["4", "5"], out.stdout
+    assert '"ControllerSection" has no attribute "torque_limt"' in errors[0]
+    assert '"PlantSection" has no attribute "axis_misalignment_degs"' in errors[1]
