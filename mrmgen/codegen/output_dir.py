@@ -122,7 +122,7 @@ def locked(out: Path) -> Iterator[None]:
 
 
 @contextlib.contextmanager
-def _sigterm_as_interrupt() -> Iterator[None]:
+def sigterm_as_interrupt() -> Iterator[None]:
     """While the write runs, SIGTERM raises KeyboardInterrupt as Ctrl-C does, so that the
     clean-up runs (only where Python lets us: the main thread, default SIGTERM handling)."""
     main = threading.current_thread() is threading.main_thread()
@@ -220,7 +220,7 @@ def write_tree(out: Path, files: Mapping[str, str | bytes], old: list[str], mani
     `manifest`: the file that lists them."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    with _sigterm_as_interrupt():
+    with sigterm_as_interrupt():
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
         aside: Path | None = None
         try:

@@ -40,7 +40,7 @@ from mrmgen.urdf.reader import (
     c_identifier,
     link_tree,
 )
-from mrmgen.urdf.writer import _as_dict, _as_toml, write_config
+from mrmgen.urdf.writer import as_dict, as_toml, write_config
 
 __all__ = [
     "DEFAULT_FRICTION",
@@ -74,7 +74,7 @@ def urdf_config_dict(
     (f_b, f_c, f_s, f_t) or one such 4-tuple per joint. `name` defaults to a C identifier made
     from the URDF robot name. Raises `ConfigError(urdf_path, joint or link, problem)`.
     """
-    return _as_dict(
+    return as_dict(
         _import(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name)
     )
 
@@ -92,6 +92,6 @@ def import_urdf(
     name: str | None = None,
 ) -> str:
     """The same configuration as `urdf_config_dict`, as commented TOML text."""
-    return _as_toml(
+    return as_toml(
         _import(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name)
     )

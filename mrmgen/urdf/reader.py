@@ -306,7 +306,7 @@ def _import(
         motors.torque_limit(e, b) if isinstance(b, (int, float)) and b > 0 else None for e, b in zip(efforts, gear)
     ]
     fric = _per_joint(friction, n, "friction", path, width=4)
-    # their ranges are the configuration's to check (writer._as_dict, naming the URDF joint)
+    # their ranges are the configuration's to check (writer.as_dict, naming the URDF joint)
     if not (
         isinstance(tool_xyz, (list, tuple, np.ndarray)) and len(tool_xyz) == 3 and all(_is_num(x) for x in tool_xyz)
     ):

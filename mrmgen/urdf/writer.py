@@ -39,7 +39,7 @@ def write_config(text: str, path: str | os.PathLike) -> Path:
     return path
 
 
-def _as_dict(imp: _Import) -> dict:
+def as_dict(imp: _Import) -> dict:
     data = {
         "robot": {"name": imp.name, "gravity": imp.gravity},
         "joints": [
@@ -115,8 +115,8 @@ def _motor_note(imp: _Import, m, key: str) -> str:
     return f"not in a URDF: {note}"
 
 
-def _as_toml(imp: _Import) -> str:
-    data = _as_dict(imp)
+def as_toml(imp: _Import) -> str:
+    data = as_dict(imp)
     out = [
         f"# mrmgen configuration imported from {_c(imp.file_name)} (URDF robot {imp.robot!r}),",
         f"# the chain from link {imp.base!r} (base) to link {imp.tip!r} (tip).",

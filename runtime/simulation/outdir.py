@@ -15,7 +15,7 @@ import json
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
-from mrmgen.codegen.output_dir import _sigterm_as_interrupt, locked, write_tree
+from mrmgen.codegen.output_dir import locked, sigterm_as_interrupt, write_tree
 from mrmgen.errors import OutputDirError
 
 MARKER = "mrmgen_simulation.json"
@@ -56,7 +56,7 @@ def owned(out: Path | None) -> Iterator[list[str]]:
         yield []
         return
     check(out)  # before the lock, which creates a new folder
-    with _sigterm_as_interrupt(), locked(out):
+    with sigterm_as_interrupt(), locked(out):
         yield check(out)
 
 

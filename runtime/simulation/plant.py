@@ -44,7 +44,7 @@ from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonline
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import perturbed_chain
-from mrmgen.runtime.simulation.plant_kernel import _D, _PlantStruct, kernel_library
+from mrmgen.runtime.simulation.plant_kernel import DoubleArray, PlantStruct, kernel_library
 
 
 def sense_layout(n: int) -> dict[str, slice]:
@@ -156,14 +156,14 @@ class Plant:
             "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
         }
         self._work = np.zeros(19 * n + n * n + 12)  # plant_t.work
-        s = _PlantStruct()
+        s = PlantStruct()
         s.n, s.nsub, s.stage, s.h, s.t = n, self.substeps, 0, self.h, 0.0
         for k, v in self._par.items():
-            setattr(s, k, v.ctypes.data_as(_D))
+            setattr(s, k, v.ctypes.data_as(DoubleArray))
         s.eps, s.gh, s.ch, s.ramp = self.eps, hu.stiffness, hu.damping, hu.ramp_time
         for k in ("y", "ys", "M", "nle", "tau", "out"):
-            setattr(s, k, getattr(self, k).ctypes.data_as(_D))
-        s.work = self._work.ctypes.data_as(_D)
+            setattr(s, k, getattr(self, k).ctypes.data_as(DoubleArray))
+        s.work = self._work.ctypes.data_as(DoubleArray)
         s.link = int(self.link)
         self._s, self._sref = s, byref(s)
         self._sense_c, self._stage_c = lib.plant_sense, lib.plant_stage

@@ -8,37 +8,37 @@ from pathlib import Path
 
 KERNEL_SOURCE = Path(__file__).with_name("plant_kernel.c")
 
-_D = ctypes.POINTER(ctypes.c_double)
+DoubleArray = ctypes.POINTER(ctypes.c_double)
 
 
-class _PlantStruct(ctypes.Structure):
+class PlantStruct(ctypes.Structure):
     _fields_ = [
         ("n", ctypes.c_int),
         ("nsub", ctypes.c_int),
         ("stage", ctypes.c_int),
         ("h", ctypes.c_double),
         ("t", ctypes.c_double),
-        ("origin", _D),
-        ("rot", _D),
-        ("axis", _D),
-        ("motor", _D),
-        ("im", _D),
-        ("beta", _D),
-        ("fric", _D),
-        ("ripple", _D),
-        ("tool", _D),
+        ("origin", DoubleArray),
+        ("rot", DoubleArray),
+        ("axis", DoubleArray),
+        ("motor", DoubleArray),
+        ("im", DoubleArray),
+        ("beta", DoubleArray),
+        ("fric", DoubleArray),
+        ("ripple", DoubleArray),
+        ("tool", DoubleArray),
         ("eps", ctypes.c_double),
         ("gh", ctypes.c_double),
         ("ch", ctypes.c_double),
         ("ramp", ctypes.c_double),
-        ("human", _D),
-        ("y", _D),
-        ("ys", _D),
-        ("M", _D),
-        ("nle", _D),
-        ("tau", _D),
-        ("out", _D),
-        ("work", _D),
+        ("human", DoubleArray),
+        ("y", DoubleArray),
+        ("ys", DoubleArray),
+        ("M", DoubleArray),
+        ("nle", DoubleArray),
+        ("tau", DoubleArray),
+        ("out", DoubleArray),
+        ("work", DoubleArray),
         ("link", ctypes.c_int),
     ]
 
