@@ -319,10 +319,11 @@ class Section:
     if not TYPE_CHECKING:  # hidden from mypy, so that a misspelt key is an error there
 
         def __getattr__(self, key: str) -> Any:
-            try:
-                return self._values[key]
-            except KeyError:
-                raise AttributeError(f"[{self._name}] has no key {key!r}") from None
+            # read through __dict__: while pickle or copy rebuild a Section it has no _values yet
+            values = self.__dict__.get("_values", {})
+            if key not in values:
+                raise AttributeError(f"[{self.__dict__.get('_name')}] has no key {key!r}")
+            return values[key]
 
     def __setattr__(self, key: str, value: Any) -> None:
         raise AttributeError("configuration sections are read-only")

@@ -189,3 +189,14 @@ def test_mypy_reports_a_misspelt_section_key(tmp_path):
     assert [line.split(":")[1] for line in errors] == ["4", "5"], out.stdout
     assert '"ControllerSection" has no attribute "torque_limt"' in errors[0]
     assert '"PlantSection" has no attribute "axis_misalignment_degs"' in errors[1]
+
+
+def test_a_chain_survives_pickle_and_deepcopy():
+    # Dask ships chains to its workers by pickle; campaigns copy them
+    import pickle
+
+    chain = load(EXAMPLE)
+    for copied in (pickle.loads(pickle.dumps(chain)), copy.deepcopy(chain)):
+        assert copied == chain and copied.config_hash() == chain.config_hash()
+        assert all(copied.sections[k].as_dict() == v.as_dict() for k, v in chain.sections.items())
+        assert copied.controller.derived == chain.controller.derived
