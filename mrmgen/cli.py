@@ -274,7 +274,7 @@ def _cmd_import_urdf(args) -> int:
 
 
 def _cmd_assemble(args) -> int:
-    from mrmgen.modules.expanded import expanded_toml, input_files
+    from mrmgen.expanded import expanded_toml, input_files
     from mrmgen.urdf import write_config
 
     out = Path(args.output) if args.output is not None else None

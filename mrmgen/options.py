@@ -8,7 +8,7 @@ Per-joint keys accept a scalar (used for every joint) or a list of one value per
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 
 @dataclass(frozen=True)
@@ -46,6 +46,13 @@ MAX_IK_ITERATIONS = 100  # damped least-squares steps per period
 MAX_SUBSTEPS = 100  # RK4 steps of the plant per period
 MAX_SIMULATION_STEPS = 10**6  # controller periods of one simulation (1000 s at 1 kHz)
 MAX_SIMULATION_VALUES = 10**7  # periods times joints: the size of the logged trajectory
+
+# The keys of a `[[joints]]` table and of its friction table (in the order f_b, f_c, f_s, f_t
+# of eq. (4)); a catalogue's module joints take the same keys but the name.
+FRICTION_KEYS = ("viscous", "coulomb", "static", "stribeck")
+JOINT_KEYS = frozenset(
+    {"name", "axis", "motor_axis", "origin_xyz", "origin_rpy", "rotor_inertia", "gear_ratio", "friction", "link"}
+)
 
 # Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
 INTERACTION_PATHS = ("link", "motor")
@@ -296,7 +303,12 @@ SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
 
 
 class Section:
-    """The validated values of one optional section, read as attributes."""
+    """The validated values of one optional section, read as attributes (typed per section in
+    mrmgen.sections, which mypy reads instead of the open `__getattr__`)."""
+
+    _name: str
+    _values: dict[str, Any]
+    derived: dict[str, str]
 
     def __init__(self, name: str, values: dict[str, Any], derived: dict[str, str] | None = None):
         object.__setattr__(self, "_name", name)
@@ -304,11 +316,14 @@ class Section:
         # key -> why, for the values the configuration left out and mrmgen.defaults chose
         object.__setattr__(self, "derived", dict(derived or {}))
 
-    def __getattr__(self, key: str) -> Any:
-        try:
-            return self._values[key]
-        except KeyError:
-            raise AttributeError(f"[{self._name}] has no key {key!r}") from None
+    if not TYPE_CHECKING:  # hidden from mypy, so that a misspelt key is an error there
+
+        def __getattr__(self, key: str) -> Any:
+            # read through __dict__: while pickle or copy rebuild a Section it has no _values yet
+            values = self.__dict__.get("_values", {})
+            if key not in values:
+                raise AttributeError(f"[{self.__dict__.get('_name')}] has no key {key!r}")
+            return values[key]
 
     def __setattr__(self, key: str, value: Any) -> None:
         raise AttributeError("configuration sections are read-only")
@@ -321,7 +336,7 @@ class Section:
 
 
 def parse_section(name: str, raw: dict, n: int, ck) -> Section:
-    """Validate one section's table (`ck` is config._Checker) and fill defaults."""
+    """Validate one section's table (`ck` is a checker.Checker) and fill defaults."""
     schema = SECTIONS[name]
     ck.unknown(raw, set(schema), name)
     values = {}
@@ -387,3 +402,75 @@ def key_reference() -> str:
                 default = f"from the arm (docs/stability.md; paper: `{spec.default}`)"
             rows.append(f"| `{sec}.{key}` | {default} | {spec.doc} |")
     return "\n".join(rows)
+
+
+# ----------------------------------------------------------------------------- typed sections
+
+_PY_TYPES = {
+    "number": "float",
+    "per_joint": "tuple[float, ...]",
+    "list": "tuple[float, ...]",
+    "int": "int",
+    "choice": "str",
+}
+
+
+def section_class(name: str) -> str:
+    """The class name of section `name` in mrmgen.sections: plant -> PlantSection."""
+    return "".join(part.capitalize() for part in name.split("_")) + "Section"
+
+
+def sections_source() -> str:
+    """The text of mrmgen/sections.py: one typed Section class per entry of SECTIONS, and the
+    `Sections` base that gives Chain a typed property per section."""
+    out = [
+        '"""Typed views of the optional sections, written from the options table by',
+        "`python -m mrmgen.options --write-sections` (tests check it is current): edit SECTIONS, not this.",
+        "",
+        "At run time every section is an options.Section; these classes only tell mypy each key's type,",
+        'so that `chain.controller.torque_limt` is an error there."""',
+        "",
+        "from __future__ import annotations",
+        "",
+        "from typing import cast",
+        "",
+        "from mrmgen.options import Section",
+    ]
+    for sec, schema in SECTIONS.items():
+        out += ["", "", f"class {section_class(sec)}(Section):", f'    """[{sec}]"""', ""]
+        out += [f"    {key}: {_PY_TYPES[spec.kind]}" for key, spec in schema.items()]
+    out += [
+        "",
+        "",
+        "class Sections:",
+        '    """The optional sections of a Chain by name, typed: chain.controller, chain.plant, ..."""',
+        "",
+        "    sections: dict[str, Section]",
+    ]
+    for sec in SECTIONS:
+        cls = section_class(sec)
+        out += [
+            "",
+            "    @property",
+            f"    def {sec}(self) -> {cls}:",
+            f'        return cast({cls}, self.sections["{sec}"])',
+        ]
+    return "\n".join(out) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+    from pathlib import Path
+
+    parser = argparse.ArgumentParser(prog="python -m mrmgen.options")
+    parser.add_argument("--write-sections", action="store_true", help="rewrite mrmgen/sections.py from SECTIONS")
+    args = parser.parse_args(argv)
+    if not args.write_sections:
+        parser.print_help()
+        return 0
+    Path(__file__).with_name("sections.py").write_text(sections_source())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
