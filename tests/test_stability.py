@@ -140,3 +140,29 @@ def test_keys_prints_the_chosen_gains(capsys, tmp_path):
     written.write_text(text + "\n[controller]\nk_g1 = 2.0\n")
     assert cli.main(["keys", str(written)]) == 0
     assert "controller.k_g1" not in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("n, inertia", [(3, 2.0), (7, 5.0)])
+def test_a_slowed_impedance_keeps_the_inner_loops_stiffness(n, inertia):
+    """g is divided by the slow-down s; K_g1 rises by s so that K_g1 g, the stiffness against what
+    the feed-forward leaves (the intention estimate of a 7-joint arm drifted without it,
+    docs/stability.md), stays the paper drive's, as far as the inner rate INNER_RATE_MAX allows."""
+    from mrmgen.codegen.controller_c import impedance_factors
+    from mrmgen.defaults import BASE_IMPEDANCE, INNER_RATE, INNER_RATE_MAX
+
+    chain = from_dict(planar_arm(n, inertia))
+    c = chain.controller
+    _, g, _ = impedance_factors(chain)
+    jr = np.array([j.rotor_inertia * j.gear_ratio for j in chain.joints])
+    s = np.sqrt(np.array(c.impedance_inertia) / BASE_IMPEDANCE[0])
+    assert np.max(s) > 1.0  # the impedance is slowed on this arm
+    rate = np.array(c.k_g1) * c.sample_period / jr
+    assert np.all(rate <= INNER_RATE_MAX * (1 + 1e-5))
+    paper_g = (BASE_IMPEDANCE[1] / BASE_IMPEDANCE[0]) / 2 + np.sqrt(
+        (BASE_IMPEDANCE[1] / BASE_IMPEDANCE[0]) ** 2 / 4 - BASE_IMPEDANCE[2] / BASE_IMPEDANCE[0]
+    )
+    kept = s <= INNER_RATE_MAX / INNER_RATE
+    stiffness = np.array(c.k_g1) * np.array(g)
+    np.testing.assert_allclose(stiffness[kept], (INNER_RATE * jr / c.sample_period * paper_g)[kept], rtol=1e-5)
+    assert np.all(rate[~kept] == pytest.approx(INNER_RATE_MAX, rel=1e-5))
+    assert Analysis(chain).stable()

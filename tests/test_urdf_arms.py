@@ -1,7 +1,7 @@
 """Real arms and legs of example-robot-data, imported with import-urdf's defaults (motor data
 estimated from the URDF's limits) and simulated with the defaults (gains chosen from the arm,
-docs/stability.md): each is accepted. Heavy and light, long and short reach, 5 and 6 joints
-(docs/stability.md lists the arms tried that are not accepted yet, and why)."""
+docs/stability.md): each is accepted. Heavy and light, long and short reach, 3 to 7 joints
+(docs/stability.md lists the arms tried that are not accepted, and why)."""
 
 from __future__ import annotations
 
@@ -29,6 +29,9 @@ ARMS = {
     "z1": ("z1_description/urdf/z1.urdf", "link00", "gripperStator", (0.05, 0.0, 0.0)),  # 6, short
     "so100": ("so_arm_description/urdf/so100.urdf", "base", "gripper", (0.0, -0.05, 0.0)),  # 5, tiny
     "ur10": ("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6, heavy, 1.3 m
+    "panda": ("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand", (0.0, 0.0, 0.1034)),  # 7
+    "xarm7": ("xarm_description/urdf/xarm7.urdf", "link_base", "link7", (0.0, 0.0, 0.05)),  # 7 joints
+    "go1_leg": ("go1_description/urdf/go1.urdf", "trunk", "FL_foot", (0.0, 0.0, 0.0)),  # 3 joints, a leg
 }
 # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
 # slowed impedance (docs/stability.md) needs the paper's 30 s: its intention error is 0.127 of
