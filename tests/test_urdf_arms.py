@@ -35,7 +35,7 @@ ARMS = {
 }
 # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
 # slowed impedance (docs/stability.md) needs the paper's 30 s: its intention error is 0.127 of
-# the motion over 8 s, 0.110 over 15 s, 0.076 over 30 s.
+# the motion over 8 s, 0.075 over 30 s.
 DURATION = {"ur10": 30.0}
 
 
