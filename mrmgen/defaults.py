@@ -7,9 +7,10 @@ stability.postures), C_h = C_H max_q (J^T J)_ii (the design human's damping,
 stability.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
 
 - inner loop, eq. (37) I_m beta zdot = -K_g1 z: rate K_g1 / J_r = INNER_RATE / T_s, i.e.
-  K_g1 = INNER_RATE J_r / T_s (1 for the paper's motor at 1 ms), raised by the impedance's
-  slow-down s below (at most to the rate INNER_RATE_MAX / T_s) so that K_g1 g, the stiffness
-  with which the joint holds its target against what the feed-forward leaves, stays the paper's;
+  K_g1 = INNER_RATE J_r / T_s (1 for the paper's motor at 1 ms), raised by g0 / g (the
+  impedance's slow-down s below, or what a target the file writes gives; at most to the rate
+  INNER_RATE_MAX / T_s) so that K_g1 g, the stiffness with which the joint holds its target
+  against what the feed-forward leaves, stays the paper's;
 - adaptation and the fuzzy term scale with K_g1 (Lambda = 5 K_g1, output_scale = 0.05 K_g1), so
   that their share of the torque stays the paper's;
 - impedance, eq. (23): the paper's (M_d, C_d, G_d) = (0.05, 2, 10) slowed by s >= 1 to
@@ -104,8 +105,15 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
             smallest_scale(OUTER_RATIO * k_g1 / jr),
         )
     # the inner loop's stiffness against what the feed-forward leaves, K_g1 g, kept the paper's:
-    # K_g1 raised by s (g is divided by s), its rate K_g1 T_s / J_r at most INNER_RATE_MAX
-    k_g1 = k_g1 * np.minimum(s, INNER_RATE_MAX / INNER_RATE)
+    # K_g1 raised by g0 / g (s, or what a target the file writes gives), its rate K_g1 T_s / J_r
+    # at most INNER_RATE_MAX
+    g = g0 / s
+    if {"impedance_inertia", "impedance_damping", "impedance_stiffness"} & controller.written:
+        kb = np.asarray(controller.impedance_damping, float) / np.asarray(controller.impedance_inertia, float)
+        kc = np.asarray(controller.impedance_stiffness, float) / np.asarray(controller.impedance_inertia, float)
+        g = kb / 2 + np.sqrt(np.maximum(kb * kb / 4 - kc, 0.0))
+    factor_max = INNER_RATE_MAX / INNER_RATE
+    k_g1 = k_g1 * np.clip(g0 / g, 1.0, factor_max)
     tl = np.asarray(controller.torque_limit, float)
     bound = np.asarray(controller.weight_bound, float) if "weight_bound" in controller.written else tl
     # the checks of soundness.py hold for the chosen values too: the initial W2 within its bound,
@@ -121,7 +129,7 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
         f"g + K_a C_h <= {OUTER_RATIO:g} K_g1 / (I_m beta): s = " + ", ".join(f"{v:.3g}" for v in s)
     )
     return {
-        "k_g1": (t(k_g1), f"{INNER_RATE:g} I_m beta / T_s times min(s, {INNER_RATE_MAX / INNER_RATE:g})"),
+        "k_g1": (t(k_g1), f"{INNER_RATE:g} I_m beta / T_s times {g0:.4g} / g, within [1, {factor_max:g}]"),
         "adaptation_gain": (t(lam), f"{BASE_ADAPTATION:g} K_g1"),
         "output_scale": (t(scale), f"{BASE_OUTPUT_SCALE:g} K_g1, at most weight_bound"),
         "impedance_inertia": (t(md0 * s * s), f"{md0:g} s^2; " + why_s),

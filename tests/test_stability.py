@@ -102,7 +102,12 @@ def test_values_written_win_and_the_rule_follows_the_sample_period():
     assert chain.controller.impedance_inertia[0] > 0.05
     faster = with_overrides(chain, {"controller": {"sample_period": 5e-4}})
     assert faster.controller.k_g1 == (3.0,) * 3  # still written
-    assert faster.controller.adaptation_gain[0] == pytest.approx(2 * chain.controller.adaptation_gain[0])
+    # adaptation follows the rule's K_g1: 1 / T_s, times the slow-down s (smaller at the shorter T_s)
+    s_slow, s_fast = (np.sqrt(ch.controller.impedance_inertia[0] / 0.05) for ch in (chain, faster))
+    assert 1.0 < s_fast < s_slow < 5.0
+    assert faster.controller.adaptation_gain[0] == pytest.approx(
+        2 * s_fast / s_slow * chain.controller.adaptation_gain[0], rel=1e-5
+    )
     # an impedance target written in part keeps the paper's other values
     part = from_dict(planar_arm(3, 2.0, controller={"impedance_inertia": 0.1}))
     assert part.controller.impedance_damping == (2.0,) * 3 and part.controller.impedance_stiffness == (10.0,) * 3
@@ -166,3 +171,16 @@ def test_a_slowed_impedance_keeps_the_inner_loops_stiffness(n, inertia):
     np.testing.assert_allclose(stiffness[kept], (INNER_RATE * jr / c.sample_period * paper_g)[kept], rtol=1e-5)
     assert np.all(rate[~kept] == pytest.approx(INNER_RATE_MAX, rel=1e-5))
     assert Analysis(chain).stable()
+
+
+def test_a_written_impedance_sets_how_far_k_g1_rises():
+    """K_g1 follows the target in effect: the paper's impedance written on a heavy arm (g not
+    slowed) leaves it at the inner rate INNER_RATE, one written twice as slow doubles it."""
+    from mrmgen.defaults import INNER_RATE
+
+    for scale, factor in ((1.0, 1.0), (2.0, 2.0)):
+        target = {"impedance_inertia": 0.05 * scale**2, "impedance_damping": 2.0 * scale, "impedance_stiffness": 10.0}
+        chain = from_dict(planar_arm(3, 2.0, controller=target))
+        c = chain.controller
+        jr = np.array([j.rotor_inertia * j.gear_ratio for j in chain.joints])
+        np.testing.assert_allclose(c.k_g1, factor * INNER_RATE * jr / c.sample_period, rtol=1e-5)
