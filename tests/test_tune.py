@@ -124,7 +124,7 @@ def test_cli_tune_never_overwrites_without_force_nor_its_input(tmp_path):
 
 def test_cli_tune_names_the_key_of_a_bad_configuration(tmp_path):
     cfg = tmp_path / "robot.toml"
-    cfg.write_text(EXAMPLE.read_text() + "\n[controller]\nk_g1 = 0.2\n")
+    cfg.write_text(EXAMPLE.read_text() + "\n[controller]\nk_g1 = 0.0\n")
     r = run_cli("tune", cfg, "-o", tmp_path / "tuned.toml")
     assert r.returncode == 2 and "controller.k_g1" in r.stderr and "Traceback" not in r.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["robot.toml"]

@@ -40,7 +40,7 @@
  * desired() returns the filtered q_d and the x_hd of the last successful step (q0 and x0 after init).
  *
  * Gains the configuration leaves out, chosen from the arm's dynamics (docs/stability.md):
- *   controller.k_g1 = [1, 1]: 0.2 I_m beta / T_s
+ *   controller.k_g1 = [1, 1]: 0.2 I_m beta / T_s times 34.14 / g, within [1, 5]
  *   controller.adaptation_gain = [5, 5]: 5 K_g1
  *   controller.output_scale = [0.05, 0.05]: 0.05 K_g1, at most weight_bound
  *   controller.impedance_inertia = [0.05, 0.05]: 0.05 s^2; s >= 1 smallest with Gamma = a T_s (g + K_a C_h) / (I_m beta) <= 0.125 and g + K_a C_h <= 0.5 K_g1 / (I_m beta): s = 1, 1
