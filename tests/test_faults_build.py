@@ -46,7 +46,11 @@ def test_a_library_compile_shared_finished_is_intact(tmp_path, source):
     fn.restype = ctypes.c_int
     assert fn() == 42
     assert sorted(p.name for p in lib.parent.iterdir()) == ["libanswer.so", "libanswer.so.sha256"]
-    lib.write_bytes(lib.read_bytes()[:100])
+    # torn by a rename over it, not in place: this process has the library mapped, and cutting a
+    # mapped file short is a SIGBUS when its destructors run at exit
+    torn = lib.with_name("torn.so")
+    torn.write_bytes(lib.read_bytes()[:100])
+    os.replace(torn, lib)
     assert not intact_library(lib)
     lib.unlink()
     assert not intact_library(lib)
