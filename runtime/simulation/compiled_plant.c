@@ -15,48 +15,7 @@
 #define NJ(p) ((p)->n)
 #endif
 
-/* CasADi's calling convention (casadi_int = long long int) */
-typedef int (*rigid_fn)(const double **arg, double **res, long long *iw, double *w, int mem);
-/* <name>_ctrl_* of a double-precision generated controller (INTERFACE.md) */
-typedef int (*step_fn)(void *s, const double *q, const double *qd, const double *tau_c, const double *force,
-                       double *tau);
-typedef void (*desired_fn)(const void *s, double *q_d, double *x_hd);
-typedef void (*internals_fn)(const void *s, double *q_t, double *qd_d, double *qdd_d, double *z, double *tau_jfl);
-typedef void (*weights_fn)(const void *s, double *w1, double *w2);
-
-typedef struct {
-    int n, nsub, link;            /* joints; RK4 steps per period; 1: interaction path "link" */
-    double h;                     /* RK4 step */
-    const double *origin, *rot;   /* z-frames (kinematics): 3n joint origins r_k, 9n rotations K_k (row-major) */
-    const double *axis, *motor;   /* 3n each: true unit joint axes, joint frame; motor axis k, z-frame k - 1 */
-    const double *im, *beta;      /* n each: true rotor inertia, gear ratio */
-    const double *fric;           /* 4n: f_b f_c f_s f_t (true) */
-    const double *ripple;         /* 3n: amplitude, periods per revolution P, phase: A sin(P q + phase) */
-    const double *tool;           /* 3, in z-frame n - 1 */
-    double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
-    const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
-    rigid_fn rigid;               /* (q, qd, axis) -> (M n x n, c + g n) of the true chain */
-    long long *iw;                /* its integer and real work arrays */
-    double *rw;
-    double *y;                    /* 2n: (q, qd) at the last sample instant */
-    double *work;                 /* 24 n + 2 n n + 12 doubles: accel 16 n + 2 n n, then RK4 */
-    double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
-    int xhd_valid;
-} cplant_t;
-
-typedef struct {                  /* the controller in the loop */
-    void *state;
-    step_fn step;
-    desired_fn desired;
-    internals_fn internals;       /* or NULL */
-    weights_fn weights;           /* or NULL */
-    double *w1;                   /* scratch for weights: 3 x rules */
-} cctrl_t;
-
-typedef struct {                  /* what the loop logs, N rows each (W2: one row per weight_every) */
-    double *q, *qd, *q_d, *tau, *tau_c, *force, *x, *x_hd, *x_hat, *z, *w2;
-    int *status;
-} clog_t;
+#include "plant_layout.h"
 
 static void mat3_mul(const double *a, const double *b, double *c)      /* c = a b, 3 x 3 */
 {
@@ -319,4 +278,20 @@ int cplant_loop(cplant_t *p, const cctrl_t *c, int k0, int k1, double ts, int we
             return k;
     }
     return -1;
+}
+
+/* The sizes of cplant_t, cctrl_t, clog_t and offsets of their members past the first few, for the
+ * layout check against the ctypes mirrors (tests/test_plant_layout.py) */
+void cplant_layout(size_t *out)
+{
+    out[0] = sizeof(cplant_t);
+    out[1] = offsetof(cplant_t, h);
+    out[2] = offsetof(cplant_t, eps);
+    out[3] = offsetof(cplant_t, rigid);
+    out[4] = offsetof(cplant_t, xhd_last);
+    out[5] = offsetof(cplant_t, xhd_valid);
+    out[6] = sizeof(cctrl_t);
+    out[7] = offsetof(cctrl_t, w1);
+    out[8] = sizeof(clog_t);
+    out[9] = offsetof(clog_t, status);
 }

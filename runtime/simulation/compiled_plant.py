@@ -44,6 +44,8 @@ _I = ctypes.POINTER(ctypes.c_int)
 
 
 class _CPlant(ctypes.Structure):
+    """cplant_t of plant_layout.h"""
+
     _fields_ = [
         ("n", ctypes.c_int),
         ("nsub", ctypes.c_int),
@@ -75,6 +77,8 @@ class _CPlant(ctypes.Structure):
 
 
 class _CCtrl(ctypes.Structure):
+    """cctrl_t of plant_layout.h"""
+
     _fields_ = [
         ("state", ctypes.c_void_p),
         ("step", ctypes.c_void_p),
@@ -89,6 +93,8 @@ _LOG_KEYS = ("q", "qd", "q_d", "tau", "tau_c", "force", "x", "x_hd", "x_hat", "z
 
 
 class _CLog(ctypes.Structure):
+    """clog_t of plant_layout.h"""
+
     _fields_ = [(k, _D) for k in _LOG_KEYS] + [("status", _I)]
 
 
@@ -100,8 +106,9 @@ def kernel_library(n: int) -> ctypes.CDLL:
     runs the 2-joint loop in 13 % fewer instructions than -O2 without CPLANT_NJ (callgrind)."""
     if n not in _KERNELS:
         from mrmgen.runtime.build import cached_shared_library, load_shared
+        from mrmgen.runtime.simulation.plant_layout import with_layout
 
-        source = f"#define CPLANT_NJ {int(n)}\n" + SOURCE.read_text()
+        source = f"#define CPLANT_NJ {int(n)}\n" + with_layout(SOURCE.read_text())
         lib = load_shared(cached_shared_library("mrmgen_cplant", source, opt="-O3"))
         for name in ("cplant_sense", "cplant_period", "cplant_loop"):
             getattr(lib, name).restype = ctypes.c_int

@@ -9,26 +9,12 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.runtime.simulation.compiled_plant import SOURCE, CompiledPlant, rigid_body_function, rigid_body_source
+from mrmgen.runtime.simulation.plant_layout import with_layout
 
 HARNESS = r"""
 #include <stdio.h>
 #include <string.h>
-typedef int (*rigid_fn)(const double **, double **, long long *, double *, int);
-typedef struct {
-    int n, nsub, link; double h;
-    const double *origin, *rot, *axis, *motor, *im, *beta, *fric, *ripple, *tool;
-    double eps, gh, ch, ramp; const double *human;
-    rigid_fn rigid; long long *iw; double *rw; double *y, *work;
-    double xhd_t, xhd_last[3]; int xhd_valid;
-} cplant_t;
-typedef int (*step_fn)(void *, const double *, const double *, const double *, const double *, double *);
-typedef void (*desired_fn)(const void *, double *, double *);
-typedef void (*internals_fn)(const void *, double *, double *, double *, double *, double *);
-typedef void (*weights_fn)(const void *, double *, double *);
-typedef struct {
-    void *state; step_fn step; desired_fn desired; internals_fn internals; weights_fn weights; double *w1;
-} cctrl_t;
-typedef struct { double *q, *qd, *q_d, *tau, *tau_c, *force, *x, *x_hd, *x_hat, *z, *w2; int *status; } clog_t;
+#include "plant_layout.h"
 int mrmgen_rigid(const double **, double **, long long *, double *, int);
 int cplant_loop(cplant_t *, const cctrl_t *, int, int, double, int, const double *, double *, double *, double *,
                 clog_t *);
@@ -81,7 +67,7 @@ def write_harness(cp: CompiledPlant, folder: Path, periods: int) -> list[Path]:
         "H": repr(cp.h), "EPS": repr(cp.eps), "GH": repr(cp.human.stiffness), "CH": repr(cp.human.damping),
         "RAMP": repr(cp.human.ramp_time), "TS": repr(cp.ts), "SZ_W": int(fn.sz_w()), "SZ_IW": int(fn.sz_iw()),
     }  # fmt: skip
-    text = HARNESS.replace("@PARAMETERS@", params)
+    text = with_layout(HARNESS).replace("@PARAMETERS@", params)
     for k, v in defs.items():
         text = text.replace(f"@{k}@", str(v))
     (folder / "main.c").write_text(text)

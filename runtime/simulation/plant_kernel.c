@@ -3,25 +3,7 @@
 #include <math.h>
 #include <string.h>
 
-typedef struct {
-    int n, nsub, stage;           /* joints; RK4 steps per period; next stage, 0 .. 4 nsub - 1 */
-    double h, t;                  /* RK4 step; time of y (the sample instant) */
-    const double *origin, *rot;   /* 3n joint origins, 9n origin rotations (row-major), parent frame */
-    const double *axis, *motor;   /* 3n each: true unit joint / motor axes, joint frame */
-    const double *im, *beta;      /* n each: true rotor inertia, gear ratio */
-    const double *fric;           /* 4n: f_b f_c f_s f_t (true) */
-    const double *ripple;         /* 3n: amplitude, periods per revolution P, phase: A sin(P q + phase) */
-    const double *tool;           /* 3 */
-    double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
-    const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
-    double *y, *ys;               /* 2n: (q, qd) at the sample; the stage state Pinocchio sees */
-    const double *M, *nle;        /* Pinocchio at ys: n x n row-major (upper triangle read), n */
-    const double *tau;            /* n: motor torque, held over the period */
-    double *out;                  /* sense(): tau_c n, qdd n, f 3, x 3, xd 3, x_hd 3 */
-    double *work;                 /* 19 n + n n + 12 doubles: accel 14 n + n n, then RK4 */
-    int link;                     /* interaction path (MODEL.md 9): 1 link (J^T f on the links, in the
-                                   * sensor's tau_c), 0 motor (MODEL.md 7: tau_jf beside tau, unseen) */
-} plant_t;
+#include "plant_layout.h"
 
 static void mat3_mul(const double *a, const double *b, double *c)      /* c = a b, 3 x 3 */
 {
@@ -237,4 +219,15 @@ int plant_stage(plant_t *p)
                 return 1;
     }
     return 0;
+}
+
+/* sizeof(plant_t) and the offsets of its first and last members after the pointers, for the
+ * layout check against the ctypes mirror (tests/test_plant_layout.py) */
+void plant_layout(size_t *out)
+{
+    out[0] = sizeof(plant_t);
+    out[1] = offsetof(plant_t, h);
+    out[2] = offsetof(plant_t, eps);
+    out[3] = offsetof(plant_t, y);
+    out[4] = offsetof(plant_t, link);
 }

@@ -12,6 +12,8 @@ _D = ctypes.POINTER(ctypes.c_double)
 
 
 class _PlantStruct(ctypes.Structure):
+    """plant_t of plant_layout.h"""
+
     _fields_ = [
         ("n", ctypes.c_int),
         ("nsub", ctypes.c_int),
@@ -52,8 +54,9 @@ def kernel_library() -> ctypes.CDLL:
     if _KERNEL_LIB is not None:
         return _KERNEL_LIB
     from mrmgen.runtime.build import cached_shared_library, load_shared
+    from mrmgen.runtime.simulation.plant_layout import with_layout
 
-    lib = cached_shared_library("mrmgen_plant", KERNEL_SOURCE.read_text())
+    lib = cached_shared_library("mrmgen_plant", with_layout(KERNEL_SOURCE.read_text()))
     _KERNEL_LIB = load_shared(lib)
     for name in ("plant_sense", "plant_stage"):
         fn = getattr(_KERNEL_LIB, name)
