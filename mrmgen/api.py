@@ -89,7 +89,9 @@ def _compiler(cc: Any) -> str | None:
     if not isinstance(cc, str) or not cc.strip():
         raise TypeError(f"cc: must be the name or path of a C compiler, got {cc!r}")
     if shutil.which(cc) is None:
-        raise ValueError(f"cc: compiler {cc!r} not found (not an executable on PATH nor a path to one)")
+        from mrmgen.errors import CompilerNotFoundError
+
+        raise CompilerNotFoundError(f"cc: {cc} not found (not an executable on PATH nor a path to one)")
     return cc
 
 
@@ -133,22 +135,30 @@ def derive(config: Chain | str | Path) -> SymbolicModel:
     return derive_model(_config(config))
 
 
-def generate(config: Chain | str | Path, out_dir: str | Path, precision: Precision = "double") -> GeneratedFolder:
+def generate(
+    config: Chain | str | Path, out_dir: str | Path, precision: Precision = "double", *, target: str | None = None
+) -> GeneratedFolder:
     """Write the generated folder (model C, controller C, build files, target program,
-    manifest) into `out_dir`, which must be new or generated before; nothing is half-written."""
+    manifest) into `out_dir`, which must be new or generated before; nothing is half-written.
+    `target`: whose test programs target/ holds (mrmgen.targets.TARGETS; default cortex-m4)."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
     chain, out = _config(config), _path(out_dir, "out_dir")
-    return generate_folder(chain, out, precision=_choice(precision, "precision", ("double", "float")))
+    precision = _choice(precision, "precision", ("double", "float"))  # type: ignore[assignment]
+    name = DEFAULT_TARGET if target is None else _choice(target, "target", tuple(TARGETS))
+    return generate_folder(chain, out, precision=precision, target_name=name)
 
 
-def build(out_dir: str | Path, target: Literal["host", "cortex-m4"] = "host", cc: str | None = None) -> Path:
-    """Compile a generated folder with its Makefile (warnings as errors); returns lib<name>.a.
-    Raises `mrmgen.runtime.build.BuildError` naming the Debian package of a missing toolchain."""
+def build(out_dir: str | Path, target: str = "host", cc: str | None = None) -> Path:
+    """Compile a generated folder with its Makefile (warnings as errors) for the host or one of
+    mrmgen.targets.TARGETS; returns lib<name>.a. Raises `mrmgen.runtime.build.BuildError`
+    naming the Debian package of a missing toolchain."""
     from mrmgen.runtime.build import build_folder
+    from mrmgen.targets import TARGETS
 
     folder = _path(out_dir, "out_dir")
-    target = _choice(target, "target", ("host", "cortex-m4"))  # type: ignore[assignment]
+    target = _choice(target, "target", ("host", *TARGETS))
     return build_folder(folder, target=target, cc=_compiler(cc))
 
 
@@ -292,21 +302,25 @@ def target_test(
     work_dir: str | Path | None = None,
     clock_hz: float | None = None,
     target: str = "cortex-m4",
+    *,
+    timeout: float | None = None,
 ) -> TargetReport:
     """Build the generated target program for `target` (mrmgen.targets.TARGETS), run it on its
     emulator, compare with the reference; the report also holds footprint and cost per step, and
     in `warnings` whether a step exceeds T_s at `clock_hz` (default: the target's clock,
-    docs/safety.md)."""
+    docs/safety.md). `timeout`: the seconds the emulator may run (default 300)."""
     from mrmgen.runtime.validation.target import target_test as run
     from mrmgen.targets import TARGETS
 
     chain, work = _config(config), _optional_path(work_dir, "work_dir")
+    seconds = _seconds(timeout, "timeout")
     return run(
         chain,
         precision=_choice(precision, "precision", ("double", "float")),
         work_dir=work,
         clock_hz=clock_hz,
         target_name=_choice(target, "target", tuple(TARGETS)),
+        **({} if seconds is None else {"timeout": seconds}),
     )
 
 

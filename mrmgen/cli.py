@@ -122,22 +122,23 @@ def _load(path):
 
 
 def _cmd_derive(args) -> int:
-    from mrmgen.derivation import derive_model, model_functions
+    from mrmgen import api
+    from mrmgen.derivation import model_functions
     from mrmgen.derivation.summary import summary
 
     chain = _load(args.config)
     t0 = time.perf_counter()
-    model = derive_model(chain)
+    model = api.derive(chain)
     mf = model_functions(model)
     print(summary(model, mf, latex=args.latex, seconds=time.perf_counter() - t0))
     return EXIT_OK
 
 
 def _cmd_generate(args) -> int:
-    from mrmgen.codegen.folder import generate_folder
+    from mrmgen import api
 
     chain = _load(args.config)
-    folder = generate_folder(chain, Path(args.output), precision=args.precision, target_name=args.target)
+    folder = api.generate(chain, Path(args.output), precision=args.precision, target=args.target)
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
         print(f"  {f}")
@@ -146,9 +147,9 @@ def _cmd_generate(args) -> int:
 
 
 def _cmd_build(args) -> int:
-    from mrmgen.runtime.build import build_folder
+    from mrmgen import api
 
-    lib = build_folder(Path(args.folder), target=args.target, cc=args.cc)
+    lib = api.build(Path(args.folder), target=args.target, cc=args.cc)
     print(f"built {lib} for {args.target}")
     return EXIT_OK
 
@@ -179,18 +180,19 @@ def _cmd_verify(args) -> int:
 
 
 def _cmd_target_test(args) -> int:
-    from mrmgen.runtime.validation.target import precision_advice, target_test
+    from mrmgen import api
+    from mrmgen.runtime.validation.target import precision_advice
 
     chain = _load(args.config)
-    precisions = ("double", "float") if args.precision == "both" else (args.precision,)
+    precisions: tuple[api.Precision, ...] = ("double", "float") if args.precision == "both" else (args.precision,)
     t = TARGETS[args.target]
     ok, reports = True, []
     for p in precisions:
         work = Path(args.keep) / p if args.keep else None
         print(f"target-test {chain.name} ({p}, {t.name}): generating, building, running on QEMU ...", file=sys.stderr)
         t0 = time.perf_counter()
-        report = target_test(
-            chain, precision=p, work_dir=work, timeout=args.timeout, clock_hz=args.clock_hz, target_name=t.name
+        report = api.target_test(
+            chain, precision=p, work_dir=work, clock_hz=args.clock_hz, target=t.name, timeout=args.timeout
         )
         print(f"target-test {chain.name} ({p}, {t.name}): done in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
         print(report.table())
@@ -220,7 +222,8 @@ _URDF_FLAGS = {"rotor_inertia": "--rotor-inertia", "gear_ratio": "--gear-ratio",
 def _cmd_import_urdf(args) -> int:
     import tomllib
 
-    from mrmgen.urdf import import_urdf, link_tree, write_config
+    from mrmgen import api
+    from mrmgen.urdf import link_tree, write_config
 
     if args.list:
         print(link_tree(args.urdf), end="")
@@ -239,7 +242,7 @@ def _cmd_import_urdf(args) -> int:
             raise UsageError(f"--friction: give 4 values (FB FC FS FT) or 4 per joint, got {len(f)}")
         given["friction"] = f if len(f) == 4 else [f[i : i + 4] for i in range(0, len(f), 4)]
     try:
-        text = import_urdf(
+        text = api.import_urdf(
             args.urdf,
             args.base,
             args.tip,
@@ -271,7 +274,8 @@ def _cmd_import_urdf(args) -> int:
 
 
 def _cmd_assemble(args) -> int:
-    from mrmgen.modules.expanded import expanded_toml, input_files
+    from mrmgen import api
+    from mrmgen.modules.expanded import input_files
     from mrmgen.urdf import write_config
 
     out = Path(args.output) if args.output is not None else None
@@ -281,7 +285,7 @@ def _cmd_assemble(args) -> int:
                 raise UsageError(f"{args.output}: is an input of {args.config}; refusing to overwrite it")
         if not args.force:
             raise UsageError(f"{args.output}: exists; refusing to overwrite it without --force")
-    text = expanded_toml(args.config)
+    text = api.assemble(args.config)
     if out is None:
         print(text, end="")
         return EXIT_OK
@@ -291,9 +295,9 @@ def _cmd_assemble(args) -> int:
 
 
 def _cmd_simulate(args) -> int:
+    from mrmgen import api
     from mrmgen.config import with_overrides
     from mrmgen.overrides import as_overrides, parse_assignment
-    from mrmgen.runtime.simulation.simulate import simulate
 
     if args.target is not None and args.controller != "target":
         raise UsageError(f"simulate: --target goes with --controller target, not --controller {args.controller}")
@@ -308,7 +312,7 @@ def _cmd_simulate(args) -> int:
     except ConfigError as exc:
         raise UsageError(f"--set {exc.key}: {exc.problem}") from None
     try:
-        m = simulate(
+        m = api.simulate(
             chain,
             Path(args.output),
             controller=args.controller,
@@ -398,9 +402,9 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_campaign(args) -> int:
-    from mrmgen.runtime.campaign.runner import campaign
+    from mrmgen import api
 
-    campaign(
+    api.campaign(
         _load(args.config),
         Path(args.output),
         args.samples,

@@ -25,6 +25,11 @@ class BuildError(RuntimeError):
     the message carries the command and the compiler's output."""
 
 
+class CompilerNotFoundError(BuildError, ValueError):
+    """The compiler an API call was given (`cc`) does not exist: a wrong argument value for a
+    caller, a missing toolchain (exit status 3) for the command line."""
+
+
 class PlantError(RuntimeError):
     """The plant's linear system became singular or its state non-finite (a diverged run)."""
 
