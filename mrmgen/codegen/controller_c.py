@@ -187,7 +187,27 @@ def membership_set(key: str, centres, width: float, doc: str, precision: str) ->
         "d": dd,
         "half_d2": 0.5 * dd * dd,
         "terms": uniform_terms(m, dd) if uniform else None,
+        "sums": membership_sums(uniform_terms(m, dd), precision) if uniform else None,
     }
+
+
+def membership_sums(terms: dict, precision: str) -> list[str]:
+    """The C expression of each label's s_l of `uniform_terms`: its terms coefficient * e^power,
+    the coefficient a constant or k[index + 2] (the top's row of the template's ROW table)."""
+    sums = []
+    for label in terms["labels"]:
+        parts = []
+        for tm in label:
+            if tm["index"] is not None:
+                c = f"k[{tm['index'] + 2}]"
+            else:
+                c = c_real(tm["const"], precision) if tm["const"] != 1.0 else ""
+            if tm["power"] == 0:
+                parts.append(c or "ONE")
+            else:
+                parts.append(f"{c} * e{tm['power']}" if c else f"e{tm['power']}")
+        sums.append(" + ".join(parts))
+    return sums
 
 
 def uniform_terms(m: int, dd: float) -> dict:
