@@ -118,39 +118,78 @@ def run(
     duration = float(sim.duration if duration is None else duration)
     seed = int(sim.seed if seed is None else seed)
     ts = float(chain.controller.sample_period)
-    too_long = simulation_steps_problem(duration, ts, chain.n)  # before the step count: 1e308 / ts overflows
-    if too_long:
-        raise SimulationInputError(f"duration: {too_long}")
-    n, N = chain.n, int(round(duration / ts))
-    if not (math.isfinite(duration) and N >= 5):
-        raise SimulationInputError(f"duration must be at least 5 sample periods ({5 * ts:g} s), got {duration}")
+    N = _periods(duration, ts, chain.n)
     q0 = np.array(sim.initial_position, float)
-
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
-    plant_kind = plant
-    if plant_kind == "compiled":
+    if plant == "compiled":
         pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
     else:
         pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
-    noise = sensor_errors(chain.plant, n, seed, N)  # added to what the controller reads
+    noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
     if isinstance(controller, str):
-        ctrl: Controller = make_controller(
-            chain,
-            q0,
-            controller,
-            adaptation=adaptation,
-            intention=intention,
-            precision=precision,
-            work_dir=work_dir,
-            target=target,
-        )
+        ctrl = make_controller(
+            chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision,
+            work_dir=work_dir, target=target,
+        )  # fmt: skip
     else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
         ctrl.reset(q0)
         ctrl.adaptation, ctrl.intention = adaptation, intention
-    kind = ctrl.kind
+    shown = None if progress else False  # on a terminal only
+    if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
+        log, timing = _compiled_loop(pl, ctrl, N, noise, weight_every, shown)
+    else:
+        log, timing = _stepped_loop(pl, ctrl, N, noise, weight_every, shown, profile)
+        if hasattr(ctrl, "cost_summary"):  # a controller on a target: its measured cost per step
+            timing["target"] = ctrl.cost_summary()
+            if isinstance(controller, str):  # made here: stop its emulator
+                getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
+    t = np.arange(N) * ts
+    settings = _settings(pl, t, N * ts, seed, adaptation, intention, ctrl.kind, q0, plant)
+    return Trajectory(
+        chain=chain,
+        controller=ctrl.kind,
+        t=t,
+        q_h=pl.human.intended_joints(t),
+        w_t=t[::weight_every][: len(log["w2"])],
+        settings=settings,
+        timing=timing,
+        **log,
+    )
 
+
+def _periods(duration: float, ts: float, n: int) -> int:
+    """The number N of controller periods in `duration`, at least 5."""
+    too_long = simulation_steps_problem(duration, ts, n)  # before the step count: 1e308 / ts overflows
+    if too_long:
+        raise SimulationInputError(f"duration: {too_long}")
+    N = int(round(duration / ts))
+    if not (math.isfinite(duration) and N >= 5):
+        raise SimulationInputError(f"duration must be at least 5 sample periods ({5 * ts:g} s), got {duration}")
+    return N
+
+
+def _compiled_loop(pl: CompiledPlant, ctrl: Controller, N: int, noise, weight_every: int, shown):
+    """The controller (double-precision C) and the plant in one compiled call: the Trajectory's
+    logged arrays, and the wall time."""
+    bar = progress_bar(N, f"simulate {pl.chain.name} ({ctrl.kind}, compiled loop)", shown, unit="period")
+    t_start = time.perf_counter()
+    on_chunk = (lambda k: bar.update(k - bar.n)) if not bar.disable else None  # noqa: E731
+    log = pl.loop(ctrl, N, noise, weight_every, on_chunk)
+    wall = time.perf_counter() - t_start
+    bar.update(N - bar.n)
+    bar.close()
+    keys = ("q", "qd", "q_d", "tau", "tau_c", "force", "x", "x_hd", "x_hat", "w2")
+    out = {k: log[k] for k in keys}
+    out.update(status=log["status"].astype(int), z=log["z"] if log["has_z"] else None, x0=log["x"][0].copy())
+    return out, {"loop_s": wall}
+
+
+def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown, profile: bool):
+    """One controller period at a time from Python (steps 1-3 of the module docstring): the
+    Trajectory's logged arrays, and the wall time (with `profile`, per part of a period)."""
+    n, ts = pl.n, pl.ts
     Q, QD, QDES, TAU, TC = (np.zeros((N, n)) for _ in range(5))
     F, X, XHD, XHAT = (np.zeros((N, 3)) for _ in range(4))
     ST = np.zeros(N, dtype=int)
@@ -159,40 +198,7 @@ def run(
     wn = (N + weight_every - 1) // weight_every
     has_w2 = getattr(ctrl, "W2", None) is not None
     W2 = np.zeros((wn, n, 25)) if has_w2 else np.zeros((0, n, 25))
-    shown = None if progress else False  # on a terminal only
-
-    if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
-        bar = progress_bar(N, f"simulate {chain.name} ({kind}, compiled loop)", shown, unit="period")
-        t_start = time.perf_counter()
-        on_chunk = (lambda k: bar.update(k - bar.n)) if not bar.disable else None  # noqa: E731
-        log = pl.loop(ctrl, N, noise, weight_every, on_chunk)  # the controller and the plant, compiled
-        wall = time.perf_counter() - t_start
-        bar.update(N - bar.n)
-        bar.close()
-        t = np.arange(N) * ts
-        return Trajectory(
-            chain=chain,
-            controller=kind,
-            t=t,
-            q=log["q"],
-            qd=log["qd"],
-            q_d=log["q_d"],
-            q_h=pl.human.intended_joints(t),
-            tau=log["tau"],
-            tau_c=log["tau_c"],
-            force=log["force"],
-            x=log["x"],
-            x_hd=log["x_hd"],
-            x_hat=log["x_hat"],
-            status=log["status"].astype(int),
-            z=log["z"] if log["has_z"] else None,
-            w_t=t[::weight_every][: len(log["w2"])],
-            w2=log["w2"],
-            x0=log["x"][0].copy(),
-            settings=_settings(pl, t, N * ts, seed, adaptation, intention, kind, q0, plant_kind),
-            timing={"loop_s": wall},
-        )
-    bar = progress_bar(N, f"simulate {chain.name} ({kind})", shown, unit="period")
+    bar = progress_bar(N, f"simulate {pl.chain.name} ({ctrl.kind})", shown, unit="period")
     out = pl.sense(0.0)
     lay = sense_layout(n)
     sl_tc, sl_f, sl_x, sl_xhd = lay["tau_c"], lay["f"], lay["x"], lay["x_hd"]
@@ -230,34 +236,11 @@ def run(
             tm["advance"] += t4 - t3
     wall = tick() - t_start
     bar.close()
-    t = np.arange(N) * ts
-    timing = {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
-    if hasattr(ctrl, "cost_summary"):  # a controller on a target: its measured cost per step
-        timing["target"] = ctrl.cost_summary()
-        if isinstance(controller, str):  # made here: stop its emulator
-            getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
-    return Trajectory(
-        chain=chain,
-        controller=kind,
-        t=t,
-        q=Q,
-        qd=QD,
-        q_d=QDES,
-        q_h=pl.human.intended_joints(t),
-        tau=TAU,
-        tau_c=TC,
-        force=F,
-        x=X,
-        x_hd=XHD,
-        x_hat=XHAT,
-        status=ST,
-        z=ZS if has_z else None,
-        w_t=t[::weight_every][: len(W2)],
-        w2=W2,
-        x0=x0,
-        settings=_settings(pl, t, N * ts, seed, adaptation, intention, kind, q0, plant_kind),
-        timing=timing,
-    )
+    log = {
+        "q": Q, "qd": QD, "q_d": QDES, "tau": TAU, "tau_c": TC, "force": F, "x": X, "x_hd": XHD, "x_hat": XHAT,
+        "status": ST, "z": ZS if has_z else None, "w2": W2, "x0": x0,
+    }  # fmt: skip
+    return log, {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
 
 
 def _settings(plant, t, duration, seed, adaptation, intention, kind, q0, plant_kind) -> dict:
