@@ -77,11 +77,7 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
     T_free = pose()  # the free connector the next module mates with, in the current link's frame
     free: Connector | None = Connector("base", "", pose(), "")
     link: _Link | None = None  # None: the base, whose bodies carry no dynamics
-    joints: list[dict[str, Any]] = []
-    links: list[_Link] = []
-    notes: list[str] = []
-    limits: list[dict[str, float | None]] = []
-    names: dict[str, str] = {}
+    walk = _Walk([], [], [], [], {})
     for i, raw in enumerate(entries):
         ekey = f"{key}[{i}]"
         entry = _entry(ck, raw, ekey)
@@ -93,59 +89,11 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
             ck.fail(ekey, f"the module before has no free distal connector to mount {mid!r} on")
         assert free is not None  # fail() raised otherwise
         prox = _pick(ck, mt, entry, "proximal", ekey, mt.proximal)
-        if i == 0 and prox.type not in ("", "base"):
-            # a database marks the modules that mount on the world with a "base" connector
-            ck.fail(ekey, f"module {mid!r} cannot be the first: its proximal connector is {prox.type!r}, not a base")
-        if i > 0 and free.type and prox.type and free.type != prox.type:
-            ck.fail(
-                ekey,
-                f"the proximal connector of module {mid!r} ({prox.type!r}) does not fit the {free.type!r} before it",
-            )
-        if i > 0 and free.size and prox.size and free.size != prox.size:
-            ck.fail(
-                ekey,
-                f"the proximal connector of module {mid!r} (size {list(prox.size)}) does not fit the size "
-                f"{list(free.size)} before it",
-            )
+        _check_fit(ck, ekey, mid, i, free, prox)
         twist = math.radians(ck.number(entry.get("twist_deg", 0.0), f"{ekey}.twist_deg"))
         T = T_free @ pose(rotation=rot_z(twist)) @ FLIP @ inverse(prox.pose)
         overrides = _overrides(ck, entry, ekey, len(mt.joints))
-        body_id, visited = prox.body, set()
-        while True:
-            visited.add(body_id)
-            if link is not None:
-                link.add(mt.bodies[body_id], T)
-            out = [j for j in mt.joints if j.parent == body_id]
-            if len(out) > 1:
-                mt.ck.fail(f"{mt.key}.bodies[{body_id}]", "branches (two joints leave it): only serial chains")
-            if not out:
-                break
-            mj = out[0]
-            if mj.child in visited:
-                mt.ck.fail(f"{mt.key}.joints[{mj.id}].child", "closes a loop: only serial chains")
-            k = mt.joints.index(mj)
-            TJ = T @ mj.pose_parent
-            jname = _joint_name(ck, entry, overrides[k], k, len(mt.joints), len(joints), ekey)
-            if jname in names:
-                ck.fail(f"{ekey}.name", f"duplicate joint name {jname!r} (also {names[jname]})")
-            names[jname] = ekey
-            params = _params(mt, mj.params, overrides[k], mj.axis)
-            joints.append(
-                {
-                    "name": jname,
-                    "axis": _floats(mj.axis, 0.0),
-                    "motor_axis": params.pop("motor_axis"),
-                    "origin_xyz": _floats(TJ[:3, 3]),
-                    "origin_rpy": _floats(matrix_rpy(TJ[:3, :3])),
-                    **params,
-                }
-            )
-            notes.append(f"module {mid!r} ({ekey}), joint {mj.id!r}")
-            limits.append(_controller_limits(mj.limits, joints[-1]["gear_ratio"]))
-            link = _Link()
-            links.append(link)
-            T = mj.pose_child.copy()  # poseChild: the child body's frame in the joint frame (Timor's joint2child)
-            body_id = mj.child
+        link, T, body_id, visited = _walk_module(ck, mt, entry, ekey, mid, overrides, prox.body, link, T, walk)
         left = sorted(set(mt.bodies) - visited)
         if left:
             mt.ck.fail(f"{mt.key}.bodies[{left[0]}]", "is not on the chain from the proximal connector")
@@ -156,11 +104,95 @@ def compose(ck: _Checker, entries: Any, catalogue, key: str = "assembly.modules"
         if dist.body != body_id:
             mt.ck.fail(f"{dist.key}", "is not on the module's last body: only serial chains")
         free, T_free = dist, T @ dist.pose
-    if not joints:
+    if not walk.joints:
         ck.fail(key, "the assembly has no joint")
-    for j, lk in zip(joints, links):
+    for j, lk in zip(walk.joints, walk.links):
         j["link"] = lk.merged()
-    return Expanded(joints, _floats(T_free[:3, 3]) if free is not None else None, notes, _per_key(limits))
+    tool = _floats(T_free[:3, 3]) if free is not None else None
+    return Expanded(walk.joints, tool, walk.notes, _per_key(walk.limits))
+
+
+def _check_fit(ck: _Checker, ekey: str, mid: str, i: int, free: Connector, prox: Connector) -> None:
+    """Module `mid` (entry i) mounts with its proximal connector on the free one before it."""
+    if i == 0 and prox.type not in ("", "base"):
+        # a database marks the modules that mount on the world with a "base" connector
+        ck.fail(ekey, f"module {mid!r} cannot be the first: its proximal connector is {prox.type!r}, not a base")
+    if i > 0 and free.type and prox.type and free.type != prox.type:
+        ck.fail(
+            ekey,
+            f"the proximal connector of module {mid!r} ({prox.type!r}) does not fit the {free.type!r} before it",
+        )
+    if i > 0 and free.size and prox.size and free.size != prox.size:
+        ck.fail(
+            ekey,
+            f"the proximal connector of module {mid!r} (size {list(prox.size)}) does not fit the size "
+            f"{list(free.size)} before it",
+        )
+
+
+@dataclass
+class _Walk:
+    """What the walk along the modules has built so far (compose)."""
+
+    joints: list[dict[str, Any]]
+    links: list[_Link]
+    notes: list[str]
+    limits: list[dict[str, float | None]]
+    names: dict[str, str]  # joint name -> the entry that named it
+
+
+def _walk_module(
+    ck: _Checker,
+    mt: ModuleType,
+    entry: dict,
+    ekey: str,
+    mid: str,
+    overrides: list,
+    body_id: Any,
+    link: _Link | None,
+    T: np.ndarray,
+    chain: _Walk,
+) -> tuple[_Link | None, np.ndarray, Any, set]:
+    """Follow module `mt` from its proximal body along its joints: each body goes into the
+    current link (at pose T), each joint starts a new link. Returns the last link, the pose of
+    the last body in it, that body and the bodies visited."""
+    visited: set = set()
+    while True:
+        visited.add(body_id)
+        if link is not None:
+            link.add(mt.bodies[body_id], T)
+        out = [j for j in mt.joints if j.parent == body_id]
+        if len(out) > 1:
+            mt.ck.fail(f"{mt.key}.bodies[{body_id}]", "branches (two joints leave it): only serial chains")
+        if not out:
+            break
+        mj = out[0]
+        if mj.child in visited:
+            mt.ck.fail(f"{mt.key}.joints[{mj.id}].child", "closes a loop: only serial chains")
+        k = mt.joints.index(mj)
+        TJ = T @ mj.pose_parent
+        jname = _joint_name(ck, entry, overrides[k], k, len(mt.joints), len(chain.joints), ekey)
+        if jname in chain.names:
+            ck.fail(f"{ekey}.name", f"duplicate joint name {jname!r} (also {chain.names[jname]})")
+        chain.names[jname] = ekey
+        params = _params(mt, mj.params, overrides[k], mj.axis)
+        chain.joints.append(
+            {
+                "name": jname,
+                "axis": _floats(mj.axis, 0.0),
+                "motor_axis": params.pop("motor_axis"),
+                "origin_xyz": _floats(TJ[:3, 3]),
+                "origin_rpy": _floats(matrix_rpy(TJ[:3, :3])),
+                **params,
+            }
+        )
+        chain.notes.append(f"module {mid!r} ({ekey}), joint {mj.id!r}")
+        chain.limits.append(_controller_limits(mj.limits, chain.joints[-1]["gear_ratio"]))
+        link = _Link()
+        chain.links.append(link)
+        T = mj.pose_child.copy()  # poseChild: the child body's frame in the joint frame (Timor's joint2child)
+        body_id = mj.child
+    return link, T, body_id, visited
 
 
 def _entry(ck: _Checker, raw: Any, key: str) -> dict:
