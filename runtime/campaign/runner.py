@@ -249,10 +249,7 @@ def campaign(
     if scheduler is not None:
         scheduler = _scheduler_address(scheduler)
     folder = Path(os.path.abspath(out_dir))  # the same path for workers started elsewhere
-    snapshot = expanded_toml(config)  # every input in one text: catalogues are read once, here
-    chain = from_dict(_parse(snapshot), source=str(folder / SNAPSHOT))
-    if full_hash(chain) != full_hash(config):
-        raise RuntimeError("the configuration's snapshot does not load as the same chain")
+    snapshot, chain = _snapshot(config, folder)
     hashes, distinct = _sample_hashes(chain, varies, seed, samples)  # before anything is written
     identity: dict[str, Any] = {
         "format": FORMAT,
@@ -272,23 +269,9 @@ def campaign(
         try:
             needed = {hashes[i] for i in todo}
             libs = _controller_libs({h: c for h, c in distinct.items() if h in needed}, folder)
-            tasks = []
-            for i in todo:
-                plant_seed, values = draw(varies, seed, i)
-                tasks.append(
-                    {
-                        "index": i,
-                        "seed": plant_seed,
-                        "values": values,
-                        "folder": str(folder),
-                        "campaign": ident,
-                        "config_text": snapshot,
-                        "source": str(folder / SNAPSHOT),
-                        "duration": duration,
-                        "plant": plant,
-                        "lib": libs[hashes[i]],
-                    }
-                )
+            common: dict[str, Any] = {"folder": str(folder), "campaign": ident, "config_text": snapshot}
+            common.update(source=str(folder / SNAPSHOT), duration=duration, plant=plant)
+            tasks = [_task(i, *draw(varies, seed, i), libs[hashes[i]], common) for i in todo]
             bar = progress_bar(len(tasks), "campaign", progress, unit="sample")
             t0 = time.perf_counter()
             if tasks:
@@ -304,6 +287,22 @@ def campaign(
     if echo:
         print(report.table(summary))
     return summary
+
+
+def _snapshot(config: Chain, folder: Path) -> tuple[str, Chain]:
+    """The configuration as one text (every input in it: catalogues are read once, here) and the
+    chain loaded from it, which must be `config`."""
+    snapshot = expanded_toml(config)
+    chain = from_dict(_parse(snapshot), source=str(folder / SNAPSHOT))
+    if full_hash(chain) != full_hash(config):
+        raise RuntimeError("the configuration's snapshot does not load as the same chain")
+    return snapshot, chain
+
+
+def _task(index: int, plant_seed: int, values: dict, lib: Any, common: dict[str, Any]) -> dict[str, Any]:
+    """What a worker needs to run sample `index` (`_run`): its draw, its controller library and
+    what all samples share."""
+    return {"index": index, "seed": plant_seed, "values": values, **common, "lib": lib}
 
 
 def _parse(text: str) -> dict[str, Any]:
