@@ -242,69 +242,10 @@ def _import(
     fb, ft = _link(pin, model, path, base_link, "base"), _link(pin, model, path, tip_link, "tip")
     jb, jt = model.frames[fb].parentJoint, model.frames[ft].parentJoint
 
-    # tip -> base through the moving joints; the base must be an ancestor of the tip
-    chain, j = [], jt
-    while j != jb and j != 0:
-        chain.append(j)
-        j = model.parents[j]
-    if j != jb:
-        raise ConfigError(
-            path,
-            tip_link,
-            f"is not reachable from the base link {base_link!r}: the tip must lie past the base in the URDF tree",
-        )
-    chain.reverse()
-    if not chain:
-        raise ConfigError(
-            path,
-            tip_link,
-            f"no joint moves it relative to the base link {base_link!r} (both are on the same rigid body)",
-        )
-    for jid in chain:
-        kind = _kind(model, data, jid)
-        if kind == "mimic":
-            raise ConfigError(
-                path,
-                model.names[jid],
-                "mimic joint in the chain: a module is driven on its own; choose a tip before it",
-            )
-        if kind not in ("revolute", "continuous"):
-            raise ConfigError(
-                path,
-                model.names[jid],
-                f"{kind} joint in the chain: mrmgen modules are revolute; choose a base after it or a tip before it",
-            )
-    on_chain = set(chain)
-    for jid in chain[:-1]:
-        for c in model.children[jid]:
-            if c not in on_chain:
-                raise ConfigError(
-                    path,
-                    model.names[c],
-                    "branches off the chain at link "
-                    f"{_links_of(pin, model, jid)[0]!r} between the base and the tip: "
-                    "a configuration is one serial chain",
-                )
-
-    n = len(chain)
-    # motor data left out: estimated from the URDF's <limit effort velocity> where it has them
-    efforts = [float(model.effortLimit[model.idx_vs[j]]) for j in chain]
-    speeds = [float(model.velocityLimit[model.idx_vs[j]]) for j in chain]
-    estimated: dict[str, list[bool]] = {}
-    if gear_ratio is None:
-        guesses = [motors.gear_ratio(v) for v in speeds]
-        estimated["gear_ratio"] = [g is not None for g in guesses]
-        gear_ratio = [DEFAULT_GEAR_RATIO if g is None else g for g in guesses]
-    if rotor_inertia is None:
-        guesses = [motors.rotor_inertia(e) for e in efforts]
-        estimated["rotor_inertia"] = [g is not None for g in guesses]
-        rotor_inertia = [DEFAULT_ROTOR_INERTIA if g is None else g for g in guesses]
-    rotor = _per_joint(rotor_inertia, n, "rotor_inertia", path)
-    gear = _per_joint(gear_ratio, n, "gear_ratio", path)
-    limits = [
-        motors.torque_limit(e, b) if isinstance(b, (int, float)) and b > 0 else None for e, b in zip(efforts, gear)
-    ]
-    fric = _per_joint(friction, n, "friction", path, width=4)
+    chain = _serial_chain(pin, model, data, path, base_link, tip_link, jb, jt)
+    efforts, speeds, estimated, rotor, gear, limits, fric = _motor_data(
+        model, chain, path, rotor_inertia, gear_ratio, friction
+    )
     # their ranges are the configuration's to check (writer._as_dict, naming the URDF joint)
     if not (
         isinstance(tool_xyz, (list, tuple, np.ndarray)) and len(tool_xyz) == 3 and all(_is_num(x) for x in tool_xyz)
@@ -386,6 +327,81 @@ def _import(
         tool_given=[float(x) for x in tool_xyz],
         notes=notes,
     )
+
+
+def _serial_chain(pin, model, data, path: Path, base_link: str, tip_link: str, jb: int, jt: int) -> list[int]:
+    """The moving joints from the base link to the tip link, base first: one serial chain of
+    revolute joints, else a ConfigError naming the joint or link at fault."""
+    # tip -> base through the moving joints; the base must be an ancestor of the tip
+    chain, j = [], jt
+    while j != jb and j != 0:
+        chain.append(j)
+        j = model.parents[j]
+    if j != jb:
+        raise ConfigError(
+            path,
+            tip_link,
+            f"is not reachable from the base link {base_link!r}: the tip must lie past the base in the URDF tree",
+        )
+    chain.reverse()
+    if not chain:
+        raise ConfigError(
+            path,
+            tip_link,
+            f"no joint moves it relative to the base link {base_link!r} (both are on the same rigid body)",
+        )
+    for jid in chain:
+        kind = _kind(model, data, jid)
+        if kind == "mimic":
+            raise ConfigError(
+                path,
+                model.names[jid],
+                "mimic joint in the chain: a module is driven on its own; choose a tip before it",
+            )
+        if kind not in ("revolute", "continuous"):
+            raise ConfigError(
+                path,
+                model.names[jid],
+                f"{kind} joint in the chain: mrmgen modules are revolute; choose a base after it or a tip before it",
+            )
+    on_chain = set(chain)
+    for jid in chain[:-1]:
+        for c in model.children[jid]:
+            if c not in on_chain:
+                raise ConfigError(
+                    path,
+                    model.names[c],
+                    "branches off the chain at link "
+                    f"{_links_of(pin, model, jid)[0]!r} between the base and the tip: "
+                    "a configuration is one serial chain",
+                )
+
+    return chain
+
+
+def _motor_data(model, chain: list[int], path: Path, rotor_inertia, gear_ratio, friction):
+    """Per joint of `chain`: the URDF's effort and velocity limits, which motor values were
+    estimated from them (motors.py), rotor inertia, gear ratio, torque limit and friction."""
+    n = len(chain)
+    # motor data left out: estimated from the URDF's <limit effort velocity> where it has them
+    efforts = [float(model.effortLimit[model.idx_vs[j]]) for j in chain]
+    speeds = [float(model.velocityLimit[model.idx_vs[j]]) for j in chain]
+    estimated: dict[str, list[bool]] = {}
+    if gear_ratio is None:
+        guesses = [motors.gear_ratio(v) for v in speeds]
+        estimated["gear_ratio"] = [g is not None for g in guesses]
+        gear_ratio = [DEFAULT_GEAR_RATIO if g is None else g for g in guesses]
+    if rotor_inertia is None:
+        guesses = [motors.rotor_inertia(e) for e in efforts]
+        estimated["rotor_inertia"] = [g is not None for g in guesses]
+        rotor_inertia = [DEFAULT_ROTOR_INERTIA if g is None else g for g in guesses]
+    rotor = _per_joint(rotor_inertia, n, "rotor_inertia", path)
+    gear = _per_joint(gear_ratio, n, "gear_ratio", path)
+    limits = [
+        motors.torque_limit(e, b) if isinstance(b, (int, float)) and b > 0 else None for e, b in zip(efforts, gear)
+    ]
+    fric = _per_joint(friction, n, "friction", path, width=4)
+    return efforts, speeds, estimated, rotor, gear, limits, fric
 
 
 def _is_below(model, c: int, ancestor: int) -> bool:
