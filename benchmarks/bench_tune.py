@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 from mrmgen.config import load
-from mrmgen.modules.expanded import expanded_toml
+from mrmgen.expanded import expanded_toml
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.runtime.tuning.search import tune
 

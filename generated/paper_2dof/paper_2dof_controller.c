@@ -444,6 +444,201 @@ static void safe_output(paper_2dof_ctrl_state *s, ctl_real *tau)
     }
 }
 
+/* ----------------------------------------------------------------- the stages of a step
+ * (numbered as in the header's order of one call of paper_2dof_ctrl_step) */
+
+/* 0. the status of the inputs: a bad initial state, non-finite or implausible samples give
+ * the safe output; a finite but absurd sample (a force or speed spike) would move the estimate
+ * and the weights for a long time, so it is treated like a non-finite one */
+static int input_status(const paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
+                        const ctl_real *tau_c, const ctl_real *force)
+{
+    if (s->fault)
+        return PAPER_2DOF_CTRL_BAD_INIT;
+    if (!all_finite(q, NJ) || !all_finite(qd, NJ) || !all_finite(tau_c, NJ) || !all_finite(force, 3))
+        return PAPER_2DOF_CTRL_NONFINITE_INPUT;
+    if (!all_within(qd, NJ, SPEED_LIM) || !all_within(force, 3, FORCE_LIM) || !all_within(q, NJ, ANGLE_LIM)
+        || !each_within(tau_c, TAU_C_LIM))
+        return PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT;
+    return PAPER_2DOF_CTRL_OK;
+}
+
+/* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i), xd = J qd (eq. 17),
+ * with the law of 10. (W1dot = +a f zeta1, eq. 21 with the sign of MODEL.md 3) into the next copy */
+static void intention_estimate(paper_2dof_ctrl_state *s, const ctl_real *qd, const ctl_real *force,
+                               const ctl_real *x, const ctl_real *jac, ctl_real *x_hd)
+{
+    /* memberships of the intention inputs per axis; zeta1[(a NX + b) NV + c] = mf[i][a] mx[i][b] mv[i][c] */
+    ctl_real xd[3], mf[3][NF], mx[3][NX], mv[3][NV], zeta1[NR1], t;
+    int i, j;
+    for (i = 0; i < 3; ++i) {
+        t = ZERO;
+        for (j = 0; j < NJ; ++j)
+            t += jac[i + 3 * j] * qd[j];
+        xd[i] = t;
+    }
+    /* all memberships first: independent chains of exp and division, which the processor can
+     * overlap; interleaved with the weight passes they wait for each other */
+    for (i = 0; i < 3; ++i) {
+        memberships_force(force[i], mf[i]);
+        memberships_position(x[i] - s->x0[i], mx[i]);
+        memberships_velocity(xd[i], mv[i]);
+    }
+    for (i = 0; i < 3; ++i) {
+        ctl_real mfx[NF * NX];
+        /* zeta1 = mf x mx x mv */
+        mfx[0] = mf[i][0] * mx[i][0];
+        mfx[1] = mf[i][0] * mx[i][1];
+        mfx[2] = mf[i][0] * mx[i][2];
+        mfx[3] = mf[i][1] * mx[i][0];
+        mfx[4] = mf[i][1] * mx[i][1];
+        mfx[5] = mf[i][1] * mx[i][2];
+        mfx[6] = mf[i][2] * mx[i][0];
+        mfx[7] = mf[i][2] * mx[i][1];
+        mfx[8] = mf[i][2] * mx[i][2];
+        zeta1[0] = mfx[0] * mv[i][0];
+        zeta1[1] = mfx[0] * mv[i][1];
+        zeta1[2] = mfx[0] * mv[i][2];
+        zeta1[3] = mfx[1] * mv[i][0];
+        zeta1[4] = mfx[1] * mv[i][1];
+        zeta1[5] = mfx[1] * mv[i][2];
+        zeta1[6] = mfx[2] * mv[i][0];
+        zeta1[7] = mfx[2] * mv[i][1];
+        zeta1[8] = mfx[2] * mv[i][2];
+        zeta1[9] = mfx[3] * mv[i][0];
+        zeta1[10] = mfx[3] * mv[i][1];
+        zeta1[11] = mfx[3] * mv[i][2];
+        zeta1[12] = mfx[4] * mv[i][0];
+        zeta1[13] = mfx[4] * mv[i][1];
+        zeta1[14] = mfx[4] * mv[i][2];
+        zeta1[15] = mfx[5] * mv[i][0];
+        zeta1[16] = mfx[5] * mv[i][1];
+        zeta1[17] = mfx[5] * mv[i][2];
+        zeta1[18] = mfx[6] * mv[i][0];
+        zeta1[19] = mfx[6] * mv[i][1];
+        zeta1[20] = mfx[6] * mv[i][2];
+        zeta1[21] = mfx[7] * mv[i][0];
+        zeta1[22] = mfx[7] * mv[i][1];
+        zeta1[23] = mfx[7] * mv[i][2];
+        zeta1[24] = mfx[8] * mv[i][0];
+        zeta1[25] = mfx[8] * mv[i][1];
+        zeta1[26] = mfx[8] * mv[i][2];
+        x_hd[i] = estimate_adapt(s->w1[s->w1_cur][i], s->w1[1u - s->w1_cur][i], zeta1, ONE, TS_RATE * force[i],
+                                 s->x0[i] - MAX_OFFSET, s->x0[i] + MAX_OFFSET, NR1);
+    }
+}
+
+/* 3. joint-space target q_t = chi^-1(x_hd) (eq. 24), warm-started at the last one */
+static void joint_target(const paper_2dof_ctrl_state *s, const ctl_real *x_hd, ctl_real *q_t)
+{
+    int j;
+    int i;
+    for (j = 0; j < NJ; ++j)
+        q_t[j] = s->q_t[j];
+    for (i = 0; i < 2; ++i)
+        ik_step(x_hd, q_t);
+}
+
+/* 4. - 6. per joint: the reference filter, exact over one period with q_t held; the filtered
+ * interaction torque, tau_jfl_dot = K_a tau_jf - h tau_jfl, exact; the errors (eq. 26) and
+ * z = ed + g e + tau_jfl (eq. 30, sign of MODEL.md 4), with the memberships of e and ed */
+static void joint_errors(const paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
+                         const ctl_real *q_t, const ctl_real *tau_jf, ctl_real *q_d, ctl_real *qd_d,
+                         ctl_real *qdd_d, ctl_real *tau_jfl, ctl_real *z, ctl_real me[][5], ctl_real med[][5])
+{
+    int j;
+    for (j = 0; j < NJ; ++j) {
+        ctl_real e, ed, dev;
+        dev = s->q_d[j] - q_t[j];
+        q_d[j] = q_t[j] + RF_A11 * dev + RF_A12 * s->qd_d[j];
+        qd_d[j] = RF_A21 * dev + RF_A22 * s->qd_d[j];
+        qdd_d[j] = RF_WN2 * (q_t[j] - q_d[j]) - RF_2WN * qd_d[j];
+        tau_jfl[j] = LP_DECAY[j] * s->tau_jfl[j] + LP_GAIN[j] * tau_jf[j];
+        e = q_d[j] - q[j];
+        ed = qd_d[j] - qd[j];
+        z[j] = ed + G[j] * e + tau_jfl[j];
+        memberships_error(e, me[j]);
+        memberships_rate(ed, med[j]);
+    }
+}
+
+/* 7. tau = W2^T S1 + K_g1 z - I_m beta C (eq. 35 without - tau_jf, MODEL.md 9), S1 = me x med; in the same pass
+ * the law of 10. into the next copy of W2 (made current only while ADAPTATION is on):
+ * W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
+ * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1. In a loop of its own after 4. - 6., for
+ * the reason given in 2. */
+static void control_torque(paper_2dof_ctrl_state *s, const ctl_real *z, const ctl_real *tau_jf,
+                           const ctl_real *c_known, const ctl_real *me, const ctl_real *med, ctl_real *tau_u)
+{
+    ctl_real s1[NR2];                                    /* S1[e label * 5 + ed label] */
+    int j;
+    (void)tau_jf;
+    for (j = 0; j < NJ; ++j) {
+        const ctl_real *me_j = me + 5 * j, *med_j = med + 5 * j;     /* joint j's 5 labels of e, ed */
+        s1[0] = me_j[0] * med_j[0];
+        s1[1] = me_j[0] * med_j[1];
+        s1[2] = me_j[0] * med_j[2];
+        s1[3] = me_j[0] * med_j[3];
+        s1[4] = me_j[0] * med_j[4];
+        s1[5] = me_j[1] * med_j[0];
+        s1[6] = me_j[1] * med_j[1];
+        s1[7] = me_j[1] * med_j[2];
+        s1[8] = me_j[1] * med_j[3];
+        s1[9] = me_j[1] * med_j[4];
+        s1[10] = me_j[2] * med_j[0];
+        s1[11] = me_j[2] * med_j[1];
+        s1[12] = me_j[2] * med_j[2];
+        s1[13] = me_j[2] * med_j[3];
+        s1[14] = me_j[2] * med_j[4];
+        s1[15] = me_j[3] * med_j[0];
+        s1[16] = me_j[3] * med_j[1];
+        s1[17] = me_j[3] * med_j[2];
+        s1[18] = me_j[3] * med_j[3];
+        s1[19] = me_j[3] * med_j[4];
+        s1[20] = me_j[4] * med_j[0];
+        s1[21] = me_j[4] * med_j[1];
+        s1[22] = me_j[4] * med_j[2];
+        s1[23] = me_j[4] * med_j[3];
+        s1[24] = me_j[4] * med_j[4];
+        tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
+                                  TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], NR2)
+                   + K_G1[j] * z[j] - IM_BETA[j] * c_known[j];
+    }
+}
+
+/* 9. safety: rate limit, then torque limit */
+static void limit_torque(const paper_2dof_ctrl_state *s, const ctl_real *tau_u, ctl_real *tau)
+{
+    int j;
+    for (j = 0; j < NJ; ++j) {
+        const ctl_real t = clamp(tau_u[j], s->tau_prev[j] - TAU_STEP[j], s->tau_prev[j] + TAU_STEP[j]);
+        tau[j] = clamp(t, -TAU_LIM[j], TAU_LIM[j]);
+    }
+}
+
+/* 10. the adapted weights, computed in 2. and 7., become current only now: a failed step changes
+ * nothing */
+static void commit(paper_2dof_ctrl_state *s, int intention, int adaptation, const ctl_real *x_hd,
+                   const ctl_real *q_t, const ctl_real *q_d, const ctl_real *qd_d, const ctl_real *tau_jfl,
+                   const ctl_real *z, const ctl_real *tau)
+{
+    int i, j;
+    if (intention)
+        s->w1_cur = 1u - s->w1_cur;
+    if (adaptation)
+        s->w2_cur = 1u - s->w2_cur;
+    for (i = 0; i < 3; ++i)
+        s->x_hd[i] = x_hd[i];
+    for (j = 0; j < NJ; ++j) {
+        s->q_t[j] = q_t[j];
+        s->q_d[j] = q_d[j];
+        s->qd_d[j] = qd_d[j];
+        s->tau_jfl[j] = tau_jfl[j];
+        s->z[j] = z[j];
+        s->tau_prev[j] = tau[j];
+    }
+}
+
 /* ----------------------------------------------------------------- API */
 void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
 {
@@ -473,157 +668,30 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
 int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
     const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
-    ctl_real x[3], xd[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], t;
-    /* memberships of the intention inputs per axis; zeta1[(a NX + b) NV + c] = mf[i][a] mx[i][b] mv[i][c] */
-    ctl_real mf[3][NF], mx[3][NX], mv[3][NV], zeta1[NR1];
-    ctl_real me[NJ][5], med[NJ][5], s1[NR2];            /* memberships of e, ed; S1[e label * 5 + ed label] */
+    ctl_real x[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], me[NJ][5], med[NJ][5];
     ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
     const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
     const int adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
+    const int input = input_status(s, q, qd, tau_c, force);
     int i, j;
 
-    if (s->fault) {
+    if (input != 0) {                   /* PAPER_2DOF_CTRL_OK, as an int */
         safe_output(s, tau);
-        return PAPER_2DOF_CTRL_BAD_INIT;
+        return input;
     }
-    if (!all_finite(q, NJ) || !all_finite(qd, NJ) || !all_finite(tau_c, NJ) || !all_finite(force, 3)) {
-        safe_output(s, tau);
-        return PAPER_2DOF_CTRL_NONFINITE_INPUT;
-    }
-    /* a finite but absurd sample (a force or speed spike) would move the estimate and the weights
-     * for a long time: treated like a non-finite one */
-    if (!all_within(qd, NJ, SPEED_LIM) || !all_within(force, 3, FORCE_LIM) || !all_within(q, NJ, ANGLE_LIM)
-        || !each_within(tau_c, TAU_C_LIM)) {
-        safe_output(s, tau);
-        return PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT;
-    }
-
     /* 1. kinematics at the measured q (eq. 24): x = fk(q) and J; tau_jf = J^T f (eq. 26) */
     model_kinematics(q, x, jac);
     for (j = 0; j < NJ; ++j)
         tau_jf[j] = dot3(jac + 3 * j, force);
-
-    /* 2. intention estimate x_hd_i = W1_i^T zeta1_i(b_i), b_i = (f_i, x_i, xd_i), xd = J qd (eq. 17) */
-    if (intention) {
-        for (i = 0; i < 3; ++i) {
-            t = ZERO;
-            for (j = 0; j < NJ; ++j)
-                t += jac[i + 3 * j] * qd[j];
-            xd[i] = t;
-        }
-        /* all memberships first: independent chains of exp and division, which the processor can
-         * overlap; interleaved with the weight passes they wait for each other */
-        for (i = 0; i < 3; ++i) {
-            memberships_force(force[i], mf[i]);
-            memberships_position(x[i] - s->x0[i], mx[i]);
-            memberships_velocity(xd[i], mv[i]);
-        }
-        for (i = 0; i < 3; ++i) {
-            ctl_real mfx[NF * NX];
-            /* zeta1 = mf x mx x mv */
-            mfx[0] = mf[i][0] * mx[i][0];
-            mfx[1] = mf[i][0] * mx[i][1];
-            mfx[2] = mf[i][0] * mx[i][2];
-            mfx[3] = mf[i][1] * mx[i][0];
-            mfx[4] = mf[i][1] * mx[i][1];
-            mfx[5] = mf[i][1] * mx[i][2];
-            mfx[6] = mf[i][2] * mx[i][0];
-            mfx[7] = mf[i][2] * mx[i][1];
-            mfx[8] = mf[i][2] * mx[i][2];
-            zeta1[0] = mfx[0] * mv[i][0];
-            zeta1[1] = mfx[0] * mv[i][1];
-            zeta1[2] = mfx[0] * mv[i][2];
-            zeta1[3] = mfx[1] * mv[i][0];
-            zeta1[4] = mfx[1] * mv[i][1];
-            zeta1[5] = mfx[1] * mv[i][2];
-            zeta1[6] = mfx[2] * mv[i][0];
-            zeta1[7] = mfx[2] * mv[i][1];
-            zeta1[8] = mfx[2] * mv[i][2];
-            zeta1[9] = mfx[3] * mv[i][0];
-            zeta1[10] = mfx[3] * mv[i][1];
-            zeta1[11] = mfx[3] * mv[i][2];
-            zeta1[12] = mfx[4] * mv[i][0];
-            zeta1[13] = mfx[4] * mv[i][1];
-            zeta1[14] = mfx[4] * mv[i][2];
-            zeta1[15] = mfx[5] * mv[i][0];
-            zeta1[16] = mfx[5] * mv[i][1];
-            zeta1[17] = mfx[5] * mv[i][2];
-            zeta1[18] = mfx[6] * mv[i][0];
-            zeta1[19] = mfx[6] * mv[i][1];
-            zeta1[20] = mfx[6] * mv[i][2];
-            zeta1[21] = mfx[7] * mv[i][0];
-            zeta1[22] = mfx[7] * mv[i][1];
-            zeta1[23] = mfx[7] * mv[i][2];
-            zeta1[24] = mfx[8] * mv[i][0];
-            zeta1[25] = mfx[8] * mv[i][1];
-            zeta1[26] = mfx[8] * mv[i][2];
-            /* and the law of 10. (W1dot = +a f zeta1, eq. 21 with the sign of MODEL.md 3) into the next copy */
-            x_hd[i] = estimate_adapt(s->w1[s->w1_cur][i], s->w1[1u - s->w1_cur][i], zeta1, ONE, TS_RATE * force[i],
-                                     s->x0[i] - MAX_OFFSET, s->x0[i] + MAX_OFFSET, NR1);
-        }
-    } else {
+    if (intention)
+        intention_estimate(s, qd, force, x, jac, x_hd);
+    else
         for (i = 0; i < 3; ++i)
             x_hd[i] = s->x0[i];
-    }
-
-    /* 3. joint-space target q_t = chi^-1(x_hd) (eq. 24), warm-started */
-    for (j = 0; j < NJ; ++j)
-        q_t[j] = s->q_t[j];
-    for (i = 0; i < 2; ++i)
-        ik_step(x_hd, q_t);
-
+    joint_target(s, x_hd, q_t);
     model_known_dynamics(qd, tau_c, c_known);          /* C_i of eq. (10), for 7. */
-    for (j = 0; j < NJ; ++j) {
-        ctl_real e, ed, dev;
-        /* 4. reference filter, exact over one period with q_t held */
-        dev = s->q_d[j] - q_t[j];
-        q_d[j] = q_t[j] + RF_A11 * dev + RF_A12 * s->qd_d[j];
-        qd_d[j] = RF_A21 * dev + RF_A22 * s->qd_d[j];
-        qdd_d[j] = RF_WN2 * (q_t[j] - q_d[j]) - RF_2WN * qd_d[j];
-        /* 5. filtered interaction torque, tau_jfl_dot = K_a tau_jf - h tau_jfl, exact */
-        tau_jfl[j] = LP_DECAY[j] * s->tau_jfl[j] + LP_GAIN[j] * tau_jf[j];
-        /* 6. errors (eq. 26) and z = ed + g e + tau_jfl (eq. 30, sign of MODEL.md 4) */
-        e = q_d[j] - q[j];
-        ed = qd_d[j] - qd[j];
-        z[j] = ed + G[j] * e + tau_jfl[j];
-        memberships_error(e, me[j]);
-        memberships_rate(ed, med[j]);
-    }
-    /* (the weight passes in a loop of their own, for the reason given in 2.) */
-    for (j = 0; j < NJ; ++j) {
-        /* 7. tau = W2^T S1 + K_g1 z - I_m beta C (eq. 35 without - tau_jf, MODEL.md 9), S1 = me x med; in the same pass
-         * the law of 10. into the next copy of W2 (made current only while ADAPTATION is on):
-         * W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
-         * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1 */
-        s1[0] = me[j][0] * med[j][0];
-        s1[1] = me[j][0] * med[j][1];
-        s1[2] = me[j][0] * med[j][2];
-        s1[3] = me[j][0] * med[j][3];
-        s1[4] = me[j][0] * med[j][4];
-        s1[5] = me[j][1] * med[j][0];
-        s1[6] = me[j][1] * med[j][1];
-        s1[7] = me[j][1] * med[j][2];
-        s1[8] = me[j][1] * med[j][3];
-        s1[9] = me[j][1] * med[j][4];
-        s1[10] = me[j][2] * med[j][0];
-        s1[11] = me[j][2] * med[j][1];
-        s1[12] = me[j][2] * med[j][2];
-        s1[13] = me[j][2] * med[j][3];
-        s1[14] = me[j][2] * med[j][4];
-        s1[15] = me[j][3] * med[j][0];
-        s1[16] = me[j][3] * med[j][1];
-        s1[17] = me[j][3] * med[j][2];
-        s1[18] = me[j][3] * med[j][3];
-        s1[19] = me[j][3] * med[j][4];
-        s1[20] = me[j][4] * med[j][0];
-        s1[21] = me[j][4] * med[j][1];
-        s1[22] = me[j][4] * med[j][2];
-        s1[23] = me[j][4] * med[j][3];
-        s1[24] = me[j][4] * med[j][4];
-        tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
-                                  TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], NR2)
-                   + K_G1[j] * z[j] - IM_BETA[j] * c_known[j];
-    }
+    joint_errors(s, q, qd, q_t, tau_jf, q_d, qd_d, qdd_d, tau_jfl, z, me, med);
+    control_torque(s, z, tau_jf, c_known, &me[0][0], &med[0][0], tau_u);
 
     /* 8. nothing of it may be non-finite (an overflow from absurd but finite inputs). A sum or
      * product with a non-finite term is never finite, so a finite tau_u = ... + K_g1 z ...
@@ -634,28 +702,8 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         safe_output(s, tau);
         return PAPER_2DOF_CTRL_NONFINITE_INTERNAL;
     }
-
-    /* 9. safety: rate limit, then torque limit */
-    for (j = 0; j < NJ; ++j) {
-        t = clamp(tau_u[j], s->tau_prev[j] - TAU_STEP[j], s->tau_prev[j] + TAU_STEP[j]);
-        tau[j] = clamp(t, -TAU_LIM[j], TAU_LIM[j]);
-    }
-
-    /* 10. the adapted weights, computed in 2. and 7., become current only now: a failed step changes nothing */
-    if (intention)
-        s->w1_cur = 1u - s->w1_cur;
-    if (adaptation)
-        s->w2_cur = 1u - s->w2_cur;
-    for (i = 0; i < 3; ++i)
-        s->x_hd[i] = x_hd[i];
-    for (j = 0; j < NJ; ++j) {
-        s->q_t[j] = q_t[j];
-        s->q_d[j] = q_d[j];
-        s->qd_d[j] = qd_d[j];
-        s->tau_jfl[j] = tau_jfl[j];
-        s->z[j] = z[j];
-        s->tau_prev[j] = tau[j];
-    }
+    limit_torque(s, tau_u, tau);
+    commit(s, intention, adaptation, x_hd, q_t, q_d, qd_d, tau_jfl, z, tau);
     return PAPER_2DOF_CTRL_OK;
 }
 
