@@ -14,25 +14,11 @@ import argparse
 import time
 from pathlib import Path
 
+from mrmgen.runtime.pil import metric_numbers
 from mrmgen.runtime.simulation.simulate import simulate
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_2dof.toml"
-SKIP = {"figures", "controller", "target", "warnings"}
-
-
-def numbers(m: dict, prefix: str = "") -> dict[str, float]:
-    out: dict[str, float] = {}
-    for k, v in m.items():
-        if k in SKIP:
-            continue
-        if isinstance(v, dict):
-            out.update(numbers(v, f"{prefix}{k}."))
-        elif isinstance(v, (int, float)) and not isinstance(v, bool):
-            out[prefix + k] = float(v)
-        elif isinstance(v, list) and all(isinstance(x, (int, float)) for x in v):
-            out.update({f"{prefix}{k}[{i}]": float(x) for i, x in enumerate(v)})
-    return out
 
 
 def main() -> None:
@@ -56,7 +42,7 @@ def main() -> None:
                 progress=False,
             )
             wall = time.perf_counter() - t0
-            a, b = numbers(host), numbers(pil)
+            a, b = metric_numbers(host), metric_numbers(pil)
             rel = {k: abs(b[k] - a[k]) / max(abs(a[k]), 1e-300) for k in a if a[k] != b[k]}
             worst = max(rel, key=rel.__getitem__) if rel else None
             c = pil["target"]

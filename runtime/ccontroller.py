@@ -17,12 +17,10 @@ import numpy as np
 
 from mrmgen.config import Chain
 from mrmgen.runtime.build import cached_shared_library, compile_shared, load_shared
-from mrmgen.status import FLAGS
-
-_FLAG_ADAPTATION, _FLAG_INTENTION = FLAGS["ADAPTATION"], FLAGS["INTENTION"]  # the header's switches
+from mrmgen.runtime.switches import ALL_ON, FlagSwitches
 
 
-class CController:
+class CController(FlagSwitches):
     """`lib`: path of the shared library (or a loaded ctypes.CDLL); `precision` as generated."""
 
     kind = "c"  # as make_controller and Trajectory name it
@@ -95,30 +93,12 @@ class CController:
         self._apply_flags()
 
     def _apply_flags(self) -> None:
-        flags = (_FLAG_ADAPTATION if self._adaptation else 0) | (_FLAG_INTENTION if self._intention else 0)
+        flags = self._flags()
         if self._set_flags is None:
-            if flags != _FLAG_ADAPTATION | _FLAG_INTENTION:
+            if flags != ALL_ON:
                 raise RuntimeError(f"{self.name}_ctrl_set_flags is missing: cannot switch parts off")
             return
         self._set_flags(self._sp, flags)
-
-    @property
-    def adaptation(self) -> bool:
-        return self._adaptation
-
-    @adaptation.setter
-    def adaptation(self, on: bool) -> None:
-        self._adaptation = bool(on)
-        self._apply_flags()
-
-    @property
-    def intention(self) -> bool:
-        return self._intention
-
-    @intention.setter
-    def intention(self, on: bool) -> None:
-        self._intention = bool(on)
-        self._apply_flags()
 
     def step(self, q, qd, tau_c, force):
         b, p = self._buf, self._p

@@ -24,7 +24,7 @@ import numpy as np
 from mrmgen.config import Chain
 from mrmgen.errors import BuildError
 from mrmgen.runtime.build import require_tool, run_command
-from mrmgen.status import FLAGS
+from mrmgen.runtime.switches import FlagSwitches
 from mrmgen.targets import DEFAULT_TARGET, Target, target
 from mrmgen.toolchain import strict
 
@@ -44,7 +44,7 @@ def build_pil_program(chain: Chain, folder: Path, precision: str, target_name: s
     return folder / "target" / "pil.elf"
 
 
-class TargetController:
+class TargetController(FlagSwitches):
     """The controller on `target_name`'s emulator; `costs` holds each step's counter value in the
     target's unit (instructions, or emulated ns where it counts time)."""
 
@@ -98,9 +98,6 @@ class TargetController:
     def _head(self, cmd: int) -> bytes:
         return np.array([self._flags(), cmd], dtype="<u4").tobytes()
 
-    def _flags(self) -> int:
-        return (FLAGS["ADAPTATION"] if self._adaptation else 0) | (FLAGS["INTENTION"] if self._intention else 0)
-
     def _send(self, values, cmd: int) -> None:
         os.write(self._fd_in, np.asarray(values, dtype=self._real).tobytes() + self._head(cmd))
 
@@ -129,22 +126,6 @@ class TargetController:
         n = self.n
         self._send(np.concatenate([np.asarray(q0, float), np.zeros(2 * n + 3)]), _CMD_INIT)
         self._last = np.zeros(self._out_reals)
-
-    @property
-    def adaptation(self) -> bool:
-        return self._adaptation
-
-    @adaptation.setter
-    def adaptation(self, on: bool) -> None:
-        self._adaptation = bool(on)  # sent with every message
-
-    @property
-    def intention(self) -> bool:
-        return self._intention
-
-    @intention.setter
-    def intention(self, on: bool) -> None:
-        self._intention = bool(on)
 
     def step(self, q, qd, tau_c, force):
         self._send(np.concatenate([q, qd, tau_c, force]), _CMD_STEP)
@@ -193,6 +174,25 @@ class TargetController:
             "fraction_of_period": seconds / ts,  # > 1: a step does not fit T_s
             "fraction_of": "worst step at the clock" if t.counts_cycles else "median step, emulated time",
         }
+
+
+RUN_NAMES = {"figures", "controller", "target", "warnings"}  # metrics that name the run, not measure it
+
+
+def metric_numbers(m: dict, prefix: str = "") -> dict[str, float]:
+    """Every numeric value of a metrics dict by its dotted key, without RUN_NAMES: what a run on
+    the target is compared on against the host-compiled controller's."""
+    out: dict[str, float] = {}
+    for k, v in m.items():
+        if k in RUN_NAMES:
+            continue
+        if isinstance(v, dict):
+            out.update(metric_numbers(v, f"{prefix}{k}."))
+        elif isinstance(v, (int, float)) and not isinstance(v, bool):
+            out[prefix + k] = float(v)
+        elif isinstance(v, list) and all(isinstance(x, (int, float)) for x in v):
+            out.update({f"{prefix}{k}[{i}]": float(x) for i, x in enumerate(v)})
+    return out
 
 
 def _stop(proc, fd_in, fd_out, log, tmp, quit_msg: bytes) -> None:

@@ -11,12 +11,12 @@ import pytest
 from conftest import EXAMPLE, require_sanitizers, run_cli
 
 from mrmgen.errors import BuildError
+from mrmgen.runtime.pil import metric_numbers
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.simulate import run
 from mrmgen.targets import TARGETS
 
 DURATION = 0.5  # s: 500 periods, enough for every metric to move
-SKIP = {"figures", "controller", "target", "warnings"}
 
 
 def needs(name):
@@ -25,21 +25,6 @@ def needs(name):
         not (shutil.which(t.cc) and shutil.which(t.run[0])),
         reason=f"needs {t.packages} and {t.emulator_package} (.ci/install)",
     )
-
-
-def numbers(m: dict, prefix: str = "") -> dict[str, float]:
-    """Every numeric value of a metrics dict, by its dotted key."""
-    out: dict[str, float] = {}
-    for k, v in m.items():
-        if k in SKIP:
-            continue
-        if isinstance(v, dict):
-            out.update(numbers(v, f"{prefix}{k}."))
-        elif isinstance(v, (int, float)) and not isinstance(v, bool):
-            out[prefix + k] = float(v)
-        elif isinstance(v, list) and all(isinstance(x, (int, float)) for x in v):
-            out.update({f"{prefix}{k}[{i}]": float(x) for i, x in enumerate(v)})
-    return out
 
 
 @pytest.fixture(scope="module")
@@ -77,7 +62,7 @@ def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision, i
     assert pil.controller == "target" and len(pil.t) == len(host.t)
     mh, mp = metrics(host), metrics(pil)
     assert mp["acceptance"]["verdict"] == mh["acceptance"]["verdict"]
-    a, b = numbers(mh), numbers(mp)
+    a, b = metric_numbers(mh), metric_numbers(mp)
     assert a.keys() == b.keys()
     for k in a:
         assert math.isclose(b[k], a[k], rel_tol=0.01, abs_tol=1e-9), (k, a[k], b[k])
@@ -162,3 +147,49 @@ def test_pil_program_runs_clean_under_sanitizers_on_the_host(host_runs, cc):
     ref = host_runs("double")
     for k in ("tau", "q", "q_d", "x_hat"):
         assert np.array_equal(getattr(pil, k), getattr(ref, k)), k
+
+
+def test_metric_numbers_are_the_measured_values_by_dotted_key():
+    m = {
+        "controller": "target",
+        "warnings": ["slow"],
+        "acceptance": {"passed": True, "ratio": 0.5, "criteria": {"z": {"value": 2}}},
+        "rms": [1.0, 2],
+    }
+    want = {"acceptance.ratio": 0.5, "acceptance.criteria.z.value": 2.0, "rms[0]": 1.0, "rms[1]": 2.0}
+    assert metric_numbers(m) == want
+
+
+@pytest.mark.target
+def test_the_switches_reach_the_target_program(tmp_path):
+    """adaptation and intention switched off on a running program (run by the host itself) give
+    the host library's steps with the same switches to the bit, and differ from both on."""
+    from dataclasses import replace
+
+    from mrmgen.config import load
+    from mrmgen.runtime.ccontroller import build_c_controller
+    from mrmgen.runtime.pil import TargetController
+
+    if not shutil.which("gcc"):
+        pytest.skip("gcc not installed")
+    host = replace(TARGETS["aarch64-linux"], name="host-gcc", cc="gcc", arch=(), run=(), unit_per_tick=1.0)
+    chain = load(EXAMPLE)
+    q0 = chain.simulation.initial_position
+    lib = build_c_controller(chain, q0, tmp_path / "c", adaptation=False, intention=False)
+    on = build_c_controller(chain, q0, tmp_path / "on")
+    ctrl = TargetController(chain, q0, host, "double", work_dir=tmp_path / "pil")
+    try:
+        ctrl.adaptation = ctrl.intention = False
+        assert (ctrl.adaptation, ctrl.intention) == (False, False)
+        rng = np.random.default_rng(1)
+        for _ in range(50):
+            q, qd = np.asarray(q0) + 0.1 * rng.normal(size=2), 0.2 * rng.normal(size=2)
+            sensors = (q, qd, np.zeros(2), 5.0 * rng.normal(size=3))
+            tau, status = ctrl.step(*sensors)
+            want, want_status = lib.step(*sensors)
+            assert status == want_status and np.array_equal(tau, want)
+            on.step(*sensors)
+        assert np.array_equal(ctrl.W2, lib.W2) and np.array_equal(ctrl.desired()[1], lib.desired()[1])
+        assert np.max(np.abs(on.W2 - lib.W2)) > 1e-9 and np.max(np.abs(on.desired()[1] - lib.desired()[1])) > 1e-9
+    finally:
+        ctrl.close()
