@@ -21,7 +21,7 @@ from pathlib import Path
 from mrmgen.config import load
 from mrmgen.expanded import expanded_toml
 from mrmgen.runtime.testdata.chains import random_chain
-from mrmgen.runtime.tuning.search import tune
+from mrmgen.runtime.tuning.search import TuneOptions, tune
 
 
 def one(config: Path, tmp: Path, args) -> dict:
@@ -31,10 +31,12 @@ def one(config: Path, tmp: Path, args) -> dict:
         load(config),
         out,
         args.budget,
-        plants=args.plants,
-        duration=args.duration,
-        workers=args.workers,
-        log=lambda line: print(f"  {config.stem}: {line}", flush=True),
+        TuneOptions(
+            plants=args.plants,
+            duration=args.duration,
+            workers=args.workers,
+            log=lambda line: print(f"  {config.stem}: {line}", flush=True),
+        ),
     )
     wall = time.perf_counter() - t0
     load(out)  # the file written is a configuration

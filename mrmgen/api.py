@@ -271,7 +271,8 @@ def tune(
     perturbations of `duration` s (successive halving on Dask, docs/tuning.md), and write the
     configuration with the best [controller] table to `out_file` (never the input; an existing
     file only with `force`). Returns a `runtime.tuning.search.TuneResult`. `options`: `workers`,
-    `processes`, `log`."""
+    `processes`, `log` (the fields of `runtime.tuning.search.TuneOptions`)."""
+    from mrmgen.runtime.tuning.search import TuneOptions
     from mrmgen.runtime.tuning.search import tune as run
 
     chain, out = _config(config), _path(out_file, "out_file")
@@ -282,18 +283,8 @@ def tune(
         raise TypeError(f"margin: must be a number, got {margin!r}")
     if not 0 <= margin < 1:
         raise ValueError(f"margin: must be in [0, 1), got {margin!r}")
-    return run(
-        chain,
-        out,
-        budget,
-        plants=plants,
-        duration=_seconds(duration, "duration"),
-        margin=float(margin),
-        seed=seed,
-        scheduler=scheduler,
-        force=_flag(force, "force"),
-        **options,
-    )
+    options |= {"duration": _seconds(duration, "duration"), "margin": float(margin), "force": _flag(force, "force")}
+    return run(chain, out, budget, TuneOptions(plants=plants, seed=seed, scheduler=scheduler, **options))
 
 
 def target_test(

@@ -9,9 +9,10 @@ import tomllib
 import pytest
 from conftest import EXAMPLE, run_cli
 
+from mrmgen import api
 from mrmgen.config import ConfigError, load
 from mrmgen.runtime.tuning.plants import perturbations
-from mrmgen.runtime.tuning.search import score, tune
+from mrmgen.runtime.tuning.search import TuneOptions, score, tune
 from mrmgen.runtime.tuning.space import candidates
 from mrmgen.runtime.tuning.write import tuned_config, without_controller
 
@@ -20,7 +21,7 @@ def test_a_small_tune_of_the_example_is_accepted_by_simulate(tmp_path):
     cfg = tmp_path / "robot.toml"
     cfg.write_text(EXAMPLE.read_text() + "\n[controller]\ntorque_limit = 2.5  # the motors' peak\nk_g1 = 2.0\n")
     out = tmp_path / "tuned.toml"
-    r = tune(load(cfg), out, 3, plants=2, duration=4.0, workers=1, processes=False)
+    r = tune(load(cfg), out, 3, TuneOptions(plants=2, duration=4.0, workers=1, processes=False))
     assert [(g.gain_sets, g.plants) for g in r.rungs] == [(3, 1), (1, 2)]
     assert r.accepted and r.score > 0 and r.margins["status"] == 0
     data = tomllib.loads(out.read_text())
@@ -38,11 +39,12 @@ def test_a_small_tune_of_the_example_is_accepted_by_simulate(tmp_path):
     assert sim.stdout.strip().splitlines()[-1] == "accepted"
 
 
-def test_the_same_tune_writes_the_same_bytes(tmp_path):
-    files = [tmp_path / "a.toml", tmp_path / "b.toml"]
-    for f in files:
-        tune(load(EXAMPLE), f, 2, plants=1, duration=2.5, workers=1, processes=False)
-    assert files[0].read_bytes() == files[1].read_bytes()
+def test_the_same_tune_writes_the_same_bytes_through_the_api_too(tmp_path):
+    a, b, lines = tmp_path / "a.toml", tmp_path / "b.toml", []
+    tune(load(EXAMPLE), a, 2, TuneOptions(plants=1, duration=2.5, margin=0.3, workers=1, processes=False))
+    r = api.tune(EXAMPLE, b, 2, plants=1, duration=2.5, margin=0.3, workers=1, processes=False, log=lines.append)
+    assert a.read_bytes() == b.read_bytes()
+    assert r.target_margin == 0.3 and lines and lines[0].startswith("rung 0: 2 gain sets on 1 plant")
 
 
 def test_candidates_start_from_the_configuration_and_keep_the_damping_real():

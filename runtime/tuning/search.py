@@ -16,6 +16,7 @@ import math
 import shutil
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -105,26 +106,33 @@ def check_output(chain: Chain, out: Path, force: bool) -> None:
         raise OutputDirError(f"{out.parent}: no such folder")
 
 
-def tune(
-    config,
-    out_file,
-    budget: int = 27,
-    *,
-    plants: int = 9,
-    duration: float | None = None,
-    margin: float = 0.2,
-    seed: int = 0,
-    scheduler: str | None = None,
-    workers: int | None = None,
-    processes: bool = True,
-    force: bool = False,
-    log=lambda line: None,
-) -> TuneResult:
-    """Search `budget` gain sets over `plants` plants of `duration` s each; write the best to `out_file`."""
+def _silent(line: str) -> None:
+    pass
+
+
+@dataclass(frozen=True)
+class TuneOptions:
+    """How `tune` searches; mrmgen.api.tune takes each as a keyword and checks it."""
+
+    plants: int = 9  # the last gain set is judged on: the configured plant and perturbations
+    duration: float | None = None  # s per closed loop; None: [simulation] duration
+    margin: float = 0.2  # the worst relative margin the result is to reach
+    seed: int = 0  # of the gain sets and the plant perturbations
+    scheduler: str | None = None  # a Dask scheduler's address; None: a local cluster
+    workers: int | None = None  # of the local cluster; None: one a core
+    processes: bool = True  # the local cluster's workers in processes, not threads
+    force: bool = False  # overwrite an existing `out_file`
+    log: Callable[[str], None] = _silent  # one line a rung
+
+
+def tune(config, out_file, budget: int = 27, options: TuneOptions | None = None) -> TuneResult:
+    """Search `budget` gain sets over `options.plants` plants of `options.duration` s each; write
+    the best to `out_file`."""
+    o = options if options is not None else TuneOptions()
     chain = as_chain(config)
     out = Path(out_file)
-    check_output(chain, out, force)
-    duration = float(chain.simulation.duration if duration is None else duration)
+    check_output(chain, out, o.force)
+    duration = float(chain.simulation.duration if o.duration is None else o.duration)
     ramp = float(chain.human.ramp_time)
     if not duration >= ramp:
         raise SimulationInputError(f"duration: the criteria need at least the {ramp:g} s motion ramp, got {duration:g}")
@@ -132,12 +140,12 @@ def tune(
     if too_long:
         raise SimulationInputError(f"duration: {too_long}")
     text = _source_text(chain)
-    sets = candidates(chain, budget, seed)
+    sets = candidates(chain, budget, o.seed)
     tuned_config(chain, text, out, sets[0], [])  # a file that cannot be rewritten: refused now
-    draws = perturbations(chain, plants, seed)
+    draws = perturbations(chain, o.plants, o.seed)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.tune-", dir=out.parent))
     try:
-        return _search(chain, text, out, sets, draws, duration, margin, work, scheduler, workers, processes, log)
+        return _search(chain, text, out, sets, draws, duration, work, o)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -159,14 +167,14 @@ def _task(chain: Chain, text: str, work: Path, sets, draws, duration: float, c: 
     }
 
 
-def _search(chain, text, out, sets, draws, duration, margin, work, scheduler, workers, processes, log) -> TuneResult:
+def _search(chain, text, out, sets, draws, duration: float, work: Path, o: TuneOptions) -> TuneResult:
     from dask.distributed import as_completed
 
     from mrmgen.runtime.campaign.runner import _client
 
     rows: dict[tuple[int, int], dict[str, Any]] = {}
     alive, want, rungs = list(range(len(sets))), 1, []
-    with _client(scheduler, workers, processes) as client:
+    with _client(o.scheduler, o.workers, o.processes) as client:
         while True:
             t0 = time.perf_counter()
             n_plants = min(want, len(draws))
@@ -181,7 +189,7 @@ def _search(chain, text, out, sets, draws, duration, margin, work, scheduler, wo
             rungs.append(Rung(len(alive), n_plants, scores[alive[0]], time.perf_counter() - t0))
             r = rungs[-1]
             on = f"{r.plants} plant" + ("s" if r.plants > 1 else "")
-            log(f"rung {len(rungs) - 1}: {r.gain_sets} gain sets on {on}, best worst margin {r.best_score:.3g}")
+            o.log(f"rung {len(rungs) - 1}: {r.gain_sets} gain sets on {on}, best worst margin {r.best_score:.3g}")
             if n_plants == len(draws):
                 break
             alive = alive[: max(1, math.ceil(len(alive) / ETA))]
@@ -193,7 +201,7 @@ def _search(chain, text, out, sets, draws, duration, margin, work, scheduler, wo
     accepted = all(bool(r["accepted"]) for r in mine)
     best_score = min(score(r) for r in mine)
     configured = score(rows[0, 0])  # every gain set is judged on the configured plant
-    result = TuneResult(out, sets[best], margins, accepted, margin, best_score, configured, len(draws), rungs)
+    result = TuneResult(out, sets[best], margins, accepted, o.margin, best_score, configured, len(draws), rungs)
     result.loop_cpu_s = sum(float(r.get("cpu_s", 0.0)) for r in rows.values())
     result.build_cpu_s = sum(float(r.get("build_cpu_s", 0.0)) for r in rows.values())
     write_config(tuned_config(chain, text, out, sets[best], _notes(result, len(sets), duration, best == 0)), out)
