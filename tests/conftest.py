@@ -1,7 +1,9 @@
-"""Shared test helpers: a tiny TOML writer (the configurations under test are built as data)."""
+"""Shared test helpers: a tiny TOML writer (the configurations under test are built as data),
+the CLI in a subprocess, the robots of example-robot-data."""
 
 from __future__ import annotations
 
+import importlib.metadata
 import math
 import subprocess
 import sys
@@ -103,6 +105,18 @@ def write_config(tmp_path):
         return p
 
     return write
+
+
+def robot_file(rel: str) -> Path:
+    """The file `rel` under robots/ of the installed example-robot-data (a test dependency)."""
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.fail("the test dependency example-robot-data is not installed (pip install example-robot-data)")
+    for f in dist.files or []:
+        if f.as_posix().endswith("robots/" + rel):
+            return Path(dist.locate_file(f))
+    pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
 
 
 def require_sanitizers(cc: str | None = None) -> None:

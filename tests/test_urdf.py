@@ -3,7 +3,6 @@ URDF, small hand-written URDFs for the values worked out by hand and for the ref
 
 from __future__ import annotations
 
-import importlib.metadata
 import math
 import tomllib
 from pathlib import Path
@@ -12,6 +11,7 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 import pytest
+from conftest import robot_file
 
 from mrmgen.config import ConfigError, from_dict, load
 from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
@@ -46,17 +46,6 @@ ROBOTS = {
         None,
     ),
 }
-
-
-def robot_file(rel: str) -> Path:
-    try:
-        dist = importlib.metadata.distribution("example-robot-data")
-    except importlib.metadata.PackageNotFoundError:
-        pytest.fail("the test dependency example-robot-data is not installed (pip install example-robot-data)")
-    for f in dist.files or []:
-        if f.as_posix().endswith("robots/" + rel):
-            return Path(dist.locate_file(f))
-    pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
 
 
 @pytest.fixture(scope="module")

@@ -5,10 +5,8 @@ docs/stability.md): each is accepted. Heavy and light, long and short reach, 3 t
 
 from __future__ import annotations
 
-import importlib.metadata
-from pathlib import Path
-
 import pytest
+from conftest import robot_file
 
 from mrmgen.config import load
 from mrmgen.runtime.simulation.metrics import acceptance
@@ -37,17 +35,6 @@ ARMS = {
 # slowed impedance (docs/stability.md) needs the paper's 30 s: its intention error is 0.127 of
 # the motion over 8 s, 0.075 over 30 s.
 DURATION = {"ur10": 30.0}
-
-
-def robot_file(rel: str) -> Path:
-    try:
-        dist = importlib.metadata.distribution("example-robot-data")
-    except importlib.metadata.PackageNotFoundError:
-        pytest.fail("the test dependency example-robot-data is not installed (pip install example-robot-data)")
-    for f in dist.files or []:
-        if f.as_posix().endswith("robots/" + rel):
-            return Path(dist.locate_file(f))
-    pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
 
 
 @pytest.mark.slow
