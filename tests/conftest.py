@@ -91,10 +91,17 @@ def under_hash_seeds(code: str, seeds: tuple[str, ...] = ("1", "2")) -> list[str
     return outs
 
 
-def run_cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+def run_cli(*args: str, cwd: Path | None = None, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd
+        [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd, env=env
     )
+
+
+def without_tools() -> dict[str, str]:
+    """The environment with PATH holding only the Python interpreter's folder: no compiler, no emulator."""
+    import os
+
+    return dict(os.environ, PATH=os.path.dirname(sys.executable))
 
 
 @pytest.fixture

@@ -9,7 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE, run_cli
+from conftest import EXAMPLE, run_cli, without_tools
 
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load
@@ -250,28 +250,12 @@ def test_missing_cross_toolchain_names_debian_package(tmp_path):
 
 def test_build_cli_reports_missing_toolchain_with_exit_3(tmp_path):
     folder = generate_folder(load(EXAMPLE), tmp_path / "g").path
-    import sys
-
-    env = dict(os.environ, PATH=os.path.dirname(sys.executable))
-    r = subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", "build", str(folder), "--target", "cortex-m4"],
-        capture_output=True,
-        text=True,
-        env=env,
-    )
+    r = run_cli("build", folder, "--target", "cortex-m4", env=without_tools())
     assert r.returncode == 3 and "apt-get install" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_target_test_cli_names_the_packages_of_a_missing_target_toolchain(tmp_path):
-    import sys
-
-    env = dict(os.environ, PATH=os.path.dirname(sys.executable))
-    r = subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", "target-test", str(EXAMPLE), "--target", "rv32imafc"],
-        capture_output=True,
-        text=True,
-        env=env,
-    )
+    r = run_cli("target-test", EXAMPLE, "--target", "rv32imafc", env=without_tools())
     assert r.returncode == 3 and "Traceback" not in r.stderr, r.stderr
     assert "apt-get install gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf" in r.stderr, r.stderr
 

@@ -2,7 +2,9 @@
  * docstring there is the specification. M(q) and c + g of the true chain come from a
  * CasADi-generated function (ADAM from the chain's URDF) called through `rigid`; this file holds
  * what has no rigid-body library behind it: the kinematics of the true axes, the IDC of eq. (2),
- * the friction and ripple, the human, the linear system, RK4 and the closed loop. */
+ * the friction and ripple, the human, the linear system, RK4 and the closed loop.
+ * Written apart from plant_kernel.c on purpose (only plant_layout.h is shared): the reference
+ * plant is what this one is checked against, so neither borrows the other's code. */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>

@@ -1,5 +1,6 @@
 /* Plant kernel of mrmgen.runtime.simulation.plant (MODEL.md 7); the docstring there is the
- * specification, plant_kernel.py loads it. */
+ * specification, plant_kernel.py loads it. Written apart from compiled_plant.c on purpose (only
+ * plant_layout.h is shared): this reference plant is what the compiled plant is checked against. */
 #include <math.h>
 #include <string.h>
 
