@@ -21,8 +21,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import expm
-from threadpoolctl import threadpool_limits
 
 from mrmgen.config import Chain
 from mrmgen.runtime.controller import fuzzy_basis, table_i_levels
@@ -146,6 +144,8 @@ def one_period_map(chain: Chain, p: Posture, ts: float, gains: Gains, ref: Refer
     Ac = np.zeros((3 * n, 3 * n))  # (q, qd, tau) with tau held
     Ac[:n, n : 2 * n] = np.eye(n)
     Ac[n : 2 * n, :n], Ac[n : 2 * n, n : 2 * n], Ac[n : 2 * n, 2 * n :] = F_q, F_qd, Mt_inv
+    from scipy.linalg import expm  # here: loading a configuration imports this module, not SciPy
+
     E = expm(Ac * ts)[: 2 * n]  # (q, qd)_{k+1} from (q, qd, tau_k)
     lp0 = np.exp(-gains.h * ts)  # tau_jfl: exact ZOH of tau_jfl_dot = K_a tau_jf - h tau_jfl
     lp1 = np.where(gains.h > 0, gains.k_a * (1 - lp0) / np.where(gains.h > 0, gains.h, 1.0), gains.k_a * ts)
@@ -183,6 +183,8 @@ class Analysis:
         gains = gains or Gains.of(self.chain)
         # matrices of 5n: a threaded BLAS only waits for its threads (50 times slower on a busy
         # machine at 24 joints)
+        from threadpoolctl import threadpool_limits
+
         with threadpool_limits(1):
             return self._radius(ts, gains)
 

@@ -8,12 +8,13 @@ passes CC/CFLAGS, and reports a missing toolchain by the Debian package that pro
 from __future__ import annotations
 
 import ctypes
+import functools
 import json
 import os
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import NamedTuple
 
@@ -287,3 +288,47 @@ def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
         compile_shared(out.parent, out, cc=compiler, cflags=[opt, *strict("double")], sources=[src])
 
     return cached_file(key, f"lib{name}.so", build)
+
+
+_SOURCE_SUFFIXES = {".py", ".j2", ".c", ".h"}
+_GENERATOR_PACKAGES = ("sympy", "casadi", "adam-robotics")
+
+
+@functools.cache  # the sources do not change under a running process
+def generator_digest() -> str:
+    """SHA-256 over every source file of the installed package (derivation, generators, templates,
+    loader, plant) and the versions of the packages that generate C (SymPy, CasADi, ADAM): what,
+    beside a configuration, decides a generated text. Computed without importing any of them."""
+    import hashlib
+    from importlib.metadata import version
+
+    import mrmgen
+
+    package = Path(mrmgen.__file__).parent
+    files = sorted(
+        Path(top, f).relative_to(package)
+        for top, _, names in os.walk(package, followlinks=True)  # into derive/, templates/, runtime/
+        for f in names
+        if Path(f).suffix in _SOURCE_SUFFIXES
+    )
+    h = hashlib.sha256("".join(f"{p} {version(p)}\n" for p in _GENERATOR_PACKAGES).encode())
+    for rel in files:
+        h.update(f"{rel.as_posix()}\n".encode() + (package / rel).read_bytes())
+    return h.hexdigest()
+
+
+def cached_library_by_content(name: str, identity: str, source: Callable[[], str], opt: str = "-O2") -> Path:
+    """`lib<name>.so` of the C text `source()` generates, cached by what decides that text rather
+    than by the text itself: `identity` (e.g. a configuration's hash) with `generator_digest()`,
+    `opt` and the compiler. A hit loads the library without deriving or generating anything; a
+    miss generates and compiles through `cached_shared_library`."""
+    import hashlib
+
+    from mrmgen.runtime.cache import cached_file
+
+    key = f"by-content\n{name}\n{identity}\n{opt}\n{host_compiler()}\n{generator_digest()}"
+
+    def build(out: Path) -> None:
+        shutil.copyfile(cached_shared_library(name, source(), opt), out)
+
+    return cached_file(hashlib.sha256(key.encode()).hexdigest()[:32], f"lib{name}.so", build)

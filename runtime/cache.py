@@ -87,6 +87,7 @@ def cached_file(key: str, filename: str, build: Callable[[Path], None]) -> Path:
     entry = root / key
     lib = entry / filename
     if _intact(entry, filename):
+        _touch(lib)
         return lib
     with tempfile.TemporaryDirectory(dir=root, prefix=".build-") as tmp:  # 0700, this process's
         fresh = Path(tmp) / "entry"
@@ -117,3 +118,32 @@ def cached_file(key: str, filename: str, build: Callable[[Path], None]) -> Path:
     if _intact(entry, filename):
         return lib
     raise CacheDirError(f"{entry}: cannot publish the compiled library in the mrmgen cache")
+
+
+def _touch(path: Path) -> None:
+    try:
+        os.utime(path)  # the newest use, for `prune`
+    except OSError:
+        pass
+
+
+def prune(filename: str, keep: int, keep_also: Path | None = None) -> None:
+    """Remove all but the `keep` most recently used entries holding `filename` (and never
+    `keep_also`): for entries that are cheap to remake and large to keep, such as figures."""
+    root = cache_root()
+    entries = []
+    for entry in root.iterdir():
+        try:
+            entries.append((os.stat(entry / filename).st_mtime, entry))
+        except OSError:
+            continue
+    entries.sort(reverse=True)
+    for _, entry in entries[keep:]:
+        if entry == keep_also:
+            continue
+        aside = root / f".prune-{entry.name}-{os.getpid()}"
+        try:
+            os.rename(entry, aside)  # atomically out of sight, then removed
+        except OSError:
+            continue
+        shutil.rmtree(aside, ignore_errors=True)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain
-from mrmgen.runtime.build import cached_shared_library, compile_shared, load_shared
+from mrmgen.runtime.build import cached_library_by_content, compile_shared, load_shared
 from mrmgen.status import FLAGS
 
 _FLAG_ADAPTATION, _FLAG_INTENTION = FLAGS["ADAPTATION"], FLAGS["INTENTION"]  # the header's switches
@@ -202,17 +202,24 @@ def controller_translation_unit(files: dict[str, str], sources: tuple[str, ...])
     return "\n".join(line for src in sources for line in expand(src)) + "\n"
 
 
-def cached_c_controller(chain: Chain, q0, precision: str = "double", **switches) -> CController:
-    """The generated controller of `chain`, compiled once per generated source text (the build
-    cache of runtime.build.cached_shared_library): a rerun of the same configuration only loads it."""
+def controller_source(chain: Chain, precision: str = "double") -> str:
+    """The generated model and controller of `chain` as one translation unit."""
     from mrmgen.codegen.controller_c import controller_sources
     from mrmgen.codegen.model_c import model_sources
     from mrmgen.derivation import derive_model, model_functions
 
     files = dict(model_sources(model_functions(derive_model(chain)), precision))
     files.update(controller_sources(chain, precision))
-    source = controller_translation_unit(files, (f"{chain.name}_model.c", f"{chain.name}_controller.c"))
-    return CController(cached_shared_library(f"{chain.name}_ctrl", source), chain, q0, precision=precision, **switches)
+    return controller_translation_unit(files, (f"{chain.name}_model.c", f"{chain.name}_controller.c"))
+
+
+def cached_c_controller(chain: Chain, q0, precision: str = "double", **switches) -> CController:
+    """The generated controller of `chain`, compiled once per content in the user's cache: keyed
+    by the configuration's hash (`Chain.config_hash`) and the precision (runtime.build's
+    `cached_library_by_content`), so a rerun loads the library without deriving or generating."""
+    identity = f"controller {chain.config_hash()} {precision}"
+    lib = cached_library_by_content(f"{chain.name}_ctrl", identity, lambda: controller_source(chain, precision))
+    return CController(lib, chain, q0, precision=precision, **switches)
 
 
 def folder_controller(

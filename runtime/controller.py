@@ -31,7 +31,6 @@ A non-zero status commands zero torque and advances nothing but tau_prev = 0.
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import expm
 
 from mrmgen.config import Chain, ConfigError
 from mrmgen.runtime.reference import ReferenceModel
@@ -111,6 +110,8 @@ class ReferenceController:
         self.g = kb / 2 + np.sqrt(np.maximum(disc, 0.0))
         self.h = kb - self.g
         # tau_jfl_dot = K_a tau_jf - h tau_jfl, exact with zero-order hold (Van Loan): rows (decay, gain)
+        from scipy.linalg import expm  # here: SciPy's import is a quarter second the C path never needs
+
         self.lp = np.array([expm(np.array([[-self.h[i], ka[i]], [0.0, 0.0]]) * ts)[0] for i in range(n)])
         # reference filter x = (q_d, qd_d), xdot = A x + B q_t, critically damped at wn
         wn = c.reference_bandwidth

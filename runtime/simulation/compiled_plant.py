@@ -180,16 +180,22 @@ _RIGID_LIBS: dict[str, tuple[ctypes.CDLL, int, int]] = {}  # this process's, by 
 
 
 def _rigid_library(chain: Chain) -> tuple[ctypes.CDLL, int, int]:
-    """(library, iw size, w size) of `chain`'s rigid-body function, built once per geometry."""
-    from mrmgen.runtime.build import cached_shared_library, load_shared
+    """(library, iw size, w size) of `chain`'s rigid-body function, built once per geometry and
+    cached by it (runtime.build's `cached_library_by_content`): a rerun neither imports ADAM nor
+    builds the CasADi function; the work sizes come from the library's own `_work` query."""
+    from mrmgen.runtime.build import cached_library_by_content, load_shared
     from mrmgen.urdf.export import chain_urdf
 
     placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
-    key = hashlib.sha256((chain_urdf(placeholder) + repr(chain.gravity)).encode()).hexdigest()
+    geometry = chain_urdf(placeholder) + repr(chain.gravity)
+    key = hashlib.sha256(geometry.encode()).hexdigest()
     if key not in _RIGID_LIBS:
-        fn = rigid_body_function(chain)
-        lib = load_shared(cached_shared_library(RIGID, rigid_body_source(fn)))
-        _RIGID_LIBS[key] = (lib, int(fn.sz_iw()), int(fn.sz_w()))
+        lib = load_shared(
+            cached_library_by_content(RIGID, f"rigid {key}", lambda: rigid_body_source(rigid_body_function(chain)))
+        )
+        sizes = [ctypes.c_longlong() for _ in range(4)]  # CasADi's casadi_int, as generated
+        getattr(lib, f"{RIGID}_work")(*map(ctypes.byref, sizes))
+        _RIGID_LIBS[key] = (lib, sizes[2].value, sizes[3].value)
     return _RIGID_LIBS[key]
 
 

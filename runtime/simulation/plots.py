@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.ticker import MaxNLocator, NullLocator
+from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
 
 from mrmgen.status import STATUS
 
@@ -61,6 +61,15 @@ def _style(a) -> None:
     a.yaxis.set_major_locator(MaxNLocator(3))
     a.grid(alpha=0.3, lw=0.5)
     a.tick_params(labelsize=7)
+
+
+def _log_y(a) -> None:
+    """A log y axis with decades only, labelled as plain numbers: the default minor ticks (eight
+    per decade) and mathtext labels were most of a log panel's drawing time."""
+    a.set_yscale("log")
+    a.yaxis.set_major_locator(LogLocator(numticks=4))
+    a.yaxis.set_minor_locator(NullLocator())
+    a.yaxis.set_major_formatter(lambda v, _: f"{v:g}")
 
 
 def _legend(fig, axes, ncol: int = 4) -> None:
@@ -169,15 +178,16 @@ def _intention_error(tr, m, out, written) -> None:
     a = ax[0, 0]
     a.axvspan(t0, t1, label="metric window (after the first third)", **_WINDOW)
     motion = np.linalg.norm(tr.x_hd - tr.x0, axis=1) * 1e3
-    a.semilogy(tr.t, np.maximum(motion, 1e-3), color=_C_H, lw=1.0, label="motion $|x_{Hd} - x_0|$")
+    a.plot(tr.t, np.maximum(motion, 1e-3), color=_C_H, lw=1.0, label="motion $|x_{Hd} - x_0|$")
     error = np.linalg.norm(tr.x_hat - tr.x_hd, axis=1) * 1e3
-    a.semilogy(tr.t, np.maximum(error, 1e-3), color=_C_E, lw=1.0, label=r"error $|\hat x_{Hd} - x_{Hd}|$")
+    a.plot(tr.t, np.maximum(error, 1e-3), color=_C_E, lw=1.0, label=r"error $|\hat x_{Hd} - x_{Hd}|$")
     c = m["acceptance"]["criteria"].get("intention")
     if c:
         limit = c["threshold"] * m["rms_intention_motion_m"] * 1e3
         a.hlines(limit, t0, t1, label=f"threshold: {c['threshold']:g} x rms motion", **_THRESHOLD)
         a.hlines(m["rms_intention_error_m"] * 1e3, t0, t1, color=_C_E, lw=2.0, alpha=0.5, label="rms error")
     a.set(xlabel="t (s)", ylabel="mm")
+    _log_y(a)
     a.set_ylim(bottom=max(1e-3, 0.3 * float(np.min(error[len(error) // 3 :]))) if len(error) else 1e-3)
     _legend(fig, ax, 3)
     _save(fig, out, "fig2_intention_error.png", written)
@@ -276,13 +286,14 @@ def _interaction_force(tr, m, out, written) -> None:
     w = _windows(tr)
     a.axvspan(*w["end"], label="metric window (last fifth)", **_WINDOW)
     frozen = tr.chain.human.stiffness * np.linalg.norm(tr.x_hd - tr.x0, axis=1)
-    a.semilogy(tr.t, np.maximum(frozen, 1e-4), color=_C_H, lw=1.0, label=r"frozen robot $|G_H (x_{Hd} - x_0)|$")
-    a.semilogy(tr.t, np.maximum(np.linalg.norm(tr.force, axis=1), 1e-4), color=_C_Q, lw=0.8, label="$|f|$")
+    a.plot(tr.t, np.maximum(frozen, 1e-4), color=_C_H, lw=1.0, label=r"frozen robot $|G_H (x_{Hd} - x_0)|$")
+    a.plot(tr.t, np.maximum(np.linalg.norm(tr.force, axis=1), 1e-4), color=_C_Q, lw=0.8, label="$|f|$")
     c = m["acceptance"]["criteria"].get("force")
     if c:
         a.hlines(c["threshold"] * m["rms_frozen_force_end_n"], *w["end"],
                  label=f"threshold: {c['threshold']:g} x frozen rms", **_THRESHOLD)  # fmt: skip
     a.set(xlabel="t (s)", ylabel="N")
+    _log_y(a)
     _legend(fig, ax, 2)
     _save(fig, out, "fig8_interaction_force.png", written)
 

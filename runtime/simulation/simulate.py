@@ -14,7 +14,6 @@ study in `ablation.py`.
 from __future__ import annotations
 
 import math
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -313,11 +312,10 @@ def simulate(
         if out is not None:
             files: dict[str, str | bytes] = {}
             if figures:
-                from mrmgen.runtime.simulation.plots import write_figures
+                from mrmgen.runtime.simulation.figure_cache import figure_files
 
-                with tempfile.TemporaryDirectory(prefix="mrmgen-figures-") as tmp:
-                    m["figures"] = write_figures(tr, Path(tmp), m)
-                    files = {name: (Path(tmp) / name).read_bytes() for name in m["figures"]}
+                files.update(figure_files(tr, m))
+                m["figures"] = list(files)
             files["metrics.json"] = strict_json(m)
             publish(out, files, old)
     return m
