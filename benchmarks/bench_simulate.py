@@ -16,9 +16,14 @@ the two-joint experiment under 1 s in all, interpreter start-up and imports apar
 controller's build through the content-addressed cache (a first run compiles, a rerun loads),
 the plant's set-up and the loop, the metrics, and the figures.
 
+`--command` times the command itself, `mrmgen simulate CONFIG -o DIR --quiet` in a new process,
+interpreter start-up and imports included, in three cases: a first run on an empty cache
+(derive, generate, compile, draw), a rerun (everything read back from the cache), and a new
+trajectory (`--seed`: the controller and the plant from the cache, the figures drawn).
+
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python] [--plants-only]
-                                        [--stages [--repeats 3]]
+                                        [--stages [--repeats 3]] [--command [--repeats 3]]
 """
 
 from __future__ import annotations
@@ -112,6 +117,37 @@ def simulate_stages(chain, duration: float, work: Path, repeats: int) -> None:
         )
 
 
+def command_table(config: str, repeats: int) -> None:
+    """Wall and CPU seconds of `mrmgen simulate` in a new process, `repeats` times per case."""
+    import os
+    import resource
+    import subprocess
+    import sys
+
+    def timed(cache: Path, out: Path, *extra: str) -> tuple[float, float]:
+        cmd = [sys.executable, "-m", "mrmgen.cli", "simulate", config, "-o", str(out), "--quiet", *extra]
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env={**os.environ, "XDG_CACHE_HOME": str(cache)})
+        wall = time.perf_counter() - t0
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+    rows: dict[str, list[tuple[float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(repeats):
+            cache = Path(tmp) / f"cache{k}"
+            rows["first run, empty cache"].append(timed(cache, Path(tmp) / f"a{k}"))
+            rows["rerun"].append(timed(cache, Path(tmp) / f"b{k}"))
+            rows["new seed"].append(timed(cache, Path(tmp) / f"c{k}", "--seed", str(1000 + k)))
+    print(f"\n`mrmgen simulate {Path(config).name} -o DIR --quiet`, new process each, load average "
+          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: wall / CPU):\n")  # fmt: skip
+    print("| case | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
+    print("| --- |" + " ---: |" * repeats)
+    for case, times in rows.items():
+        print(f"| {case} | " + " | ".join(f"{w:.2f} / {c:.2f}" for w, c in times) + " |")
+
+
 def plant_loops(chain, duration: float, work: Path, repeats: int = 2) -> dict:
     """Loop seconds (best of `repeats`) of the reference and the compiled plant with one compiled
     controller, and of the figures; the plant's interaction path is the controller's."""
@@ -174,8 +210,12 @@ def main() -> None:
         "--path", choices=("link", "motor"), help="the plant's interaction path (default: the controller's)"
     )
     ap.add_argument("--stages", action="store_true", help="only the stages of `mrmgen simulate`")
-    ap.add_argument("--repeats", type=int, default=3, help="runs of --stages (the first may compile)")
+    ap.add_argument("--command", action="store_true", help="only `mrmgen simulate` itself, in new processes")
+    ap.add_argument("--repeats", type=int, default=3, help="runs of --stages or --command (the first may compile)")
     args = ap.parse_args()
+    if args.command:
+        command_table(args.config, args.repeats)
+        return
     chain = load(args.config)
     if args.stages:
         with tempfile.TemporaryDirectory() as tmp:
