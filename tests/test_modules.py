@@ -449,9 +449,10 @@ def test_a_module_id_cannot_change_what_assemble_writes(tmp_path):
 
 
 def test_assemble_reads_its_text_back_before_writing(tmp_path, monkeypatch):
-    from mrmgen import expanded
+    from mrmgen import expanded, toml_writer
 
-    monkeypatch.setattr(expanded, "_comment", lambda text: text)  # as if a comment let a newline through
+    value = toml_writer.value  # as if the writer wrote another number than the one it was given
+    monkeypatch.setattr(toml_writer, "value", lambda x: value(x + 1.0 if isinstance(x, float) else x))
     with pytest.raises(ConfigError, match="does not read back as the assembly"):
         expanded.expanded_toml(_injection_config(tmp_path))
 

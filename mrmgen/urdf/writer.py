@@ -2,41 +2,19 @@
 
 from __future__ import annotations
 
-import json
-import os
 import re
-import tempfile
-import tomllib
-from pathlib import Path
+from typing import Any
+
+from tomlkit.items import Table
 
 from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
-from mrmgen.errors import naming
 from mrmgen.options import SECTIONS
+from mrmgen.toml_writer import array_of_tables, checked, document, nest, put, remark, table, value, write_config
 from mrmgen.urdf.reader import _Import
 
+__all__ = ["as_dict", "as_toml", "write_config"]
+
 TORQUE_LIMIT = SECTIONS["controller"]["torque_limit"].default  # where a joint has no <limit effort>
-
-
-def write_config(text: str, path: str | os.PathLike) -> Path:
-    """Write configuration text to `path` (replacing a file there) through a temporary file in
-    the same folder, so that a reader never sees half a file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would become the file's mode
-        os.replace(tmp, path)
-    except OSError as exc:  # a full disk: name the file the user asked for (write() names none)
-        Path(tmp).unlink(missing_ok=True)
-        raise naming(exc, path) from None
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
 
 
 def as_dict(imp: _Import) -> dict:
@@ -71,22 +49,6 @@ def as_dict(imp: _Import) -> dict:
     return data
 
 
-_ESCAPES = {'"': '\\"', "\\": "\\\\", "\b": "\\b", "\t": "\\t", "\n": "\\n", "\f": "\\f", "\r": "\\r"}
-
-
-def _toml_string(text: str) -> str:
-    """A TOML basic string: quotes, backslashes and every control character escaped."""
-    out = []
-    for ch in text:
-        if ch in _ESCAPES:
-            out.append(_ESCAPES[ch])
-        elif ord(ch) < 0x20 or ord(ch) == 0x7F:
-            out.append(f"\\u{ord(ch):04x}")
-        else:
-            out.append(ch)
-    return '"' + "".join(out) + '"'
-
-
 def _c(text: object) -> str:
     """A name inside a TOML comment: as is when printable, else its Python repr (a newline or
     another control character would end the comment or make the file invalid)."""
@@ -94,17 +56,13 @@ def _c(text: object) -> str:
     return s if s.isprintable() else repr(s)
 
 
-def _v(x) -> str:
-    if isinstance(x, str):
-        return _toml_string(x)
+def _floats(x: Any) -> Any:
+    """Every number of `x` as a float (the file writes 100.0 for a gear ratio given as 100)."""
+    if isinstance(x, dict):
+        return {k: _floats(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return "[" + ", ".join(_v(e) for e in x) + "]"
-    return repr(float(x))
-
-
-def _line(key: str, value, comment: str = "") -> str:
-    text = f"{key} = {_v(value)}"
-    return f"{text:<40} # {comment}" if comment else text
+        return [_floats(e) for e in x]
+    return x if isinstance(x, str) else float(x)
 
 
 def _motor_note(imp: _Import, m, key: str) -> str:
@@ -115,59 +73,70 @@ def _motor_note(imp: _Import, m, key: str) -> str:
     return f"not in a URDF: {note}"
 
 
+_HEAD = [
+    "From the URDF: joint axes and origins (fixed joints composed into the next joint's",
+    "origin) and link inertias (links fixed to a moving link, and everything past the tip with",
+    "its joints locked at zero, merged into that link). A URDF has no motor data: the values",
+    "marked 'default' are placeholders for your drives and those marked 'estimated' follow from",
+    "the URDF's joint limits (docs/stability.md): edit both for your drives. Friction is motor side",
+    "(N m); a URDF <dynamics> value is joint side, so it is divided by the gear ratio.",
+]
+
+
+def _joint_table(imp: _Import, m: Any, j: dict) -> Table:
+    """One `[[joints]]` table: the values of `j`, each with where it came from."""
+    t = table()
+    put(t, "name", j["name"], f"URDF {m.kind} joint {m.urdf_joint!r}")
+    put(t, "axis", j["axis"])
+    remark(t, "motor_axis: a URDF has none; it defaults to axis (an aligned module)")
+    put(t, "origin_xyz", j["origin_xyz"], "in the parent link frame")
+    put(t, "origin_rpy", j["origin_rpy"])
+    put(t, "rotor_inertia", j["rotor_inertia"], "kg m^2, " + _motor_note(imp, m, "rotor_inertia"))
+    put(t, "gear_ratio", j["gear_ratio"], _motor_note(imp, m, "gear_ratio"))
+    friction = table()
+    for k, note in zip(FRICTION_KEYS, m.friction_note):
+        put(friction, k, j["friction"][k], note)
+    nest(t, "friction", friction)
+    link = table(note=f"URDF link(s): {', '.join(map(_c, m.links))}", header="[joints.link]")
+    if m.locked:
+        remark(link, f"+ past the tip, locked at 0: {', '.join(map(_c, m.locked))}")
+    put(link, "mass", j["link"]["mass"], "kg")
+    put(link, "com", j["link"]["com"], "link frame")
+    put(link, "inertia", j["link"]["inertia"], "ixx iyy izz ixy ixz iyz about the com")
+    nest(t, "link", link)
+    return t
+
+
 def as_toml(imp: _Import) -> str:
-    data = as_dict(imp)
-    out = [
-        f"# mrmgen configuration imported from {_c(imp.file_name)} (URDF robot {imp.robot!r}),",
-        f"# the chain from link {imp.base!r} (base) to link {imp.tip!r} (tip).",
-        "# From the URDF: joint axes and origins (fixed joints composed into the next joint's",
-        "# origin) and link inertias (links fixed to a moving link, and everything past the tip with",
-        "# its joints locked at zero, merged into that link). A URDF has no motor data: the values",
-        "# marked 'default' are placeholders for your drives and those marked 'estimated' follow from",
-        "# the URDF's joint limits (docs/stability.md): edit both for your drives. Friction is motor side",
-        "# (N m); a URDF <dynamics> value is joint side, so it is divided by the gear ratio.",
-        "",
-        "[robot]",
-        _line("name", imp.name, "a C identifier: prefix of every generated symbol"),
-        _line("gravity", imp.gravity, "base link frame; URDF root z up, joints above the base at 0"),
-    ]
-    for m, j in zip(imp.modules, data["joints"]):
-        out += [
-            "",
-            "[[joints]]",
-            _line("name", j["name"], f"URDF {m.kind} joint {m.urdf_joint!r}"),
-            _line("axis", j["axis"]),
-            "# motor_axis: a URDF has none; it defaults to axis (an aligned module)",
-            _line("origin_xyz", j["origin_xyz"], "in the parent link frame"),
-            _line("origin_rpy", j["origin_rpy"]),
-            _line("rotor_inertia", j["rotor_inertia"], "kg m^2, " + _motor_note(imp, m, "rotor_inertia")),
-            _line("gear_ratio", j["gear_ratio"], _motor_note(imp, m, "gear_ratio")),
-            "[joints.friction]",
+    """The imported chain as a commented configuration file, checked to read back as `as_dict`."""
+    data = _floats(as_dict(imp))
+    doc = document(
+        [
+            f"mrmgen configuration imported from {_c(imp.file_name)} (URDF robot {imp.robot!r}),",
+            f"the chain from link {imp.base!r} (base) to link {imp.tip!r} (tip).",
+            *_HEAD,
         ]
-        out += [_line(k, j["friction"][k], note) for k, note in zip(FRICTION_KEYS, m.friction_note)]
-        out.append(f"[joints.link]{'':<27} # URDF link(s): {', '.join(map(_c, m.links))}")
-        if m.locked:
-            out.append(f"# + past the tip, locked at 0: {', '.join(map(_c, m.locked))}")
-        out += [
-            _line("mass", j["link"]["mass"], "kg"),
-            _line("com", j["link"]["com"], "link frame"),
-            _line("inertia", j["link"]["inertia"], "ixx iyy izz ixy ixz iyz about the com"),
-        ]
+    )
+    robot = table()
+    put(robot, "name", data["robot"]["name"], "a C identifier: prefix of every generated symbol")
+    gravity_note = "base link frame; URDF root z up, joints above the base at 0"
+    put(robot, "gravity", data["robot"]["gravity"], gravity_note)
+    doc.append("robot", robot)
+    joints = [_joint_table(imp, m, j) for m, j in zip(imp.modules, data["joints"])]
+    doc.append("joints", array_of_tables(joints))
     if "controller" in data:
-        out += [
-            "",
-            "[controller]",
-            "# estimated: URDF <limit effort> / gear_ratio per joint (docs/stability.md), "
+        controller = table()
+        remark(
+            controller,
+            "estimated: URDF <limit effort> / gear_ratio per joint (docs/stability.md), "
             f"{TORQUE_LIMIT:g} where the URDF has none",
-            _line("torque_limit", data["controller"]["torque_limit"], "N m, motor side"),
-        ]
-    out += [
-        "",
-        "[tool]",
-        f"# the point {_v(imp.tool_given)} in the tip link {imp.tip!r}, in the last joint's link frame",
-        _line("origin_xyz", data["tool"]["origin_xyz"]),
-    ]
-    text = "\n".join(out) + "\n"
-    if tomllib.loads(text) != json.loads(json.dumps(data)):  # no URDF name can change what the file says
-        raise ConfigError(imp.file_name, "", "the configuration text does not read back as the imported chain")
-    return text
+        )
+        put(controller, "torque_limit", data["controller"]["torque_limit"], "N m, motor side")
+        doc.append("controller", controller)
+    tool = table()
+    given = value(_floats(imp.tool_given)).as_string()
+    remark(tool, f"the point {given} in the tip link {imp.tip!r}, in the last joint's link frame")
+    put(tool, "origin_xyz", data["tool"]["origin_xyz"])
+    doc.append("tool", tool)
+    # no URDF name can change what the file says
+    return checked(doc, data, imp.file_name, "the imported chain")
