@@ -478,70 +478,85 @@ def _cmd_keys(args) -> int:
     return EXIT_OK
 
 
-def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="mrmgen", description=__doc__.split("\n")[0], formatter_class=_Formatter)
-    p.add_argument("--version", action="version", version=f"mrmgen {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+def _derive_parser(sub) -> None:
+    """Adds `mrmgen derive` and its arguments to `sub`."""
+    p = sub.add_parser("derive", help="derive the symbolic model and print a readable summary")
+    p.add_argument("config", help="configuration file (TOML)")
+    p.add_argument("--latex", action="store_true", help="also print the expressions as LaTeX")
+    p.set_defaults(run=_cmd_derive)
 
-    d = sub.add_parser("derive", help="derive the symbolic model and print a readable summary")
-    d.add_argument("config", help="configuration file (TOML)")
-    d.add_argument("--latex", action="store_true", help="also print the expressions as LaTeX")
-    d.set_defaults(run=_cmd_derive)
 
-    g = sub.add_parser("generate", help="write model C, controller C, build files and manifest")
-    g.add_argument("config", help="configuration file (TOML)")
-    _out(g, True, "DIR", "the generated folder (new, empty, or generated before)")
-    g.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
-    g.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="whose test programs target/ holds")
-    g.set_defaults(run=_cmd_generate)
+def _generate_parser(sub) -> None:
+    """Adds `mrmgen generate` and its arguments to `sub`."""
+    p = sub.add_parser("generate", help="write model C, controller C, build files and manifest")
+    p.add_argument("config", help="configuration file (TOML)")
+    _out(p, True, "DIR", "the generated folder (new, empty, or generated before)")
+    p.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
+    p.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="whose test programs target/ holds")
+    p.set_defaults(run=_cmd_generate)
 
-    b = sub.add_parser("build", help="compile a generated folder into a static library")
-    b.add_argument("folder", help="a generated folder (mrmgen generate)")
-    b.add_argument("--target", choices=("host", *TARGETS), default="host", help="what to compile for (mrmgen targets)")
-    b.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
-    b.set_defaults(run=_cmd_build)
 
-    v = sub.add_parser("verify", help="generate, compile and compare every function with the reference")
-    v.add_argument(
+def _build_parser(sub) -> None:
+    """Adds `mrmgen build` and its arguments to `sub`."""
+    p = sub.add_parser("build", help="compile a generated folder into a static library")
+    p.add_argument("folder", help="a generated folder (mrmgen generate)")
+    p.add_argument("--target", choices=("host", *TARGETS), default="host", help="what to compile for (mrmgen targets)")
+    p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    p.set_defaults(run=_cmd_build)
+
+
+def _verify_parser(sub) -> None:
+    """Adds `mrmgen verify` and its arguments to `sub`."""
+    p = sub.add_parser("verify", help="generate, compile and compare every function with the reference")
+    p.add_argument(
         "source",
         metavar="CONFIG|FOLDER",
         help="a configuration file (generated first) or an existing generated folder (then with --config)",
     )
-    v.add_argument("--config", metavar="CONFIG", help="the configuration a FOLDER was generated from")
-    _out(v, False, "DIR", "keep the generated folder here (with CONFIG)")
-    v.add_argument("--samples", type=_count, default=200, help="random states per function")
-    v.add_argument("--seed", type=_seed, default=0, help="random state draw")
-    v.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
-    v.add_argument(
+    p.add_argument("--config", metavar="CONFIG", help="the configuration a FOLDER was generated from")
+    _out(p, False, "DIR", "keep the generated folder here (with CONFIG)")
+    p.add_argument("--samples", type=_count, default=200, help="random states per function")
+    p.add_argument("--seed", type=_seed, default=0, help="random state draw")
+    p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    p.add_argument(
         "--precision", choices=("double", "float"), default="double", help="the build to check (float: on the host)"
     )
-    v.set_defaults(run=_cmd_verify)
+    p.set_defaults(run=_cmd_verify)
 
-    t = sub.add_parser(
+
+def _target_test_parser(sub) -> None:
+    """Adds `mrmgen target-test` and its arguments to `sub`."""
+    p = sub.add_parser(
         "target-test",
         help="build the target test program for a target, run it on its emulator and compare with the reference",
     )
-    t.add_argument("config", help="configuration file (TOML)")
-    t.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="where to run (mrmgen targets)")
-    t.add_argument("--precision", choices=("double", "float", "both"), default="both", help="C floating-point type")
-    t.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
-    t.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
-    t.add_argument(
+    p.add_argument("config", help="configuration file (TOML)")
+    p.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="where to run (mrmgen targets)")
+    p.add_argument("--precision", choices=("double", "float", "both"), default="both", help="C floating-point type")
+    p.add_argument("--keep", metavar="DIR", help="keep the generated folders here (DIR/double, DIR/float)")
+    p.add_argument("--timeout", type=_duration, default=300.0, help="seconds QEMU may run")
+    p.add_argument(
         "--clock-hz",
         type=_duration,
         help="target clock for the timing check of a step against T_s (default: the target's, mrmgen targets)",
     )
-    t.set_defaults(run=_cmd_target_test)
+    p.set_defaults(run=_cmd_target_test)
 
-    ts = sub.add_parser("targets", help="list the targets: CPU, FPU, board, clock, what the test program counts")
-    ts.set_defaults(run=_cmd_targets)
 
-    u = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
-    u.add_argument("urdf", help="the URDF file")
-    u.add_argument("--list", action="store_true", help="print the URDF's links and joints as a tree, and stop")
-    u.add_argument("--base", metavar="LINK", help="the link the chain starts from (required unless --list)")
-    u.add_argument("--tip", metavar="LINK", help="the link the chain ends at (required unless --list)")
-    u.add_argument(
+def _targets_parser(sub) -> None:
+    """Adds `mrmgen targets` and its arguments to `sub`."""
+    p = sub.add_parser("targets", help="list the targets: CPU, FPU, board, clock, what the test program counts")
+    p.set_defaults(run=_cmd_targets)
+
+
+def _import_urdf_parser(sub) -> None:
+    """Adds `mrmgen import-urdf` and its arguments to `sub`."""
+    p = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
+    p.add_argument("urdf", help="the URDF file")
+    p.add_argument("--list", action="store_true", help="print the URDF's links and joints as a tree, and stop")
+    p.add_argument("--base", metavar="LINK", help="the link the chain starts from (required unless --list)")
+    p.add_argument("--tip", metavar="LINK", help="the link the chain ends at (required unless --list)")
+    p.add_argument(
         "--tool",
         type=float,
         nargs=3,
@@ -549,109 +564,153 @@ def parser() -> argparse.ArgumentParser:
         metavar=("X", "Y", "Z"),
         help="interaction point in the tip link frame (m)",
     )
-    u.add_argument(
+    p.add_argument(
         "--rotor-inertia", type=_positive, nargs="+", metavar="I_M", help="I_m (kg m^2): one for all or one each"
     )
-    u.add_argument("--gear-ratio", type=_positive, nargs="+", metavar="BETA", help="beta: one for all or one each")
-    u.add_argument(
+    p.add_argument("--gear-ratio", type=_positive, nargs="+", metavar="BETA", help="beta: one for all or one each")
+    p.add_argument(
         "--friction",
         type=_nonneg,
         nargs="+",
         metavar="F",
         help="nominal motor-side friction FB FC FS FT (f_b f_c f_s f_t): 4 values for all joints or 4 per joint",
     )
-    u.add_argument("--no-urdf-dynamics", action="store_true", help="ignore the URDF's <dynamics damping friction>")
-    u.add_argument("--name", help="robot name (a C identifier); default from the URDF")
-    _out(u, False, "CONFIG.toml", "write here instead of printing")
-    u.add_argument("--force", action="store_true", help="let -o replace an existing file")
-    u.set_defaults(run=_cmd_import_urdf)
+    p.add_argument("--no-urdf-dynamics", action="store_true", help="ignore the URDF's <dynamics damping friction>")
+    p.add_argument("--name", help="robot name (a C identifier); default from the URDF")
+    _out(p, False, "CONFIG.toml", "write here instead of printing")
+    p.add_argument("--force", action="store_true", help="let -o replace an existing file")
+    p.set_defaults(run=_cmd_import_urdf)
 
-    a = sub.add_parser("assemble", help="print the per-joint configuration a module [assembly] expands to")
-    a.add_argument("config", help="configuration file (TOML) with an [assembly] of modules")
-    _out(a, False, "CONFIG.toml", "write here instead of printing")
-    a.add_argument("--force", action="store_true", help="let -o replace an existing file (never an input)")
-    a.set_defaults(run=_cmd_assemble)
 
-    s = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
-    s.add_argument("config", help="configuration file (TOML)")
-    _out(s, True, "DIR", "metrics.json and the figures (new, empty, or written by simulate before)")
-    s.add_argument(
+def _assemble_parser(sub) -> None:
+    """Adds `mrmgen assemble` and its arguments to `sub`."""
+    p = sub.add_parser("assemble", help="print the per-joint configuration a module [assembly] expands to")
+    p.add_argument("config", help="configuration file (TOML) with an [assembly] of modules")
+    _out(p, False, "CONFIG.toml", "write here instead of printing")
+    p.add_argument("--force", action="store_true", help="let -o replace an existing file (never an input)")
+    p.set_defaults(run=_cmd_assemble)
+
+
+def _simulate_parser(sub) -> None:
+    """Adds `mrmgen simulate` and its arguments to `sub`."""
+    p = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
+    p.add_argument("config", help="configuration file (TOML)")
+    _out(p, True, "DIR", "metrics.json and the figures (new, empty, or written by simulate before)")
+    p.add_argument(
         "--controller",
         choices=("python", "c", "target"),
         default="c",
         help="the compiled generated C controller (default), the Python reference, or the generated C on an "
         "emulated target (processor in the loop, --target)",
     )
-    s.add_argument(
+    p.add_argument(
         "--target",
         choices=tuple(TARGETS),
         help=f"with --controller target: where the controller runs (default {DEFAULT_TARGET}; mrmgen targets)",
     )
-    s.add_argument(
+    p.add_argument(
         "--precision", choices=("double", "float"), default="double", help="C floating-point type (c, target)"
     )
-    s.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
-    s.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
-    s.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
-    s.add_argument(
+    p.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
+    p.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
+    p.add_argument(
         "--plant",
         choices=("compiled", "reference"),
         default="compiled",
         help="the compiled plant (default) or the reference plant (Pinocchio from Python)",
     )
-    s.add_argument(
+    p.add_argument(
         "--set",
         action="append",
         default=[],
         metavar="KEY=VALUE",
         help="override a key of an optional section, e.g. plant.coulomb_error=0.5 (repeatable)",
     )
-    s.set_defaults(run=_cmd_simulate)
+    p.set_defaults(run=_cmd_simulate)
 
-    c = sub.add_parser("campaign", help="many seeded closed loops with keys drawn, on Dask; results.parquet")
-    c.add_argument("config", help="configuration file (TOML): the nominal robot and scenario")
-    _out(c, True, "DIR", "the campaign folder (new, empty, or a campaign to complete)")
-    c.add_argument("--samples", type=_samples, required=True, help="number of samples (at most 100,000)")
-    c.add_argument("--seed", type=_seed, default=0, help="the campaign's draw (default 0)")
-    c.add_argument("--duration", type=_duration, help="simulated seconds per sample (default: [simulation] duration)")
-    c.add_argument(
+
+def _campaign_parser(sub) -> None:
+    """Adds `mrmgen campaign` and its arguments to `sub`."""
+    p = sub.add_parser("campaign", help="many seeded closed loops with keys drawn, on Dask; results.parquet")
+    p.add_argument("config", help="configuration file (TOML): the nominal robot and scenario")
+    _out(p, True, "DIR", "the campaign folder (new, empty, or a campaign to complete)")
+    p.add_argument("--samples", type=_samples, required=True, help="number of samples (at most 100,000)")
+    p.add_argument("--seed", type=_seed, default=0, help="the campaign's draw (default 0)")
+    p.add_argument("--duration", type=_duration, help="simulated seconds per sample (default: [simulation] duration)")
+    p.add_argument(
         "--vary",
         action="append",
         default=[],
         metavar="KEY=LO:HI|KEY=V1,V2,...",
         help="a key drawn per sample: uniform in a range, or one of a list (repeatable)",
     )
-    c.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
-    c.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
-    c.add_argument("--quiet", action="store_true", help="no progress bar")
-    c.set_defaults(run=_cmd_campaign)
+    p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_cmd_campaign)
 
-    r = sub.add_parser("run", help="the main job: derive, generate, build, verify and simulate")
-    r.add_argument("config", help="configuration file (TOML)")
-    _out(r, True, "DIR", "DIR/generated, DIR/verify, DIR/simulation")
-    r.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
-    r.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
-    r.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
-    r.add_argument("--quiet", action="store_true", help="print the verdict only (and warnings, errors)")
-    r.set_defaults(run=_cmd_run)
 
-    tu = sub.add_parser("tune", help="search the controller gains in closed loop across plant perturbations, on Dask")
-    tu.add_argument("config", help="configuration file (TOML)")
-    _out(tu, True, "FILE", "the configuration with the [controller] table found (never the input)")
-    tu.add_argument("--budget", type=_count, default=27, help="gain sets to try (successive halving)")
-    tu.add_argument("--plants", type=_count, default=9, help="plant perturbations the final gain set is judged on")
-    tu.add_argument("--duration", type=_duration, help="simulated seconds per loop (default: [simulation] duration)")
-    tu.add_argument("--margin", type=_margin, default=0.2, help="relative margin to reach on every criterion")
-    tu.add_argument("--seed", type=_seed, default=0, help="the draw of the gain sets and plants")
-    tu.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
-    tu.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
-    tu.add_argument("--force", action="store_true", help="let -o replace an existing file (never the input)")
-    tu.add_argument("--quiet", action="store_true", help="no line per rung")
-    tu.set_defaults(run=_cmd_tune)
+def _run_parser(sub) -> None:
+    """Adds `mrmgen run` and its arguments to `sub`."""
+    p = sub.add_parser("run", help="the main job: derive, generate, build, verify and simulate")
+    p.add_argument("config", help="configuration file (TOML)")
+    _out(p, True, "DIR", "DIR/generated, DIR/verify, DIR/simulation")
+    p.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
+    p.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
+    p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
+    p.add_argument("--quiet", action="store_true", help="print the verdict only (and warnings, errors)")
+    p.set_defaults(run=_cmd_run)
 
-    k = sub.add_parser("keys", help="print every optional configuration key with its default")
-    k.add_argument("config", nargs="?", help="a configuration: print the gains chosen for it from the arm, and why")
-    k.set_defaults(run=_cmd_keys)
+
+def _tune_parser(sub) -> None:
+    """Adds `mrmgen tune` and its arguments to `sub`."""
+    p = sub.add_parser("tune", help="search the controller gains in closed loop across plant perturbations, on Dask")
+    p.add_argument("config", help="configuration file (TOML)")
+    _out(p, True, "FILE", "the configuration with the [controller] table found (never the input)")
+    p.add_argument("--budget", type=_count, default=27, help="gain sets to try (successive halving)")
+    p.add_argument("--plants", type=_count, default=9, help="plant perturbations the final gain set is judged on")
+    p.add_argument("--duration", type=_duration, help="simulated seconds per loop (default: [simulation] duration)")
+    p.add_argument("--margin", type=_margin, default=0.2, help="relative margin to reach on every criterion")
+    p.add_argument("--seed", type=_seed, default=0, help="the draw of the gain sets and plants")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    p.add_argument("--force", action="store_true", help="let -o replace an existing file (never the input)")
+    p.add_argument("--quiet", action="store_true", help="no line per rung")
+    p.set_defaults(run=_cmd_tune)
+
+
+def _keys_parser(sub) -> None:
+    """Adds `mrmgen keys` and its arguments to `sub`."""
+    p = sub.add_parser("keys", help="print every optional configuration key with its default")
+    p.add_argument("config", nargs="?", help="a configuration: print the gains chosen for it from the arm, and why")
+    p.set_defaults(run=_cmd_keys)
+
+
+# the verbs in the order `mrmgen --help` lists them
+_VERBS = (
+    _derive_parser,
+    _generate_parser,
+    _build_parser,
+    _verify_parser,
+    _target_test_parser,
+    _targets_parser,
+    _import_urdf_parser,
+    _assemble_parser,
+    _simulate_parser,
+    _campaign_parser,
+    _run_parser,
+    _tune_parser,
+    _keys_parser,
+)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="mrmgen", description=__doc__.split("\n")[0], formatter_class=_Formatter)
+    p.add_argument("--version", action="version", version=f"mrmgen {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+    for add in _VERBS:
+        add(sub)
     return p
 
 

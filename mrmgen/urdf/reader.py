@@ -236,62 +236,34 @@ def _import(
     path = Path(urdf_path)
     pin, model = _load_model(path)
     data = model.createData()
-    q0 = pin.neutral(model)
-    pin.forwardKinematics(model, data, q0)
+    pin.forwardKinematics(model, data, pin.neutral(model))
     pin.updateFramePlacements(model, data)
 
     fb, ft = _link(pin, model, path, base_link, "base"), _link(pin, model, path, tip_link, "tip")
     jb, jt = model.frames[fb].parentJoint, model.frames[ft].parentJoint
-
     chain = _serial_chain(pin, model, data, path, base_link, tip_link, jb, jt)
     efforts, speeds, estimated, rotor, gear, limits, fric = _motor_data(
         model, chain, path, rotor_inertia, gear_ratio, friction
     )
-    # their ranges are the configuration's to check (writer.as_dict, naming the URDF joint)
-    if not (
-        isinstance(tool_xyz, (list, tuple, np.ndarray)) and len(tool_xyz) == 3 and all(_is_num(x) for x in tool_xyz)
-    ):
-        raise ConfigError(path, "tool_xyz", f"must be 3 numbers, got {tool_xyz!r}")
+    _check_tool(path, tool_xyz)  # the other ranges are the configuration's to check (writer.as_dict)
 
     # placements: the first joint relative to the base link's frame, the others as Pinocchio has them
     placements = [model.frames[fb].placement.inverse() * model.jointPlacements[chain[0]]]
     placements += [model.jointPlacements[jid] for jid in chain[1:]]
-
-    # everything past the tip, locked at its zero position, is carried by the tip's moving link
-    past = [c for c in range(1, model.njoints) if c != jt and _is_below(model, c, jt)]
-    tip_inertia = model.inertias[jt].copy()
-    for c in past:
-        tip_inertia = tip_inertia + (data.oMi[jt].inverse() * data.oMi[c]).act(model.inertias[c])
-
-    taken: set[str] = set()
+    past, tip_inertia = _past_the_tip(model, data, jt)
     modules = []
-    for k, (jid, M) in enumerate(zip(chain, placements)):
-        S = np.asarray(data.joints[jid].S, float).reshape(6)
-        inertia = tip_inertia if jid == jt else model.inertias[jid]
-        mname = c_identifier(model.names[jid], "joint")
-        base_name, i = mname, 2
-        while mname in taken:
-            mname, i = f"{base_name}_{i}", i + 1
-        taken.add(mname)
-        f, note = list(fric[k]), ["default"] * 4
-        if urdf_dynamics:
-            iv = model.idx_vs[jid]
-            for slot, value, label in ((0, model.damping[iv], "damping"), (1, model.friction[iv], "friction")):
-                if value > 0 and gear[k] > 0:  # a gear ratio <= 0 is refused by the configuration check
-                    f[slot] = float(value) / gear[k]
-                    note[slot] = f'URDF <dynamics {label}="{float(value):g}"> / gear_ratio'
+    for k, (jid, mname, M) in enumerate(zip(chain, _unique_names(model, chain), placements)):
+        f, note = _friction(model, jid, fric[k], gear[k], urdf_dynamics)
         modules.append(
             _Module(
                 urdf_joint=model.names[jid],
                 kind=_kind(model, data, jid),
                 name=mname,
-                axis=_clean(S[3:] / np.linalg.norm(S[3:])),
+                axis=_axis(data, jid),
                 xyz=_clean(M.translation),
                 rpy=_clean(pin.rpy.matrixToRpy(M.rotation)),
                 links=_links_of(pin, model, jid),
-                mass=float(inertia.mass),
-                com=_clean(inertia.lever) if inertia.mass > 0 else [0.0] * 3,
-                inertia=_inertia6(inertia),
+                **_link_inertia(tip_inertia if jid == jt else model.inertias[jid]),
                 rotor_inertia=rotor[k],
                 gear_ratio=gear[k],
                 effort=efforts[k],
@@ -302,19 +274,10 @@ def _import(
                 locked=[model.names[c] for c in past] if jid == jt else [],
             )
         )
-
-    g_base = data.oMf[fb].rotation.T @ np.array(GRAVITY)
-    robot = model.name or path.stem
-    notes = {
-        key: ("default" if np.allclose(vals, dflt) else "given")
-        for key, vals, dflt in (
-            ("rotor_inertia", rotor, DEFAULT_ROTOR_INERTIA),
-            ("gear_ratio", gear, DEFAULT_GEAR_RATIO),
-        )
-    }
     for key, flags in estimated.items():  # per joint: estimated from the URDF, or the default
         for m, flag in zip(modules, flags):
             m.notes[key] = "estimated" if flag else "default"
+    robot = model.name or path.stem
     return _Import(
         file_name=path.name,
         source=str(path),
@@ -322,12 +285,80 @@ def _import(
         name=name if name is not None else c_identifier(re.sub(r"_description$", "", robot).lower(), "robot"),
         base=base_link,
         tip=tip_link,
-        gravity=_clean(g_base),
+        gravity=_clean(data.oMf[fb].rotation.T @ np.array(GRAVITY)),  # in the base link frame
         modules=modules,
         tool=_clean(model.frames[ft].placement.act(np.asarray(tool_xyz, float))),
         tool_given=[float(x) for x in tool_xyz],
-        notes=notes,
+        notes=_given_or_default(rotor, gear),
     )
+
+
+def _check_tool(path: Path, tool_xyz) -> None:
+    if not (
+        isinstance(tool_xyz, (list, tuple, np.ndarray)) and len(tool_xyz) == 3 and all(_is_num(x) for x in tool_xyz)
+    ):
+        raise ConfigError(path, "tool_xyz", f"must be 3 numbers, got {tool_xyz!r}")
+
+
+def _past_the_tip(model, data, jt: int):
+    """The joints past the tip and the tip's inertia with everything past it, locked at its zero
+    position, carried by the tip's moving link."""
+    past = [c for c in range(1, model.njoints) if c != jt and _is_below(model, c, jt)]
+    inertia = model.inertias[jt].copy()
+    for c in past:
+        inertia = inertia + (data.oMi[jt].inverse() * data.oMi[c]).act(model.inertias[c])
+    return past, inertia
+
+
+def _unique_names(model, chain: list[int]) -> list[str]:
+    """A C identifier per joint of the chain, `_2`, `_3`, ... added where two would be the same."""
+    taken: set[str] = set()
+    names = []
+    for jid in chain:
+        mname = c_identifier(model.names[jid], "joint")
+        base_name, i = mname, 2
+        while mname in taken:
+            mname, i = f"{base_name}_{i}", i + 1
+        taken.add(mname)
+        names.append(mname)
+    return names
+
+
+def _friction(model, jid: int, nominal, gear: float, urdf_dynamics: bool) -> tuple[list[float], list[str]]:
+    """The motor-side friction of one joint and where each value came from: a URDF <dynamics>
+    damping (f_b) or friction (f_c) is joint side, divided by the gear ratio."""
+    f, note = list(nominal), ["default"] * 4
+    if urdf_dynamics:
+        iv = model.idx_vs[jid]
+        for slot, value, label in ((0, model.damping[iv], "damping"), (1, model.friction[iv], "friction")):
+            if value > 0 and gear > 0:  # a gear ratio <= 0 is refused by the configuration check
+                f[slot] = float(value) / gear
+                note[slot] = f'URDF <dynamics {label}="{float(value):g}"> / gear_ratio'
+    return f, note
+
+
+def _axis(data, jid: int) -> list[float]:
+    S = np.asarray(data.joints[jid].S, float).reshape(6)
+    return _clean(S[3:] / np.linalg.norm(S[3:]))
+
+
+def _link_inertia(inertia) -> dict:
+    """mass, com and inertia of a Pinocchio inertia, as `_Module` keeps them."""
+    return {
+        "mass": float(inertia.mass),
+        "com": _clean(inertia.lever) if inertia.mass > 0 else [0.0] * 3,
+        "inertia": _inertia6(inertia),
+    }
+
+
+def _given_or_default(rotor: list[float], gear: list[float]) -> dict[str, str]:
+    return {
+        key: ("default" if np.allclose(vals, dflt) else "given")
+        for key, vals, dflt in (
+            ("rotor_inertia", rotor, DEFAULT_ROTOR_INERTIA),
+            ("gear_ratio", gear, DEFAULT_GEAR_RATIO),
+        )
+    }
 
 
 def _serial_chain(pin, model, data, path: Path, base_link: str, tip_link: str, jb: int, jt: int) -> list[int]:
