@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 import tomlkit
-from conftest import ROOT
+from conftest import ROOT, run_cli
 
 from mrmgen import cli, toml_writer
 from mrmgen.config import ConfigError, load
@@ -55,6 +55,8 @@ def test_the_files_round_trip_exactly_and_repeat_byte_for_byte(tmp_path):
         assert text == again[what], what  # deterministic
         assert tomlkit.parse(text).as_string() == text, what  # tomlkit keeps every byte, comments included
         assert text.startswith("# "), what
+    improv = ROOT / "examples" / "improv4.toml"
+    assert run_cli("assemble", improv).stdout == again["assemble"]  # and in another process
 
 
 def test_a_comment_survives_an_edit_through_tomlkit(tmp_path):
