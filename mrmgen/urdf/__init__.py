@@ -36,7 +36,7 @@ from mrmgen.urdf.reader import (
     DEFAULT_FRICTION,
     DEFAULT_GEAR_RATIO,
     DEFAULT_ROTOR_INERTIA,
-    _import,
+    read_chain,
     c_identifier,
     link_tree,
 )
@@ -75,7 +75,7 @@ def urdf_config_dict(
     from the URDF robot name. Raises `ConfigError(urdf_path, joint or link, problem)`.
     """
     return as_dict(
-        _import(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name)
+        read_chain(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name)
     )
 
 
@@ -93,5 +93,5 @@ def import_urdf(
 ) -> str:
     """The same configuration as `urdf_config_dict`, as commented TOML text."""
     return as_toml(
-        _import(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name)
+        read_chain(urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name)
     )

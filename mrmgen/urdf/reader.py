@@ -1,4 +1,4 @@
-"""URDF -> the modules of one serial chain (`_Import`), parsed by Pinocchio; `writer` turns them
+"""URDF -> the modules of one serial chain (`ImportedChain`), parsed by Pinocchio; `writer` turns them
 into configuration data and TOML, `mrmgen.urdf` is the public interface."""
 
 from __future__ import annotations
@@ -55,7 +55,7 @@ class _Module:
 
 
 @dataclass
-class _Import:
+class ImportedChain:
     file_name: str
     source: str  # the URDF path as given: what error messages name
     robot: str
@@ -230,9 +230,9 @@ def _clean(v, tiny: float = _TINY) -> list[float]:
     return [0.0 if abs(float(x)) < tiny else float(x) for x in np.ravel(v)]
 
 
-def _import(
+def read_chain(
     urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name
-) -> _Import:
+) -> ImportedChain:
     path = Path(urdf_path)
     pin, model = _load_model(path)
     data = model.createData()
@@ -278,7 +278,7 @@ def _import(
         for m, flag in zip(modules, flags):
             m.notes[key] = "estimated" if flag else "default"
     robot = model.name or path.stem
-    return _Import(
+    return ImportedChain(
         file_name=path.name,
         source=str(path),
         robot=robot,

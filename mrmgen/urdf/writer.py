@@ -1,4 +1,4 @@
-"""The imported chain (`reader._Import`) as configuration data and as commented TOML text."""
+"""The imported chain (`reader.ImportedChain`) as configuration data and as commented TOML text."""
 
 from __future__ import annotations
 
@@ -10,14 +10,14 @@ from tomlkit.items import Table
 from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
 from mrmgen.options import SECTIONS
 from mrmgen.toml_writer import array_of_tables, checked, document, nest, put, remark, table, value, write_config
-from mrmgen.urdf.reader import _Import
+from mrmgen.urdf.reader import ImportedChain
 
 __all__ = ["as_dict", "as_toml", "write_config"]
 
 TORQUE_LIMIT = SECTIONS["controller"]["torque_limit"].default  # where a joint has no <limit effort>
 
 
-def as_dict(imp: _Import) -> dict:
+def as_dict(imp: ImportedChain) -> dict:
     data = {
         "robot": {"name": imp.name, "gravity": imp.gravity},
         "joints": [
@@ -65,7 +65,7 @@ def _floats(x: Any) -> Any:
     return x if isinstance(x, str) else float(x)
 
 
-def _motor_note(imp: _Import, m, key: str) -> str:
+def _motor_note(imp: ImportedChain, m, key: str) -> str:
     note = m.notes.get(key, imp.notes[key])
     if note == "estimated":
         limit = f"effort {m.effort:g} N m" if key == "rotor_inertia" else f"velocity {m.velocity:g} rad/s"
@@ -83,7 +83,7 @@ _HEAD = [
 ]
 
 
-def _joint_table(imp: _Import, m: Any, j: dict) -> Table:
+def _joint_table(imp: ImportedChain, m: Any, j: dict) -> Table:
     """One `[[joints]]` table: the values of `j`, each with where it came from."""
     t = table()
     put(t, "name", j["name"], f"URDF {m.kind} joint {m.urdf_joint!r}")
@@ -107,7 +107,7 @@ def _joint_table(imp: _Import, m: Any, j: dict) -> Table:
     return t
 
 
-def as_toml(imp: _Import) -> str:
+def as_toml(imp: ImportedChain) -> str:
     """The imported chain as a commented configuration file, checked to read back as `as_dict`."""
     data = _floats(as_dict(imp))
     doc = document(

@@ -126,7 +126,7 @@ def _main_not_reimported() -> Iterator[None]:
 
 
 @contextmanager
-def _client(scheduler: str | None, workers: int | None, processes: bool) -> Iterator[Any]:
+def dask_client(scheduler: str | None, workers: int | None, processes: bool) -> Iterator[Any]:
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
@@ -340,7 +340,7 @@ def _run(
 
     stall = STALL_S + 20.0 * duration
     try:
-        with _client(scheduler, workers, processes) as client:
+        with dask_client(scheduler, workers, processes) as client:
             keys = [f"mrmgen-sample-{ident[:12]}-{seed}-{t['index']}" for t in tasks]
             pending = set(client.map(run_sample, tasks, key=keys, pure=False))
             try:

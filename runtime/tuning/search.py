@@ -170,11 +170,11 @@ def _task(chain: Chain, text: str, work: Path, sets, draws, duration: float, c: 
 def _search(chain, text, out, sets, draws, duration: float, work: Path, o: TuneOptions) -> TuneResult:
     from dask.distributed import as_completed
 
-    from mrmgen.runtime.campaign.runner import _client
+    from mrmgen.runtime.campaign.runner import dask_client
 
     rows: dict[tuple[int, int], dict[str, Any]] = {}
     alive, want, rungs = list(range(len(sets))), 1, []
-    with _client(o.scheduler, o.workers, o.processes) as client:
+    with dask_client(o.scheduler, o.workers, o.processes) as client:
         while True:
             t0 = time.perf_counter()
             n_plants = min(want, len(draws))
