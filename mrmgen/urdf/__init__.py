@@ -36,9 +36,9 @@ from mrmgen.urdf.reader import (
     DEFAULT_FRICTION,
     DEFAULT_GEAR_RATIO,
     DEFAULT_ROTOR_INERTIA,
-    read_chain,
     c_identifier,
     link_tree,
+    read_chain,
 )
 from mrmgen.urdf.writer import as_dict, as_toml, write_config
 
