@@ -15,12 +15,15 @@ import os
 import shutil
 import stat
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 
 from mrmgen.errors import CacheDirError
 
 DIGEST_SUFFIX = ".sha256"
+STALE_S = 3600.0  # a private build or removal folder this old was left by a killed process
+_SCRATCH = (".build-", ".prune-")
 
 
 def cache_root() -> Path:
@@ -84,6 +87,7 @@ def cached_file(key: str, filename: str, build: Callable[[Path], None]) -> Path:
     identify everything the file depends on. Parallel builders race safely: each builds in a
     private folder and the first rename wins."""
     root = cache_root()
+    sweep(root)
     entry = root / key
     lib = entry / filename
     if _intact(entry, filename):
@@ -147,3 +151,21 @@ def prune(filename: str, keep: int, keep_also: Path | None = None) -> None:
         except OSError:
             continue
         shutil.rmtree(aside, ignore_errors=True)
+
+
+_swept: set[Path] = set()
+
+
+def sweep(root: Path) -> None:
+    """Remove, once per process and root, the private build and removal folders that a killed
+    process left (SIGKILL runs no clean-up) and that are older than `STALE_S`."""
+    if root in _swept:
+        return
+    _swept.add(root)
+    now = time.time()
+    for entry in root.iterdir():
+        try:
+            if entry.name.startswith(_SCRATCH) and now - entry.lstat().st_mtime > STALE_S:
+                shutil.rmtree(entry, ignore_errors=True)
+        except OSError:
+            continue

@@ -9,6 +9,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import pytest
@@ -164,3 +165,19 @@ def test_parallel_builders_publish_one_intact_library(cache_home):
     (lib,) = libs
     assert answer(lib) == 43
     assert not [p for p in (cache_home / "mrmgen").iterdir() if p.name.startswith(".build-")]
+
+
+def test_a_killed_builds_leftovers_are_swept_once_stale(cache_home, monkeypatch):
+    from mrmgen.runtime import cache
+
+    root = cache_root()
+    old, fresh = root / ".build-killed", root / ".build-running"
+    for d in (old, fresh, root / ".prune-old"):
+        (d / "entry").mkdir(parents=True)
+    stale = time.time() - cache.STALE_S - 60
+    os.utime(old, (stale, stale))
+    os.utime(root / ".prune-old", (stale, stale))
+    monkeypatch.setattr(cache, "_swept", set())
+    cached_shared_library("answer", SOURCE)
+    assert not old.exists() and not (root / ".prune-old").exists()
+    assert fresh.exists()  # another process's build in progress stays

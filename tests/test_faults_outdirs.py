@@ -16,7 +16,7 @@ from conftest import EXAMPLE, run_cli, to_toml
 
 from mrmgen.codegen.output_dir import locked
 from mrmgen.errors import OutputDirError
-from mrmgen.runtime.simulation import plots
+from mrmgen.runtime.simulation import figure_cache, plots
 from mrmgen.runtime.simulation import simulate as simulate_module
 from mrmgen.runtime.simulation.outdir import MARKER, strict_json
 from mrmgen.runtime.simulation.simulate import simulate
@@ -110,6 +110,7 @@ def test_a_rerun_that_fails_while_writing_leaves_the_earlier_files(tmp_path, ear
         real(*a, **k)
 
     monkeypatch.setattr(plots, "_save", save)
+    monkeypatch.setattr(figure_cache, "figures_key", lambda tr, m: os.urandom(16).hex())  # drawn, not read back
     with pytest.raises(fault if isinstance(fault, type) else OSError):
         simulate(EXAMPLE, out, **SHORT)
     assert files(out) == before
@@ -129,6 +130,8 @@ def test_simulate_killed_while_writing_leaves_the_earlier_files(tmp_path, earlie
         "    if len(written) == 2:\n"
         "        print('writing', flush=True); time.sleep(60)\n"
         "plots._save = slow\n"
+        "from mrmgen.runtime.simulation import figure_cache\n"
+        "import os; figure_cache.figures_key = lambda tr, m: os.urandom(16).hex()  # drawn, not read back\n"
         "from mrmgen.cli import main\n"
         f"sys.exit(main(['simulate', {str(EXAMPLE)!r}, '-o', {str(out)!r}, '--duration', '0.05', "
         "'--controller', 'python', '--quiet']))\n"
