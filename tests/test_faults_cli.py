@@ -38,7 +38,7 @@ def test_ctrl_c_while_starting_exits_130_without_traceback(delay):
     -X importtime reports when it is done): it lands in mrmgen's imports or the command's. The
     millisecond before mrmgen.console's main (the entry script's first lines) is Python's too."""
     proc = subprocess.Popen(
-        [sys.executable, "-X", "importtime", "-c", CONSOLE, "derive", str(EXAMPLE)],
+        [sys.executable, "-X", "importtime", "-c", CONSOLE, "verify", str(EXAMPLE)],  # 2 s or more: still running
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -49,6 +49,7 @@ def test_ctrl_c_while_starting_exits_130_without_traceback(delay):
         if line.rstrip().endswith("| site"):
             break
     time.sleep(delay)
+    assert proc.poll() is None, "finished before the signal"
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=120)
     err = "\n".join(ln for ln in err.splitlines() if not ln.startswith("import time:"))
