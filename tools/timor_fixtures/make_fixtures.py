@@ -231,7 +231,7 @@ def _timor_db(raw: dict, order: list[dict], package: Path, geometry: bool = True
     return ModulesDB.from_json_data({"modules": modules}, name="set", validate=False), ids
 
 
-def _frame_of_tool(robot, ids: list[str], raw_last: dict) -> int:
+def _frame_of_tool(robot, raw_last: dict) -> int:
     """Timor's frame of the last module's free distal connector (`module.body.connector`)."""
     dist = _distal(raw_last)
     assert dist is not None
@@ -304,7 +304,7 @@ def _assembly(raw: dict, name: str, order: list[dict], rng, urdf_dir: Path, pack
         entry["refusal"] = refused
         entry["dof"] = robot.dof
         return entry
-    tool = _frame_of_tool(robot, ids, db.by_id[ids[-1]].to_json_data())
+    tool = _frame_of_tool(robot, db.by_id[ids[-1]].to_json_data())
     entry["timor_joints"] = list(robot.joints)
     entry["drive"] = _drive(robot)
     entry["mass"] = float(robot.mass)  # every body's, the base's included
