@@ -13,22 +13,10 @@ from pathlib import Path
 from typing import Any
 
 from mrmgen.config import Chain, ConfigError, load, with_overrides
-from mrmgen.urdf import write_config
+from mrmgen.toml_writer import value, write_config
 
 _HEADER = re.compile(r'^\s*\[\[?\s*[A-Za-z0-9_."\-]+(\s*\.\s*[A-Za-z0-9_."\-]+)*\s*\]\]?\s*(#.*)?$')
 _CONTROLLER = re.compile(r"^\s*\[\s*controller\s*\]\s*(#.*)?$")
-
-
-def _value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list | tuple):
-        return "[" + ", ".join(_value(x) for x in v) + "]"
-    if isinstance(v, float):
-        return repr(v)
-    return str(v)
 
 
 def without_controller(text: str) -> str:
@@ -50,7 +38,7 @@ def tuned_text(text: str, controller: dict[str, Any], notes: list[str]) -> str:
     """The configuration text with [controller] = `controller`, `notes` as comments above it."""
     head = without_controller(text).rstrip("\n") + "\n\n"
     block = "".join(f"# {n}\n" if n else "#\n" for n in notes) + "[controller]\n"
-    block += "".join(f"{k} = {_value(v)}\n" for k, v in controller.items())
+    block += "".join(f"{k} = {value(v).as_string()}\n" for k, v in controller.items())
     return head + block
 
 
