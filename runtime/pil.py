@@ -23,10 +23,9 @@ import numpy as np
 
 from mrmgen.config import Chain
 from mrmgen.errors import BuildError
-from mrmgen.runtime.build import require_tool, run_command
+from mrmgen.runtime.build import require_tool
 from mrmgen.runtime.switches import FlagSwitches
 from mrmgen.targets import DEFAULT_TARGET, Target, target
-from mrmgen.toolchain import strict
 
 _CMD_STEP, _CMD_INIT, _CMD_QUIT = 0, 1, 2
 REPLY_TIMEOUT_S = 60.0  # one step of the slowest target (software double) takes milliseconds
@@ -35,13 +34,11 @@ REPLY_TIMEOUT_S = 60.0  # one step of the slowest target (software double) takes
 def build_pil_program(chain: Chain, folder: Path, precision: str, target_name: str | Target) -> Path:
     """Generate `chain`'s folder for the target and `make pil.elf` with the strict flags."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.runtime.validation.target import build_target_program
 
     t = target(target_name)
     generate_folder(chain, folder, precision=precision, target_name=t)
-    require_tool(t.cc)
-    warn = " ".join(strict(precision))
-    run_command([require_tool("make"), "-s", "-B", "-C", str(folder / "target"), f"WARN={warn}", "pil.elf"])
-    return folder / "target" / "pil.elf"
+    return build_target_program(folder, precision, t, "pil.elf")
 
 
 class TargetController(FlagSwitches):

@@ -138,13 +138,18 @@ def precision_advice(reports: list[TargetReport]) -> list[str]:
     return advice
 
 
-def build_target_program(folder: Path, precision: str = "double", target_name: str = DEFAULT_TARGET) -> Path:
-    """`make` in the generated target/ folder with the library's strict flags (warnings as
+def build_target_program(
+    folder: Path,
+    precision: str = "double",
+    target_name: str | Target = DEFAULT_TARGET,
+    program: str = "target_test.elf",
+) -> Path:
+    """`make program` in the generated target/ folder with the library's strict flags (warnings as
     errors, whatever the folder's Makefile says); returns the ELF."""
     require_tool(target(target_name).cc)
     warn = " ".join(strict(precision))
-    run_command([require_tool("make"), "-s", "-B", "-C", str(Path(folder) / "target"), f"WARN={warn}"])
-    return Path(folder) / "target" / "target_test.elf"
+    run_command([require_tool("make"), "-s", "-B", "-C", str(Path(folder) / "target"), f"WARN={warn}", program])
+    return Path(folder) / "target" / program
 
 
 def run_on_qemu(elf: Path, timeout: float = 300.0, target_name: str = DEFAULT_TARGET) -> str:
