@@ -61,7 +61,6 @@ class TargetReport:
     precision: str
     rows: list[Row] = field(default_factory=list)
     statuses_ok: bool = True
-    instructions_per_step: float = float("nan")  # where the target counts instructions
     step_stack_bytes: int = 0
     state_bytes: int = 0
     footprint: dict[str, dict[str, int]] = field(default_factory=dict)
@@ -69,6 +68,11 @@ class TargetReport:
     sample_period: float = float("nan")
     target: str = DEFAULT_TARGET
     cost_per_step: float = float("nan")  # in the target's unit
+
+    @property
+    def instructions_per_step(self) -> float:
+        """The cost per step where the target counts instructions, else NaN."""
+        return self.cost_per_step if TARGETS[self.target].counts_cycles else float("nan")
 
     @property
     def fits(self) -> bool:
@@ -266,8 +270,6 @@ def compare(chain: Chain, precision: str, printed: dict, target_name: str = DEFA
             report.rows.append(row)
     report.statuses_ok = printed["status"] == [int(s) for s in want_status]
     report.cost_per_step = printed.get("ticks", 0) * t.unit_per_tick / max(printed.get("steps", 1), 1)
-    if t.counts_cycles:
-        report.instructions_per_step = report.cost_per_step
     report.step_stack_bytes = printed.get("step_stack_bytes", 0)
     report.state_bytes = printed.get("state_size", 0)
     return report
