@@ -44,10 +44,15 @@ def _round(x: float) -> float:
     return float(f"{x:.{DIGITS}g}")
 
 
-def _per_joint(values) -> float | list[float]:
+def _one_or_list(values) -> float | list[float]:
     """One number when every joint has it (as a user would write it), else the list."""
-    v = [_round(x) for x in values]
+    v = [float(x) for x in values]
     return v[0] if all(x == v[0] for x in v) else v
+
+
+def _per_joint(values) -> float | list[float]:
+    """`_one_or_list` of the values rounded to DIGITS."""
+    return _one_or_list(_round(x) for x in values)
 
 
 def gains(chain: Chain, factors: dict[str, float]) -> dict[str, float | list[float]]:
@@ -90,10 +95,5 @@ def candidates(chain: Chain, count: int, seed: int) -> list[dict[str, float | li
 
 def _configured_gains(chain: Chain) -> dict[str, float | list[float]]:
     """Candidate 0: the configured values as they are (not rounded, not re-derived)."""
-    c = chain.controller
     keys = ("impedance_inertia", "impedance_damping", "impedance_stiffness", "k_g1", "adaptation_gain")
-    out: dict[str, float | list[float]] = {}
-    for k in keys:
-        v = [float(x) for x in getattr(c, k)]
-        out[k] = v[0] if all(x == v[0] for x in v) else v
-    return out
+    return {k: _one_or_list(getattr(chain.controller, k)) for k in keys}
