@@ -68,7 +68,8 @@ def part_path(folder: Path, index: int) -> Path:
     return folder / "parts" / f"sample-{index:06d}.parquet"
 
 
-def _fsync_dir(path: Path) -> None:
+def _fsync(path: Path) -> None:
+    """Flush a file, or a folder's entries, to the disk."""
     fd = os.open(path, os.O_RDONLY)
     try:
         os.fsync(fd)
@@ -84,11 +85,7 @@ def write_atomic(path: Path, write: Callable[[str], Any]) -> None:
     open(tmp, "xb").close()  # created as open() creates files (0666 less the umask), not 0600
     try:
         write(str(tmp))
-        fd = os.open(tmp, os.O_RDONLY)
-        try:
-            os.fsync(fd)
-        finally:
-            os.close(fd)
+        _fsync(tmp)
         os.replace(tmp, path)
     except OSError as exc:  # a full disk: name the file being written (write() names none)
         Path(tmp).unlink(missing_ok=True)
@@ -96,7 +93,7 @@ def write_atomic(path: Path, write: Callable[[str], Any]) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    _fsync_dir(path.parent)
+    _fsync(path.parent)
 
 
 def _plain(value: Any) -> Any:
