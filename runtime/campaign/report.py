@@ -20,7 +20,7 @@ from mrmgen.overrides import format_value
 from mrmgen.runtime.campaign.sample import VERDICT
 from mrmgen.runtime.campaign.spec import Vary
 from mrmgen.runtime.campaign.store import write_atomic
-from mrmgen.runtime.simulation.verdict import json_safe
+from mrmgen.runtime.simulation.verdict import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, json_safe
 
 BINS = 5
 WORST = 3  # samples listed per metric
@@ -164,8 +164,6 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.ticker import NullFormatter
-
-    from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO
 
     if out.is_symlink():  # ours to write: a link there is replaced, never followed
         out.unlink()
