@@ -175,13 +175,9 @@ def compile_shared(
 
 def intact_library(path: Path) -> bool:
     """`path` is a library compile_shared finished: its SHA-256 is the one recorded beside it."""
-    from mrmgen.runtime.cache import DIGEST_SUFFIX, file_digest
+    from mrmgen.runtime.cache import intact
 
-    path = Path(path)
-    try:
-        return path.with_name(path.name + DIGEST_SUFFIX).read_text().strip() == file_digest(path)
-    except OSError:
-        return False
+    return intact(Path(path))
 
 
 def compile_program(

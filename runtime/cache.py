@@ -72,14 +72,21 @@ def file_digest(path: Path) -> str:
         return hashlib.file_digest(f, "sha256").hexdigest()
 
 
+def intact(path: Path) -> bool:
+    """`path`'s SHA-256 is the one recorded beside it (`<path>.sha256`)."""
+    try:
+        return path.with_name(path.name + DIGEST_SUFFIX).read_text().strip() == file_digest(path)
+    except OSError:
+        return False
+
+
 def _intact(entry: Path, filename: str) -> bool:
-    """The entry holds `filename` whose SHA-256 is the one recorded beside it."""
+    """The entry is private and holds `filename` whose SHA-256 is the one recorded beside it."""
     try:
         check_private(entry)
-        recorded = (entry / (filename + DIGEST_SUFFIX)).read_text().strip()
-        return recorded == file_digest(entry / filename)
-    except (OSError, CacheDirError):
+    except CacheDirError:
         return False
+    return intact(entry / filename)
 
 
 def cached_file(key: str, filename: str, build: Callable[[Path], None]) -> Path:
