@@ -59,7 +59,8 @@ def compare_controller(chain: Chain, library: Path, steps: int = CONTROLLER_STEP
         for s, (g, w) in enumerate(zip(have[k], want[k])):
             worst.add(g, w, CONTROLLER_TOLERANCE * peak, f"step {s}", labels[k])
         row = worst.row(f"ctrl_step {k}", steps)
-        rows.append(Row(row.function, steps, row.max_rel_error, CONTROLLER_TOLERANCE, row.floor, row.ratio, row.worst))
+        row.tolerance = CONTROLLER_TOLERANCE  # the bound is in the floor: relative to the run's peak
+        rows.append(row)
     codes = Worst(0.0)
     for s, (g, w) in enumerate(zip(have["status"], want["status"])):
         if g != w:
