@@ -16,6 +16,7 @@ import signal
 import sys
 import threading
 import time
+import tomllib
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -293,7 +294,7 @@ def _snapshot(config: Chain, folder: Path) -> tuple[str, Chain]:
     """The configuration as one text (every input in it: catalogues are read once, here) and the
     chain loaded from it, which must be `config`."""
     snapshot = expanded_toml(config)
-    chain = from_dict(_parse(snapshot), source=str(folder / SNAPSHOT))
+    chain = from_dict(tomllib.loads(snapshot), source=str(folder / SNAPSHOT))
     if full_hash(chain) != full_hash(config):
         raise RuntimeError("the configuration's snapshot does not load as the same chain")
     return snapshot, chain
@@ -303,12 +304,6 @@ def _task(index: int, plant_seed: int, values: dict, lib: Any, common: dict[str,
     """What a worker needs to run sample `index` (`_run`): its draw, its controller library and
     what all samples share."""
     return {"index": index, "seed": plant_seed, "values": values, **common, "lib": lib}
-
-
-def _parse(text: str) -> dict[str, Any]:
-    import tomllib
-
-    return tomllib.loads(text)
 
 
 def _stderr(line: str) -> None:
