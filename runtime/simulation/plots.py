@@ -111,7 +111,7 @@ class _Decimated:
 
     def __init__(self, tr, k: int):
         self.chain, self.x0, self.w_t, self.w2, self.settings = tr.chain, tr.x0, tr.w_t, tr.w2, tr.settings
-        for name in ("t", "q", "q_d", "q_h", "tau", "force", "x", "x_hd", "x_hat", "status"):
+        for name in ("t", "q", "q_d", "q_h", "tau", "force", "x", "x_hd", "x_hat"):  # status: drawn from every sample
             setattr(self, name, getattr(tr, name)[::k])
         self.z = tr.z[::k] if tr.z is not None else None
 
