@@ -75,8 +75,7 @@ class TargetController(FlagSwitches):
     def _start(self, elf: Path) -> None:
         for name in ("pil.in", "pil.out"):
             path = self._dir / name
-            if path.exists():
-                path.unlink()
+            path.unlink(missing_ok=True)
             os.mkfifo(path)
         if self.target.run:  # an emulator (none for a program the host runs itself)
             require_tool(self.target.run[0])
