@@ -273,17 +273,19 @@ def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
     import hashlib
 
     from mrmgen.runtime.cache import cached_file
-    from mrmgen.toolchain import strict
 
     compiler = host_compiler()
     key = hashlib.sha256(f"{name}\n{opt}\n{compiler}\n{source}".encode()).hexdigest()[:32]
+    return cached_file(key, f"lib{name}.so", lambda out: _compile_text(out, name, source, opt, out.parent))
 
-    def build(out: Path) -> None:
-        src = out.parent / f"{name}.c"
-        src.write_text(source)
-        compile_shared(out.parent, out, cc=compiler, cflags=[opt, *strict("double")], sources=[src])
 
-    return cached_file(key, f"lib{name}.so", build)
+def _compile_text(out: Path, name: str, source: str, opt: str, src_dir: Path) -> None:
+    """C `source`, written to `src_dir/<name>.c`, compiled with the strict flags and `opt` into `out`."""
+    from mrmgen.toolchain import strict
+
+    src = src_dir / f"{name}.c"
+    src.write_text(source)
+    compile_shared(out.parent, out, cc=host_compiler(), cflags=[opt, *strict("double")], sources=[src])
 
 
 _SOURCE_SUFFIXES = {".py", ".j2", ".c", ".h"}
@@ -317,7 +319,7 @@ def cached_library_by_content(name: str, identity: str, source: Callable[[], str
     """`lib<name>.so` of the C text `source()` generates, cached by what decides that text rather
     than by the text itself: `identity` (e.g. a configuration's hash) with `generator_digest()`,
     `opt` and the compiler. A hit loads the library without deriving or generating anything; a
-    miss generates and compiles through `cached_shared_library`."""
+    miss generates and compiles it as `cached_shared_library` does, into this entry only."""
     import hashlib
 
     from mrmgen.runtime.cache import cached_file
@@ -325,6 +327,7 @@ def cached_library_by_content(name: str, identity: str, source: Callable[[], str
     key = f"by-content\n{name}\n{identity}\n{opt}\n{host_compiler()}\n{generator_digest()}"
 
     def build(out: Path) -> None:
-        shutil.copyfile(cached_shared_library(name, source(), opt), out)
+        with tempfile.TemporaryDirectory(prefix=f"mrmgen-{name}-") as tmp:  # the entry holds the library only
+            _compile_text(out, name, source(), opt, Path(tmp))
 
     return cached_file(hashlib.sha256(key.encode()).hexdigest()[:32], f"lib{name}.so", build)
