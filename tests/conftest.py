@@ -1,10 +1,11 @@
 """Shared test helpers: a tiny TOML writer (the configurations under test are built as data),
-the CLI in a subprocess, the robots of example-robot-data."""
+the CLI in a subprocess, the robots of example-robot-data, the skip marks of missing tools."""
 
 from __future__ import annotations
 
 import importlib.metadata
 import math
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -124,6 +125,17 @@ def robot_file(rel: str) -> Path:
         if f.as_posix().endswith("robots/" + rel):
             return Path(dist.locate_file(f))
     pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
+
+
+def needs_target(name: str) -> pytest.MarkDecorator:
+    """Skip where the target's compiler or emulator is missing (.ci/install installs them all)."""
+    from mrmgen.targets import TARGETS
+
+    t = TARGETS[name]
+    return pytest.mark.skipif(
+        not (shutil.which(t.cc) and shutil.which(t.run[0])),
+        reason=f"needs {t.packages} and {t.emulator_package} (.ci/install)",
+    )
 
 
 def require_sanitizers(cc: str | None = None) -> None:

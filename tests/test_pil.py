@@ -8,7 +8,7 @@ import shutil
 
 import numpy as np
 import pytest
-from conftest import EXAMPLE, require_sanitizers, run_cli
+from conftest import EXAMPLE, needs_target, require_sanitizers, run_cli
 
 from mrmgen.errors import BuildError
 from mrmgen.runtime.pil import metric_numbers
@@ -17,14 +17,6 @@ from mrmgen.runtime.simulation.simulate import run
 from mrmgen.targets import TARGETS
 
 DURATION = 0.5  # s: 500 periods, enough for every metric to move
-
-
-def needs(name):
-    t = TARGETS[name]
-    return pytest.mark.skipif(
-        not (shutil.which(t.cc) and shutil.which(t.run[0])),
-        reason=f"needs {t.packages} and {t.emulator_package} (.ci/install)",
-    )
 
 
 @pytest.fixture(scope="module")
@@ -44,11 +36,11 @@ def host_runs():
 @pytest.mark.parametrize(
     "name,precision,identical",
     [
-        pytest.param("cortex-m4", "float", False, marks=needs("cortex-m4")),
-        pytest.param("cortex-m4", "double", False, marks=needs("cortex-m4")),
-        pytest.param("cortex-m7", "float", True, marks=needs("cortex-m7")),
-        pytest.param("rv32imafc", "float", False, marks=needs("rv32imafc")),
-        pytest.param("aarch64-linux", "double", True, marks=needs("aarch64-linux")),
+        pytest.param("cortex-m4", "float", False, marks=needs_target("cortex-m4")),
+        pytest.param("cortex-m4", "double", False, marks=needs_target("cortex-m4")),
+        pytest.param("cortex-m7", "float", True, marks=needs_target("cortex-m7")),
+        pytest.param("rv32imafc", "float", False, marks=needs_target("rv32imafc")),
+        pytest.param("aarch64-linux", "double", True, marks=needs_target("aarch64-linux")),
     ],
 )
 def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision, identical):
@@ -77,7 +69,7 @@ def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision, i
 
 
 @pytest.mark.target
-@needs("cortex-m4")
+@needs_target("cortex-m4")
 def test_a_target_that_dies_is_reported_not_waited_for():
     from mrmgen.config import load
     from mrmgen.runtime.pil import TargetController
@@ -96,7 +88,7 @@ def test_a_target_that_dies_is_reported_not_waited_for():
 
 @pytest.mark.target
 @pytest.mark.slow
-@needs("cortex-m7")
+@needs_target("cortex-m7")
 def test_simulate_cli_on_target(tmp_path):
     out = tmp_path / "s"
     r = run_cli(

@@ -9,7 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE, run_cli, without_tools
+from conftest import EXAMPLE, needs_target, run_cli, without_tools
 
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load
@@ -18,22 +18,7 @@ from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.runtime.validation.target import TargetReport, precision_advice, target_test
 from mrmgen.targets import TARGETS
 
-needs_target = pytest.mark.skipif(
-    not (shutil.which("arm-none-eabi-gcc") and shutil.which("qemu-system-arm")),
-    reason="needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm (.ci/install)",
-)
-
-
-def needs(name):
-    """Skip where the target's compiler or emulator is missing (.ci/install installs them all)."""
-    t = TARGETS[name]
-    return pytest.mark.skipif(
-        not (shutil.which(t.cc) and shutil.which(t.run[0])),
-        reason=f"needs {t.packages} and {t.emulator_package} (.ci/install)",
-    )
-
-
-EVERY_TARGET = [pytest.param(name, marks=needs(name)) for name in TARGETS]
+EVERY_TARGET = [pytest.param(name, marks=needs_target(name)) for name in TARGETS]
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +46,7 @@ def example_reports():
 
 @pytest.mark.target
 @pytest.mark.slow
-@needs_target
+@needs_target("cortex-m4")
 @pytest.mark.parametrize("precision", ["double", "float"])
 def test_example_on_target_matches_reference(example_reports, precision):
     report = example_reports(precision)
@@ -113,7 +98,7 @@ def test_every_target_runs_the_example_as_the_reference(example_reports, name, p
 
 @pytest.mark.target
 @pytest.mark.slow
-@needs_target
+@needs_target("cortex-m4")
 def test_seven_joint_chain_on_target_float():
     report = target_test(random_chain(7, 3, name="arm7"), "float")
     assert report.ok, report.table()
@@ -121,7 +106,7 @@ def test_seven_joint_chain_on_target_float():
 
 @pytest.mark.target
 @pytest.mark.slow
-@needs_target
+@needs_target("cortex-m4")
 def test_two_joint_float_controller_fits_the_budget(example_reports):
     """Target: < 16 KiB flash, < 2 KiB RAM for the 2-joint float controller on Cortex-M4.
     Sizes are deterministic for a given compiler, so this is a test, not a benchmark."""
@@ -132,7 +117,7 @@ def test_two_joint_float_controller_fits_the_budget(example_reports):
     assert ram < 2 * 1024, (report.footprint, report.state_bytes, report.step_stack_bytes)
 
 
-@needs_target
+@needs_target("cortex-m4")
 def test_cross_build_static_library(tmp_path):
     folder = generate_folder(load(EXAMPLE), tmp_path / "g", precision="float").path
     lib = build_folder(folder, target="cortex-m4")
@@ -262,7 +247,7 @@ def test_target_test_cli_names_the_packages_of_a_missing_target_toolchain(tmp_pa
 
 @pytest.mark.target
 @pytest.mark.slow
-@needs_target
+@needs_target("cortex-m4")
 def test_target_test_cli():
     r = run_cli("target-test", EXAMPLE, "--precision", "float", "--clock-hz", "4e6")
     assert r.returncode == 0, r.stdout + r.stderr
