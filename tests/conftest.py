@@ -92,10 +92,24 @@ def under_hash_seeds(code: str, seeds: tuple[str, ...] = ("1", "2")) -> list[str
     return outs
 
 
-def run_cli(*args: str, cwd: Path | None = None, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+def run_cli(
+    *args: str, cwd: Path | None = None, env: dict[str, str] | None = None, timeout: float | None = None
+) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd, env=env
+        [sys.executable, "-m", "mrmgen.cli", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env=env,
+        timeout=timeout,
     )
+
+
+def repo_env() -> dict[str, str]:
+    """The environment with this repository first on PYTHONPATH, for a Python started elsewhere."""
+    import os
+
+    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
 
 
 def without_tools() -> dict[str, str]:

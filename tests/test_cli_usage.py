@@ -11,13 +11,9 @@ import sys
 import time
 
 import pytest
-from conftest import EXAMPLE, ROOT, run_cli, to_toml
+from conftest import EXAMPLE, ROOT, repo_env, run_cli, to_toml
 
 from mrmgen.runtime.testdata.chains import random_config
-
-
-def _env() -> dict[str, str]:
-    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
 
 
 def test_every_verb_that_writes_takes_out_and_output(tmp_path):
@@ -90,7 +86,7 @@ def _start_campaign(out, samples: int, duration: str) -> subprocess.Popen:
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
-        env=_env(),
+        env=repo_env(),
         preexec_fn=own_group_with_default_sigint,
     )
 

@@ -3,29 +3,21 @@ what the code produces, and every README snippet runs as written."""
 
 from __future__ import annotations
 
-import os
 import re
 import subprocess
 import sys
 import tomllib
-from pathlib import Path
 
 import pytest
+from conftest import ROOT, repo_env, run_cli
 
 from mrmgen import reference_docs
 
-ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text(encoding="utf-8")
 
 
 def _blocks(text: str, lang: str) -> list[str]:
     return re.findall(rf"^```{lang}\n(.*?)^```", text, flags=re.S | re.M)
-
-
-def _env() -> dict[str, str]:
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")])
-    return env
 
 
 def test_reference_pages_equal_what_the_code_produces():
@@ -80,7 +72,7 @@ def test_readme_python_snippet_runs_as_a_script(tmp_path):
     (tmp_path / "examples").symlink_to(ROOT / "examples")
     (tmp_path / "tour.py").write_text(snippet, encoding="utf-8")
     done = subprocess.run(
-        [sys.executable, "tour.py"], cwd=tmp_path, env=_env(), capture_output=True, text=True, timeout=600
+        [sys.executable, "tour.py"], cwd=tmp_path, env=repo_env(), capture_output=True, text=True, timeout=600
     )
     assert done.returncode == 0, done.stderr[-3000:]
     assert "accepted" in done.stdout
@@ -92,14 +84,7 @@ def test_readme_python_snippet_runs_as_a_script(tmp_path):
 def test_readme_run_output_is_what_run_prints(tmp_path):
     """The README's `mrmgen run` lines, with its output folder, are lines the command prints."""
     (shown,) = [b for b in _blocks(README, "text") if b.startswith("[1/5]")]
-    done = subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", "run", "examples/paper_2dof.toml", "-o", str(tmp_path / "o")],
-        cwd=ROOT,
-        env=_env(),
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+    done = run_cli("run", "examples/paper_2dof.toml", "-o", tmp_path / "o", cwd=ROOT, env=repo_env(), timeout=600)
     assert done.returncode == 0, done.stderr
 
     def timeless(text: str) -> list[str]:  # a stage's seconds vary from run to run
@@ -116,7 +101,7 @@ def test_readme_run_output_is_what_run_prints(tmp_path):
 def test_api_tour_runs_every_call(tmp_path):
     done = subprocess.run(
         [sys.executable, str(ROOT / "examples" / "api_tour.py"), "--keep", str(tmp_path)],
-        env=_env(),
+        env=repo_env(),
         capture_output=True,
         text=True,
         timeout=900,
@@ -144,7 +129,7 @@ def test_the_site_builds_with_warnings_as_errors(tmp_path):
     done = subprocess.run(
         [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
         cwd=ROOT,
-        env={**_env(), "NO_MKDOCS_2_WARNING": "1"},
+        env={**repo_env(), "NO_MKDOCS_2_WARNING": "1"},
         capture_output=True,
         text=True,
         timeout=300,

@@ -6,11 +6,10 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE
+from conftest import EXAMPLE, run_cli
 
 from mrmgen.config import MAX_INPUT_BYTES, ConfigError, load
 from mrmgen.urdf.sanity import MAX_URDF_DEPTH, check_urdf
@@ -19,9 +18,7 @@ IMPROV = EXAMPLE.parent / "improv4.toml"
 
 
 def cli(*args, timeout: float = 60) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, timeout=timeout
-    )
+    return run_cli(*args, timeout=timeout)
 
 
 def refused(r: subprocess.CompletedProcess, *words: str) -> None:
