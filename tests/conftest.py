@@ -129,6 +129,14 @@ def write_config(tmp_path):
     return write
 
 
+@pytest.fixture
+def cache_home(tmp_path, monkeypatch) -> Path:
+    """XDG_CACHE_HOME in the test's own folder: mrmgen's user cache starts empty and stays there."""
+    home = tmp_path / "xdg"
+    monkeypatch.setenv("XDG_CACHE_HOME", str(home))
+    return home
+
+
 def robot_file(rel: str) -> Path:
     """The file `rel` under robots/ of the installed example-robot-data (a test dependency)."""
     try:

@@ -23,12 +23,6 @@ from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.simulate import run
 
 
-@pytest.fixture
-def cache_home(tmp_path, monkeypatch):
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
-    return tmp_path / "xdg"
-
-
 def _refuse(*_a, **_k):
     raise AssertionError("generated again")
 

@@ -22,13 +22,6 @@ from mrmgen.runtime.cache import DIGEST_SUFFIX, cache_root
 SOURCE = "int answer(void);\nint answer(void) { return 42; }\n"
 
 
-@pytest.fixture
-def cache_home(tmp_path, monkeypatch):
-    home = tmp_path / "xdg"
-    monkeypatch.setenv("XDG_CACHE_HOME", str(home))
-    return home
-
-
 def answer(lib: Path) -> int:
     fn = load_shared(lib).answer
     fn.restype = ctypes.c_int
