@@ -92,6 +92,16 @@ def under_hash_seeds(code: str, seeds: tuple[str, ...] = ("1", "2")) -> list[str
     return outs
 
 
+def strict_load(text: str):
+    """`text` read as JSON that refuses NaN and Infinity, which json.loads would take."""
+    import json
+
+    def refuse(name):
+        raise ValueError(f"not strict JSON: {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
 def run_cli(
     *args: str, cwd: Path | None = None, env: dict[str, str] | None = None, timeout: float | None = None
 ) -> subprocess.CompletedProcess:

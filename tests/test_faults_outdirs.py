@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE, run_cli, to_toml
+from conftest import EXAMPLE, run_cli, strict_load, to_toml
 
 from mrmgen.codegen.output_dir import locked
 from mrmgen.errors import OutputDirError
@@ -27,13 +27,6 @@ SHORT = {"controller": "python", "duration": 0.05, "progress": False}
 
 def files(root: Path) -> dict[str, bytes | str]:
     return {p.name: ("link:" + os.readlink(p)) if p.is_symlink() else p.read_bytes() for p in sorted(root.iterdir())}
-
-
-def strict_load(text: str):
-    def refuse(name):
-        raise ValueError(f"not JSON: {name}")
-
-    return json.loads(text, parse_constant=refuse)
 
 
 @pytest.fixture(scope="module")

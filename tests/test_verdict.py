@@ -4,11 +4,10 @@ change; short runs not judged; metrics.json strict JSON."""
 
 from __future__ import annotations
 
-import json
 import math
 
 import pytest
-from conftest import EXAMPLE, run_cli
+from conftest import EXAMPLE, run_cli, strict_load
 
 from mrmgen.config import load, with_overrides
 from mrmgen.overrides import as_overrides
@@ -121,13 +120,6 @@ def test_a_run_shorter_than_the_motion_ramp_is_not_judged():
     )
 
 
-def _strict(text: str) -> dict:
-    def refuse(name):
-        raise ValueError(f"not strict JSON: {name}")
-
-    return json.loads(text, parse_constant=refuse)
-
-
 # the paper's 2-joint gains, written out: on a heavy 7-joint arm at 1 ms they are unstable (docs/stability.md)
 PAPER_GAINS = {
     "controller.impedance_inertia": 0.05,
@@ -148,7 +140,7 @@ def test_an_unstable_seven_joint_arm_is_told_when_and_what_to_change(tmp_path):
     out = tmp_path / "sim"
     chain = with_overrides(random_chain(7, 0), as_overrides(PAPER_GAINS))
     m = simulate(chain, out, controller="c", duration=10.0, progress=False, figures=False)
-    data = _strict((out / "metrics.json").read_text())
+    data = strict_load((out / "metrics.json").read_text())
     a = data["acceptance"]
     assert a["verdict"] == m["acceptance"]["verdict"] and not a["passed"] and a["judged"]
     sat = a["criteria"]["saturation"]
@@ -166,7 +158,7 @@ def test_an_unstable_seven_joint_arm_is_told_when_and_what_to_change(tmp_path):
 def test_the_bundled_example_keeps_its_keys_and_is_accepted_with_margins(tmp_path):
     out = tmp_path / "sim"
     simulate(load(EXAMPLE), out, controller="c", duration=6.0, progress=False, figures=False)
-    data = _strict((out / "metrics.json").read_text())
+    data = strict_load((out / "metrics.json").read_text())
     for key in ("rms_intention_error_m", "rms_force_start_n", "rms_force_end_n", "max_abs_torque_nm"):
         assert isinstance(data[key], float)
     assert data["acceptance"]["verdict"] == "accepted"
@@ -179,7 +171,7 @@ def test_cli_a_short_run_says_it_needs_a_longer_one(tmp_path):
     r = run_cli("simulate", EXAMPLE, "--out", out, "--duration", "0.5", "--quiet", "--controller", "python")
     assert r.returncode == 1, r.stdout + r.stderr  # simulate exits 0 only when the criteria hold
     assert r.stdout.strip().splitlines()[-1].startswith("not judged: the criteria need a run of at least the 2 s")
-    assert _strict((out / "metrics.json").read_text())["acceptance"]["judged"] is False
+    assert strict_load((out / "metrics.json").read_text())["acceptance"]["judged"] is False
 
 
 def test_metrics_json_has_null_for_an_undefined_ratio(tmp_path):
@@ -189,7 +181,7 @@ def test_metrics_json_has_null_for_an_undefined_ratio(tmp_path):
     out = tmp_path / "sim"
     r = run_cli("simulate", cfg, "--out", out, "--duration", "2", "--quiet", "--controller", "c")
     assert r.returncode == 1, r.stdout + r.stderr
-    data = _strict((out / "metrics.json").read_text())
+    data = strict_load((out / "metrics.json").read_text())
     assert data["intention_error_ratio"] is None and data["acceptance"]["criteria"]["intention"]["value"] is None
     assert "human.amplitude" in r.stdout.strip().splitlines()[-1]
 
