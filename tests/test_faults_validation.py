@@ -4,13 +4,11 @@ MISMATCH lines that say where (issue 11, items 3 and 4)."""
 from __future__ import annotations
 
 import copy
-import importlib.metadata
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import EXAMPLE, run_cli
+from conftest import EXAMPLE, robot_file, run_cli
 
 import mrmgen
 from mrmgen.config import from_dict
@@ -124,15 +122,7 @@ def test_mismatch_line_names_step_joint_and_both_values():
 
 
 def _anymal_leg(tip: str):
-    try:
-        dist = importlib.metadata.distribution("example-robot-data")
-    except importlib.metadata.PackageNotFoundError:
-        pytest.fail("the test dependency example-robot-data is not installed (pip install example-robot-data)")
-    rel = "anymal_b_simple_description/robots/anymal.urdf"
-    path = next((Path(dist.locate_file(f)) for f in dist.files or [] if f.as_posix().endswith(rel)), None)
-    if path is None:
-        pytest.skip(f"{rel} is not in the installed example-robot-data")
-    return from_dict(urdf_config_dict(path, "base", tip))
+    return from_dict(urdf_config_dict(robot_file("anymal_b_simple_description/robots/anymal.urdf"), "base", tip))
 
 
 def test_float_controller_tolerance_follows_the_ik_conditioning():
