@@ -12,7 +12,6 @@ units in the last place.
 from __future__ import annotations
 
 import argparse
-import subprocess
 import tempfile
 from pathlib import Path
 
@@ -20,6 +19,7 @@ from mrmgen.codegen.folder import generate_folder
 from mrmgen.codegen.target_c import family_templates
 from mrmgen.config import load
 from mrmgen.runtime.build import host_compiler, run_command
+from mrmgen.runtime.validation.target import run_on_qemu
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 from mrmgen.toolchain import STD
 
@@ -73,8 +73,7 @@ def main() -> None:
             extra = [f for f in family_templates(t) if f.endswith(".c")]
             cmd = [t.cc, *t.arch, *t.libc, STD, "-O2", *t.link, "libm.c", *extra, "-lm", "-o", "libm.elf"]
             run_command(cmd, cwd=folder)
-            proc = subprocess.run([*t.run, "libm.elf"], cwd=folder, capture_output=True, text=True, timeout=300)
-            got = results(proc.stdout if t.output == "stdout" else proc.stderr)
+            got = results(run_on_qemu(folder / "libm.elf", target_name=name))
             cells = []
             for k in range(len(FUNCTIONS)):
                 ulps = [abs(a[k] - b[k]) for a, b in zip(host, got)]
