@@ -27,8 +27,9 @@ from mrmgen.runtime.tuning.search import TuneOptions, tune
 def one(config: Path, tmp: Path, args) -> dict:
     out = tmp / f"{config.stem}_tuned.toml"
     t0 = time.perf_counter()
+    chain = load(config)
     r = tune(
-        load(config),
+        chain,
         out,
         args.budget,
         TuneOptions(
@@ -40,7 +41,7 @@ def one(config: Path, tmp: Path, args) -> dict:
     )
     wall = time.perf_counter() - t0
     load(out)  # the file written is a configuration
-    return {"chain": config.stem, "n": load(config).n, "wall": wall, "result": r}
+    return {"chain": config.stem, "n": chain.n, "wall": wall, "result": r}
 
 
 def main() -> None:
