@@ -321,8 +321,7 @@ def _assembly(raw: dict, name: str, order: list[dict], rng, urdf_dir: Path, pack
 def _example_order(name: str) -> list[dict]:
     import tomllib
 
-    mods = tomllib.loads((ROOT / "examples" / f"{name}.toml").read_text())["assembly"]["modules"]
-    return [e if isinstance(e, dict) else {"module": e} for e in mods]
+    return _entries(tomllib.loads((ROOT / "examples" / f"{name}.toml").read_text())["assembly"]["modules"])
 
 
 def make(set_name: str, rng: np.random.Generator) -> dict:
@@ -340,7 +339,7 @@ def make(set_name: str, rng: np.random.Generator) -> dict:
         (urdf_dir / "modules.json").write_text(text)
     package = db_file.parent
     assemblies = [_assembly(raw, n, _example_order(n), rng, urdf_dir, package) for n in EXAMPLES.get(set_name, [])]
-    covered = {e["module"] for a in assemblies for e in _entries(a)}
+    covered = {e["module"] for a in assemblies for e in _entries(a["modules"])}
     k = 0
     while k < RANDOM_ASSEMBLIES[set_name] or covered != set(raw):
         must = sorted(set(raw) - covered)[0] if k >= RANDOM_ASSEMBLIES[set_name] // 2 and covered != set(raw) else None
@@ -349,7 +348,7 @@ def make(set_name: str, rng: np.random.Generator) -> dict:
             continue
         a = _assembly(raw, f"random{k:02d}", order, rng, urdf_dir, db_file.parent)
         assemblies.append(a)
-        covered |= {e["module"] for e in _entries(a)}
+        covered |= {e["module"] for e in _entries(a["modules"])}
         k += 1
     return {
         "module_set": set_name,
@@ -360,8 +359,9 @@ def make(set_name: str, rng: np.random.Generator) -> dict:
     }
 
 
-def _entries(a: dict) -> list[dict]:
-    return [e if isinstance(e, dict) else {"module": e} for e in a["modules"]]
+def _entries(modules: list) -> list[dict]:
+    """An `[assembly]` modules list with every entry as a table (a bare ID is {"module": ID})."""
+    return [e if isinstance(e, dict) else {"module": e} for e in modules]
 
 
 def main() -> int:
