@@ -328,12 +328,13 @@ def make(set_name: str, rng: np.random.Generator) -> dict:
     db_file = file_locations.get_module_db_files(set_name)
     text = db_file.read_text()
     raw = {m["header"]["ID"]: m for m in json.loads(text)["modules"]}
+    digest = hashlib.sha256(text.encode()).hexdigest()
     urdf_dir = OUT / set_name
     shutil.rmtree(urdf_dir, ignore_errors=True)
     urdf_dir.mkdir(parents=True)
     if set_name in IN_REPOSITORY:
         database = IN_REPOSITORY[set_name]
-        assert hashlib.sha256((ROOT / database).read_bytes()).hexdigest() == hashlib.sha256(text.encode()).hexdigest()
+        assert hashlib.sha256((ROOT / database).read_bytes()).hexdigest() == digest
     else:
         database = f"tests/data/timor/{set_name}/modules.json"
         (urdf_dir / "modules.json").write_text(text)
@@ -346,7 +347,7 @@ def make(set_name: str, rng: np.random.Generator) -> dict:
         order = _random_order(rng, raw, must, max_len=int(rng.integers(3, 10)))
         if not any(raw[e["module"]].get("joints") for e in order):
             continue
-        a = _assembly(raw, f"random{k:02d}", order, rng, urdf_dir, db_file.parent)
+        a = _assembly(raw, f"random{k:02d}", order, rng, urdf_dir, package)
         assemblies.append(a)
         covered |= {e["module"] for e in _entries(a["modules"])}
         k += 1
@@ -354,7 +355,7 @@ def make(set_name: str, rng: np.random.Generator) -> dict:
         "module_set": set_name,
         "made_by": f"timor-python {timor.__version__}, tools/timor_fixtures/make_fixtures.py, seed {SEED}",
         "database": database,
-        "database_sha256": hashlib.sha256(text.encode()).hexdigest(),
+        "database_sha256": digest,
         "assemblies": assemblies,
     }
 
