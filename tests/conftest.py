@@ -140,6 +140,16 @@ def write_config(tmp_path):
 
 
 @pytest.fixture
+def tiny_config(tmp_path) -> Path:
+    """A valid one-joint configuration, tmp_path/tiny.toml: the quickest to generate."""
+    from mrmgen.runtime.testdata.chains import random_config
+
+    p = tmp_path / "tiny.toml"
+    p.write_text(to_toml(random_config(1, 3, name="tiny")))
+    return p
+
+
+@pytest.fixture
 def cache_home(tmp_path, monkeypatch) -> Path:
     """XDG_CACHE_HOME in the test's own folder: mrmgen's user cache starts empty and stays there."""
     home = tmp_path / "xdg"

@@ -165,13 +165,6 @@ def test_metrics_json_is_strict_json(tmp_path, monkeypatch):
 # ----------------------------------------------------------------------------- two writers
 
 
-@pytest.fixture
-def tiny_config(tmp_path):
-    p = tmp_path / "tiny.toml"
-    p.write_text(to_toml(random_config(1, 3, name="tiny")))
-    return p
-
-
 def test_a_second_generate_into_a_busy_folder_is_refused(tmp_path, tiny_config):
     out = tmp_path / "out"
     assert run_cli("generate", tiny_config, "-o", out).returncode == 0

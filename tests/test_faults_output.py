@@ -10,14 +10,13 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import run_cli, to_toml
+from conftest import run_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from mrmgen.codegen import output_dir
 from mrmgen.codegen.output_dir import check_output_dir, write_tree
 from mrmgen.errors import OutputDirError
-from mrmgen.runtime.testdata.chains import random_config
 
 
 def snapshot(root: Path) -> dict[str, bytes | str]:
@@ -42,13 +41,6 @@ def _generation(out: Path, files: dict[str, str], listed=None) -> None:
 
 NEW = {"a.c": "new a\n", "target/t.c": "new t\n", "manifest.json": '{"generator": "mrmgen", "files": []}\n'}
 OLD = {"a.c": "old a\n", "gone.c": "old gone\n", "target/t.c": "old t\n"}
-
-
-@pytest.fixture
-def tiny_config(tmp_path):
-    p = tmp_path / "tiny.toml"
-    p.write_text(to_toml(random_config(1, 3, name="tiny")))
-    return p
 
 
 @pytest.mark.parametrize("entry", ["../victim.txt", "ABSOLUTE", "target/../../victim.txt", "./a", "", "a//b"])
