@@ -122,6 +122,15 @@ def repo_env() -> dict[str, str]:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
 
 
+def current_umask() -> int:
+    """The process's umask (reading it means setting it: set back at once)."""
+    import os
+
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def without_tools() -> dict[str, str]:
     """The environment with PATH holding only the Python interpreter's folder: no compiler, no emulator."""
     import os

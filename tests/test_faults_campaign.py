@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import EXAMPLE, ROOT, run_cli
+from conftest import EXAMPLE, ROOT, current_umask, run_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -39,12 +39,6 @@ def quick(config, out, samples, **kw):
     kw.setdefault("vary", VARY)
     kw.setdefault("duration", 0.1)
     return campaign(config, out, samples, seed=3, workers=1, processes=False, progress=False, **kw)
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def table(out: Path) -> pd.DataFrame:
@@ -71,7 +65,7 @@ def test_a_warning_goes_into_its_row(tmp_path):
     assert summary["samples_finished"] == 2 and list(df["index"]) == [0, 1]
     assert all("plant.interaction_path" in w and "motor" in w for w in df["warnings"])
     assert {oct((out / f).stat().st_mode & 0o777) for f in ("results.parquet", "campaign.json")} == {
-        oct(0o666 & ~_umask())
+        oct(0o666 & ~current_umask())
     }  # the mode of any file written, not mkstemp's 0600
     plain = quick(EXAMPLE, tmp_path / "plain", 1)
     assert (

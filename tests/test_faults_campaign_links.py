@@ -9,7 +9,7 @@ import shutil
 import stat
 
 import pytest
-from conftest import EXAMPLE
+from conftest import EXAMPLE, current_umask
 
 from mrmgen.runtime.campaign.runner import campaign
 
@@ -62,9 +62,7 @@ def test_a_linked_figures_folder_is_replaced(done, tmp_path):
 
 
 def test_every_campaign_file_has_the_mode_of_a_file_the_user_writes(done):
-    umask = os.umask(0)
-    os.umask(umask)
-    expected = 0o666 & ~umask
+    expected = 0o666 & ~current_umask()
     for dirpath, _, filenames in os.walk(done):
         if "build" in os.path.relpath(dirpath, done).split(os.sep):
             continue  # the compiled controllers: the compiler's modes
