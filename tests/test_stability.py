@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import copy
 import tomllib
-from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import EXAMPLE
 
 from mrmgen.config import from_dict, load, with_overrides
 from mrmgen.defaults import DERIVED_KEYS, explain
@@ -16,7 +16,6 @@ from mrmgen.hazards import generation_warnings
 from mrmgen.runtime.simulation.simulate import run
 from mrmgen.stability import Analysis, largest_stable_sample_period, spectral_radius
 
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 PAPER_IMPEDANCE = {"impedance_inertia": 0.05, "impedance_damping": 2.0, "impedance_stiffness": 10.0}
 
 
@@ -53,7 +52,7 @@ def planar_arm(n: int, link_inertia: float, *, rotor=5e-5, gear=100.0, controlle
 
 
 def test_the_paper_example_keeps_its_gains_and_is_stable():
-    chain = load(EXAMPLES / "paper_2dof.toml")
+    chain = load(EXAMPLE)
     c = chain.controller
     assert c.k_g1 == (1.0, 1.0) and c.adaptation_gain == (5.0, 5.0) and c.output_scale == (0.05, 0.05)
     assert c.impedance_inertia == (0.05, 0.05) and c.impedance_stiffness == (10.0, 10.0)
@@ -128,7 +127,7 @@ def test_generate_warns_with_the_largest_stable_period():
 
 def test_the_bundled_examples_parse_the_same_way_twice():
     """The chosen values are a function of the file: the same configuration, the same hash."""
-    text = (EXAMPLES / "paper_2dof.toml").read_text()
+    text = (EXAMPLE).read_text()
     a, b = from_dict(tomllib.loads(text)), from_dict(copy.deepcopy(tomllib.loads(text)))
     assert a.config_hash() == b.config_hash()
 
@@ -136,12 +135,12 @@ def test_the_bundled_examples_parse_the_same_way_twice():
 def test_keys_prints_the_chosen_gains(capsys, tmp_path):
     from mrmgen import cli
 
-    assert cli.main(["keys", str(EXAMPLES / "paper_2dof.toml")]) == 0
+    assert cli.main(["keys", str(EXAMPLE)]) == 0
     out = capsys.readouterr().out
     assert "controller.k_g1 = [1, 1]: 0.2 I_m beta / T_s" in out
     assert "controller.impedance_inertia = [0.05, 0.05]" in out
     written = tmp_path / "w.toml"
-    text = (EXAMPLES / "paper_2dof.toml").read_text()
+    text = (EXAMPLE).read_text()
     written.write_text(text + "\n[controller]\nk_g1 = 2.0\n")
     assert cli.main(["keys", str(written)]) == 0
     assert "controller.k_g1" not in capsys.readouterr().out
