@@ -5,18 +5,27 @@ from __future__ import annotations
 
 import math
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from conftest import EXAMPLE, needs_target, require_sanitizers, run_cli
 
+from mrmgen.config import load
 from mrmgen.errors import BuildError
-from mrmgen.runtime.pil import metric_numbers
+from mrmgen.runtime.pil import TargetController, metric_numbers
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.simulate import run
-from mrmgen.targets import TARGETS
+from mrmgen.targets import TARGETS, Target
 
 DURATION = 0.5  # s: 500 periods, enough for every metric to move
+
+
+def host_target(cc: str, **fields) -> Target:
+    """This machine as a target of the Linux family: the PIL program built by `cc`, run directly
+    (`fields`: other Target fields to replace, such as link)."""
+    t = TARGETS["aarch64-linux"]
+    return replace(t, name=f"host-{cc}", cc=cc, arch=(), run=(), unit_per_tick=1.0, **fields)
 
 
 @pytest.fixture(scope="module")
@@ -71,9 +80,6 @@ def test_target_in_the_loop_gives_the_host_metrics(host_runs, name, precision, i
 @pytest.mark.target
 @needs_target("cortex-m4")
 def test_a_target_that_dies_is_reported_not_waited_for():
-    from mrmgen.config import load
-    from mrmgen.runtime.pil import TargetController
-
     chain = load(EXAMPLE)
     ctrl = TargetController(chain, [0.3, 1.2], "cortex-m4", "float")
     try:
@@ -117,20 +123,13 @@ def test_simulate_cli_refuses_contradicting_flags(tmp_path, args, message):
 def test_pil_program_runs_clean_under_sanitizers_on_the_host(host_runs, cc):
     """pil.c (the Linux family's) and the controller built for the host with ASan and UBSan, run
     as a target in the loop: no finding, and the host controller's trajectory to the bit."""
-    from dataclasses import replace
-
     from mrmgen.runtime.build import SANITIZE
 
     if not shutil.which(cc):
         pytest.skip(f"{cc} not installed")
     require_sanitizers(cc)
-    t = TARGETS["aarch64-linux"]
-    host = replace(t, name=f"host-{cc}", cc=cc, arch=(), link=(*SANITIZE, "-g"), run=(), unit_per_tick=1.0)
-    from mrmgen.config import load
-    from mrmgen.runtime.pil import TargetController
-
     chain = load(EXAMPLE)
-    ctrl = TargetController(chain, chain.simulation.initial_position, host, "double")
+    ctrl = TargetController(chain, chain.simulation.initial_position, host_target(cc, link=(*SANITIZE, "-g")), "double")
     try:
         pil = run(EXAMPLE, controller=ctrl, duration=DURATION)
     finally:
@@ -156,15 +155,11 @@ def test_metric_numbers_are_the_measured_values_by_dotted_key():
 def test_the_switches_reach_the_target_program(tmp_path):
     """adaptation and intention switched off on a running program (run by the host itself) give
     the host library's steps with the same switches to the bit, and differ from both on."""
-    from dataclasses import replace
-
-    from mrmgen.config import load
     from mrmgen.runtime.ccontroller import build_c_controller
-    from mrmgen.runtime.pil import TargetController
 
     if not shutil.which("gcc"):
         pytest.skip("gcc not installed")
-    host = replace(TARGETS["aarch64-linux"], name="host-gcc", cc="gcc", arch=(), run=(), unit_per_tick=1.0)
+    host = host_target("gcc")
     chain = load(EXAMPLE)
     q0 = chain.simulation.initial_position
     lib = build_c_controller(chain, q0, tmp_path / "c", adaptation=False, intention=False)
