@@ -7,6 +7,7 @@ from __future__ import annotations
 import hashlib
 import json
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -25,11 +26,7 @@ def generated(tmp_path_factory) -> Path:
 
 
 def copy_of(src: Path, dest: Path) -> Path:
-    for p in src.rglob("*"):
-        if p.is_file():
-            (dest / p.relative_to(src)).parent.mkdir(parents=True, exist_ok=True)
-            (dest / p.relative_to(src)).write_bytes(p.read_bytes())
-    return dest
+    return Path(shutil.copytree(src, dest))
 
 
 def verify(folder: Path):
