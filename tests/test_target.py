@@ -118,8 +118,8 @@ def test_two_joint_float_controller_fits_the_budget(example_reports):
 
 
 @needs_target("cortex-m4")
-def test_cross_build_static_library(tmp_path):
-    folder = generate_folder(load(EXAMPLE), tmp_path / "g", precision="float").path
+def test_cross_build_static_library(tmp_path, float_folder):
+    folder = copy_of(float_folder, tmp_path)
     lib = build_folder(folder, target="cortex-m4")
     assert lib.exists()
     # every object of the library is Cortex-M4F code: ARMv7E-M, Thumb-2, single-precision FPv4
