@@ -16,6 +16,21 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "paper_2dof.toml"
 
 
+# the smallest C library the build and cache tests compile: answer() returns 42
+ANSWER_SOURCE = "int answer(void);\nint answer(void) { return 42; }\n"
+
+
+def answer(lib: Path) -> int:
+    """What answer() of the shared library `lib` returns."""
+    import ctypes
+
+    from mrmgen.runtime.build import load_shared
+
+    fn = load_shared(lib).answer
+    fn.restype = ctypes.c_int
+    return fn()
+
+
 def _toml_value(v) -> str:
     if isinstance(v, bool):
         return "true" if v else "false"

@@ -3,7 +3,6 @@ that a rerun trusts (a 0-byte or torn DIR/build/<hash>/lib*.so)."""
 
 from __future__ import annotations
 
-import ctypes
 import os
 import signal
 import subprocess
@@ -12,18 +11,16 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE
+from conftest import ANSWER_SOURCE, EXAMPLE, answer
 
 from mrmgen.config import load
 from mrmgen.runtime.build import compile_shared, intact_library, load_shared
-
-SOURCE = "int answer(void);\nint answer(void) { return 42; }\n"
 
 
 @pytest.fixture
 def source(tmp_path) -> Path:
     src = tmp_path / "answer.c"
-    src.write_text(SOURCE)
+    src.write_text(ANSWER_SOURCE)
     return src
 
 
@@ -42,9 +39,7 @@ def fake_compiler(tmp_path: Path, body: str) -> Path:
 def test_a_library_compile_shared_finished_is_intact(tmp_path, source):
     lib = compile_shared(tmp_path, tmp_path / "lib" / "libanswer.so", sources=[source])
     assert intact_library(lib)
-    fn = load_shared(lib).answer
-    fn.restype = ctypes.c_int
-    assert fn() == 42
+    assert answer(lib) == 42
     assert sorted(p.name for p in lib.parent.iterdir()) == ["libanswer.so", "libanswer.so.sha256"]
     # torn by a rename over it, not in place: this process has the library mapped, and cutting a
     # mapped file short is a SIGBUS when its destructors run at exit

@@ -3,7 +3,6 @@ intact libraries are ever loaded."""
 
 from __future__ import annotations
 
-import ctypes
 import hashlib
 import os
 import subprocess
@@ -13,30 +12,22 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE, run_cli
+from conftest import ANSWER_SOURCE, EXAMPLE, answer, run_cli
 
 from mrmgen.errors import CacheDirError
-from mrmgen.runtime.build import cached_shared_library, load_shared
+from mrmgen.runtime.build import cached_shared_library
 from mrmgen.runtime.cache import DIGEST_SUFFIX, cache_root
-
-SOURCE = "int answer(void);\nint answer(void) { return 42; }\n"
-
-
-def answer(lib: Path) -> int:
-    fn = load_shared(lib).answer
-    fn.restype = ctypes.c_int
-    return fn()
 
 
 def test_the_cache_is_private_to_the_user_and_under_xdg_cache_home(cache_home):
-    lib = cached_shared_library("answer", SOURCE)
+    lib = cached_shared_library("answer", ANSWER_SOURCE)
     assert cache_root() == cache_home / "mrmgen"
     assert lib.is_relative_to(cache_home / "mrmgen")
     assert (cache_home / "mrmgen").stat().st_mode & 0o777 == 0o700
     assert answer(lib) == 42
     digest = (lib.parent / (lib.name + DIGEST_SUFFIX)).read_text().strip()
     assert digest == hashlib.sha256(lib.read_bytes()).hexdigest()
-    assert cached_shared_library("answer", SOURCE) == lib  # built once
+    assert cached_shared_library("answer", ANSWER_SOURCE) == lib  # built once
     assert not [p for p in (cache_home / "mrmgen").iterdir() if p.name.startswith(".build-")]
 
 
@@ -47,18 +38,18 @@ def test_a_library_planted_in_the_shared_temporary_folder_is_not_loaded(cache_ho
     shared_tmp.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(shared_tmp))
     uid = os.getuid()
-    tag = hashlib.sha256(f"-O2\n{SOURCE}".encode()).hexdigest()[:16]
+    tag = hashlib.sha256(f"-O2\n{ANSWER_SOURCE}".encode()).hexdigest()[:16]
     planted = shared_tmp / f"mrmgen-cache-{uid}" / tag / "libanswer.so"
     planted.parent.mkdir(parents=True)
     planted.write_bytes(b"")  # anything another user wrote
-    lib = cached_shared_library("answer", SOURCE)
+    lib = cached_shared_library("answer", ANSWER_SOURCE)
     assert lib != planted
     assert answer(lib) == 42
 
 
 @pytest.mark.parametrize("damage", ["empty", "truncated", "no digest", "digest of other"])
 def test_a_damaged_library_is_rebuilt_not_loaded(cache_home, damage):
-    lib = cached_shared_library("answer", SOURCE)
+    lib = cached_shared_library("answer", ANSWER_SOURCE)
     good = lib.read_bytes()
     digest = lib.parent / (lib.name + DIGEST_SUFFIX)
     if damage == "empty":
@@ -70,7 +61,7 @@ def test_a_damaged_library_is_rebuilt_not_loaded(cache_home, damage):
         digest.unlink()
     else:
         digest.write_text(hashlib.sha256(b"something else").hexdigest())
-    again = cached_shared_library("answer", SOURCE)
+    again = cached_shared_library("answer", ANSWER_SOURCE)
     assert again == lib
     assert hashlib.sha256(again.read_bytes()).hexdigest() == digest.read_text().strip()
     assert again.read_bytes()[:4] == b"\x7fELF"
@@ -80,10 +71,10 @@ def test_a_damaged_library_is_rebuilt_not_loaded(cache_home, damage):
 def test_a_damaged_library_is_replaced_with_the_right_code(cache_home):
     """Code of another source in place of the library: its digest differs, so it is rebuilt; a
     fresh process (no dlopen cache) then runs the right function."""
-    lib = cached_shared_library("answer", SOURCE)
-    other = cached_shared_library("answer7", SOURCE.replace("42", "7"))
+    lib = cached_shared_library("answer", ANSWER_SOURCE)
+    other = cached_shared_library("answer7", ANSWER_SOURCE.replace("42", "7"))
     lib.write_bytes(other.read_bytes())
-    cached_shared_library("answer", SOURCE)
+    cached_shared_library("answer", ANSWER_SOURCE)
     code = "import ctypes, sys; lib = ctypes.CDLL(sys.argv[1]); lib.answer.restype = ctypes.c_int; print(lib.answer())"
     out = subprocess.run([sys.executable, "-c", code, str(lib)], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "42"
@@ -118,21 +109,21 @@ HOSTILE = ["world writable", "group writable", "symlink", "a file", "another use
 def test_a_cache_folder_others_can_write_is_refused(cache_home, tmp_path, how):
     _hostile(cache_home / "mrmgen", how, tmp_path)
     with pytest.raises(CacheDirError, match="refused as the mrmgen cache"):
-        cached_shared_library("answer", SOURCE)
+        cached_shared_library("answer", ANSWER_SOURCE)
 
 
 @pytest.mark.parametrize("how", ["world writable", "another user's"])
 def test_a_hostile_cache_entry_is_not_loaded(cache_home, tmp_path, how):
     """An entry folder inside the private root that is not private (made by hand, or by an old
     copy with another umask) is not trusted: it is replaced by a fresh build."""
-    lib = cached_shared_library("answer", SOURCE)
+    lib = cached_shared_library("answer", ANSWER_SOURCE)
     if how == "world writable":
         lib.parent.chmod(0o777)
     else:
         if os.getuid() != 0:
             pytest.skip("making a folder another user's needs root")
         os.chown(lib.parent, 65534, 65534)
-    again = cached_shared_library("answer", SOURCE)
+    again = cached_shared_library("answer", ANSWER_SOURCE)
     st = again.parent.stat()
     assert st.st_uid == os.getuid() and st.st_mode & 0o022 == 0
     assert answer(again) == 42
@@ -152,7 +143,7 @@ def test_simulate_refuses_a_hostile_cache_with_one_line(cache_home, tmp_path):
 def test_parallel_builders_publish_one_intact_library(cache_home):
     from concurrent.futures import ThreadPoolExecutor
 
-    source = SOURCE.replace("42", "43")
+    source = ANSWER_SOURCE.replace("42", "43")
     with ThreadPoolExecutor(4) as pool:
         libs = set(pool.map(lambda _: cached_shared_library("race", source), range(4)))
     (lib,) = libs
@@ -171,6 +162,6 @@ def test_a_killed_builds_leftovers_are_swept_once_stale(cache_home, monkeypatch)
     os.utime(old, (stale, stale))
     os.utime(root / ".prune-old", (stale, stale))
     monkeypatch.setattr(cache, "_swept", set())
-    cached_shared_library("answer", SOURCE)
+    cached_shared_library("answer", ANSWER_SOURCE)
     assert not old.exists() and not (root / ".prune-old").exists()
     assert fresh.exists()  # another process's build in progress stays
