@@ -1,10 +1,11 @@
 """Shared test helpers: a tiny TOML writer (the configurations under test are built as data),
-the CLI in a subprocess, the robots of example-robot-data."""
+the CLI in a subprocess, the robots of example-robot-data, the skip marks of missing tools."""
 
 from __future__ import annotations
 
 import importlib.metadata
 import math
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -13,6 +14,21 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "paper_2dof.toml"
+
+
+# the smallest C library the build and cache tests compile: answer() returns 42
+ANSWER_SOURCE = "int answer(void);\nint answer(void) { return 42; }\n"
+
+
+def answer(lib: Path) -> int:
+    """What answer() of the shared library `lib` returns."""
+    import ctypes
+
+    from mrmgen.runtime.build import load_shared
+
+    fn = load_shared(lib).answer
+    fn.restype = ctypes.c_int
+    return fn()
 
 
 def _toml_value(v) -> str:
@@ -91,10 +107,43 @@ def under_hash_seeds(code: str, seeds: tuple[str, ...] = ("1", "2")) -> list[str
     return outs
 
 
-def run_cli(*args: str, cwd: Path | None = None, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+def strict_load(text: str):
+    """`text` read as JSON that refuses NaN and Infinity, which json.loads would take."""
+    import json
+
+    def refuse(name):
+        raise ValueError(f"not strict JSON: {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def run_cli(
+    *args: str, cwd: Path | None = None, env: dict[str, str] | None = None, timeout: float | None = None
+) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "mrmgen.cli", *map(str, args)], capture_output=True, text=True, cwd=cwd, env=env
+        [sys.executable, "-m", "mrmgen.cli", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env=env,
+        timeout=timeout,
     )
+
+
+def repo_env() -> dict[str, str]:
+    """The environment with this repository first on PYTHONPATH, for a Python started elsewhere."""
+    import os
+
+    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+
+
+def current_umask() -> int:
+    """The process's umask (reading it means setting it: set back at once)."""
+    import os
+
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def without_tools() -> dict[str, str]:
@@ -114,6 +163,24 @@ def write_config(tmp_path):
     return write
 
 
+@pytest.fixture
+def tiny_config(tmp_path) -> Path:
+    """A valid one-joint configuration, tmp_path/tiny.toml: the quickest to generate."""
+    from mrmgen.runtime.testdata.chains import random_config
+
+    p = tmp_path / "tiny.toml"
+    p.write_text(to_toml(random_config(1, 3, name="tiny")))
+    return p
+
+
+@pytest.fixture
+def cache_home(tmp_path, monkeypatch) -> Path:
+    """XDG_CACHE_HOME in the test's own folder: mrmgen's user cache starts empty and stays there."""
+    home = tmp_path / "xdg"
+    monkeypatch.setenv("XDG_CACHE_HOME", str(home))
+    return home
+
+
 def robot_file(rel: str) -> Path:
     """The file `rel` under robots/ of the installed example-robot-data (a test dependency)."""
     try:
@@ -124,6 +191,17 @@ def robot_file(rel: str) -> Path:
         if f.as_posix().endswith("robots/" + rel):
             return Path(dist.locate_file(f))
     pytest.skip(f"{rel} is not in the installed example-robot-data {dist.version}")
+
+
+def needs_target(name: str) -> pytest.MarkDecorator:
+    """Skip where the target's compiler or emulator is missing (.ci/install installs them all)."""
+    from mrmgen.targets import TARGETS
+
+    t = TARGETS[name]
+    return pytest.mark.skipif(
+        not (shutil.which(t.cc) and shutil.which(t.run[0])),
+        reason=f"needs {t.packages} and {t.emulator_package} (.ci/install)",
+    )
 
 
 def require_sanitizers(cc: str | None = None) -> None:

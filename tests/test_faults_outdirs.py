@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import EXAMPLE, run_cli, to_toml
+from conftest import EXAMPLE, run_cli, strict_load, to_toml
 
 from mrmgen.codegen.output_dir import locked
 from mrmgen.errors import OutputDirError
@@ -27,13 +27,6 @@ SHORT = {"controller": "python", "duration": 0.05, "progress": False}
 
 def files(root: Path) -> dict[str, bytes | str]:
     return {p.name: ("link:" + os.readlink(p)) if p.is_symlink() else p.read_bytes() for p in sorted(root.iterdir())}
-
-
-def strict_load(text: str):
-    def refuse(name):
-        raise ValueError(f"not JSON: {name}")
-
-    return json.loads(text, parse_constant=refuse)
 
 
 @pytest.fixture(scope="module")
@@ -170,13 +163,6 @@ def test_metrics_json_is_strict_json(tmp_path, monkeypatch):
 
 
 # ----------------------------------------------------------------------------- two writers
-
-
-@pytest.fixture
-def tiny_config(tmp_path):
-    p = tmp_path / "tiny.toml"
-    p.write_text(to_toml(random_config(1, 3, name="tiny")))
-    return p
 
 
 def test_a_second_generate_into_a_busy_folder_is_refused(tmp_path, tiny_config):

@@ -321,47 +321,48 @@ def _assembly(raw: dict, name: str, order: list[dict], rng, urdf_dir: Path, pack
 def _example_order(name: str) -> list[dict]:
     import tomllib
 
-    mods = tomllib.loads((ROOT / "examples" / f"{name}.toml").read_text())["assembly"]["modules"]
-    return [e if isinstance(e, dict) else {"module": e} for e in mods]
+    return _entries(tomllib.loads((ROOT / "examples" / f"{name}.toml").read_text())["assembly"]["modules"])
 
 
 def make(set_name: str, rng: np.random.Generator) -> dict:
     db_file = file_locations.get_module_db_files(set_name)
     text = db_file.read_text()
     raw = {m["header"]["ID"]: m for m in json.loads(text)["modules"]}
+    digest = hashlib.sha256(text.encode()).hexdigest()
     urdf_dir = OUT / set_name
     shutil.rmtree(urdf_dir, ignore_errors=True)
     urdf_dir.mkdir(parents=True)
     if set_name in IN_REPOSITORY:
         database = IN_REPOSITORY[set_name]
-        assert hashlib.sha256((ROOT / database).read_bytes()).hexdigest() == hashlib.sha256(text.encode()).hexdigest()
+        assert hashlib.sha256((ROOT / database).read_bytes()).hexdigest() == digest
     else:
         database = f"tests/data/timor/{set_name}/modules.json"
         (urdf_dir / "modules.json").write_text(text)
     package = db_file.parent
     assemblies = [_assembly(raw, n, _example_order(n), rng, urdf_dir, package) for n in EXAMPLES.get(set_name, [])]
-    covered = {e["module"] for a in assemblies for e in _entries(a)}
+    covered = {e["module"] for a in assemblies for e in _entries(a["modules"])}
     k = 0
     while k < RANDOM_ASSEMBLIES[set_name] or covered != set(raw):
         must = sorted(set(raw) - covered)[0] if k >= RANDOM_ASSEMBLIES[set_name] // 2 and covered != set(raw) else None
         order = _random_order(rng, raw, must, max_len=int(rng.integers(3, 10)))
         if not any(raw[e["module"]].get("joints") for e in order):
             continue
-        a = _assembly(raw, f"random{k:02d}", order, rng, urdf_dir, db_file.parent)
+        a = _assembly(raw, f"random{k:02d}", order, rng, urdf_dir, package)
         assemblies.append(a)
-        covered |= {e["module"] for e in _entries(a)}
+        covered |= {e["module"] for e in _entries(a["modules"])}
         k += 1
     return {
         "module_set": set_name,
         "made_by": f"timor-python {timor.__version__}, tools/timor_fixtures/make_fixtures.py, seed {SEED}",
         "database": database,
-        "database_sha256": hashlib.sha256(text.encode()).hexdigest(),
+        "database_sha256": digest,
         "assemblies": assemblies,
     }
 
 
-def _entries(a: dict) -> list[dict]:
-    return [e if isinstance(e, dict) else {"module": e} for e in a["modules"]]
+def _entries(modules: list) -> list[dict]:
+    """An `[assembly]` modules list with every entry as a table (a bare ID is {"module": ID})."""
+    return [e if isinstance(e, dict) else {"module": e} for e in modules]
 
 
 def main() -> int:
