@@ -53,11 +53,11 @@ def generation_warnings(chain: Chain) -> list[str]:
 def stability_warning(chain: Chain) -> str | None:
     """The sampled loop of the configured controller with the chain (mrmgen.stability), when it is
     unstable at T_s: the largest stable T_s and the keys that move it (docs/stability.md)."""
-    from mrmgen.stability import Analysis
+    from mrmgen.stability import STABILITY_TOLERANCE, Analysis
 
     a = Analysis(chain)
     rho = a.spectral_radius()
-    if a.stable():
+    if rho < 1.0 - STABILITY_TOLERANCE:  # Analysis.stable, without computing the radius again
         return None
     ts, c = chain.controller.sample_period, chain.controller
     t_max = a.largest_stable_sample_period()
