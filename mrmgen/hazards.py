@@ -8,7 +8,6 @@ from __future__ import annotations
 import math
 
 from mrmgen.config import Chain
-from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 #: The last joint moves the tool point at |r| m/rad, r its distance from the joint's axis; below
 #: this (m) a rotation of that joint hardly moves the point the human holds (URDF tips often
@@ -18,10 +17,6 @@ TOOL_AXIS_DISTANCE_M = 0.01
 #: Smallest singular value of J (m/rad) along the human's intended path below which the path
 #: passes near a singularity: 1 cm/s of tool speed there needs more than 1 rad/s of joint speed.
 PATH_SINGULAR_VALUE_M = 0.01
-
-#: The default target's clock of the target-test timing check (Hz): a Cortex-M4 as on an STM32F4
-#: at full speed (each target's: mrmgen.targets).
-DEFAULT_CLOCK_HZ = TARGETS[DEFAULT_TARGET].clock_hz
 
 
 def tool_axis_distance(chain: Chain) -> float:

@@ -4,7 +4,7 @@ clean with, and the default target's code generation options (every target's: mr
 
 from __future__ import annotations
 
-from mrmgen.targets import DEFAULT_TARGET, SECTIONS, TARGETS
+from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 STD = "-std=c99"
 WARNINGS = ("-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow")
@@ -19,8 +19,6 @@ FLOAT_WARNINGS = ("-Wdouble-promotion",)  # float builds: no silent promotion to
 # verify does not feel. The generated Makefile's flags stay the user's (-O2).
 MODEL_CHECK_OPT = "-O0"
 M4_ARCH = TARGETS[DEFAULT_TARGET].arch
-M4_SECTIONS = SECTIONS
-QEMU_MPS2 = TARGETS[DEFAULT_TARGET].run[:-1]  # the emulator command, but for -kernel PROGRAM
 
 
 def warnings(precision: str) -> tuple[str, ...]:

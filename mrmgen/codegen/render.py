@@ -27,7 +27,6 @@ def environment() -> jinja2.Environment:
     env.globals.update(
         std=toolchain.STD,
         m4_arch=list(toolchain.M4_ARCH),
-        m4_sections=list(toolchain.M4_SECTIONS),
         warnings=lambda precision: list(toolchain.warnings(precision)),
         strict=lambda precision: list(toolchain.strict(precision)),
     )
