@@ -158,10 +158,8 @@ def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
         raw.update(values)
         sections[name] = parse_section(name, raw, chain.n, ck)
     if "controller" in overrides:
-        written = set(chain.controller.as_dict()) - set(chain.controller.derived) | set(overrides.get("controller", {}))
+        written = set(chain.controller.as_dict()) - set(chain.controller.derived) | set(overrides["controller"])
         sections["controller"] = derived_gains(replace(chain, sections=sections), written)
-    else:
-        sections["controller"] = chain.controller
     check_chain(ck, chain.joints, sections)
     return replace(chain, sections=sections)
 
