@@ -94,7 +94,7 @@ _duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
 _count = _bounded(int, 1, False, "a whole number")  # --samples, --workers
 _seed = _bounded(int, 0, False, "a whole number")  # --seed
 _positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
-_nonneg = _bounded(float, 0.0, False, "a number")  # --friction
+_nonneg = _bounded(float, 0.0, False, "a number")  # --friction, --margin
 
 
 def _samples(text: str) -> int:
@@ -457,7 +457,7 @@ def _cmd_tune(args) -> int:
 
 def _margin(text: str) -> float:
     """--margin: a relative margin in [0, 1)."""
-    value = _bounded(float, 0.0, False, "a number")(text)
+    value = _nonneg(text)
     if not value < 1:
         raise argparse.ArgumentTypeError(f"must be in [0, 1), got {text}")
     return value
