@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 SECTIONS = ("-ffunction-sections", "-fdata-sections")  # lets the linker drop unused functions
+STACK_BYTES = 64 * 1024  # the test program's stack, unless a target sets its own
 
 # QEMU system emulation with semihosting for output; -icount shift=0: one instruction per virtual ns
 _QEMU_SYSTEM = (
@@ -53,7 +54,7 @@ class Target:
     cmake_system: str  # CMAKE_SYSTEM_NAME / CMAKE_SYSTEM_PROCESSOR of its toolchain file
     cmake_processor: str
     memory: tuple[int, int] = (0, 0)  # the linker script's RAM: origin, length (bytes)
-    stack_bytes: int = 64 * 1024  # the test program's stack
+    stack_bytes: int = STACK_BYTES  # the test program's stack
 
     @property
     def cflags(self) -> tuple[str, ...]:
@@ -113,7 +114,7 @@ def _riscv(name, isa, abi, fpu, clock_hz) -> Target:
             "-Wl,--defsym=__flash_size=0x200000",
             f"-Wl,--defsym=__ram={ram + 0x200000:#x}",
             "-Wl,--defsym=__ram_size=0x200000",
-            f"-Wl,--defsym=__stack_size={64 * 1024:#x}",
+            f"-Wl,--defsym=__stack_size={STACK_BYTES:#x}",  # stack_bytes, which picolibc.ld reads here
             "-Wl,--gc-sections",
         ),
         board="QEMU riscv32 virt, picolibc",
