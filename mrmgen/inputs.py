@@ -47,10 +47,14 @@ def read_text(path: Path, shown: str | Path | None = None) -> str:
 
 def read_toml(path: Path) -> dict[str, Any]:
     """The TOML data of `path`, or a ConfigError naming it."""
-    text = read_text(path)
+    return parse_toml(read_text(path), path)
+
+
+def parse_toml(text: str, shown: str | Path) -> dict[str, Any]:
+    """The TOML data of `text`, or a ConfigError naming `shown`, the file it came from."""
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(path, "", f"TOML syntax error: {exc}") from None
+        raise ConfigError(shown, "", f"TOML syntax error: {exc}") from None
     except RecursionError:  # tomllib parses nested arrays and inline tables recursively
-        raise ConfigError(path, "", "TOML syntax error: arrays or tables nested too deeply") from None
+        raise ConfigError(shown, "", "TOML syntax error: arrays or tables nested too deeply") from None

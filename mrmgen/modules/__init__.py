@@ -5,13 +5,12 @@ file, or a CoBRA/Timor modules.json) and an `[assembly]` of them, expanded into 
 from __future__ import annotations
 
 import hashlib
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from mrmgen.checker import Checker, ConfigError
-from mrmgen.inputs import read_input
+from mrmgen.inputs import parse_toml, read_input
 from mrmgen.modules.assembly import Expanded, compose
 from mrmgen.modules.catalogue import ModuleType, native_catalogue
 from mrmgen.modules.timor import TimorCatalogue
@@ -107,10 +106,9 @@ def _catalogue_file(ck: Checker, name: Any) -> tuple[Any, tuple[str, str]]:
         return TimorCatalogue(path, shown), digest
     fck = Checker(shown)
     try:
-        tables = tomllib.loads(raw.decode("utf-8"))
-    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as exc:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
         raise ConfigError(shown, "", f"TOML syntax error: {exc}") from None
-    except RecursionError:  # tomllib parses nested arrays and inline tables recursively
-        raise ConfigError(shown, "", "TOML syntax error: arrays or tables nested too deeply") from None
+    tables = parse_toml(text, shown)
     fck.unknown(tables, {"modules"}, "")
     return native_catalogue(fck, tables.get("modules", {})), digest
