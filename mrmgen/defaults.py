@@ -47,6 +47,9 @@ BASE_ADAPTATION = 5.0  # Lambda per unit of K_g1
 BASE_OUTPUT_SCALE = 0.05  # output_scale per unit of K_g1 (rad/s)
 RATE_PER_LIMIT = 100.0  # torque_rate_limit / torque_limit (1/s)
 
+#: the impedance target (M_d, C_d, G_d): a file that writes any of them sets the target
+IMPEDANCE_KEYS = frozenset({"impedance_inertia", "impedance_damping", "impedance_stiffness"})
+
 #: the keys the rule sets when the configuration leaves them out
 DERIVED_KEYS = (
     "k_g1",
@@ -108,7 +111,7 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
     # K_g1 raised by g0 / g (s, or what a target the file writes gives), its rate K_g1 T_s / J_r
     # at most INNER_RATE_MAX
     g = g0 / s
-    if {"impedance_inertia", "impedance_damping", "impedance_stiffness"} & controller.written:
+    if IMPEDANCE_KEYS & controller.written:
         kb = np.asarray(controller.impedance_damping, float) / np.asarray(controller.impedance_inertia, float)
         kc = np.asarray(controller.impedance_stiffness, float) / np.asarray(controller.impedance_inertia, float)
         g = kb / 2 + np.sqrt(np.maximum(kb * kb / 4 - kc, 0.0))
@@ -147,9 +150,8 @@ def apply(chain, written: set[str]):
 
     c = chain.controller
     missing = [k for k in DERIVED_KEYS if k not in written]
-    impedance = {"impedance_inertia", "impedance_damping", "impedance_stiffness"}
-    if impedance & written:  # a target the file sets in part keeps the paper's other values
-        missing = [k for k in missing if k not in impedance]
+    if IMPEDANCE_KEYS & written:  # a target the file sets in part keeps the paper's other values
+        missing = [k for k in missing if k not in IMPEDANCE_KEYS]
     if not missing:
         return c
     chosen = rule(arm_data(chain), _Written(c, written))
