@@ -244,16 +244,16 @@ def _derived_bounds(c: ControllerSection, it: IntentionSection, joints: list[Joi
     joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
     memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what
     the motor can hold through the gear (tau_c / beta against tau, MODEL.md 1), ten times over."""
-    values = c.as_dict()
-    if values["force_limit"] == 0.0:
+    values: dict[str, Any] = {}
+    if c.force_limit == 0.0:
         values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)
-    if values["joint_speed_limit"] == 0.0:
+    if c.joint_speed_limit == 0.0:
         values["joint_speed_limit"] = 10.0 * (max(abs(x) for x in c.rate_centres) + c.rate_width)
     values["torque_sensor_limit"] = [
         lim if lim > 0.0 else 10.0 * j.gear_ratio * tau
         for lim, j, tau in zip(c.torque_sensor_limit, joints, c.torque_limit)
     ]
-    return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
+    return c.replaced(values)
 
 
 def _joint(ck: Checker, raw: Any, key: str) -> Joint:

@@ -146,7 +146,7 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
 def apply(chain, written: set[str]):
     """The chain's [controller] Section with every DERIVED_KEYS key not in `written` set by
     `rule`, its reason in `Section.derived`; bounded like a configured value (options)."""
-    from mrmgen.options import MAX_MAGNITUDE, MIN_MAGNITUDE, Section
+    from mrmgen.options import MAX_MAGNITUDE, MIN_MAGNITUDE
 
     c = chain.controller
     missing = [k for k in DERIVED_KEYS if k not in written]
@@ -155,13 +155,12 @@ def apply(chain, written: set[str]):
     if not missing:
         return c
     chosen = rule(arm_data(chain), _Written(c, written))
-    values = c.as_dict()
-    derived = {}
+    values, derived = {}, {}
     for key in missing:
         v, why = chosen[key]
         values[key] = tuple(min(max(x, MIN_MAGNITUDE), MAX_MAGNITUDE) for x in v)
         derived[key] = why
-    return Section("controller", {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()}, derived)
+    return c.replaced(values, derived)
 
 
 class _Written:

@@ -331,6 +331,12 @@ class Section:
     def as_dict(self) -> dict[str, Any]:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in sorted(self._values.items())}
 
+    def replaced(self, changes: dict[str, Any], derived: dict[str, str] | None = None) -> Section:
+        """This section with the values `changes` (lists kept as tuples, as parse_section does)
+        and `derived` as the reasons of the values chosen for the configuration."""
+        values = {**self._values, **{k: tuple(v) if isinstance(v, list) else v for k, v in changes.items()}}
+        return Section(self._name, values, derived)
+
     def __repr__(self) -> str:
         return f"Section({self._name!r}, {self._values!r})"
 
