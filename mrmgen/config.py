@@ -227,8 +227,8 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         catalogues=assembled.catalogues,
     )
     check_joints(ck, joints)  # before the dynamics the gains are chosen from
-    sections["controller"] = derived_gains(chain, set(data.get("controller", {})))
-    check_chain(ck, joints, sections)
+    chain = replace(chain, sections={**sections, "controller": derived_gains(chain, set(data.get("controller", {})))})
+    check_chain(ck, joints, chain.sections)
     return chain
 
 
