@@ -84,7 +84,7 @@ class ModuleType:
 _MODULE_KEYS = {"body", "joints", "proximal", "distal"}
 _BODY_KEYS = {"mass", "com", "inertia"}
 _CONNECTOR_KEYS = {"xyz", "rpy", "type"}
-_MODULEJOINT_KEYS = JOINT_KEYS - {"name"}  # a `[[joints]]` table's keys; the instance names it
+_MODULE_JOINT_KEYS = JOINT_KEYS - {"name"}  # a `[[joints]]` table's keys; the instance names it
 # Defaults: the proximal connector at the module frame's origin facing -z, the distal one at the
 # last frame's origin facing +z, so that modules with both defaults stack frame on frame.
 _PROXIMAL_DEFAULT = pose(rotation=FLIP[:3, :3])
@@ -161,7 +161,7 @@ def native_module(ck: Checker, type_name: str, raw: Any, key: str) -> ModuleType
     for k, jr in enumerate(joints_raw):
         jkey = f"{key}.joints[{k}]"
         jr = ck.table(jr, jkey)
-        ck.unknown(jr, _MODULEJOINT_KEYS, jkey)
+        ck.unknown(jr, _MODULE_JOINT_KEYS, jkey)
         for required in ("axis", "rotor_inertia", "gear_ratio"):
             if required not in jr:
                 ck.fail(f"{jkey}.{required}", "missing key")
