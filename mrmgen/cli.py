@@ -33,8 +33,6 @@ EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
 
 def _silence_stdout() -> None:
     """Point stdout at /dev/null so that the interpreter's final flush cannot fail again."""
-    import os
-
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
