@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 from mrmgen.config import Chain, ConfigError, as_chain
+from mrmgen.targets import DEFAULT_TARGET
 
 if TYPE_CHECKING:
     from mrmgen.codegen.folder import GeneratedFolder
@@ -142,7 +143,7 @@ def generate(
     manifest) into `out_dir`, which must be new or generated before; nothing is half-written.
     `target`: whose test programs target/ holds (mrmgen.targets.TARGETS; default cortex-m4)."""
     from mrmgen.codegen.folder import generate_folder
-    from mrmgen.targets import DEFAULT_TARGET, TARGETS
+    from mrmgen.targets import TARGETS
 
     chain, out = _config(config), _path(out_dir, "out_dir")
     precision = _choice(precision, "precision", ("double", "float"))  # type: ignore[assignment]
@@ -292,7 +293,7 @@ def target_test(
     precision: Precision = "double",
     work_dir: str | Path | None = None,
     clock_hz: float | None = None,
-    target: str = "cortex-m4",
+    target: str = DEFAULT_TARGET,
     *,
     timeout: float | None = None,
 ) -> TargetReport:
