@@ -174,6 +174,7 @@ def membership_set(key: str, centres, width: float, doc: str, precision: str) ->
         and dd * dd * (m - 1) <= math.log(1.0 / tiny)
         and dd * dd * ((m - 1) * (m - 2) // 2) <= math.log(tiny / (m * MIN_NORMAL[precision]))
     )
+    terms = uniform_terms(m, dd) if uniform else None
     return {
         "key": key,
         "doc": doc,
@@ -186,8 +187,8 @@ def membership_set(key: str, centres, width: float, doc: str, precision: str) ->
         "offsets": [(c - centres[0]) * iw for c in centres],
         "d": dd,
         "half_d2": 0.5 * dd * dd,
-        "terms": uniform_terms(m, dd) if uniform else None,
-        "sums": membership_sums(uniform_terms(m, dd), precision) if uniform else None,
+        "terms": terms,
+        "sums": membership_sums(terms, precision) if terms is not None else None,
     }
 
 
