@@ -95,8 +95,7 @@ class Checker:
         extra = sorted(set(table) - allowed)
         if extra:
             where = f"{key}." if key else ""
-            close = difflib.get_close_matches(extra[0], sorted(allowed), n=1, cutoff=0.6)
-            hint = f"did you mean {where}{close[0]}? " if close else ""
+            hint = did_you_mean(extra[0], sorted(allowed), where)
             self.fail(f"{where}{extra[0]}", f"unknown key ({hint}allowed: " + ", ".join(sorted(allowed)) + ")")
 
     def number(
@@ -164,6 +163,12 @@ class Checker:
         if name in C_COLLIDING:
             self.fail(key, f"{name!r} would collide with the generated code's own names ({name}_...)")
         return name
+
+
+def did_you_mean(word: str, choices: list[str], prefix: str = "") -> str:
+    """The hint `did you mean <prefix><closest choice>? ` for a misspelt `word`; "" if none is close."""
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
+    return f"did you mean {prefix}{close[0]}? " if close else ""
 
 
 def _short(value: Any) -> str:

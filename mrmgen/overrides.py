@@ -7,10 +7,10 @@ that a printed command reproduces a run bit for bit.
 
 from __future__ import annotations
 
-import difflib
 import json
 from typing import Any
 
+from mrmgen.checker import did_you_mean
 from mrmgen.config import ConfigError
 from mrmgen.options import SECTIONS
 
@@ -21,8 +21,7 @@ def check_key(key: str, source: str = "<command line>") -> tuple[str, str]:
     if not dot or section not in SECTIONS or name not in SECTIONS[section]:
         known = ", ".join(sorted(SECTIONS))
         keys = [f"{s}.{k}" for s, schema in SECTIONS.items() for k in schema]
-        close = difflib.get_close_matches(key, keys, n=1, cutoff=0.6)
-        hint = f"did you mean {close[0]}? " if close else ""
+        hint = did_you_mean(key, keys)
         raise ConfigError(source, key, f"{hint}not a key of the optional sections ({known}); see `mrmgen keys`")
     return section, name
 
