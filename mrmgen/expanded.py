@@ -25,7 +25,7 @@ def expanded_toml(config: Chain | str | Path) -> str:
     ck = Checker(str(path))
     ck.table(data, "")
     assembled = expand(data, ck)
-    from_dict(data, source=str(path))  # everything else checked as `load` does
+    from_dict(assembled.data, source=str(path))  # everything else checked as `load` does, the assembly once
     head = [f"per-joint configuration expanded from {path.name}"]
     if "assembly" in data:
         cat = [f"catalogue {name} (SHA-256 {digest})" for name, digest in assembled.catalogues]
