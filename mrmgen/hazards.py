@@ -8,7 +8,6 @@ from __future__ import annotations
 import math
 
 from mrmgen.config import Chain
-from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 #: The last joint moves the tool point at |r| m/rad, r its distance from the joint's axis; below
 #: this (m) a rotation of that joint hardly moves the point the human holds (URDF tips often
@@ -18,10 +17,6 @@ TOOL_AXIS_DISTANCE_M = 0.01
 #: Smallest singular value of J (m/rad) along the human's intended path below which the path
 #: passes near a singularity: 1 cm/s of tool speed there needs more than 1 rad/s of joint speed.
 PATH_SINGULAR_VALUE_M = 0.01
-
-#: The default target's clock of the target-test timing check (Hz): a Cortex-M4 as on an STM32F4
-#: at full speed (each target's: mrmgen.targets).
-DEFAULT_CLOCK_HZ = TARGETS[DEFAULT_TARGET].clock_hz
 
 
 def tool_axis_distance(chain: Chain) -> float:
@@ -53,11 +48,11 @@ def generation_warnings(chain: Chain) -> list[str]:
 def stability_warning(chain: Chain) -> str | None:
     """The sampled loop of the configured controller with the chain (mrmgen.stability), when it is
     unstable at T_s: the largest stable T_s and the keys that move it (docs/stability.md)."""
-    from mrmgen.stability import Analysis
+    from mrmgen.stability import STABILITY_TOLERANCE, Analysis
 
     a = Analysis(chain)
     rho = a.spectral_radius()
-    if a.stable():
+    if rho < 1.0 - STABILITY_TOLERANCE:  # Analysis.stable, without computing the radius again
         return None
     ts, c = chain.controller.sample_period, chain.controller
     t_max = a.largest_stable_sample_period()
