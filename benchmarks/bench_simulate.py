@@ -21,9 +21,14 @@ interpreter start-up and imports included, in three cases: a first run on an emp
 (derive, generate, compile, draw), a rerun (everything read back from the cache), and a new
 trajectory (`--seed`: the controller and the plant from the cache, the figures drawn).
 
+`--figures` times the twelve figures of one run: importing the plotting module (matplotlib) in a
+new process, each figure's CPU time in this process (best of `--repeats`), and the whole set,
+import included, drawn in one new process and split over two forked ones.
+
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python] [--plants-only]
                                         [--stages [--repeats 3]] [--command [--repeats 3]]
+                                        [--figures [--repeats 3]]
 """
 
 from __future__ import annotations
@@ -148,6 +153,83 @@ def command_table(config: str, repeats: int) -> None:
         print(f"| {case} | " + " | ".join(f"{w:.2f} / {c:.2f}" for w, c in times) + " |")
 
 
+_SPLIT_DRAW = """
+import os, pickle, sys, time
+tr, m = pickle.loads(open(sys.argv[1], "rb").read())
+parts, out = int(sys.argv[2]), sys.argv[3]
+t0 = time.perf_counter()
+rank = 0
+for k in range(1, parts):
+    if os.fork() == 0:
+        rank = k
+        break
+from mrmgen.runtime.simulation import plots
+t_import = time.perf_counter() - t0
+save, count = plots._save, iter(range(100))
+def share(fig, out, name, written):  # every figure is built, each process saves its share
+    if next(count) % parts == rank:
+        save(fig, out, name, written)
+plots._save = share
+plots.write_figures(tr, f"{out}/{rank}", m)
+if rank:
+    os._exit(0)
+for _ in range(parts - 1):
+    os.wait()
+print(t_import, time.perf_counter() - t0)
+"""
+
+
+def figures_table(chain, duration: float, repeats: int) -> None:
+    """Seconds of the figures of one run: the plotting module's import, each figure, the set."""
+    import os
+    import pickle
+    import subprocess
+    import sys
+
+    from mrmgen.runtime.ccontroller import cached_c_controller
+    from mrmgen.runtime.simulation import plots
+
+    tr = run(chain, controller=cached_c_controller(chain, chain.simulation.initial_position), duration=duration)
+    m = metrics(tr)
+    cpu: dict[str, float] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        real = plots._save
+        for k in range(repeats):
+            last = [time.process_time()]
+
+            def timed(fig, out, name, written, last=last):
+                real(fig, out, name, written)
+                now = time.process_time()
+                cpu[name] = min(cpu.get(name, float("inf")), now - last[0])  # built and saved
+                last[0] = now
+
+            plots._save = timed
+            try:
+                write_figures(tr, Path(tmp) / f"cpu{k}", m)
+            finally:
+                plots._save = real
+        data = Path(tmp) / "run.pickle"
+        data.write_bytes(pickle.dumps((tr, m)))
+        split: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
+        for k in range(repeats):
+            for parts in split:
+                out = Path(tmp) / f"split{parts}-{k}"
+                cmd = [sys.executable, "-c", _SPLIT_DRAW, str(data), str(parts), str(out)]
+                done = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout.split()
+                split[parts].append((float(done[0]), float(done[1])))
+    print(f"\nFigures of {chain.name}, {duration:g} s, load average {os.getloadavg()[0]:.2f}\n")
+    print(f"| figure | CPU s (best of {repeats}) |")
+    print("| --- | ---: |")
+    for name, t in cpu.items():
+        print(f"| {name} | {t:.3f} |")
+    print(f"| all {len(cpu)} | {sum(cpu.values()):.3f} |")
+    print("\nThe set in a new process, import included (wall s: import / import + figures):\n")
+    print("| processes | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
+    print("| --- |" + " ---: |" * repeats)
+    for parts, times in split.items():
+        print(f"| {parts} | " + " | ".join(f"{a:.2f} / {b:.2f}" for a, b in times) + " |")
+
+
 def plant_loops(chain, duration: float, work: Path, repeats: int = 2) -> dict:
     """Loop seconds (best of `repeats`) of the reference and the compiled plant with one compiled
     controller, and of the figures; the plant's interaction path is the controller's."""
@@ -211,12 +293,18 @@ def main() -> None:
     )
     ap.add_argument("--stages", action="store_true", help="only the stages of `mrmgen simulate`")
     ap.add_argument("--command", action="store_true", help="only `mrmgen simulate` itself, in new processes")
-    ap.add_argument("--repeats", type=int, default=3, help="runs of --stages or --command (the first may compile)")
+    ap.add_argument("--figures", action="store_true", help="only the figures: import, each figure, 1 or 2 processes")
+    ap.add_argument(
+        "--repeats", type=int, default=3, help="runs of --stages, --command or --figures (the first may compile)"
+    )
     args = ap.parse_args()
     if args.command:
         command_table(args.config, args.repeats)
         return
     chain = load(args.config)
+    if args.figures:
+        figures_table(chain, args.duration, args.repeats)
+        return
     if args.stages:
         with tempfile.TemporaryDirectory() as tmp:
             simulate_stages(chain, args.duration, Path(tmp), args.repeats)
