@@ -128,6 +128,9 @@ def _main_not_reimported() -> Iterator[None]:
 
 @contextmanager
 def dask_client(scheduler: str | None, workers: int | None, processes: bool) -> Iterator[Any]:
+    """A client of `scheduler` (or of a new local cluster), the current one while it is yielded:
+    `wait` and `as_completed` run on the current client's event loop, and a client the caller
+    holds must not be it (dask/distributed#4357: a future awaited there fails to give its result)."""
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
@@ -143,7 +146,8 @@ def dask_client(scheduler: str | None, workers: int | None, processes: bool) -> 
                 client.wait_for_workers(1, timeout=WORKERS_TIMEOUT_S)
             except TimeoutError:
                 raise SchedulerError(f"--scheduler {address}: no worker within {WORKERS_TIMEOUT_S:g} s") from None
-            yield client
+            with client.as_current():
+                yield client
         finally:
             client.close()
         return
@@ -167,7 +171,8 @@ def dask_client(scheduler: str | None, workers: int | None, processes: bool) -> 
         try:
             client = Client(cluster)
             try:
-                yield client
+                with client.as_current():
+                    yield client
             finally:
                 client.close()
         finally:
