@@ -96,6 +96,17 @@ def _compiler(cc: Any) -> str | None:
     return cc
 
 
+def _parts(value: Any) -> tuple[str, ...]:
+    """`without`: a list of the parts of the law (mrmgen.status.PARTS), each named once."""
+    from mrmgen.status import PARTS
+
+    if isinstance(value, str) or not isinstance(value, (list, tuple)) or not all(isinstance(p, str) for p in value):
+        raise TypeError(f"without: must be a list of part names ({', '.join(PARTS)}), got {value!r}")
+    for p in value:
+        _choice(p, "without", tuple(PARTS))
+    return tuple(sorted(set(value)))
+
+
 def _link(value: Any, arg: str) -> str:
     if not isinstance(value, str) or not value:
         raise TypeError(f"{arg}: must be the name of a URDF link (a non-empty str), got {value!r}")
@@ -204,8 +215,10 @@ def simulate(
 ) -> dict:
     """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
-    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`, and `target`
-    (with controller "target": the processor in the loop, docs/targets.md)."""
+    `intention` (switches), `without` (the parts of the law to switch off: "fuzzy",
+    "adaptation", "intention", "idc", "jtf"; docs/verdicts.md), `overrides` ({"plant": {...}}),
+    `figures`, `precision`, and `target` (with controller "target": the processor in the loop,
+    docs/targets.md)."""
     from mrmgen.runtime.simulation.simulate import simulate as run
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
@@ -216,6 +229,8 @@ def simulate(
     for switch in ("adaptation", "intention", "figures"):
         if switch in options:
             _flag(options[switch], switch)
+    if "without" in options:
+        options["without"] = _parts(options["without"])
     if "precision" in options:
         _choice(options["precision"], "precision", ("double", "float"))
     if options.get("target") is not None:

@@ -25,6 +25,7 @@ from mrmgen.errors import (
     SimulationInputError,
     Terminated,
 )
+from mrmgen.status import PARTS
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
@@ -324,6 +325,7 @@ def _cmd_simulate(args) -> int:
             plant=args.plant,
             precision=args.precision,
             target=args.target,
+            without=args.without,
         )
     except PlantError as exc:
         return _diverged(exc)
@@ -624,6 +626,15 @@ def _simulate_parser(sub) -> None:
         default=[],
         metavar="KEY=VALUE",
         help="override a key of an optional section, e.g. plant.coulomb_error=0.5 (repeatable)",
+    )
+    p.add_argument(
+        "--without",
+        action="append",
+        default=[],
+        choices=tuple(PARTS),
+        metavar="PART",
+        help="switch a part of the controller off (repeatable): fuzzy (the term W2^T S1), adaptation (W2 frozen), "
+        "intention (x_Hd held), idc (the coupling feed-forward), jtf (the joint torque feedback tau_c / beta)",
     )
     p.set_defaults(run=_cmd_simulate)
 

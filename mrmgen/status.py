@@ -13,5 +13,13 @@ OK, NONFINITE_INPUT, NONFINITE_INTERNAL, BAD_INIT = (
 )
 # a finite qd or force sample beyond [controller] joint_speed_limit / force_limit: not used, like a non-finite one
 IMPLAUSIBLE_INPUT = STATUS["IMPLAUSIBLE_INPUT"]
-# Runtime switches in the state (<name>_ctrl_set_flags); init turns both on.
-FLAGS = {"ADAPTATION": 1, "INTENTION": 2}
+# Runtime switches in the state (<name>_ctrl_set_flags); init turns every one on. Each switches one
+# part of the law off for an ablation (`mrmgen simulate --without PART`, docs/verdicts.md):
+# ADAPTATION the W2 update of eq. (36), INTENTION the estimate of eq. (15)-(22), FUZZY the term
+# W2^T S1 of eq. (35), IDC the nominal coupling feed-forward L_i of eq. (2)-(3), JTF the joint
+# torque feedback (the paper's name for building the subsystem (1) on the torque sensors): the
+# tau_c / beta that C_i of eq. (10) feeds forward.
+FLAGS = {"ADAPTATION": 1, "INTENTION": 2, "FUZZY": 4, "IDC": 8, "JTF": 16}
+ALL_FLAGS = sum(FLAGS.values())
+#: the parts `--without` names, and the flag each clears
+PARTS = {"adaptation": "ADAPTATION", "intention": "INTENTION", "fuzzy": "FUZZY", "idc": "IDC", "jtf": "JTF"}

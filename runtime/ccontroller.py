@@ -2,9 +2,10 @@
 
 `CController(lib, chain)` wraps `<name>_ctrl_*` of a shared library built from a generated folder
 (INTERFACE.md, "Generated embedded controller"): `step(q, qd, tau_c, force) -> (tau, status)`,
-`desired() -> (q_d, x_hd)`, the `adaptation` / `intention` switches and `W1`, `W2` (read through
-`<name>_ctrl_weights` when the library has it). `build_c_controller` generates and compiles one.
-The state lives in a buffer of `<name>_ctrl_state_size()` bytes that this object owns.
+`desired() -> (q_d, x_hd)`, the switches of runtime.switches (adaptation, intention, fuzzy, idc,
+jtf) and `W1`, `W2` (read through `<name>_ctrl_weights` when the library has it).
+`build_c_controller` generates and compiles one. The state lives in a buffer of
+`<name>_ctrl_state_size()` bytes that this object owns.
 """
 
 from __future__ import annotations
@@ -25,9 +26,7 @@ class CController(FlagSwitches):
 
     kind = "c"  # as make_controller and Trajectory name it
 
-    def __init__(
-        self, lib, chain: Chain, q0, precision: str = "double", adaptation: bool = True, intention: bool = True
-    ):
+    def __init__(self, lib, chain: Chain, q0, precision: str = "double", **switches: bool):
         self.lib = lib if isinstance(lib, ctypes.CDLL) else load_shared(Path(lib))
         self.chain, self.n, self.name = chain, chain.n, chain.name
         self.dtype = {"double": np.float64, "float": np.float32}[precision]
@@ -83,7 +82,7 @@ class CController(FlagSwitches):
             )
         }
         self._p = {k: v.ctypes.data_as(ptr) for k, v in self._buf.items()}
-        self._adaptation, self._intention = adaptation, intention
+        self.set_switches(**switches)  # before init: reset applies them to the new state
         self.reset(q0)
 
     # ------------------------------------------------------------------ reference-like interface
@@ -99,6 +98,12 @@ class CController(FlagSwitches):
                 raise RuntimeError(f"{self.name}_ctrl_set_flags is missing: cannot switch parts off")
             return
         self._set_flags(self._sp, flags)
+
+    def flags_word(self) -> int:
+        """The flag bits the library's state holds (`<name>_ctrl_flags`): what its step reads."""
+        fn = getattr(self.lib, f"{self.name}_ctrl_flags")
+        fn.restype, fn.argtypes = ctypes.c_uint, [ctypes.c_void_p]
+        return int(fn(self._sp))
 
     def step(self, q, qd, tau_c, force):
         b, p = self._buf, self._p
@@ -148,7 +153,7 @@ class CController(FlagSwitches):
 
 
 def build_c_controller(
-    chain: Chain, q0, work_dir=None, precision: str = "double", cc: str | None = None, cflags=("-O2",), **switches
+    chain: Chain, q0, work_dir=None, precision: str = "double", *, cc: str | None = None, cflags=("-O2",), **switches
 ) -> CController:
     """Generate `chain`'s folder (mrmgen.codegen.folder.generate_folder), compile it into a shared
     library and wrap it. `work_dir` None: a temporary folder, removed once the library is loaded.

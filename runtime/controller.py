@@ -18,14 +18,19 @@ model from `ReferenceModel`. It follows the order of operations documented in th
  4. reference filter (q_d, qd_d) advanced one period, ZOH on q_t; qdd_d from the filter ODE;
  5. tau_jfl advanced one period, ZOH on tau_jf;
  6. e = q_d - q, ed = qd_d - qd, z = ed + g e + tau_jfl;
- 7. tau_u = W2^T S1(e, ed) + K_g1 z - tau_jf - I_m beta C(qd, tau_c), W2 of the start of the step,
-    with the - tau_jf only for controller.interaction_path = "motor" (MODEL.md 9: on the "link"
-    path the torque sensors measure the human's torque and C already feeds it forward);
+ 7. tau_u = W2^T S1(e, ed) + K_g1 z - tau_jf + L_hat(q, qd, qdd_d) - I_m beta C(qd, tau_c), W2 of
+    the start of the step, with the - tau_jf only for controller.interaction_path = "motor"
+    (MODEL.md 9: on the "link" path the torque sensors measure the human's torque and C already
+    feeds it forward); L_hat the nominal IDC of eq. (2) at the reference's accelerations qdd_d;
  8. everything above finite, else status NONFINITE_INTERNAL;
  9. tau = clip(clip(tau_u, tau_prev +- rate T_s), +- limit);
 10. W1 += T_s a f zeta1 (projected to x0 +- max_offset), W2 += T_s Lambda (z S1 - delta W2)
     (projected to +- weight_bound), forward Euler; store the new states.
 A non-zero status commands zero torque and advances nothing but tau_prev = 0.
+
+The switches (runtime.switches) remove parts of the law for an ablation: `fuzzy` the W2^T S1 of
+7., `idc` its L_hat, `jtf` the joint torque feedback tau_c / beta in C of 7. (C with tau_c = 0),
+`adaptation` the W2 update of 10., `intention` the estimate of 2. (held at x0) and W1's update.
 """
 
 from __future__ import annotations
@@ -34,6 +39,7 @@ import numpy as np
 
 from mrmgen.config import Chain, ConfigError
 from mrmgen.runtime.reference import ReferenceModel
+from mrmgen.runtime.switches import FlagSwitches
 from mrmgen.status import BAD_INIT, IMPLAUSIBLE_INPUT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK
 
 # Table I of the paper: rows e = P..N, columns ed = P..N.
@@ -77,21 +83,20 @@ class _SharedPass(ReferenceModel):
         return tuple(a.copy() for a in self._cached)
 
 
-class ReferenceController:
+class ReferenceController(FlagSwitches):
     """The controller of MODEL.md 3-6 for `chain`, at rest at `q0`.
 
-    `adaptation=False` freezes W2; `intention=False` holds the estimate at the start point x0 (and
-    freezes W1). Both can be changed between steps. Attributes: W1 (3 x rules), W2 (n x 25),
-    x0, x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_prev, g, h, status."""
+    `switches` (runtime.switches, each on unless given False): `adaptation=False` freezes W2;
+    `intention=False` holds the estimate at the start point x0 (and freezes W1); `fuzzy`, `idc`,
+    `jtf` remove their part of the law. They can be changed between steps. Attributes: W1
+    (3 x rules), W2 (n x 25), x0, x_hd, q_t, q_d, qd_d, qdd_d, tau_jfl, z, tau_prev, g, h, status."""
 
     kind = "python"  # as make_controller and Trajectory name it
 
-    def __init__(
-        self, chain: Chain, q0, adaptation: bool = True, intention: bool = True, model: ReferenceModel | None = None
-    ):
+    def __init__(self, chain: Chain, q0, *, model: ReferenceModel | None = None, **switches: bool):
         self.chain, self.n = chain, chain.n
         self.model = model or _SharedPass(chain)
-        self.adaptation, self.intention = adaptation, intention
+        self.set_switches(**switches)
         c, it = chain.controller, chain.intention
         n, ts = self.n, c.sample_period
         self.ts = ts
@@ -235,8 +240,12 @@ class ReferenceController:
             z = ed + self.g * e + tau_jfl
             # 7. control law, eq. (35)
             S1 = fuzzy_basis(np.column_stack([e, ed]), self.s1_centres, self.s1_widths)
-            C = self.model.known_dynamics(qd, tau_c)
-            tau_u = np.sum(self.W2 * S1, axis=1) + self.k_g1 * z - self.im_beta * C
+            C = self.model.known_dynamics(qd, tau_c if self.jtf else np.zeros(self.n))
+            tau_u = self.k_g1 * z - self.im_beta * C
+            if self.fuzzy:
+                tau_u = tau_u + np.sum(self.W2 * S1, axis=1)
+            if self.idc:  # the coupling of eq. (2) the nominal axes predict, at the reference's qdd_d
+                tau_u = tau_u + self.model.idc(q, qd, qdd_d)
             if self.motor_path:  # eq. (35) as written, for the paper's eq. (1) plant
                 tau_u = tau_u - tau_jf
             # 8. finiteness

@@ -53,9 +53,8 @@ class TargetController(FlagSwitches):
         q0,
         target_name: str | Target = DEFAULT_TARGET,
         precision: str = "double",
-        adaptation: bool = True,
-        intention: bool = True,
         work_dir=None,
+        **switches: bool,
     ):
         self.chain, self.n, self.target, self.precision = chain, chain.n, target(target_name), precision
         self._real = np.dtype({"double": "<f8", "float": "<f4"}[precision])
@@ -66,7 +65,7 @@ class TargetController(FlagSwitches):
         n = self.n
         self._out_reals = 3 * n + 3 + 25 * n
         self._reply_bytes = self._out_reals * self._real.itemsize + 8
-        self._adaptation, self._intention = bool(adaptation), bool(intention)
+        self.set_switches(**switches)  # every message carries them (_head)
         self.costs: list[float] = []
         self._last = np.zeros(self._out_reals)
         self._start(elf)

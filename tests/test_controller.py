@@ -38,6 +38,7 @@ from mrmgen.runtime.controller import (
     table_i_levels,
 )
 from mrmgen.runtime.testdata.chains import random_chain, random_config
+from mrmgen.status import ALL_FLAGS, FLAGS, PARTS
 from mrmgen.toolchain import strict
 
 DOUBLE_BOUND = 1e-9
@@ -276,6 +277,31 @@ def test_switches_match_reference(work):
     assert np.max(np.abs(on.weights()[1] - table_i)) > 1e-6
     assert np.max(np.abs(on.desired()[1] - x0)) > 1e-6
     assert np.all(w1 == x0_c[:, None])
+
+
+@pytest.mark.parametrize("part", ["fuzzy", "idc", "jtf"])
+def test_a_part_switched_off_matches_the_reference_and_changes_the_torque(work, part):
+    """--without PART: the C step with the part's flag cleared follows the Python reference with
+    the same switch off, on the recorded inputs of the 7-joint closed run (skewed axes: a coupling
+    L_hat to feed forward), and the torque differs from the full law's: the switch removes a part
+    that acts."""
+    run = work["runs"]["closed", "rnd7"]
+    chain, q0 = _chain("rnd7"), _q0("rnd7")
+    c = _controller(work, "rnd7", "double")
+    c.set_switches(**{part: False})
+    ref = ReferenceController(chain, q0, **{part: False})
+    rec: dict = {k: [] for k in ("q", "qd", "tau_c", "force", "tau", "status", "q_d", "x_hd")}
+    for inputs in zip(run["q"], run["qd"], run["tau_c"], run["force"]):
+        _record(rec, ref, inputs)
+    expected = {k: np.array(v) for k, v in rec.items()}
+    got = replay(c, run, q0)
+    assert np.all(got["status"] == OK) and np.array_equal(got["status"], expected["status"])
+    assert rel_err(got["tau"], expected["tau"]) <= DOUBLE_BOUND
+    assert rel_err(got["x_hd"], expected["x_hd"]) <= DOUBLE_BOUND
+    assert c.flags_word() == ALL_FLAGS & ~FLAGS[PARTS[part]]
+    # the full law on the same inputs: the part moves the torque by a visible share of its range
+    change = np.max(np.abs(expected["tau"] - run["tau"])) / np.max(np.abs(run["tau"]))
+    assert change > 1e-4, (part, change)
 
 
 # ----------------------------------------------------------------------------- safety

@@ -72,6 +72,9 @@ static const ctl_real W2_INIT[NJ][NR2] = {
     {-0.05, -0.05, -0.025, -0.025, 0.0, -0.05, -0.025, -0.025, 0.0, 0.025, -0.025, -0.025, 0.0, 0.025, 0.025, -0.025, 0.0, 0.025, 0.025, 0.05, 0.0, 0.025, 0.025, 0.05, 0.05}
 };
 
+/* the torque sensors' reading C_i is computed from while JTF is off */
+static const ctl_real NO_TORQUE[NJ] = {0.0};
+
 /* safety: projection bound of W2, torque limit, torque change per period */
 static const ctl_real W_BOUND[NJ] = {2.0, 2.0};
 static const ctl_real TAU_LIM[NJ] = {2.0, 2.0};
@@ -113,6 +116,20 @@ static void model_known_dynamics(const ctl_real *qd, const ctl_real *tau_c, ctl_
     arg[1] = tau_c;
     res[0] = c;
     (void)paper_2dof_known_dynamics(arg, res, iw, w, 0);
+}
+
+/* L_i of eq. (2)-(3) at the nominal axes: the coupling feed-forward of 7. */
+static void model_idc(const ctl_real *q, const ctl_real *qd, const ctl_real *qdd, ctl_real *l)
+{
+    const casadi_real *arg[MAX1(paper_2dof_idc_SZ_ARG)];
+    casadi_real *res[MAX1(paper_2dof_idc_SZ_RES)];
+    casadi_int iw[MAX1(paper_2dof_idc_SZ_IW)];
+    casadi_real w[MAX1(paper_2dof_idc_SZ_W)];
+    arg[0] = q;
+    arg[1] = qd;
+    arg[2] = qdd;
+    res[0] = l;
+    (void)paper_2dof_idc(arg, res, iw, w, 0);
 }
 
 /* ----------------------------------------------------------------- helpers */
@@ -562,19 +579,25 @@ static void joint_errors(const paper_2dof_ctrl_state *s, const ctl_real *q, cons
     }
 }
 
-/* 7. tau = W2^T S1 + K_g1 z - I_m beta C (eq. 35 without - tau_jf, MODEL.md 9), S1 = me x med; in the same pass
- * the law of 10. into the next copy of W2 (made current only while ADAPTATION is on):
- * W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
+/* 7. tau = W2^T S1 + K_g1 z + L_hat - I_m beta C (eq. 35 without - tau_jf, MODEL.md 9; L_hat the
+ * nominal IDC at the reference's accelerations, moved from the uncertain part T_i of eq. (10)
+ * into the known feed-forward), S1 = me x med; FUZZY off leaves W2^T S1 out, IDC off L_hat. In
+ * the same pass the law of 10. into the next copy of W2 (made current only while ADAPTATION is
+ * on): W2dot = Lambda (z S1 - delta W2), sigma modification (eq. 36, MODEL.md 5), as
  * W2 <- (1 - T_s Lambda delta) W2 + T_s Lambda z S1. In a loop of its own after 4. - 6., for
  * the reason given in 2. */
 static void control_torque(paper_2dof_ctrl_state *s, const ctl_real *z, const ctl_real *tau_jf,
-                           const ctl_real *c_known, const ctl_real *me, const ctl_real *med, ctl_real *tau_u)
+                           const ctl_real *c_known, const ctl_real *l_idc, const ctl_real *me,
+                           const ctl_real *med, ctl_real *tau_u)
 {
     ctl_real s1[NR2];                                    /* S1[e label * 5 + ed label] */
+    const int fuzzy = (s->flags & PAPER_2DOF_CTRL_FUZZY) != 0u;
+    const int idc = (s->flags & PAPER_2DOF_CTRL_IDC) != 0u;
     int j;
     (void)tau_jf;
     for (j = 0; j < NJ; ++j) {
         const ctl_real *me_j = me + 5 * j, *med_j = med + 5 * j;     /* joint j's 5 labels of e, ed */
+        ctl_real w;
         s1[0] = me_j[0] * med_j[0];
         s1[1] = me_j[0] * med_j[1];
         s1[2] = me_j[0] * med_j[2];
@@ -600,9 +623,9 @@ static void control_torque(paper_2dof_ctrl_state *s, const ctl_real *z, const ct
         s1[22] = me_j[4] * med_j[2];
         s1[23] = me_j[4] * med_j[3];
         s1[24] = me_j[4] * med_j[4];
-        tau_u[j] = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j],
-                                  TS_LAMBDA[j] * z[j], -W_BOUND[j], W_BOUND[j], NR2)
-                   + K_G1[j] * z[j] - IM_BETA[j] * c_known[j];
+        w = estimate_adapt(s->w2[s->w2_cur][j], s->w2[1u - s->w2_cur][j], s1, W2_DECAY[j], TS_LAMBDA[j] * z[j],
+                           -W_BOUND[j], W_BOUND[j], NR2);
+        tau_u[j] = (fuzzy ? w : ZERO) + K_G1[j] * z[j] + (idc ? l_idc[j] : ZERO) - IM_BETA[j] * c_known[j];
     }
 }
 
@@ -662,14 +685,14 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
     }
     s->w1_cur = 0u;
     s->w2_cur = 0u;
-    s->flags = PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION;
+    s->flags = PAPER_2DOF_CTRL_ALL_PARTS;
 }
 
 int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
     const ctl_real *tau_c, const ctl_real *force, ctl_real *tau)
 {
     ctl_real x[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], me[NJ][5], med[NJ][5];
-    ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
+    ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ], l_idc[NJ];
     const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
     const int adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
     const int input = input_status(s, q, qd, tau_c, force);
@@ -689,9 +712,11 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
         for (i = 0; i < 3; ++i)
             x_hd[i] = s->x0[i];
     joint_target(s, x_hd, q_t);
-    model_known_dynamics(qd, tau_c, c_known);          /* C_i of eq. (10), for 7. */
+    /* C_i of eq. (10), for 7.; JTF off: without the joint torque feedback tau_c / beta */
+    model_known_dynamics(qd, (s->flags & PAPER_2DOF_CTRL_JTF) != 0u ? tau_c : NO_TORQUE, c_known);
     joint_errors(s, q, qd, q_t, tau_jf, q_d, qd_d, qdd_d, tau_jfl, z, me, med);
-    control_torque(s, z, tau_jf, c_known, &me[0][0], &med[0][0], tau_u);
+    model_idc(q, qd, qdd_d, l_idc);                    /* L_hat of eq. (2) at qdd_d, for 7. */
+    control_torque(s, z, tau_jf, c_known, l_idc, &me[0][0], &med[0][0], tau_u);
 
     /* 8. nothing of it may be non-finite (an overflow from absurd but finite inputs). A sum or
      * product with a non-finite term is never finite, so a finite tau_u = ... + K_g1 z ...
@@ -723,7 +748,7 @@ size_t paper_2dof_ctrl_state_size(void)
 
 void paper_2dof_ctrl_set_flags(paper_2dof_ctrl_state *s, unsigned int flags)
 {
-    s->flags = flags & (PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION);
+    s->flags = flags & PAPER_2DOF_CTRL_ALL_PARTS;
 }
 
 unsigned int paper_2dof_ctrl_flags(const paper_2dof_ctrl_state *s)

@@ -21,8 +21,11 @@
  *  5. filtered interaction torque: tau_jfl advanced exactly over one period with tau_jf held
  *     (tau_jfl_dot = K_a tau_jf - h tau_jfl);
  *  6. e = q_d - q, ed = qd_d - qd, z = ed + g e + tau_jfl (eq. 30 with the sign of MODEL.md 4);
- *  7. tau = W2^T S1(e, ed) + K_g1 z - I_m beta C(qd, tau_c) (eq. 35 without - tau_jf), W2 of the start
- *     of the step, C from the model's known_dynamics (eq. 10). Interaction path "link"
+ *  7. tau = W2^T S1(e, ed) + K_g1 z + L_hat - I_m beta C(qd, tau_c) (eq. 35 without - tau_jf), W2 of
+ *     the start of the step, C from the model's known_dynamics (eq. 10), L_hat = idc(q, qd, qdd_d)
+ *     the nominal coupling of eq. (2) at the reference's accelerations (the known share of the
+ *     uncertain part T_i of eq. 10; FUZZY off leaves W2^T S1 out, IDC off L_hat, JTF off computes
+ *     C with tau_c = 0). Interaction path "link"
  *     (MODEL.md 9): for a robot whose joint torque sensors (between gear and link) measure
  *     the human's torque in tau_c, which C already feeds forward; on a plant where the human's torque
  *     enters on the motor side, unseen by the sensors, the path must be "motor";
@@ -77,9 +80,14 @@ typedef enum paper_2dof_ctrl_status {
     PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT = 4   /* a q, qd, tau_c or force entry beyond its plausibility bound */
 } paper_2dof_ctrl_status;
 
-/* Runtime switches (paper_2dof_ctrl_set_flags); init sets both. */
+/* Runtime switches (paper_2dof_ctrl_set_flags); init sets all. Each but the first two removes a
+ * part of the law, for experiments that show what the part does (ablation). */
 #define PAPER_2DOF_CTRL_ADAPTATION 1u   /* W2 adapts; off: W2 frozen */
 #define PAPER_2DOF_CTRL_INTENTION 2u    /* W1 adapts and x_hd = W1^T zeta1; off: x_hd held at x0 */
+#define PAPER_2DOF_CTRL_FUZZY 4u        /* the term W2^T S1 of eq. (35); off: left out */
+#define PAPER_2DOF_CTRL_IDC 8u          /* the coupling feed-forward L_hat (eq. 2); off: left out */
+#define PAPER_2DOF_CTRL_JTF 16u         /* the joint torque feedback tau_c / beta in C (eq. 10); off: left out */
+#define PAPER_2DOF_CTRL_ALL_PARTS 31u    /* what init sets */
 
 /* The complete state; the caller owns it (static, stack or its own pool). */
 typedef struct paper_2dof_ctrl_state {
@@ -96,12 +104,12 @@ typedef struct paper_2dof_ctrl_state {
     paper_2dof_real tau_jfl[PAPER_2DOF_CTRL_N];   /* filtered interaction torque */
     paper_2dof_real z[PAPER_2DOF_CTRL_N];         /* z of the last step */
     paper_2dof_real tau_prev[PAPER_2DOF_CTRL_N];  /* last command, for the rate limit */
-    unsigned int flags;  /* PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION */
+    unsigned int flags;  /* the PAPER_2DOF_CTRL_* switches that are on */
     int fault;           /* nonzero after init with a non-finite q0 */
 } paper_2dof_ctrl_state;
 
 /* Start at rest at q0: q_d = q_t = q0, x_hd = x0 = fk(q0) (W1 = x0: the basis sums to 1),
- * W2 from Table I times output_scale, filters and tau_prev zero, both flags on. */
+ * W2 from Table I times output_scale, filters and tau_prev zero, every switch on. */
 void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const paper_2dof_real *q0);
 
 /* One period: q, qd, tau_c (2 each), force (3: the force the human applies at the tool,

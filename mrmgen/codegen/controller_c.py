@@ -16,7 +16,7 @@ from mrmgen.codegen.render import c_array, c_real, in_range, render
 from mrmgen.config import Chain, ConfigError
 from mrmgen.defaults import explain
 from mrmgen.options import MAX_MAGNITUDE
-from mrmgen.status import FLAGS, STATUS
+from mrmgen.status import ALL_FLAGS, FLAGS, STATUS
 
 # Table I: rows e = P, Pm, Z, Nm, N; columns ed = P, Pm, Z, Nm, N (as printed in the paper).
 TABLE_I = ("P P Pm Pm Z", "P Pm Pm Z Nm", "Pm Pm Z Nm Nm", "Pm Z Nm Nm N", "Z Nm Nm N N")
@@ -338,6 +338,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "nv": sets[2]["m"],
         "status": STATUS,
         "flags": FLAGS,
+        "all_flags": ALL_FLAGS,
         "tiny": TINY[precision],
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),

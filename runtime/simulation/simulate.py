@@ -29,7 +29,9 @@ from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
 from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.sensors import sensor_errors
+from mrmgen.runtime.switches import switches_off
 from mrmgen.soundness import simulation_steps_problem
+from mrmgen.status import PARTS
 
 PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
 
@@ -64,30 +66,32 @@ class Trajectory:
 
 
 def make_controller(
-    chain: Chain, q0, kind: str, *, adaptation=True, intention=True, precision="double", work_dir=None, target=None
+    chain: Chain, q0, kind: str, *, precision="double", work_dir=None, target=None, **switches: bool
 ) -> Controller:
+    """A `kind` controller ("python", "c", "target") of `chain` at rest at `q0`, with `switches`
+    (runtime.switches: adaptation, intention, fuzzy, idc, jtf; each on unless given False)."""
+    ctrl: Controller
     if kind == "python":
         from mrmgen.runtime.controller import ReferenceController
 
-        return ReferenceController(chain, q0, adaptation=adaptation, intention=intention)
-    if kind == "c" and work_dir is None:  # compiled once per generated source text
+        ctrl = ReferenceController(chain, q0)
+    elif kind == "c" and work_dir is None:  # compiled once per generated source text
         from mrmgen.runtime.ccontroller import cached_c_controller
 
-        return cached_c_controller(chain, q0, precision=precision, adaptation=adaptation, intention=intention)
-    if kind == "c":
+        ctrl = cached_c_controller(chain, q0, precision=precision)
+    elif kind == "c":
         from mrmgen.runtime.ccontroller import build_c_controller
 
-        return build_c_controller(
-            chain, q0, work_dir=work_dir, precision=precision, adaptation=adaptation, intention=intention
-        )
-    if kind == "target":  # processor in the loop (docs/targets.md)
+        ctrl = build_c_controller(chain, q0, work_dir=work_dir, precision=precision)
+    elif kind == "target":  # processor in the loop (docs/targets.md)
         from mrmgen.runtime.pil import TargetController
         from mrmgen.targets import DEFAULT_TARGET
 
-        return TargetController(
-            chain, q0, target or DEFAULT_TARGET, precision, adaptation, intention, work_dir=work_dir
-        )
-    raise SimulationInputError(f"controller must be python, c or target, got {kind!r}")
+        ctrl = TargetController(chain, q0, target or DEFAULT_TARGET, precision, work_dir=work_dir)
+    else:
+        raise SimulationInputError(f"controller must be python, c or target, got {kind!r}")
+    ctrl.set_switches(**switches)
+    return ctrl
 
 
 def run(
@@ -99,6 +103,7 @@ def run(
     progress: bool = False,
     adaptation: bool = True,
     intention: bool = True,
+    without: tuple[str, ...] = (),
     overrides: dict | None = None,
     substeps: int | None = None,
     plant_backend: str = "auto",
@@ -111,7 +116,11 @@ def run(
 ) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
     `plant`: "compiled" (M, c + g by ADAM in compiled code; with a double-precision C controller
-    the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per RK4 stage)."""
+    the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per RK4 stage).
+    `without`: the parts of the law switched off (mrmgen.status.PARTS; `adaptation=False` and
+    `intention=False` are the same as naming them)."""
+    off = set(without) | {p for p, on in (("adaptation", adaptation), ("intention", intention)) if not on}
+    switches = switches_off(sorted(off))
     chain = with_overrides(as_chain(config), overrides)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
@@ -127,14 +136,11 @@ def run(
         pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
     if isinstance(controller, str):
-        ctrl = make_controller(
-            chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision,
-            work_dir=work_dir, target=target,
-        )  # fmt: skip
+        ctrl = make_controller(chain, q0, controller, precision=precision, work_dir=work_dir, target=target, **switches)
     else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
         ctrl.reset(q0)
-        ctrl.adaptation, ctrl.intention = adaptation, intention
+        ctrl.set_switches(**{p: p not in off for p in PARTS})
     shown = None if progress else False  # on a terminal only
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
         log, timing = _compiled_loop(pl, ctrl, N, noise, weight_every, shown)
@@ -145,7 +151,7 @@ def run(
             if isinstance(controller, str):  # made here: stop its emulator
                 getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
     t = np.arange(N) * ts
-    settings = _settings(pl, t, N * ts, seed, adaptation, intention, ctrl.kind, q0, plant)
+    settings = _settings(pl, t, N * ts, seed, sorted(off), ctrl.kind, q0, plant)
     return Trajectory(
         chain=chain,
         controller=ctrl.kind,
@@ -242,7 +248,7 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     return log, {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
 
 
-def _settings(plant, t, duration, seed, adaptation, intention, kind, q0, plant_kind) -> dict:
+def _settings(plant, t, duration, seed, without, kind, q0, plant_kind) -> dict:
     return {
         "intended_path_min_singular_value_m": _path_conditioning(plant, t),
         "controller_interaction_path": plant.chain.controller.interaction_path,  # MODEL.md 9
@@ -252,8 +258,9 @@ def _settings(plant, t, duration, seed, adaptation, intention, kind, q0, plant_k
         "substeps": plant.substeps,
         "rk4_step_s": plant.h,
         "seed": seed,
-        "adaptation": bool(adaptation),
-        "intention": bool(intention),
+        "adaptation": "adaptation" not in without,
+        "intention": "intention" not in without,
+        "without": list(without),  # the parts of the law switched off (--without)
         "controller": kind,
         "initial_position_rad": q0.tolist(),
         "plant": plant_kind,
@@ -280,6 +287,7 @@ def simulate(
     progress: bool = True,
     adaptation: bool = True,
     intention: bool = True,
+    without: tuple[str, ...] = (),
     overrides: dict | None = None,
     figures: bool = True,
     precision: str = "double",
@@ -300,6 +308,7 @@ def simulate(
             progress=progress,
             adaptation=adaptation,
             intention=intention,
+            without=without,
             overrides=overrides,
             precision=precision,
             work_dir=work_dir,
