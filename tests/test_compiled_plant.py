@@ -1,5 +1,5 @@
-"""The compiled plant (runtime/simulation/compiled_plant.py): M and c + g by ADAM against
-Pinocchio, the right-hand side and one period against the NumPy definition (Plant.accel_reference,
+"""The compiled plant (runtime/simulation/compiled_plant.py): M and c + g of its own recursions
+against Pinocchio, the right-hand side and one period against the NumPy definition (Plant.accel_reference,
 and the link path of MODEL.md 9 written out here), both paths, the sensor errors, and the
 compiled closed loop against the reference plant's loop."""
 
@@ -16,15 +16,11 @@ from conftest import EXAMPLE
 from mrmgen.config import load, with_overrides
 from mrmgen.runtime.ccontroller import CController, build_c_controller
 from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
-from mrmgen.runtime.simulation.compiled_plant import (
-    SOURCE,
-    CompiledPlant,
-    rigid_body_function,
-    rigid_body_source,
-)
+from mrmgen.runtime.simulation.compiled_plant import SOURCE, CompiledPlant
 from mrmgen.runtime.simulation.perturb import perturbed_chain
 from mrmgen.runtime.simulation.plant import Plant
 from mrmgen.runtime.simulation.plant_harness import write_harness
+from mrmgen.runtime.simulation.plant_layout import with_layout
 from mrmgen.runtime.simulation.simulate import run
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.toolchain import strict
@@ -176,13 +172,13 @@ def test_compiled_loop_matches_the_reference_plant(example, c_lib):
     assert np.max(np.abs(a.tau - clean.tau)) > 1e-4  # the sensor errors reached the controller
 
 
-def test_sources_compile_clean_with_gcc_and_clang(example, tmp_path):
-    src = tmp_path / "rigid.c"
-    src.write_text(rigid_body_source(rigid_body_function(example)))
+def test_sources_compile_clean_with_gcc_and_clang(tmp_path):
+    src = tmp_path / "plant.c"
+    src.write_text(with_layout(SOURCE.read_text()))
     for cc in ("gcc", "clang"):
         if shutil.which(cc) is None:
             continue
-        for s, extra in ((SOURCE, ()), (src, ()), (SOURCE, ("-O3", "-DCPLANT_NJ=7"))):
+        for s, extra in ((src, ()), (src, ("-O3", "-DCPLANT_NJ=7"))):
             r = subprocess.run(
                 [cc, "-O2", *extra, *strict("double"), "-fPIC", "-c", str(s), "-o", str(tmp_path / "x.o")],
                 capture_output=True,
@@ -193,7 +189,7 @@ def test_sources_compile_clean_with_gcc_and_clang(example, tmp_path):
 
 @pytest.mark.parametrize("path, fixed", [("link", True), ("motor", True), ("link", False)])
 def test_the_compiled_loop_runs_clean_under_sanitizers(example, path, fixed, tmp_path):
-    """The plant's C and the generated rigid-body C in a C program under ASan and UBSan, against
+    """The plant's C in a C program under ASan and UBSan, against
     the same loop driven from Python (sense, the same PD law, advance)."""
     if shutil.which("gcc") is None:
         pytest.skip("needs gcc")

@@ -28,7 +28,7 @@ def test_reference_kernel_struct_matches_ctypes():
 @pytest.mark.parametrize("n", [2, 3])
 def test_compiled_plant_structs_match_ctypes(n):
     P, C, L = compiled_plant._CPlant, compiled_plant._CCtrl, compiled_plant._CLog
-    want = [ctypes.sizeof(P), P.h.offset, P.eps.offset, P.rigid.offset, P.xhd_last.offset, P.xhd_valid.offset]
+    want = [ctypes.sizeof(P), P.h.offset, P.eps.offset, P.body.offset, P.xhd_last.offset, P.xhd_valid.offset]
     want += [ctypes.sizeof(C), C.w1.offset, ctypes.sizeof(L), L.status.offset]
     assert _layout(compiled_plant.kernel_library(n), "cplant_layout", 10) == want
 

@@ -1,10 +1,10 @@
 /* The compiled plant of mrmgen.runtime.simulation.compiled_plant (MODEL.md 7 and 9); the
- * docstring there is the specification. M(q) and c + g of the true chain come from a
- * CasADi-generated function (ADAM from the chain's URDF) called through `rigid`; this file holds
- * what has no rigid-body library behind it: the kinematics of the true axes, the IDC of eq. (2),
- * the friction and ripple, the human, the linear system, RK4 and the closed loop.
- * Written apart from plant_kernel.c on purpose (only plant_layout.h is shared): the reference
- * plant is what this one is checked against, so neither borrows the other's code. */
+ * docstring there is the specification. Everything is here, with the chain's parameters read at
+ * run time: the kinematics of the true axes, M(q) and c + g of the true chain by O(n) recursions
+ * (rigid_terms), the IDC of eq. (2), the friction and ripple, the human, the linear system, RK4
+ * and the closed loop. Written apart from plant_kernel.c on purpose (only plant_layout.h is
+ * shared): the reference plant, with Pinocchio's M and c + g, is what this one is checked
+ * against, so neither borrows the other's code. */
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -41,34 +41,151 @@ static void cross(const double *a, const double *b, double *c)
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* World joint origins o, axes hq, hm (3n each, or NULL) and the tool point x (as ReferenceModel),
- * in z-frames: z-frame k is joint k's frame turned by a constant rotation A_k that takes z to its
- * axis, so that Z_k = Z_(k-1) K_k Rz(q_k) with K_k = A_(k-1)^T rot_k A_k (compiled_plant.py). */
-static void kinematics(const cplant_t *p, const double *q, double *o, double *hq, double *hm, double *x)
+/* The frames of the chain at q, in the base frame (as ReferenceModel): world rotations R (9n,
+ * row-major, or NULL) of the z-frames after their joints turn, joint origins o, joint axes hq and
+ * motor axes hm (3n each, or NULL), and the tool point x. z-frame k is joint k's frame turned by a
+ * constant rotation A_k that takes z to its axis, so that Z_k = Z_(k-1) K_k Rz(q_k) with
+ * K_k = A_(k-1)^T rot_k A_k (compiled_plant.py): a joint costs one 3 x 3 product and a turn. */
+static void frames(const cplant_t *p, const double *q, double *R, double *o, double *hq, double *hm, double *x)
 {
-    double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, T[9], pos[3] = {0, 0, 0}, v[3];
+    double own[2][9] = {{1, 0, 0, 0, 1, 0, 0, 0, 1}}, T[9], pos[3] = {0, 0, 0}, v[3];
+    const double *prev = own[0];
     int k, i;
     for (k = 0; k < NJ(p); ++k) {
         const double s = sin(q[k]), c = cos(q[k]);
-        mat3_vec(R, p->origin + 3 * k, v);
+        double *Rk = R ? R + 9 * k : own[(k + 1) & 1];
+        mat3_vec(prev, p->origin + 3 * k, v);
         for (i = 0; i < 3; ++i)
             pos[i] += v[i];
         if (hm)
-            mat3_vec(R, p->motor + 3 * k, hm + 3 * k);
-        mat3_mul(R, p->rot + 9 * k, T);
+            mat3_vec(prev, p->motor + 3 * k, hm + 3 * k);
+        mat3_mul(prev, p->rot + 9 * k, T);
         if (o)
             memcpy(o + 3 * k, pos, sizeof pos);
-        for (i = 0; i < 3; ++i) {  /* R = T Rz(q_k); the joint axis is T's third column */
-            R[3 * i] = c * T[3 * i] + s * T[3 * i + 1];
-            R[3 * i + 1] = c * T[3 * i + 1] - s * T[3 * i];
-            R[3 * i + 2] = T[3 * i + 2];
+        for (i = 0; i < 3; ++i) {  /* R_k = T Rz(q_k); the joint axis is T's third column */
+            Rk[3 * i] = c * T[3 * i] + s * T[3 * i + 1];
+            Rk[3 * i + 1] = c * T[3 * i + 1] - s * T[3 * i];
+            Rk[3 * i + 2] = T[3 * i + 2];
             if (hq)
                 hq[3 * k + i] = T[3 * i + 2];
         }
+        prev = Rk;
     }
-    mat3_vec(R, p->tool, v);
+    mat3_vec(prev, p->tool, v);
     for (i = 0; i < 3; ++i)
         x[i] = pos[i] + v[i];
+}
+
+/* The scratch of rigid_terms, and accel's work with it */
+#define RIGID_SCRATCH(n) (18 * (n))
+#define ACCEL_WORK(n) (28 * (n) + 2 * (n) * (n) + RIGID_SCRATCH(n))
+
+/* M(q) (n x n, row-major, symmetric) and c + g (n) of the true chain, from its frames at q (R, o,
+ * hq of `frames`) and qd, both O(n) recursions in the base frame (docs/explanation/model.md,
+ * section 7): Newton-Euler with qdd = 0 and the base accelerating at -g for c + g, and the
+ * composite-rigid-body algorithm for M, M_jk = S_j . (I^C_k S_k) for j <= k with S_k = (hq_k,
+ * o_k x hq_k) joint k's motion and I^C_k the inertia of links k..n-1 about the base origin.
+ * wd (3n) out: each link's angular acceleration at qdd = 0, for the IDC's L_qd. */
+static void rigid_terms(const cplant_t *p, const double *R, const double *o, const double *hq, const double *qd,
+                        double *M, double *nle, double *wd, double *scr)
+{
+    const int n = NJ(p);
+    double *F = scr, *Nt = F + 3 * n, *u = Nt + 3 * n, *hp = u + 3 * n, *IO = hp + 3 * n;
+    double w[3] = {0, 0, 0}, wdk[3] = {0, 0, 0}, ao[3], op[3] = {0, 0, 0};
+    double d[3], t1[3], t2[3], t3[3], cw[3], pk[3], ac[3], L[3], Lw[3], ft[3] = {0, 0, 0}, nt[3] = {0, 0, 0};
+    double hC[3] = {0, 0, 0}, IC[6] = {0, 0, 0, 0, 0, 0}, mC = 0, nF[3], fF[3];
+    int k, j, i;
+    for (i = 0; i < 3; ++i)
+        ao[i] = -p->gravity[i];
+    for (k = 0; k < n; ++k) {
+        const double *Rk = R + 9 * k, *ok = o + 3 * k, *a = hq + 3 * k, *b = p->body + 10 * k;
+        const double m = b[0], *Ic = b + 4, v = qd[k];
+        double RI[9], Iw[6], pp;
+        /* the origin of z-frame k (on joint k's axis, fixed in links k - 1 and k) */
+        for (i = 0; i < 3; ++i)
+            d[i] = ok[i] - op[i];
+        cross(wdk, d, t1);
+        cross(w, d, t2);
+        cross(w, t2, t3);
+        for (i = 0; i < 3; ++i)
+            ao[i] += t1[i] + t3[i];
+        /* link k: wd += w x hq_k qd_k, w += hq_k qd_k */
+        cross(w, a, t1);
+        for (i = 0; i < 3; ++i) {
+            wdk[i] += t1[i] * v;
+            w[i] += a[i] * v;
+        }
+        memcpy(wd + 3 * k, wdk, sizeof wdk);
+        /* its centre of mass and inertia about it in the base frame, Iw = R_k Ic R_k^T */
+        mat3_vec(Rk, b + 1, cw);
+        for (i = 0; i < 3; ++i) {
+            pk[i] = ok[i] + cw[i];
+            RI[3 * i] = Rk[3 * i] * Ic[0] + Rk[3 * i + 1] * Ic[3] + Rk[3 * i + 2] * Ic[4];
+            RI[3 * i + 1] = Rk[3 * i] * Ic[3] + Rk[3 * i + 1] * Ic[1] + Rk[3 * i + 2] * Ic[5];
+            RI[3 * i + 2] = Rk[3 * i] * Ic[4] + Rk[3 * i + 1] * Ic[5] + Rk[3 * i + 2] * Ic[2];
+        }
+#define RIR(r, c) (RI[3 * (r)] * Rk[3 * (c)] + RI[3 * (r) + 1] * Rk[3 * (c) + 1] + RI[3 * (r) + 2] * Rk[3 * (c) + 2])
+        Iw[0] = RIR(0, 0); Iw[1] = RIR(1, 1); Iw[2] = RIR(2, 2); Iw[3] = RIR(0, 1); Iw[4] = RIR(0, 2); Iw[5] = RIR(1, 2);
+#undef RIR
+        /* Newton-Euler: F = m a_com, N = Iw wd + w x Iw w, moment about the base origin pk x F + N */
+        cross(wdk, cw, t1);
+        cross(w, cw, t2);
+        cross(w, t2, t3);
+        for (i = 0; i < 3; ++i)
+            ac[i] = ao[i] + t1[i] + t3[i];
+#define SYMV(S, x, y) do { \
+        (y)[0] = (S)[0] * (x)[0] + (S)[3] * (x)[1] + (S)[4] * (x)[2]; \
+        (y)[1] = (S)[3] * (x)[0] + (S)[1] * (x)[1] + (S)[5] * (x)[2]; \
+        (y)[2] = (S)[4] * (x)[0] + (S)[5] * (x)[1] + (S)[2] * (x)[2]; } while (0)
+        SYMV(Iw, w, Lw);
+        SYMV(Iw, wdk, L);
+        cross(w, Lw, t1);
+        for (i = 0; i < 3; ++i)
+            F[3 * k + i] = m * ac[i];
+        cross(pk, F + 3 * k, t2);
+        for (i = 0; i < 3; ++i)
+            Nt[3 * k + i] = L[i] + t1[i] + t2[i];
+        /* for M: joint k's motion about the base origin, the link's first moment and inertia there */
+        cross(ok, a, u + 3 * k);
+        pp = pk[0] * pk[0] + pk[1] * pk[1] + pk[2] * pk[2];
+        for (i = 0; i < 3; ++i)
+            hp[3 * k + i] = m * pk[i];
+        IO[6 * k] = Iw[0] + m * (pp - pk[0] * pk[0]);
+        IO[6 * k + 1] = Iw[1] + m * (pp - pk[1] * pk[1]);
+        IO[6 * k + 2] = Iw[2] + m * (pp - pk[2] * pk[2]);
+        IO[6 * k + 3] = Iw[3] - m * pk[0] * pk[1];
+        IO[6 * k + 4] = Iw[4] - m * pk[0] * pk[2];
+        IO[6 * k + 5] = Iw[5] - m * pk[1] * pk[2];
+        memcpy(op, ok, sizeof op);
+    }
+    for (k = n - 1; k >= 0; --k) {
+        const double *a = hq + 3 * k, *ok = o + 3 * k, *uk = u + 3 * k;
+        for (i = 0; i < 3; ++i) {
+            ft[i] += F[3 * k + i];
+            nt[i] += Nt[3 * k + i];
+            hC[i] += hp[3 * k + i];
+        }
+        for (i = 0; i < 6; ++i)
+            IC[i] += IO[6 * k + i];
+        mC += p->body[10 * k];
+        cross(ok, ft, t1);
+        nle[k] = a[0] * (nt[0] - t1[0]) + a[1] * (nt[1] - t1[1]) + a[2] * (nt[2] - t1[2]);
+        /* I^C_k S_k: n = I_O hq + h x u, f = m u - h x hq */
+        SYMV(IC, a, nF);
+        cross(hC, uk, t1);
+        cross(hC, a, t2);
+        for (i = 0; i < 3; ++i) {
+            nF[i] += t1[i];
+            fF[i] = mC * uk[i] - t2[i];
+        }
+        for (j = 0; j <= k; ++j) {
+            const double *aj = hq + 3 * j, *uj = u + 3 * j;
+            const double mjk = aj[0] * nF[0] + aj[1] * nF[1] + aj[2] * nF[2] + uj[0] * fF[0] + uj[1] * fF[1] + uj[2] * fF[2];
+            M[j * n + k] = mjk;
+            M[k * n + j] = mjk;
+        }
+    }
+#undef SYMV
 }
 
 static double smooth_start(double t, double ramp)
@@ -94,7 +211,7 @@ static void intended_point(cplant_t *p, double t, double *xhd, double *qh)
         const double *hu = p->human + 4 * k;
         qh[k] = hu[0] + s * hu[1] * sin(hu[2] * t + hu[3]);
     }
-    kinematics(p, qh, NULL, NULL, NULL, xhd);
+    frames(p, qh, NULL, NULL, NULL, NULL, xhd);
     memcpy(p->xhd_last, xhd, sizeof p->xhd_last);
     p->xhd_t = t;
     p->xhd_valid = 1;
@@ -107,17 +224,14 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
                  double *tau_s, double *f, double *x, double *xd, double *xhd)
 {
     const int n = NJ(p);
-    double *o = p->work, *hq = o + 3 * n, *hm = hq + 3 * n, *jac = hm + 3 * n, *rhs = jac + 3 * n,
-           *qh = rhs + n, *tjf = qh + n, *M = tjf + n, *nle = M + n * n, *S = nle + n;
-    double w[3] = {0, 0, 0}, wd[3] = {0, 0, 0}, d[3], c[3], tmp;
-    const double *arg[3];
-    double *res[2];
+    double *R = p->work, *o = R + 9 * n, *hq = o + 3 * n, *hm = hq + 3 * n, *jac = hm + 3 * n, *wdl = jac + 3 * n,
+           *rhs = wdl + 3 * n, *qh = rhs + n, *tjf = qh + n, *M = tjf + n, *nle = M + n * n, *S = nle + n,
+           *scr = S + n * n;
+    double d[3], tmp;
     int i, j, k, piv;
 
-    arg[0] = q; arg[1] = qd; arg[2] = p->axis; res[0] = M; res[1] = nle;
-    if (p->rigid(arg, res, p->iw, p->rw, 0))
-        return 1;
-    kinematics(p, q, o, hq, hm, x);
+    frames(p, q, R, o, hq, hm, x);
+    rigid_terms(p, R, o, hq, qd, M, nle, wdl, scr);
     intended_point(p, t, xhd, qh);
     for (i = 0; i < 3; ++i)
         xd[i] = 0;
@@ -137,24 +251,19 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
         const double *hmi = hm + 3 * i;
         /* eq. (4) with f_pos */
         double fi = fr[0] * v + (fr[1] + fr[2] * exp(-fr[3] * v * v)) * sg + rp[0] * sin(rp[1] * q[i] + rp[2]);
-        /* IDC, eq. (2)-(3): L_i = I_m,i hm_i . (sum_{k<i} hq_k qdd_k + wd_{i-1}) */
-        double lqd = p->im[i] * (hmi[0] * wd[0] + hmi[1] * wd[1] + hmi[2] * wd[2]);
+        /* IDC, eq. (2)-(3): L_i = I_m,i hm_i . (sum_{k<i} hq_k qdd_k + wd_{i-1}), wd of link i - 1 at qdd = 0 */
+        const double *wp = wdl + 3 * (i > 0 ? i - 1 : 0);
+        double lqd = i ? p->im[i] * (hmi[0] * wp[0] + hmi[1] * wp[1] + hmi[2] * wp[2]) : 0.0;
         tjf[i] = jac[3 * i] * f[0] + jac[3 * i + 1] * f[1] + jac[3 * i + 2] * f[2];
         if (p->link) /* MODEL.md 9: the human's torque reaches the motor through the links */
             rhs[i] = tau[i] - fi - lqd - (nle[i] - tjf[i]) / p->beta[i];
         else         /* the paper's eq. (1): tau_jf on the motor side */
             rhs[i] = tau[i] + tjf[i] - fi - lqd - nle[i] / p->beta[i];
         for (j = 0; j < n; ++j)
-            S[i * n + j] = M[j * n + i] / p->beta[i];   /* CasADi is column-major; M is symmetric */
+            S[i * n + j] = M[i * n + j] / p->beta[i];
         S[i * n + i] += p->im[i] * p->beta[i];
         for (k = 0; k < i; ++k)
             S[i * n + k] += p->im[i] * (hmi[0] * hq[3 * k] + hmi[1] * hq[3 * k + 1] + hmi[2] * hq[3 * k + 2]);
-        /* recursion to link i: wd += w x hq_i qd_i, w += hq_i qd_i */
-        cross(w, hq + 3 * i, c);
-        for (j = 0; j < 3; ++j) {
-            wd[j] += c[j] * v;
-            w[j] += hq[3 * i + j] * v;
-        }
     }
     /* Gaussian elimination with partial pivoting */
     for (k = 0; k < n; ++k) {
@@ -189,7 +298,7 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
         if (tau_s) { /* the torque sensor: M qdd + c + g, less J^T f where the links carry it */
             double s = nle[i] - (p->link ? tjf[i] : 0.0);
             for (j = 0; j < n; ++j)
-                s += M[j * n + i] * qdd[j];
+                s += M[i * n + j] * qdd[j];
             tau_s[i] = s;
         }
     }
@@ -209,7 +318,7 @@ int cplant_sense(cplant_t *p, double t, const double *tau, double *out)
 int cplant_period(cplant_t *p, double t, const double *tau)
 {
     const int n = NJ(p);
-    double *y0 = p->work + 17 * n + 2 * n * n, *ys = y0 + 2 * n, *ks = ys + 2 * n, *qdd = ks + 2 * n,
+    double *y0 = p->work + ACCEL_WORK(n), *ys = y0 + 2 * n, *ks = ys + 2 * n, *qdd = ks + 2 * n,
            *scr = qdd + n;
     int sub, r, i;
     for (sub = 0; sub < p->nsub; ++sub) {
@@ -282,6 +391,22 @@ int cplant_loop(cplant_t *p, const cctrl_t *c, int k0, int k1, double ts, int we
     return -1;
 }
 
+/* M (row-major) and c + g of the true chain at (q, qd) alone, for the checks against Pinocchio and
+ * the benchmark (benchmarks/bench_plant.py) */
+void cplant_rigid(cplant_t *p, const double *q, const double *qd, double *M, double *nle)
+{
+    const int n = NJ(p);
+    double *R = p->work, *o = R + 9 * n, *hq = o + 3 * n, *wdl = hq + 3 * n, *scr = wdl + 3 * n, x[3];
+    frames(p, q, R, o, hq, NULL, x);
+    rigid_terms(p, R, o, hq, qd, M, nle, wdl, scr);
+}
+
+/* The doubles cplant_t.work must hold for n joints: accel's, then RK4's (7 n + 12) */
+int cplant_work_doubles(int n)
+{
+    return ACCEL_WORK(n) + 7 * n + 12;
+}
+
 /* The sizes of cplant_t, cctrl_t, clog_t and offsets of their members past the first few, for the
  * layout check against the ctypes mirrors (tests/test_plant_layout.py) */
 void cplant_layout(size_t *out)
@@ -289,7 +414,7 @@ void cplant_layout(size_t *out)
     out[0] = sizeof(cplant_t);
     out[1] = offsetof(cplant_t, h);
     out[2] = offsetof(cplant_t, eps);
-    out[3] = offsetof(cplant_t, rigid);
+    out[3] = offsetof(cplant_t, body);
     out[4] = offsetof(cplant_t, xhd_last);
     out[5] = offsetof(cplant_t, xhd_valid);
     out[6] = sizeof(cctrl_t);

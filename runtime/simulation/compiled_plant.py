@@ -1,14 +1,16 @@
-"""The compiled plant: MODEL.md 7 (path "motor") and 9 (path "link") with M(q) and c + g of the
-TRUE chain in compiled code, one call per controller period, or the whole closed loop in one call.
+"""The compiled plant: MODEL.md 7 (path "motor") and 9 (path "link") of the TRUE chain in
+compiled code, one call per controller period, or the whole closed loop in one call.
 
-- M(q), c + g: ADAM (adam-robotics, CasADi back-end) builds them from the chain written as URDF
-  (`mrmgen.urdf.export.chain_urdf`), gravity set to the chain's, with the joint axes as symbols:
-  the true chain differs from the nominal one in its axes only (and in rotor inertia and
-  friction, which M and c + g do not see), so CasADi's C for `(q, qd, axes) -> (M, c + g)` is
-  compiled once per chain, not once per seed (cached by its text in the temp folder).
-- the rest (`compiled_plant.c`, compiled once per source version and joint count): true-axis
-  kinematics (in z-frames, `z_frames`), the IDC of eq. (2), true friction with the ripple, the
-  human at every RK4 stage, the linear system
+`compiled_plant.c` is compiled once per source version and joint count (CPLANT_NJ: loops of
+constant trip count) and reads every parameter of the chain at run time, so one binary serves
+every chain of that joint count and every seed (the true axes, the rotor inertias, friction,
+and the link inertias, payload included, all come from `perturb.perturbed_chain`):
+- the kinematics of the true axes in z-frames (`z_frames`), the tool point and Jacobian;
+- M(q) and c + g of the true chain by O(n) recursions in the base frame (docs/explanation/model.md,
+  section 7): Newton-Euler with qdd = 0 for c + g and the composite-rigid-body algorithm for M,
+  written for this plant alone (the controller's model in derive/ and the reference plant's
+  Pinocchio share none of it; tests/test_compiled_plant.py checks both against Pinocchio);
+- the IDC of eq. (2), true friction with the ripple, the human at every RK4 stage, the linear system
       link:  (diag(I_m beta) + L_qdd + M/beta) qdd = tau - f - L_qd - (c + g - J^T f)/beta,
              sensor tau_s = M qdd + c + g - J^T f
       motor: (diag(I_m beta) + L_qdd + M/beta) qdd = tau + J^T f - f - L_qd - (c + g)/beta,
@@ -21,10 +23,6 @@ The NumPy definition it is checked against is `Plant.accel_reference` (plant.py)
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import re
-import tempfile
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -37,7 +35,6 @@ from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import perturbed_chain
 
 SOURCE = Path(__file__).with_name("compiled_plant.c")
-RIGID = "mrmgen_rigid"  # the generated function's C name
 
 _D = ctypes.POINTER(ctypes.c_double)
 _I = ctypes.POINTER(ctypes.c_int)
@@ -65,9 +62,8 @@ class _CPlant(ctypes.Structure):
         ("ch", ctypes.c_double),
         ("ramp", ctypes.c_double),
         ("human", _D),
-        ("rigid", ctypes.c_void_p),
-        ("iw", ctypes.POINTER(ctypes.c_longlong)),
-        ("rw", _D),
+        ("body", _D),
+        ("gravity", _D),
         ("y", _D),
         ("work", _D),
         ("xhd_t", ctypes.c_double),
@@ -110,8 +106,11 @@ def kernel_library(n: int) -> ctypes.CDLL:
 
         source = f"#define CPLANT_NJ {int(n)}\n" + with_layout(SOURCE.read_text())
         lib = load_shared(cached_shared_library("mrmgen_cplant", source, opt="-O3"))
-        for name in ("cplant_sense", "cplant_period", "cplant_loop"):
+        for name in ("cplant_sense", "cplant_period", "cplant_loop", "cplant_work_doubles"):
             getattr(lib, name).restype = ctypes.c_int
+        lib.cplant_work_doubles.argtypes = [ctypes.c_int]
+        lib.cplant_rigid.restype = None
+        lib.cplant_rigid.argtypes = [ctypes.c_void_p, _D, _D, _D, _D]
         lib.cplant_sense.argtypes = [ctypes.c_void_p, ctypes.c_double, _D, _D]
         lib.cplant_period.argtypes = [ctypes.c_void_p, ctypes.c_double, _D]
         lib.cplant_loop.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_double]
@@ -119,109 +118,6 @@ def kernel_library(n: int) -> ctypes.CDLL:
         lib.cplant_loop.argtypes += [_D] * 4 + [ctypes.c_void_p]
         _KERNELS[n] = lib
     return _KERNELS[n]
-
-
-# ----------------------------------------------------------------------------- M and c + g by ADAM
-
-
-def rigid_body_function(chain: Chain):
-    """casadi.Function `(q, qd, axes (3 x n, unit, joint frames)) -> (M (n x n), c + g (n))` of
-    `chain` with its joint axes replaced by `axes`, by ADAM from its URDF."""
-    import adam.casadi
-    import casadi as ca
-
-    from mrmgen.urdf.export import chain_urdf
-
-    n = chain.n
-    placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
-    gravity = np.array([*chain.gravity, 0.0, 0.0, 0.0], float)  # ADAM's default is 9.80665
-    # the root is the URDF's link without a parent: BASE_LINK
-    kd = adam.casadi.KinDynComputations(chain_urdf(placeholder), [j.name for j in chain.joints], gravity=gravity)
-    axes = ca.SX.sym("axes", 3, n)
-    # ADAM 0.5.0 (pinned) keeps each joint's axis on the joint and its motion subspace in a cache
-    # built from it: set both symbolic (checked against Pinocchio by tests/test_compiled_plant.py)
-    algos = kd.rbdalgos
-    joints = {j.name: j for j in algos.model.joints.values()}
-    for k, j in enumerate(chain.joints):
-        joints[j.name].axis = algos.math.asarray(axes[:, k])
-    algos._prepare_tree_cache()
-    q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
-    base = ca.SX.eye(4)  # the fixed base: identity pose, at rest
-    M = kd.mass_matrix(base, q)[6:, 6:]
-    h = kd.bias_force(base, q, ca.SX.zeros(6), qd)[6:]
-    out = ca.cse([ca.densify(M), ca.densify(h)])  # M and h share the kinematics
-    return ca.Function(RIGID, [q, qd, axes], out, ["q", "qd", "axes"], ["M", "nle"])
-
-
-_EVAL_DEF = re.compile(
-    r"^(static int casadi_f\d+\(const casadi_real\*\* arg, casadi_real\*\* res, "
-    r"casadi_int\* iw, casadi_real\* w, int mem\) \{)$",
-    re.M,
-)
-_MEM_ONLY_DEF = re.compile(r"^(\w[\w ]* \w+_(?:release|incref|decref)\((?:int mem|void)\) \{)$", re.M)
-
-
-def rigid_body_source(fn) -> str:
-    """C text of the CasADi function `fn`, clean under the strict flags (CasADi's evaluation
-    functions take iw, w, mem whether they use them or not)."""
-    import casadi as ca
-
-    opts: dict[str, Any] = {"with_header": False, "with_export": False, "casadi_int": "long long int", "verbose": False}
-    with tempfile.TemporaryDirectory() as tmp:
-        cg = ca.CodeGenerator(f"{RIGID}.c", opts)
-        cg.add(fn)
-        cg.generate(tmp + "/")
-        text = (Path(tmp) / f"{RIGID}.c").read_text()
-    text = _EVAL_DEF.sub(r"\1\n  (void)arg; (void)iw; (void)w; (void)mem;", text)
-    return _MEM_ONLY_DEF.sub(lambda m: m.group(1) + ("\n  (void)mem;" if "int mem" in m.group(1) else ""), text)
-
-
-_RIGID_LIBS: dict[str, tuple[ctypes.CDLL, int, int]] = {}  # this process's, by chain geometry
-
-
-def _rigid_library(chain: Chain) -> tuple[ctypes.CDLL, int, int]:
-    """(library, iw size, w size) of `chain`'s rigid-body function, built once per geometry and
-    cached by it (runtime.build's `cached_library_by_content`): a rerun neither imports ADAM nor
-    builds the CasADi function; the work sizes come from the library's own `_work` query."""
-    from mrmgen.runtime.build import cached_library_by_content, load_shared
-    from mrmgen.urdf.export import chain_urdf
-
-    placeholder = replace(chain, joints=tuple(replace(j, axis=(0.0, 0.0, 1.0)) for j in chain.joints))
-    geometry = chain_urdf(placeholder) + repr(chain.gravity)
-    key = hashlib.sha256(geometry.encode()).hexdigest()
-    if key not in _RIGID_LIBS:
-        lib = load_shared(
-            cached_library_by_content(RIGID, f"rigid {key}", lambda: rigid_body_source(rigid_body_function(chain)))
-        )
-        sizes = [ctypes.c_longlong() for _ in range(4)]  # CasADi's casadi_int, as generated
-        getattr(lib, f"{RIGID}_work")(*map(ctypes.byref, sizes))
-        _RIGID_LIBS[key] = (lib, sizes[2].value, sizes[3].value)
-    return _RIGID_LIBS[key]
-
-
-class RigidBody:
-    """The compiled `(q, qd) -> (M, c + g)` of one chain, callable from Python for checks."""
-
-    def __init__(self, chain: Chain):
-        self.n = chain.n
-        self.axes = np.array([np.asarray(j.axis, float) / np.linalg.norm(j.axis) for j in chain.joints]).ravel()
-        self.lib, sz_iw, sz_w = _rigid_library(chain)
-        self.address = ctypes.cast(getattr(self.lib, RIGID), ctypes.c_void_p).value
-        self.iw = np.zeros(max(1, sz_iw), np.int64)
-        self.rw = np.zeros(max(1, sz_w), float)
-        self._fn = getattr(self.lib, RIGID)
-        self._fn.restype = ctypes.c_int
-
-    def __call__(self, q, qd):
-        n = self.n
-        q, qd = (np.ascontiguousarray(v, float) for v in (q, qd))
-        M, nle = np.zeros((n, n)), np.zeros(n)
-        arg = (_D * 3)(q.ctypes.data_as(_D), qd.ctypes.data_as(_D), self.axes.ctypes.data_as(_D))
-        res = (_D * 2)(M.ctypes.data_as(_D), nle.ctypes.data_as(_D))
-        iw = self.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
-        if self._fn(arg, res, iw, self.rw.ctypes.data_as(_D), 0):
-            raise PlantError("rigid-body function failed")
-        return M.T.copy(), nle  # column-major out
 
 
 # ----------------------------------------------------------------------------- the plant
@@ -240,20 +136,26 @@ def _z_to(a: np.ndarray) -> np.ndarray:
 
 
 def z_frames(chain: Chain, axes: np.ndarray, motors: np.ndarray) -> dict[str, np.ndarray]:
-    """The kernel's kinematic constants of `chain` with unit joint and motor axes (3 x n, joint
-    frames): with A_k taking z to axis k, joint origins r_k = A_(k-1)^T origin_k, rotations
-    K_k = A_(k-1)^T rot_k A_k, motor axes A_(k-1)^T rot_k motor_k and the tool A_(n-1)^T tool,
-    so that a joint costs the kernel one product with K_k and a turn about z."""
+    """The kernel's constants of `chain` with unit joint and motor axes (3 x n, joint frames): with
+    A_k taking z to axis k, joint origins r_k = A_(k-1)^T origin_k, rotations
+    K_k = A_(k-1)^T rot_k A_k, motor axes A_(k-1)^T rot_k motor_k, the tool A_(n-1)^T tool, so that
+    a joint costs the kernel one product with K_k and a turn about z; and each link's mass, centre
+    of mass A_k^T com and inertia A_k^T I A_k about it (xx yy zz xy xz yz), as z-frame k sees
+    them (the link's own frame is z-frame k turned back by A_k^T)."""
     prev = np.eye(3)
-    r, K, m = [], [], []
+    r, K, m, body = [], [], [], []
     for k, j in enumerate(chain.joints):
         rot, A = rot_rpy(j.origin_rpy), _z_to(axes[:, k])
         r.append(prev.T @ np.asarray(j.origin_xyz, float))
         K.append(prev.T @ rot @ A)
         m.append(prev.T @ rot @ motors[:, k])
+        ixx, iyy, izz, ixy, ixz, iyz = j.link.inertia
+        inertia = A.T @ np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]], float) @ A
+        com = A.T @ np.asarray(j.link.com, float)
+        body.append([j.link.mass, *com, *np.diag(inertia), inertia[0, 1], inertia[0, 2], inertia[1, 2]])
         prev = A
     tool = prev.T @ np.asarray(chain.tool_xyz, float)
-    return {"origin": np.ravel(r), "rot": np.ravel(K), "motor": np.ravel(m), "tool": tool}
+    return {"origin": np.ravel(r), "rot": np.ravel(K), "motor": np.ravel(m), "tool": tool, "body": np.ravel(body)}
 
 
 class CompiledPlant:
@@ -274,7 +176,6 @@ class CompiledPlant:
         self.ts = float(chain.controller.sample_period)
         self.substeps = int(sim.substeps if substeps is None else substeps)
         self.h = self.ts / self.substeps
-        self.rigid = RigidBody(self.true_chain)
         self._lib = kernel_library(n)
         tc, hu = self.true_chain, self.human
         self._par = {
@@ -285,24 +186,30 @@ class CompiledPlant:
             "fric": self.ref.fr.ravel().copy(),
             "ripple": self.ripple.ravel().copy(),
             "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
+            "gravity": np.array(tc.gravity, float),
         }
         self.y = np.zeros(2 * n)
         self.tau = np.zeros(n)
         self.out = np.zeros(2 * n + 12)
-        self._work = np.zeros(24 * n + 2 * n * n + 12)
+        self._work = np.zeros(self._lib.cplant_work_doubles(n))
         s = _CPlant()
         s.n, s.nsub, s.link, s.h = n, self.substeps, int(self.interaction_path == "link"), self.h
         for k, v in self._par.items():
             setattr(s, k, v.ctypes.data_as(_D))
         s.eps, s.gh, s.ch, s.ramp = self.eps, hu.stiffness, hu.damping, hu.ramp_time
-        s.rigid = self.rigid.address
-        s.iw = self.rigid.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
-        s.rw = self.rigid.rw.ctypes.data_as(_D)
         s.y, s.work = self.y.ctypes.data_as(_D), self._work.ctypes.data_as(_D)
         self._s = s
         self._sref = ctypes.byref(s)
         self._tau_p, self._out_p = self.tau.ctypes.data_as(_D), self.out.ctypes.data_as(_D)
         self.reset()
+
+    def rigid(self, q, qd) -> tuple[np.ndarray, np.ndarray]:
+        """(M(q), c(q, qd) + g(q)) of the true chain, as the kernel computes them."""
+        n = self.n
+        q, qd = (np.ascontiguousarray(v, float) for v in (q, qd))
+        M, nle = np.zeros((n, n)), np.zeros(n)
+        self._lib.cplant_rigid(self._sref, *(v.ctypes.data_as(_D) for v in (q, qd, M, nle)))
+        return M, nle
 
     def reset(self, q0=None, qd0=None) -> None:
         n = self.n

@@ -8,14 +8,14 @@ from pathlib import Path
 
 import numpy as np
 
-from mrmgen.runtime.simulation.compiled_plant import SOURCE, CompiledPlant, rigid_body_function, rigid_body_source
+from mrmgen.runtime.simulation.compiled_plant import SOURCE, CompiledPlant
 from mrmgen.runtime.simulation.plant_layout import with_layout
 
 HARNESS = r"""
 #include <stdio.h>
 #include <string.h>
 #include "plant_layout.h"
-int mrmgen_rigid(const double **, double **, long long *, double *, int);
+int cplant_work_doubles(int);
 int cplant_loop(cplant_t *, const cctrl_t *, int, int, double, int, const double *, double *, double *, double *,
                 clog_t *);
 enum { N = @NJ@, P = @PERIODS@ };
@@ -28,8 +28,7 @@ static int pd(void *s, const double *q, const double *qd, const double *tc, cons
 static void desired(const void *s, double *q_d, double *x_hd)
 {   memcpy(q_d, s, N * sizeof(double)); x_hd[0] = x_hd[1] = x_hd[2] = 0.0; }
 @PARAMETERS@
-static double y[2 * N], work[24 * N + 2 * N * N + 12], rw[@SZ_W@ + 1], noise[P * (3 * N + 3)];
-static long long iw[@SZ_IW@ + 1];
+static double y[2 * N], work[@WORK@], noise[P * (3 * N + 3)];
 static double lq[P * N], lqd[P * N], lqdd[P * N], ltau[P * N], ltc[P * N], lf[P * 3], lx[P * 3], lxh[P * 3], lxe[P * 3];
 static int lst[P];
 int main(void)
@@ -39,7 +38,8 @@ int main(void)
     p.n = N; p.nsub = @NSUB@; p.link = @LINK@; p.h = @H@;
     p.origin = origin; p.rot = rot; p.axis = axis; p.motor = motor; p.im = im; p.beta = beta; p.fric = fric;
     p.ripple = ripple; p.tool = tool; p.eps = @EPS@; p.gh = @GH@; p.ch = @CH@; p.ramp = @RAMP@; p.human = human;
-    p.rigid = mrmgen_rigid; p.iw = iw; p.rw = rw; p.y = y; p.work = work;
+    p.body = body; p.gravity = gravity; p.y = y; p.work = work;
+    if (cplant_work_doubles(N) > (int)(sizeof work / sizeof work[0])) return 3;
     memcpy(y, q0, sizeof q0);
     c.state = (void *)q0; c.step = pd; c.desired = desired; c.internals = NULL; c.weights = NULL;
     c.w1 = NULL;
@@ -54,22 +54,20 @@ int main(void)
 
 def write_harness(cp: CompiledPlant, folder: Path, periods: int) -> list[Path]:
     """The harness of `cp` (its parameters, path and step) for `periods` periods in `folder`:
-    the C sources to compile together (the plant, ADAM's function, the program)."""
+    the C sources to compile together (the plant, the program)."""
     n = cp.n
 
     def arr(name, v):
         return f"static const double {name}[] = {{{', '.join(repr(float(x)) for x in np.ravel(v))}}};"
 
     params = "\n".join(arr(k, v) for k, v in cp._par.items()) + "\n" + arr("q0", cp.q0)
-    fn = rigid_body_function(cp.true_chain)
     defs = {
         "NJ": n, "PERIODS": periods, "NSUB": cp.substeps, "LINK": int(cp.interaction_path == "link"),
         "H": repr(cp.h), "EPS": repr(cp.eps), "GH": repr(cp.human.stiffness), "CH": repr(cp.human.damping),
-        "RAMP": repr(cp.human.ramp_time), "TS": repr(cp.ts), "SZ_W": int(fn.sz_w()), "SZ_IW": int(fn.sz_iw()),
+        "RAMP": repr(cp.human.ramp_time), "TS": repr(cp.ts), "WORK": len(cp._work),
     }  # fmt: skip
     text = with_layout(HARNESS).replace("@PARAMETERS@", params)
     for k, v in defs.items():
         text = text.replace(f"@{k}@", str(v))
     (folder / "main.c").write_text(text)
-    (folder / "rigid.c").write_text(rigid_body_source(fn))
-    return [SOURCE, folder / "rigid.c", folder / "main.c"]
+    return [SOURCE, folder / "main.c"]

@@ -3,8 +3,8 @@
  * harness of plant_harness.py). Their ctypes mirrors are in plant_kernel.py and
  * compiled_plant.py; tests/test_plant_layout.py compares them with the sizes and offsets the C
  * compiler reports (plant_layout / cplant_layout). The two kernels are kept apart on purpose:
- * the reference plant (Pinocchio's M and c + g) checks the compiled one (ADAM's), so they share
- * this layout and nothing of the arithmetic. */
+ * the reference plant (Pinocchio's M and c + g) checks the compiled one (its own recursions), so
+ * they share this layout and nothing of the arithmetic. */
 #ifndef MRMGEN_PLANT_LAYOUT_H
 #define MRMGEN_PLANT_LAYOUT_H
 
@@ -30,8 +30,6 @@ typedef struct {
                                    * sensor's tau_c), 0 motor (MODEL.md 7: tau_jf beside tau, unseen) */
 } plant_t;
 
-/* CasADi's calling convention (casadi_int = long long int) */
-typedef int (*rigid_fn)(const double **arg, double **res, long long *iw, double *w, int mem);
 /* <name>_ctrl_* of a double-precision generated controller (INTERFACE.md) */
 typedef int (*step_fn)(void *s, const double *q, const double *qd, const double *tau_c, const double *force,
                        double *tau);
@@ -50,11 +48,11 @@ typedef struct {
     const double *tool;           /* 3, in z-frame n - 1 */
     double eps, gh, ch, ramp;     /* smooth-sign velocity; G_H, C_H; smooth-start time */
     const double *human;          /* 4n: q0, amplitude, omega, phase of q_H(t) */
-    rigid_fn rigid;               /* (q, qd, axis) -> (M n x n, c + g n) of the true chain */
-    long long *iw;                /* its integer and real work arrays */
-    double *rw;
+    const double *body;           /* 10n: link k's mass, centre of mass (3) and inertia about it (xx yy zz xy
+                                   * xz yz), in z-frame k: the true chain's, every inertial parameter */
+    const double *gravity;        /* 3, base frame */
     double *y;                    /* 2n: (q, qd) at the last sample instant */
-    double *work;                 /* 24 n + 2 n n + 12 doubles: accel 16 n + 2 n n, then RK4 */
+    double *work;                 /* cplant_work_doubles(n) doubles: accel's, then RK4's */
     double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
     int xhd_valid;
 } cplant_t;
