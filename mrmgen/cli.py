@@ -372,6 +372,10 @@ def _print_metrics(m: dict) -> None:
     ):
         if key in m:
             print(f"  {key:<26} {m[key]:.4g}" if isinstance(m[key], float) else f"  {key:<26} {m[key]}")
+        if key == "intention_error_ratio" and "intention" in m.get("acceptance", {}).get("criteria", {}):
+            from mrmgen.runtime.simulation.verdict import intention_summary
+
+            print(f"  {'':<26} {intention_summary(m['acceptance']['criteria']['intention'])}")
 
 
 def _cmd_run(args) -> int:

@@ -129,7 +129,7 @@ def test_metrics_record_each_criterion_with_its_threshold(chain, libs):
     assert crit["saturation"]["threshold"] == ACCEPT_SATURATION_FRACTION
     for c in crit.values():
         if c.get("measured_against") == "kinematic_floor":  # the floor alone reaches the threshold
-            assert c["value"] == max(0.0, m[c["metric"]] - c["kinematic_floor_ratio"])
+            assert c["value"] == max(0.0, m[c["metric"]] - c["floor"])
         else:
             assert c["value"] == m[c["metric"]]
         assert isinstance(c["passed"], bool)

@@ -18,6 +18,7 @@ from mrmgen.runtime.simulation.verdict import (
     FLOOR_KEY,
     OSCILLATION_FRACTION,
     acceptance,
+    intention_summary,
 )
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.status import STATUS
@@ -94,14 +95,35 @@ def test_an_intention_criterion_the_floor_makes_unreachable_is_measured_beyond_t
     # the floor alone, 0.14 of the motion, is above the 0.10 threshold: the error beyond it counts
     a = acceptance(_metrics(intention_error_ratio=0.156, kinematic_floor_ratio=0.143))
     i = a["criteria"]["intention"]
-    assert i["measured_against"] == "kinematic_floor" and i["unmeasured_value"] == 0.156
-    assert i["value"] == pytest.approx(0.013) and i["passed"] and a["passed"]
-    assert a["verdict"].startswith("accepted (intention measured beyond the controller's kinematic-model floor")
-    assert FLOOR_KEY in a["verdict"]
+    assert i["measured_against"] == "kinematic_floor" and i["raw_value"] == 0.156 and i["floor"] == 0.143
+    assert i["value"] == pytest.approx(0.013) and i["passed"] and a["passed"] and i["can_fail"]
+    assert a["verdict"] == (
+        "accepted (intention judged beyond the controller's kinematic-model floor: error 0.156 of the motion, "
+        f"floor 0.143 (from {FLOOR_KEY}), judged 0.013)"
+    )
     # and beyond the floor by more than the threshold: not accepted, said against the floor
     a = acceptance(_metrics(intention_error_ratio=0.3, kinematic_floor_ratio=0.143))
     assert not a["passed"] and "beyond the kinematic floor 0.157 of the motion" in a["verdict"]
+    assert "(error 0.3, floor 0.143)" in a["verdict"] and a["criteria"]["intention"]["can_fail"]
     assert FLOOR_KEY in a["causes"][0]["keys"]
+
+
+def test_a_floor_above_the_whole_error_is_reported_as_a_criterion_that_cannot_fail():
+    """A Panda's numbers: the floor 0.1303 exceeds the measured 0.1299, so the judged excess is 0;
+    the raw value, the floor and the judged value stay side by side, and the verdict says that the
+    run does not test the estimate."""
+    a = acceptance(_metrics(intention_error_ratio=0.1299, kinematic_floor_ratio=0.1303))
+    i = a["criteria"]["intention"]
+    assert (i["raw_value"], i["floor"], i["value"]) == (0.1299, 0.1303, 0.0)
+    assert i["can_fail"] is False and i["passed"] and a["passed"]
+    assert "error 0.1299 of the motion, floor 0.1303" in a["verdict"] and "judged 0" in a["verdict"]
+    assert "could not fail in this run" in a["verdict"] and f"lower {FLOOR_KEY}" in a["verdict"]
+    line = intention_summary(i)
+    assert line == "raw 0.1299, kinematic floor 0.1303, judged 0 < 0.1 (against the floor); cannot fail in this run"
+    # below the threshold the floor is reported and nothing is subtracted: the criterion can fail
+    i = acceptance(_metrics(intention_error_ratio=0.05, kinematic_floor_ratio=0.06))["criteria"]["intention"]
+    assert (i["raw_value"], i["floor"], i["value"], i["can_fail"]) == (0.05, 0.06, 0.05, True)
+    assert intention_summary(i) == "raw 0.05, kinematic floor 0.06, judged 0.05 < 0.1 (against the motion)"
 
 
 def test_a_reachable_intention_criterion_is_not_loosened_by_the_floor():
@@ -164,6 +186,17 @@ def test_the_bundled_example_keeps_its_keys_and_is_accepted_with_margins(tmp_pat
     assert data["acceptance"]["verdict"] == "accepted"
     assert data["torque_rate_limited_fraction"] == 0.0 and data["status_counts"]["OK"] == 6000
     assert all(c["relative_margin"] > 0.2 for n, c in data["acceptance"]["criteria"].items() if n != "status")
+    i = data["acceptance"]["criteria"]["intention"]  # raw, floor and judged side by side
+    assert i["raw_value"] == data["intention_error_ratio"] == i["value"] and i["can_fail"] is True
+    assert i["floor"] == data["kinematic_floor_ratio"] < i["threshold"]
+
+
+def test_cli_prints_the_raw_intention_ratio_beside_its_floor_and_judged_value(tmp_path):
+    r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--duration", "3", "--quiet", "--controller", "c")
+    lines = r.stdout.splitlines()
+    k = next(i for i, line in enumerate(lines) if line.split()[:1] == ["intention_error_ratio"])
+    data = strict_load((tmp_path / "sim" / "metrics.json").read_text())
+    assert lines[k + 1].strip() == intention_summary(data["acceptance"]["criteria"]["intention"])
 
 
 def test_cli_a_short_run_says_it_needs_a_longer_one(tmp_path):

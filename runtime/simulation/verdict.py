@@ -136,22 +136,16 @@ def run_diagnostics(tr: Trajectory, m: dict) -> dict:
 # ----------------------------------------------------------------------------- the verdict
 
 
-def _fmt(value: float) -> str:
-    return f"{value:.3g}" if math.isfinite(value) else "undefined"
+def _fmt(value: float, digits: int = 3) -> str:
+    return f"{value:.{digits}g}" if math.isfinite(value) else "undefined"
 
 
 def _criterion(c: Criterion, m: dict) -> dict:
     value = float(m[c.metric])
     entry: dict = {"metric": c.metric, "threshold": c.threshold, "relation": "<=" if c.name == "status" else "<"}
     if c.name == "intention":
-        floor_ratio = m["kinematic_floor_ratio"]
-        entry["kinematic_floor_ratio"] = floor_ratio
-        if math.isfinite(floor_ratio) and floor_ratio >= c.threshold:  # unreachable for any controller
-            entry["measured_against"] = "kinematic_floor"
-            entry["unmeasured_value"] = value
-            value = max(0.0, value - floor_ratio)  # the error the floor does not explain
-        else:
-            entry["measured_against"] = "motion"
+        entry.update(_intention_against_floor(value, m["kinematic_floor_ratio"], c.threshold))
+        value = entry["value"]
     ok = bool(value <= c.threshold) if c.name == "status" else bool(value < c.threshold)
     entry["value"] = value
     entry["passed"] = ok
@@ -161,6 +155,23 @@ def _criterion(c: Criterion, m: dict) -> dict:
     return entry
 
 
+def _intention_against_floor(raw: float, floor: float, threshold: float) -> dict:
+    """The intention ratio as measured (`raw_value`), the controller's kinematic-model floor
+    (`floor`) and the value judged (`value`, docs/verdicts.md): the raw ratio, or, when the floor
+    alone reaches the threshold (no controller could meet it), the excess beyond the floor.
+    `can_fail` is false when that excess is 0 because the floor is at least the whole measured
+    error: the run then does not test the estimate at all."""
+    beyond = math.isfinite(floor) and floor >= threshold
+    judged = max(0.0, raw - floor) if beyond else raw
+    return {
+        "raw_value": raw,
+        "floor": floor,
+        "value": judged,
+        "measured_against": "kinematic_floor" if beyond else "motion",
+        "can_fail": not (beyond and raw <= floor),
+    }
+
+
 def _failure_text(c: Criterion, e: dict, m: dict) -> str:
     if c.name == "status":
         counts = ", ".join(f"{k} {v}" for k, v in m["status_counts"].items() if k != "OK" and v)
@@ -168,13 +179,40 @@ def _failure_text(c: Criterion, e: dict, m: dict) -> str:
     elif e.get("measured_against") == "kinematic_floor":
         text = (
             f"intention error beyond the kinematic floor {_fmt(e['value'])} of the motion, must be < {c.threshold:g} "
-            f"(error {_fmt(e['unmeasured_value'])}, floor {_fmt(e['kinematic_floor_ratio'])})"
+            f"(error {_fmt(e['raw_value'], 4)}, floor {_fmt(e['floor'], 4)})"
         )
     else:
         text = f"{c.doc} {_fmt(e['value'])}, must be < {c.threshold:g}"
     if e["first_failed_s"] is not None:
         text += f", from t = {e['first_failed_s']:.3g} s"
     return text
+
+
+def floor_sentence(e: dict) -> str:
+    """What the verdict adds about the intention criterion when the floor decides how it is
+    judged (empty when it does not)."""
+    if e.get("measured_against") != "kinematic_floor":
+        return ""
+    said = (
+        f"intention judged beyond the controller's kinematic-model floor: error {_fmt(e['raw_value'], 4)} of the "
+        f"motion, floor {_fmt(e['floor'], 4)} (from {FLOOR_KEY}), judged {_fmt(e['value'], 4)}"
+    )
+    if not e["can_fail"]:
+        said += (
+            "; the floor is at least the whole error, so the intention criterion could not fail in this run "
+            f"and does not test the estimate (lower {FLOOR_KEY} to test it)"
+        )
+    return said
+
+
+def intention_summary(e: dict) -> str:
+    """The intention criterion's raw ratio, floor and judged value side by side, for the terminal
+    (the line after `intention_error_ratio`)."""
+    text = (
+        f"raw {_fmt(e['raw_value'], 4)}, kinematic floor {_fmt(e['floor'], 4)}, judged {_fmt(e['value'], 4)} "
+        f"{e['relation']} {e['threshold']:g} (against the {'floor' if e['measured_against'] == 'kinematic_floor' else 'motion'})"
+    )
+    return text + ("; cannot fail in this run" if not e["can_fail"] else "")
 
 
 def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
@@ -194,7 +232,7 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
             out.append({"criteria": [name], "cause": "the human's intended motion is zero", "keys": [_NO_MOTION]})
         else:
             cause, keys = _CAUSES[name]
-            floor_ratio = criteria["intention"]["kinematic_floor_ratio"]
+            floor_ratio = criteria["intention"]["floor"]
             if name == "intention" and math.isfinite(floor_ratio) and floor_ratio >= ACCEPT_INTENTION_RATIO / 2:
                 keys = (*keys, FLOOR_KEY)  # the floor is a large part of the error
             out.append({"criteria": [name], "cause": cause, "keys": list(keys)})
@@ -223,13 +261,8 @@ def acceptance(m: dict) -> dict:
             f"this run is {duration:g} s; run longer (--duration)"
         )
     elif not failed:
-        floor = out["criteria"]["intention"]
-        out["verdict"] = "accepted"
-        if floor["measured_against"] == "kinematic_floor":
-            out["verdict"] += (
-                f" (intention measured beyond the controller's kinematic-model floor, "
-                f"{_fmt(floor['kinematic_floor_ratio'])} of the motion, from {FLOOR_KEY})"
-            )
+        said = floor_sentence(out["criteria"]["intention"])
+        out["verdict"] = "accepted" + (f" ({said})" if said else "")
     else:
         why = "; ".join(f"likely {c['cause']}: change {', '.join(c['keys'])}" for c in out["causes"])
         out["verdict"] = "not accepted: " + "; ".join(texts) + (f"; {why}" if why else "")
