@@ -204,8 +204,9 @@ def simulate(
 ) -> dict:
     """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
-    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`, and `target`
-    (with controller "target": the processor in the loop, docs/targets.md)."""
+    `intention` (switches), `overrides` ({"plant": {...}}), `figures`, `precision`, `target`
+    (with controller "target": the processor in the loop, docs/targets.md), and `on_metrics`, a
+    function called with the metrics once metrics.json is written, before the figures are drawn."""
     from mrmgen.runtime.simulation.simulate import simulate as run
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
@@ -222,6 +223,8 @@ def simulate(
         from mrmgen.targets import TARGETS
 
         _choice(options["target"], "target", tuple(TARGETS))
+    if options.get("on_metrics") is not None and not callable(options["on_metrics"]):
+        raise TypeError(f"on_metrics: must be a function of the metrics, got {options['on_metrics']!r}")
     return run(chain, out, controller=controller, duration=duration, seed=seed, progress=progress, **options)
 
 

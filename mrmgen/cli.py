@@ -312,8 +312,26 @@ def _cmd_simulate(args) -> int:
         with_overrides(chain, overrides)
     except ConfigError as exc:
         raise UsageError(f"--set {exc.key}: {exc.problem}") from None
+    said: list[int] = []
+
+    def report(m: dict) -> None:  # as soon as metrics.json is written, before the figures are drawn
+        _print_metrics(m)
+        if "target" in m:  # processor in the loop: the measured cost per step against T_s
+            c = m["target"]
+            print(
+                f"  on {c['target']} ({c['precision']}): {c['mean_per_step']:.0f} {c['unit']} per step on average, "
+                f"{c['max_per_step']:.0f} at most; {c['fraction_of']}: {100 * c['fraction_of_period']:.3g} % of T_s"
+                + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else "")
+            )
+            if c["fraction_of_period"] > 1:
+                _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
+        figures = len(m.get("figures", []))
+        print(f"wrote metrics.json to {args.output}" + (f"; its {figures} figures follow" if figures else ""))
+        said.append(_verdict(m))
+        sys.stdout.flush()
+
     try:
-        m = api.simulate(
+        api.simulate(
             chain,
             Path(args.output),
             controller=args.controller,
@@ -324,21 +342,11 @@ def _cmd_simulate(args) -> int:
             plant=args.plant,
             precision=args.precision,
             target=args.target,
+            on_metrics=report,
         )
     except PlantError as exc:
         return _diverged(exc)
-    _print_metrics(m)
-    if "target" in m:  # processor in the loop: the measured cost per step against T_s
-        c = m["target"]
-        print(
-            f"  on {c['target']} ({c['precision']}): {c['mean_per_step']:.0f} {c['unit']} per step on average, "
-            f"{c['max_per_step']:.0f} at most; {c['fraction_of']}: {100 * c['fraction_of_period']:.3g} % of T_s"
-            + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else "")
-        )
-        if c["fraction_of_period"] > 1:
-            _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
-    print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")
-    return _verdict(m)
+    return said[0]
 
 
 def _warn(lines) -> None:

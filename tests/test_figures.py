@@ -9,6 +9,7 @@ from PIL import Image
 
 from mrmgen.config import load
 from mrmgen.runtime.ccontroller import build_c_controller, cached_c_controller, controller_translation_unit
+from mrmgen.runtime.simulation.figure_cache import figure_names
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.plots import write_figures
 from mrmgen.runtime.simulation.simulate import run
@@ -52,14 +53,26 @@ def test_figures_are_numbered_sized_for_their_joints_and_show_the_verdict(tmp_pa
     names = write_figures(tr, tmp_path, m)
     again = write_figures(tr, tmp_path / "again", m)
     assert again == names and all((tmp_path / n).read_bytes() == (tmp_path / "again" / n).read_bytes() for n in names)
-    assert [int(n[3 : n.index("_")]) for n in names] == list(range(1, 13))  # Fig. 1 .. Fig. 12
+    assert [int(n[3 : n.index("_")]) for n in names] == list(range(1, 11))  # Fig. 1 .. Fig. 10
+    assert names == figure_names(tr)  # listed in metrics.json before they are drawn
     for name in names:
         width, height = Image.open(tmp_path / name).size
         assert width <= 800 and height <= 1100, (name, width, height)  # readable at 7 joints too
     small = Image.open(tmp_path / "fig3_tracking_errors.png").size[1]
     assert (small > 800) == (joints == 7)  # one panel per joint
-    verdict = np.asarray(Image.open(tmp_path / "fig12_verdict.png").convert("RGB"), int)
+    verdict = np.asarray(Image.open(tmp_path / "fig10_verdict.png").convert("RGB"), int)
     green, red = (verdict == [44, 160, 44]).all(axis=2).sum(), (verdict == [214, 39, 40]).all(axis=2).sum()
     failed = sum(not c["passed"] for c in m["acceptance"]["criteria"].values())
     assert (green > 2000) == (failed < len(m["acceptance"]["criteria"]))  # a green bar per criterion met
     assert (red > 2000) == (failed > 0)  # a red bar per criterion missed (the dashed threshold is thin)
+
+
+def test_a_faulted_step_adds_the_status_figure(tmp_path):
+    """Fig. 11 (status codes over time) is drawn only when some step was not OK."""
+    chain = load(EXAMPLE)
+    tr = run(chain, controller="c", duration=0.2)
+    assert not tr.status.any() and "fig11_status_codes.png" not in figure_names(tr)
+    tr.status[50] = 4
+    m = metrics(tr)
+    names = write_figures(tr, tmp_path, m)
+    assert names == figure_names(tr) and names[-1] == "fig11_status_codes.png"

@@ -263,9 +263,7 @@ def test_metrics_json_and_figures(chain, tmp_path, capsys, monkeypatch):
         "fig7_intention_estimate.png",
         "fig8_interaction_force.png",
         "fig9_impedance_error.png",
-        "fig10_status_codes.png",
-        "fig11_tool_path.png",
-        "fig12_verdict.png",
+        "fig10_verdict.png",
     }
     assert names <= set(data["figures"])
     for name in names:

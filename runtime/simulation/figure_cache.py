@@ -23,6 +23,24 @@ KEEP = 16  # sets of figures (about 0.6 MB each for two joints)
 _LOGGED = ("t", "q", "q_d", "q_h", "tau", "force", "x", "x_hd", "x_hat", "status", "z", "w_t", "w2", "x0")
 
 
+def figure_names(tr) -> list[str]:
+    """The files `plots.write_figures(tr, ...)` writes, in order, without drawing them (nor
+    importing matplotlib): metrics.json lists them before they are drawn."""
+    names = [
+        "fig1_joint_positions.png",
+        "fig2_intention_error.png",
+        "fig3_tracking_errors.png",
+        "fig4_control_torques.png",
+        *(["fig5_fuzzy_weights.png"] if len(tr.w2) else []),
+        "fig6_membership_functions.png",
+        "fig7_intention_estimate.png",
+        "fig8_interaction_force.png",
+        *(["fig9_impedance_error.png"] if tr.z is not None else []),
+        "fig10_verdict.png",
+    ]
+    return names + (["fig11_status_codes.png"] if np.any(tr.status) else [])
+
+
 def figures_key(tr, m: dict) -> str:
     """SHA-256 of everything `plots.write_figures(tr, _, m)` reads, and of what draws it."""
     from mrmgen.runtime.build import generator_digest  # plots.py is among the package's sources

@@ -1,10 +1,12 @@
-"""The figures of a closed-loop run: each answers one question at a glance.
+"""The figures of a closed-loop run: each answers one question at a glance (docs/output.md).
 
 Fig. 1-6 follow the paper's Section IV (joint positions, tracking errors, control torques, fuzzy
-weights, membership functions), with one panel per joint where lines would overlap; Fig. 7-11
-show what the acceptance is judged on (intention estimate and its error, interaction force,
-impedance error z of eq. 30, status codes, tool path), with the metric windows shaded and the
-thresholds drawn; Fig. 12 sums the verdict up.
+weights, membership functions), with one panel per joint where lines would overlap; Fig. 2 and
+7-9 show what the acceptance is judged on (the intention error with the controller's
+kinematic-model floor, the estimate and its error per axis, the interaction force, the impedance
+error z of eq. 30), with the metric windows shaded and in the legend, and the thresholds drawn;
+Fig. 10 sums the verdict up; Fig. 11, the status codes over time, is drawn only when some step
+was not OK.
 
 Uses matplotlib's object API with the Agg canvas (no pyplot, no display, no global state), a
 fixed layout (no constrained-layout solver) and at most `MAX_POINTS` samples per line, so that
@@ -23,6 +25,7 @@ from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
 from mrmgen.status import STATUS
 
 _LABELS = ("N", "Nm", "Z", "Pm", "P")
+_LABEL_COLOURS = dict(zip(_LABELS, ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd")))
 MAX_POINTS = 1500  # per line: a 7.5 in wide figure at 100 dpi has 750 pixel columns
 _DPI = 100
 _WIDTH = 7.5  # in
@@ -32,11 +35,12 @@ _WINDOW = {"color": "#fff3c4", "zorder": 0}  # the shading of a metric's time wi
 _THRESHOLD = {"color": "#d62728", "ls": "--", "lw": 1.0}
 
 
-def _figure(rows: int, title: str, row_height: float = _ROW, cols: int = 1, legend=True, span=None):
-    """A figure of `rows` x `cols` panels with room for a title and (`legend`) a legend on top.
-    `span`: the time axis (t0, t1) of every panel, with ticks on the bottom row only (not
-    matplotlib's sharex, whose shared locator would tick every row)."""
-    top_in, bottom_in = (0.75 if legend else 0.45), 0.45
+def _figure(rows: int, title: str, row_height: float = _ROW, cols: int = 1, legend=True, span=None, extra=0.0):
+    """A figure of `rows` x `cols` panels with room for a title and (`legend`) a legend on top, and
+    `extra` inches more above the panels (for a note under a two-row legend). `span`: the time
+    axis (t0, t1) of every panel, with ticks on the bottom row only (not matplotlib's sharex,
+    whose shared locator would tick every row)."""
+    top_in, bottom_in = (0.75 if legend else 0.45) + extra, 0.45
     height = rows * row_height + top_in + bottom_in
     fig = Figure(figsize=(_WIDTH, height), dpi=_DPI)
     FigureCanvasAgg(fig)
@@ -124,8 +128,8 @@ def _gauss(u, c, w):
     return np.exp(-0.5 * ((u - c) / w) ** 2)
 
 
-def _fmt(v) -> str:
-    return f"{v:.3g}" if isinstance(v, float) else str(v)
+def _fmt(v, digits: int = 3) -> str:
+    return f"{v:.{digits}g}" if isinstance(v, float) else str(v)
 
 
 def write_figures(tr, out_dir, m: dict | None = None) -> list[str]:
@@ -153,9 +157,9 @@ def write_figures(tr, out_dir, m: dict | None = None) -> list[str]:
         _impedance_error,
     ):
         draw(tr, m, out, written)
-    _status_codes(status_t, status, tr, out, written)
-    _tool_path(tr, m, out, written)
     _verdict(m, out, written)
+    if np.any(status):
+        _status_codes(status_t, status, tr, out, written)
     return written
 
 
@@ -166,29 +170,45 @@ def _joint_positions(tr, m, out, written) -> None:
         a.plot(tr.t, tr.q_h[:, i], color=_C_H, lw=2.4, alpha=0.6, label="human's intended $q_H$ (unseen)")
         a.plot(tr.t, tr.q_d[:, i], color=_C_D, lw=1.0, label="target $q_d$ (from the estimate)")
         a.plot(tr.t, tr.q[:, i], color=_C_Q, lw=1.0, ls="--", label="actual $q$")
+    if n > 3:  # the human's intention is a point: the inverse kinematics picks one of many postures
+        _note(ax[0, 0], f"{n} joints for a 3-D point: the joints may part from $q_H$ while the tool follows "
+                        "$x_{Hd}$ (Fig. 7)")  # fmt: skip
     _joint_rows(ax, names, "rad")
     _legend(fig, ax)
     _save(fig, out, "fig1_joint_positions.png", written)
 
 
 def _intention_error(tr, m, out, written) -> None:
+    """The estimate's error beside the floor no estimate can beat: the controller's nominal
+    kinematics against the true tool point, |fk_nominal(q) - x| (docs/verdicts.md)."""
+    from mrmgen.runtime.reference import ReferenceModel
+
     t0, t1 = _windows(tr)["intention"]
     fig, ax = _figure(1, "Fig. 2: intention error: is the estimate close to the human's intended point?", 2.4,
-                      span=_span(tr))  # fmt: skip
+                      span=_span(tr), extra=0.15)  # fmt: skip
     a = ax[0, 0]
     a.axvspan(t0, t1, label="metric window (after the first third)", **_WINDOW)
     motion = np.linalg.norm(tr.x_hd - tr.x0, axis=1) * 1e3
     a.plot(tr.t, np.maximum(motion, 1e-3), color=_C_H, lw=1.0, label="motion $|x_{Hd} - x_0|$")
     error = np.linalg.norm(tr.x_hat - tr.x_hd, axis=1) * 1e3
     a.plot(tr.t, np.maximum(error, 1e-3), color=_C_E, lw=1.0, label=r"error $|\hat x_{Hd} - x_{Hd}|$")
+    floor = np.linalg.norm(ReferenceModel(tr.chain).fk_many(tr.q) - tr.x, axis=1) * 1e3
+    a.plot(tr.t, np.maximum(floor, 1e-3), color="k", lw=0.8, ls=":", label="kinematic floor $|fk_{nominal}(q) - x|$")
     c = m["acceptance"]["criteria"].get("intention")
     if c:
-        limit = c["threshold"] * m["rms_intention_motion_m"] * 1e3
-        a.hlines(limit, t0, t1, label=f"threshold: {c['threshold']:g} x rms motion", **_THRESHOLD)
+        rms_motion = m["rms_intention_motion_m"] * 1e3
+        beyond = c.get("measured_against") == "kinematic_floor"
+        limit = c["threshold"] * rms_motion + (m["rms_kinematic_model_error_m"] * 1e3 if beyond else 0.0)
+        what = "floor + " if beyond else ""
+        a.hlines(limit, t0, t1, label=f"threshold: {what}{c['threshold']:g} x rms motion", **_THRESHOLD)
         a.hlines(m["rms_intention_error_m"] * 1e3, t0, t1, color=_C_E, lw=2.0, alpha=0.5, label="rms error")
+        if "raw_value" in c:
+            _note(a, f"error / motion {_fmt(c['raw_value'], 4)}, floor {_fmt(c['floor'], 4)}, judged {_fmt(c['value'], 4)}"
+                     + ("" if c["can_fail"] else " (cannot fail: the floor is the whole error)"))  # fmt: skip
     a.set(xlabel="t (s)", ylabel="mm")
     _log_y(a)
-    a.set_ylim(bottom=max(1e-3, 0.3 * float(np.min(error[len(error) // 3 :]))) if len(error) else 1e-3)
+    low = float(np.min(np.concatenate([error[len(error) // 3 :], floor[len(floor) // 3 :]]))) if len(error) else 0.0
+    a.set_ylim(bottom=max(1e-3, 0.3 * low))
     _legend(fig, ax, 3)
     _save(fig, out, "fig2_intention_error.png", written)
 
@@ -241,21 +261,25 @@ def _fuzzy_weights(tr, m, out, written) -> None:
 
 
 def _membership_functions(tr, m, out, written) -> None:
+    """Each label keeps its colour in every panel: the intention estimator's three labels are N, Z
+    and P of Table I."""
     c, it = tr.chain.controller, tr.chain.intention
-    fig, ax = _figure(2, "Fig. 6: membership functions (top: impedance fuzzy system $S_1$; bottom: intention "
-                      r"estimator $\zeta_1$)", 1.7, cols=3, legend=False)  # fmt: skip
+    fig, ax = _figure(2, r"Fig. 6: membership functions: top, the fuzzy system $S_1$; bottom, the intention estimator",
+                      1.7, cols=3, legend=False)  # fmt: skip
     specs = [
-        (ax[0, 0], c.error_centres, c.error_width, "e (rad)", _LABELS),
-        (ax[0, 1], c.rate_centres, c.rate_width, r"$\dot e$ (rad/s)", _LABELS),
-        (ax[1, 0], it.force_centres, it.force_width, "f (N)", None),
-        (ax[1, 1], it.position_offsets, it.position_width, "$x - x_0$ (m)", None),
-        (ax[1, 2], it.velocity_centres, it.velocity_width, r"$\dot x$ (m/s)", None),
+        (ax[0, 0], c.error_centres, c.error_width, "e (rad)"),
+        (ax[0, 1], c.rate_centres, c.rate_width, r"$\dot e$ (rad/s)"),
+        (ax[1, 0], it.force_centres, it.force_width, "f (N)"),
+        (ax[1, 1], it.position_offsets, it.position_width, "$x - x_0$ (m)"),
+        (ax[1, 2], it.velocity_centres, it.velocity_width, r"$\dot x$ (m/s)"),
     ]
-    for a, centres, width, label, labels in specs:
+    for a, centres, width, label in specs:
         centres = np.asarray(centres, float)
         u = np.linspace(centres[0] - 3 * width, centres[-1] + 3 * width, 200)
+        labels = _LABELS if len(centres) == len(_LABELS) else _LABELS[:: (len(_LABELS) - 1) // max(1, len(centres) - 1)]
         for k, cc in enumerate(centres):
-            a.plot(u, _gauss(u, cc, width), lw=1.0, label=labels[k] if labels else None)
+            name = labels[k] if len(labels) == len(centres) else None
+            a.plot(u, _gauss(u, cc, width), lw=1.0, color=_LABEL_COLOURS.get(name or "", f"C{k}"), label=name)
         a.set_ylim(0, 1.05)
         a.set_xlabel(label, fontsize=8)
     ax[0, 0].set_ylabel(r"$\mu$", fontsize=8)
@@ -266,16 +290,26 @@ def _membership_functions(tr, m, out, written) -> None:
 
 
 def _intention_estimate(tr, m, out, written) -> None:
-    fig, ax = _figure(3, "Fig. 7: intention estimate per base axis against the human's intended point", span=_span(tr))
+    """Left: each base axis of the intended point, its estimate and the tool; right: the estimate's
+    and the tool's error on that axis, where the millimetres the paths on the left hide show."""
+    fig, ax = _figure(3, "Fig. 7: intention estimate per base axis, and its error", cols=2, span=_span(tr))
+    fig.subplots_adjust(wspace=0.28)
     t0, t1 = _windows(tr)["intention"]
-    for d, a in enumerate(ax[:, 0]):
-        a.axvspan(t0, t1, **_WINDOW)
+    for d in range(3):
+        a, e = ax[d, 0], ax[d, 1]
+        for panel in (a, e):
+            panel.axvspan(t0, t1, label="metric window (after the first third)", **_WINDOW)
         a.plot(tr.t, tr.x_hd[:, d], color=_C_H, lw=2.4, alpha=0.6, label=r"human's intention $x_{Hd}$")
         a.plot(tr.t, tr.x_hat[:, d], color=_C_E, lw=1.0, label=r"estimate $\hat x_{Hd}$")
         a.plot(tr.t, tr.x[:, d], color=_C_Q, lw=0.8, ls="--", label="tool point $x$")
+        e.plot(tr.t, (tr.x_hat[:, d] - tr.x_hd[:, d]) * 1e3, color=_C_E, lw=1.0)
+        e.plot(tr.t, (tr.x[:, d] - tr.x_hd[:, d]) * 1e3, color=_C_Q, lw=0.8, ls="--")
         a.set_ylabel(f"{'xyz'[d]} (m)", fontsize=8)
-    ax[-1, 0].set_xlabel("t (s)", fontsize=8)
-    _legend(fig, ax, 3)
+        e.set_ylabel(f"{'xyz'[d]} error (mm)", fontsize=8)
+    _note(ax[0, 1], "minus $x_{Hd}$")
+    for panel in ax[-1]:
+        panel.set_xlabel("t (s)", fontsize=8)
+    _legend(fig, ax, 4)
     _save(fig, out, "fig7_intention_estimate.png", written)
 
 
@@ -311,7 +345,7 @@ def _impedance_error(tr, m, out, written) -> None:
 
 
 def _status_codes(t, status, tr, out, written) -> None:
-    fig, ax = _figure(1, "Fig. 10: controller status codes: did any step fault?", 1.6, legend=False,
+    fig, ax = _figure(1, "Fig. 11: controller status codes: which steps faulted?", 1.6, legend=False,
                       span=_span(tr))  # fmt: skip
     a = ax[0, 0]
     a.step(t, status, where="post", color="#d62728" if np.any(status) else _C_Q, lw=1.0)
@@ -321,54 +355,50 @@ def _status_codes(t, status, tr, out, written) -> None:
     _note(a, f"{int(np.count_nonzero(status))} of {len(status)} steps not OK")
     a.set_xlabel("t (s)", fontsize=8)
     fig.subplots_adjust(left=0.22)
-    _save(fig, out, "fig10_status_codes.png", written)
-
-
-def _tool_path(tr, m, out, written) -> None:
-    """The tool path in the plane of its largest motion (the two principal directions)."""
-    centred = tr.x_hd - tr.x_hd.mean(axis=0)
-    _, _, vt = np.linalg.svd(centred, full_matrices=False)
-    basis = vt[:2].T  # 3 x 2
-    fig = Figure(figsize=(5.0, 5.0), dpi=_DPI)
-    FigureCanvasAgg(fig)
-    a = fig.subplots()
-    fig.subplots_adjust(left=0.15, right=0.97, top=0.86, bottom=0.11)
-
-    def plane(xs):
-        return (xs - tr.x0) @ basis * 1e3
-
-    a.plot(*plane(tr.x_hd).T, color=_C_H, lw=2.4, alpha=0.6, label=r"human's intention $x_{Hd}$")
-    a.plot(*plane(tr.x_hat).T, color=_C_E, lw=1.0, label=r"estimate $\hat x_{Hd}$")
-    a.plot(*plane(tr.x).T, color=_C_Q, lw=0.8, ls="--", label="tool point $x$")
-    a.plot([0], [0], "ko", ms=4, label="start $x_0$")
-    a.set_aspect("equal", adjustable="datalim")
-    a.set(xlabel="mm, first principal direction", ylabel="mm, second principal direction")
-    _style(a)
-    fig.suptitle("Fig. 11: tool path in the plane of the motion", x=0.01, ha="left", fontsize=10, fontweight="bold")
-    fig.legend(*a.get_legend_handles_labels(), loc="upper left", bbox_to_anchor=(0.12, 0.95), ncol=2, fontsize=7.5,
-               frameon=False)  # fmt: skip
-    _save(fig, out, "fig11_tool_path.png", written)
+    _save(fig, out, "fig11_status_codes.png", written)
 
 
 def _verdict(m, out, written) -> None:
-    """Each criterion's value as a fraction of its threshold: the bar must end left of 1."""
+    """Each criterion's value as a fraction of its threshold: the bar must end left of 1. The
+    verdict line is wrapped under the title, never cut; the intention row shows the raw ratio
+    (outline) and the floor (grey) beside the judged value."""
+    import textwrap
+
     crit = m["acceptance"]["criteria"]
-    fig, ax = _figure(1, f"Fig. 12: verdict: {m['acceptance']['verdict']}"[:110], 0.45 * len(crit) + 0.4, legend=False)
+    lines = textwrap.wrap(m["acceptance"]["verdict"], 115)
+    fig, ax = _figure(1, "Fig. 10: verdict", 0.45 * len(crit) + 0.4 + 0.16 * len(lines), legend=False)
+    height = fig.get_figheight()
+    fig.text(0.01, 1 - 0.34 / height, "\n".join(lines), ha="left", va="top", fontsize=7.5)
+    fig.subplots_adjust(left=0.33, right=0.76, top=1 - (0.5 + 0.16 * len(lines)) / height)
     a = ax[0, 0]
     names = list(crit)
-    shares = []
-    for c in crit.values():
-        v, th = float(c["value"]), float(c["threshold"])
-        shares.append(v / th if th > 0 else (0.0 if v <= th else 2.0))
+
+    def share(v, th) -> float:
+        v = float(v) if v is not None else float("nan")
+        if not np.isfinite(v):
+            return 2.0
+        return v / th if th > 0 else (0.0 if v <= th else 2.0)
+
+    shares = [share(c["value"], float(c["threshold"])) for c in crit.values()]
     a.barh(range(len(names)), np.minimum(shares, 2.0), color=["#2ca02c" if c["passed"] else "#d62728"
-           for c in crit.values()], height=0.6)  # fmt: skip
+           for c in crit.values()], height=0.6, zorder=2)  # fmt: skip
+    c = crit.get("intention")
+    if c and "raw_value" in c and c.get("measured_against") == "kinematic_floor":
+        y = names.index("intention")
+        a.barh(y, min(share(c["floor"], c["threshold"]), 2.0), height=0.25, color="0.55", zorder=3,
+               label="kinematic floor")  # fmt: skip
+        a.barh(y, min(share(c["raw_value"], c["threshold"]), 2.0), height=0.6, fill=False, edgecolor="k", lw=0.8,
+               zorder=3, label="raw error (judged: the excess, solid)")  # fmt: skip
+        a.legend(loc="lower right", fontsize=7, frameon=False)
     a.axvline(1.0, **_THRESHOLD)
     a.set_yticks(range(len(names)), [f"{k} ({c['metric']})" for k, c in crit.items()], fontsize=7)
     a.invert_yaxis()
     a.set_xlim(0, 2.05)
     a.set_xlabel("value / threshold (passes left of the dashed line; cut at 2)", fontsize=8)
-    for y, c in enumerate(crit.values()):
-        a.text(2.0, y, f"{_fmt(c['value'])} {c['relation']} {_fmt(c['threshold'])}", va="center", ha="right",
-               fontsize=7)  # fmt: skip
-    fig.subplots_adjust(left=0.36)
-    _save(fig, out, "fig12_verdict.png", written)
+    for y, (k, c) in enumerate(crit.items()):
+        text = f"{_fmt(c['value'])} {c['relation']} {_fmt(c['threshold'])}"
+        if k == "intention" and "raw_value" in c:
+            text = f"judged {text}\nraw {_fmt(c['raw_value'], 4)}, floor {_fmt(c['floor'], 4)}"
+            text += "" if c["can_fail"] else "\ncannot fail in this run"
+        a.text(1.02, y, text, va="center", ha="left", fontsize=7, transform=a.get_yaxis_transform())
+    _save(fig, out, "fig10_verdict.png", written)

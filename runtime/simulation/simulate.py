@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -286,10 +287,14 @@ def simulate(
     work_dir=None,
     plant: str = "compiled",
     target: str | None = None,
+    on_metrics: Callable[[dict], None] | None = None,
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (outdir.py: the folder is
-    checked and locked first, and the files are swapped in at once)."""
+    checked and locked first). `on_metrics(m)` is called as soon as the metrics are known and
+    metrics.json is written, before the figures are drawn (the command line prints the verdict
+    there): the figures follow in a second swap, so the folder holds either the earlier run's
+    files, this run's metrics.json alone, or all of this run's files, never a part of a figure."""
     out = None if out_dir is None else Path(out_dir)
     with owned(out) as old:
         tr = run(
@@ -309,13 +314,22 @@ def simulate(
         m = metrics(tr)
         if "target" in tr.timing:
             m["target"] = tr.timing["target"]
-        if out is not None:
-            files: dict[str, str | bytes] = {}
-            if figures:
-                from mrmgen.runtime.simulation.figure_cache import figure_files
+        if out is None:
+            if on_metrics is not None:
+                on_metrics(m)
+            return m
+        if figures:
+            from mrmgen.runtime.simulation.figure_cache import figure_names
 
-                files.update(figure_files(tr, m))
-                m["figures"] = list(files)
-            files["metrics.json"] = strict_json(m)
-            publish(out, files, old)
+            m["figures"] = figure_names(tr)
+        text = strict_json(m)
+        publish(out, {"metrics.json": text}, old)  # the earlier run's figures are not this run's
+        if on_metrics is not None:
+            on_metrics(m)
+        if figures:
+            from mrmgen.runtime.simulation.figure_cache import figure_files
+
+            drawn = figure_files(tr, m)
+            assert list(drawn) == m["figures"], (list(drawn), m["figures"])
+            publish(out, {"metrics.json": text, **drawn}, ["metrics.json"])
     return m
