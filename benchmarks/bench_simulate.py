@@ -25,10 +25,17 @@ trajectory (`--seed`: the controller and the plant from the cache, the figures d
 new process, each figure's CPU time in this process (best of `--repeats`), and the whole set,
 import included, drawn in one new process and split over two forked ones.
 
+`--mujoco` runs the 7-joint arm (`random_chain(7, 0)`) for `--duration` seconds three ways, in
+alternating rounds: the compiled closed loop (`simulate`'s, generated C controller and compiled
+plant), and MuJoCo's RK4 at the same step (T_s / substeps) on the same true chain written as MJCF
+(armature I_m beta^2 and viscous friction beta^2 f_b on the joints), once from Python with a PD
+law each period (`mj_step(m, d, substeps)`) and once all in C (`rollout`, the torques given in
+advance). MuJoCo is optional: without it the option says so and exits 0.
+
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python] [--plants-only]
                                         [--stages [--repeats 3]] [--command [--repeats 3]]
-                                        [--figures [--repeats 3]]
+                                        [--figures [--repeats 3]] [--mujoco [--repeats 3]]
 """
 
 from __future__ import annotations
@@ -276,6 +283,108 @@ def plants_table(chain, duration: float, work: Path, path: str | None = None) ->
     )
 
 
+def mujoco_xml(true_chain, h: float) -> str:
+    """The true chain as MJCF: one body per link in its joint's frame, hinge joints about the true
+    axes, the link inertias about their centres of mass, MODEL.md 7's reflected rotor inertia as
+    armature and the viscous friction reflected to the link side as damping; RK4 at step h."""
+    from mrmgen.runtime.reference import rot_rpy
+
+    def quat(rpy) -> str:
+        import numpy as np
+
+        R = rot_rpy(rpy)
+        w = np.sqrt(max(1e-16, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
+        x, y, z = (R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w)
+        return f"{w!r} {x!r} {y!r} {z!r}"
+
+    def vec(v) -> str:
+        return " ".join(repr(float(x)) for x in v)
+
+    bodies, close = [], []
+    for k, j in enumerate(true_chain.joints):
+        ixx, iyy, izz, ixy, ixz, iyz = j.link.inertia
+        b2 = j.gear_ratio**2
+        bodies.append(
+            f'<body name="l{k}" pos="{vec(j.origin_xyz)}" quat="{quat(j.origin_rpy)}">'
+            f'<joint name="j{k}" type="hinge" axis="{vec(j.axis)}" armature="{j.rotor_inertia * b2!r}" '
+            f'damping="{j.friction.viscous * b2!r}"/>'
+            f'<inertial pos="{vec(j.link.com)}" mass="{j.link.mass!r}" fullinertia="{vec((ixx, iyy, izz, ixy, ixz, iyz))}"/>'
+        )
+        close.append("</body>")
+    motors = "".join(f'<motor joint="j{k}" gear="{j.gear_ratio!r}"/>' for k, j in enumerate(true_chain.joints))
+    return (
+        f'<mujoco><option timestep="{h!r}" integrator="RK4" gravity="{vec(true_chain.gravity)}"/>'
+        f"<worldbody>{''.join(bodies)}{''.join(close)}</worldbody><actuator>{motors}</actuator></mujoco>"
+    )
+
+
+def mujoco_table(duration: float, repeats: int) -> None:
+    """The 7-joint closed loop against MuJoCo's RK4 at the same step, side by side."""
+    import os
+    import statistics
+
+    import numpy as np
+
+    try:
+        import mujoco
+        from mujoco import rollout
+    except ImportError:
+        print("MuJoCo is not installed (pip install mujoco): the comparison is skipped")
+        return
+    from mrmgen.runtime.ccontroller import cached_c_controller
+    from mrmgen.runtime.simulation.perturb import perturbed_chain
+    from mrmgen.runtime.testdata.chains import random_chain
+
+    chain = random_chain(7, 0)
+    q0 = np.array(chain.simulation.initial_position, float)
+    ts, nsub = float(chain.controller.sample_period), int(chain.simulation.substeps)
+    periods = round(duration / ts)
+    true, _ = perturbed_chain(chain, seed=0)
+    model = mujoco.MjModel.from_xml_string(mujoco_xml(true, ts / nsub))
+    data = mujoco.MjData(model)
+    ctrl = cached_c_controller(chain, q0)
+
+    def ours() -> float:
+        return run(chain, controller=ctrl, duration=duration, seed=0).timing["loop_s"]
+
+    def from_python() -> float:
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = q0
+        step = mujoco.mj_step
+        t0 = time.perf_counter()
+        for _ in range(periods):
+            data.ctrl[:] = -0.5 * (data.qpos - q0) - 0.05 * data.qvel
+            step(model, data, nsub)
+        return time.perf_counter() - t0
+
+    state0 = np.zeros(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+    mujoco.mj_resetData(model, data)
+    data.qpos[:] = q0
+    mujoco.mj_getState(model, data, state0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    controls = np.repeat(0.01 * np.sin(np.arange(periods) * ts)[:, None], nsub, axis=0) * np.ones(chain.n)
+
+    def in_c() -> float:
+        t0 = time.perf_counter()
+        rollout.rollout(model, data, state0[None], controls[None])
+        return time.perf_counter() - t0
+
+    rows: dict[str, list[float]] = {"compiled closed loop (mrmgen)": [], "MuJoCo RK4, PD from Python": [],
+                                    "MuJoCo RK4, rollout in C": []}  # fmt: skip
+    for _ in range(repeats):
+        for (name, times), fn in zip(rows.items(), (ours, from_python, in_c)):
+            times.append(fn())
+    base = rows["compiled closed loop (mrmgen)"]
+    print(
+        f"\n7 joints (random_chain(7, 0)), {duration:g} s at T_s = {ts * 1e3:g} ms, {nsub} RK4 steps per period "
+        f"({periods * nsub} steps), load average {os.getloadavg()[0]:.2f}; median of {repeats} alternating rounds:\n"
+    )
+    print("| loop | s | mrmgen / this (per round, median) |")
+    print("| --- | ---: | ---: |")
+    for name, times in rows.items():
+        ratio = statistics.median(a / b for a, b in zip(base, times))
+        print(f"| {name} | {statistics.median(times):.3f} | {ratio:.2f} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default=str(ROOT / "examples" / "paper_2dof.toml"))
@@ -294,10 +403,14 @@ def main() -> None:
     ap.add_argument("--stages", action="store_true", help="only the stages of `mrmgen simulate`")
     ap.add_argument("--command", action="store_true", help="only `mrmgen simulate` itself, in new processes")
     ap.add_argument("--figures", action="store_true", help="only the figures: import, each figure, 1 or 2 processes")
+    ap.add_argument("--mujoco", action="store_true", help="only the 7-joint loop against MuJoCo's RK4 loop")
     ap.add_argument(
         "--repeats", type=int, default=3, help="runs of --stages, --command or --figures (the first may compile)"
     )
     args = ap.parse_args()
+    if args.mujoco:
+        mujoco_table(args.duration, args.repeats)
+        return
     if args.command:
         command_table(args.config, args.repeats)
         return

@@ -268,15 +268,30 @@ def _probe_sanitizers(compiler: str) -> str | None:
 
 def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
     """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
-    source text, `opt` and compiler, in the user's private cache (runtime/cache.py: built
+    source text, flags and compiler (`compiler_identity`: with its version), in the user's private cache (runtime/cache.py: built
     beside, published by a rename, its SHA-256 checked before every use)."""
     import hashlib
 
     from mrmgen.runtime.cache import cached_file
 
-    compiler = host_compiler()
-    key = hashlib.sha256(f"{name}\n{opt}\n{compiler}\n{source}".encode()).hexdigest()[:32]
+    from mrmgen.toolchain import strict
+
+    flags = " ".join([opt, *strict("double")])
+    key = hashlib.sha256(f"{name}\n{flags}\n{compiler_identity()}\n{source}".encode()).hexdigest()[:32]
     return cached_file(key, f"lib{name}.so", lambda out: _compile_text(out, name, source, opt, out.parent))
+
+
+@functools.cache  # one query per process: the compiler does not change under it
+def compiler_identity() -> str:
+    """The host compiler as a cache key sees it: its name, where it resolves to, and the first line
+    of its `--version` (an upgraded compiler builds anew)."""
+    compiler = host_compiler()
+    path = shutil.which(compiler) or compiler
+    try:
+        first = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=30).stdout.partition("\n")[0]
+    except (OSError, subprocess.SubprocessError):
+        first = "unknown version"
+    return f"{compiler} {os.path.realpath(path)} {first}"
 
 
 def _compile_text(out: Path, name: str, source: str, opt: str, src_dir: Path) -> None:
@@ -289,13 +304,13 @@ def _compile_text(out: Path, name: str, source: str, opt: str, src_dir: Path) ->
 
 
 _SOURCE_SUFFIXES = {".py", ".j2", ".c", ".h"}
-_GENERATOR_PACKAGES = ("sympy", "casadi", "adam-robotics")
+_GENERATOR_PACKAGES = ("sympy", "casadi")
 
 
 @functools.cache  # the sources do not change under a running process
 def generator_digest() -> str:
     """SHA-256 over every source file of the installed package (derivation, generators, templates,
-    loader, plant) and the versions of the packages that generate C (SymPy, CasADi, ADAM): what,
+    loader, plant) and the versions of the packages that generate C (SymPy, CasADi): what,
     beside a configuration, decides a generated text. Computed without importing any of them."""
     import hashlib
     from importlib.metadata import version
@@ -324,7 +339,7 @@ def cached_library_by_content(name: str, identity: str, source: Callable[[], str
 
     from mrmgen.runtime.cache import cached_file
 
-    key = f"by-content\n{name}\n{identity}\n{opt}\n{host_compiler()}\n{generator_digest()}"
+    key = f"by-content\n{name}\n{identity}\n{opt}\n{compiler_identity()}\n{generator_digest()}"
 
     def build(out: Path) -> None:
         with tempfile.TemporaryDirectory(prefix=f"mrmgen-{name}-") as tmp:  # the entry holds the library only

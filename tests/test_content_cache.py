@@ -1,10 +1,10 @@
-"""What `mrmgen simulate` reuses on a rerun: the controller and the plant's rigid-body library
-keyed by the configuration and the generators' sources, the figures by the trajectory."""
+"""What `mrmgen simulate` reuses on a rerun: the controller keyed by the configuration and the
+generators' sources, the plant's kernel by its source, flags and compiler, the figures by the
+trajectory."""
 
 from __future__ import annotations
 
 import dataclasses
-import re
 import shutil
 import subprocess
 import sys
@@ -16,7 +16,7 @@ from conftest import EXAMPLE
 
 import mrmgen
 from mrmgen.config import load, with_overrides
-from mrmgen.runtime import ccontroller
+from mrmgen.runtime import build, ccontroller
 from mrmgen.runtime.build import cached_shared_library, generator_digest
 from mrmgen.runtime.simulation import compiled_plant, figure_cache, plots
 from mrmgen.runtime.simulation.metrics import metrics
@@ -71,21 +71,29 @@ def test_the_generator_digest_covers_every_template_and_source(tmp_path, monkeyp
     generator_digest.cache_clear()
 
 
-def test_the_rigid_body_library_is_loaded_by_geometry_without_adam(cache_home, monkeypatch):
+def test_one_plant_kernel_serves_every_chain_and_seed_of_a_joint_count(cache_home):
+    """The plant reads every parameter at run time: a heavier link and another seed load the same
+    library and give another mass matrix."""
     chain = load(EXAMPLE)
-    monkeypatch.setattr(compiled_plant, "_RIGID_LIBS", {})
-    lib, iw, w = compiled_plant._rigid_library(chain)
-    text = compiled_plant.rigid_body_source(compiled_plant.rigid_body_function(chain))
-    said = {k: int(re.search(rf"if \(sz_{k}\) \*sz_{k} = (\d+);", text)[1]) for k in ("arg", "res", "iw", "w")}
-    assert (said["arg"], said["res"]) == (3, 2) and (iw, w) == (said["iw"], said["w"])  # as generated
-    monkeypatch.setattr(compiled_plant, "_RIGID_LIBS", {})
-    monkeypatch.setattr(compiled_plant, "rigid_body_function", _refuse)
-    assert compiled_plant._rigid_library(chain)[1:] == (iw, w)
     j0 = chain.joints[0]
     heavy = dataclasses.replace(j0, link=dataclasses.replace(j0.link, mass=2 * j0.link.mass))
     heavier = dataclasses.replace(chain, joints=(heavy, *chain.joints[1:]))
+    a, b = compiled_plant.CompiledPlant(chain, seed=1), compiled_plant.CompiledPlant(heavier, seed=5)
+    assert a._lib is b._lib
+    q, qd = np.array([0.3, 1.2]), np.zeros(2)
+    assert b.rigid(q, qd)[0][0, 0] > a.rigid(q, qd)[0][0, 0] + 0.01
+
+
+def test_a_compiled_helper_is_keyed_by_its_compiler_and_flags(cache_home, monkeypatch):
+    source = "int mrmgen_probe(void) { return 7; }\n"
+    first = cached_shared_library("mrmgen_probe", source)
+    monkeypatch.setattr(build, "_compile_text", _refuse)
+    assert cached_shared_library("mrmgen_probe", source) == first  # read back
     with pytest.raises(AssertionError, match="generated again"):
-        compiled_plant._rigid_library(heavier)
+        cached_shared_library("mrmgen_probe", source, opt="-O1")  # other flags
+    monkeypatch.setattr(build, "compiler_identity", lambda: "gcc /usr/bin/gcc-99 gcc (Debian 99.1) 99.1")
+    with pytest.raises(AssertionError, match="generated again"):
+        cached_shared_library("mrmgen_probe", source)  # another compiler version
 
 
 @pytest.fixture(scope="module")

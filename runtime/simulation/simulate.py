@@ -16,8 +16,10 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -25,12 +27,14 @@ from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.errors import SimulationInputError
 from mrmgen.runtime.progress import progress_bar
 from mrmgen.runtime.protocol import Controller
-from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
+from mrmgen.runtime.simulation.compiled_plant import CompiledPlant, kernel_library
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
-from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.sensors import sensor_errors
 from mrmgen.soundness import simulation_steps_problem
+
+if TYPE_CHECKING:
+    from mrmgen.runtime.simulation.plant import Plant
 
 PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
 
@@ -111,8 +115,9 @@ def run(
     target: str | None = None,
 ) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
-    `plant`: "compiled" (M, c + g by ADAM in compiled code; with a double-precision C controller
-    the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per RK4 stage)."""
+    `plant`: "compiled" (compiled_plant.py, the plant's own recursions; with a double-precision C
+    controller the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per
+    RK4 stage)."""
     chain = with_overrides(as_chain(config), overrides)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
@@ -122,20 +127,26 @@ def run(
     q0 = np.array(sim.initial_position, float)
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
-    if plant == "compiled":
-        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
-    else:
-        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
-    noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
     if isinstance(controller, str):
-        ctrl = make_controller(
-            chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision,
-            work_dir=work_dir, target=target,
-        )  # fmt: skip
+        with ThreadPoolExecutor(1) as pool:  # a first run compiles the plant's kernel beside the controller
+            kernel = pool.submit(kernel_library, chain.n) if plant == "compiled" else None
+            ctrl = make_controller(
+                chain, q0, controller, adaptation=adaptation, intention=intention, precision=precision,
+                work_dir=work_dir, target=target,
+            )  # fmt: skip
+            if kernel is not None:
+                kernel.result()
     else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
         ctrl.reset(q0)
         ctrl.adaptation, ctrl.intention = adaptation, intention
+    if plant == "compiled":
+        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    else:
+        from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
+
+        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
+    noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
     shown = None if progress else False  # on a terminal only
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
         log, timing = _compiled_loop(pl, ctrl, N, noise, weight_every, shown)
@@ -198,6 +209,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     wn = (N + weight_every - 1) // weight_every
     has_w2 = getattr(ctrl, "W2", None) is not None
     W2 = np.zeros((wn, n, 25)) if has_w2 else np.zeros((0, n, 25))
+    from mrmgen.runtime.simulation.plant import sense_layout
+
     bar = progress_bar(N, f"simulate {pl.chain.name} ({ctrl.kind})", shown, unit="period")
     out = pl.sense(0.0)
     lay = sense_layout(n)
