@@ -308,7 +308,8 @@ def mujoco_xml(true_chain, h: float) -> str:
             f'<body name="l{k}" pos="{vec(j.origin_xyz)}" quat="{quat(j.origin_rpy)}">'
             f'<joint name="j{k}" type="hinge" axis="{vec(j.axis)}" armature="{j.rotor_inertia * b2!r}" '
             f'damping="{j.friction.viscous * b2!r}"/>'
-            f'<inertial pos="{vec(j.link.com)}" mass="{j.link.mass!r}" fullinertia="{vec((ixx, iyy, izz, ixy, ixz, iyz))}"/>'
+            f'<inertial pos="{vec(j.link.com)}" mass="{j.link.mass!r}" '
+            f'fullinertia="{vec((ixx, iyy, izz, ixy, ixz, iyz))}"/>'
         )
         close.append("</body>")
     motors = "".join(f'<motor joint="j{k}" gear="{j.gear_ratio!r}"/>' for k, j in enumerate(true_chain.joints))
@@ -371,7 +372,7 @@ def mujoco_table(duration: float, repeats: int) -> None:
     rows: dict[str, list[float]] = {"compiled closed loop (mrmgen)": [], "MuJoCo RK4, PD from Python": [],
                                     "MuJoCo RK4, rollout in C": []}  # fmt: skip
     for _ in range(repeats):
-        for (name, times), fn in zip(rows.items(), (ours, from_python, in_c)):
+        for times, fn in zip(rows.values(), (ours, from_python, in_c)):
             times.append(fn())
     base = rows["compiled closed loop (mrmgen)"]
     print(

@@ -268,12 +268,12 @@ def _probe_sanitizers(compiler: str) -> str | None:
 
 def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
     """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
-    source text, flags and compiler (`compiler_identity`: with its version), in the user's private cache (runtime/cache.py: built
-    beside, published by a rename, its SHA-256 checked before every use)."""
+    source text, flags and compiler (`compiler_identity`: with its version), in the user's
+    private cache (runtime/cache.py: built beside, published by a rename, its SHA-256 checked
+    before every use)."""
     import hashlib
 
     from mrmgen.runtime.cache import cached_file
-
     from mrmgen.toolchain import strict
 
     flags = " ".join([opt, *strict("double")])
@@ -288,7 +288,9 @@ def compiler_identity() -> str:
     compiler = host_compiler()
     path = shutil.which(compiler) or compiler
     try:
-        first = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=30).stdout.partition("\n")[0]
+        first = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=30).stdout.partition("\n")[
+            0
+        ]
     except (OSError, subprocess.SubprocessError):
         first = "unknown version"
     return f"{compiler} {os.path.realpath(path)} {first}"

@@ -29,7 +29,9 @@ def progress_bar(total: int, label: str, enabled: bool | None, unit: str = "it")
         return _NoBar(total)
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=label, unit=unit, file=sys.stderr, disable=False, mininterval=0.25, dynamic_ncols=True)
+    return tqdm(
+        total=total, desc=label, unit=unit, file=sys.stderr, disable=False, mininterval=0.25, dynamic_ncols=True
+    )
 
 
 def _is_terminal(stream) -> bool:

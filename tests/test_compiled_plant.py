@@ -210,3 +210,65 @@ def test_the_compiled_loop_runs_clean_under_sanitizers(example, path, fixed, tmp
         cp.sense(k * cp.ts)
         cp.advance(-0.5 * (cp.y[:n] - cp.q0) - 0.05 * cp.y[n:])
     assert np.max(np.abs(y - cp.y)) < 1e-12 and np.max(np.abs(y[:n] - cp.q0)) > 1e-6
+
+
+def _panda():
+    from conftest import robot_file
+
+    from mrmgen.urdf import import_urdf
+
+    rel = "panda_description/urdf/panda.urdf"
+    return import_urdf(robot_file(rel), "panda_link0", "panda_hand", tool_xyz=(0.0, 0.0, 0.1034))
+
+
+@pytest.mark.parametrize("arm", ["panda", "improv6"])
+def test_real_arms_match_pinocchio_and_the_numpy_definition(arm, tmp_path):
+    """An imported Panda (7 joints, off-axis centres of mass, full inertia tensors) and a
+    module-built arm: M and c + g against Pinocchio, qdd and the sensor against accel_reference."""
+    from conftest import ROOT
+
+    from mrmgen.urdf import write_config
+
+    chain = (
+        load(write_config(_panda(), tmp_path / "panda.toml"))
+        if arm == "panda"
+        else load(ROOT / "examples" / "improv6.toml")
+    )
+    chain = _motor(chain)
+    cp, ref = CompiledPlant(chain, seed=3), Plant(chain, seed=3, backend="numpy")
+    pc = build_pinocchio(cp.true_chain)
+    for q, qd, tau, t in _states(chain.n, 5):
+        M, nle = cp.rigid(q, qd)
+        Mp, nlep = mass_matrix(pc, q), nonlinear_effects(pc, q, qd)
+        assert np.max(np.abs(M - Mp)) < TOL * max(1.0, np.max(np.abs(Mp)))
+        assert np.max(np.abs(nle - nlep)) < TOL * max(1.0, np.max(np.abs(nlep)))
+        cp.y[: chain.n], cp.y[chain.n :], cp.tau[:] = q, qd, tau
+        out = cp.sense(t)
+        qdd, tau_c, *_ = ref.accel_reference(t, q, qd, tau)
+        assert np.max(np.abs(out[chain.n : 2 * chain.n] - qdd)) < TOL * max(1.0, np.max(np.abs(qdd)))
+        assert np.max(np.abs(out[: chain.n] - tau_c)) < TOL * max(1.0, np.max(np.abs(tau_c)))
+
+
+def test_every_inertial_parameter_comes_from_the_true_chain(example, monkeypatch):
+    """A payload folded into the true chain's last link (as perturb.py may do) reaches the plant:
+    the kernel reads the true chain's masses, centres of mass and inertias at run time."""
+    from dataclasses import replace
+
+    from mrmgen.runtime.simulation import compiled_plant
+
+    def with_payload(chain, plant=None, seed=0):
+        true, ripple = perturbed_chain(chain, plant, seed)
+        last = true.joints[-1]
+        link = replace(
+            last.link, mass=last.link.mass + 1.5, com=(0.2, 0.03, -0.02), inertia=(0.01, 0.02, 0.015, 1e-3, -2e-3, 5e-4)
+        )
+        return replace(true, joints=(*true.joints[:-1], replace(last, link=link))), ripple
+
+    plain = CompiledPlant(example, seed=2)
+    monkeypatch.setattr(compiled_plant, "perturbed_chain", with_payload)
+    loaded = CompiledPlant(example, seed=2)
+    pc = build_pinocchio(loaded.true_chain)
+    for q, qd, _, _ in _states(2, 6):
+        M, nle = loaded.rigid(q, qd)
+        assert np.max(np.abs(M - mass_matrix(pc, q))) < TOL and np.max(np.abs(nle - nonlinear_effects(pc, q, qd))) < TOL
+        assert np.max(np.abs(M - plain.rigid(q, qd)[0])) > 1e-3  # the payload moved it

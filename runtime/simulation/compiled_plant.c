@@ -81,8 +81,8 @@ static void frames(const cplant_t *p, const double *q, double *R, double *o, dou
 #define ACCEL_WORK(n) (28 * (n) + 2 * (n) * (n) + RIGID_SCRATCH(n))
 
 /* M(q) (n x n, row-major, symmetric) and c + g (n) of the true chain, from its frames at q (R, o,
- * hq of `frames`) and qd, both O(n) recursions in the base frame (docs/explanation/model.md,
- * section 7): Newton-Euler with qdd = 0 and the base accelerating at -g for c + g, and the
+ * hq of `frames`) and qd, both O(n) recursions in the base frame (docs/campaigns.md, "The
+ * compiled plant"): Newton-Euler with qdd = 0 and the base accelerating at -g for c + g, and the
  * composite-rigid-body algorithm for M, M_jk = S_j . (I^C_k S_k) for j <= k with S_k = (hq_k,
  * o_k x hq_k) joint k's motion and I^C_k the inertia of links k..n-1 about the base origin.
  * wd (3n) out: each link's angular acceleration at qdd = 0, for the IDC's L_qd. */

@@ -6,8 +6,8 @@ constant trip count) and reads every parameter of the chain at run time, so one 
 every chain of that joint count and every seed (the true axes, the rotor inertias, friction,
 and the link inertias, payload included, all come from `perturb.perturbed_chain`):
 - the kinematics of the true axes in z-frames (`z_frames`), the tool point and Jacobian;
-- M(q) and c + g of the true chain by O(n) recursions in the base frame (docs/explanation/model.md,
-  section 7): Newton-Euler with qdd = 0 for c + g and the composite-rigid-body algorithm for M,
+- M(q) and c + g of the true chain by O(n) recursions in the base frame (docs/campaigns.md, "The
+  compiled plant"): Newton-Euler with qdd = 0 for c + g and the composite-rigid-body algorithm for M,
   written for this plant alone (the controller's model in derive/ and the reference plant's
   Pinocchio share none of it; tests/test_compiled_plant.py checks both against Pinocchio);
 - the IDC of eq. (2), true friction with the ripple, the human at every RK4 stage, the linear system

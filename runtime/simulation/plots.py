@@ -203,8 +203,10 @@ def _intention_error(tr, m, out, written) -> None:
         a.hlines(limit, t0, t1, label=f"threshold: {what}{c['threshold']:g} x rms motion", **_THRESHOLD)
         a.hlines(m["rms_intention_error_m"] * 1e3, t0, t1, color=_C_E, lw=2.0, alpha=0.5, label="rms error")
         if "raw_value" in c:
-            _note(a, f"error / motion {_fmt(c['raw_value'], 4)}, floor {_fmt(c['floor'], 4)}, judged {_fmt(c['value'], 4)}"
-                     + ("" if c["can_fail"] else " (cannot fail: the floor is the whole error)"))  # fmt: skip
+            said = (
+                f"error / motion {_fmt(c['raw_value'], 4)}, floor {_fmt(c['floor'], 4)}, judged {_fmt(c['value'], 4)}"
+            )
+            _note(a, said + ("" if c["can_fail"] else " (cannot fail: the floor is the whole error)"))
     a.set(xlabel="t (s)", ylabel="mm")
     _log_y(a)
     low = float(np.min(np.concatenate([error[len(error) // 3 :], floor[len(floor) // 3 :]]))) if len(error) else 0.0

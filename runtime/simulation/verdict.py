@@ -208,9 +208,10 @@ def floor_sentence(e: dict) -> str:
 def intention_summary(e: dict) -> str:
     """The intention criterion's raw ratio, floor and judged value side by side, for the terminal
     (the line after `intention_error_ratio`)."""
+    against = "floor" if e["measured_against"] == "kinematic_floor" else "motion"
     text = (
         f"raw {_fmt(e['raw_value'], 4)}, kinematic floor {_fmt(e['floor'], 4)}, judged {_fmt(e['value'], 4)} "
-        f"{e['relation']} {e['threshold']:g} (against the {'floor' if e['measured_against'] == 'kinematic_floor' else 'motion'})"
+        f"{e['relation']} {e['threshold']:g} (against the {against})"
     )
     return text + ("; cannot fail in this run" if not e["can_fail"] else "")
 
