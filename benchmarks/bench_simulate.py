@@ -17,9 +17,10 @@ controller's build through the content-addressed cache (a first run compiles, a 
 the plant's set-up and the loop, the metrics, and the figures.
 
 `--command` times the command itself, `mrmgen simulate CONFIG -o DIR --quiet` in a new process,
-interpreter start-up and imports included, in three cases: a first run on an empty cache
-(derive, generate, compile, draw), a rerun (everything read back from the cache), and a new
-trajectory (`--seed`: the controller and the plant from the cache, the figures drawn).
+interpreter start-up and imports included, to the verdict line and to the exit, in three cases:
+a first run on an empty cache (derive, generate, compile, draw), a rerun (everything read back
+from the cache), and a new trajectory (`--seed`: the controller and the plant from the cache,
+the figures drawn); and, apart, what loading the configuration costs in a new process.
 
 `--figures` times the twelve figures of one run: importing the plotting module (matplotlib) in a
 new process, each figure's CPU time in this process (best of `--repeats`), and the whole set,
@@ -129,35 +130,66 @@ def simulate_stages(chain, duration: float, work: Path, repeats: int) -> None:
         )
 
 
+_LOAD_PROBE = """
+import sys, time
+t0 = time.perf_counter()
+import numpy
+t1 = time.perf_counter()
+from mrmgen.config import load
+t2 = time.perf_counter()
+load(sys.argv[1])
+t3 = time.perf_counter()
+print(t1 - t0, t2 - t1, t3 - t2)
+"""
+
+
 def command_table(config: str, repeats: int) -> None:
-    """Wall and CPU seconds of `mrmgen simulate` in a new process, `repeats` times per case."""
+    """Wall seconds to the verdict and to the exit, and CPU seconds, of `mrmgen simulate` in a new
+    process, `repeats` times per case; and, in new processes too, what loading the configuration
+    costs (`from mrmgen.config import load; load(CONFIG)`: its default gains need Pinocchio and
+    the gain rule), so that the totals without it can be told."""
     import os
     import resource
     import subprocess
     import sys
 
-    def timed(cache: Path, out: Path, *extra: str) -> tuple[float, float]:
+    def timed(cache: Path, out: Path, *extra: str) -> tuple[float, float, float]:
         cmd = [sys.executable, "-m", "mrmgen.cli", "simulate", config, "-o", str(out), "--quiet", *extra]
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env={**os.environ, "XDG_CACHE_HOME": str(cache)})
+        env = {**os.environ, "XDG_CACHE_HOME": str(cache)}
+        with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=env) as proc:
+            verdict = None
+            for line in proc.stdout or ():
+                if line.startswith(("accepted", "not accepted", "not judged")):
+                    verdict = time.perf_counter() - t0
         wall = time.perf_counter() - t0
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        return verdict if verdict is not None else float("nan"), wall, cpu
 
-    rows: dict[str, list[tuple[float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
+    rows: dict[str, list[tuple[float, float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
+    loads: list[list[float]] = []
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(repeats):
             cache = Path(tmp) / f"cache{k}"
             rows["first run, empty cache"].append(timed(cache, Path(tmp) / f"a{k}"))
             rows["rerun"].append(timed(cache, Path(tmp) / f"b{k}"))
             rows["new seed"].append(timed(cache, Path(tmp) / f"c{k}", "--seed", str(1000 + k)))
+            probe = subprocess.run(
+                [sys.executable, "-c", _LOAD_PROBE, config], capture_output=True, text=True, check=True
+            )
+            loads.append([float(v) for v in probe.stdout.split()])
     print(f"\n`mrmgen simulate {Path(config).name} -o DIR --quiet`, new process each, load average "
-          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: wall / CPU):\n")  # fmt: skip
+          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: to the verdict / to the exit / CPU):\n")  # fmt: skip
     print("| case | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
     print("| --- |" + " ---: |" * repeats)
     for case, times in rows.items():
-        print(f"| {case} | " + " | ".join(f"{w:.2f} / {c:.2f}" for w, c in times) + " |")
+        print(f"| {case} | " + " | ".join(f"{v:.2f} / {w:.2f} / {c:.2f}" for v, w, c in times) + " |")
+    print("\nIn a new process (s, each run: start-up and NumPy / `import mrmgen.config` / `load(CONFIG)`):\n")
+    print("| " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
+    print("|" + " ---: |" * repeats)
+    print("| " + " | ".join(f"{a:.2f} / {b:.2f} / {c:.2f}" for a, b, c in loads) + " |")
 
 
 _SPLIT_DRAW = """
@@ -295,7 +327,7 @@ def mujoco_xml(true_chain, h: float) -> str:
         R = rot_rpy(rpy)
         w = np.sqrt(max(1e-16, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
         x, y, z = (R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w)
-        return f"{w!r} {x!r} {y!r} {z!r}"
+        return " ".join(repr(float(c)) for c in (w, x, y, z))
 
     def vec(v) -> str:
         return " ".join(repr(float(x)) for x in v)

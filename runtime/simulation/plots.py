@@ -362,8 +362,8 @@ def _status_codes(t, status, tr, out, written) -> None:
 
 def _verdict(m, out, written) -> None:
     """Each criterion's value as a fraction of its threshold: the bar must end left of 1. The
-    verdict line is wrapped under the title, never cut; the intention row shows the raw ratio
-    (outline) and the floor (grey) beside the judged value."""
+    verdict line is wrapped under the title, never cut; the intention row shows the floor (grey)
+    and, when it is judged beyond the floor, the raw ratio (outline) beside the judged value."""
     import textwrap
 
     crit = m["acceptance"]["criteria"]
@@ -385,12 +385,13 @@ def _verdict(m, out, written) -> None:
     a.barh(range(len(names)), np.minimum(shares, 2.0), color=["#2ca02c" if c["passed"] else "#d62728"
            for c in crit.values()], height=0.6, zorder=2)  # fmt: skip
     c = crit.get("intention")
-    if c and "raw_value" in c and c.get("measured_against") == "kinematic_floor":
+    if c and "raw_value" in c and c["floor"] is not None and np.isfinite(c["floor"]):
         y = names.index("intention")
         a.barh(y, min(share(c["floor"], c["threshold"]), 2.0), height=0.25, color="0.55", zorder=3,
                label="kinematic floor")  # fmt: skip
-        a.barh(y, min(share(c["raw_value"], c["threshold"]), 2.0), height=0.6, fill=False, edgecolor="k", lw=0.8,
-               zorder=3, label="raw error (judged: the excess, solid)")  # fmt: skip
+        if c.get("measured_against") == "kinematic_floor":  # judged: the excess beyond the floor
+            a.barh(y, min(share(c["raw_value"], c["threshold"]), 2.0), height=0.6, fill=False, edgecolor="k",
+                   lw=0.8, zorder=3, label="raw error (judged: the excess, solid)")  # fmt: skip
         a.legend(loc="lower right", fontsize=7, frameon=False)
     a.axvline(1.0, **_THRESHOLD)
     a.set_yticks(range(len(names)), [f"{k} ({c['metric']})" for k, c in crit.items()], fontsize=7)
