@@ -31,7 +31,8 @@ alternating rounds: the compiled closed loop (`simulate`'s, generated C controll
 plant), and MuJoCo's RK4 at the same step (T_s / substeps) on the same true chain written as MJCF
 (armature I_m beta^2 and viscous friction beta^2 f_b on the joints), once from Python with a PD
 law each period (`mj_step(m, d, substeps)`) and once all in C (`rollout`, the torques given in
-advance). MuJoCo is optional: without it the option says so and exits 0.
+advance). The script first checks that MuJoCo's M (less the armature) and bias forces are the
+plant's. MuJoCo is optional: without it the option says so and exits 0.
 
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python] [--plants-only]
@@ -168,24 +169,34 @@ def command_table(config: str, repeats: int) -> None:
         cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
         return verdict if verdict is not None else float("nan"), wall, cpu
 
+    def yardstick() -> float:  # the interpreter and NumPy starting, in the same series
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "import numpy"], check=True)
+        return time.perf_counter() - t0
+
     rows: dict[str, list[tuple[float, float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
     loads: list[list[float]] = []
+    sticks: list[float] = []
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(repeats):
             cache = Path(tmp) / f"cache{k}"
+            sticks.append(yardstick())
             rows["first run, empty cache"].append(timed(cache, Path(tmp) / f"a{k}"))
             rows["rerun"].append(timed(cache, Path(tmp) / f"b{k}"))
             rows["new seed"].append(timed(cache, Path(tmp) / f"c{k}", "--seed", str(1000 + k)))
-            probe = subprocess.run(
-                [sys.executable, "-c", _LOAD_PROBE, config], capture_output=True, text=True, check=True
-            )
-            loads.append([float(v) for v in probe.stdout.split()])
+            probe = [sys.executable, "-c", _LOAD_PROBE, config]
+            loads.append([float(v) for v in subprocess.run(probe, capture_output=True, text=True).stdout.split()])
+            sticks.append(yardstick())
+    stick = [min(a, b) for a, b in zip(sticks[::2], sticks[1::2])]  # before and after each run's cases
     print(f"\n`mrmgen simulate {Path(config).name} -o DIR --quiet`, new process each, load average "
-          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: to the verdict / to the exit / CPU):\n")  # fmt: skip
+          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: to the verdict / to the exit / CPU; "
+          "in brackets the two wall times over the yardstick's):\n")  # fmt: skip
     print("| case | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
     print("| --- |" + " ---: |" * repeats)
     for case, times in rows.items():
-        print(f"| {case} | " + " | ".join(f"{v:.2f} / {w:.2f} / {c:.2f}" for v, w, c in times) + " |")
+        cells = [f"{v:.2f} / {w:.2f} / {c:.2f} [{v / y:.1f}x / {w / y:.1f}x]" for (v, w, c), y in zip(times, stick)]
+        print(f"| {case} | " + " | ".join(cells) + " |")
+    print("| yardstick: `python -c 'import numpy'` | " + " | ".join(f"{y:.3f}" for y in stick) + " |")
     print("\nIn a new process (s, each run: start-up and NumPy / `import mrmgen.config` / `load(CONFIG)`):\n")
     print("| " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
     print("|" + " ---: |" * repeats)
@@ -376,6 +387,17 @@ def mujoco_table(duration: float, repeats: int) -> None:
     model = mujoco.MjModel.from_xml_string(mujoco_xml(true, ts / nsub))
     data = mujoco.MjData(model)
     ctrl = cached_c_controller(chain, q0)
+    # the same rigid bodies: MuJoCo's M less the armature, and its bias forces, are the plant's
+    from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
+
+    q, qd = q0 + 0.3, np.linspace(-1.0, 1.0, chain.n)
+    data.qpos[:], data.qvel[:] = q, qd
+    mujoco.mj_forward(model, data)
+    M = np.zeros((chain.n, chain.n))
+    mujoco.mj_fullM(model, data, M)
+    M_plant, nle_plant = CompiledPlant(chain, seed=0).rigid(q, qd)
+    armature = np.diag([j.rotor_inertia * j.gear_ratio**2 for j in true.joints])
+    assert np.allclose(M - armature, M_plant, atol=1e-10) and np.allclose(data.qfrc_bias, nle_plant, atol=1e-10)
 
     def ours() -> float:
         return run(chain, controller=ctrl, duration=duration, seed=0).timing["loop_s"]

@@ -322,3 +322,36 @@ def test_cli_simulate_owns_its_folder(tmp_path):
     r = run_cli(*argv, "-o", foreign)
     assert r.returncode == 2 and "refusing" in r.stderr and "Traceback" not in r.stderr
     assert sorted(p.name for p in foreign.iterdir()) == ["thesis.tex"]
+
+
+def test_metrics_are_written_before_the_figures_and_an_interrupted_drawing_leaves_no_figure(tmp_path, monkeypatch):
+    """The verdict is known, and metrics.json in the folder, before any figure is drawn; the
+    earlier run's figures are gone by then (they are not this run's); a run stopped while drawing
+    leaves this run's metrics.json and no figure, a part of one or a scratch folder."""
+    from mrmgen.runtime.simulation import figure_cache
+
+    out = tmp_path / "sim"
+    simulate(EXAMPLE, out, controller="c", duration=0.3, seed=1, progress=False)
+    assert (out / "fig10_verdict.png").exists()
+    seen = {}
+
+    def report(m):
+        seen["files"] = sorted(p.name for p in out.iterdir())
+        seen["marker"] = json.loads((out / MARKER).read_text())["files"]
+        seen["metrics"] = json.loads((out / "metrics.json").read_text())
+
+    m = simulate(EXAMPLE, out, controller="c", duration=0.3, seed=2, progress=False, on_metrics=report)
+    assert seen["files"] == sorted(["metrics.json", MARKER]) and seen["marker"] == ["metrics.json"]
+    assert seen["metrics"]["seed"] == 2 and seen["metrics"]["figures"] == m["figures"]
+    assert sorted(json.loads((out / MARKER).read_text())["files"]) == sorted(["metrics.json", *m["figures"]])
+    assert all((out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for name in m["figures"])
+
+    def stopped(*_a, **_k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(figure_cache, "figure_files", stopped)
+    with pytest.raises(KeyboardInterrupt):
+        simulate(EXAMPLE, out, controller="c", duration=0.3, seed=3, progress=False)
+    assert sorted(p.name for p in out.iterdir()) == sorted(["metrics.json", MARKER])
+    assert json.loads((out / "metrics.json").read_text())["seed"] == 3
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sim"]  # no scratch folder beside it
