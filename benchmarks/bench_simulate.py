@@ -154,11 +154,17 @@ def command_table(config: str, repeats: int) -> None:
     import subprocess
     import sys
 
+    # as an installed package runs: with bytecode (pip compiles it at install; an environment with
+    # PYTHONDONTWRITEBYTECODE would compile every module of mrmgen anew in each process)
+    scratch = tempfile.TemporaryDirectory()
+    base_env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    base_env["PYTHONPYCACHEPREFIX"] = str(Path(scratch.name) / "bytecode")
+
     def timed(cache: Path, out: Path, *extra: str) -> tuple[float, float, float]:
         cmd = [sys.executable, "-m", "mrmgen.cli", "simulate", config, "-o", str(out), "--quiet", *extra]
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        env = {**os.environ, "XDG_CACHE_HOME": str(cache)}
+        env = {**base_env, "XDG_CACHE_HOME": str(cache)}
         with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=env) as proc:
             verdict = None
             for line in proc.stdout or ():
@@ -171,8 +177,10 @@ def command_table(config: str, repeats: int) -> None:
 
     def yardstick() -> float:  # the interpreter and NumPy starting, in the same series
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "import numpy"], check=True)
+        subprocess.run([sys.executable, "-c", "import numpy"], check=True, env=base_env)
         return time.perf_counter() - t0
+
+    timed(Path(scratch.name) / "warm", Path(scratch.name) / "warm-out")  # writes the bytecode, untimed
 
     rows: dict[str, list[tuple[float, float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
     loads: list[list[float]] = []
@@ -185,7 +193,8 @@ def command_table(config: str, repeats: int) -> None:
             rows["rerun"].append(timed(cache, Path(tmp) / f"b{k}"))
             rows["new seed"].append(timed(cache, Path(tmp) / f"c{k}", "--seed", str(1000 + k)))
             probe = [sys.executable, "-c", _LOAD_PROBE, config]
-            loads.append([float(v) for v in subprocess.run(probe, capture_output=True, text=True).stdout.split()])
+            done = subprocess.run(probe, capture_output=True, text=True, env=base_env)
+            loads.append([float(v) for v in done.stdout.split()])
             sticks.append(yardstick())
     stick = [min(a, b) for a, b in zip(sticks[::2], sticks[1::2])]  # before and after each run's cases
     print(f"\n`mrmgen simulate {Path(config).name} -o DIR --quiet`, new process each, load average "
@@ -201,6 +210,7 @@ def command_table(config: str, repeats: int) -> None:
     print("| " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
     print("|" + " ---: |" * repeats)
     print("| " + " | ".join(f"{a:.2f} / {b:.2f} / {c:.2f}" for a, b, c in loads) + " |")
+    scratch.cleanup()
 
 
 _SPLIT_DRAW = """

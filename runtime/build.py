@@ -315,7 +315,6 @@ def generator_digest() -> str:
     loader, plant) and the versions of the packages that generate C (SymPy, CasADi): what,
     beside a configuration, decides a generated text. Computed without importing any of them."""
     import hashlib
-    from importlib.metadata import version
 
     import mrmgen
 
@@ -326,10 +325,33 @@ def generator_digest() -> str:
         for f in names
         if Path(f).suffix in _SOURCE_SUFFIXES
     )
-    h = hashlib.sha256("".join(f"{p} {version(p)}\n" for p in _GENERATOR_PACKAGES).encode())
+    h = hashlib.sha256("".join(f"{p} {installed_version(p)}\n" for p in _GENERATOR_PACKAGES).encode())
     for rel in files:
         h.update(f"{rel.as_posix()}\n".encode() + (package / rel).read_bytes())
     return h.hexdigest()
+
+
+@functools.cache
+def installed_version(name: str) -> str:
+    """The installed version of distribution `name`, from its `<name>-<version>.dist-info` folder on
+    sys.path (importlib.metadata is the fallback: importing it costs a rerun 30-60 ms)."""
+    import re
+    import sys
+
+    wanted = re.sub(r"[-_.]+", "_", name).lower()
+    for entry in sys.path:
+        try:
+            names = os.listdir(entry or ".")
+        except OSError:
+            continue
+        for folder in names:
+            stem, dot, ext = folder.rpartition(".")
+            dist, _, ver = stem.partition("-")
+            if dot and ext == "dist-info" and re.sub(r"[-_.]+", "_", dist).lower() == wanted and ver:
+                return ver
+    from importlib.metadata import version
+
+    return version(name)
 
 
 def cached_library_by_content(name: str, identity: str, source: Callable[[], str], opt: str = "-O2") -> Path:

@@ -150,3 +150,12 @@ def test_a_rerun_of_simulate_neither_imports_sympy_nor_matplotlib(cache_home, tm
     names = sorted(f.name for f in (tmp_path / "out1").iterdir())
     assert names == sorted(f.name for f in (tmp_path / "out0").iterdir())
     assert all((tmp_path / "out0" / n).read_bytes() == (tmp_path / "out1" / n).read_bytes() for n in names)
+
+
+@pytest.mark.parametrize("name", ["sympy", "casadi", "matplotlib", "numpy", "pin"])
+def test_installed_versions_are_the_ones_importlib_metadata_reads(name):
+    from importlib.metadata import version
+
+    from mrmgen.runtime.build import installed_version
+
+    assert installed_version(name) == version(name)

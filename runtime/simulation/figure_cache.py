@@ -13,7 +13,6 @@ import io
 import json
 import tempfile
 import zipfile
-from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
@@ -43,11 +42,11 @@ def figure_names(tr) -> list[str]:
 
 def figures_key(tr, m: dict) -> str:
     """SHA-256 of everything `plots.write_figures(tr, _, m)` reads, and of what draws it."""
-    from mrmgen.runtime.build import generator_digest  # plots.py is among the package's sources
+    from mrmgen.runtime.build import generator_digest, installed_version  # plots.py is among the sources
 
     chain = tr.chain
     sections = {k: v.as_dict() for k, v in sorted(chain.sections.items())}  # human and plant too
-    h = hashlib.sha256(f"figures\nmatplotlib {version('matplotlib')}\n{generator_digest()}\n".encode())
+    h = hashlib.sha256(f"figures\nmatplotlib {installed_version('matplotlib')}\n{generator_digest()}\n".encode())
     h.update(json.dumps([chain.canonical(), sections, tr.settings, m], sort_keys=True, default=repr).encode())
     for name in _LOGGED:
         value = getattr(tr, name)
