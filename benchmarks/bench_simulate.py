@@ -26,6 +26,10 @@ the figures drawn); and, apart, what loading the configuration costs in a new pr
 new process, each figure's CPU time in this process (best of `--repeats`), and the whole set,
 import included, drawn in one new process and split over two forked ones.
 
+`--first-compile` times, in a new process with an empty cache, what a first run of
+`random_chain(7, 0)` builds before its loop: the controller (derived, generated, compiled) with
+the plant's kernel compiled beside it in a second thread, as `simulate` does, and each alone.
+
 `--mujoco` runs the 7-joint arm (`random_chain(7, 0)`) for `--duration` seconds three ways, in
 alternating rounds: the compiled closed loop (`simulate`'s, generated C controller and compiled
 plant), and MuJoCo's RK4 at the same step (T_s / substeps) on the same true chain written as MJCF
@@ -38,6 +42,7 @@ plant's. MuJoCo is optional: without it the option says so and exits 0.
                                         [--python-duration 30] [--skip-python] [--plants-only]
                                         [--stages [--repeats 3]] [--command [--repeats 3]]
                                         [--figures [--repeats 3]] [--mujoco [--repeats 3]]
+                                        [--first-compile [--repeats 3]]
 """
 
 from __future__ import annotations
@@ -113,7 +118,7 @@ def simulate_stages(chain, duration: float, work: Path, repeats: int) -> None:
 
     q0 = np.array(chain.simulation.initial_position, float)
     print(f"\n`mrmgen simulate` of {chain.name}, {duration:g} s, C controller, compiled plant, by stage (s):\n")
-    print("| run | controller (cache) | plant set-up + loop | of which loop | metrics | figures | total |")
+    print("| run | controller (cache) | plant set-up + loop | of which loop | metrics | figures (drawn) | total |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for k in range(repeats):
         t0 = time.perf_counter()
@@ -336,6 +341,58 @@ def plants_table(chain, duration: float, work: Path, path: str | None = None) ->
     )
 
 
+_FIRST_COMPILE = """
+import sys, time
+from concurrent.futures import ThreadPoolExecutor
+from mrmgen.runtime.ccontroller import cached_c_controller, controller_source
+from mrmgen.runtime.simulation.compiled_plant import kernel_library
+from mrmgen.runtime.testdata.chains import random_chain
+chain = random_chain(7, 0)
+q0 = chain.simulation.initial_position
+if sys.argv[1] == "both":
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(1) as pool:
+        kernel = pool.submit(kernel_library, chain.n)
+        cached_c_controller(chain, q0)
+        kernel.result()
+    print(time.perf_counter() - t0)
+elif sys.argv[1] == "kernel":
+    t0 = time.perf_counter()
+    kernel_library(chain.n)
+    print(time.perf_counter() - t0)
+else:
+    t0 = time.perf_counter()
+    controller_source(chain)
+    t1 = time.perf_counter()
+    cached_c_controller(chain, q0)
+    print(t1 - t0, time.perf_counter() - t1)
+"""
+
+
+def first_compile_table(repeats: int) -> None:
+    """Seconds a first run of the 7-joint arm spends building before its loop, new processes."""
+    import os
+    import subprocess
+    import sys
+
+    rows: dict[str, list[str]] = {"controller and kernel, as simulate builds them": [], "kernel alone": [],
+                                  "controller alone: derive + generate / compile": []}  # fmt: skip
+    for _ in range(repeats):
+        for cells, mode in zip(rows.values(), ("both", "kernel", "controller")):
+            with tempfile.TemporaryDirectory() as cache:
+                env = {**os.environ, "XDG_CACHE_HOME": cache}
+                out = subprocess.run([sys.executable, "-c", _FIRST_COMPILE, mode], env=env, check=True,
+                                     capture_output=True, text=True).stdout.split()  # fmt: skip
+            cells.append(" / ".join(f"{float(v):.2f}" for v in out))
+    print(
+        f"\nA first run of random_chain(7, 0), empty cache, new processes, load average {os.getloadavg()[0]:.2f} (s):\n"
+    )
+    print("| what | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
+    print("| --- |" + " ---: |" * repeats)
+    for name, cells in rows.items():
+        print(f"| {name} | " + " | ".join(cells) + " |")
+
+
 def mujoco_xml(true_chain, h: float) -> str:
     """The true chain as MJCF: one body per link in its joint's frame, hinge joints about the true
     axes, the link inertias about their centres of mass, MODEL.md 7's reflected rotor inertia as
@@ -469,12 +526,16 @@ def main() -> None:
     ap.add_argument("--command", action="store_true", help="only `mrmgen simulate` itself, in new processes")
     ap.add_argument("--figures", action="store_true", help="only the figures: import, each figure, 1 or 2 processes")
     ap.add_argument("--mujoco", action="store_true", help="only the 7-joint loop against MuJoCo's RK4 loop")
+    ap.add_argument("--first-compile", action="store_true", help="only what a 7-joint first run builds")
     ap.add_argument(
         "--repeats", type=int, default=3, help="runs of --stages, --command or --figures (the first may compile)"
     )
     args = ap.parse_args()
     if args.mujoco:
         mujoco_table(args.duration, args.repeats)
+        return
+    if args.first_compile:
+        first_compile_table(args.repeats)
         return
     if args.command:
         command_table(args.config, args.repeats)
