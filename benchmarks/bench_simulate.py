@@ -17,18 +17,32 @@ controller's build through the content-addressed cache (a first run compiles, a 
 the plant's set-up and the loop, the metrics, and the figures.
 
 `--command` times the command itself, `mrmgen simulate CONFIG -o DIR --quiet` in a new process,
-interpreter start-up and imports included, in three cases: a first run on an empty cache
-(derive, generate, compile, draw), a rerun (everything read back from the cache), and a new
-trajectory (`--seed`: the controller and the plant from the cache, the figures drawn).
+interpreter start-up and imports included, to the verdict line and to the exit, in three cases:
+a first run on an empty cache (derive, generate, compile, draw), a rerun (everything read back
+from the cache), and a new trajectory (`--seed`: the controller and the plant from the cache,
+the figures drawn); and, apart, what loading the configuration costs in a new process.
 
 `--figures` times the twelve figures of one run: importing the plotting module (matplotlib) in a
 new process, each figure's CPU time in this process (best of `--repeats`), and the whole set,
 import included, drawn in one new process and split over two forked ones.
 
+`--first-compile` times, in a new process with an empty cache, what a first run of
+`random_chain(7, 0)` builds before its loop: the controller (derived, generated, compiled) with
+the plant's kernel compiled beside it in a second thread, as `simulate` does, and each alone.
+
+`--mujoco` runs the 7-joint arm (`random_chain(7, 0)`) for `--duration` seconds three ways, in
+alternating rounds: the compiled closed loop (`simulate`'s, generated C controller and compiled
+plant), and MuJoCo's RK4 at the same step (T_s / substeps) on the same true chain written as MJCF
+(armature I_m beta^2 and viscous friction beta^2 f_b on the joints), once from Python with a PD
+law each period (`mj_step(m, d, substeps)`) and once all in C (`rollout`, the torques given in
+advance). The script first checks that MuJoCo's M (less the armature) and bias forces are the
+plant's. MuJoCo is optional: without it the option says so and exits 0.
+
     python benchmarks/bench_simulate.py [--config examples/paper_2dof.toml] [--duration 30]
                                         [--python-duration 30] [--skip-python] [--plants-only]
                                         [--stages [--repeats 3]] [--command [--repeats 3]]
-                                        [--figures [--repeats 3]]
+                                        [--figures [--repeats 3]] [--mujoco [--repeats 3]]
+                                        [--first-compile [--repeats 3]]
 """
 
 from __future__ import annotations
@@ -104,7 +118,7 @@ def simulate_stages(chain, duration: float, work: Path, repeats: int) -> None:
 
     q0 = np.array(chain.simulation.initial_position, float)
     print(f"\n`mrmgen simulate` of {chain.name}, {duration:g} s, C controller, compiled plant, by stage (s):\n")
-    print("| run | controller (cache) | plant set-up + loop | of which loop | metrics | figures | total |")
+    print("| run | controller (cache) | plant set-up + loop | of which loop | metrics | figures (drawn) | total |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for k in range(repeats):
         t0 = time.perf_counter()
@@ -122,35 +136,86 @@ def simulate_stages(chain, duration: float, work: Path, repeats: int) -> None:
         )
 
 
+_LOAD_PROBE = """
+import sys, time
+t0 = time.perf_counter()
+import numpy
+t1 = time.perf_counter()
+from mrmgen.config import load
+t2 = time.perf_counter()
+load(sys.argv[1])
+t3 = time.perf_counter()
+print(t1 - t0, t2 - t1, t3 - t2)
+"""
+
+
 def command_table(config: str, repeats: int) -> None:
-    """Wall and CPU seconds of `mrmgen simulate` in a new process, `repeats` times per case."""
+    """Wall seconds to the verdict and to the exit, and CPU seconds, of `mrmgen simulate` in a new
+    process, `repeats` times per case; and, in new processes too, what loading the configuration
+    costs (`from mrmgen.config import load; load(CONFIG)`: its default gains need Pinocchio and
+    the gain rule), so that the totals without it can be told."""
     import os
     import resource
     import subprocess
     import sys
 
-    def timed(cache: Path, out: Path, *extra: str) -> tuple[float, float]:
+    # as an installed package runs: with bytecode (pip compiles it at install; an environment with
+    # PYTHONDONTWRITEBYTECODE would compile every module of mrmgen anew in each process)
+    scratch = tempfile.TemporaryDirectory()
+    base_env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    base_env["PYTHONPYCACHEPREFIX"] = str(Path(scratch.name) / "bytecode")
+
+    def timed(cache: Path, out: Path, *extra: str) -> tuple[float, float, float]:
         cmd = [sys.executable, "-m", "mrmgen.cli", "simulate", config, "-o", str(out), "--quiet", *extra]
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env={**os.environ, "XDG_CACHE_HOME": str(cache)})
+        env = {**base_env, "XDG_CACHE_HOME": str(cache)}
+        with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=env) as proc:
+            verdict = None
+            for line in proc.stdout or ():
+                if line.startswith(("accepted", "not accepted", "not judged")):
+                    verdict = time.perf_counter() - t0
         wall = time.perf_counter() - t0
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        return verdict if verdict is not None else float("nan"), wall, cpu
 
-    rows: dict[str, list[tuple[float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
+    def yardstick() -> float:  # the interpreter and NumPy starting, in the same series
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "import numpy"], check=True, env=base_env)
+        return time.perf_counter() - t0
+
+    timed(Path(scratch.name) / "warm", Path(scratch.name) / "warm-out")  # writes the bytecode, untimed
+
+    rows: dict[str, list[tuple[float, float, float]]] = {"first run, empty cache": [], "rerun": [], "new seed": []}
+    loads: list[list[float]] = []
+    sticks: list[float] = []
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(repeats):
             cache = Path(tmp) / f"cache{k}"
+            sticks.append(yardstick())
             rows["first run, empty cache"].append(timed(cache, Path(tmp) / f"a{k}"))
             rows["rerun"].append(timed(cache, Path(tmp) / f"b{k}"))
             rows["new seed"].append(timed(cache, Path(tmp) / f"c{k}", "--seed", str(1000 + k)))
+            probe = [sys.executable, "-c", _LOAD_PROBE, config]
+            done = subprocess.run(probe, capture_output=True, text=True, env=base_env)
+            loads.append([float(v) for v in done.stdout.split()])
+            sticks.append(yardstick())
+    stick = [min(a, b) for a, b in zip(sticks[::2], sticks[1::2])]  # before and after each run's cases
     print(f"\n`mrmgen simulate {Path(config).name} -o DIR --quiet`, new process each, load average "
-          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: wall / CPU):\n")  # fmt: skip
+          f"{os.getloadavg()[0]:.2f} (s, each of {repeats} runs: to the verdict / to the exit / CPU; "
+          "in brackets the two wall times over the yardstick's):\n")  # fmt: skip
     print("| case | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
     print("| --- |" + " ---: |" * repeats)
     for case, times in rows.items():
-        print(f"| {case} | " + " | ".join(f"{w:.2f} / {c:.2f}" for w, c in times) + " |")
+        cells = [f"{v:.2f} / {w:.2f} / {c:.2f} [{v / y:.1f}x / {w / y:.1f}x]" for (v, w, c), y in zip(times, stick)]
+        print(f"| {case} | " + " | ".join(cells) + " |")
+    print("| yardstick: `python -c 'import numpy'` | " + " | ".join(f"{y:.3f}" for y in stick) + " |")
+    print("\nIn a new process (s, each run: start-up and NumPy / `import mrmgen.config` / `load(CONFIG)`):\n")
+    print("| " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
+    print("|" + " ---: |" * repeats)
+    print("| " + " | ".join(f"{a:.2f} / {b:.2f} / {c:.2f}" for a, b, c in loads) + " |")
+    scratch.cleanup()
 
 
 _SPLIT_DRAW = """
@@ -276,6 +341,172 @@ def plants_table(chain, duration: float, work: Path, path: str | None = None) ->
     )
 
 
+_FIRST_COMPILE = """
+import sys, time
+from concurrent.futures import ThreadPoolExecutor
+from mrmgen.runtime.ccontroller import cached_c_controller, controller_source
+from mrmgen.runtime.simulation.compiled_plant import kernel_library
+from mrmgen.runtime.testdata.chains import random_chain
+chain = random_chain(7, 0)
+q0 = chain.simulation.initial_position
+if sys.argv[1] == "both":
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(1) as pool:
+        kernel = pool.submit(kernel_library, chain.n)
+        cached_c_controller(chain, q0)
+        kernel.result()
+    print(time.perf_counter() - t0)
+elif sys.argv[1] == "kernel":
+    t0 = time.perf_counter()
+    kernel_library(chain.n)
+    print(time.perf_counter() - t0)
+else:
+    t0 = time.perf_counter()
+    controller_source(chain)
+    t1 = time.perf_counter()
+    cached_c_controller(chain, q0)
+    print(t1 - t0, time.perf_counter() - t1)
+"""
+
+
+def first_compile_table(repeats: int) -> None:
+    """Seconds a first run of the 7-joint arm spends building before its loop, new processes."""
+    import os
+    import subprocess
+    import sys
+
+    rows: dict[str, list[str]] = {"controller and kernel, as simulate builds them": [], "kernel alone": [],
+                                  "controller alone: derive + generate / compile": []}  # fmt: skip
+    for _ in range(repeats):
+        for cells, mode in zip(rows.values(), ("both", "kernel", "controller")):
+            with tempfile.TemporaryDirectory() as cache:
+                env = {**os.environ, "XDG_CACHE_HOME": cache}
+                out = subprocess.run([sys.executable, "-c", _FIRST_COMPILE, mode], env=env, check=True,
+                                     capture_output=True, text=True).stdout.split()  # fmt: skip
+            cells.append(" / ".join(f"{float(v):.2f}" for v in out))
+    print(
+        f"\nA first run of random_chain(7, 0), empty cache, new processes, load average {os.getloadavg()[0]:.2f} (s):\n"
+    )
+    print("| what | " + " | ".join(f"run {k + 1}" for k in range(repeats)) + " |")
+    print("| --- |" + " ---: |" * repeats)
+    for name, cells in rows.items():
+        print(f"| {name} | " + " | ".join(cells) + " |")
+
+
+def mujoco_xml(true_chain, h: float) -> str:
+    """The true chain as MJCF: one body per link in its joint's frame, hinge joints about the true
+    axes, the link inertias about their centres of mass, MODEL.md 7's reflected rotor inertia as
+    armature and the viscous friction reflected to the link side as damping; RK4 at step h."""
+    from mrmgen.runtime.reference import rot_rpy
+
+    def quat(rpy) -> str:
+        import numpy as np
+
+        R = rot_rpy(rpy)
+        w = np.sqrt(max(1e-16, 1.0 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
+        x, y, z = (R[2, 1] - R[1, 2]) / (4 * w), (R[0, 2] - R[2, 0]) / (4 * w), (R[1, 0] - R[0, 1]) / (4 * w)
+        return " ".join(repr(float(c)) for c in (w, x, y, z))
+
+    def vec(v) -> str:
+        return " ".join(repr(float(x)) for x in v)
+
+    bodies, close = [], []
+    for k, j in enumerate(true_chain.joints):
+        ixx, iyy, izz, ixy, ixz, iyz = j.link.inertia
+        b2 = j.gear_ratio**2
+        bodies.append(
+            f'<body name="l{k}" pos="{vec(j.origin_xyz)}" quat="{quat(j.origin_rpy)}">'
+            f'<joint name="j{k}" type="hinge" axis="{vec(j.axis)}" armature="{j.rotor_inertia * b2!r}" '
+            f'damping="{j.friction.viscous * b2!r}"/>'
+            f'<inertial pos="{vec(j.link.com)}" mass="{j.link.mass!r}" '
+            f'fullinertia="{vec((ixx, iyy, izz, ixy, ixz, iyz))}"/>'
+        )
+        close.append("</body>")
+    motors = "".join(f'<motor joint="j{k}" gear="{j.gear_ratio!r}"/>' for k, j in enumerate(true_chain.joints))
+    return (
+        f'<mujoco><option timestep="{h!r}" integrator="RK4" gravity="{vec(true_chain.gravity)}"/>'
+        f"<worldbody>{''.join(bodies)}{''.join(close)}</worldbody><actuator>{motors}</actuator></mujoco>"
+    )
+
+
+def mujoco_table(duration: float, repeats: int) -> None:
+    """The 7-joint closed loop against MuJoCo's RK4 at the same step, side by side."""
+    import os
+    import statistics
+
+    import numpy as np
+
+    try:
+        import mujoco
+        from mujoco import rollout
+    except ImportError:
+        print("MuJoCo is not installed (pip install mujoco): the comparison is skipped")
+        return
+    from mrmgen.runtime.ccontroller import cached_c_controller
+    from mrmgen.runtime.simulation.perturb import perturbed_chain
+    from mrmgen.runtime.testdata.chains import random_chain
+
+    chain = random_chain(7, 0)
+    q0 = np.array(chain.simulation.initial_position, float)
+    ts, nsub = float(chain.controller.sample_period), int(chain.simulation.substeps)
+    periods = round(duration / ts)
+    true, _ = perturbed_chain(chain, seed=0)
+    model = mujoco.MjModel.from_xml_string(mujoco_xml(true, ts / nsub))
+    data = mujoco.MjData(model)
+    ctrl = cached_c_controller(chain, q0)
+    # the same rigid bodies: MuJoCo's M less the armature, and its bias forces, are the plant's
+    from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
+
+    q, qd = q0 + 0.3, np.linspace(-1.0, 1.0, chain.n)
+    data.qpos[:], data.qvel[:] = q, qd
+    mujoco.mj_forward(model, data)
+    M = np.zeros((chain.n, chain.n))
+    mujoco.mj_fullM(model, data, M)
+    M_plant, nle_plant = CompiledPlant(chain, seed=0).rigid(q, qd)
+    armature = np.diag([j.rotor_inertia * j.gear_ratio**2 for j in true.joints])
+    assert np.allclose(M - armature, M_plant, atol=1e-10) and np.allclose(data.qfrc_bias, nle_plant, atol=1e-10)
+
+    def ours() -> float:
+        return run(chain, controller=ctrl, duration=duration, seed=0).timing["loop_s"]
+
+    def from_python() -> float:
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = q0
+        step = mujoco.mj_step
+        t0 = time.perf_counter()
+        for _ in range(periods):
+            data.ctrl[:] = -0.5 * (data.qpos - q0) - 0.05 * data.qvel
+            step(model, data, nsub)
+        return time.perf_counter() - t0
+
+    state0 = np.zeros(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+    mujoco.mj_resetData(model, data)
+    data.qpos[:] = q0
+    mujoco.mj_getState(model, data, state0, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    controls = np.repeat(0.01 * np.sin(np.arange(periods) * ts)[:, None], nsub, axis=0) * np.ones(chain.n)
+
+    def in_c() -> float:
+        t0 = time.perf_counter()
+        rollout.rollout(model, data, state0[None], controls[None])
+        return time.perf_counter() - t0
+
+    rows: dict[str, list[float]] = {"compiled closed loop (mrmgen)": [], "MuJoCo RK4, PD from Python": [],
+                                    "MuJoCo RK4, rollout in C": []}  # fmt: skip
+    for _ in range(repeats):
+        for times, fn in zip(rows.values(), (ours, from_python, in_c)):
+            times.append(fn())
+    base = rows["compiled closed loop (mrmgen)"]
+    print(
+        f"\n7 joints (random_chain(7, 0)), {duration:g} s at T_s = {ts * 1e3:g} ms, {nsub} RK4 steps per period "
+        f"({periods * nsub} steps), load average {os.getloadavg()[0]:.2f}; median of {repeats} alternating rounds:\n"
+    )
+    print("| loop | s | mrmgen / this (per round, median) |")
+    print("| --- | ---: | ---: |")
+    for name, times in rows.items():
+        ratio = statistics.median(a / b for a, b in zip(base, times))
+        print(f"| {name} | {statistics.median(times):.3f} | {ratio:.2f} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default=str(ROOT / "examples" / "paper_2dof.toml"))
@@ -294,10 +525,18 @@ def main() -> None:
     ap.add_argument("--stages", action="store_true", help="only the stages of `mrmgen simulate`")
     ap.add_argument("--command", action="store_true", help="only `mrmgen simulate` itself, in new processes")
     ap.add_argument("--figures", action="store_true", help="only the figures: import, each figure, 1 or 2 processes")
+    ap.add_argument("--mujoco", action="store_true", help="only the 7-joint loop against MuJoCo's RK4 loop")
+    ap.add_argument("--first-compile", action="store_true", help="only what a 7-joint first run builds")
     ap.add_argument(
         "--repeats", type=int, default=3, help="runs of --stages, --command or --figures (the first may compile)"
     )
     args = ap.parse_args()
+    if args.mujoco:
+        mujoco_table(args.duration, args.repeats)
+        return
+    if args.first_compile:
+        first_compile_table(args.repeats)
+        return
     if args.command:
         command_table(args.config, args.repeats)
         return

@@ -139,7 +139,11 @@ def test_simulate_killed_while_writing_leaves_the_earlier_files(tmp_path, earlie
         env=dict(os.environ, TMPDIR=str(tmp)),
     )
     assert proc.stdout is not None
-    assert proc.stdout.readline() == "writing\n", proc.communicate()[1]
+    for line in proc.stdout:  # the verdict comes first, printed before the figures are drawn
+        if line == "writing\n":
+            break
+    else:
+        raise AssertionError(proc.communicate()[1])
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     assert files(out) == before

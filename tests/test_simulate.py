@@ -263,9 +263,7 @@ def test_metrics_json_and_figures(chain, tmp_path, capsys, monkeypatch):
         "fig7_intention_estimate.png",
         "fig8_interaction_force.png",
         "fig9_impedance_error.png",
-        "fig10_status_codes.png",
-        "fig11_tool_path.png",
-        "fig12_verdict.png",
+        "fig10_verdict.png",
     }
     assert names <= set(data["figures"])
     for name in names:
@@ -324,3 +322,41 @@ def test_cli_simulate_owns_its_folder(tmp_path):
     r = run_cli(*argv, "-o", foreign)
     assert r.returncode == 2 and "refusing" in r.stderr and "Traceback" not in r.stderr
     assert sorted(p.name for p in foreign.iterdir()) == ["thesis.tex"]
+
+
+def test_the_verdict_is_known_before_the_figures_and_an_interrupted_drawing_keeps_the_earlier_run(
+    tmp_path, monkeypatch
+):
+    """The metrics (and so the verdict) are handed out before any figure is drawn; metrics.json
+    and the figures are swapped in together, so a run stopped while drawing leaves the earlier
+    run's files, every one, and no scratch folder."""
+    from mrmgen.runtime.simulation import figure_cache
+
+    out = tmp_path / "sim"
+    simulate(EXAMPLE, out, controller="c", duration=0.3, seed=1, progress=False)
+    assert (out / "fig10_verdict.png").exists()
+    earlier = {p.name: p.read_bytes() for p in out.iterdir()}
+    seen = {}
+    real = figure_cache.figure_files
+
+    def drawing(tr, m):
+        seen["drawn after the metrics"] = "metrics" in seen
+        return real(tr, m)
+
+    monkeypatch.setattr(figure_cache, "figure_files", drawing)
+    m = simulate(
+        EXAMPLE, out, controller="c", duration=0.3, seed=2, progress=False, on_metrics=lambda m: seen.update(metrics=m)
+    )
+    assert seen["drawn after the metrics"] and seen["metrics"]["seed"] == 2
+    assert sorted(json.loads((out / MARKER).read_text())["files"]) == sorted(["metrics.json", *m["figures"]])
+    assert all((out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for name in m["figures"])
+    earlier = {p.name: p.read_bytes() for p in out.iterdir()}
+
+    def stopped(*_a, **_k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(figure_cache, "figure_files", stopped)
+    with pytest.raises(KeyboardInterrupt):
+        simulate(EXAMPLE, out, controller="c", duration=0.3, seed=3, progress=False)
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == earlier
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sim"]  # no scratch folder beside it

@@ -13,7 +13,6 @@ import io
 import json
 import tempfile
 import zipfile
-from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
@@ -23,13 +22,31 @@ KEEP = 16  # sets of figures (about 0.6 MB each for two joints)
 _LOGGED = ("t", "q", "q_d", "q_h", "tau", "force", "x", "x_hd", "x_hat", "status", "z", "w_t", "w2", "x0")
 
 
+def figure_names(tr) -> list[str]:
+    """The files `plots.write_figures(tr, ...)` writes, in order, without drawing them (nor
+    importing matplotlib): metrics.json lists them before they are drawn."""
+    names = [
+        "fig1_joint_positions.png",
+        "fig2_intention_error.png",
+        "fig3_tracking_errors.png",
+        "fig4_control_torques.png",
+        *(["fig5_fuzzy_weights.png"] if len(tr.w2) else []),
+        "fig6_membership_functions.png",
+        "fig7_intention_estimate.png",
+        "fig8_interaction_force.png",
+        *(["fig9_impedance_error.png"] if tr.z is not None else []),
+        "fig10_verdict.png",
+    ]
+    return names + (["fig11_status_codes.png"] if np.any(tr.status) else [])
+
+
 def figures_key(tr, m: dict) -> str:
     """SHA-256 of everything `plots.write_figures(tr, _, m)` reads, and of what draws it."""
-    from mrmgen.runtime.build import generator_digest  # plots.py is among the package's sources
+    from mrmgen.runtime.build import generator_digest, installed_version  # plots.py is among the sources
 
     chain = tr.chain
     sections = {k: v.as_dict() for k, v in sorted(chain.sections.items())}  # human and plant too
-    h = hashlib.sha256(f"figures\nmatplotlib {version('matplotlib')}\n{generator_digest()}\n".encode())
+    h = hashlib.sha256(f"figures\nmatplotlib {installed_version('matplotlib')}\n{generator_digest()}\n".encode())
     h.update(json.dumps([chain.canonical(), sections, tr.settings, m], sort_keys=True, default=repr).encode())
     for name in _LOGGED:
         value = getattr(tr, name)

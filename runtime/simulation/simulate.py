@@ -15,8 +15,11 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -24,14 +27,16 @@ from mrmgen.config import Chain, as_chain, with_overrides
 from mrmgen.errors import SimulationInputError
 from mrmgen.runtime.progress import progress_bar
 from mrmgen.runtime.protocol import Controller
-from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
+from mrmgen.runtime.simulation.compiled_plant import CompiledPlant, kernel_library
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
-from mrmgen.runtime.simulation.plant import Plant, sense_layout
 from mrmgen.runtime.simulation.sensors import sensor_errors
 from mrmgen.runtime.switches import switches_off
 from mrmgen.soundness import simulation_steps_problem
 from mrmgen.status import PARTS
+
+if TYPE_CHECKING:
+    from mrmgen.runtime.simulation.plant import Plant
 
 PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
 
@@ -115,10 +120,10 @@ def run(
     target: str | None = None,
 ) -> Trajectory:
     """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
-    `plant`: "compiled" (M, c + g by ADAM in compiled code; with a double-precision C controller
-    the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per RK4 stage).
-    `without`: the parts of the law switched off (mrmgen.status.PARTS; `adaptation=False` and
-    `intention=False` are the same as naming them)."""
+    `plant`: "compiled" (compiled_plant.py, the plant's own recursions; with a double-precision C
+    controller the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per
+    RK4 stage). `without`: the parts of the law switched off (mrmgen.status.PARTS;
+    `adaptation=False` and `intention=False` are the same as naming them)."""
     off = set(without) | {p for p, on in (("adaptation", adaptation), ("intention", intention)) if not on}
     switches = switches_off(sorted(off))
     chain = with_overrides(as_chain(config), overrides)
@@ -130,17 +135,25 @@ def run(
     q0 = np.array(sim.initial_position, float)
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
-    if plant == "compiled":
-        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
-    else:
-        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
-    noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
     if isinstance(controller, str):
-        ctrl = make_controller(chain, q0, controller, precision=precision, work_dir=work_dir, target=target, **switches)
+        with ThreadPoolExecutor(1) as pool:  # a first run compiles the plant's kernel beside the controller
+            kernel = pool.submit(kernel_library, chain.n) if plant == "compiled" else None
+            ctrl = make_controller(
+                chain, q0, controller, precision=precision, work_dir=work_dir, target=target, **switches
+            )
+            if kernel is not None:
+                kernel.result()
     else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
         ctrl.reset(q0)
         ctrl.set_switches(**{p: p not in off for p in PARTS})
+    if plant == "compiled":
+        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    else:
+        from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
+
+        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
+    noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
     shown = None if progress else False  # on a terminal only
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
         log, timing = _compiled_loop(pl, ctrl, N, noise, weight_every, shown)
@@ -203,6 +216,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     wn = (N + weight_every - 1) // weight_every
     has_w2 = getattr(ctrl, "W2", None) is not None
     W2 = np.zeros((wn, n, 25)) if has_w2 else np.zeros((0, n, 25))
+    from mrmgen.runtime.simulation.plant import sense_layout
+
     bar = progress_bar(N, f"simulate {pl.chain.name} ({ctrl.kind})", shown, unit="period")
     out = pl.sense(0.0)
     lay = sense_layout(n)
@@ -294,10 +309,14 @@ def simulate(
     work_dir=None,
     plant: str = "compiled",
     target: str | None = None,
+    on_metrics: Callable[[dict], None] | None = None,
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (outdir.py: the folder is
-    checked and locked first, and the files are swapped in at once)."""
+    checked and locked first). `on_metrics(m)` is called as soon as the metrics are known, before
+    the figures are drawn (the command line prints the verdict there); metrics.json and the
+    figures are then swapped in together, so the folder holds either the earlier run's files or
+    all of this run's: an interrupted drawing loses nothing of the earlier run."""
     out = None if out_dir is None else Path(out_dir)
     with owned(out) as old:
         tr = run(
@@ -318,13 +337,21 @@ def simulate(
         m = metrics(tr)
         if "target" in tr.timing:
             m["target"] = tr.timing["target"]
-        if out is not None:
-            files: dict[str, str | bytes] = {}
-            if figures:
-                from mrmgen.runtime.simulation.figure_cache import figure_files
+        if out is None:
+            if on_metrics is not None:
+                on_metrics(m)
+            return m
+        if figures:
+            from mrmgen.runtime.simulation.figure_cache import figure_names
 
-                files.update(figure_files(tr, m))
-                m["figures"] = list(files)
-            files["metrics.json"] = strict_json(m)
-            publish(out, files, old)
+            m["figures"] = figure_names(tr)
+        if on_metrics is not None:
+            on_metrics(m)
+        drawn: dict[str, str | bytes] = {}
+        if figures:
+            from mrmgen.runtime.simulation.figure_cache import figure_files
+
+            drawn = figure_files(tr, m)
+            assert list(drawn) == m["figures"], (list(drawn), m["figures"])
+        publish(out, {"metrics.json": strict_json(m), **drawn}, old)
     return m
