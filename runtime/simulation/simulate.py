@@ -347,7 +347,7 @@ def simulate(
             m["figures"] = figure_names(tr)
         if on_metrics is not None:
             on_metrics(m)
-        drawn: dict[str, str | bytes] = {}
+        drawn: dict[str, bytes] = {}
         if figures:
             from mrmgen.runtime.simulation.figure_cache import figure_files
 
