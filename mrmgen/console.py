@@ -14,10 +14,16 @@ def _redeliver_interrupts(default=sys.unraisablehook):
     callback, a finaliser) is printed as "Exception ignored" and lost; deliver it again instead,
     to the main thread, where it stops the command like any other."""
     import _thread
+    import threading
+    import time
+
+    def later() -> None:  # once the hook has returned: raised inside it, it would be lost again
+        time.sleep(0.01)
+        _thread.interrupt_main()
 
     def hook(unraisable) -> None:
         if unraisable.exc_type is not None and issubclass(unraisable.exc_type, KeyboardInterrupt):
-            _thread.interrupt_main()
+            threading.Thread(target=later, daemon=True).start()
             return
         default(unraisable)
 
