@@ -56,6 +56,9 @@ JOINT_KEYS = frozenset(
 
 # Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
 INTERACTION_PATHS = ("link", "motor")
+# What integrates the simulated plant (docs/mujoco.md); scene contact needs MuJoCo.
+PLANT_ENGINES = ("mrmgen", "mujoco")
+SCENE_CONTACTS = ("none", "plane")
 
 SECTIONS: dict[str, dict[str, Key]] = {
     "model": {
@@ -228,6 +231,13 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "ramp_time": _num(2.0, "s(t): quintic smooth start of the intended motion over this time (s)", nonneg=True),
     },
     "plant": {
+        "engine": Key(
+            "mrmgen",
+            "choice",
+            'what integrates the true plant (docs/mujoco.md): "mrmgen" (its own rigid-body plant) or "mujoco" '
+            "(the same eq. (1) in MuJoCo: the rigid-body dynamics, RK4 and contact are MuJoCo's)",
+            choices=PLANT_ENGINES,
+        ),
         "interaction_path": Key(
             "link",
             "choice",
@@ -275,6 +285,26 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "velocity_noise": _pj(0.0, "standard deviation of the joint velocity readings' noise (rad/s)", nonneg=True),
         "velocity_bias": _pj(0.0, "constant offset of the joint velocity readings (rad/s)"),
     },
+    "scene": {  # the world around the robot: what only the MuJoCo engine simulates (docs/mujoco.md)
+        "contact": Key(
+            "none",
+            "choice",
+            '"plane": a rigid plane (a table, a wall) the tool tip can touch; needs plant.engine = "mujoco"',
+            choices=SCENE_CONTACTS,
+        ),
+        "plane_point": Key([0.0, 0.0, 0.0], "list", "a point of the plane, base frame (m); 3 numbers", length=3),
+        "plane_normal": Key(
+            [0.0, 0.0, 1.0], "list", "the plane's normal, towards the robot's side, base frame; 3 numbers", length=3
+        ),
+        "friction": _num(0.5, "sliding friction coefficient between the tool tip and the plane", nonneg=True),
+        "tool_radius": _num(0.01, "the tool tip that touches: a sphere of this radius at the tool point (m)", positive=True),
+        "time_constant": _num(
+            0.005,
+            "the contact's stiffness as MuJoCo's solref time constant, critically damped (s); at least "
+            "two RK4 steps (T_s / substeps)",
+            positive=True,
+        ),
+    },
     "simulation": {
         "duration": _num(30.0, "simulated time (s); mrmgen simulate --duration overrides", positive=True),
         "initial_position": _pj(
@@ -299,7 +329,7 @@ SECTIONS: dict[str, dict[str, Key]] = {
 
 
 # Sections only the simulation reads: they change no generated file.
-SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
+SIMULATION_ONLY = frozenset({"human", "plant", "scene", "simulation"})
 
 
 class Section:

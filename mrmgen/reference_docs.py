@@ -22,6 +22,7 @@ _SECTION_INTRO = {
     "intention": "The fuzzy estimate of the human's motion intention (MODEL.md 3, eq. 15-22).",
     "human": "The simulated human (MODEL.md 8).",
     "plant": "The simulated robot: true parameters, interaction path and sensors (MODEL.md 7, 9).",
+    "scene": "The world around the robot: a plane the tool can touch (the MuJoCo engine only, docs/mujoco.md).",
     "simulation": "The closed-loop run itself.",
 }
 

@@ -77,6 +77,7 @@ class HumanSection(Section):
 class PlantSection(Section):
     """[plant]"""
 
+    engine: str
     interaction_path: str
     viscous_error: tuple[float, ...]
     coulomb_error: tuple[float, ...]
@@ -96,6 +97,17 @@ class PlantSection(Section):
     position_bias: tuple[float, ...]
     velocity_noise: tuple[float, ...]
     velocity_bias: tuple[float, ...]
+
+
+class SceneSection(Section):
+    """[scene]"""
+
+    contact: str
+    plane_point: tuple[float, ...]
+    plane_normal: tuple[float, ...]
+    friction: float
+    tool_radius: float
+    time_constant: float
 
 
 class SimulationSection(Section):
@@ -131,6 +143,10 @@ class Sections:
     @property
     def plant(self) -> PlantSection:
         return cast(PlantSection, self.sections["plant"])
+
+    @property
+    def scene(self) -> SceneSection:
+        return cast(SceneSection, self.sections["scene"])
 
     @property
     def simulation(self) -> SimulationSection:

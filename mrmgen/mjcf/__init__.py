@@ -1,0 +1,6 @@
+"""A chain as a MuJoCo model (MJCF text): `chain_mjcf`. Imports nothing heavier than the
+configuration layer (MuJoCo itself is imported by the MuJoCo plant only)."""
+
+from mrmgen.mjcf.writer import FLOOR, HUMAN_BODY, TOOL_SITE, Plane, chain_mjcf, link_name
+
+__all__ = ["FLOOR", "HUMAN_BODY", "TOOL_SITE", "Plane", "chain_mjcf", "link_name"]
