@@ -334,6 +334,32 @@ def import_urdf(urdf: str | Path, base_link: str, tip_link: str, **options: Any)
     return run(path, _link(base_link, "base_link"), _link(tip_link, "tip_link"), **options)
 
 
+def export_mjcf(config: Chain | str | Path, seed: int | None = None) -> str:
+    """MJCF text of the chain for MuJoCo (docs/mujoco.md): bodies, inertias, joint axes and ranges,
+    the rotor's reflected inertia as armature, the friction MuJoCo models (link side), a motor
+    per joint, the tool site and a `[scene]` plane. With `seed`: the true plant of that seed
+    (the perturbations of `[plant]` drawn as simulate draws them; the ripple has no MJCF word).
+    Checked by loading it in MuJoCo: a chain MuJoCo refuses raises ConfigError."""
+    from mrmgen.mjcf import chain_mjcf, scene_plane
+
+    chain = _config(config)
+    seed = _whole(seed, "seed", 0, optional=True)
+    note = f"mrmgen export-mjcf of {chain.name}"
+    if seed is not None:
+        from mrmgen.runtime.simulation.perturb import perturbed_chain
+
+        chain = perturbed_chain(chain, None, seed)[0]
+        note += f": the true plant of seed {seed} (misaligned axes, true friction and rotor inertia; no ripple)"
+    text = chain_mjcf(chain, plane=scene_plane(chain), note=note)
+    import mujoco
+
+    try:
+        mujoco.MjModel.from_xml_string(text)
+    except ValueError as exc:
+        raise ConfigError(chain.source, "", f"MuJoCo refuses the model: {str(exc).splitlines()[0]}") from None
+    return text
+
+
 @dataclass
 class RunResult:
     """What `run` made: the generated folder, its library, the verification, the metrics (None

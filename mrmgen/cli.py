@@ -295,6 +295,25 @@ def _cmd_assemble(args) -> int:
     return EXIT_OK
 
 
+def _cmd_export_mjcf(args) -> int:
+    from mrmgen import api
+    from mrmgen.urdf import write_config
+
+    out = Path(args.output)
+    if out.exists() or out.is_symlink():
+        if out.is_dir() and not out.is_symlink():
+            raise UsageError(f"{args.output}: is a folder; give the file to write")
+        if Path(args.config).exists() and out.resolve() == Path(args.config).resolve():
+            raise UsageError(f"{args.output}: is the configuration itself; refusing to overwrite it")
+        if not args.force:
+            raise UsageError(f"{args.output}: exists; refusing to overwrite it without --force")
+    text = api.export_mjcf(_load(args.config), seed=args.seed)
+    write_config(text, out)  # through a temporary file: never half an XML
+    what = f"the true plant of seed {args.seed}" if args.seed is not None else "the nominal chain"
+    print(f"wrote {args.output}: {what} of {args.config} as MJCF (load it with mujoco.MjModel.from_xml_path)")
+    return EXIT_OK
+
+
 def _cmd_simulate(args) -> int:
     from mrmgen import api
     from mrmgen.config import with_overrides
@@ -589,6 +608,21 @@ def _assemble_parser(sub) -> None:
     p.set_defaults(run=_cmd_assemble)
 
 
+def _export_mjcf_parser(sub) -> None:
+    """Adds `mrmgen export-mjcf` and its arguments to `sub`."""
+    p = sub.add_parser("export-mjcf", help="write the chain as a MuJoCo model (MJCF)")
+    p.add_argument("config", help="configuration file (TOML)")
+    _out(p, True, "ROBOT.xml", "the MJCF file to write")
+    p.add_argument(
+        "--seed",
+        type=_seed,
+        help="the true plant of this seed (misaligned axes, true friction and rotor inertia, as simulate "
+        "draws them) instead of the nominal chain",
+    )
+    p.add_argument("--force", action="store_true", help="let -o replace an existing file (never the input)")
+    p.set_defaults(run=_cmd_export_mjcf)
+
+
 def _simulate_parser(sub) -> None:
     """Adds `mrmgen simulate` and its arguments to `sub`."""
     p = sub.add_parser("simulate", help="closed loop: plant, simulated human, controller; figures and metrics")
@@ -695,6 +729,7 @@ _VERBS = (
     _targets_parser,
     _import_urdf_parser,
     _assemble_parser,
+    _export_mjcf_parser,
     _simulate_parser,
     _campaign_parser,
     _run_parser,

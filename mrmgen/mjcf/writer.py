@@ -22,6 +22,7 @@ import math
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
+from mrmgen.checker import ConfigError
 from mrmgen.config import Chain
 from mrmgen.options import MAX_MAGNITUDE
 
@@ -48,6 +49,38 @@ class Plane:
     time_constant: float  # s: MuJoCo's solref[0], with damping ratio 1
 
 
+def default_timestep(chain: Chain) -> float:
+    """MuJoCo's RK4 step for the chain: T_s / simulation.substeps, as mrmgen's own plant steps."""
+    return float(chain.controller.sample_period) / int(chain.simulation.substeps)
+
+
+def scene_plane(chain: Chain, timestep: float | None = None) -> Plane | None:
+    """The contact plane of `[scene]` (None for contact = "none"); a zero normal, or a contact
+    time constant shorter than two steps of `timestep` (MuJoCo's rule for a stable contact), is a
+    ConfigError naming the key."""
+    sc = chain.scene
+    if sc.contact == "none":
+        return None
+    normal = [float(v) for v in sc.plane_normal]
+    norm = math.sqrt(sum(v * v for v in normal))
+    if not norm > 1e-9:
+        raise ConfigError(chain.source, "scene.plane_normal", f"must not be zero, got {normal}")
+    h = default_timestep(chain) if timestep is None else float(timestep)
+    if not float(sc.time_constant) >= 2 * h:
+        raise ConfigError(
+            chain.source,
+            "scene.time_constant",
+            f"must be at least two RK4 steps (2 T_s / substeps = {2 * h:g} s), got {sc.time_constant:g}",
+        )
+    return Plane(
+        point=(float(sc.plane_point[0]), float(sc.plane_point[1]), float(sc.plane_point[2])),
+        normal=(normal[0] / norm, normal[1] / norm, normal[2] / norm),
+        friction=float(sc.friction),
+        radius=float(sc.tool_radius),
+        time_constant=float(sc.time_constant),
+    )
+
+
 def _quat_zaxis(normal) -> tuple[float, float, float, float]:
     """A unit quaternion (w, x, y, z) turning e_z onto the unit vector `normal`."""
     nx, ny, nz = (float(c) for c in normal)
@@ -59,13 +92,22 @@ def _quat_zaxis(normal) -> tuple[float, float, float, float]:
     return (w, -ny / (2.0 * w), nx / (2.0 * w), 0.0)  # about e_z x n
 
 
-def _inertial(link) -> tuple[str, bool]:
-    """The <inertial> element of a link, and whether FLOOR replaced a value MuJoCo refuses."""
+def _inertial(link, source: str, key: str) -> tuple[str, bool]:
+    """The <inertial> element of a link, and whether FLOOR replaced a value MuJoCo refuses; an
+    inertia no rigid body has (principal moments A + B < C), which MuJoCo refuses, is a
+    ConfigError naming `key`."""
     import numpy as np
 
     ixx, iyy, izz, ixy, ixz, iyz = (float(v) for v in link.inertia)
     inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    moments, axes = np.linalg.eigh(inertia)
+    moments, axes = np.linalg.eigh(inertia)  # ascending
+    if moments[0] + moments[1] < moments[2] * (1.0 - 1e-12):
+        raise ConfigError(
+            source,
+            key,
+            f"principal moments {', '.join(f'{m:.6g}' for m in moments)} break A + B >= C: no rigid body has "
+            "them, and MuJoCo refuses them",
+        )
     mass = float(link.mass)
     floor = mass < FLOOR or moments.min() < FLOOR
     if floor:  # the principal moments raised to FLOOR, about the same principal axes
@@ -94,7 +136,7 @@ def chain_mjcf(
     n = chain.n
     ctl = chain.controller
     if timestep is None:
-        timestep = float(ctl.sample_period) / int(chain.simulation.substeps)
+        timestep = default_timestep(chain)
     flags = "" if plane is not None else '\n    <flag contact="disable"/>'
     lines = [
         f"<mujoco model={quoteattr(chain.name)}>",
@@ -127,7 +169,7 @@ def chain_mjcf(
             attrs += [f'damping="{beta * float(fr.viscous)!r}"', f'frictionloss="{beta * float(fr.coulomb)!r}"']
         if ranged:
             attrs.append(f'range="{lo!r} {hi!r}"')
-        inertial, floor = _inertial(j.link)
+        inertial, floor = _inertial(j.link, chain.source, f"joints[{k}].link.inertia")
         if floor:
             floored.append(j.name)
         tip = chain.joints[k + 1].origin_xyz if k + 1 < n else chain.tool_xyz

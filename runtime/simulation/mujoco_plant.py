@@ -39,7 +39,7 @@ import numpy as np
 
 from mrmgen.config import Chain
 from mrmgen.errors import PlantError, SimulationInputError
-from mrmgen.mjcf import HUMAN_BODY, TOOL_SITE, Plane, chain_mjcf
+from mrmgen.mjcf import TOOL_GEOM, TOOL_SITE, chain_mjcf, scene_plane
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import perturbed_chain
@@ -116,23 +116,6 @@ def _mujoco_library() -> Path:
     return found[0]
 
 
-def scene_plane(chain: Chain) -> Plane | None:
-    """The contact plane of `[scene]`, or None; a normal of zero length is refused naming the key."""
-    sc = chain.scene
-    if sc.contact == "none":
-        return None
-    normal = np.asarray(sc.plane_normal, float)
-    if not np.linalg.norm(normal) > 1e-9:
-        raise SimulationInputError(f"{chain.source}: scene.plane_normal: must not be zero, got {list(sc.plane_normal)}")
-    return Plane(
-        point=tuple(sc.plane_point),
-        normal=tuple(normal / np.linalg.norm(normal)),
-        friction=float(sc.friction),
-        radius=float(sc.tool_radius),
-        time_constant=float(sc.time_constant),
-    )
-
-
 class MujocoPlant:
     """Eq. (1) of the true chain with the simulated human in MuJoCo, with the interface of
     `plant.Plant` (`sense(t)`, `advance(tau)`, `reset`, `y`, `human`, `ref`, `substeps`, `h`)."""
@@ -155,12 +138,7 @@ class MujocoPlant:
         self.ts = float(chain.controller.sample_period)
         self.substeps = int(sim.substeps if substeps is None else substeps)
         self.h = self.ts / self.substeps
-        self.plane = scene_plane(chain)
-        if self.plane is not None and not self.plane.time_constant >= 2 * self.h:
-            raise SimulationInputError(
-                f"{chain.source}: scene.time_constant: must be at least two RK4 steps ({2 * self.h:g} s), "
-                f"got {self.plane.time_constant:g}"
-            )
+        self.plane = scene_plane(chain, self.h)
         self.lay, size = layout(n)
         self.xml = chain_mjcf(
             self.true_chain,
@@ -180,7 +158,7 @@ class MujocoPlant:
         self._mj = mujoco
         self._lib = callback_library()
         self.site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, TOOL_SITE)
-        self._human_id = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, HUMAN_BODY)
+        self._tip = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, TOOL_GEOM)
         self.armature = self.model.dof_armature.copy()
         self._userdata = self._parameters(size)
         self.y = np.zeros(2 * n)
@@ -262,11 +240,10 @@ class MujocoPlant:
     def contact_force(self) -> np.ndarray:
         """The plane's force on the tool tip (base frame, N) at the last evaluation: zero without contact."""
         mj, m, d = self._mj, self.model, self.data
-        total, frame = np.zeros(3), np.zeros(6)
+        total, local = np.zeros(3), np.zeros(6)
         for i in range(d.ncon):
             c = d.contact[i]
-            mj.mj_contactForce(m, d, i, frame)
-            f = c.frame.reshape(3, 3).T @ frame[:3]  # contact frame -> world; on geom2 (+), geom1 (-)
-            tip = mj.mj_name2id(m, mj.mjtObj.mjOBJ_GEOM, "tool_tip")
-            total += f if c.geom2 == tip else -f
+            mj.mj_contactForce(m, d, i, local)
+            f = c.frame.reshape(3, 3).T @ local[:3]  # on geom2 (the contact normal points from geom1 to geom2)
+            total += f if c.geom2 == self._tip else -f
         return total

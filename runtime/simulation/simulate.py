@@ -61,6 +61,7 @@ class Trajectory:
     x0: np.ndarray  # the true tool point at t = 0
     settings: dict = field(default_factory=dict)
     timing: dict = field(default_factory=dict)
+    contact: np.ndarray | None = None  # with a [scene] plane: its force on the tool tip (base frame, N)
 
 
 def make_controller(
@@ -121,8 +122,18 @@ def run(
     q0 = np.array(sim.initial_position, float)
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
-    if plant == "compiled":
-        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    engine = chain.plant.engine  # docs/mujoco.md
+    if engine == "mujoco":
+        from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
+
+        pl: Plant | CompiledPlant | MujocoPlant = MujocoPlant(chain, q0, seed=seed, substeps=substeps)
+    elif chain.scene.contact != "none":
+        raise SimulationInputError(
+            f'{chain.source}: scene.contact = "{chain.scene.contact}" needs plant.engine = "mujoco" '
+            "(mrmgen's own plant has no contact)"
+        )
+    elif plant == "compiled":
+        pl = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
     else:
         pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
@@ -146,6 +157,7 @@ def run(
                 getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
     t = np.arange(N) * ts
     settings = _settings(pl, t, N * ts, seed, adaptation, intention, ctrl.kind, q0, plant)
+    settings["engine"] = engine
     return Trajectory(
         chain=chain,
         controller=ctrl.kind,
@@ -203,6 +215,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     sl_tc, sl_f, sl_x, sl_xhd = lay["tau_c"], lay["f"], lay["x"], lay["x_hd"]
     x0 = out[sl_x].copy()
     y, step, desired, sense, advance = pl.y, ctrl.step, ctrl.desired, pl.sense, pl.advance
+    contact = getattr(pl, "contact_force", None) if getattr(pl, "plane", None) is not None else None
+    CF = np.zeros((N, 3)) if contact is not None else None  # the plane's force on the tool (MuJoCo)
     tick = time.perf_counter
     tm = dict.fromkeys(("sense", "controller", "advance", "bookkeeping"), 0.0)
     t_start = tick()
@@ -222,6 +236,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
         TAU[k], ST[k], QDES[k], XHAT[k] = tau, st, q_des, x_hat
         if has_z:
             ZS[k] = getattr(ctrl, "z")  # noqa: B009 (optional, beyond the Controller protocol)
+        if CF is not None:
+            CF[k] = contact()
         if has_w2 and k % weight_every == 0:
             W2[k // weight_every] = getattr(ctrl, "W2")  # noqa: B009
         bar.update()
@@ -239,6 +255,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
         "q": Q, "qd": QD, "q_d": QDES, "tau": TAU, "tau_c": TC, "force": F, "x": X, "x_hd": XHD, "x_hat": XHAT,
         "status": ST, "z": ZS if has_z else None, "w2": W2, "x0": x0,
     }  # fmt: skip
+    if CF is not None:
+        log["contact"] = CF
     return log, {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
 
 
