@@ -13,7 +13,8 @@ What MuJoCo models and how the writer maps eq. (1) onto it (docs/mujoco.md):
 - a motor per joint with `gear` = beta: its control is the motor-side torque tau of eq. (1);
 - joint ranges from controller.position_lower / position_upper where configured.
 MuJoCo refuses a moving body whose mass or a principal moment of inertia is below its mjMINVAL
-(1e-15): such a link (a massless or a point-mass link) is written with FLOOR instead, and says so.
+(1e-15), and principal moments that break A + B >= C by any rounding: such a link (massless, a
+point mass, a lamina) is written with FLOOR, or C just below A + B, instead, and the file says so.
 """
 
 from __future__ import annotations
@@ -92,29 +93,25 @@ def _quat_zaxis(normal) -> tuple[float, float, float, float]:
     return (w, -ny / (2.0 * w), nx / (2.0 * w), 0.0)  # about e_z x n
 
 
-def _inertial(link, source: str, key: str) -> tuple[str, bool]:
-    """The <inertial> element of a link, and whether FLOOR replaced a value MuJoCo refuses; an
-    inertia no rigid body has (principal moments A + B < C), which MuJoCo refuses, is a
-    ConfigError naming `key`."""
+def _inertial(link) -> tuple[str, bool]:
+    """The <inertial> element of a link, and whether it differs from the configuration's: MuJoCo
+    refuses a moving body whose mass or a principal moment is below its mjMINVAL (written as
+    FLOOR), and principal moments A + B < C however little (the configuration accepts 1e-9
+    relative of rounding, e.g. a lamina's: written with C a little below A + B)."""
     import numpy as np
 
     ixx, iyy, izz, ixy, ixz, iyz = (float(v) for v in link.inertia)
     inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
     moments, axes = np.linalg.eigh(inertia)  # ascending
-    if moments[0] + moments[1] < moments[2] * (1.0 - 1e-12):
-        raise ConfigError(
-            source,
-            key,
-            f"principal moments {', '.join(f'{m:.6g}' for m in moments)} break A + B >= C: no rigid body has "
-            "them, and MuJoCo refuses them",
-        )
     mass = float(link.mass)
-    floor = mass < FLOOR or moments.min() < FLOOR
-    if floor:  # the principal moments raised to FLOOR, about the same principal axes
-        inertia = axes @ np.diag(np.maximum(moments, FLOOR)) @ axes.T
+    fixed = np.maximum(moments, FLOOR)
+    fixed[2] = min(fixed[2], (fixed[0] + fixed[1]) * (1.0 - 1e-13))  # MuJoCo's check has no tolerance
+    changed = mass < FLOOR or bool(np.any(fixed != moments))
+    if changed:
+        inertia = axes @ np.diag(fixed) @ axes.T
         mass = max(mass, FLOOR)
     full = (inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1], inertia[0, 2], inertia[1, 2])
-    return f'<inertial pos="{_v(link.com)}" mass="{mass!r}" fullinertia="{_v(full)}"/>', floor
+    return f'<inertial pos="{_v(link.com)}" mass="{mass!r}" fullinertia="{_v(full)}"/>', changed
 
 
 def chain_mjcf(
@@ -169,7 +166,7 @@ def chain_mjcf(
             attrs += [f'damping="{beta * float(fr.viscous)!r}"', f'frictionloss="{beta * float(fr.coulomb)!r}"']
         if ranged:
             attrs.append(f'range="{lo!r} {hi!r}"')
-        inertial, floor = _inertial(j.link, chain.source, f"joints[{k}].link.inertia")
+        inertial, floor = _inertial(j.link)
         if floor:
             floored.append(j.name)
         tip = chain.joints[k + 1].origin_xyz if k + 1 < n else chain.tool_xyz
@@ -206,5 +203,9 @@ def chain_mjcf(
         lines.append(f'    <motor name={quoteattr(j.name + "_motor")} joint={quoteattr(j.name)} gear="{float(j.gear_ratio)!r}"{limit}/>')
     lines += ["  </actuator>", "</mujoco>"]
     if floored:
-        lines.insert(2, f"  <!-- mass or principal inertia below {FLOOR:g} written as {FLOOR:g}: {', '.join(floored)} -->")
+        lines.insert(
+            2,
+            f"  <!-- written as MuJoCo accepts them (mass and principal moments >= {FLOOR:g}, A + B >= C): "
+            f"the inertia of {', '.join(floored)} -->",
+        )
     return "\n".join(line for line in lines if line is not None) + "\n"

@@ -327,12 +327,18 @@ def simulate(
         m = metrics(tr)
         if "target" in tr.timing:
             m["target"] = tr.timing["target"]
+        if tr.contact is not None:  # a [scene] plane (docs/mujoco.md)
+            from mrmgen.runtime.simulation.contact import contact_metrics, contact_png
+
+            m.update(contact_metrics(tr))
         if out is not None:
             files: dict[str, str | bytes] = {}
             if figures:
                 from mrmgen.runtime.simulation.figure_cache import figure_files
 
                 files.update(figure_files(tr, m))
+                if tr.contact is not None:
+                    files["fig_contact.png"] = contact_png(tr)
                 m["figures"] = list(files)
             files["metrics.json"] = strict_json(m)
             publish(out, files, old)
