@@ -31,6 +31,7 @@ nav:
   - How-to guides:
       - Targets and the controller in the loop: targets.md
       - Tuning the gains: tuning.md
+      - MuJoCo as the plant: mujoco.md
       - A campaign on a cluster: how-to/campaign-on-a-cluster.md
   - Reference:
       - Configuration file: reference/configuration.md

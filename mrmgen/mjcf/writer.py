@@ -134,7 +134,12 @@ def chain_mjcf(
     ctl = chain.controller
     if timestep is None:
         timestep = default_timestep(chain)
-    flags = "" if plane is not None else '\n    <flag contact="disable"/>'
+    ranged = [
+        float(lo) > -MAX_MAGNITUDE or float(hi) < MAX_MAGNITUDE for lo, hi in zip(ctl.position_lower, ctl.position_upper)
+    ]
+    # nothing to collide, nothing to constrain: MuJoCo skips its collision and constraint stages
+    off = ([] if plane is not None else ['contact="disable"']) + ([] if plane or any(ranged) else ['constraint="disable"'])
+    flags = f"\n    <flag {' '.join(off)}/>" if off else ""
     lines = [
         f"<mujoco model={quoteattr(chain.name)}>",
         f"  <!-- {note} -->" if note else None,
@@ -153,7 +158,6 @@ def chain_mjcf(
     for k, j in enumerate(chain.joints):
         ind = "    " + "  " * k
         lo, hi = float(ctl.position_lower[k]), float(ctl.position_upper[k])
-        ranged = lo > -MAX_MAGNITUDE or hi < MAX_MAGNITUDE
         norm = math.sqrt(sum(float(a) ** 2 for a in j.axis))
         fr, beta = j.friction, float(j.gear_ratio)
         attrs = [
@@ -164,7 +168,7 @@ def chain_mjcf(
         ]
         if friction:
             attrs += [f'damping="{beta * float(fr.viscous)!r}"', f'frictionloss="{beta * float(fr.coulomb)!r}"']
-        if ranged:
+        if ranged[k]:
             attrs.append(f'range="{lo!r} {hi!r}"')
         inertial, floor = _inertial(j.link)
         if floor:

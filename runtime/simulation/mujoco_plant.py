@@ -160,6 +160,11 @@ class MujocoPlant:
         self.site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, TOOL_SITE)
         self._tip = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_GEOM, TOOL_GEOM)
         self.armature = self.model.dof_armature.copy()
+        lay = self.lay
+        self._motor = np.arange(lay["motor"].start, lay["motor"].stop)
+        self._readings = np.concatenate([np.arange(lay[k].start, lay[k].stop) for k in ("f", "x", "xd", "xhd")])
+        self._callback, self._install = self._lib.mjp_passive, mujoco.set_mjcb_passive
+        self._forward, self._step = mujoco.mj_forward, mujoco.mj_step
         self._userdata = self._parameters(size)
         self.y = np.zeros(2 * n)
         self.tau = np.zeros(n)
@@ -198,44 +203,37 @@ class MujocoPlant:
         self.y[:n], self.y[n:] = d.qpos, d.qvel
         self.tau[:] = 0.0
         self.t = 0.0
-        mj.set_mjcb_passive(self._lib.mjp_passive)
+        self._install(self._callback)
         mj.mj_forward(self.model, d)  # puts the mocap body at x_Hd(0)
         d.mocap_pos[0] = d.userdata[self.lay["xhd"]]
-        self._warnings = self._warning_count()
-
-    def _warning_count(self) -> int:
-        w = self.data.warning
-        return int(w[self._mj.mjtWarning.mjWARN_BADQACC].number) + int(w[self._mj.mjtWarning.mjWARN_BADQVEL].number)
-
-    def _check(self, when: str) -> None:
-        if self._warning_count() != self._warnings or not np.all(np.isfinite(self.y)):
-            raise PlantError(f"plant diverged {when} (MuJoCo)")
 
     def sense(self, t: float) -> np.ndarray:
         """[tau_s (n), qdd (n), f, x, xd, x_hd (3 each)] at t and the current state (a view)."""
-        mj, d, lay, n = self._mj, self.data, self.lay, self.n
+        d, n = self.data, self.n
         self.t = t
         d.time = t
-        mj.set_mjcb_passive(self._lib.mjp_passive)
-        mj.mj_forward(self.model, d)
+        self._install(self._callback)  # the process's one mjcb_passive: ours again, if another took it
+        self._forward(self.model, d)
         u, out, qacc = d.userdata, self.out, d.qacc
-        out[:n] = u[lay["motor"]] - self.armature * qacc
+        out[:n] = u[self._motor] - self.armature * qacc
         out[n : 2 * n] = qacc
-        out[2 * n :] = np.concatenate([u[lay["f"]], u[lay["x"]], u[lay["xd"]], u[lay["xhd"]]])
+        out[2 * n :] = u[self._readings]
         if not np.all(np.isfinite(out)):
             raise PlantError(f"plant diverged at t = {t:.4f} s (MuJoCo)")
         return out
 
     def advance(self, tau) -> None:
         """Hold `tau` over one controller period from the time of the last sense()."""
-        mj, d, n = self._mj, self.data, self.n
+        d, n = self.data, self.n
         self.tau[:] = tau
         d.ctrl[:] = self.tau
         d.time = self.t
-        mj.set_mjcb_passive(self._lib.mjp_passive)
-        mj.mj_step(self.model, d, nstep=self.substeps)
-        self.y[:n], self.y[n:] = d.qpos, d.qvel
-        self._check(f"after t = {self.t:.4f} s")
+        self._step(self.model, d, self.substeps)
+        y = self.y
+        y[:n], y[n:] = d.qpos, d.qvel
+        # MuJoCo resets the state on a bad acceleration (mj_checkAcc) and goes on: its clock shows it
+        if not (abs(d.time - self.t - self.ts) < 0.5 * self.h and np.all(np.isfinite(y))):
+            raise PlantError(f"plant diverged after t = {self.t:.4f} s (MuJoCo)")
 
     def contact_force(self) -> np.ndarray:
         """The plane's force on the tool tip (base frame, N) at the last evaluation: zero without contact."""
