@@ -105,7 +105,7 @@ def main() -> int:
             rows["adv_m"].append(advance_us(plants[0], 2000))
             rows["adv_j"].append(advance_us(plants[1], 2000))
 
-        def ratio(a: str, b: str) -> float:
+        def ratio(a: str, b: str, rows=rows) -> float:
             return statistics.median(x / y for x, y in zip(rows[a], rows[b]))
 
         med = {k: statistics.median(v) for k, v in rows.items()}

@@ -297,7 +297,9 @@ SECTIONS: dict[str, dict[str, Key]] = {
             [0.0, 0.0, 1.0], "list", "the plane's normal, towards the robot's side, base frame; 3 numbers", length=3
         ),
         "friction": _num(0.5, "sliding friction coefficient between the tool tip and the plane", nonneg=True),
-        "tool_radius": _num(0.01, "the tool tip that touches: a sphere of this radius at the tool point (m)", positive=True),
+        "tool_radius": _num(
+            0.01, "the tool tip that touches: a sphere of this radius at the tool point (m)", positive=True
+        ),
         "time_constant": _num(
             0.005,
             "the contact's stiffness as MuJoCo's solref time constant, critically damped (s); at least "

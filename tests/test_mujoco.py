@@ -160,7 +160,11 @@ def test_cli_export_mjcf_writes_a_loadable_model_and_refuses_to_overwrite(tmp_pa
 
 
 def test_cli_export_mjcf_bad_input_exits_2_naming_file_and_key_and_writes_nothing(tmp_path):
-    data = EXAMPLE.read_text().replace("[scene]", "").replace("[simulation]", "[scene]\ncontact = \"plane\"\nplane_normal = [0.0, 0.0, 0.0]\n[simulation]")
+    data = (
+        EXAMPLE.read_text()
+        .replace("[scene]", "")
+        .replace("[simulation]", '[scene]\ncontact = "plane"\nplane_normal = [0.0, 0.0, 0.0]\n[simulation]')
+    )
     config = tmp_path / "robot.toml"
     config.write_text(data)
     out = tmp_path / "robot.xml"
@@ -255,7 +259,9 @@ def test_a_passive_run_agrees_between_the_engines(which):
     same RK4 step, so they agree far below what halving the step changes."""
     chain = _panda() if which == "panda" else load(ROOT / "examples" / f"{which}.toml")
     runs = {
-        engine: run(with_overrides(chain, {"plant": {"engine": engine}}), controller=PassiveController(chain.n), duration=5.0)
+        engine: run(
+            with_overrides(chain, {"plant": {"engine": engine}}), controller=PassiveController(chain.n), duration=5.0
+        )
         for engine in ("mrmgen", "mujoco")
     }
     a, b = runs["mrmgen"], runs["mujoco"]

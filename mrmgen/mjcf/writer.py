@@ -135,10 +135,13 @@ def chain_mjcf(
     if timestep is None:
         timestep = default_timestep(chain)
     ranged = [
-        float(lo) > -MAX_MAGNITUDE or float(hi) < MAX_MAGNITUDE for lo, hi in zip(ctl.position_lower, ctl.position_upper)
+        float(lo) > -MAX_MAGNITUDE or float(hi) < MAX_MAGNITUDE
+        for lo, hi in zip(ctl.position_lower, ctl.position_upper)
     ]
     # nothing to collide, nothing to constrain: MuJoCo skips its collision and constraint stages
-    off = ([] if plane is not None else ['contact="disable"']) + ([] if plane or any(ranged) else ['constraint="disable"'])
+    off = ([] if plane is not None else ['contact="disable"']) + (
+        [] if plane or any(ranged) else ['constraint="disable"']
+    )
     flags = f"\n    <flag {' '.join(off)}/>" if off else ""
     lines = [
         f"<mujoco model={quoteattr(chain.name)}>",
@@ -193,18 +196,21 @@ def chain_mjcf(
     lines += [f"    {'  ' * k}</body>" for k in reversed(range(n))]
     if plane is not None:
         lines.append(
-            f'    <geom name="{TABLE_GEOM}" type="plane" pos="{_v(plane.point)}" quat="{_v(_quat_zaxis(plane.normal))}" '
-            f'size="0 0 1" contype="1" conaffinity="1" condim="3" friction="{float(plane.friction)!r} 0.005 0.0001" '
-            f'solref="{float(plane.time_constant)!r} 1" rgba="0.8 0.75 0.6 1"/>'
+            f'    <geom name="{TABLE_GEOM}" type="plane" pos="{_v(plane.point)}" '
+            f'quat="{_v(_quat_zaxis(plane.normal))}" size="0 0 1" contype="1" conaffinity="1" condim="3" '
+            f'friction="{float(plane.friction)!r} 0.005 0.0001" solref="{float(plane.time_constant)!r} 1" '
+            'rgba="0.8 0.75 0.6 1"/>'
         )
     if human:
         lines.append(
-            f'    <body name="{HUMAN_BODY}" mocap="true"><geom type="sphere" size="{radius!r}" rgba="0.2 0.6 1 0.5"/></body>'
+            f'    <body name="{HUMAN_BODY}" mocap="true">'
+            f'<geom type="sphere" size="{radius!r}" rgba="0.2 0.6 1 0.5"/></body>'
         )
     lines += ["  </worldbody>", "  <actuator>"]
     for k, j in enumerate(chain.joints):
         limit = f' ctrlrange="{-float(ctl.torque_limit[k])!r} {float(ctl.torque_limit[k])!r}"' if torque_limits else ""
-        lines.append(f'    <motor name={quoteattr(j.name + "_motor")} joint={quoteattr(j.name)} gear="{float(j.gear_ratio)!r}"{limit}/>')
+        name, joint = quoteattr(j.name + "_motor"), quoteattr(j.name)
+        lines.append(f'    <motor name={name} joint={joint} gear="{float(j.gear_ratio)!r}"{limit}/>')
     lines += ["  </actuator>", "</mujoco>"]
     if floored:
         lines.insert(

@@ -217,6 +217,7 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     y, step, desired, sense, advance = pl.y, ctrl.step, ctrl.desired, pl.sense, pl.advance
     contact = getattr(pl, "contact_force", None) if getattr(pl, "plane", None) is not None else None
     CF = np.zeros((N, 3)) if contact is not None else None  # the plane's force on the tool (MuJoCo)
+    contact = contact or (lambda: None)
     tick = time.perf_counter
     tm = dict.fromkeys(("sense", "controller", "advance", "bookkeeping"), 0.0)
     t_start = tick()
