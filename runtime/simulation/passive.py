@@ -13,8 +13,11 @@ class PassiveController:
 
     def __init__(self, n: int):
         self.n = n
-        self.adaptation = self.intention = False
+        self.adaptation = self.intention = self.fuzzy = self.idc = self.jtf = False  # no law to switch
         self._q = np.zeros(n)
+
+    def set_switches(self, **on: bool) -> None:
+        """Nothing to switch: the torque is zero whatever the parts of a law would be."""
 
     def reset(self, q0) -> None:
         self._q = np.array(q0, float)

@@ -123,6 +123,8 @@ def run(
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
     engine = chain.plant.engine  # docs/mujoco.md
+    if engine == "mujoco" and plant != "compiled":
+        raise SimulationInputError(f'plant {plant!r} is one of mrmgen\'s own; plant.engine is "mujoco"')
     if engine == "mujoco":
         from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
 
