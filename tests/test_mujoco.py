@@ -5,12 +5,14 @@ engines' runs against each other, contact, and export-mjcf's command line."""
 from __future__ import annotations
 
 import shutil
+import subprocess
+import sys
 import tomllib
 
 import mujoco
 import numpy as np
 import pytest
-from conftest import EXAMPLE, ROOT, robot_file, run_cli
+from conftest import EXAMPLE, ROOT, repo_env, robot_file, run_cli
 from test_urdf_arms import ARMS
 
 from mrmgen import api
@@ -93,6 +95,13 @@ def test_mjcf_carries_the_rotor_friction_ranges_and_motors(tmp_path):
     assert list(m.jnt_limited) == [1, 1]
     assert m.jnt_range.tolist() == [[-1.0, 1.5], [-2.0, 1e12]]
     assert np.allclose(m.actuator_ctrlrange, [[-2.0, 2.0], [-2.0, 2.0]])
+
+
+def test_the_mjcf_writer_imports_nothing_heavy():
+    heavy = "{'mujoco', 'pinocchio', 'casadi', 'sympy', 'matplotlib'}"
+    code = f"import sys, mrmgen.mjcf; print(sorted({heavy} & set(sys.modules)))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=repo_env())
+    assert out.stdout.strip() == "[]"
 
 
 def test_mjcf_without_position_limits_has_no_ranges():
