@@ -68,6 +68,7 @@ class Trajectory:
     x0: np.ndarray  # the true tool point at t = 0
     settings: dict = field(default_factory=dict)
     timing: dict = field(default_factory=dict)
+    contact: np.ndarray | None = None  # with a [scene] plane: its force on the tool tip (base frame, N)
 
 
 def make_controller(
@@ -135,9 +136,18 @@ def run(
     q0 = np.array(sim.initial_position, float)
     if plant not in PLANTS:
         raise SimulationInputError(f"plant must be one of {', '.join(PLANTS)}, got {plant!r}")
+    engine = chain.plant.engine  # docs/mujoco.md
+    if engine == "mujoco" and plant != "compiled":
+        raise SimulationInputError(f'plant {plant!r} is one of mrmgen\'s own; plant.engine is "mujoco"')
+    if engine != "mujoco" and chain.scene.contact != "none":
+        raise SimulationInputError(
+            f'{chain.source}: scene.contact = "{chain.scene.contact}" needs plant.engine = "mujoco" '
+            "(mrmgen's own plant has no contact)"
+        )
+    compiled = plant == "compiled" and engine == "mrmgen"
     if isinstance(controller, str):
         with ThreadPoolExecutor(1) as pool:  # a first run compiles the plant's kernel beside the controller
-            kernel = pool.submit(kernel_library, chain.n) if plant == "compiled" else None
+            kernel = pool.submit(kernel_library, chain.n) if compiled else None
             ctrl = make_controller(
                 chain, q0, controller, precision=precision, work_dir=work_dir, target=target, **switches
             )
@@ -147,8 +157,12 @@ def run(
         ctrl = controller
         ctrl.reset(q0)
         ctrl.set_switches(**{p: p not in off for p in PARTS})
-    if plant == "compiled":
-        pl: Plant | CompiledPlant = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    if engine == "mujoco":
+        from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
+
+        pl: Plant | CompiledPlant | MujocoPlant = MujocoPlant(chain, q0, seed=seed, substeps=substeps)
+    elif compiled:
+        pl = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
     else:
         from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
 
@@ -165,6 +179,7 @@ def run(
                 getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
     t = np.arange(N) * ts
     settings = _settings(pl, t, N * ts, seed, sorted(off), ctrl.kind, q0, plant)
+    settings["engine"] = engine
     return Trajectory(
         chain=chain,
         controller=ctrl.kind,
@@ -224,6 +239,9 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     sl_tc, sl_f, sl_x, sl_xhd = lay["tau_c"], lay["f"], lay["x"], lay["x_hd"]
     x0 = out[sl_x].copy()
     y, step, desired, sense, advance = pl.y, ctrl.step, ctrl.desired, pl.sense, pl.advance
+    contact = getattr(pl, "contact_force", None) if getattr(pl, "plane", None) is not None else None
+    CF = np.zeros((N, 3)) if contact is not None else None  # the plane's force on the tool (MuJoCo)
+    contact = contact or (lambda: None)
     tick = time.perf_counter
     tm = dict.fromkeys(("sense", "controller", "advance", "bookkeeping"), 0.0)
     t_start = tick()
@@ -243,6 +261,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
         TAU[k], ST[k], QDES[k], XHAT[k] = tau, st, q_des, x_hat
         if has_z:
             ZS[k] = getattr(ctrl, "z")  # noqa: B009 (optional, beyond the Controller protocol)
+        if CF is not None:
+            CF[k] = contact()
         if has_w2 and k % weight_every == 0:
             W2[k // weight_every] = getattr(ctrl, "W2")  # noqa: B009
         bar.update()
@@ -260,6 +280,8 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
         "q": Q, "qd": QD, "q_d": QDES, "tau": TAU, "tau_c": TC, "force": F, "x": X, "x_hd": XHD, "x_hat": XHAT,
         "status": ST, "z": ZS if has_z else None, "w2": W2, "x0": x0,
     }  # fmt: skip
+    if CF is not None:
+        log["contact"] = CF
     return log, {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
 
 
@@ -337,6 +359,10 @@ def simulate(
         m = metrics(tr)
         if "target" in tr.timing:
             m["target"] = tr.timing["target"]
+        if tr.contact is not None:  # a [scene] plane (docs/mujoco.md)
+            from mrmgen.runtime.simulation.contact import contact_metrics
+
+            m.update(contact_metrics(tr))
         if out is None:
             if on_metrics is not None:
                 on_metrics(m)
@@ -344,7 +370,7 @@ def simulate(
         if figures:
             from mrmgen.runtime.simulation.figure_cache import figure_names
 
-            m["figures"] = figure_names(tr)
+            m["figures"] = figure_names(tr) + (["fig_contact.png"] if tr.contact is not None else [])
         if on_metrics is not None:
             on_metrics(m)
         drawn: dict[str, bytes] = {}
@@ -352,6 +378,10 @@ def simulate(
             from mrmgen.runtime.simulation.figure_cache import figure_files
 
             drawn = figure_files(tr, m)
+            if tr.contact is not None:
+                from mrmgen.runtime.simulation.contact import contact_png
+
+                drawn["fig_contact.png"] = contact_png(tr)
             assert list(drawn) == m["figures"], (list(drawn), m["figures"])
         publish(out, {"metrics.json": strict_json(m), **drawn}, old)
     return m
