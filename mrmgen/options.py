@@ -248,6 +248,28 @@ SECTIONS: dict[str, dict[str, Key]] = {
             nonneg=True,
         ),
         "ripple_periods": _pj(12.0, "ripple periods per joint revolution", nonneg=True),
+        "friction_drift": _pj(
+            0.0,
+            "the true friction f_b qd + (f_c + f_s exp(-f_t qd^2)) sgn qd (after the *_error keys) is "
+            "scaled by 1 + this * s(t / friction_drift_time), s the quintic smooth start: from 1 at "
+            "t = 0 to 1 + this (harmonic-drive friction moves 2-3 times with temperature and load)",
+            minimum=-1.0,
+        ),
+        "friction_drift_time": _num(
+            30.0, "the time over which friction_drift is reached, then held (s); 0: from the start", nonneg=True
+        ),
+        "payload_mass": _num(
+            0.0,
+            "a point mass at the tool (kg), added to the true last link (mass, centre of mass, inertia by "
+            "the parallel-axis theorem); the controller does not know it",
+            nonneg=True,
+        ),
+        "payload_com": Key(
+            [0.0, 0.0, 0.0],
+            "list",
+            "where the payload sits, from the tool point, in the last link's frame (m); 3 numbers",
+            length=3,
+        ),
         "axis_misalignment_deg": _pj(
             1.0,
             "true joint axis = nominal tilted by this angle towards a direction drawn from the seed (degrees)",

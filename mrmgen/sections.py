@@ -85,6 +85,10 @@ class PlantSection(Section):
     rotor_inertia_error: tuple[float, ...]
     ripple_amplitude: tuple[float, ...]
     ripple_periods: tuple[float, ...]
+    friction_drift: tuple[float, ...]
+    friction_drift_time: float
+    payload_mass: float
+    payload_com: tuple[float, ...]
     axis_misalignment_deg: tuple[float, ...]
     motor_misalignment_deg: tuple[float, ...]
     sign_epsilon: float

@@ -93,7 +93,7 @@ def _link_reference(ref_plant, t, q, qd, tau):
     M, nle = mass_matrix(ref_plant.pc, q), nonlinear_effects(ref_plant.pc, q, qd)
     x, J = ref.fk(q), ref.jacobian(q)
     f = ref_plant.human.force(ref_plant.human.intended_point(t, ref.fk), x, J @ qd)
-    fric = ref.friction(q, qd) + ref_plant.ripple_torque(q)
+    fric = ref_plant.true_friction(t, q, qd)
     S = np.diag(ref.im * ref.beta) + ref.im[:, None] * A + M / ref.beta[:, None]
     qdd = np.linalg.solve(S, tau - fric - l_qd - (nle - J.T @ f) / ref.beta)
     return qdd, M @ qdd + nle - J.T @ f

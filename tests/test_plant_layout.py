@@ -21,16 +21,16 @@ def _layout(lib: ctypes.CDLL, name: str, count: int) -> list[int]:
 
 def test_reference_kernel_struct_matches_ctypes():
     S = plant_kernel.PlantStruct
-    want = [ctypes.sizeof(S), S.h.offset, S.eps.offset, S.y.offset, S.link.offset]
-    assert _layout(plant_kernel.kernel_library(), "plant_layout", 5) == want
+    want = [ctypes.sizeof(S), S.h.offset, S.eps.offset, S.y.offset, S.link.offset, S.drift_time.offset]
+    assert _layout(plant_kernel.kernel_library(), "plant_layout", 6) == want
 
 
 @pytest.mark.parametrize("n", [2, 3])
 def test_compiled_plant_structs_match_ctypes(n):
     P, C, L = compiled_plant._CPlant, compiled_plant._CCtrl, compiled_plant._CLog
     want = [ctypes.sizeof(P), P.h.offset, P.eps.offset, P.rigid.offset, P.xhd_last.offset, P.xhd_valid.offset]
-    want += [ctypes.sizeof(C), C.w1.offset, ctypes.sizeof(L), L.status.offset]
-    assert _layout(compiled_plant.kernel_library(n), "cplant_layout", 10) == want
+    want += [ctypes.sizeof(C), C.w1.offset, ctypes.sizeof(L), L.status.offset, P.drift_time.offset]
+    assert _layout(compiled_plant.kernel_library(n), "cplant_layout", 11) == want
 
 
 def test_layout_header_is_inlined_once():

@@ -126,7 +126,7 @@ def test_kernel_matches_the_literal_reference(chain, path):
         tau_jf = J.T @ f_own
         want = rnea(pc.pc, q, qd, qdd) - (tau_jf if path == "link" else 0.0)
         assert np.allclose(tau_c, want, rtol=1e-11, atol=1e-11)
-        motor_side = true.im * true.beta * qdd + true.friction(q, qd) + pc.ripple_torque(q)
+        motor_side = true.im * true.beta * qdd + pc.true_friction(t, q, qd)
         motor_side += true.idc(q, qd, qdd) + tau_c / true.beta
         assert np.allclose(motor_side, tau + (tau_jf if path == "motor" else 0.0), rtol=1e-10, atol=1e-12)
 

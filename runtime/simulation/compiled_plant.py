@@ -34,7 +34,7 @@ from mrmgen.config import Chain
 from mrmgen.errors import PlantError
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
-from mrmgen.runtime.simulation.perturb import perturbed_chain
+from mrmgen.runtime.simulation.perturb import friction_drift, perturbed_chain
 
 SOURCE = Path(__file__).with_name("compiled_plant.c")
 RIGID = "mrmgen_rigid"  # the generated function's C name
@@ -73,6 +73,8 @@ class _CPlant(ctypes.Structure):
         ("xhd_t", ctypes.c_double),
         ("xhd_last", ctypes.c_double * 3),
         ("xhd_valid", ctypes.c_int),
+        ("drift", _D),
+        ("drift_time", ctypes.c_double),
     ]
 
 
@@ -266,6 +268,7 @@ class CompiledPlant:
         sim = chain.simulation
         sec = plant if plant is not None else chain.plant
         self.true_chain, self.ripple = perturbed_chain(chain, sec, seed)
+        self.drift, self.drift_time = friction_drift(sec)
         self.interaction_path = str(getattr(sec, "interaction_path", "link"))
         self.eps = float(sec.sign_epsilon)
         self.ref = ReferenceModel(self.true_chain, sign_epsilon=self.eps)
@@ -285,6 +288,7 @@ class CompiledPlant:
             "fric": self.ref.fr.ravel().copy(),
             "ripple": self.ripple.ravel().copy(),
             "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
+            "drift": self.drift.copy(),
         }
         self.y = np.zeros(2 * n)
         self.tau = np.zeros(n)
@@ -295,6 +299,7 @@ class CompiledPlant:
         for k, v in self._par.items():
             setattr(s, k, v.ctypes.data_as(_D))
         s.eps, s.gh, s.ch, s.ramp = self.eps, hu.stiffness, hu.damping, hu.ramp_time
+        s.drift_time = self.drift_time
         s.rigid = self.rigid.address
         s.iw = self.rigid.iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
         s.rw = self.rigid.rw.ctypes.data_as(_D)

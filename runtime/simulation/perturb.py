@@ -1,5 +1,18 @@
 """The true parameters of the simulated plant (MODEL.md 7): the nominal chain with alignment
-errors (eq. 2), friction and rotor-inertia errors and a ripple f_pos, drawn from a seed."""
+errors (eq. 2), friction and rotor-inertia errors, a payload at the tool and a ripple f_pos,
+drawn from a seed; and the drift of the true friction over time.
+
+Every plant backend takes its true chain from `perturbed_chain` (so the payload reaches each
+through the last link's mass, centre of mass and inertia) and applies the same true friction,
+per joint i, at time t (`friction_scale`):
+
+    f_i(t, q, qd) = s_i(t) [f_b qd + (f_c + f_s exp(-f_t qd^2)) tanh(qd / eps)] + A sin(P q + phi)
+    s_i(t) = 1 + d_i S(t / T),   S(u) = 10 u^3 - 15 u^4 + 6 u^5 on [0, 1], 0 before, 1 after
+
+with f_b, f_c, f_s, f_t the true parameters (nominal times 1 + plant.*_error), d_i =
+plant.friction_drift[i], T = plant.friction_drift_time (T = 0: S = 1 from the start), eps =
+plant.sign_epsilon and the ripple A sin(P q + phi) of `perturbed_chain` (not scaled).
+"""
 
 from __future__ import annotations
 
@@ -7,7 +20,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from mrmgen.config import Chain
+from mrmgen.config import Chain, Link
+from mrmgen.runtime.simulation.human import smooth_start
 
 
 def _tilt(axis, angle_rad: float, rng) -> np.ndarray:
@@ -51,7 +65,38 @@ def perturbed_chain(chain: Chain, plant=None, seed: int = 0):
             )
         )
         ripple.append((p.ripple_amplitude[k], p.ripple_periods[k], phase))  # sin(P q): P per rev
+    if p.payload_mass > 0:  # a point mass at the tool, carried by the last link
+        where = np.asarray(chain.tool_xyz, float) + np.asarray(p.payload_com, float)
+        joints[-1] = replace(joints[-1], link=with_point_mass(joints[-1].link, p.payload_mass, where))
     true = replace(
         chain, joints=tuple(joints), sections=dict(chain.sections), source=f"{chain.source} (true plant, seed {seed})"
     )
     return true, np.array(ripple, float)
+
+
+def with_point_mass(link: Link, mass: float, at) -> Link:
+    """`link` (URDF <inertial>: inertia about its centre of mass, in the link frame) with a point
+    mass `mass` at `at` (link frame) folded in: masses add, the centre of mass is their weighted
+    mean and each part's inertia moves to it by the parallel-axis theorem, I + m (|d|^2 E - d d^T)."""
+    at, com = np.asarray(at, float), np.asarray(link.com, float)
+    total = link.mass + mass
+    if not total > 0:
+        return link
+    c = (link.mass * com + mass * at) / total
+    ixx, iyy, izz, ixy, ixz, iyz = link.inertia
+    inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]], float)
+    for m, d in ((link.mass, com - c), (mass, at - c)):
+        inertia += m * (float(d @ d) * np.eye(3) - np.outer(d, d))
+    (ixx, ixy, ixz), (_, iyy, iyz), (_, _, izz) = (map(float, row) for row in inertia)
+    return Link(mass=float(total), com=(float(c[0]), float(c[1]), float(c[2])), inertia=(ixx, iyy, izz, ixy, ixz, iyz))
+
+
+def friction_drift(plant) -> tuple[np.ndarray, float]:
+    """(d per joint, T) of the [plant] section `plant`: the drift of the true friction."""
+    return np.array(plant.friction_drift, float), float(plant.friction_drift_time)
+
+
+def friction_scale(t, drift, drift_time: float) -> np.ndarray:
+    """s(t) = 1 + drift S(t / drift_time) per joint (the module docstring): what multiplies the true
+    friction f_b qd + (f_c + f_s exp(-f_t qd^2)) sgn qd at time t."""
+    return 1.0 + np.asarray(drift, float) * smooth_start(t, drift_time)

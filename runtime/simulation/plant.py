@@ -7,7 +7,9 @@
 
 - True parameters (`perturb.perturbed_chain`): joint and motor axes tilted by the configured angles in
   directions drawn from the seed (alignment errors, eq. 2), friction and rotor inertia scaled by
-  the configured relative errors, plus a ripple f_pos = A sin(P q + phi) unknown to the controller.
+  the configured relative errors, plus a ripple f_pos = A sin(P q + phi) unknown to the controller;
+  a payload at the tool folded into the last link; the friction scaled over time by the drift
+  (the law, for every backend, is in perturb.py's docstring).
 - tau_c = M(q) qdd + c(q, qd) + g(q) from Pinocchio (crba, nonLinearEffects) built from the true
   chain; eq. (1) and the sensor together are one linear system per evaluation,
       (diag(I_m beta) + L_qdd(q) + M(q)/beta) qdd = tau + tau_jf - f - L_qd(q, qd) - (c + g)/beta,
@@ -43,7 +45,7 @@ from mrmgen.errors import PlantError
 from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
-from mrmgen.runtime.simulation.perturb import perturbed_chain
+from mrmgen.runtime.simulation.perturb import friction_drift, friction_scale, perturbed_chain
 from mrmgen.runtime.simulation.plant_kernel import DoubleArray, PlantStruct, kernel_library
 
 
@@ -77,6 +79,7 @@ class Plant:
         self.chain, self.n = chain, n
         sim = chain.simulation
         self.true_chain, self.ripple = perturbed_chain(chain, plant, seed)
+        self.drift, self.drift_time = friction_drift(plant or chain.plant)
         self.eps = float((plant or chain.plant).sign_epsilon)
         self.interaction_path = str((plant or chain.plant).interaction_path)
         self.link = self.interaction_path == "link"
@@ -116,6 +119,12 @@ class Plant:
         a, per, ph = self.ripple.T
         return a * np.sin(per * np.asarray(q, float) + ph)
 
+    def true_friction(self, t, q, qd) -> np.ndarray:
+        """The true friction at time t (perturb.py's docstring): eq. (4) with the true parameters
+        scaled by the drift, plus the ripple f_pos."""
+        scale = friction_scale(t, self.drift, self.drift_time)
+        return scale * self.ref.friction(q, qd) + self.ripple_torque(q)
+
     def accel_reference(self, t, q, qd, tau):
         """(qdd, tau_c, f, x, xd, x_hd) by MODEL.md 7 (motor path) or 9 (link path), literally
         (NumPy, ReferenceModel, Pinocchio)."""
@@ -129,7 +138,7 @@ class Plant:
         xd = J @ qd
         x_hd = self.human.intended_point(t, ref.fk)
         f = self.human.force(x_hd, x, xd)
-        fric = ref.friction(q, qd) + self.ripple_torque(q)
+        fric = self.true_friction(t, q, qd)
         S = np.diag(ref.im * ref.beta) + l_qdd + M / ref.beta[:, None]
         tau_jf = J.T @ f
         if self.link:  # MODEL.md 9: the links take J^T f, the sensor sees M qdd + c + g - J^T f
@@ -152,6 +161,7 @@ class Plant:
             "beta": self.ref.beta.copy(),
             "fric": self.ref.fr.ravel().copy(),
             "ripple": self.ripple.ravel().copy(),
+            "drift": self.drift.copy(),
             "tool": np.array(tc.tool_xyz, float),
             "human": np.column_stack([hu.q0, hu.amplitude, 2 * np.pi * hu.frequency, hu.phase]).ravel(),
         }
@@ -161,6 +171,7 @@ class Plant:
         for k, v in self._par.items():
             setattr(s, k, v.ctypes.data_as(DoubleArray))
         s.eps, s.gh, s.ch, s.ramp = self.eps, hu.stiffness, hu.damping, hu.ramp_time
+        s.drift_time = self.drift_time
         for k in ("y", "ys", "M", "nle", "tau", "out"):
             setattr(s, k, getattr(self, k).ctypes.data_as(DoubleArray))
         s.work = self._work.ctypes.data_as(DoubleArray)

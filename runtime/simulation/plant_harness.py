@@ -39,7 +39,7 @@ int main(void)
     p.n = N; p.nsub = @NSUB@; p.link = @LINK@; p.h = @H@;
     p.origin = origin; p.rot = rot; p.axis = axis; p.motor = motor; p.im = im; p.beta = beta; p.fric = fric;
     p.ripple = ripple; p.tool = tool; p.eps = @EPS@; p.gh = @GH@; p.ch = @CH@; p.ramp = @RAMP@; p.human = human;
-    p.rigid = mrmgen_rigid; p.iw = iw; p.rw = rw; p.y = y; p.work = work;
+    p.rigid = mrmgen_rigid; p.iw = iw; p.rw = rw; p.y = y; p.work = work; p.drift = drift; p.drift_time = @DRIFT_T@;
     memcpy(y, q0, sizeof q0);
     c.state = (void *)q0; c.step = pd; c.desired = desired; c.internals = NULL; c.weights = NULL;
     c.w1 = NULL;
@@ -66,6 +66,7 @@ def write_harness(cp: CompiledPlant, folder: Path, periods: int) -> list[Path]:
         "NJ": n, "PERIODS": periods, "NSUB": cp.substeps, "LINK": int(cp.interaction_path == "link"),
         "H": repr(cp.h), "EPS": repr(cp.eps), "GH": repr(cp.human.stiffness), "CH": repr(cp.human.damping),
         "RAMP": repr(cp.human.ramp_time), "TS": repr(cp.ts), "SZ_W": int(fn.sz_w()), "SZ_IW": int(fn.sz_iw()),
+        "DRIFT_T": repr(cp.drift_time),
     }  # fmt: skip
     text = with_layout(HARNESS).replace("@PARAMETERS@", params)
     for k, v in defs.items():

@@ -70,6 +70,16 @@ static double smooth_start(double t, double ramp)
     return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
+/* The true friction of joint i at time t, the law of perturb.py's docstring: eq. (4) scaled by
+ * the drift 1 + d_i S(t / T) (S the smooth start), plus the ripple f_pos = A sin(P q + phi). */
+static double true_friction(const plant_t *p, int i, double t, double q, double v)
+{
+    const double *fr = p->fric + 4 * i, *rp = p->ripple + 3 * i;
+    const double sg = p->eps > 0 ? tanh(v / p->eps) : (v > 0) - (v < 0);
+    const double scale = 1.0 + p->drift[i] * smooth_start(t, p->drift_time);
+    return scale * (fr[0] * v + (fr[1] + fr[2] * exp(-fr[3] * v * v)) * sg) + rp[0] * sin(rp[1] * q + rp[2]);
+}
+
 static void intended_point(const plant_t *p, double t, double *xhd, double *qh)
 {
     const double s = smooth_start(t, p->ramp);
@@ -108,11 +118,10 @@ static int accel(const plant_t *p, double t, const double *q, const double *qd, 
         f[i] = p->gh * (xhd[i] - x[i]) - p->ch * xd[i];
 
     for (i = 0; i < n; ++i) {
-        const double *fr = p->fric + 4 * i, *rp = p->ripple + 3 * i;
-        const double v = qd[i], sg = p->eps > 0 ? tanh(v / p->eps) : (v > 0) - (v < 0);
+        const double v = qd[i];
         const double *hmi = hm + 3 * i;
-        /* eq. (4) with f_pos, eq. (1) right-hand side */
-        double fi = fr[0] * v + (fr[1] + fr[2] * exp(-fr[3] * v * v)) * sg + rp[0] * sin(rp[1] * q[i] + rp[2]);
+        /* eq. (4) with f_pos and the drift, eq. (1) right-hand side */
+        double fi = true_friction(p, i, t, q[i], v);
         double tjf = jac[3 * i] * f[0] + jac[3 * i + 1] * f[1] + jac[3 * i + 2] * f[2];
         /* IDC, eq. (2)-(3): L_i = I_m,i hm_i . (sum_{k<i} hq_k qdd_k + wd_{i-1}) */
         double lqd = p->im[i] * (hmi[0] * wd[0] + hmi[1] * wd[1] + hmi[2] * wd[2]);
@@ -231,4 +240,5 @@ void plant_layout(size_t *out)
     out[2] = offsetof(plant_t, eps);
     out[3] = offsetof(plant_t, y);
     out[4] = offsetof(plant_t, link);
+    out[5] = offsetof(plant_t, drift_time);
 }

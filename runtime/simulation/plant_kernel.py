@@ -42,6 +42,8 @@ class PlantStruct(ctypes.Structure):
         ("out", DoubleArray),
         ("work", DoubleArray),
         ("link", ctypes.c_int),
+        ("drift", DoubleArray),
+        ("drift_time", ctypes.c_double),
     ]
 
 

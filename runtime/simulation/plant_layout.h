@@ -28,6 +28,8 @@ typedef struct {
     double *work;                 /* 19 n + n n + 12 doubles: accel 14 n + n n, then RK4 */
     int link;                     /* interaction path (MODEL.md 9): 1 link (J^T f on the links, in the
                                    * sensor's tau_c), 0 motor (MODEL.md 7: tau_jf beside tau, unseen) */
+    const double *drift;          /* n: friction drift d (perturb.py): friction scale 1 + d S(t / drift_time) */
+    double drift_time;
 } plant_t;
 
 /* CasADi's calling convention (casadi_int = long long int) */
@@ -57,6 +59,8 @@ typedef struct {
     double *work;                 /* 24 n + 2 n n + 12 doubles: accel 16 n + 2 n n, then RK4 */
     double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
     int xhd_valid;
+    const double *drift;          /* n: friction drift d (perturb.py): friction scale 1 + d S(t / drift_time) */
+    double drift_time;
 } cplant_t;
 
 typedef struct {                  /* the controller in the loop */
