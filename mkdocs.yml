@@ -46,6 +46,7 @@ nav:
       - MISRA C deviations: misra.md
   - Explanation:
       - The model and its equations: explanation/model.md
+      - What each part of the controller does: explanation/ablation.md
       - Stability of the sampled loop: stability.md
       - Validation: validation.md
       - What the tests check: explanation/tests.md

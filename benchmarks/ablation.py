@@ -1,12 +1,12 @@
-"""Evidence that each part matters: the bundled scenario with adaptation off
-(W2 frozen), with intention estimation off (the robot holds its start), with the plant
-perturbations raised (simulate.RAISED_PLANT) and with a nominal plant; prints markdown tables.
+"""What each part of the controller does: the full controller and each part of the law switched
+off alone (`mrmgen simulate --without PART`), over three seeds, on the bundled example and its
+uncertain variant; prints one markdown table per configuration (docs/explanation/ablation.md).
 
-    python benchmarks/ablation.py [--config examples/paper_2dof.toml] [--controller c|python]
-                                  [--duration 30] [--seed 0] [--intention KEY=VALUE ...]
+    python benchmarks/ablation.py [--config FILE ...] [--seeds 0 1 2] [--duration 30]
+                                  [--controller c|python] [--intention KEY=VALUE ...]
 
-`--intention rate=8 velocity_width=0.5` runs every variant with those [intention] values too
-(e.g. to compare proposed defaults with the configured ones).
+`--intention rate=8 velocity_width=0.5` runs every variant with those [intention] values (e.g. to
+compare proposed defaults with the configured ones).
 """
 
 from __future__ import annotations
@@ -14,33 +14,31 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from mrmgen.runtime.simulation.ablation import ablation
+from mrmgen.runtime.simulation.ablation import SEEDS, ablation, ablation_table
 
 ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = [ROOT / "examples" / "paper_2dof.toml", ROOT / "examples" / "paper_2dof_uncertain.toml"]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--config", default=str(ROOT / "examples" / "paper_2dof.toml"))
-    ap.add_argument("--controller", choices=("c", "python"), default="c")
+    ap.add_argument("--config", action="append", default=None, help="a configuration (repeatable)")
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS))
     ap.add_argument("--duration", type=float, default=None)
-    ap.add_argument("--seed", type=int, default=None)
+    ap.add_argument("--controller", choices=("c", "python"), default="c")
     ap.add_argument("--intention", nargs="*", default=[], metavar="KEY=VALUE")
     args = ap.parse_args()
-    print("### as configured\n")
-    print(ablation(args.config, controller=args.controller, duration=args.duration, seed=args.seed)[1])
-    if args.intention:
-        values = {k: float(v) for k, v in (kv.split("=", 1) for kv in args.intention)}
-        print(f"\n### with [intention] {values}\n")
-        print(
-            ablation(
-                args.config,
-                controller=args.controller,
-                duration=args.duration,
-                seed=args.seed,
-                overrides={"intention": values},
-            )[1]
+    overrides = {"intention": {k: float(v) for k, v in (kv.split("=", 1) for kv in args.intention)}}
+    for config in args.config or CONFIGS:
+        rows = ablation(
+            config,
+            seeds=args.seeds,
+            controller=args.controller,
+            duration=args.duration,
+            overrides=overrides if args.intention else None,
         )
+        print(f"### {Path(config).name}, seeds {', '.join(map(str, args.seeds))}\n")
+        print(ablation_table(rows) + "\n", flush=True)
 
 
 if __name__ == "__main__":

@@ -370,6 +370,7 @@ def _print_metrics(m: dict) -> None:
         "intention_error_ratio",
         "force_ratio_end",
         "torque_saturation_fraction",
+        "torque_need_ratio",
         "status_errors",
     ):
         if key in m:

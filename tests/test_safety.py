@@ -123,7 +123,7 @@ def test_the_motor_example_is_the_example_with_both_paths_motor(chain):
 def test_metrics_record_each_criterion_with_its_threshold(chain, libs):
     _, m = _run(chain, libs, "link", "link", duration=1.0)
     crit = m["acceptance"]["criteria"]
-    assert set(crit) == {"intention", "force", "saturation", "status"}
+    assert set(crit) == {"intention", "force", "saturation", "torque", "status"}
     assert crit["intention"]["threshold"] == ACCEPT_INTENTION_RATIO
     assert crit["force"]["threshold"] == ACCEPT_FORCE_RATIO
     assert crit["saturation"]["threshold"] == ACCEPT_SATURATION_FRACTION

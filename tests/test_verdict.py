@@ -6,15 +6,18 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 from conftest import EXAMPLE, run_cli, strict_load
 
 from mrmgen.config import load, with_overrides
 from mrmgen.overrides import as_overrides
-from mrmgen.runtime.simulation.simulate import simulate
+from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.simulate import run, simulate
 from mrmgen.runtime.simulation.verdict import (
     ACCEPT_FORCE_RATIO,
     ACCEPT_INTENTION_RATIO,
+    ACCEPT_TORQUE_NEED_RATIO,
     FLOOR_KEY,
     OSCILLATION_FRACTION,
     acceptance,
@@ -29,6 +32,7 @@ def _metrics(**given) -> dict:
         "intention_error_ratio": 0.05,
         "force_ratio_end": 0.1,
         "torque_saturation_fraction": 0.0,
+        "torque_need_ratio": 1.2,
         "status_errors": 0,
         "rms_intention_motion_m": 0.1,
         "kinematic_floor_ratio": 0.02,
@@ -36,7 +40,7 @@ def _metrics(**given) -> dict:
         "status_counts": dict.fromkeys(STATUS, 0),
         "motion_ramp_s": 2.0,
         "duration_s": 30.0,
-        "first_exceeded_s": {"intention": 11.0, "force": 25.0, "saturation": 0.5, "status": 3.0},
+        "first_exceeded_s": {"intention": 11.0, "force": 25.0, "saturation": 0.5, "torque": 0.6, "status": 3.0},
     }
     m.update(given)
     return m
@@ -60,6 +64,44 @@ def test_saturation_without_oscillation_names_the_torque_limit():
     assert a["verdict"].startswith("not accepted: fraction of time at the torque limit 0.2, must be < 0.01")
     assert "from t = 0.5 s" in a["verdict"] and "controller.torque_limit" in a["verdict"]
     assert a["causes"][0]["criteria"] == ["saturation"]
+
+
+TORQUE_KEYS = [
+    "controller.k_g1",
+    "controller.output_scale",
+    "controller.torque_rate_limit",
+    "controller.impedance_inertia",
+]
+
+
+def test_a_command_far_beyond_the_need_names_the_gains():
+    a = acceptance(_metrics(torque_need_ratio=8.0))
+    assert not a["passed"] and not a["torque"] and a["saturation"]
+    assert a["criteria"]["torque"]["threshold"] == ACCEPT_TORQUE_NEED_RATIO
+    assert a["criteria"]["torque"]["first_failed_s"] == 0.6
+    assert a["verdict"].startswith("not accepted: peak torque / what the task needs 8, must be < 5, from t = 0.6 s")
+    assert a["causes"] == [{"criteria": ["torque"], "cause": a["causes"][0]["cause"], "keys": TORQUE_KEYS}]
+    assert acceptance(_metrics(torque_need_ratio=4.9))["passed"]
+
+
+def test_the_torque_need_of_an_arm_holding_still_is_its_weight_through_the_gear():
+    """With no human (G_H = C_H = 0, no intended motion) the need is gravity through the gear:
+    for the two-link arm in a vertical plane, g_1 = g0 (m1 c1 cos q1 + m2 (l1 cos q1 + c2 cos q12)),
+    g_2 = g0 m2 c2 cos q12, written out here (the nominal links: the payload is not in the model)."""
+    chain = load(EXAMPLE.with_name("paper_2dof_uncertain.toml"))
+    still = {"human": {"stiffness": 0.0, "damping": 0.0, "amplitude": 0.0}}
+    chain = with_overrides(chain, still)
+    tr = run(chain, controller="c", duration=2.0, seed=0)
+    m = metrics(tr)
+    j1, j2 = chain.joints
+    g0, l1 = 9.81, j2.origin_xyz[0]
+    q = tr.q[::10]
+    c1, c12 = np.cos(q[:, 0]), np.cos(q[:, 0] + q[:, 1])
+    g1 = g0 * (j1.link.mass * j1.link.com[0] * c1 + j2.link.mass * (l1 * c1 + j2.link.com[0] * c12))
+    g2 = g0 * j2.link.mass * j2.link.com[0] * c12
+    want = [np.max(np.abs(g1)) / j1.gear_ratio, np.max(np.abs(g2)) / j2.gear_ratio]
+    assert np.allclose(m["torque_need_nm"], want, rtol=1e-6)
+    assert m["torque_need_ratio"] == pytest.approx(max(np.array(m["max_abs_torque_per_joint_nm"]) / want))
 
 
 def test_an_oscillating_loop_is_one_cause_with_the_sample_period_named():

@@ -9,11 +9,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mrmgen.hazards import path_mismatch_warning, singularity_warning
+from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.verdict import (  # noqa: F401 (the thresholds, read from here too)
     ACCEPT_FORCE_RATIO,
     ACCEPT_INTENTION_RATIO,
     ACCEPT_SATURATION_FRACTION,
+    ACCEPT_TORQUE_NEED_RATIO,
     CRITERIA,
     acceptance,
     run_diagnostics,
@@ -46,6 +48,9 @@ def metrics(tr: Trajectory) -> dict:
     bad = np.flatnonzero(tr.status != 0)
     err = tr.q_d - tr.q
     nominal = ReferenceModel(chain)
+    need = torque_need(tr, nominal)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        need_ratio = np.where(need > 0, max_tau / need, np.where(max_tau > 0, np.inf, 0.0))
     m = {
         # INTERFACE.md
         "rms_intention_error_m": e_int,
@@ -67,6 +72,9 @@ def metrics(tr: Trajectory) -> dict:
         "status_errors": int(len(bad)),
         "first_status_error_s": float(t[bad[0]]) if len(bad) else None,
         "rms_torque_nm": _rms(tr.tau),
+        "torque_need_nm": need.tolist(),
+        "torque_need_ratio": float(np.max(need_ratio)),
+        "torque_need_ratio_per_joint": need_ratio.tolist(),
         "rms_impedance_error_z": _rms(tr.z) if tr.z is not None else None,
         # |fk_nominal(q) - x|: the floor of the intention error from the controller's kinematics
         "rms_kinematic_model_error_m": _rms(nominal.fk_many(tr.q[third][::10]) - tr.x[third][::10]),
@@ -76,6 +84,28 @@ def metrics(tr: Trajectory) -> dict:
     m["acceptance"] = acceptance(m)
     m["warnings"] = run_warnings(m)
     return m
+
+
+def torque_need(tr: Trajectory, nominal: ReferenceModel, every: int = 10) -> np.ndarray:
+    """Per joint, the peak over the run of the motor-side torque the task needs, from the nominal
+    model (docs/verdicts.md): the links' load of the human's intended motion q_H at the logged q,
+    M(q) qdd_H + c(q, qd_H) + g(q) (Pinocchio), and the human's torque J^T f, both through the gear
+    (J^T f on the motor side itself on the "motor" path, docs/safety.md), plus the rotor's
+    I_m beta |qdd_H| and the nominal friction |f(qd_H)| of eq. (4); every `every`-th sample."""
+    chain, ts = tr.chain, tr.settings["sample_period_s"]
+    if len(tr.t) < 3:
+        return np.zeros(chain.n)
+    qd_h = np.gradient(tr.q_h, ts, axis=0)
+    qdd_h = np.gradient(qd_h, ts, axis=0)
+    k = slice(None, None, every)
+    q, f, qd_h, qdd_h = tr.q[k], tr.force[k], qd_h[k], qdd_h[k]
+    pc = build_pinocchio(chain)
+    links = np.abs([rnea(pc, *row) for row in zip(q, qd_h, qdd_h)]) / nominal.beta
+    human = np.abs([nominal.jacobian(a).T @ b for a, b in zip(q, f)])
+    if chain.plant.interaction_path == "link":  # the links take it: the motor feels it through the gear
+        human = human / nominal.beta
+    rotor = nominal.im * nominal.beta * np.abs(qdd_h)
+    return np.max(links + human + rotor + np.abs(nominal.friction(None, qd_h)), axis=0)
 
 
 def run_warnings(m: dict) -> list[str]:

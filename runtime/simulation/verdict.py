@@ -28,6 +28,11 @@ ACCEPT_SATURATION_FRACTION = 0.01
 #: step: a loop that oscillates rides the rate limit (a random 7-joint arm unstable at 1 ms: 0.25,
 #: at 2.8 Hz), a stable one hardly touches it (the bundled example 0, stable 3-7 joint arms 0.001).
 OSCILLATION_FRACTION = 0.05
+#: Peak command over the peak torque the task needs (metrics.torque_need: gravity, the intended
+#: motion's inertia, the human's force and nominal friction, per joint; docs/verdicts.md): every
+#: bundled example and imported arm stays at or below 3.9 (a UR5 over 8 s), a lurching loop (z
+#: with the paper's sign of tau_jfl, eq. 30) reaches 7 to 10.
+ACCEPT_TORQUE_NEED_RATIO = 5.0
 
 
 class Criterion(NamedTuple):
@@ -44,6 +49,7 @@ CRITERIA = (
     Criterion(
         "saturation", "torque_saturation_fraction", ACCEPT_SATURATION_FRACTION, "fraction of time at the torque limit"
     ),
+    Criterion("torque", "torque_need_ratio", ACCEPT_TORQUE_NEED_RATIO, "peak torque / what the task needs"),
     Criterion("status", "status_errors", 0, "controller status errors"),
 )
 
@@ -71,6 +77,10 @@ _CAUSES = {
             "controller.impedance_inertia",
             "intention.rate",
         ),
+    ),
+    "torque": (
+        "the command is far beyond what gravity, the human and friction need: the loop lurches or fights itself",
+        ("controller.k_g1", "controller.output_scale", "controller.torque_rate_limit", "controller.impedance_inertia"),
     ),
     "intention": (
         "the intention estimate lags or misses the human's motion",
@@ -117,6 +127,7 @@ def run_diagnostics(tr: Trajectory, m: dict) -> dict:
     e = np.linalg.norm(tr.x_hat - tr.x_hd, axis=1)
     allowed_e = ACCEPT_INTENTION_RATIO * motion + (floor_m if floored else 0.0)
     codes = np.bincount(np.clip(tr.status, 0, None), minlength=max(STATUS.values()) + 1)
+    need = np.array(m["torque_need_nm"], float)
     step = np.array(tr.chain.controller.torque_rate_limit, float) * tr.settings["sample_period_s"]
     rate_limited = np.any(np.abs(np.diff(tr.tau, axis=0)) >= step * (1 - 1e-6), axis=1)
     return {
@@ -128,6 +139,7 @@ def run_diagnostics(tr: Trajectory, m: dict) -> dict:
             "intention": _first(t, third & (e > allowed_e)),
             "force": _first(t, last5 & (np.linalg.norm(tr.force, axis=1) > ACCEPT_FORCE_RATIO * frozen)),
             "saturation": _first(t, np.any(np.abs(tr.tau) >= limits * (1 - 1e-9), axis=1)),
+            "torque": _first(t, np.any(np.abs(tr.tau) > ACCEPT_TORQUE_NEED_RATIO * need, axis=1)),
             "status": _first(t, tr.status != 0),
         },
     }
