@@ -36,8 +36,8 @@ def libraries(tmp_path_factory):
     return out
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("n", [n for n, _ in SIZES])
+# the one- and two-joint chains run in the quick loop (-m "not slow"), the longer ones only in the full suite
+@pytest.mark.parametrize("n", [n if n <= 2 else pytest.param(n, marks=pytest.mark.slow) for n, _ in SIZES])
 def test_every_function_matches_reference(libraries, n):
     chain, lib = libraries[n]
     report = compare_library(chain, lib, samples=100, seed=n)
