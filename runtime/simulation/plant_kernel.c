@@ -76,7 +76,7 @@ static double true_friction(const plant_t *p, int i, double t, double q, double 
 {
     const double *fr = p->fric + 4 * i, *rp = p->ripple + 3 * i;
     const double sg = p->eps > 0 ? tanh(v / p->eps) : (v > 0) - (v < 0);
-    const double scale = 1.0 + p->drift[i] * smooth_start(t, p->drift_time);
+    const double scale = p->drift[i] != 0.0 ? 1.0 + p->drift[i] * smooth_start(t, p->drift_time) : 1.0;
     return scale * (fr[0] * v + (fr[1] + fr[2] * exp(-fr[3] * v * v)) * sg) + rp[0] * sin(rp[1] * q + rp[2]);
 }
 
