@@ -72,8 +72,10 @@ def test_the_first_plant_is_the_configured_one_and_the_others_stay_within_its_er
 
 
 def test_score_is_the_worst_margin_and_a_status_error_fails():
-    row = {"margin.intention": 0.4, "margin.force": 0.9, "margin.saturation": 1.0, "status_errors": 0}
+    row = {"margin.intention": 0.4, "margin.force": 0.9, "margin.saturation": 1.0, "margin.torque": 0.7}
+    row["status_errors"] = 0
     assert score(row) == 0.4
+    assert score({**row, "margin.torque": 0.1}) == 0.1  # the torque criterion's margin counts too
     assert score({**row, "status_errors": 2}) == -3.0
     assert score({**row, "margin.force": float("nan")}) == -float("inf")
     assert score({"diverged": True}) == -float("inf")
