@@ -14,9 +14,9 @@
 #define MJP_MAXJ 48            /* options.MAX_JOINTS */
 
 /* userdata: a header, then per-joint blocks in this order (n values each, or 3n, 9n), then outputs */
-enum { H_MAGIC, H_N, H_LINK, H_EPS, H_GH, H_CH, H_RAMP, H_SITE, H_COUNT };
+enum { H_MAGIC, H_N, H_LINK, H_EPS, H_GH, H_CH, H_RAMP, H_SITE, H_DRIFT_T, H_COUNT };
 enum {
-    B_BETA, B_IM, B_FB, B_FC, B_FS, B_FT, B_RA, B_RP, B_RPH, B_HQ0, B_HAMP, B_HW, B_HPH, /* n each */
+    B_BETA, B_IM, B_FB, B_FC, B_FS, B_FT, B_RA, B_RP, B_RPH, B_HQ0, B_HAMP, B_HW, B_HPH, B_DRIFT, /* n each */
     B_HMB, B_ORIG, B_AXIS,                                                             /* 3n each */
     B_ROT,                                                                             /* 9n */
     B_TOOL, B_F, B_XHD, B_X, B_XD,                                                     /* 3 each */
@@ -87,13 +87,24 @@ static void mat3_mul(const double *a, const double *b, double *c)
             c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
 }
 
-/* The true friction of joint i at time t, motor side (eq. (4), sgn as tanh(qd / eps), plus the
- * ripple f_pos): the one place a friction law that changes with t would go. */
+/* s(t) = 10u^3 - 15u^4 + 6u^5, u = clip(t / ramp, 0, 1): the quintic smooth start (human.py) */
+static double smooth_start(double t, double ramp)
+{
+    double w;
+    if (!(ramp > 0))
+        return 1.0;
+    w = t / ramp;
+    w = w < 0 ? 0 : (w > 1 ? 1 : w);
+    return w * w * w * (10.0 + w * (-15.0 + 6.0 * w));
+}
+
+/* The true friction of joint i at time t, motor side (eq. (4), sgn as tanh(qd / eps), scaled by
+ * the drift 1 + d_i S(t / T) of perturb.py, plus the ripple f_pos). */
 static double friction(const double *u, const int *o, int i, double q, double qd, double t)
 {
-    (void)t;
-    return u[o[B_FB] + i] * qd
-         + (u[o[B_FC] + i] + u[o[B_FS] + i] * exp(-u[o[B_FT] + i] * qd * qd)) * tanh(qd / u[H_EPS])
+    const double d = u[o[B_DRIFT] + i], scale = d != 0.0 ? 1.0 + d * smooth_start(t, u[H_DRIFT_T]) : 1.0;
+    return scale * (u[o[B_FB] + i] * qd
+                    + (u[o[B_FC] + i] + u[o[B_FS] + i] * exp(-u[o[B_FT] + i] * qd * qd)) * tanh(qd / u[H_EPS]))
          + u[o[B_RA] + i] * sin(u[o[B_RP] + i] * q + u[o[B_RPH] + i]);
 }
 

@@ -42,14 +42,14 @@ from mrmgen.errors import PlantError, SimulationInputError
 from mrmgen.mjcf import TOOL_GEOM, TOOL_SITE, chain_mjcf, scene_plane
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
-from mrmgen.runtime.simulation.perturb import perturbed_chain
+from mrmgen.runtime.simulation.perturb import friction_drift, perturbed_chain
 
 SOURCE = Path(__file__).with_name("mujoco_plant.c")
 MAGIC = 1297566319.0  # MJP_MAGIC of mujoco_plant.c
-HEADER = ("magic", "n", "link", "eps", "gh", "ch", "ramp", "site")
+HEADER = ("magic", "n", "link", "eps", "gh", "ch", "ramp", "site", "drift_time")
 # the blocks after the header, in mujoco_plant.c's order, with their sizes in n
 BLOCKS = (
-    *((k, 1) for k in ("beta", "im", "fb", "fc", "fs", "ft", "ra", "rp", "rph", "hq0", "hamp", "hw", "hph")),
+    *((k, 1) for k in ("beta", "im", "fb", "fc", "fs", "ft", "ra", "rp", "rph", "hq0", "hamp", "hw", "hph", "drift")),
     *((k, 3) for k in ("hmb", "orig", "axis")),
     ("rot", 9),
     *((k, 0) for k in ("tool", "f", "xhd", "x", "xd")),  # 0: three values whatever n
@@ -176,12 +176,14 @@ class MujocoPlant:
         """mjData.userdata: the callback's mark, the true parameters and the human's."""
         u, lay, ref, hu, tc = np.zeros(size), self.lay, self.ref, self.human, self.true_chain
         link = float(self.interaction_path == "link")
-        u[: len(HEADER)] = (MAGIC, self.n, link, self.eps, hu.stiffness, hu.damping, hu.ramp_time, self.site)
+        drift, drift_time = friction_drift(self.chain.plant)  # the true friction's drift (perturb.py)
+        header = (MAGIC, self.n, link, self.eps, hu.stiffness, hu.damping, hu.ramp_time, self.site, drift_time)
+        u[: len(HEADER)] = header
         fb, fc, fs, ft = ref.fr.T
         ra, rp, rph = self.ripple.T
         per_joint = {
             "beta": ref.beta, "im": ref.im, "fb": fb, "fc": fc, "fs": fs, "ft": ft, "ra": ra, "rp": rp, "rph": rph,
-            "hq0": hu.q0, "hamp": hu.amplitude, "hw": 2 * np.pi * hu.frequency, "hph": hu.phase,
+            "hq0": hu.q0, "hamp": hu.amplitude, "hw": 2 * np.pi * hu.frequency, "hph": hu.phase, "drift": drift,
         }  # fmt: skip
         for k, v in per_joint.items():
             u[lay[k]] = v

@@ -28,6 +28,8 @@ typedef struct {
     double *work;                 /* 19 n + n n + 12 doubles: accel 14 n + n n, then RK4 */
     int link;                     /* interaction path (MODEL.md 9): 1 link (J^T f on the links, in the
                                    * sensor's tau_c), 0 motor (MODEL.md 7: tau_jf beside tau, unseen) */
+    const double *drift;          /* n: friction drift d (perturb.py): friction scale 1 + d S(t / drift_time) */
+    double drift_time;
 } plant_t;
 
 /* <name>_ctrl_* of a double-precision generated controller (INTERFACE.md) */
@@ -55,6 +57,8 @@ typedef struct {
     double *work;                 /* cplant_work_doubles(n) doubles: accel's, then RK4's */
     double xhd_t, xhd_last[3];    /* the last x_Hd(t) computed, when xhd_valid */
     int xhd_valid;
+    const double *drift;          /* n: friction drift d (perturb.py): friction scale 1 + d S(t / drift_time) */
+    double drift_time;
 } cplant_t;
 
 typedef struct {                  /* the controller in the loop */
