@@ -291,6 +291,17 @@ def _idc_program(m: SymbolicModel, geo, eps: float, trig, qdd) -> Program:
     return Program("idc", [("q", m.q), ("qd", m.qd), ("qdd", m.qdd)], b.assignments, [("L", sp.Matrix(L_out))])
 
 
+def friction_programs(chain: Chain) -> dict[str, Program]:
+    """The programs `friction` (eq. 4) and `friction_regressor` (eq. 7) of `chain` alone, as
+    derive_model makes them, without the cost of the kinematics: identification (runtime/
+    identification) re-linearises eq. (5) about each new estimate by deriving them again."""
+    n = chain.n
+    sym = lambda base: list(sp.symbols(f"{base}_1:{n + 1}", real=True))  # noqa: E731
+    m = SymbolicModel(chain, sym("q"), sym("qd"), sym("qdd"), sym("tau"), sym("tau_c"), sym("tau_jf"))
+    progs = _friction_programs(m, chain.model.sign_epsilon)
+    return {k: progs[k] for k in ("friction", "friction_regressor")}
+
+
 def _friction_programs(m: SymbolicModel, eps: float) -> dict[str, Program]:
     chain = m.chain
     f = sp.Matrix([_friction_law(j, m.qd[i], eps) for i, j in enumerate(chain.joints)])

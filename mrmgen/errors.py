@@ -20,6 +20,12 @@ class SimulationInputError(ValueError):
     (exit status 2 on the command line, like a bad configuration)."""
 
 
+class LogError(ValueError):
+    """A logged experiment that identification cannot read: a missing column, the wrong number of
+    joints, a value that is not finite, too few samples (exit status 2, the file and the column
+    named)."""
+
+
 class BuildError(RuntimeError):
     """A toolchain is missing or a compilation failed (exit status 3 on the command line);
     the message carries the command and the compiler's output."""

@@ -120,15 +120,16 @@ def checked(doc: TOMLDocument, data: Mapping[str, Any], file: str | Path, meant:
     return text
 
 
-def write_config(text: str, path: str | os.PathLike) -> Path:
-    """Write configuration text to `path` (replacing a file there) through a temporary file in
-    the same folder, so that a reader never sees half a file."""
+def write_config(text: str | bytes, path: str | os.PathLike) -> Path:
+    """Write configuration text (or any file's bytes: a log of `mrmgen identify --excite`) to
+    `path` (replacing a file there) through a temporary file in the same folder, so that a reader
+    never sees half a file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
+        with os.fdopen(fd, "wb") as f:
+            f.write(text if isinstance(text, bytes) else text.encode("utf-8"))
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would become the file's mode
