@@ -3,8 +3,8 @@
 The Python API mirrors the command line: `load` a configuration, `derive` its symbolic model,
 `generate` the C folder, `build` it, `verify` it against the NumPy reference, `simulate` the
 closed loop, `campaign` it across what is uncertain, `tune` its gains, `target_test` it on a Cortex-M4 under QEMU,
-`import_urdf` a real arm, `assemble` a robot from modules; `run` chains derive, generate, build,
-verify and simulate.
+`import_urdf` a real arm, `assemble` a robot from modules, `identify` its friction from a logged
+experiment; `run` chains derive, generate, build, verify and simulate.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ if TYPE_CHECKING:
         campaign,
         derive,
         generate,
+        identify,
         import_urdf,
         run,
         simulate,
@@ -46,6 +47,7 @@ __all__ = [
     "target_test",
     "import_urdf",
     "assemble",
+    "identify",
     "run",
     "__version__",
 ]

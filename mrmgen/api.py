@@ -24,6 +24,7 @@ from mrmgen.targets import DEFAULT_TARGET
 if TYPE_CHECKING:
     from mrmgen.codegen.folder import GeneratedFolder
     from mrmgen.derivation.symbolic import SymbolicModel
+    from mrmgen.runtime.identification.estimate import Identification
     from mrmgen.runtime.tuning.search import TuneResult
     from mrmgen.runtime.validation.target import TargetReport
     from mrmgen.runtime.validation.verify import VerifyReport
@@ -217,8 +218,8 @@ def simulate(
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
     `intention` (switches), `without` (the parts of the law to switch off: "fuzzy",
     "adaptation", "intention", "idc", "jtf"; docs/verdicts.md), `overrides` ({"plant": {...}}),
-    `figures`, `precision`, and `target` (with controller "target": the processor in the loop,
-    docs/targets.md)."""
+    `figures`, `precision`, `target` (with controller "target": the processor in the loop,
+    docs/targets.md), and `log` (also write `log.parquet`, what `identify` reads)."""
     from mrmgen.runtime.simulation.simulate import simulate as run
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
@@ -226,7 +227,7 @@ def simulate(
     seed, progress = _whole(seed, "seed", 0, optional=True), _flag(progress, "progress")
     if "overrides" in options:
         options["overrides"] = _overrides(options["overrides"])
-    for switch in ("adaptation", "intention", "figures"):
+    for switch in ("adaptation", "intention", "figures", "log"):
         if switch in options:
             _flag(options[switch], switch)
     if "without" in options:
@@ -301,6 +302,55 @@ def tune(
         raise ValueError(f"margin: must be in [0, 1), got {margin!r}")
     options |= {"duration": _seconds(duration, "duration"), "margin": float(margin), "force": _flag(force, "force")}
     return run(chain, out, budget, TuneOptions(plants=plants, seed=seed, scheduler=scheduler, **options))
+
+
+def identify(
+    log: str | Path,
+    config: Chain | str | Path,
+    out_file: str | Path | None = None,
+    *,
+    force: bool = False,
+    excite: bool = False,
+    **options: Any,
+) -> Identification:
+    """Estimate each joint's friction (f_b, f_c, f_s, f_t of eq. 4) and rotor inertia from the
+    logged experiment `log` (CSV or Parquet, docs/how-to/identify-friction.md) by Gauss-Newton on
+    the regressor Z of eq. (5)-(7); a parameter the log does not excite keeps its configured
+    value. With `out_file`, write the configuration with the identified values there (never an
+    input; an existing file only with `force`). `excite`: first run the identification experiment
+    on the simulated plant and write its log to `log` (an existing one only with `force`).
+    `options`: `cutoff`, `velocity_cutoff`, `dead_band`, `max_relative_error`, `min_excitation`
+    (runtime.identification.estimate.Settings) and, with `excite`, `duration`, `seed`,
+    `overrides`, `speed`, `amplitude`. Returns the report (`.table()`)."""
+    from dataclasses import fields
+
+    from mrmgen.runtime.identification.estimate import Settings
+    from mrmgen.runtime.identification.job import EXCITE_OPTIONS, identify_job
+
+    chain, path = _config(config), _path(log, "log")
+    out = _optional_path(out_file, "out_file")
+    _flag(force, "force"), _flag(excite, "excite")
+    names = {f.name for f in fields(Settings)}
+    unknown = sorted(set(options) - names - set(EXCITE_OPTIONS))
+    if unknown:
+        raise TypeError(f"{unknown[0]}: not an option of identify")
+    settings: dict[str, Any] = {}
+    for k in names & set(options):
+        v = options.pop(k)
+        if k == "dead_band" and v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, Real):
+            raise TypeError(f"{k}: must be a number, got {v!r}")
+        if not (math.isfinite(v) and v > 0):
+            raise ValueError(f"{k}: must be a finite number > 0, got {v!r}")
+        settings[k] = float(v)
+    if "duration" in options:
+        options["duration"] = _seconds(options["duration"], "duration")
+    if "seed" in options:
+        options["seed"] = _whole(options["seed"], "seed", 0, optional=True)
+    if "overrides" in options:
+        options["overrides"] = _overrides(options["overrides"])
+    return identify_job(path, chain, out, force=force, excite=excite, settings=Settings(**settings), **options)
 
 
 def target_test(

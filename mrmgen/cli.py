@@ -326,6 +326,7 @@ def _cmd_simulate(args) -> int:
             precision=args.precision,
             target=args.target,
             without=args.without,
+            **({"log": True} if args.log else {}),
         )
     except PlantError as exc:
         return _diverged(exc)
@@ -452,6 +453,43 @@ def _cmd_tune(args) -> int:
         print(f"accepted on every plant, below the target margin {result.target_margin:g}")
     else:
         print("accepted on every plant")
+    return EXIT_OK
+
+
+def _cmd_identify(args) -> int:
+    from mrmgen import api
+    from mrmgen.errors import LogError
+    from mrmgen.overrides import as_overrides, parse_assignment
+
+    experiment = {"duration": args.duration, "seed": args.seed, "speed": args.speed, "amplitude": args.amplitude}
+    given = [f"--{k}" for k, v in experiment.items() if v is not None] + (["--set"] if args.set else [])
+    if given and not args.excite:
+        raise UsageError(f"identify: {', '.join(given)} go with --excite (they describe the experiment)")
+    options: dict = {k: v for k, v in experiment.items() if v is not None}
+    chain = _load(args.config)
+    if args.set:
+        from mrmgen.config import with_overrides
+
+        options["overrides"] = as_overrides(dict(parse_assignment(a, "--set") for a in args.set))
+        try:  # a value the key refuses is the option's fault, not the file's
+            with_overrides(chain, options["overrides"])
+        except ConfigError as exc:
+            raise UsageError(f"--set {exc.key}: {exc.problem}") from None
+    if args.dead_band is not None:
+        options["dead_band"] = args.dead_band
+    try:
+        result = api.identify(args.log, chain, args.output, force=args.force, excite=args.excite, **options)
+    except LogError as exc:
+        raise UsageError(str(exc)) from None
+    except PlantError as exc:
+        return _diverged(exc)
+    if args.excite:
+        print(f"wrote {args.log}: the identification experiment on the simulated plant")
+    print(result.table())
+    _warn(result.warnings)
+    changed = sum(len(j.identified()) for j in result.joints)
+    if args.output is not None:
+        print(f"wrote {args.output}: {changed} values identified, the others as configured")
     return EXIT_OK
 
 
@@ -628,6 +666,11 @@ def _simulate_parser(sub) -> None:
         help="override a key of an optional section, e.g. plant.coulomb_error=0.5 (repeatable)",
     )
     p.add_argument(
+        "--log",
+        action="store_true",
+        help="also write DIR/log.parquet: the sensor readings and commands, as mrmgen identify reads them",
+    )
+    p.add_argument(
         "--without",
         action="append",
         default=[],
@@ -689,6 +732,42 @@ def _tune_parser(sub) -> None:
     p.set_defaults(run=_cmd_tune)
 
 
+def _identify_parser(sub) -> None:
+    """Adds `mrmgen identify` and its arguments to `sub`."""
+    p = sub.add_parser(
+        "identify", help="estimate the joints' friction and rotor inertia from a logged experiment (CSV or Parquet)"
+    )
+    p.add_argument("log", metavar="LOG", help="the log: t, q_i, qd_i, tau_i, tau_c_i per joint (written with --excite)")
+    p.add_argument("config", help="configuration file (TOML)")
+    _out(p, False, "FILE", "the configuration with the identified values (never an input)")
+    p.add_argument("--force", action="store_true", help="let -o (and --excite's LOG) replace an existing file")
+    p.add_argument(
+        "--excite",
+        action="store_true",
+        help="first run the identification experiment on the simulated plant and write its log to LOG",
+    )
+    p.add_argument("--duration", type=_duration, help="with --excite: seconds (default: [simulation] duration)")
+    p.add_argument("--seed", type=_seed, help="with --excite: plant perturbation draw (default: [simulation] seed)")
+    p.add_argument(
+        "--speed", type=_positive, help="with --excite: peak joint speed, rad/s (default: 5 Stribeck velocities)"
+    )
+    p.add_argument("--amplitude", type=_positive, help="with --excite: joint motion amplitude, rad (default 0.5)")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="with --excite: override a key of an optional section, e.g. plant.velocity_noise=0.01 (repeatable)",
+    )
+    p.add_argument(
+        "--dead-band",
+        type=_positive,
+        metavar="RAD_S",
+        help="leave out the samples slower than this (default: 0.03 rad/s or 3 x the speed noise, the larger)",
+    )
+    p.set_defaults(run=_cmd_identify)
+
+
 def _keys_parser(sub) -> None:
     """Adds `mrmgen keys` and its arguments to `sub`."""
     p = sub.add_parser("keys", help="print every optional configuration key with its default")
@@ -710,6 +789,7 @@ _VERBS = (
     _campaign_parser,
     _run_parser,
     _tune_parser,
+    _identify_parser,
     _keys_parser,
 )
 

@@ -147,13 +147,11 @@ def _mapped(f, m: int):
 
 
 class _Friction:
-    """f (eq. 4) and Z (eq. 7) of one joint of `chain` at given parameters, from the derivation,
-    evaluated at m speeds."""
+    """f (eq. 4) and Z (eq. 7) of joint `joint` of `chain` at given parameters, from the
+    derivation (the joint alone: its friction involves no other), evaluated at the speeds `v`."""
 
     def __init__(self, chain: Chain, joint: int, v: np.ndarray):
-        self.chain, self.joint, self.v = chain, joint, v
-        self.speeds = np.zeros((chain.n, len(v)))
-        self.speeds[joint] = v
+        self.chain, self.joint, self.v = chain, joint, v[None, :]
 
     def __call__(self, params) -> tuple[np.ndarray, np.ndarray]:
         """(f (m), Z (m x 4)) with the joint's friction (f_b, f_c, f_s, f_t) = `params`."""
@@ -161,15 +159,14 @@ class _Friction:
         from mrmgen.derivation.symbolic import friction_programs
         from mrmgen.derivation.to_casadi import program_function
 
-        joints = list(self.chain.joints)
-        j = joints[self.joint]
-        joints[self.joint] = replace(j, friction=Friction(*(float(x) for x in params)))
-        progs = friction_programs(replace(self.chain, joints=tuple(joints)))
-        m = len(self.v)
+        j = self.chain.joints[self.joint]
+        alone = replace(self.chain, joints=(replace(j, friction=Friction(*(float(x) for x in params))),))
+        progs = friction_programs(alone)
+        m = self.v.shape[1]
         f = _mapped(program_function(self.chain.name, progs["friction"]), m)
         z = _mapped(program_function(self.chain.name, progs["friction_regressor"]), m)
-        fv = np.asarray(f(np.zeros_like(self.speeds), self.speeds))[self.joint]
-        zv = np.asarray(z(self.speeds)).reshape(self.chain.n, m, 4)[self.joint]
+        fv = np.asarray(f(np.zeros_like(self.v), self.v))[0]
+        zv = np.asarray(z(self.v)).reshape(m, 4)
         return fv, zv
 
 

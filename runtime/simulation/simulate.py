@@ -294,10 +294,12 @@ def simulate(
     work_dir=None,
     plant: str = "compiled",
     target: str | None = None,
+    log: bool = False,
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (outdir.py: the folder is
-    checked and locked first, and the files are swapped in at once)."""
+    checked and locked first, and the files are swapped in at once); with `log`, also
+    `log.parquet`, the readings and commands as `mrmgen identify` reads them."""
     out = None if out_dir is None else Path(out_dir)
     with owned(out) as old:
         tr = run(
@@ -325,6 +327,10 @@ def simulate(
 
                 files.update(figure_files(tr, m))
                 m["figures"] = list(files)
+            if log:
+                from mrmgen.runtime.identification.log import experiment_log, log_bytes
+
+                files["log.parquet"] = log_bytes(experiment_log(tr))
             files["metrics.json"] = strict_json(m)
             publish(out, files, old)
     return m
