@@ -336,18 +336,22 @@ class _Fit:
 
 
 def _hint(name: str, theta: np.ndarray, v: np.ndarray, a: np.ndarray) -> str:
-    """A physical reason a parameter may not be excited by the log (for the report)."""
-    if name == "f_t" and theta[3] > 0 and np.max(np.abs(v)) < 1 / math.sqrt(theta[3]):
-        return (
-            f"; no speed above the Stribeck velocity 1/sqrt(f_t) = {1 / math.sqrt(theta[3]):.3g} rad/s "
-            f"(the log's fastest is {np.max(np.abs(v)):.3g} rad/s)"
-        )
+    """A physical reason a parameter may not be excited by the log (for the report), at the
+    configured parameters `theta`."""
+    if name == "f_t" and theta[3] > 0:
+        stribeck = 1 / math.sqrt(theta[3])
+        faster = float(np.mean(np.abs(v) > stribeck))
+        if faster < 0.05:
+            return (
+                f"; {100 * faster:.2g} % of the rows move faster than the Stribeck velocity 1/sqrt(f_t) = "
+                f"{stribeck:.3g} rad/s (the fastest {np.max(np.abs(v)):.3g} rad/s)"
+            )
     if name == "f_t" and theta[2] == 0:
         return "; f_s = 0 leaves f_t without effect"
     if name in ("f_c", "f_s") and (np.all(v > 0) or np.all(v < 0)):
         return "; no velocity reversal in the log: Coulomb friction and a constant offset look alike"
-    if name == "I_m" and np.sqrt(np.mean(a**2)) < 1e-3 * max(np.max(np.abs(a)), 1e-300) + 1e-12:
-        return "; no acceleration in the log"
+    if name == "I_m" and np.sqrt(np.mean((theta[4] * a) ** 2)) < 1e-3 * (theta[1] + theta[2]):
+        return "; hardly any acceleration in the log (its torque under a thousandth of the friction's)"
     return ""
 
 
@@ -401,7 +405,7 @@ def _joint(sig: _Signals, chain: Chain, i: int, settings: Settings, eps: float) 
         if not bad:
             break
         _, worst, why = max(bad)
-        reasons[worst] = why + _hint(NAMES[worst], theta, sig.v[rows, i], fit.a)
+        reasons[worst] = why + _hint(NAMES[worst], configured, sig.v[rows, i], fit.a)
         free.remove(worst)
         theta[worst] = configured[worst]
     estimates = [
