@@ -32,6 +32,7 @@ nav:
       - Targets and the controller in the loop: targets.md
       - Tuning the gains: tuning.md
       - A campaign on a cluster: how-to/campaign-on-a-cluster.md
+      - Identifying the friction: how-to/identify-friction.md
   - Reference:
       - Configuration file: reference/configuration.md
       - Configuration keys: reference/configuration-keys.md

@@ -5,8 +5,9 @@
 Each step is one call of `mrmgen`, in the order of the data flow: load a configuration, derive
 the symbolic model, generate the C folder, build it, verify it against the NumPy reference, run
 it on a Cortex-M4 under QEMU, simulate the closed loop, run a small campaign on Dask, expand a
-module assembly, import an arm from a URDF, and the whole job at once with `run`. It writes into
-a temporary folder (or DIR with --keep) and takes about a minute.
+module assembly, import an arm from a URDF, identify its friction from a simulated experiment,
+and the whole job at once with `run`. It writes into a temporary folder (or DIR with --keep)
+and takes about a minute.
 
 The steps run inside `main()`, called under `if __name__ == "__main__":`, because `campaign`
 starts Dask worker processes that import this file again: unguarded code would run in each.
@@ -100,7 +101,20 @@ def main(work: Path) -> None:
         panda = mrmgen.load(work / "panda.toml")
         print(f"[import_urdf] {panda.name}: {panda.n} joints; the motor values marked '# default' are to edit")
 
-    # 11. run: the five stages of `mrmgen run` (derive, generate, build, verify, simulate)
+    # 11. identify: the identification experiment on the simulated plant, and the joints'
+    #     friction and rotor inertia estimated from its log (the plant's ripple off: it is no
+    #     parameter of eq. (4) identify estimates)
+    ident = mrmgen.identify(
+        work / "log.parquet",
+        chain,
+        excite=True,
+        duration=10.0,
+        overrides={"plant": {"ripple_amplitude": 0.0}},
+    )
+    found = sum(len(j.identified()) for j in ident.joints)
+    print(f"[identify] {found} of {5 * chain.n} values identified from a 10 s experiment")
+
+    # 12. run: the five stages of `mrmgen run` (derive, generate, build, verify, simulate)
     result = mrmgen.run(chain, work / "job", duration=2.0, log=print)
     assert result.ok and result.metrics is not None
     print(f"[run] {result.metrics['acceptance']['verdict']}")

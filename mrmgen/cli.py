@@ -746,7 +746,7 @@ def _identify_parser(sub) -> None:
         action="store_true",
         help="first run the identification experiment on the simulated plant and write its log to LOG",
     )
-    p.add_argument("--duration", type=_duration, help="with --excite: seconds (default: [simulation] duration)")
+    p.add_argument("--duration", type=_duration, help="with --excite: seconds (default 60)")
     p.add_argument("--seed", type=_seed, help="with --excite: plant perturbation draw (default: [simulation] seed)")
     p.add_argument(
         "--speed", type=_positive, help="with --excite: peak joint speed, rad/s (default: 5 Stribeck velocities)"

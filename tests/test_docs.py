@@ -118,6 +118,7 @@ def test_api_tour_runs_every_call(tmp_path):
         "campaign",
         "assemble",
         "import_urdf",
+        "identify",
         "run",
     ):
         assert f"[{call}]" in done.stdout, call

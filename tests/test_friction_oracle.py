@@ -32,7 +32,9 @@ def oracle_friction() -> sp.Expr:
     origin, point = Point("O"), Point("P")
     origin.set_vel(frame, 0)
     point.set_pos(origin, q * frame.x)
-    actuator = CoulombKineticFriction(F_C, 1, LinearPathway(origin, point), v_s=1 / sp.sqrt(F_T), sigma=F_B, mu_s=F_C + F_S)
+    actuator = CoulombKineticFriction(
+        F_C, 1, LinearPathway(origin, point), v_s=1 / sp.sqrt(F_T), sigma=F_B, mu_s=F_C + F_S
+    )
     return -actuator.force.subs(q.diff(), V).subs(q, 1)  # q > 0: the extension rate is q'
 
 

@@ -142,7 +142,11 @@ def triangle(speed, amplitude):
 
 def sine(offset, amplitude, hz):
     w = 2 * np.pi * hz
-    return lambda t: (offset * t - amplitude / w * np.cos(w * t) + amplitude / w, offset + amplitude * np.sin(w * t), amplitude * w * np.cos(w * t))
+    return lambda t: (
+        offset * t - amplitude / w * np.cos(w * t) + amplitude / w,
+        offset + amplitude * np.sin(w * t),
+        amplitude * w * np.cos(w * t),
+    )
 
 
 @pytest.fixture(scope="module")
@@ -209,7 +213,9 @@ def test_simulate_log_holds_what_the_controller_read(tmp_path):
         e = frame[f"qd_{i}"].to_numpy() - tr.qd[:, i - 1]
         assert 0.018 < np.std(e) < 0.022
         np.testing.assert_array_equal(frame[f"tau_{i}"].to_numpy(), tr.tau[:, i - 1])
-    r = run_cli("simulate", EXAMPLE, "-o", tmp_path / "sim", "--controller", "python", "--duration", "0.2", "--log", "--quiet")
+    r = run_cli(
+        "simulate", EXAMPLE, "-o", tmp_path / "sim", "--controller", "python", "--duration", "0.2", "--log", "--quiet"
+    )
     assert r.returncode in (0, 1), r.stderr
     log = read_log(tmp_path / "sim" / "log.parquet", load(EXAMPLE))
     assert log.tau_jf is None and len(log.t) == 200

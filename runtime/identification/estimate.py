@@ -36,6 +36,7 @@ configured value, the others are estimated again without it, and the report says
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -131,9 +132,7 @@ class Identification:
                 se = f"{e.se:.2g}" if e.identified else "-"
                 label = f"{e.name} ({e.key.split('.')[-1]})"
                 verdict = "identified" if e.identified else f"NOT identified: {e.reason}"
-                out.append(
-                    f"  {label:<28}{e.configured:>12.5g}{est:>13}{se:>12}{e.excitation:>12.3f}  {verdict}"
-                )
+                out.append(f"  {label:<28}{e.configured:>12.5g}{est:>13}{se:>12}{e.excitation:>12.3f}  {verdict}")
             out.append(f"  {'offset c (not written)':<28}{'':>12}{j.offset:>13.3g}{j.offset_se:>12.2g}")
         out += [f"warning: {w}" for w in self.warnings]
         return "\n".join(out)
@@ -189,7 +188,7 @@ class _Signals:
     a: np.ndarray  # H[beta qdd + l]
     v: np.ndarray  # the smoothed speed
     noise: np.ndarray  # the speed noise left in v, per joint (rad/s)
-    H: object
+    H: Callable[[np.ndarray], np.ndarray]  # the zero-phase low-pass every term goes through
     window: int  # samples of H's impulse response, about
 
 
@@ -328,7 +327,9 @@ class _Fit:
                 scale /= 2
             if not accepted:
                 return theta, it, True  # no step along the Gauss-Newton direction improves: a minimum
-            done = cost - c2 <= 1e-12 * cost or np.all(np.abs(scale * step) <= 1e-10 * np.maximum(np.abs(trial), 1e-300))
+            done = cost - c2 <= 1e-12 * cost or np.all(
+                np.abs(scale * step) <= 1e-10 * np.maximum(np.abs(trial), 1e-300)
+            )
             theta, model, J, cost = trial, m2, J2, c2
             if done:
                 return theta, it, True

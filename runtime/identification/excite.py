@@ -34,6 +34,7 @@ DEFAULT_SPEED = 1.0  # rad/s, for a joint without a Stribeck term (f_t = 0)
 BANDWIDTH = 5.0  # Hz
 AMPLITUDE_SPREAD = 0.15  # A_i = A (1 - spread * i / (n - 1)): unequal periods
 BLOCK = 1000  # reference samples computed at once
+DURATION = 60.0  # s: some 16 crossings of the Stribeck region per joint (f_t within 2 % at 1 % noise)
 
 
 def triangle_profile(t, speed, amplitude):
@@ -144,7 +145,8 @@ def excite(
     amplitude: float = DEFAULT_AMPLITUDE,
 ):
     """Run the experiment on the simulated plant (its [plant] section: true parameters, sensors)
-    and return (the log as a DataFrame, the Trajectory). No human: [human] stiffness and damping 0."""
+    for `duration` s (default DURATION) and return (the log as a DataFrame, the Trajectory). No
+    human: [human] stiffness and damping 0."""
     from mrmgen.runtime.identification.log import experiment_log
     from mrmgen.runtime.simulation.simulate import run
 
@@ -163,7 +165,7 @@ def excite(
                 f"[{lower[i]:g}, {upper[i]:g}]; give a smaller amplitude"
             )
     ctrl = ExcitationController(chain, q0, speed=speed, amplitude=amplitude)
-    duration = float(chain.simulation.duration if duration is None else duration)
+    duration = float(DURATION if duration is None else duration)
     if duration < 2 * ctrl.ramp_time:
         raise SimulationInputError(
             f"duration: the excitation's periods last up to {ctrl.ramp_time:.3g} s; "

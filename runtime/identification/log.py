@@ -108,7 +108,7 @@ def read_log(path, chain: Chain, min_rows: int = 2) -> ExperimentLog:
             raise LogError(f"{path}: column {c}: the configuration {chain.name} has {n} joints (columns _1 to _{n})")
     for name in columns(n):
         if name not in present:
-            raise LogError(f"{path}: no column {name} (a log of {n} joints has {', '.join(columns(n)[:1 + 4])}, ...)")
+            raise LogError(f"{path}: no column {name} (a log of {n} joints has {', '.join(columns(n)[: 1 + 4])}, ...)")
     jf = [f"tau_jf_{i}" for i in range(1, n + 1)]
     has_jf = [c in present for c in jf]
     if any(has_jf) and not all(has_jf):

@@ -103,7 +103,10 @@ def identified_text(chain: Chain, result: Identification, log_name: str) -> str:
     for i, jr in enumerate(result.joints):
         want = {e.key: rounded(e.value) for e in jr.estimates if e.identified}
         j = got.joints[i]
-        have = {"rotor_inertia": j.rotor_inertia, **{f"friction.{k}": getattr(j.friction, k) for k in j.friction.__dataclass_fields__}}
+        have = {
+            "rotor_inertia": j.rotor_inertia,
+            **{f"friction.{k}": getattr(j.friction, k) for k in j.friction.__dataclass_fields__},
+        }
         if any(have[k] != v for k, v in want.items()):
             raise refused
     return new
