@@ -321,6 +321,8 @@ def test_outputs_never_replace_an_input_or_an_existing_file_unasked(good_log, tm
     existing.write_text("keep me")
     r = run_cli("identify", log, config, "-o", existing)
     assert r.returncode == 2 and "--force" in r.stderr and existing.read_text() == "keep me", r.stderr
+    r = run_cli("identify", "--excite", tmp_path / "new.parquet", config, "-o", tmp_path / "new.parquet")
+    assert r.returncode == 2 and "is the log" in r.stderr and not (tmp_path / "new.parquet").exists(), r.stderr
     r = run_cli("identify", log, config, "--duration", "5")
     assert r.returncode == 2 and "--excite" in r.stderr, r.stderr
     r = run_cli("identify", log, config, "-o", existing, "--force")

@@ -25,8 +25,8 @@ def rounded(x: float) -> float:
 
 def check_output(out: Path, force: bool, inputs: dict[str, Path]) -> None:
     """-o: never one of the inputs, an existing file only with `force`, into an existing folder."""
-    for what, path in inputs.items():
-        if path.exists() and out.exists() and out.resolve() == path.resolve():
+    for what, path in inputs.items():  # compared by name too: --excite writes the log first
+        if out.resolve() == path.resolve() or (path.exists() and out.exists() and out.samefile(path)):
             raise OutputDirError(f"{out}: is the {what}; write the result elsewhere")
     if out.exists() and not force:
         raise OutputDirError(f"{out}: exists; refusing to overwrite it without --force")
