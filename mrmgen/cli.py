@@ -735,7 +735,7 @@ def _tune_parser(sub) -> None:
 def _identify_parser(sub) -> None:
     """Adds `mrmgen identify` and its arguments to `sub`."""
     p = sub.add_parser(
-        "identify", help="estimate the joints' friction and rotor inertia from a logged experiment (CSV or Parquet)"
+        "identify", help="estimate the joints' friction and rotor inertia from a logged experiment, write them back"
     )
     p.add_argument("log", metavar="LOG", help="the log: t, q_i, qd_i, tau_i, tau_c_i per joint (written with --excite)")
     p.add_argument("config", help="configuration file (TOML)")
