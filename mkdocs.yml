@@ -33,6 +33,7 @@ nav:
       - Tuning the gains: tuning.md
       - MuJoCo as the plant: mujoco.md
       - A campaign on a cluster: how-to/campaign-on-a-cluster.md
+      - Identifying the friction: how-to/identify-friction.md
   - Reference:
       - Configuration file: reference/configuration.md
       - Configuration keys: reference/configuration-keys.md

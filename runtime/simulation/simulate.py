@@ -332,13 +332,15 @@ def simulate(
     plant: str = "compiled",
     target: str | None = None,
     on_metrics: Callable[[dict], None] | None = None,
+    log: bool = False,
 ) -> dict:
     """Run the closed loop of `chain` (a Chain or a configuration path) and return the metrics;
     with `out_dir`, write `metrics.json` and the PNG figures there (outdir.py: the folder is
-    checked and locked first). `on_metrics(m)` is called as soon as the metrics are known, before
-    the figures are drawn (the command line prints the verdict there); metrics.json and the
-    figures are then swapped in together, so the folder holds either the earlier run's files or
-    all of this run's: an interrupted drawing loses nothing of the earlier run."""
+    checked and locked first), and with `log` also `log.parquet`, the readings and commands as
+    `mrmgen identify` reads them. `on_metrics(m)` is called as soon as the metrics are known,
+    before the figures are drawn (the command line prints the verdict there); the files are then
+    swapped in together, so the folder holds either the earlier run's files or all of this run's:
+    an interrupted drawing loses nothing of the earlier run."""
     out = None if out_dir is None else Path(out_dir)
     with owned(out) as old:
         tr = run(
@@ -383,5 +385,9 @@ def simulate(
 
                 drawn["fig_contact.png"] = contact_png(tr)
             assert list(drawn) == m["figures"], (list(drawn), m["figures"])
+        if log:
+            from mrmgen.runtime.identification.log import experiment_log, log_bytes
+
+            drawn["log.parquet"] = log_bytes(experiment_log(tr))
         publish(out, {"metrics.json": strict_json(m), **drawn}, old)
     return m
