@@ -33,8 +33,8 @@ from sympy.core.cache import clear_cache
 
 from mrmgen.codegen.model_c import model_sources
 from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.build import check_compiler, compile_program, compile_shared
-from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.toolchain import MODEL_CHECK_OPT
 

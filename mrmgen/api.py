@@ -24,6 +24,7 @@ from mrmgen.targets import DEFAULT_TARGET
 if TYPE_CHECKING:
     from mrmgen.codegen.folder import GeneratedFolder
     from mrmgen.derivation.symbolic import SymbolicModel
+    from mrmgen.design import ControllerDesign
     from mrmgen.runtime.tuning.search import TuneResult
     from mrmgen.runtime.validation.target import TargetReport
     from mrmgen.runtime.validation.verify import VerifyReport
@@ -139,6 +140,34 @@ def _controller(value: Any) -> Any:
 # ----------------------------------------------------------------------------- the stages
 
 
+def design(config: Chain | str | Path, overrides: dict | None = None, *, search: bool = True) -> ControllerDesign:
+    """The design stage (docs/design.md): every gain the configuration leaves out chosen (by the
+    rule, then by the search with the predicted loop where the rule falls short), with its source
+    and reason, the feasibility on the experiment's path and the predicted stability. `overrides`
+    as simulate takes them ({"controller": {"k_g1": 2.0}}). Nothing is refused here: see
+    `ControllerDesign.refusal()`."""
+    from mrmgen.config import with_overrides
+    from mrmgen.design import design as run
+
+    chain = with_overrides(_config(config), _overrides(overrides))
+    return run(chain, search=_flag(search, "search"))
+
+
+def _designed(chain: Chain, allow_unstable: bool) -> Chain:
+    """The designed chain of `chain`, or `DesignRefused` naming why: an arm that cannot hold
+    itself, or gains predicted unstable unless `allow_unstable`."""
+    from mrmgen.design import designed_once
+    from mrmgen.errors import DesignRefused
+
+    if chain.designed:
+        return chain
+    d = designed_once(chain)
+    why = d.refusal(allow_unstable=_flag(allow_unstable, "allow_unstable"))
+    if why is not None:
+        raise DesignRefused(f"{chain.source}: {why}")
+    return d.designed
+
+
 def derive(config: Chain | str | Path) -> SymbolicModel:
     """Derive the SymPy model of a chain: one straight-line program per generated function
     (`model.programs["idc"]`, ...), plus A, B (eq. 2), C_i and T_i (eq. 10) for inspection."""
@@ -148,15 +177,23 @@ def derive(config: Chain | str | Path) -> SymbolicModel:
 
 
 def generate(
-    config: Chain | str | Path, out_dir: str | Path, precision: Precision = "double", *, target: str | None = None
+    config: Chain | str | Path,
+    out_dir: str | Path,
+    precision: Precision = "double",
+    *,
+    target: str | None = None,
+    allow_unstable: bool = False,
 ) -> GeneratedFolder:
     """Write the generated folder (model C, controller C, build files, target program,
     manifest) into `out_dir`, which must be new or generated before; nothing is half-written.
-    `target`: whose test programs target/ holds (mrmgen.targets.TARGETS; default cortex-m4)."""
+    `target`: whose test programs target/ holds (mrmgen.targets.TARGETS; default cortex-m4).
+    The design stage runs first: `mrmgen.errors.DesignRefused` for an arm that cannot hold
+    itself, or gains predicted unstable unless `allow_unstable` (docs/design.md)."""
     from mrmgen.codegen.folder import generate_folder
     from mrmgen.targets import TARGETS
 
     chain, out = _config(config), _path(out_dir, "out_dir")
+    chain = _designed(chain, allow_unstable)
     precision = _choice(precision, "precision", ("double", "float"))  # type: ignore[assignment]
     name = DEFAULT_TARGET if target is None else _choice(target, "target", tuple(TARGETS))
     return generate_folder(chain, out, precision=precision, target_name=name)
@@ -225,7 +262,10 @@ def simulate(
     controller, duration = _controller(controller), _seconds(duration, "duration")
     seed, progress = _whole(seed, "seed", 0, optional=True), _flag(progress, "progress")
     if "overrides" in options:
-        options["overrides"] = _overrides(options["overrides"])
+        from mrmgen.config import with_overrides
+
+        chain = with_overrides(chain, _overrides(options.pop("overrides")))
+    chain = _designed(chain, options.pop("allow_unstable", False))
     for switch in ("adaptation", "intention", "figures"):
         if switch in options:
             _flag(options[switch], switch)
@@ -371,13 +411,15 @@ def run(
     duration: float | None = None,
     cc: str | None = None,
     progress: bool = False,
+    allow_unstable: bool = False,
     log: Callable[[str], None] = lambda line: None,
     warn: Callable[[str], None] = lambda line: None,
 ) -> RunResult:
     """The main job on one configuration: derive, generate (`out_dir/generated`), build, verify
     (`out_dir/verify`) and, if the verification passed, simulate (`out_dir/simulation`) with the
     generated C controller. `log` receives one line per stage, `warn` each warning of the
-    generation (docs/safety.md); a diverged simulation raises `mrmgen.errors.PlantError`."""
+    generation (docs/safety.md); a diverged simulation raises `mrmgen.errors.PlantError`, a
+    design refused `mrmgen.errors.DesignRefused` (`allow_unstable` as for generate)."""
     from mrmgen.codegen.folder import generate_folder
     from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
     from mrmgen.runtime.build import build_folder
@@ -393,6 +435,7 @@ def run(
         too_long = simulation_steps_problem(duration, chain.controller.sample_period, chain.n)
         if too_long:
             raise SimulationInputError(f"--duration: {too_long}")
+    chain = _designed(chain, allow_unstable)  # the design stage, refused before any work
     out = Path(out_dir)
     t0 = time.perf_counter()
     mf = model_functions(derive_model(chain))

@@ -18,6 +18,7 @@ from mrmgen import __version__
 from mrmgen.config import ConfigError, load
 from mrmgen.errors import (
     BuildError,
+    DesignRefused,
     NotGeneratedError,
     OutputDirError,
     PlantError,
@@ -140,7 +141,9 @@ def _cmd_generate(args) -> int:
     from mrmgen import api
 
     chain = _load(args.config)
-    folder = api.generate(chain, Path(args.output), precision=args.precision, target=args.target)
+    folder = api.generate(
+        chain, Path(args.output), precision=args.precision, target=args.target, allow_unstable=args.allow_unstable
+    )
     print(f"wrote {len(folder.files)} files to {folder.path} ({args.precision})")
     for f in folder.files:
         print(f"  {f}")
@@ -326,6 +329,7 @@ def _cmd_simulate(args) -> int:
             precision=args.precision,
             target=args.target,
             without=args.without,
+            allow_unstable=args.allow_unstable,
         )
     except PlantError as exc:
         return _diverged(exc)
@@ -388,6 +392,7 @@ def _cmd_run(args) -> int:
             duration=args.duration,
             cc=args.cc,
             progress=not args.quiet,
+            allow_unstable=args.allow_unstable,
             log=(lambda line: None) if args.quiet else print,
             warn=lambda w: _warn([f"{Path(args.config).name}: {w}"]),
         )
@@ -469,13 +474,67 @@ def _cmd_keys(args) -> int:
     if args.config is None:
         print(key_reference())
         return EXIT_OK
-    from mrmgen.defaults import explain
+    from mrmgen.codegen.controller_c import design_lines
+    from mrmgen.design import designed_once
 
-    chain = load(args.config)
-    lines = explain(chain)
-    print(f"{Path(args.config).name}: the [controller] gains chosen from the arm (docs/stability.md)")
+    lines = design_lines(designed_once(load(args.config)).designed)
+    print(
+        f"{Path(args.config).name}: the gains the design chose (mrmgen design CONFIG shows the design, docs/design.md)"
+    )
     print("\n".join(lines) if lines else "none: the file writes every one of them")
     return EXIT_OK
+
+
+def _cmd_design(args) -> int:
+    import json
+
+    from mrmgen import api
+    from mrmgen.overrides import as_overrides, parse_assignment
+
+    chain = _load(args.config)
+    overrides = as_overrides(dict(parse_assignment(a, "--set") for a in args.set))
+    try:
+        d = api.design(chain, overrides, search=not args.no_search)
+    except ConfigError as exc:
+        if overrides and exc.key.split("[")[0] in {f"{s}.{k}" for s, v in overrides.items() for k in v}:
+            raise UsageError(f"--set {exc.key}: {exc.problem}") from None
+        raise
+    if args.json:
+        print(json.dumps(d.as_json(), indent=2, sort_keys=True))
+    else:
+        print(d.table())
+    why = d.refusal()
+    if why is not None:
+        print(f"mrmgen: {'refused' if not d.feasible else 'predicted unstable'}: {why}", file=sys.stderr)
+        return EXIT_MISMATCH
+    return EXIT_OK
+
+
+def _design_parser(sub) -> None:
+    """Adds `mrmgen design` and its arguments to `sub`."""
+    p = sub.add_parser(
+        "design",
+        help="the controller's design: every gain with its source and reason, feasibility, predicted stability",
+    )
+    p.add_argument("config", help="configuration file (TOML)")
+    p.add_argument("--json", action="store_true", help="write the design as one JSON object to stdout")
+    p.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a key of an optional section, as simulate takes it (repeatable)",
+    )
+    p.add_argument("--no-search", action="store_true", help="the rule's gains only, without the search")
+    p.set_defaults(run=_cmd_design)
+
+
+def _allow_unstable(p) -> None:
+    p.add_argument(
+        "--allow-unstable",
+        action="store_true",
+        help="use gains the design predicts unstable (refused otherwise, exit 1)",
+    )
 
 
 def _derive_parser(sub) -> None:
@@ -493,6 +552,7 @@ def _generate_parser(sub) -> None:
     _out(p, True, "DIR", "the generated folder (new, empty, or generated before)")
     p.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
     p.add_argument("--target", choices=tuple(TARGETS), default=DEFAULT_TARGET, help="whose test programs target/ holds")
+    _allow_unstable(p)
     p.set_defaults(run=_cmd_generate)
 
 
@@ -636,6 +696,7 @@ def _simulate_parser(sub) -> None:
         help="switch a part of the controller off (repeatable): fuzzy (the term W2^T S1), adaptation (W2 frozen), "
         "intention (x_Hd held), idc (the coupling feed-forward), jtf (the joint torque feedback tau_c / beta)",
     )
+    _allow_unstable(p)
     p.set_defaults(run=_cmd_simulate)
 
 
@@ -669,6 +730,7 @@ def _run_parser(sub) -> None:
     p.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
     p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     p.add_argument("--quiet", action="store_true", help="print the verdict only (and warnings, errors)")
+    _allow_unstable(p)
     p.set_defaults(run=_cmd_run)
 
 
@@ -698,6 +760,7 @@ def _keys_parser(sub) -> None:
 
 # the verbs in the order `mrmgen --help` lists them
 _VERBS = (
+    _design_parser,
     _derive_parser,
     _generate_parser,
     _build_parser,
@@ -739,6 +802,9 @@ def main(argv: list[str] | None = None) -> int:
     except BuildError as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_BUILD
+    except DesignRefused as exc:  # the arm cannot hold itself, or gains predicted unstable
+        print(f"mrmgen: refused: {exc}", file=sys.stderr)
+        return EXIT_MISMATCH
     except PlantError as exc:
         print(f"mrmgen: error: the simulated plant diverged: {exc}", file=sys.stderr)
         return EXIT_MISMATCH

@@ -1,7 +1,11 @@
 """Configuration file -> validated, normalised `Chain` (the first stage of the data flow).
 
-Every unusable value raises `ConfigError`, which names the file, the key path
-(`joints[2].gear_ratio`) and what is wrong. Nothing here knows about SymPy, CasADi or C.
+A Chain is what the configuration writes, validated, with the documented defaults of the keys it
+leaves out and nothing derived: the gains chosen from the arm's dynamics are the design stage's
+(mrmgen.design), which gives a designed Chain (`Chain.designed`) to the generators and the
+simulation. Every unusable value raises `ConfigError`, which names the file, the key path
+(`joints[2].gear_ratio`) and what is wrong. Nothing here knows about SymPy, CasADi or C, and
+loading a file imports nothing heavy.
 """
 
 from __future__ import annotations
@@ -10,14 +14,14 @@ import hashlib
 import json
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 from mrmgen.checker import MAX_NAME_LENGTH, Checker, ConfigError
 from mrmgen.inputs import MAX_INPUT_BYTES, read_input, read_text, read_toml
 from mrmgen.modules import expand
 from mrmgen.options import FRICTION_KEYS, JOINT_KEYS, MAX_JOINTS, SECTIONS, SIMULATION_ONLY, Section, parse_section
-from mrmgen.sections import ControllerSection, IntentionSection, Sections
-from mrmgen.soundness import check_chain, check_joints
+from mrmgen.sections import Sections
+from mrmgen.soundness import check_chain
 
 # Re-exported: callers read the loader's errors, limits and readers from mrmgen.config.
 __all__ = [
@@ -31,7 +35,6 @@ __all__ = [
     "Joint",
     "Link",
     "as_chain",
-    "derived_gains",
     "from_dict",
     "load",
     "read_input",
@@ -107,6 +110,14 @@ class Chain(Sections):
     source: str = "<memory>"
     sections: dict[str, Section] = field(default_factory=dict, compare=False)
     catalogues: tuple[tuple[str, str], ...] = field(default=(), compare=False)  # module catalogues: (file, SHA-256)
+    #: the design stage's output (mrmgen.design.ControllerDesign) for its designed chain, whose
+    #: every designed key holds its chosen value; None for what a file or from_dict gives
+    design: Any = field(default=None, compare=False, repr=False)
+
+    @property
+    def designed(self) -> bool:
+        """Whether this is a design's output (every designed key chosen: mrmgen.design)."""
+        return self.design is not None
 
     @property
     def n(self) -> int:
@@ -122,6 +133,8 @@ class Chain(Sections):
             # friction as the list it has always been hashed as
             "joints": [{**j.as_dict(), "friction": list(j.friction.as_tuple())} for j in self.joints],
             "sections": {k: v.as_dict() for k, v in sorted(self.sections.items()) if k not in SIMULATION_ONLY},
+            # the keys a file writes decide what the design may choose (a written default is kept)
+            "written": {k: sorted(v.written) for k, v in sorted(self.sections.items()) if k not in SIMULATION_ONLY},
         }
 
     def config_hash(self) -> str:
@@ -153,15 +166,13 @@ def with_overrides(chain: Chain, overrides: dict | None) -> Chain:
     for name, values in overrides.items():
         if name not in sections:
             ck.fail(name, "no such section")
-        derived = sections[name].derived  # left out of the file: chosen again from the new values
-        raw = {k: v for k, v in sections[name].as_dict().items() if k not in derived}
+        old = sections[name]
+        derived = old.derived  # chosen by a design: chosen again from the new values
+        raw = {k: v for k, v in old.as_dict().items() if k in old.written and k not in derived}
         raw.update(values)
         sections[name] = parse_section(name, raw, chain.n, ck)
-    if "controller" in overrides:
-        written = set(chain.controller.as_dict()) - set(chain.controller.derived) | set(overrides["controller"])
-        sections["controller"] = derived_gains(replace(chain, sections=sections), written)
     check_chain(ck, chain.joints, sections)
-    return replace(chain, sections=sections)
+    return replace(chain, sections=sections, design=None)
 
 
 def as_chain(config: Chain | str | Path) -> Chain:
@@ -214,9 +225,6 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         raw = data.get(sec_name, {})
         ck.table(raw, sec_name)
         sections[sec_name] = parse_section(sec_name, raw, n, ck)
-    sections["controller"] = _derived_bounds(
-        cast(ControllerSection, sections["controller"]), cast(IntentionSection, sections["intention"]), joints
-    )
     chain = Chain(
         name=name,
         joints=tuple(joints),
@@ -226,34 +234,8 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
         sections=sections,
         catalogues=assembled.catalogues,
     )
-    check_joints(ck, joints)  # before the dynamics the gains are chosen from
-    chain = replace(chain, sections={**sections, "controller": derived_gains(chain, set(data.get("controller", {})))})
     check_chain(ck, joints, chain.sections)
     return chain
-
-
-def derived_gains(chain: Chain, written: set[str]) -> Section:
-    """[controller] with the gains the file leaves out chosen from the arm (mrmgen.defaults)."""
-    from mrmgen.defaults import apply
-
-    return apply(chain, written)
-
-
-def _derived_bounds(c: ControllerSection, it: IntentionSection, joints: list[Joint]) -> Section:
-    """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
-    joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
-    memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what
-    the motor can hold through the gear (tau_c / beta against tau, MODEL.md 1), ten times over."""
-    values: dict[str, Any] = {}
-    if c.force_limit == 0.0:
-        values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)
-    if c.joint_speed_limit == 0.0:
-        values["joint_speed_limit"] = 10.0 * (max(abs(x) for x in c.rate_centres) + c.rate_width)
-    values["torque_sensor_limit"] = [
-        lim if lim > 0.0 else 10.0 * j.gear_ratio * tau
-        for lim, j, tau in zip(c.torque_sensor_limit, joints, c.torque_limit)
-    ]
-    return c.replaced(values)
 
 
 def _joint(ck: Checker, raw: Any, key: str) -> Joint:

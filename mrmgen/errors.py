@@ -1,7 +1,8 @@
 """Exception types every stage may raise, in one dependency-free module.
 
 The command line maps them to exit statuses without importing the stages that raise them:
-2 for unusable input, 3 for a missing toolchain or failed build, 1 for a diverged simulation.
+2 for unusable input, 3 for a missing toolchain or failed build, 1 for a diverged simulation or a
+design the design stage refuses.
 """
 
 from __future__ import annotations
@@ -28,6 +29,12 @@ class BuildError(RuntimeError):
 class CompilerNotFoundError(BuildError, ValueError):
     """The compiler an API call was given (`cc`) does not exist: a wrong argument value for a
     caller, a missing toolchain (exit status 3) for the command line."""
+
+
+class DesignRefused(RuntimeError):
+    """The design stage refuses the configuration (exit status 1, like a failed check): the arm
+    cannot hold itself (the message names the joint, the posture, what it needs and the limit),
+    or its gains are predicted unstable and --allow-unstable was not given (docs/design.md)."""
 
 
 class PlantError(RuntimeError):

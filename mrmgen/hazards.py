@@ -29,44 +29,16 @@ def tool_axis_distance(chain: Chain) -> float:
     return math.sqrt(max(sum(ti * ti for ti in t) - along * along, 0.0))
 
 
-def generation_warnings(chain: Chain) -> list[str]:
-    """What generate and run report about the configuration itself (manifest `warnings`; no file
-    name in them, so that the same configuration anywhere gives the same manifest)."""
-    out = []
+def tool_warnings(chain: Chain) -> list[str]:
+    """What generate and run report about the configuration's tool point (manifest `warnings`; no
+    file name in them, so that the same configuration anywhere gives the same manifest)."""
     d = tool_axis_distance(chain)
     if d < TOOL_AXIS_DISTANCE_M:
-        out.append(
+        return [
             f"tool_xyz: the tool point lies {d * 1000:.3g} mm from the axis of the last joint "
             f"({chain.joints[-1].name}), below {TOOL_AXIS_DISTANCE_M * 1000:g} mm: that joint can hardly move it"
-        )
-    w = stability_warning(chain)
-    if w is not None:
-        out.append(w)
-    return out
-
-
-def stability_warning(chain: Chain) -> str | None:
-    """The sampled loop of the configured controller with the chain (mrmgen.stability), when it is
-    unstable at T_s: the largest stable T_s and the keys that move it (docs/stability.md)."""
-    from mrmgen.stability import STABILITY_TOLERANCE, Analysis
-
-    a = Analysis(chain)
-    rho = a.spectral_radius()
-    if rho < 1.0 - STABILITY_TOLERANCE:  # Analysis.stable, without computing the radius again
-        return None
-    ts, c = chain.controller.sample_period, chain.controller
-    t_max = a.largest_stable_sample_period()
-    written = [f"controller.{k}" for k in ("impedance_inertia", "impedance_damping", "impedance_stiffness", "k_g1")]
-    written = [k for k in written if k.split(".")[1] not in c.derived]
-    fixes = [f"controller.sample_period <= {t_max:.3g}" if t_max > 0 else "a shorter controller.sample_period"]
-    if written:
-        fixes.append("leaving " + ", ".join(written) + " out (then chosen from the arm)")
-    fixes.append("larger joints[].rotor_inertia or gear_ratio (the motors' reflected inertia)")
-    return (
-        f"controller.sample_period = {ts:g} s: the sampled loop of controller and arm is unstable "
-        f"(spectral radius {rho:.4g} > 1, docs/stability.md); largest stable T_s = {t_max:.3g} s; fix: "
-        + "; ".join(fixes)
-    )
+        ]
+    return []
 
 
 def path_mismatch_warning(controller_path: str, plant_path: str) -> str | None:

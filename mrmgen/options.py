@@ -301,6 +301,22 @@ SECTIONS: dict[str, dict[str, Key]] = {
 # Sections only the simulation reads: they change no generated file.
 SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
 
+#: The keys the design stage (mrmgen.design) chooses when the configuration leaves them out: from
+#: the arm's dynamics by a rule, then by a search with the predicted loop (docs/design.md).
+DESIGNED_KEYS = {
+    "controller": (
+        "k_g1",
+        "adaptation_gain",
+        "output_scale",
+        "impedance_inertia",
+        "impedance_damping",
+        "impedance_stiffness",
+        "weight_bound",
+        "torque_rate_limit",
+    ),
+    "intention": ("rate",),
+}
+
 
 class Section:
     """The validated values of one optional section, read as attributes (typed per section in
@@ -309,12 +325,21 @@ class Section:
     _name: str
     _values: dict[str, Any]
     derived: dict[str, str]
+    written: frozenset[str]
 
-    def __init__(self, name: str, values: dict[str, Any], derived: dict[str, str] | None = None):
+    def __init__(
+        self,
+        name: str,
+        values: dict[str, Any],
+        derived: dict[str, str] | None = None,
+        written: frozenset[str] | set[str] = frozenset(),
+    ):
         object.__setattr__(self, "_name", name)
         object.__setattr__(self, "_values", dict(values))
-        # key -> why, for the values the configuration left out and mrmgen.defaults chose
+        # key -> why, for the values the design stage chose (a designed chain's sections only)
         object.__setattr__(self, "derived", dict(derived or {}))
+        # the keys the configuration wrote (the others hold their documented defaults)
+        object.__setattr__(self, "written", frozenset(written))
 
     if not TYPE_CHECKING:  # hidden from mypy, so that a misspelt key is an error there
 
@@ -331,11 +356,14 @@ class Section:
     def as_dict(self) -> dict[str, Any]:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in sorted(self._values.items())}
 
-    def replaced(self, changes: dict[str, Any], derived: dict[str, str] | None = None) -> Section:
-        """This section with the values `changes` (lists kept as tuples, as parse_section does)
-        and `derived` as the reasons of the values chosen for the configuration."""
+    def replaced(
+        self, changes: dict[str, Any], derived: dict[str, str] | None = None, written: frozenset[str] | None = None
+    ) -> Section:
+        """This section with the values `changes` (lists kept as tuples, as parse_section does),
+        `derived` as the reasons of the values the design chose, and `written` (default: as
+        before) as the keys the configuration writes."""
         values = {**self._values, **{k: tuple(v) if isinstance(v, list) else v for k, v in changes.items()}}
-        return Section(self._name, values, derived)
+        return Section(self._name, values, derived, self.written if written is None else written)
 
     def __repr__(self) -> str:
         return f"Section({self._name!r}, {self._values!r})"
@@ -352,7 +380,7 @@ def parse_section(name: str, raw: dict, n: int, ck) -> Section:
         for k, (lo, hi) in enumerate(zip(values["position_lower"], values["position_upper"])):
             if not lo < hi:
                 ck.fail(f"controller.position_upper[{k}]", f"must be > position_lower[{k}] = {lo:g}, got {hi:g}")
-    return Section(name, values)
+    return Section(name, values, written=frozenset(raw))
 
 
 def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
@@ -398,14 +426,12 @@ def _value(spec: Key, value: Any, key: str, n: int, ck) -> Any:
 
 def key_reference() -> str:
     """Markdown table of every optional key (for the README)."""
-    from mrmgen.defaults import DERIVED_KEYS
-
     rows = ["| key | default | meaning |", "| --- | --- | --- |"]
     for sec, schema in SECTIONS.items():
         for key, spec in schema.items():
             default = f"`{spec.default}`"
-            if sec == "controller" and key in DERIVED_KEYS:
-                default = f"from the arm (docs/stability.md; paper: `{spec.default}`)"
+            if key in DESIGNED_KEYS.get(sec, ()):
+                default = f"designed (docs/design.md; paper: `{spec.default}`)"
             rows.append(f"| `{sec}.{key}` | {default} | {spec.doc} |")
     return "\n".join(rows)
 

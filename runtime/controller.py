@@ -38,37 +38,10 @@ from __future__ import annotations
 import numpy as np
 
 from mrmgen.config import Chain, ConfigError
+from mrmgen.dynamics.fuzzy import fuzzy_basis, table_i_levels
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.switches import FlagSwitches
 from mrmgen.status import BAD_INIT, IMPLAUSIBLE_INPUT, NONFINITE_INPUT, NONFINITE_INTERNAL, OK
-
-# Table I of the paper: rows e = P..N, columns ed = P..N.
-_TABLE_I = [
-    ["P", "P", "Pm", "Pm", "Z"],
-    ["P", "Pm", "Pm", "Z", "Nm"],
-    ["Pm", "Pm", "Z", "Nm", "Nm"],
-    ["Pm", "Z", "Nm", "Nm", "N"],
-    ["Z", "Nm", "Nm", "N", "N"],
-]
-_LEVEL = {"N": -1.0, "Nm": -0.5, "Z": 0.0, "Pm": 0.5, "P": 1.0}
-
-
-def table_i_levels() -> np.ndarray:
-    """5 x 5 label levels indexed [e label, ed label], labels in increasing order N..P."""
-    return np.array([[_LEVEL[c] for c in row] for row in _TABLE_I])[::-1, ::-1]
-
-
-def fuzzy_basis(values, centres, widths) -> np.ndarray:
-    """zeta_k = prod_j mu_jk / sum_k prod_j mu_jk (eq. 13), Gaussian mu, every label combination a
-    rule (first input slowest). Leading axes of `values` are batch axes."""
-    values = np.asarray(values, float)
-    logs = np.zeros((*values.shape[:-1], 1))  # log of the empty product: one rule, weight 1
-    for j, (c, w) in enumerate(zip(centres, widths)):
-        lj = -0.5 * ((values[..., j, None] - np.asarray(c, float)) / w) ** 2
-        logs = (logs[..., :, None] + lj[..., None, :]).reshape(*values.shape[:-1], -1)
-    top = logs.max(axis=-1, keepdims=True)
-    ex = np.exp(logs - top)  # the log-domain shift cancels in the ratio
-    return ex / ex.sum(axis=-1, keepdims=True)
 
 
 class _SharedPass(ReferenceModel):
@@ -94,6 +67,9 @@ class ReferenceController(FlagSwitches):
     kind = "python"  # as make_controller and Trajectory name it
 
     def __init__(self, chain: Chain, q0, *, model: ReferenceModel | None = None, **switches: bool):
+        from mrmgen.design import ensure_designed
+
+        chain = ensure_designed(chain)  # the gains of the design stage (mrmgen.design)
         self.chain, self.n = chain, chain.n
         self.model = model or _SharedPass(chain)
         self.set_switches(**switches)

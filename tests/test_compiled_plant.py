@@ -14,8 +14,8 @@ import pytest
 from conftest import EXAMPLE
 
 from mrmgen.config import load, with_overrides
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.runtime.ccontroller import CController, build_c_controller
-from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.runtime.simulation.compiled_plant import (
     SOURCE,
     CompiledPlant,

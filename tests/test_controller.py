@@ -24,8 +24,8 @@ from conftest import EXAMPLE, require_sanitizers, under_hash_seeds
 from mrmgen.codegen.controller_c import controller_sources, table_i
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import ConfigError, from_dict, load, with_overrides
+from mrmgen.dynamics import pinocchio_model as pm
 from mrmgen.options import Section
-from mrmgen.runtime import pinocchio_model as pm
 from mrmgen.runtime.build import compile_objects, compile_program, compile_shared
 from mrmgen.runtime.ccontroller import CController
 from mrmgen.runtime.controller import (

@@ -15,8 +15,8 @@ from conftest import EXAMPLE, ROOT, require_sanitizers, run_cli
 
 from mrmgen.codegen.folder import generate_folder, generated_files
 from mrmgen.config import load
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.build import host_compiler
-from mrmgen.runtime.pinocchio_model import build_pinocchio, idc_pinocchio
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.testdata.chains import random_chain
 from mrmgen.runtime.validation.verify import compare_library, model_library

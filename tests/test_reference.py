@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from mrmgen.config import Chain
-from mrmgen.runtime import pinocchio_model as pm
+from mrmgen.dynamics import pinocchio_model as pm
 from mrmgen.runtime.reference import ReferenceModel, rot_axis, rot_rpy, sgn
 from mrmgen.runtime.testdata.chains import random_chain, random_config
 

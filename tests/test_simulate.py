@@ -16,9 +16,9 @@ import pytest
 from conftest import EXAMPLE, run_cli
 
 from mrmgen.config import ConfigError, load, with_overrides
-from mrmgen.runtime import pinocchio_model as pm
+from mrmgen.dynamics import pinocchio_model as pm
+from mrmgen.dynamics.pinocchio_model import rnea
 from mrmgen.runtime.ccontroller import CController, build_c_controller
-from mrmgen.runtime.pinocchio_model import rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.human import smooth_start
 from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics

@@ -22,7 +22,7 @@ import pytest
 from conftest import ROOT
 
 from mrmgen.config import ConfigError, from_dict
-from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.urdf.export import chain_urdf
 
 TOL = 1e-9

@@ -14,7 +14,7 @@ import pytest
 from conftest import robot_file
 
 from mrmgen.config import ConfigError, from_dict, load
-from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, rnea
 from mrmgen.runtime.validation.floor import floor, term_magnitudes
 from mrmgen.runtime.validation.verify import CHECKS, Worst, model_library, relative_error
 from mrmgen.urdf import DEFAULT_FRICTION, DEFAULT_GEAR_RATIO, c_identifier, import_urdf, urdf_config_dict, write_config

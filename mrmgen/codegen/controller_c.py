@@ -14,7 +14,6 @@ import math
 
 from mrmgen.codegen.render import c_array, c_real, in_range, render
 from mrmgen.config import Chain, ConfigError
-from mrmgen.defaults import explain
 from mrmgen.options import MAX_MAGNITUDE
 from mrmgen.status import ALL_FLAGS, FLAGS, STATUS
 
@@ -309,7 +308,23 @@ def check_constants(chain: Chain, k: dict, sets: list[dict], precision: str) -> 
             )
 
 
+def design_lines(chain: Chain) -> list[str]:
+    """One line per designed key the configuration left out: its values and why (the generated
+    header; `mrmgen design` prints the whole design)."""
+    out = []
+    for sec in ("controller", "intention"):
+        section = chain.sections[sec]
+        for key, why in section.derived.items():
+            v = getattr(section, key)
+            vals = ", ".join(f"{x:.6g}" for x in v) if isinstance(v, tuple) else f"{v:.6g}"
+            out.append(f"{sec}.{key} = [{vals}]: {why}" if isinstance(v, tuple) else f"{sec}.{key} = {vals}: {why}")
+    return out
+
+
 def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
+    """The controller's C of a designed chain (mrmgen.design: every gain chosen)."""
+    if not chain.designed:
+        raise ValueError(f"{chain.name}: the controller is generated from a designed chain (mrmgen.design)")
     k = controller_constants(chain)
     c, it = chain.controller, chain.intention
     sets = [
@@ -344,7 +359,7 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "dls_dim": min(chain.n, 3),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
         "interaction_path": c.interaction_path,  # MODEL.md 9: "motor" keeps the - tau_jf of eq. (35)
-        "derived_gains": explain(chain),  # the gains the configuration left out, chosen from the arm
+        "derived_gains": design_lines(chain),  # the gains the configuration left out, designed
     }
     return {
         f"{chain.name}_controller.h": render("controller.h.j2", **ctx),

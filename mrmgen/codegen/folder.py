@@ -21,7 +21,6 @@ from mrmgen.codegen.render import render
 from mrmgen.codegen.target_c import target_sources, toolchain_files
 from mrmgen.config import Chain
 from mrmgen.derivation import ModelFunctions, derive_model, model_functions
-from mrmgen.hazards import generation_warnings
 from mrmgen.targets import DEFAULT_TARGET, Target, target
 from mrmgen.version import __version__
 
@@ -46,6 +45,9 @@ def generated_files(
     holds the test program of `target_name`."""
     if precision not in ("double", "float"):
         raise ValueError(f"precision must be double or float, got {precision!r}")
+    from mrmgen.design import ensure_designed
+
+    chain = ensure_designed(chain)  # the generators take the design's chain (mrmgen.design)
     t = target(target_name)
     mf = mf or model_functions(derive_model(chain))
     files = dict(model_sources(mf, precision))
@@ -88,8 +90,20 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
         "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
-        "warnings": generation_warnings(chain),  # docs/safety.md
+        "design": chain.design.as_json(),  # the gains, their sources, feasibility, predicted stability
+        "warnings": design_warnings(chain.design),  # docs/safety.md
     }
+
+
+def design_warnings(design) -> list[str]:
+    """What generate and run report about the design: the tool point's warnings, and gains
+    predicted unstable (generated only with --allow-unstable)."""
+    from mrmgen.design import unstable_message
+
+    out = list(design.warnings)
+    if not design.stable:
+        out.append(unstable_message(design))
+    return out
 
 
 def generate_folder(

@@ -7,13 +7,14 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from mrmgen.checker import Checker, ConfigError
 from mrmgen.inputs import parse_toml, read_input
-from mrmgen.modules.assembly import Expanded, compose
-from mrmgen.modules.catalogue import ModuleType, native_catalogue
-from mrmgen.modules.timor import TimorCatalogue
+
+if TYPE_CHECKING:  # imported where an assembly is expanded: a per-joint file needs none of NumPy
+    from mrmgen.modules.assembly import Expanded
+    from mrmgen.modules.catalogue import ModuleType
 
 __all__ = ["Assembled", "expand"]
 
@@ -61,6 +62,8 @@ def expand(data: dict, ck: Checker) -> Assembled:
     cat = _Catalogue()
     hashes = []
     if "modules" in data:
+        from mrmgen.modules.catalogue import native_catalogue
+
         cat.sources.append(native_catalogue(ck, data["modules"]))
     if "catalogue" in robot:
         source, digest = _catalogue_file(ck, robot["catalogue"])
@@ -69,6 +72,8 @@ def expand(data: dict, ck: Checker) -> Assembled:
             if "modules" in data and mid in data["modules"]:
                 ck.fail(f"modules.{mid}", f"also defined in the catalogue {robot['catalogue']}")
         cat.sources.append(source)
+    from mrmgen.modules.assembly import compose
+
     ex: Expanded = compose(ck, assembly["modules"], cat)
     plain = {k: v for k, v in data.items() if k not in ("modules", "assembly")}
     if "robot" in data:
@@ -103,6 +108,8 @@ def _catalogue_file(ck: Checker, name: Any) -> tuple[Any, tuple[str, str]]:
         ck.fail("robot.catalogue", f"cannot read {shown}: {exc.strerror or exc}")
     digest = (name, hashlib.sha256(raw).hexdigest())
     if path.suffix.lower() == ".json":
+        from mrmgen.modules.timor import TimorCatalogue
+
         return TimorCatalogue(path, shown), digest
     fck = Checker(shown)
     try:
@@ -111,4 +118,6 @@ def _catalogue_file(ck: Checker, name: Any) -> tuple[Any, tuple[str, str]]:
         raise ConfigError(shown, "", f"TOML syntax error: {exc}") from None
     tables = parse_toml(text, shown)
     fck.unknown(tables, {"modules"}, "")
+    from mrmgen.modules.catalogue import native_catalogue
+
     return native_catalogue(fck, tables.get("modules", {})), digest

@@ -39,8 +39,8 @@ import numpy as np
 import pinocchio as pin
 
 from mrmgen.config import Chain
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.errors import PlantError
-from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.runtime.reference import ReferenceModel, rot_rpy
 from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import perturbed_chain
@@ -184,6 +184,15 @@ class Plant:
         self.t = 0.0
         if self.backend == "c":
             self._s.stage, self._s.t = 0, 0.0
+        self._pinocchio_at_ys()
+
+    def set_state(self, q, qd) -> None:
+        """Put the plant at (q, qd) at the time of the last sense() (the held torque kept)."""
+        n = self.n
+        self.y[:n], self.y[n:] = q, qd
+        self.ys[:] = self.y
+        if self.backend == "c":
+            self._s.stage = 0
         self._pinocchio_at_ys()
 
     def sense(self, t: float) -> np.ndarray:

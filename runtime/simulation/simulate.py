@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
+from mrmgen.design import ensure_designed
 from mrmgen.errors import SimulationInputError
 from mrmgen.runtime.progress import progress_bar
 from mrmgen.runtime.protocol import Controller
@@ -121,7 +122,7 @@ def run(
     `intention=False` are the same as naming them)."""
     off = set(without) | {p for p, on in (("adaptation", adaptation), ("intention", intention)) if not on}
     switches = switches_off(sorted(off))
-    chain = with_overrides(as_chain(config), overrides)
+    chain = ensure_designed(with_overrides(as_chain(config), overrides))  # its gains (mrmgen.design)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
     seed = int(sim.seed if seed is None else seed)

@@ -1,10 +1,13 @@
-"""The controller's gains from the chain's dynamics, for every key the configuration leaves out
-(docs/stability.md gives the derivation and the measurements; values the user writes win).
+"""The design's first guess: the controller's gains from the chain's dynamics by a rule, for every
+key the configuration leaves out (docs/design.md gives the derivation and the measurements;
+values the user writes win), and the plausibility bounds derived from the fuzzy labels. The
+design stage (mrmgen.design) checks the rule's gains with the predicted loop and searches where
+they fall short.
 
 The rule, per joint i, with J_r = I_m beta (rotor side), a = max_q sum_j |M_ij(q)| / beta (the
-link inertia reflected to the motor side, coupling included, over the workspace of
-stability.postures), C_h = C_H max_q (J^T J)_ii (the design human's damping,
-stability.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
+link inertia reflected to the motor side, coupling included, over the robot's workspace,
+workspace.robot_postures), C_h = C_H max_q (J^T J)_ii (the design human's damping,
+loop.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
 
 - inner loop, eq. (37) I_m beta zdot = -K_g1 z: rate K_g1 / J_r = INNER_RATE / T_s, i.e.
   K_g1 = INNER_RATE J_r / T_s (1 for the paper's motor at 1 ms), raised by g0 / g (the
@@ -19,15 +22,21 @@ stability.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
   human's intention). s is the smallest value that keeps the delay number
   Gamma = a T_s (g + K_a C_h) / J_r (the torque sensor's one-period lag against the loop's
   damping, docs/stability.md) below DELAY_NUMBER and g + K_a C_h below OUTER_RATIO K_g1 / J_r;
-- weight_bound = torque_limit, torque_rate_limit = 100 / s * torque_limit (the paper's 2 N m and
-  200 N m/s for its 2 N m).
+- weight_bound = torque_limit, torque_rate_limit = 100/s x torque_limit (the paper's 2 N m and
+  200 N m/s for its 2 N m);
+- intention.rate: the configured default (the search scales it).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+
+from mrmgen.config import Chain, Joint
+from mrmgen.options import DESIGNED_KEYS, Section
+from mrmgen.sections import ControllerSection, IntentionSection
 
 #: K_g1 T_s / (I_m beta): the inner loop's rate times the period (the paper's motor at 1 ms: 0.2)
 INNER_RATE = 0.2
@@ -50,17 +59,8 @@ RATE_PER_LIMIT = 100.0  # torque_rate_limit / torque_limit (1/s)
 #: the impedance target (M_d, C_d, G_d): a file that writes any of them sets the target
 IMPEDANCE_KEYS = frozenset({"impedance_inertia", "impedance_damping", "impedance_stiffness"})
 
-#: the keys the rule sets when the configuration leaves them out
-DERIVED_KEYS = (
-    "k_g1",
-    "adaptation_gain",
-    "output_scale",
-    "impedance_inertia",
-    "impedance_damping",
-    "impedance_stiffness",
-    "weight_bound",
-    "torque_rate_limit",
-)
+#: the [controller] keys the rule sets when the configuration leaves them out
+DERIVED_KEYS = DESIGNED_KEYS["controller"]
 
 
 @dataclass(frozen=True)
@@ -72,16 +72,16 @@ class ArmData:
     human_damping: np.ndarray  # C_h = C_H max (J^T J)_ii
 
 
-def arm_data(chain) -> ArmData:
-    from mrmgen.runtime.pinocchio_model import build_pinocchio, mass_matrix
-    from mrmgen.runtime.reference import ReferenceModel
-    from mrmgen.stability import DESIGN_HUMAN, postures
+def arm_data(chain: Chain, pc, qs) -> ArmData:
+    """What the rule reads from `chain` (Pinocchio model `pc`) over the postures `qs`."""
+    from mrmgen.design.loop import DESIGN_HUMAN
+    from mrmgen.dynamics.pinocchio_model import jacobian, mass_matrix
 
-    pc, ref = build_pinocchio(chain), ReferenceModel(chain)
-    qs = postures(chain)
+    im = np.array([j.rotor_inertia for j in chain.joints])
+    beta = np.array([j.gear_ratio for j in chain.joints])
     m = np.max([np.abs(mass_matrix(pc, q)).sum(axis=1) for q in qs], axis=0)
-    jj = np.max([np.sum(ref.jacobian(q) ** 2, axis=0) for q in qs], axis=0)
-    return ArmData(ref.im * ref.beta, m / ref.beta, DESIGN_HUMAN[1] * jj)
+    jj = np.max([np.sum(jacobian(pc, q) ** 2, axis=0) for q in qs], axis=0)
+    return ArmData(im * beta, m / beta, DESIGN_HUMAN[1] * jj)
 
 
 def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
@@ -90,6 +90,7 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
     configuration writes them, weight_bound)."""
     jr, a, ch = data.rotor, data.reflected, data.human_damping
     ts = controller.sample_period
+    written = controller.written
     k_g1 = INNER_RATE * jr / ts
     md0, cd0, gd0 = BASE_IMPEDANCE
     kb, kc = cd0 / md0, gd0 / md0
@@ -111,14 +112,14 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
     # K_g1 raised by g0 / g (s, or what a target the file writes gives), its rate K_g1 T_s / J_r
     # at most INNER_RATE_MAX
     g = g0 / s
-    if IMPEDANCE_KEYS & controller.written:
+    if IMPEDANCE_KEYS & written:
         kb = np.asarray(controller.impedance_damping, float) / np.asarray(controller.impedance_inertia, float)
         kc = np.asarray(controller.impedance_stiffness, float) / np.asarray(controller.impedance_inertia, float)
         g = kb / 2 + np.sqrt(np.maximum(kb * kb / 4 - kc, 0.0))
     factor_max = INNER_RATE_MAX / INNER_RATE
     k_g1 = k_g1 * np.clip(g0 / g, 1.0, factor_max)
     tl = np.asarray(controller.torque_limit, float)
-    bound = np.asarray(controller.weight_bound, float) if "weight_bound" in controller.written else tl
+    bound = np.asarray(controller.weight_bound, float) if "weight_bound" in written else tl
     # the checks of soundness.py hold for the chosen values too: the initial W2 within its bound,
     # a W2 decay factor 1 - T_s Lambda delta in (0, 1)
     lam = np.minimum(BASE_ADAPTATION * k_g1, 0.5 / (ts * np.asarray(controller.sigma, float)))
@@ -139,46 +140,42 @@ def rule(data: ArmData, controller) -> dict[str, tuple[tuple[float, ...], str]]:
         "impedance_damping": (t(cd0 * s), f"{cd0:g} s (g, h divided by s)"),
         "impedance_stiffness": (t(np.full_like(jr, gd0)), f"{gd0:g} (the target's static stiffness kept)"),
         "weight_bound": (t(tl), "torque_limit"),
-        "torque_rate_limit": (t(RATE_PER_LIMIT * tl), f"{RATE_PER_LIMIT:g} / s * torque_limit"),
+        "torque_rate_limit": (
+            t(RATE_PER_LIMIT * tl),
+            f"{RATE_PER_LIMIT:g}/s x torque_limit (the paper's 200 N m/s for 2 N m)",
+        ),
     }
 
 
-def apply(chain, written: set[str]):
-    """The chain's [controller] Section with every DERIVED_KEYS key not in `written` set by
-    `rule`, its reason in `Section.derived`; bounded like a configured value (options)."""
+def rule_keys(controller: Section) -> list[str]:
+    """The DERIVED_KEYS the rule sets for a [controller] section: those the file leaves out (a
+    target written in part keeps the paper's values for the others)."""
+    written = controller.written
+    missing = [k for k in DERIVED_KEYS if k not in written]
+    if IMPEDANCE_KEYS & written:
+        missing = [k for k in missing if k not in IMPEDANCE_KEYS]
+    return missing
+
+
+def bounded(values) -> tuple[float, ...]:
+    """A designed per-joint value within the bounds a configured one has (options)."""
     from mrmgen.options import MAX_MAGNITUDE, MIN_MAGNITUDE
 
-    c = chain.controller
-    missing = [k for k in DERIVED_KEYS if k not in written]
-    if IMPEDANCE_KEYS & written:  # a target the file sets in part keeps the paper's other values
-        missing = [k for k in missing if k not in IMPEDANCE_KEYS]
-    if not missing:
-        return c
-    chosen = rule(arm_data(chain), _Written(c, written))
-    values, derived = {}, {}
-    for key in missing:
-        v, why = chosen[key]
-        values[key] = tuple(min(max(x, MIN_MAGNITUDE), MAX_MAGNITUDE) for x in v)
-        derived[key] = why
-    return c.replaced(values, derived)
+    return tuple(min(max(float(x), MIN_MAGNITUDE), MAX_MAGNITUDE) for x in values)
 
 
-class _Written:
-    """A [controller] Section that also says which keys the file writes."""
-
-    def __init__(self, section, written: set[str]):
-        self._section, self.written = section, written
-
-    def __getattr__(self, key: str):
-        return getattr(self._section, key)
-
-
-def explain(chain) -> list[str]:
-    """One line per derived key: its values and why (mrmgen keys CONFIG, the generated header)."""
-    c = chain.controller
-    out = []
-    for key in DERIVED_KEYS:
-        if key in c.derived:
-            vals = ", ".join(f"{v:.6g}" for v in getattr(c, key))
-            out.append(f"controller.{key} = [{vals}]: {c.derived[key]}")
-    return out
+def derived_bounds(c: ControllerSection, it: IntentionSection, joints: tuple[Joint, ...]) -> dict[str, Any]:
+    """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
+    joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
+    memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what
+    the motor can hold through the gear (tau_c / beta against tau, MODEL.md 1), ten times over."""
+    values: dict[str, Any] = {}
+    if c.force_limit == 0.0:
+        values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)
+    if c.joint_speed_limit == 0.0:
+        values["joint_speed_limit"] = 10.0 * (max(abs(x) for x in c.rate_centres) + c.rate_width)
+    values["torque_sensor_limit"] = [
+        lim if lim > 0.0 else 10.0 * j.gear_ratio * tau
+        for lim, j, tau in zip(c.torque_sensor_limit, joints, c.torque_limit)
+    ]
+    return values

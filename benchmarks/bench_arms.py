@@ -1,0 +1,117 @@
+"""Every serial chain of example-robot-data (runtime.testdata.robots: arms, legs, fingers, necks
+of 2 to 7 revolute joints) through `import-urdf` with its defaults, the design stage and the 30 s
+closed loop with the generated C controller, as a new user would; prints one row per chain and a
+summary (docs/design.md keeps the table).
+
+    python benchmarks/bench_arms.py [--duration 30] [--only SUBSTRING ...] [--jsonl FILE]
+
+Columns: robot, joints, feasible, the predicted margin (largest stable T_s / T_s), verdict,
+seconds (design + simulation).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from mrmgen.runtime.testdata.robots import RobotChain, all_chains
+
+
+def run_chain(c: RobotChain, duration: float, work: Path) -> dict:
+    """import-urdf, design, simulate one chain: a row of the table."""
+    from mrmgen.config import ConfigError, load
+    from mrmgen.errors import PlantError
+    from mrmgen.runtime.simulation.simulate import simulate
+    from mrmgen.urdf import import_urdf, write_config
+
+    row: dict = {"robot": c.robot, "joints": c.joints, "base": c.base, "tip": c.tip}
+    t0 = time.perf_counter()
+    try:
+        path = write_config(import_urdf(c.urdf, c.base, c.tip), work / f"{c.slug}.toml")
+        chain = load(path)
+    except ConfigError as exc:
+        row.update(status="not imported", cause=str(exc))
+        return row
+    row.update(_design(chain))
+    if not row.get("feasible", True):
+        row.update(status="refused", seconds=time.perf_counter() - t0)
+        return row
+    try:
+        m = simulate(chain, controller="c", duration=duration, progress=False, figures=False)
+        acc = m["acceptance"]
+        row.update(
+            status="accepted" if acc["passed"] else "not accepted",
+            verdict=acc["verdict"],
+            intention=m["intention_error_ratio"],
+            force=m["force_ratio_end"],
+            saturation=m["torque_saturation_fraction"],
+            rate_limited=m["torque_rate_limited_fraction"],
+            status_errors=m["status_errors"],
+        )
+    except PlantError as exc:
+        row.update(status="diverged", verdict=str(exc))
+    row["seconds"] = time.perf_counter() - t0
+    return row
+
+
+def _design(chain) -> dict:
+    """The design stage's view of the chain: feasibility and the predicted margin (whatever of it
+    this version of mrmgen has)."""
+    try:
+        from mrmgen.design import design
+    except ImportError:  # before the design stage: the old analysis
+        from mrmgen.stability import Analysis
+
+        a = Analysis(chain)
+        return {"feasible": True, "margin": a.largest_stable_sample_period() / chain.controller.sample_period}
+    d = design(chain)
+    return {
+        "feasible": d.feasibility.feasible,
+        "feasibility": d.feasibility.summary(),
+        "margin": d.stability.margin,
+        "stable": d.stability.stable,
+        "searched": d.searched,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--only", nargs="*", default=[], help="chains whose name contains one of these")
+    ap.add_argument("--jsonl", help="append each row as JSON to this file")
+    args = ap.parse_args(argv)
+    chains = [c for c in all_chains() if not args.only or any(s in c.robot for s in args.only)]
+    print("| robot | joints | feasible | margin | verdict | s |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="mrmgen-arms-") as tmp:
+        for c in chains:
+            row = run_chain(c, args.duration, Path(tmp))
+            rows.append(row)
+            if args.jsonl:
+                with open(args.jsonl, "a") as f:
+                    f.write(json.dumps(row, default=str) + "\n")
+            margin = f"{row['margin']:.2f}" if "margin" in row else ""
+            verdict = row.get("verdict", row.get("cause", row.get("feasibility", "")))
+            print(
+                f"| {c.robot} | {c.joints} | {row.get('feasible', '')} | {margin} | {row['status']}: "
+                f"{verdict} | {row.get('seconds', 0):.1f} |",
+                flush=True,
+            )
+    feasible = [r for r in rows if r["status"] in ("accepted", "not accepted", "diverged")]
+    accepted = [r for r in feasible if r["status"] == "accepted"]
+    refused = [r for r in rows if r["status"] == "refused"]
+    print(
+        f"\n{len(rows)} chains: {len(accepted)} of {len(feasible)} feasible accepted "
+        f"({100 * len(accepted) / max(len(feasible), 1):.0f} %), {len(refused)} refused as infeasible, "
+        f"{sum(r['status'] == 'not imported' for r in rows)} not imported"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
