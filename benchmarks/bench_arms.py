@@ -37,11 +37,16 @@ def run_chain(c: RobotChain, duration: float, work: Path) -> dict:
         row.update(status="not imported", cause=str(exc))
         return row
     row.update(_design(chain))
-    if not row.get("feasible", True):
+    designed = row.pop("designed")
+    if not row["feasible"]:
         row.update(status="refused", seconds=time.perf_counter() - t0)
         return row
+    if not row["stable"]:  # what simulate and run refuse without --allow-unstable
+        row.update(status="predicted unstable", verdict="refused: gains predicted unstable")
+        row["seconds"] = time.perf_counter() - t0
+        return row
     try:
-        m = simulate(chain, controller="c", duration=duration, progress=False, figures=False)
+        m = simulate(designed, controller="c", duration=duration, progress=False, figures=False)
         acc = m["acceptance"]
         row.update(
             status="accepted" if acc["passed"] else "not accepted",
@@ -59,22 +64,17 @@ def run_chain(c: RobotChain, duration: float, work: Path) -> dict:
 
 
 def _design(chain) -> dict:
-    """The design stage's view of the chain: feasibility and the predicted margin (whatever of it
-    this version of mrmgen has)."""
-    try:
-        from mrmgen.design import design
-    except ImportError:  # before the design stage: the old analysis
-        from mrmgen.stability import Analysis
+    """The design stage's view of the chain: feasibility and the predicted margin."""
+    from mrmgen.design import design
 
-        a = Analysis(chain)
-        return {"feasible": True, "margin": a.largest_stable_sample_period() / chain.controller.sample_period}
     d = design(chain)
     return {
-        "feasible": d.feasibility.feasible,
+        "feasible": d.feasible,
         "feasibility": d.feasibility.summary(),
-        "margin": d.stability.margin,
-        "stable": d.stability.stable,
+        "margin": d.prediction.margin,
+        "stable": d.stable,
         "searched": d.searched,
+        "designed": d.designed,
     }
 
 
@@ -102,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
                 f"{verdict} | {row.get('seconds', 0):.1f} |",
                 flush=True,
             )
-    feasible = [r for r in rows if r["status"] in ("accepted", "not accepted", "diverged")]
+    feasible = [r for r in rows if r["status"] in ("accepted", "not accepted", "diverged", "predicted unstable")]
     accepted = [r for r in feasible if r["status"] == "accepted"]
     refused = [r for r in rows if r["status"] == "refused"]
     print(

@@ -153,6 +153,18 @@ def design(config: Chain | str | Path, overrides: dict | None = None, *, search:
     return run(chain, search=_flag(search, "search"))
 
 
+def _check_duration(chain: Chain, duration: float | None, label: str) -> None:
+    """A `duration` too long to simulate at the chain's T_s, refused as bad input."""
+    if duration is None:
+        return
+    from mrmgen.errors import SimulationInputError
+    from mrmgen.soundness import simulation_steps_problem
+
+    too_long = simulation_steps_problem(duration, chain.controller.sample_period, chain.n)
+    if too_long:
+        raise SimulationInputError(f"{label}: {too_long}")
+
+
 def _designed(chain: Chain, allow_unstable: bool) -> Chain:
     """The designed chain of `chain`, or `DesignRefused` naming why: an arm that cannot hold
     itself, or gains predicted unstable unless `allow_unstable`."""
@@ -265,6 +277,7 @@ def simulate(
         from mrmgen.config import with_overrides
 
         chain = with_overrides(chain, _overrides(options.pop("overrides")))
+    _check_duration(chain, duration, "duration")  # bad input first: before the design stage runs
     chain = _designed(chain, options.pop("allow_unstable", False))
     for switch in ("adaptation", "intention", "figures"):
         if switch in options:
@@ -428,13 +441,7 @@ def run(
     from mrmgen.runtime.validation.verify import verify_chain
 
     chain = as_chain(config)
-    if duration is not None:  # refused before the minutes of steps 1-4, not at step 5
-        from mrmgen.errors import SimulationInputError
-        from mrmgen.soundness import simulation_steps_problem
-
-        too_long = simulation_steps_problem(duration, chain.controller.sample_period, chain.n)
-        if too_long:
-            raise SimulationInputError(f"--duration: {too_long}")
+    _check_duration(chain, duration, "--duration")  # refused before the minutes of steps 1-4, not at step 5
     chain = _designed(chain, allow_unstable)  # the design stage, refused before any work
     out = Path(out_dir)
     t0 = time.perf_counter()

@@ -251,7 +251,7 @@ def _cmd_import_urdf(args) -> int:
             args.urdf,
             args.base,
             args.tip,
-            tool_xyz=tuple(args.tool),
+            tool_xyz=None if args.tool is None else tuple(args.tool),
             urdf_dynamics=not args.no_urdf_dynamics,
             name=args.name,
             **given,
@@ -620,9 +620,9 @@ def _import_urdf_parser(sub) -> None:
         "--tool",
         type=float,
         nargs=3,
-        default=(0.0, 0.0, 0.0),
         metavar=("X", "Y", "Z"),
-        help="interaction point in the tip link frame (m)",
+        help="interaction point in the tip link frame (m); default the tip link's origin, or its centre of mass "
+        "where the origin lies on the last joint's axis",
     )
     p.add_argument(
         "--rotor-inertia", type=_positive, nargs="+", metavar="I_M", help="I_m (kg m^2): one for all or one each"

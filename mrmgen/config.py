@@ -141,6 +141,11 @@ class Chain(Sections):
         text = json.dumps(self.canonical(), sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
 
+    def description_hash(self) -> str:
+        """`config_hash` of the configuration as written: of the chain the design started from
+        for a designed chain (manifests record it; the design's choices are recorded beside)."""
+        return (self.design.chain if self.designed else self).config_hash()
+
 
 # ----------------------------------------------------------------------------- loading
 

@@ -17,6 +17,8 @@ from mrmgen.modules import expand
 def expanded_toml(config: Chain | str | Path) -> str:
     """The configuration file `config` (or a loaded Chain) as per-joint TOML."""
     if isinstance(config, Chain):
+        if config.designed:  # what was written, not what the design chose: it chooses again
+            config = config.design.chain
         data = _chain_data(config)
         doc = _toml(data, [f"the chain {config.name!r} from {config.source}"], [])
         return toml_writer.checked(doc, data, config.source, "the chain")
@@ -58,7 +60,9 @@ def _chain_data(chain: Chain) -> dict[str, Any]:
     data["joints"] = [j.as_dict() for j in chain.joints]
     data["tool"] = {"origin_xyz": list(chain.tool_xyz)}
     for name, sec in sorted(chain.sections.items()):
-        data[name] = sec.as_dict()
+        written = {k: v for k, v in sec.as_dict().items() if k in sec.written}
+        if written:
+            data[name] = written
     return data
 
 

@@ -42,6 +42,7 @@ def one_joint() -> dict:
     return {
         "robot": {"name": "arm"},
         "joints": [{"name": "j1", "axis": [0, 0, 1], "rotor_inertia": 5e-5, "gear_ratio": 100}],
+        "tool": {"origin_xyz": [0.3, 0.0, 0.0]},  # off the axis: the human's motion moves it
     }
 
 
@@ -249,7 +250,8 @@ def test_every_constant_is_checked_for_the_precision():
     values = chain.controller.as_dict()
     values["torque_rate_limit"] = [1e300]
     values = {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()}
-    bad = replace(chain, sections={**chain.sections, "controller": Section("controller", values)})
+    written = Section("controller", values, written=frozenset(values))  # as if the file wrote them all
+    bad = replace(chain, sections={**chain.sections, "controller": written})
     assert "TAU_STEP" in controller_sources(bad, "double")["arm_controller.c"]
     with pytest.raises(ConfigError, match="controller.torque_rate_limit.*torque_step"):
         controller_sources(bad, "float")

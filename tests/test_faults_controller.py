@@ -20,6 +20,7 @@ from conftest import EXAMPLE
 
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load
+from mrmgen.design import ensure_designed
 from mrmgen.errors import BuildError
 from mrmgen.runtime.build import compile_program
 from mrmgen.runtime.ccontroller import folder_controller
@@ -139,7 +140,7 @@ def test_one_absurd_sample_is_not_used(folders, prec, spike):
 
 
 def test_limits_default_from_the_labels():
-    chain = load(EXAMPLE)
+    chain = ensure_designed(load(EXAMPLE))  # the bounds left at 0 are derived by the design
     it, c = chain.intention, chain.controller
     assert c.force_limit == pytest.approx(20.0 * (max(map(abs, it.force_centres)) + it.force_width))
     assert c.joint_speed_limit == pytest.approx(10.0 * (max(map(abs, c.rate_centres)) + c.rate_width))

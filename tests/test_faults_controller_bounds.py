@@ -10,6 +10,7 @@ from conftest import EXAMPLE
 
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load, with_overrides
+from mrmgen.design import ensure_designed
 from mrmgen.runtime.ccontroller import CController, folder_controller
 from mrmgen.runtime.controller import ReferenceController
 from mrmgen.status import BAD_INIT, IMPLAUSIBLE_INPUT, OK
@@ -19,7 +20,7 @@ Q0 = np.array([0.4, 1.2], np.float32).astype(float)
 
 @pytest.fixture(scope="module")
 def chain():
-    return load(EXAMPLE)
+    return ensure_designed(load(EXAMPLE))  # the bounds left at 0 are derived by the design
 
 
 @pytest.fixture(scope="module")

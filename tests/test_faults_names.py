@@ -113,11 +113,13 @@ def test_newline_names_do_not_inject_toml(tmp_path):
     keep.write_text("# mine\n")
     r = run_cli("import-urdf", urdf, "--base", "base", "--tip", "tool\n[robot]", "-o", keep)
     assert r.returncode == 2 and "--force" in r.stderr and keep.read_text() == "# mine\n"  # kept
-    r = run_cli("import-urdf", urdf, "--base", "base", "--tip", "tool\n[robot]", "-o", keep, "--force")
+    r = run_cli(
+        "import-urdf", urdf, "--base", "base", "--tip", "tool\n[robot]", "-o", keep, "--force", "--tool", "0", "0", "0"
+    )
     assert r.returncode == 0, r.stderr
     data = tomllib.loads(keep.read_text())
     assert _keys(data) <= EXPECTED_KEYS, _keys(data) - EXPECTED_KEYS
-    assert data["tool"]["origin_xyz"] == [0.0, 0.0, 0.0]
+    assert data["tool"]["origin_xyz"] == [0.0, 0.0, 0.0]  # the one given, not the injected [9, 9, 9]
     from_dict(data)
 
 

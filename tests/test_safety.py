@@ -148,10 +148,16 @@ def _config_with(tmp_path, text: str):
 
 
 def test_cli_simulate_judges_a_legal_bad_tuning(tmp_path):
-    """k_g1 = 500 with M_d = 0.001 is a legal configuration: simulated and judged, exit 1."""
+    """k_g1 = 500 with M_d = 0.001 is a legal configuration the design predicts unstable: refused
+    (exit 1, nothing written) unless --allow-unstable, then simulated and judged, exit 1."""
     cfg = _config_with(tmp_path, "[controller]\nk_g1 = 500.0\nimpedance_inertia = 0.001\n")
     out = tmp_path / "sim"
     r = run_cli("simulate", cfg, "--out", out, "--duration", "2", "--quiet", "--controller", "python")
+    assert r.returncode == 1 and "predicted sampled loop of controller and arm is unstable" in r.stderr, r.stderr
+    assert not out.exists()
+    r = run_cli(
+        "simulate", cfg, "--out", out, "--duration", "2", "--quiet", "--controller", "python", "--allow-unstable"
+    )
     assert r.returncode == 1, r.stdout + r.stderr
     last = r.stdout.strip().splitlines()[-1]
     assert last.startswith("not accepted: ") and "fraction of time at the torque limit" in last, last

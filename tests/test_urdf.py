@@ -558,3 +558,18 @@ def test_cli_output_needs_force_to_overwrite(tmp_path, capsys):
     assert status == 2 and "--force" in err and target.read_text() == "# mine\n"
     status, _, _ = _cli(capsys, *argv, "--force")
     assert status == 0 and "[[joints]]" in target.read_text()
+
+
+def test_the_default_tool_moves_off_an_axis_to_the_links_centre_of_mass():
+    """A leg's shank link has its frame on the knee's axis: the knee could not move that point, and
+    the human's force along the direction the tool cannot move would leave the intention estimate
+    to drift. Left out, the tool point is the shank's centre of mass, off every axis; given, it is
+    kept."""
+    from mrmgen.hazards import tool_axis_distance
+
+    urdf = robot_file("anymal_b_simple_description/robots/anymal.urdf")
+    auto = import_urdf(urdf, "base", "LF_SHANK")
+    chain = from_dict(tomllib.loads(auto))
+    assert tool_axis_distance(chain) > 0.05 and "centre of mass" in auto
+    given = from_dict(tomllib.loads(import_urdf(urdf, "base", "LF_SHANK", tool_xyz=(0.0, 0.0, 0.0))))
+    assert tool_axis_distance(given) < 1e-9

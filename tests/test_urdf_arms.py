@@ -9,9 +9,9 @@ import pytest
 from conftest import robot_file
 
 from mrmgen.config import load
+from mrmgen.design import design
 from mrmgen.runtime.simulation.metrics import acceptance
 from mrmgen.runtime.simulation.simulate import simulate
-from mrmgen.stability import Analysis
 from mrmgen.urdf import import_urdf, write_config
 
 # id: (file inside example-robot-data's robots/, base link, tip link, tool point in the tip link)
@@ -42,8 +42,8 @@ DURATION = {"ur10": 30.0}
 def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
     rel, base, tip, tool = ARMS[arm]
     path = write_config(import_urdf(robot_file(rel), base, tip, tool_xyz=tool), tmp_path / f"{arm}.toml")
-    chain = load(path)
-    assert Analysis(chain).stable()
-    m = simulate(chain, controller="c", duration=DURATION.get(arm, 8.0), progress=False, figures=False)
+    d = design(load(path))
+    assert d.feasible and d.stable, d.refusal()
+    m = simulate(d.designed, controller="c", duration=DURATION.get(arm, 8.0), progress=False, figures=False)
     verdict = acceptance(m)
     assert verdict["passed"], (arm, verdict["verdict"], {k: m[k] for k in ("intention_error_ratio", "force_ratio_end")})

@@ -175,15 +175,20 @@ def test_cli_a_short_run_says_it_needs_a_longer_one(tmp_path):
 
 
 def test_metrics_json_has_null_for_an_undefined_ratio(tmp_path):
-    """No intended motion: the intention ratio is 0/0; metrics.json says null, not NaN."""
+    """No intended motion: the design refuses the experiment (exit 1, naming human.amplitude);
+    simulated anyway (the runtime's simulate refuses nothing), the intention ratio is 0/0 and
+    metrics.json says null, not NaN."""
+    from mrmgen.runtime.simulation.simulate import simulate
+
     cfg = tmp_path / "still.toml"
     cfg.write_text(EXAMPLE.read_text() + "\n[human]\namplitude = 0.0\n")
     out = tmp_path / "sim"
     r = run_cli("simulate", cfg, "--out", out, "--duration", "2", "--quiet", "--controller", "c")
-    assert r.returncode == 1, r.stdout + r.stderr
+    assert r.returncode == 1 and "human.amplitude" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    simulate(cfg, out, controller="c", duration=2.0, progress=False, figures=False)
     data = strict_load((out / "metrics.json").read_text())
     assert data["intention_error_ratio"] is None and data["acceptance"]["criteria"]["intention"]["value"] is None
-    assert "human.amplitude" in r.stdout.strip().splitlines()[-1]
+    assert "human.amplitude" in data["acceptance"]["verdict"]
 
 
 def test_campaign_rows_carry_the_breakdown():

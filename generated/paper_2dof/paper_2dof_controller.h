@@ -50,7 +50,7 @@
  *   controller.impedance_damping = [2, 2]: 2 s (g, h divided by s)
  *   controller.impedance_stiffness = [10, 10]: 10 (the target's static stiffness kept)
  *   controller.weight_bound = [2, 2]: torque_limit
- *   controller.torque_rate_limit = [200, 200]: 100 / s * torque_limit
+ *   controller.torque_rate_limit = [200, 200]: 100/s x torque_limit (the paper's 200 N m/s for 2 N m)
  */
 #ifndef PAPER_2DOF_CONTROLLER_H
 #define PAPER_2DOF_CONTROLLER_H

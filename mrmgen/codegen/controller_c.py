@@ -322,9 +322,10 @@ def design_lines(chain: Chain) -> list[str]:
 
 
 def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
-    """The controller's C of a designed chain (mrmgen.design: every gain chosen)."""
-    if not chain.designed:
-        raise ValueError(f"{chain.name}: the controller is generated from a designed chain (mrmgen.design)")
+    """The controller's C of `chain`'s design (mrmgen.design: every gain chosen)."""
+    from mrmgen.design import ensure_designed
+
+    chain = ensure_designed(chain)
     k = controller_constants(chain)
     c, it = chain.controller, chain.intention
     sets = [

@@ -83,7 +83,8 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "joints": [j.name for j in chain.joints],
         "precision": precision,
         "target": target_name,  # whose test program target/ holds (docs/targets.md)
-        "config_sha256": chain.config_hash(),
+        "config_sha256": chain.description_hash(),  # the configuration as written
+        "design_sha256": chain.config_hash(),  # with the design's gains
         "functions": functions,
         "files": sorted(list(files) + [MANIFEST]),
         "sha256": {rel: hashlib.sha256(text.encode("utf-8")).hexdigest() for rel, text in sorted(files.items())},

@@ -250,7 +250,8 @@ def _searched(designed: Chain, g, free: set[str], best) -> Chain:
     c = designed.controller
     why = (
         f"searched with the predicted loop: impedance slow-down x{best.slow:g}, K_g1 x{best.gain:g}, "
-        f"intention rate x{best.rate:g} (stable to {best.robustness:g} x T_s, predicted intention error {best.intention:.3g})"
+        f"intention rate x{best.rate:g} (stable to {best.robustness:g} x T_s, predicted intention error "
+        f"{best.intention:.3g})"
     )
     values: dict = {}
     reasons = {f"controller.{k}": c.derived.get(k, "") for k in c.derived}

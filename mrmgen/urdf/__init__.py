@@ -15,7 +15,9 @@ placement and merged the inertia of fixed links into the moving link they hang f
 - base: the configuration's base frame is the base link's frame; gravity (the URDF root's -z,
   9.81 m/s^2) is expressed in it, with any joints above the base at their zero position.
 - tool: `tool_xyz` is a point in the tip link's frame (the tip may be fixed to the last moving
-  link through fixed joints; that placement is composed).
+  link through fixed joints; that placement is composed). Left out (None), it is the tip link's
+  origin, or, where that lies on the last joint's axis (a wrist, a leg's knee), the tip link's
+  centre of mass (reader._auto_tool; the TOML says which).
 - what a URDF has no word for (rotor inertia, gear ratio, Stribeck friction) comes from the
   arguments, or is estimated from the joint's <limit effort velocity> (`motors`: the gear ratio,
   rotor inertia and motor torque limit), and the TOML says so next to each value. A URDF
@@ -59,7 +61,7 @@ def urdf_config_dict(
     base_link: str,
     tip_link: str,
     *,
-    tool_xyz: Sequence[float] = (0.0, 0.0, 0.0),
+    tool_xyz: Sequence[float] | None = None,
     rotor_inertia: float | Sequence[float] | None = None,
     gear_ratio: float | Sequence[float] | None = None,
     friction: Sequence[float] | Sequence[Sequence[float]] = DEFAULT_FRICTION,
@@ -84,7 +86,7 @@ def import_urdf(
     base_link: str,
     tip_link: str,
     *,
-    tool_xyz: Sequence[float] = (0.0, 0.0, 0.0),
+    tool_xyz: Sequence[float] | None = None,
     rotor_inertia: float | Sequence[float] | None = None,
     gear_ratio: float | Sequence[float] | None = None,
     friction: Sequence[float] | Sequence[Sequence[float]] = DEFAULT_FRICTION,

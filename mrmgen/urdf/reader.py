@@ -67,6 +67,7 @@ class ImportedChain:
     tool: list[float]
     tool_given: list[float]
     notes: dict[str, str]  # rotor_inertia / gear_ratio: where the values came from
+    tool_source: str = "given"  # "given", or where the automatic tool point was put (_auto_tool)
 
 
 def c_identifier(text: str, fallback: str) -> str:
@@ -245,7 +246,8 @@ def read_chain(
     efforts, speeds, estimated, rotor, gear, limits, fric = _motor_data(
         model, chain, path, rotor_inertia, gear_ratio, friction
     )
-    _check_tool(path, tool_xyz)  # the other ranges are the configuration's to check (writer.as_dict)
+    if tool_xyz is not None:
+        _check_tool(path, tool_xyz)  # the other ranges are the configuration's to check (writer.as_dict)
 
     # placements: the first joint relative to the base link's frame, the others as Pinocchio has them
     placements = [model.frames[fb].placement.inverse() * model.jointPlacements[chain[0]]]
@@ -274,6 +276,11 @@ def read_chain(
                 locked=[model.names[c] for c in past] if jid == jt else [],
             )
         )
+    placement = model.frames[ft].placement  # the tip link frame in the last joint's frame
+    if tool_xyz is None:
+        tool_xyz, tool_source = _auto_tool(placement, np.array(_axis(data, jt)), tip_inertia)
+    else:
+        tool_source = "given"
     for key, flags in estimated.items():  # per joint: estimated from the URDF, or the default
         for m, flag in zip(modules, flags):
             m.notes[key] = "estimated" if flag else "default"
@@ -287,10 +294,33 @@ def read_chain(
         tip=tip_link,
         gravity=_clean(data.oMf[fb].rotation.T @ np.array(GRAVITY)),  # in the base link frame
         modules=modules,
-        tool=_clean(model.frames[ft].placement.act(np.asarray(tool_xyz, float))),
+        tool=_clean(placement.act(np.asarray(tool_xyz, float))),
         tool_given=[float(x) for x in tool_xyz],
         notes=_given_or_default(rotor, gear),
+        tool_source=tool_source,
     )
+
+
+def _axis_distance(p, axis) -> float:
+    p = np.asarray(p, float)
+    return float(np.linalg.norm(p - (p @ axis) * axis))
+
+
+def _auto_tool(placement, axis, tip_inertia) -> tuple[list[float], str]:
+    """The tool point when none is given, in the tip link's frame: the tip link's origin, unless
+    it lies on the last joint's axis (a chain ending at a wrist or at a leg's knee, whose link
+    frame sits on the joint), where that joint could not move it and the human's force along the
+    directions the tool cannot move would leave the intention estimate to drift: then the centre
+    of mass of the tip link (with what is locked past it), where it lies off the axis."""
+    from mrmgen.hazards import TOOL_AXIS_DISTANCE_M
+
+    origin = placement.translation
+    com = np.asarray(tip_inertia.lever, float)  # in the last joint's frame
+    unit = axis / np.linalg.norm(axis)
+    at_origin = _axis_distance(origin, unit)
+    if at_origin >= TOOL_AXIS_DISTANCE_M or _axis_distance(com, unit) <= at_origin:
+        return [0.0, 0.0, 0.0], "the tip link's origin"
+    return _clean(placement.inverse().act(com)), "its centre of mass: the link's origin lies on the last joint's axis"
 
 
 def _check_tool(path: Path, tool_xyz) -> None:

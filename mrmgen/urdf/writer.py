@@ -135,7 +135,8 @@ def as_toml(imp: ImportedChain) -> str:
         doc.append("controller", controller)
     tool = table()
     given = value(_floats(imp.tool_given)).as_string()
-    remark(tool, f"the point {given} in the tip link {imp.tip!r}, in the last joint's link frame")
+    where = "" if imp.tool_source == "given" else f" ({imp.tool_source})"
+    remark(tool, f"the point {given} in the tip link {imp.tip!r}{where}, in the last joint's link frame")
     put(tool, "origin_xyz", data["tool"]["origin_xyz"])
     doc.append("tool", tool)
     # no URDF name can change what the file says

@@ -337,7 +337,7 @@ def check_generated_from(chain: Chain, folder: Path) -> dict:
         robot, digest, precision = manifest["robot"], manifest["config_sha256"], manifest["precision"]
     except (OSError, ValueError, KeyError, TypeError):
         raise NotGeneratedError(f"{folder}: not a generated folder (no readable manifest.json)") from None
-    if robot != chain.name or digest != chain.config_hash():
+    if robot != chain.name or digest != chain.description_hash():
         raise NotGeneratedError(
             f"{folder}: generated from another configuration (robot {robot!r}) than {chain.source} "
             f"(robot {chain.name!r}); generate it again or name its configuration"

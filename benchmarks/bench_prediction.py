@@ -1,0 +1,139 @@
+"""The design's stability prediction against the 30 s closed loop it predicts: at least 40
+configurations (the bundled examples, random chains, real arms of example-robot-data; gains
+pushed to both sides of the boundary; T_s from 0.25 to 4 ms), each through the prediction and
+through the simulation (generated C controller, the default perturbed plant), and the confusion
+matrix (docs/design.md keeps the table).
+
+    python benchmarks/bench_prediction.py [--duration 30] [--quick] [--jsonl FILE]
+
+Predicted: the linearised loop (mrmgen.design.loop) at the postures the experiment visits, with
+the configured gains. Simulated "diverged": the plant diverged, a status error, the command at
+its rate limit in more than 5 % of the periods (the verdict's oscillation sign), or an intention
+estimate off by more than the motion itself (the estimator's loop unstable).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+#: the oscillation sign of runtime/simulation/verdict.py
+RATE_LIMITED = 0.05
+
+
+def configurations(quick: bool) -> list[tuple[str, object]]:
+    """(label, Chain) of every configuration: each arm's design, then its gains held while T_s
+    changes, and gains pushed (the paper's impedance written; K_g1 and the intention rate raised)."""
+    from mrmgen.config import load, with_overrides
+    from mrmgen.design import design
+    from mrmgen.runtime.testdata.chains import random_chain
+    from mrmgen.runtime.testdata.robots import all_chains
+    from mrmgen.urdf import import_urdf, write_config
+
+    arms = [(p.stem, load(p)) for p in sorted((ROOT / "examples").glob("*.toml"))]
+    arms += [(f"random {n}", random_chain(n, n)) for n in (3, 5, 7)]
+    wanted = ("ur5_gripper", "panda/", "kinova/", "z1/", "so100/", "go1/FL", "xarm7/")
+    tmp = Path(tempfile.mkdtemp(prefix="mrmgen-pred-"))
+    for c in all_chains():
+        if any(w in c.robot for w in wanted):
+            arms.append((c.robot, load(write_config(import_urdf(c.urdf, c.base, c.tip), tmp / f"{c.slug}.toml"))))
+    if quick:
+        arms = arms[:3]
+    out = []
+    for name, chain in arms:
+        d = design(chain)
+        if not d.feasible:
+            continue
+        given: dict[str, dict] = {"controller": {}, "intention": {}}  # its gains, written as given
+        for key, g in d.gains.items():
+            section, k = key.split(".", 1)
+            given[section][k] = list(g.value) if isinstance(g.value, tuple) else g.value
+        base = with_overrides(chain, given)
+        out.append((f"{name}: design", base))
+        for ts in (0.25e-3, 2e-3, 4e-3):
+            out.append((f"{name}: T_s {ts * 1e3:g} ms", with_overrides(base, {"controller": {"sample_period": ts}})))
+        paper = {"impedance_inertia": 0.05, "impedance_damping": 2.0, "impedance_stiffness": 10.0}
+        out.append((f"{name}: paper impedance", with_overrides(base, {"controller": paper})))
+        k4 = [4 * x for x in d.designed.controller.k_g1]
+        out.append((f"{name}: K_g1 x4", with_overrides(base, {"controller": {"k_g1": k4}})))
+        rate = 8 * d.designed.intention.rate
+        out.append((f"{name}: intention rate x8", with_overrides(base, {"intention": {"rate": rate}})))
+    return out
+
+
+def predicted(chain) -> tuple[bool, float]:
+    """Stable at the postures of the experiment's path (the gains as configured), and the radius."""
+    from mrmgen.design import ensure_designed
+    from mrmgen.design.loop import Gains
+    from mrmgen.design.stability import NEUTRAL, Analysis
+    from mrmgen.design.workspace import intended_path
+
+    chain = ensure_designed(chain)
+    _, path = intended_path(chain)
+    a = Analysis(chain, path[::6])
+    rho = max(r for r, _ in a.radii(Gains.of(chain)))
+    return rho <= 1.0 + NEUTRAL, rho
+
+
+def simulated(chain, duration: float) -> tuple[bool, str]:
+    """Whether the 30 s closed loop diverged, and the sign of it."""
+    from mrmgen.errors import PlantError
+    from mrmgen.runtime.simulation.simulate import simulate
+
+    try:
+        m = simulate(chain, controller="c", duration=duration, progress=False, figures=False)
+    except PlantError as exc:
+        return True, f"plant diverged ({exc})"
+    if m["status_errors"]:
+        return True, f"{m['status_errors']} status errors"
+    if m["torque_rate_limited_fraction"] > RATE_LIMITED:
+        return True, f"at the rate limit {100 * m['torque_rate_limited_fraction']:.0f} % of the periods"
+    ratio = m["intention_error_ratio"]
+    if ratio is not None and np.isfinite(ratio) and ratio > 1.0:
+        return True, f"intention estimate {ratio:.3g} x the motion off"
+    return False, "held"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--quick", action="store_true", help="three arms only")
+    ap.add_argument("--jsonl", help="append each row as JSON to this file")
+    args = ap.parse_args(argv)
+    configs = configurations(args.quick)
+    print("| configuration | predicted | spectral radius | simulated | s |")
+    print("| --- | --- | --- | --- | --- |")
+    counts = {(p, s): 0 for p in (True, False) for s in (True, False)}
+    for label, chain in configs:
+        t0 = time.perf_counter()
+        stable, rho = predicted(chain)
+        diverged, why = simulated(chain, args.duration)
+        counts[stable, not diverged] += 1
+        row = {"configuration": label, "predicted_stable": stable, "rho": rho, "diverged": diverged, "why": why}
+        if args.jsonl:
+            with open(args.jsonl, "a") as f:
+                f.write(json.dumps(row) + "\n")
+        print(
+            f"| {label} | {'stable' if stable else 'unstable'} | {rho:.6f} | {why} | {time.perf_counter() - t0:.1f} |",
+            flush=True,
+        )
+    total = sum(counts.values())
+    agree = counts[True, True] + counts[False, False]
+    print("\n| | simulated held | simulated diverged |")
+    print("| --- | --- | --- |")
+    print(f"| predicted stable | {counts[True, True]} | {counts[True, False]} |")
+    print(f"| predicted unstable | {counts[False, True]} | {counts[False, False]} |")
+    print(f"\n{total} configurations: agreement {100 * agree / max(total, 1):.1f} %, "
+          f"{counts[True, False]} predicted stable that diverged")  # fmt: skip
+    return 0 if counts[True, False] == 0 and agree >= 0.95 * total else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
