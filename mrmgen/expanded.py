@@ -17,11 +17,11 @@ from mrmgen.modules import expand
 def expanded_toml(config: Chain | str | Path) -> str:
     """The configuration file `config` (or a loaded Chain) as per-joint TOML."""
     if isinstance(config, Chain):
-        if config.designed:  # what was written, not what the design chose: it chooses again
-            config = config.design.chain
-        data = _chain_data(config)
-        doc = _toml(data, [f"the chain {config.name!r} from {config.source}"], [])
-        return toml_writer.checked(doc, data, config.source, "the chain")
+        # what was written, not what the design chose: it chooses again
+        chain: Chain = config.design.chain if config.designed else config
+        data = _chain_data(chain)
+        doc = _toml(data, [f"the chain {chain.name!r} from {chain.source}"], [])
+        return toml_writer.checked(doc, data, chain.source, "the chain")
     path = Path(config)
     data = read_toml(path)
     ck = Checker(str(path))
