@@ -8,7 +8,7 @@ count of a 2000-period run less that of a 1000-period one.
 (`cplant_rigid`: its frames, M and c + g) with Pinocchio's articulated-body algorithm (`aba`,
 the yardstick) and with Pinocchio's `crba` + `nonLinearEffects`, on the true chains of the
 example, `random_chain(7, 0)` and a 12-joint random chain. Pinocchio's model is built twice:
-with RevoluteUnaligned joints as `runtime.pinocchio_model` builds it, and in the plant's z-frames
+with RevoluteUnaligned joints as `mrmgen.dynamics.pinocchio_model` builds it, and in the plant's z-frames
 with RZ joints, the cheapest form of the same chain for Pinocchio. Times are the median of five
 alternating rounds (ns per call, and the ratio to `aba` per round); instructions come from
 callgrind (exact). Needs g++, valgrind and Pinocchio's and Eigen's headers (the `pin` wheel
@@ -90,7 +90,7 @@ def per_call(chain, label: str, work: Path, opt: str, program: Path) -> dict:
     `program`: per_call.cpp compiled (an object, linked here with the plant for n joints)."""
     import statistics
 
-    from mrmgen.runtime.pinocchio_model import _rpy
+    from mrmgen.dynamics.pinocchio_model import _rpy
     from mrmgen.runtime.simulation.plant_layout import with_layout
 
     cp = CompiledPlant(chain, seed=2)

@@ -17,9 +17,9 @@ from test_urdf_arms import ARMS
 
 from mrmgen import api
 from mrmgen.config import ConfigError, from_dict, load, with_overrides
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, jacobian, mass_matrix, nonlinear_effects, rnea
 from mrmgen.errors import SimulationInputError
 from mrmgen.mjcf import chain_mjcf
-from mrmgen.runtime.pinocchio_model import build_pinocchio, jacobian, mass_matrix, nonlinear_effects, rnea
 from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant, callback_library
 from mrmgen.runtime.simulation.passive import PassiveController
 from mrmgen.runtime.simulation.perturb import perturbed_chain

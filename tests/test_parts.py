@@ -23,7 +23,7 @@ import pytest
 from conftest import EXAMPLE
 
 from mrmgen.config import load, with_overrides
-from mrmgen.runtime import pinocchio_model as pm
+from mrmgen.dynamics import pinocchio_model as pm
 from mrmgen.runtime.ccontroller import cached_c_controller
 from mrmgen.runtime.controller import ReferenceController
 from mrmgen.runtime.simulation.simulate import simulate

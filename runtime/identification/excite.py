@@ -77,7 +77,7 @@ class ExcitationController:
     def __init__(self, chain: Chain, q0, speed: float | None = None, amplitude: float = DEFAULT_AMPLITUDE):
         import pinocchio as pin
 
-        from mrmgen.runtime.pinocchio_model import build_pinocchio
+        from mrmgen.dynamics.pinocchio_model import build_pinocchio
         from mrmgen.runtime.reference import ReferenceModel
 
         self._pin = pin

@@ -8,8 +8,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from mrmgen.dynamics.pinocchio_model import build_pinocchio, rnea
 from mrmgen.hazards import path_mismatch_warning, singularity_warning
-from mrmgen.runtime.pinocchio_model import build_pinocchio, rnea
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.verdict import (  # noqa: F401 (the thresholds, read from here too)
     ACCEPT_FORCE_RATIO,
