@@ -49,7 +49,7 @@ nav:
   - Explanation:
       - The model and its equations: explanation/model.md
       - What each part of the controller does: explanation/ablation.md
-      - Stability of the sampled loop: stability.md
+      - The design stage: design.md
       - Validation: validation.md
       - What the tests check: explanation/tests.md
       - Safety on the physical robot: safety.md

@@ -273,7 +273,7 @@ def _cmd_import_urdf(args) -> int:
     if "estimated from the URDF" in text:
         print(
             "motor data estimated from the URDF's effort and velocity limits (gear ratio, rotor inertia, "
-            "torque limit; marked 'estimated', docs/stability.md): --gear-ratio and --rotor-inertia set them"
+            "torque limit; marked 'estimated', docs/design.md): --gear-ratio and --rotor-inertia set them"
         )
     return EXIT_OK
 
@@ -691,8 +691,8 @@ def _import_urdf_parser(sub) -> None:
         type=float,
         nargs=3,
         metavar=("X", "Y", "Z"),
-        help="interaction point in the tip link frame (m); default the tip link's origin, or its centre of mass "
-        "where the origin lies on the last joint's axis",
+        help="interaction point in the tip link frame (m) (default: the tip link's origin, or its centre of mass "
+        "where the origin lies on the last joint's axis)",
     )
     p.add_argument(
         "--rotor-inertia", type=_positive, nargs="+", metavar="I_M", help="I_m (kg m^2): one for all or one each"

@@ -1,7 +1,7 @@
 """Real arms and legs of example-robot-data, imported with import-urdf's defaults (motor data
 estimated from the URDF's limits) and simulated with the defaults (gains chosen from the arm,
-docs/stability.md): each is accepted. Heavy and light, long and short reach, 3 to 7 joints
-(docs/stability.md lists the arms tried that are not accepted, and why)."""
+docs/design.md): each is accepted. Heavy and light, long and short reach, 3 to 7 joints
+(docs/design.md lists the arms tried that are not accepted, and why)."""
 
 from __future__ import annotations
 
@@ -32,7 +32,7 @@ ARMS = {
     "go1_leg": ("go1_description/urdf/go1.urdf", "trunk", "FL_foot", (0.0, 0.0, 0.0)),  # 3 joints, a leg
 }
 # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
-# slowed impedance (docs/stability.md) needs the paper's 30 s: its intention error is 0.127 of
+# slowed impedance (docs/design.md) needs the paper's 30 s: its intention error is 0.127 of
 # the motion over 8 s, 0.075 over 30 s.
 DURATION = {"ur10": 30.0}
 

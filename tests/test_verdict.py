@@ -184,7 +184,7 @@ def test_a_run_shorter_than_the_motion_ramp_is_not_judged():
     )
 
 
-# the paper's 2-joint gains, written out: on a heavy 7-joint arm at 1 ms they are unstable (docs/stability.md)
+# the paper's 2-joint gains, written out: on a heavy 7-joint arm at 1 ms they are unstable (docs/design.md)
 PAPER_GAINS = {
     "controller.impedance_inertia": 0.05,
     "controller.impedance_damping": 2.0,

@@ -21,7 +21,7 @@ loop.DESIGN_HUMAN, seen at the joint) and the paper's values as the base:
   ratio and its static stiffness G_d (how far a push moves the robot off the estimate of the
   human's intention). s is the smallest value that keeps the delay number
   Gamma = a T_s (g + K_a C_h) / J_r (the torque sensor's one-period lag against the loop's
-  damping, docs/stability.md) below DELAY_NUMBER and g + K_a C_h below OUTER_RATIO K_g1 / J_r;
+  damping, docs/design.md) below DELAY_NUMBER and g + K_a C_h below OUTER_RATIO K_g1 / J_r;
 - weight_bound = torque_limit, torque_rate_limit = 100/s x torque_limit (the paper's 2 N m and
   200 N m/s for its 2 N m);
 - intention.rate: the configured default (the search scales it).
@@ -43,7 +43,7 @@ INNER_RATE = 0.2
 #: largest K_g1 T_s / (I_m beta) when K_g1 is raised with the impedance's slow-down s
 INNER_RATE_MAX = 1.0
 #: largest delay number Gamma = a T_s (g + K_a C_h) / J_r of a default design. One joint alone
-#: loses stability near Gamma = 1 (docs/stability.md); the coupling of a long chain's joints
+#: loses stability near Gamma = 1 (docs/design.md); the coupling of a long chain's joints
 #: through M(q) needs more room: 0.125 keeps every arm of tests/test_stability.py stable at
 #: 1.5 T_s, 0.25 did not (7 joints, 5 kg m^2)
 DELAY_NUMBER = 0.125

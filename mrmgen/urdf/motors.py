@@ -1,4 +1,4 @@
-"""Motor data estimated from a URDF joint's <limit effort velocity> (docs/stability.md, "Motor
+"""Motor data estimated from a URDF joint's <limit effort velocity> (docs/design.md, "Motor
 data"): a URDF names what the joint delivers, not the drive behind it, so these are plausible
 values, marked as estimates in the imported TOML.
 

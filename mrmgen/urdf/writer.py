@@ -69,7 +69,7 @@ def _motor_note(imp: ImportedChain, m, key: str) -> str:
     note = m.notes.get(key, imp.notes[key])
     if note == "estimated":
         limit = f"effort {m.effort:g} N m" if key == "rotor_inertia" else f"velocity {m.velocity:g} rad/s"
-        return f"estimated from the URDF <limit {limit}> (docs/stability.md)"
+        return f"estimated from the URDF <limit {limit}> (docs/design.md)"
     return f"not in a URDF: {note}"
 
 
@@ -78,7 +78,7 @@ _HEAD = [
     "origin) and link inertias (links fixed to a moving link, and everything past the tip with",
     "its joints locked at zero, merged into that link). A URDF has no motor data: the values",
     "marked 'default' are placeholders for your drives and those marked 'estimated' follow from",
-    "the URDF's joint limits (docs/stability.md): edit both for your drives. Friction is motor side",
+    "the URDF's joint limits (docs/design.md): edit both for your drives. Friction is motor side",
     "(N m); a URDF <dynamics> value is joint side, so it is divided by the gear ratio.",
 ]
 
@@ -128,7 +128,7 @@ def as_toml(imp: ImportedChain) -> str:
         controller = table()
         remark(
             controller,
-            "estimated: URDF <limit effort> / gear_ratio per joint (docs/stability.md), "
+            "estimated: URDF <limit effort> / gear_ratio per joint (docs/design.md), "
             f"{TORQUE_LIMIT:g} where the URDF has none",
         )
         put(controller, "torque_limit", data["controller"]["torque_limit"], "N m, motor side")
