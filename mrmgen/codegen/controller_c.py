@@ -345,6 +345,8 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
         "interaction_path": c.interaction_path,  # MODEL.md 9: "motor" keeps the - tau_jf of eq. (35)
         "derived_gains": explain(chain),  # the gains the configuration left out, chosen from the arm
+        "state": f"{chain.name}_ctrl_state",  # controller_law.j2's names for the state and the macros
+        "P": f"{chain.name.upper()}_CTRL",
     }
     return {
         f"{chain.name}_controller.h": render("controller.h.j2", **ctx),
