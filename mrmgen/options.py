@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from mrmgen.buses import BUS_KINDS
+
 
 @dataclass(frozen=True)
 class Key:
@@ -56,6 +58,9 @@ JOINT_KEYS = frozenset(
 
 # Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
 INTERACTION_PATHS = ("link", "motor")
+# One controller for the whole arm, or a firmware per joint module and a head node joined by a
+# bus (docs/bus.md).
+LAYOUTS = ("central", "modules")
 
 SECTIONS: dict[str, dict[str, Key]] = {
     "model": {
@@ -73,6 +78,13 @@ SECTIONS: dict[str, dict[str, Key]] = {
             'where the human\'s torque enters (MODEL.md 9): "link" (the physical robot: the joint torque '
             'sensors measure it, the law is (35) without - tau_jf) or "motor" (the paper\'s eq. (1) and (35))',
             choices=INTERACTION_PATHS,
+        ),
+        "layout": Key(
+            "central",
+            "choice",
+            '"central": one controller for the whole arm; "modules": besides it, a firmware per joint module '
+            "and a head node that exchange the messages of modules/<name>_bus.h every period (docs/bus.md)",
+            choices=LAYOUTS,
         ),
         "sample_period": _num(1e-3, "T_s in seconds (MODEL.md 6)", positive=True),
         "impedance_inertia": _pj(0.05, "M_d per joint, eq. (23)", positive=True),
@@ -295,11 +307,44 @@ SECTIONS: dict[str, dict[str, Key]] = {
             maximum=2**63 - 1,
         ),
     },
+    # The bus between the joint modules and the head of controller.layout = "modules"
+    # (docs/bus.md): the generated firmware does not depend on it, `generate` checks that the
+    # messages of a period fit the bus, `simulate` runs them over it.
+    "bus": {
+        "kind": Key(
+            "ideal",
+            "choice",
+            "the bus (`mrmgen buses`): its bit rate, frame format and overheads; ideal: no overhead, no time",
+            choices=BUS_KINDS,
+        ),
+        "bitrate": _num(0.0, "bit rate of the data (bit/s); 0: the kind's (`mrmgen buses`)", nonneg=True),
+        "latency_s": _num(
+            0.0, "delay of every message after its frames have crossed the bus (s): a gateway, a driver", nonneg=True
+        ),
+        "jitter_s": _num(0.0, "each message is late by a further uniform draw from [0, jitter_s] (s)", nonneg=True),
+        "loss": _num(
+            0.0,
+            "probability that a message is corrupted on the bus; its receivers' checksum rejects it (0 <= loss < 1)",
+            nonneg=True,
+        ),
+        "drift_ppm": _num(
+            0.0,
+            "each module's clock is off by a uniform draw from [-drift_ppm, drift_ppm] parts per million: "
+            "its period differs from the head's",
+            nonneg=True,
+        ),
+        "timeout_s": _num(
+            0.0,
+            "a node that has received no new message from a sender it needs for longer than this stops "
+            "(zero torque, status BUS_TIMEOUT) until it is initialised again (s); 0: 5 sample periods",
+            nonneg=True,
+        ),
+    },
 }
 
 
 # Sections only the simulation reads: they change no generated file.
-SIMULATION_ONLY = frozenset({"human", "plant", "simulation"})
+SIMULATION_ONLY = frozenset({"human", "plant", "simulation", "bus"})
 
 
 class Section:
@@ -352,6 +397,8 @@ def parse_section(name: str, raw: dict, n: int, ck) -> Section:
         for k, (lo, hi) in enumerate(zip(values["position_lower"], values["position_upper"])):
             if not lo < hi:
                 ck.fail(f"controller.position_upper[{k}]", f"must be > position_lower[{k}] = {lo:g}, got {hi:g}")
+    if name == "bus" and not values["loss"] < 1.0:
+        ck.fail("bus.loss", f"must be < 1 (a probability; 1 would lose every message), got {values['loss']:g}")
     return Section(name, values)
 
 

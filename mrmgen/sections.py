@@ -21,6 +21,7 @@ class ControllerSection(Section):
     """[controller]"""
 
     interaction_path: str
+    layout: str
     sample_period: float
     impedance_inertia: tuple[float, ...]
     impedance_damping: tuple[float, ...]
@@ -107,6 +108,18 @@ class SimulationSection(Section):
     seed: int
 
 
+class BusSection(Section):
+    """[bus]"""
+
+    kind: str
+    bitrate: float
+    latency_s: float
+    jitter_s: float
+    loss: float
+    drift_ppm: float
+    timeout_s: float
+
+
 class Sections:
     """The optional sections of a Chain by name, typed: chain.controller, chain.plant, ..."""
 
@@ -135,3 +148,7 @@ class Sections:
     @property
     def simulation(self) -> SimulationSection:
         return cast(SimulationSection, self.sections["simulation"])
+
+    @property
+    def bus(self) -> BusSection:
+        return cast(BusSection, self.sections["bus"])

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from mrmgen.buses import check_sections
 from mrmgen.options import MAX_INTENTION_RULES, MAX_SIMULATION_STEPS, MAX_SIMULATION_VALUES
 
 # Labels further apart than this many widths leave every input between them in one label only,
@@ -89,6 +90,7 @@ def check_chain(ck, joints, sections: dict[str, Any]) -> None:
     problem = simulation_steps_problem(sections["simulation"].duration, ts, n)
     if problem:
         ck.fail("simulation.duration", problem)
+    check_sections(ck, n, sections)  # the module layout's node numbers and bus timeout
 
 
 def check_joints(ck, joints) -> None:

@@ -13,6 +13,11 @@ OK, NONFINITE_INPUT, NONFINITE_INTERNAL, BAD_INIT = (
 )
 # a finite qd or force sample beyond [controller] joint_speed_limit / force_limit: not used, like a non-finite one
 IMPLAUSIBLE_INPUT = STATUS["IMPLAUSIBLE_INPUT"]
+# The nodes of controller.layout = "modules" (docs/bus.md) add two: a message a node needs is
+# older than bus.timeout_s (the node stays stopped until init), and a node it depends on (the head,
+# or a module whose state it reads) reported a non-zero status in its message.
+NODE_STATUS = {**STATUS, "BUS_TIMEOUT": 5, "UPSTREAM_FAULT": 6}
+BUS_TIMEOUT, UPSTREAM_FAULT = NODE_STATUS["BUS_TIMEOUT"], NODE_STATUS["UPSTREAM_FAULT"]
 # Runtime switches in the state (<name>_ctrl_set_flags); init turns every one on. Each switches one
 # part of the law off for an ablation (`mrmgen simulate --without PART`, docs/verdicts.md):
 # ADAPTATION the W2 update of eq. (36), INTENTION the estimate of eq. (15)-(22), FUZZY the term

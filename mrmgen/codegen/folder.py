@@ -53,6 +53,12 @@ def generated_files(
 
     files.update(controller_sources(chain, precision))
     sources = sorted(f for f in files if f.endswith(".c") and f != "example_main.c")
+    if chain.controller.layout == "modules":  # a firmware per joint module and the head (docs/bus.md)
+        from mrmgen.buses import check_fit
+        from mrmgen.codegen.modules_c import modules_sources
+
+        check_fit(chain, precision)
+        files.update(modules_sources(chain, precision, mf))
     files.update(target_sources(chain, precision, sources, mf, t))
     ctx = {"name": chain.name, "precision": precision, "sources": sources}
     files["Makefile"] = render("Makefile.j2", **ctx)
@@ -88,6 +94,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
         "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
+        "layout": chain.controller.layout,  # "modules": modules/ holds a firmware per node (docs/bus.md)
         "warnings": generation_warnings(chain),  # docs/safety.md
     }
 
