@@ -217,6 +217,28 @@ def _cmd_targets(args) -> int:
     return EXIT_OK
 
 
+def _cmd_buses(args) -> int:
+    from mrmgen.buses import BUSES, cycle_budget, frame_time
+
+    if args.config is None:
+        head = f"{'bus':<9} {'data':>11} {'arbitration':>11} {'payload':>8} {'frame time':>18}"
+        print(head + "  (empty to full, worst case)")
+        for b in BUSES.values():
+            if b.bitrate == float("inf"):
+                print(f"{b.name:<9} {'-':>11} {'-':>11} {'-':>8} {'0':>18}  {b.description}")
+                continue
+            nominal = f"{b.nominal_bitrate / 1e6:g} Mbit/s" if b.nominal_bitrate else "-"
+            times = f"{1e6 * frame_time(b, 0):.2f}-{1e6 * frame_time(b, b.max_payload):.2f} us"
+            rate = f"{b.bitrate / 1e6:g} Mbit/s"
+            print(f"{b.name:<9} {rate:>11} {nominal:>11} {b.max_payload:>6} B {times:>18}  {b.description}")
+        return EXIT_OK
+    chain = _load(args.config)
+    for name in BUSES:
+        rate = chain.bus.bitrate if name == chain.bus.kind else 0.0
+        print(cycle_budget(chain.n, chain.controller.sample_period, args.precision, name, rate).table())
+    return EXIT_OK
+
+
 # import-urdf's per-joint flags and the keyword arguments (and error keys) they fill
 _URDF_FLAGS = {"rotor_inertia": "--rotor-inertia", "gear_ratio": "--gear-ratio", "friction": "--friction"}
 
@@ -549,6 +571,16 @@ def _targets_parser(sub) -> None:
     p.set_defaults(run=_cmd_targets)
 
 
+def _buses_parser(sub) -> None:
+    """Adds `mrmgen buses` and its arguments to `sub`."""
+    p = sub.add_parser("buses", help="list the buses of the module layout; with CONFIG, its messages' bus time on each")
+    p.add_argument(
+        "config", nargs="?", help="a configuration: the bytes, frames and bus time of its messages per period"
+    )
+    p.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
+    p.set_defaults(run=_cmd_buses)
+
+
 def _import_urdf_parser(sub) -> None:
     """Adds `mrmgen import-urdf` and its arguments to `sub`."""
     p = sub.add_parser("import-urdf", help="turn the chain between two links of a URDF into a configuration")
@@ -704,6 +736,7 @@ _VERBS = (
     _verify_parser,
     _target_test_parser,
     _targets_parser,
+    _buses_parser,
     _import_urdf_parser,
     _assemble_parser,
     _simulate_parser,

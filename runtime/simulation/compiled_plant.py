@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
+import math
 import re
 import tempfile
 from dataclasses import replace
@@ -324,6 +325,22 @@ class CompiledPlant:
         self.tau[:] = tau
         if self._lib.cplant_period(self._sref, self.t, self._tau_p):
             raise PlantError(f"plant diverged after t = {self.t:.4f} s")
+
+    def advance_for(self, duration: float, tau) -> None:
+        """Hold `tau` for `duration` s (up to a period) from the time of the last sense() or
+        advance_for(), in RK4 steps of equal length no longer than the period's: for torques that
+        change within a period (the module layout's bus loop)."""
+        self.tau[:] = tau
+        steps = max(1, math.ceil(duration / self.h - 1e-9))
+        s = self._s
+        s.nsub, s.h = steps, duration / steps
+        try:
+            failed = self._lib.cplant_period(self._sref, self.t, self._tau_p)
+        finally:
+            s.nsub, s.h = self.substeps, self.h
+        if failed:
+            raise PlantError(f"plant diverged after t = {self.t:.4f} s")
+        self.t += duration
 
     def loop(self, ctrl, N: int, noise: np.ndarray, weight_every: int = 10, progress=None) -> dict:
         """The closed loop with a double-precision CController `ctrl` for N periods, in one

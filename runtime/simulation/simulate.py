@@ -135,13 +135,25 @@ def run(
     else:
         pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
     noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
+    shown = None if progress else False  # on a terminal only
+    if chain.controller.layout == "modules":  # the module firmware over the bus (bus_loop.py)
+        from mrmgen.runtime.simulation.bus_loop import modules_loop
+
+        log, timing, bus = modules_loop(
+            chain, controller, pl, q0, N, noise, weight_every, shown, seed, precision, {p: p not in off for p in PARTS}
+        )
+        t = np.arange(N) * ts
+        settings = _settings(pl, t, N * ts, seed, sorted(off), "c", q0, plant) | {"bus": bus}
+        return Trajectory(
+            chain=chain, controller="c", t=t, q_h=pl.human.intended_joints(t), w_t=t[::weight_every],
+            settings=settings, timing=timing, **log,
+        )  # fmt: skip
     if isinstance(controller, str):
         ctrl = make_controller(chain, q0, controller, precision=precision, work_dir=work_dir, target=target, **switches)
     else:  # a ready controller object (e.g. a CController on a built library)
         ctrl = controller
         ctrl.reset(q0)
         ctrl.set_switches(**{p: p not in off for p in PARTS})
-    shown = None if progress else False  # on a terminal only
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
         log, timing = _compiled_loop(pl, ctrl, N, noise, weight_every, shown)
     else:
@@ -262,6 +274,7 @@ def _settings(plant, t, duration, seed, without, kind, q0, plant_kind) -> dict:
         "intention": "intention" not in without,
         "without": list(without),  # the parts of the law switched off (--without)
         "controller": kind,
+        "controller_layout": plant.chain.controller.layout,  # "modules": the bus in "bus" (docs/bus.md)
         "initial_position_rad": q0.tolist(),
         "plant": plant_kind,
     }
