@@ -229,8 +229,8 @@ def _cmd_buses(args) -> int:
                 continue
             nominal = f"{b.nominal_bitrate / 1e6:g} Mbit/s" if b.nominal_bitrate else "-"
             times = f"{1e6 * frame_time(b, 0):.2f}-{1e6 * frame_time(b, b.max_payload):.2f} us"
-            rate = f"{b.bitrate / 1e6:g} Mbit/s"
-            print(f"{b.name:<9} {rate:>11} {nominal:>11} {b.max_payload:>6} B {times:>18}  {b.description}")
+            data = f"{b.bitrate / 1e6:g} Mbit/s"
+            print(f"{b.name:<9} {data:>11} {nominal:>11} {b.max_payload:>6} B {times:>18}  {b.description}")
         return EXIT_OK
     chain = _load(args.config)
     for name in BUSES:

@@ -23,6 +23,7 @@ _SECTION_INTRO = {
     "human": "The simulated human (MODEL.md 8).",
     "plant": "The simulated robot: true parameters, interaction path and sensors (MODEL.md 7, 9).",
     "simulation": "The closed-loop run itself.",
+    "bus": 'The bus between the joint modules and the head of `controller.layout = "modules"` ([the bus](../bus.md)).',
 }
 
 

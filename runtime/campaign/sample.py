@@ -72,7 +72,9 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
     row.update(task["values"])
     t0, c0 = time.perf_counter(), time.process_time()
     try:
-        ctrl = CController(task["lib"], chain, chain.simulation.initial_position)
+        # the module layout runs its own firmware (compiled once per configuration, bus_loop.py)
+        central = chain.controller.layout == "central"
+        ctrl = CController(task["lib"], chain, chain.simulation.initial_position) if central else "c"
         tr = run(chain, controller=ctrl, duration=task["duration"], seed=task["seed"], plant=task["plant"])
         row.update(metric_columns(metrics(tr)))
         row["diverged"] = False

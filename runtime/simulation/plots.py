@@ -20,7 +20,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
 
-from mrmgen.status import STATUS
+from mrmgen.status import NODE_STATUS, STATUS
 
 _LABELS = ("N", "Nm", "Z", "Pm", "P")
 MAX_POINTS = 1500  # per line: a 7.5 in wide figure at 100 dpi has 750 pixel columns
@@ -315,7 +315,8 @@ def _status_codes(t, status, tr, out, written) -> None:
                       span=_span(tr))  # fmt: skip
     a = ax[0, 0]
     a.step(t, status, where="post", color="#d62728" if np.any(status) else _C_Q, lw=1.0)
-    codes = sorted(STATUS.items(), key=lambda kv: kv[1])
+    names = NODE_STATUS if tr.chain.controller.layout == "modules" else STATUS
+    codes = sorted(names.items(), key=lambda kv: kv[1])
     a.set_yticks([v for _, v in codes], [k for k, _ in codes], fontsize=6)
     a.set_ylim(-0.4, max(v for _, v in codes) + 0.4)
     _note(a, f"{int(np.count_nonzero(status))} of {len(status)} steps not OK")

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
-from mrmgen.status import STATUS
+from mrmgen.status import NODE_STATUS, STATUS
 
 if TYPE_CHECKING:
     from mrmgen.runtime.simulation.simulate import Trajectory
@@ -88,6 +88,11 @@ _STATUS_CAUSES = {
         ("controller.sample_period", "controller.adaptation_gain"),
     ),
     "BAD_INIT": ("the controller could not start from the initial position", ("simulation.initial_position",)),
+    "BUS_TIMEOUT": (
+        "a node's messages stopped arriving for longer than the bus timeout, and it stopped",
+        ("bus.timeout_s", "bus.loss", "bus.latency_s"),
+    ),
+    "UPSTREAM_FAULT": ("a node stopped the modules that depend on it", ("bus.loss", "bus.timeout_s")),
 }
 #: The plant key behind the controller's kinematic-model floor (the true axes differ from the model's).
 FLOOR_KEY = "plant.axis_misalignment_deg"
@@ -116,11 +121,12 @@ def run_diagnostics(tr: Trajectory, m: dict) -> dict:
     floored = math.isfinite(floor_ratio) and floor_ratio >= ACCEPT_INTENTION_RATIO
     e = np.linalg.norm(tr.x_hat - tr.x_hd, axis=1)
     allowed_e = ACCEPT_INTENTION_RATIO * motion + (floor_m if floored else 0.0)
-    codes = np.bincount(np.clip(tr.status, 0, None), minlength=max(STATUS.values()) + 1)
+    names = NODE_STATUS if tr.chain.controller.layout == "modules" else STATUS  # the nodes' two more
+    codes = np.bincount(np.clip(tr.status, 0, None), minlength=max(names.values()) + 1)
     step = np.array(tr.chain.controller.torque_rate_limit, float) * tr.settings["sample_period_s"]
     rate_limited = np.any(np.abs(np.diff(tr.tau, axis=0)) >= step * (1 - 1e-6), axis=1)
     return {
-        "status_counts": {name: int(codes[c]) for name, c in STATUS.items()},
+        "status_counts": {name: int(codes[c]) for name, c in names.items()},
         "torque_rate_limited_fraction": float(np.mean(rate_limited)) if len(rate_limited) else 0.0,
         "kinematic_floor_ratio": floor_ratio,
         "motion_ramp_s": float(tr.chain.human.ramp_time),
@@ -233,7 +239,21 @@ def acceptance(m: dict) -> dict:
     else:
         why = "; ".join(f"likely {c['cause']}: change {', '.join(c['keys'])}" for c in out["causes"])
         out["verdict"] = "not accepted: " + "; ".join(texts) + (f"; {why}" if why else "")
+    if "bus" in m:  # the module layout: the verdict names the bus it ran over
+        out["verdict"] += f" [{bus_summary(m['bus'])}]"
     return out
+
+
+def bus_summary(bus: dict) -> str:
+    """One line on the bus of a module-layout run: what it was, what it lost."""
+    text = (
+        f"modules over {bus['kind']}: latency {1e3 * bus['latency_s']:g} ms, jitter {1e3 * bus['jitter_s']:g} ms, "
+        f"loss {100 * bus['loss']:g} %, drift {bus['drift_ppm']:g} ppm; {bus['messages_lost']} of "
+        f"{bus['messages_sent']} messages lost, {bus['timeouts']} nodes timed out"
+    )
+    if bus["first_timeout_s"] is not None:
+        text += f" (first at t = {bus['first_timeout_s']:.3g} s)"
+    return text
 
 
 def json_safe(x):
