@@ -100,7 +100,7 @@ def bus_loop(pl, nodes, N: int, noise, weight_every: int, shown, seed: int):
     stepped = [True] * n  # stepped since its last tick
     stats = dict.fromkeys(("deadline_steps", "head_timer_steps", "max_target_age"), 0)
     first_timeout: list[float] = []
-    state = {"t": 0.0, "out": pl.sense(0.0), "k": 0, "status": 0}
+    state = {"t": 0.0, "out": pl.sense(0.0), "k": 0, "status": 0, "steps": 0}
     x0 = state["out"][sl_x].copy()
 
     def reading(i: int) -> tuple[float, float, float]:
@@ -108,6 +108,7 @@ def bus_loop(pl, nodes, N: int, noise, weight_every: int, shown, seed: int):
         return y[i] + e[i], y[n + i] + e[n + i], out[sl_tc][i] + e[2 * n + i]
 
     def note(st: int, t: float) -> None:
+        state["steps"] += 1
         if st and not state["status"]:
             state["status"] = st
         if st == _TIMEOUT and not first_timeout:
@@ -161,7 +162,7 @@ def bus_loop(pl, nodes, N: int, noise, weight_every: int, shown, seed: int):
     t_start = time.perf_counter()
     for k in range(N):
         t_k, t_next = k * ts, (k + 1) * ts
-        state.update(k=k, status=0, t=t_k, out=pl.sense(t_k))
+        state.update(k=k, status=0, steps=0, t=t_k, out=pl.sense(t_k))
         out = state["out"]
         Q[k], QD[k], TC[k], F[k], X[k], XHD[k] = pl.y[:n], pl.y[n:], out[sl_tc], out[sl_f], out[sl_x], out[sl_xhd]
         logged = False
@@ -181,7 +182,7 @@ def bus_loop(pl, nodes, N: int, noise, weight_every: int, shown, seed: int):
             pl.advance(tau_now)
         else:
             pl.advance_for(t_next - state["t"], tau_now)
-        ST[k] = state["status"]
+        ST[k] = state["status"] if state["steps"] or k == 0 else ST[k - 1]  # no step: the status held too
         QDES[k], XHAT[k] = head.desired()
         ZS[k] = [mod.internals()["z"] for mod in mods]
         if k % weight_every == 0:
