@@ -51,6 +51,7 @@ nav:
       - What the tests check: explanation/tests.md
       - Safety on the physical robot: safety.md
       - Modules: modules.md
+      - Firmware per module, over a bus: bus.md
       - Campaigns: campaigns.md
       - Benchmarks: explanation/benchmarks.md
       - Layout: explanation/layout.md
