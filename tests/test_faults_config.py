@@ -223,12 +223,13 @@ def _identifiers(files: dict[str, str]) -> set[str]:
 @pytest.mark.slow
 def test_robot_names_that_collide_with_generated_names_are_refused():
     """Every robot name N for which some generated `N_suffix` (or `N.upper()_SUFFIX`) equals a name
-    the templates or CasADi emit themselves, found from the generated sources of both precisions
-    and of a chain with more than 3 joints (which adds code)."""
+    the templates or CasADi emit themselves, found from the generated sources of both precisions,
+    of a chain with more than 3 joints (which adds code) and of the module layout (modules/)."""
     probe = "zq"
     names: set[str] = set()
     for n in (1, 4):
         data = random_config(n, 0, name=probe)
+        data["controller"] = {"layout": "modules"}
         for prec in ("double", "float"):
             names |= _identifiers(generated_files(from_dict(data), prec))
     dependent = {t for t in names if t.startswith((probe + "_", probe.upper() + "_"))}

@@ -288,3 +288,40 @@ def test_the_ideal_cycle_runs_clean_under_sanitizers(tmp_path):
     assert r.returncode == 0 and r.stderr == "", r.stderr
     bad, total = r.stdout.split()
     assert int(bad) == 0 and float(total) > 0.0
+
+
+def test_a_node_whose_messages_stop_for_longer_than_its_timeout_stays_stopped(paper_nodes):
+    """A module stepping with the target it holds: fine while it is at most `timeout` periods old,
+    BUS_TIMEOUT (zero torque) beyond, and still after fresh targets, until init; its STATE then
+    says BUS_TIMEOUT. The head alike with a module's states (the nodes initialised together:
+    init restarts a node's sequence numbers, which its receivers would drop as old)."""
+    _, nodes = paper_nodes
+    timeout = NODE_STATUS["BUS_TIMEOUT"]
+    nodes.reset([0.4, 1.2])
+    nodes.set_timeout(3)
+    mod1 = nodes.modules[0]
+
+    def period(deliver: bool) -> tuple[int, float]:
+        """A period of module 1's, its target delivered or not: (its status, its torque)."""
+        for mod, q in zip(nodes.modules, (0.4, 1.2)):
+            nodes.head.receive(mod.sense(q, 0.0, 0.0)[1])
+        _, targets = nodes.head.step([0.0, 0.0, 0.0])
+        if deliver:
+            mod1.receive(targets[0])
+        tau, status = mod1.step(0.4, 0.0, 0.0)
+        assert status == OK or tau == 0.0
+        return status, tau
+
+    assert period(True)[0] == OK
+    assert [period(False)[0] for _ in range(4)] == [OK, OK, OK, timeout]
+    assert period(True)[0] == timeout and mod1.sense(0.4, 0.0, 0.0)[0] == timeout
+    nodes.reset([0.4, 1.2])  # together: init restarts a node's sequence numbers
+    nodes.set_timeout(3)
+    assert period(True)[0] == OK
+    for _ in range(4):  # module 2's states stop reaching the head
+        nodes.head.receive(mod1.sense(0.4, 0.0, 0.0)[1])
+        status, _ = nodes.head.step([0.0, 0.0, 0.0])
+    assert status == timeout
+    for mod, q in zip(nodes.modules, (0.4, 1.2)):
+        nodes.head.receive(mod.sense(q, 0.0, 0.0)[1])
+    assert nodes.head.step([0.0, 0.0, 0.0])[0] == timeout
