@@ -66,7 +66,7 @@ C_RESERVED = {
 # Robot names N for which a generated name N_<suffix> is one the templates or CasADi emit on their
 # own (ctl_real, model_fk, casadi_real): the build would fail on a redefinition.
 # tests/test_faults_config.py recomputes this set from the generated sources.
-C_COLLIDING = {"casadi", "ctl", "model"}
+C_COLLIDING = {"casadi", "ctl", "l", "model"}  # l: the step's array l_idc beside the model's <name>_idc
 
 
 class ConfigError(ValueError):
