@@ -414,7 +414,10 @@ def run(
     duration = duration if duration is not None else chain.simulation.duration
     log(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
     q0 = chain.simulation.initial_position
-    if precision == "double":  # the controller of [2/5]: simulate would generate the same
+    ctrl: Any
+    if chain.controller.layout == "modules":  # the nodes of modules/, compiled by the simulation
+        ctrl = "c"
+    elif precision == "double":  # the controller of [2/5]: simulate would generate the same
         ctrl = folder_controller(folder.path, chain, q0, cc=cc)
     else:  # the simulation runs the double controller
         ctrl = build_c_controller(chain, q0, cc=cc)
