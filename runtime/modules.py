@@ -197,8 +197,6 @@ class Nodes(FlagSwitches):
         self._apply_flags()
 
     def _apply_flags(self) -> None:
-        if not hasattr(self, "head"):  # set_switches before the nodes exist
-            return
         flags = self._flags()
         for node in (self.head, *self.modules):
             node.set_flags(flags)

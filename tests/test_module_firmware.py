@@ -213,7 +213,8 @@ def recorded_run(chain, steps: int, seed: int = 0) -> dict:
 def test_the_modules_on_an_ideal_bus_give_the_central_torques(key):
     """Every module's and the head's step on the inputs the central controller read in a loop,
     every message of the period delivered before it is used: the same torques to 1e-12 (they are
-    the same operations on the same numbers; measured: 0), with intention and adaptation active."""
+    the same operations on the same numbers; measured: 0, `pytest -s` prints it), with intention
+    and adaptation active."""
     chain = modular(CHAINS[key])
     rec = recorded_run(chain, STEPS)
     nodes = IdealBus(cached_node_library(chain), chain, rec["q0"])
@@ -224,6 +225,7 @@ def test_the_modules_on_an_ideal_bus_give_the_central_torques(key):
         for name, got in (("tau", tau), ("z", nodes.z)):  # z: the law before the limits clamp it
             want = rec[name][k]
             worst[name] = max(worst[name], float(np.max(np.abs(got - want))) / max(float(np.max(np.abs(want))), 1e-300))
+    print(f"{key}: worst relative difference from the central controller: tau {worst['tau']:.3g}, z {worst['z']:.3g}")
     assert worst["tau"] <= EQUIVALENCE and worst["z"] <= EQUIVALENCE, worst
     assert np.max(np.abs(nodes.W1 - rec["W1"])) <= EQUIVALENCE * np.max(np.abs(rec["W1"]))
     assert np.max(np.abs(nodes.W2 - rec["W2"])) <= EQUIVALENCE * np.max(np.abs(rec["W2"]))
