@@ -80,6 +80,14 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
             }
         )
     extra = {"catalogue_sha256": dict(chain.catalogues)} if chain.catalogues else {}  # module catalogue files
+    if chain.controller.layout == "modules":  # the nodes of modules/ and their messages (docs/bus.md)
+        from mrmgen.codegen.modules_c import node_names
+        from mrmgen.messages import MESSAGES
+
+        extra["modules"] = {
+            "nodes": node_names(chain),
+            "message_bytes": {m.name: m.size(precision) for m in MESSAGES},
+        }
     return {
         **extra,
         "generator": GENERATOR,
