@@ -79,7 +79,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
                 "layout": "dense, column-major",
             }
         )
-    extra = {"catalogue_sha256": dict(chain.catalogues)} if chain.catalogues else {}  # module catalogue files
+    extra: dict = {"catalogue_sha256": dict(chain.catalogues)} if chain.catalogues else {}  # module catalogue files
     if chain.controller.layout == "modules":  # the nodes of modules/ and their messages (docs/bus.md)
         from mrmgen.codegen.modules_c import node_names
         from mrmgen.messages import MESSAGES
