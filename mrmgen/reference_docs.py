@@ -24,6 +24,7 @@ _SECTION_INTRO = {
     "plant": "The simulated robot: true parameters, interaction path and sensors (MODEL.md 7, 9).",
     "scene": "The world around the robot: a plane the tool can touch (the MuJoCo engine only, docs/mujoco.md).",
     "simulation": "The closed-loop run itself.",
+    "bus": 'The bus between the joint modules and the head of `controller.layout = "modules"` ([the bus](../bus.md)).',
 }
 
 

@@ -55,6 +55,12 @@ def generated_files(
 
     files.update(controller_sources(chain, precision))
     sources = sorted(f for f in files if f.endswith(".c") and f != "example_main.c")
+    if chain.controller.layout == "modules":  # a firmware per joint module and the head (docs/bus.md)
+        from mrmgen.buses import check_fit
+        from mrmgen.codegen.modules_c import modules_sources
+
+        check_fit(chain, precision)
+        files.update(modules_sources(chain, precision, mf))
     files.update(target_sources(chain, precision, sources, mf, t))
     ctx = {"name": chain.name, "precision": precision, "sources": sources}
     files["Makefile"] = render("Makefile.j2", **ctx)
@@ -75,7 +81,15 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
                 "layout": "dense, column-major",
             }
         )
-    extra = {"catalogue_sha256": dict(chain.catalogues)} if chain.catalogues else {}  # module catalogue files
+    extra: dict = {"catalogue_sha256": dict(chain.catalogues)} if chain.catalogues else {}  # module catalogue files
+    if chain.controller.layout == "modules":  # the nodes of modules/ and their messages (docs/bus.md)
+        from mrmgen.codegen.modules_c import node_names
+        from mrmgen.messages import MESSAGES
+
+        extra["modules"] = {
+            "nodes": node_names(chain),
+            "message_bytes": {m.name: m.size(precision) for m in MESSAGES},
+        }
     return {
         **extra,
         "generator": GENERATOR,
@@ -91,6 +105,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
         "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
+        "layout": chain.controller.layout,  # "modules": modules/ holds a firmware per node (docs/bus.md)
         "design": chain.design.as_json(),  # the gains, their sources, feasibility, predicted stability
         "warnings": design_warnings(chain.design),  # docs/safety.md
     }

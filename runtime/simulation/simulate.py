@@ -37,6 +37,7 @@ from mrmgen.soundness import simulation_steps_problem
 from mrmgen.status import PARTS
 
 if TYPE_CHECKING:
+    from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
     from mrmgen.runtime.simulation.plant import Plant
 
 PLANTS = ("compiled", "reference")  # compiled_plant.CompiledPlant, plant.Plant (Pinocchio from Python)
@@ -146,6 +147,21 @@ def run(
             "(mrmgen's own plant has no contact)"
         )
     compiled = plant == "compiled" and engine == "mrmgen"
+    shown = None if progress else False  # on a terminal only
+    if chain.controller.layout == "modules":  # the module firmware over the bus (bus_loop.py)
+        from mrmgen.runtime.simulation.bus_loop import modules_loop
+
+        pl = _plant(chain, q0, seed, substeps, engine, compiled, plant_backend)
+        noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
+        log, timing, bus = modules_loop(
+            chain, controller, pl, q0, N, noise, weight_every, shown, seed, precision, {p: p not in off for p in PARTS}
+        )
+        t = np.arange(N) * ts
+        settings = _settings(pl, t, N * ts, seed, sorted(off), "c", q0, plant) | {"bus": bus, "engine": engine}
+        return Trajectory(
+            chain=chain, controller="c", t=t, q_h=pl.human.intended_joints(t), w_t=t[::weight_every],
+            settings=settings, timing=timing, **log,
+        )  # fmt: skip
     if isinstance(controller, str):
         with ThreadPoolExecutor(1) as pool:  # a first run compiles the plant's kernel beside the controller
             kernel = pool.submit(kernel_library, chain.n) if compiled else None
@@ -158,18 +174,8 @@ def run(
         ctrl = controller
         ctrl.reset(q0)
         ctrl.set_switches(**{p: p not in off for p in PARTS})
-    if engine == "mujoco":
-        from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
-
-        pl: Plant | CompiledPlant | MujocoPlant = MujocoPlant(chain, q0, seed=seed, substeps=substeps)
-    elif compiled:
-        pl = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
-    else:
-        from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
-
-        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=plant_backend)
+    pl = _plant(chain, q0, seed, substeps, engine, compiled, plant_backend)
     noise = sensor_errors(chain.plant, chain.n, seed, N)  # added to what the controller reads
-    shown = None if progress else False  # on a terminal only
     if isinstance(pl, CompiledPlant) and not profile and getattr(ctrl, "dtype", None) == np.float64:
         log, timing = _compiled_loop(pl, ctrl, N, noise, weight_every, shown)
     else:
@@ -191,6 +197,21 @@ def run(
         timing=timing,
         **log,
     )
+
+
+def _plant(
+    chain: Chain, q0, seed: int, substeps, engine: str, compiled: bool, backend: str
+) -> Plant | CompiledPlant | MujocoPlant:
+    """The true plant the loop integrates: MuJoCo's, the compiled one, or the reference."""
+    if engine == "mujoco":
+        from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
+
+        return MujocoPlant(chain, q0, seed=seed, substeps=substeps)
+    if compiled:
+        return CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
+
+    return Plant(chain, q0, seed=seed, substeps=substeps, backend=backend)
 
 
 def _periods(duration: float, ts: float, n: int) -> int:
@@ -300,6 +321,7 @@ def _settings(plant, t, duration, seed, without, kind, q0, plant_kind) -> dict:
         "intention": "intention" not in without,
         "without": list(without),  # the parts of the law switched off (--without)
         "controller": kind,
+        "controller_layout": plant.chain.controller.layout,  # "modules": the bus in "bus" (docs/bus.md)
         "initial_position_rad": q0.tolist(),
         "plant": plant_kind,
     }
