@@ -50,3 +50,26 @@ def recorded_inputs(chain: Chain) -> dict:
         )
     )
     return {"model": model, "q0": q0, "ctrl": {"q": q, "qd": qd, "tau_c": tau_c, "force": force}}
+
+
+def recorded_node_inputs(chain: Chain) -> dict:
+    """What the node test programs of controller.layout = "modules" replay (docs/targets.md): the
+    sensors and the force of `recorded_inputs`, and the head's targets for every module, made up
+    rather than computed (the modules' programs need no head): references off the recorded motion
+    by up to the outermost labels of e and ed (so that the law visits every membership of S1), a
+    reference acceleration and an interaction torque, all smooth and ramped in like the force."""
+    rec = recorded_inputs(chain)
+    c, n = chain.controller, chain.n
+    ctrl = rec["ctrl"]
+    t = np.arange(CTRL_STEPS) * c.sample_period
+    ramp = np.minimum(1.0, t / 0.1)[:, None]
+    phase = np.linspace(0.5, 2.5, n)
+    e_amp = max([abs(x) for x in c.error_centres] + [c.error_width])
+    r_amp = max([abs(x) for x in c.rate_centres] + [c.rate_width])
+    targets = {
+        "q_d": ctrl["q"] + e_amp * ramp * np.sin(2 * np.pi * 1.1 * t[:, None] + phase),
+        "qd_d": ctrl["qd"] + r_amp * ramp * np.sin(2 * np.pi * 0.9 * t[:, None] + 2 * phase),
+        "qdd_d": 2.0 * ramp * np.cos(2 * np.pi * 0.7 * t[:, None] + phase),
+        "tau_jf": 0.2 * ramp * np.sin(2 * np.pi * 0.4 * t[:, None] + phase),
+    }
+    return {"q0": rec["q0"], "ctrl": {**ctrl, **targets}}

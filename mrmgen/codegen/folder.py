@@ -56,9 +56,11 @@ def generated_files(
     if chain.controller.layout == "modules":  # a firmware per joint module and the head (docs/bus.md)
         from mrmgen.buses import check_fit
         from mrmgen.codegen.modules_c import modules_sources
+        from mrmgen.codegen.node_target_c import node_target_sources
 
         check_fit(chain, precision)
         files.update(modules_sources(chain, precision, mf))
+        files.update(node_target_sources(chain, precision, t))  # modules/target/: the nodes' programs
     files.update(target_sources(chain, precision, sources, mf, t))
     ctx = {"name": chain.name, "precision": precision, "sources": sources}
     files["Makefile"] = render("Makefile.j2", **ctx)

@@ -296,6 +296,10 @@ def target_test(
     the report's `warnings` say whether a step fits in T_s at `clock_hz` (default: the target's)."""
     from mrmgen.codegen.folder import generate_folder
 
+    if chain.controller.layout == "modules":  # every node's firmware on its own (node_target.py)
+        from mrmgen.runtime.validation.node_target import node_target_test
+
+        return node_target_test(chain, precision, work_dir, timeout, clock_hz, target_name)
     t: Target = target(target_name)
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(work_dir) if work_dir is not None else Path(tmp) / chain.name
