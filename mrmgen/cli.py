@@ -355,10 +355,17 @@ def _cmd_simulate(args) -> int:
     if "target" in m:  # processor in the loop: the measured cost per step against T_s
         c = m["target"]
         print(
-            f"  on {c['target']} ({c['precision']}): {c['mean_per_step']:.0f} {c['unit']} per step on average, "
+            f"  on {c['target']} ({c['precision']}){', ' + c['node'] if 'node' in c else ''}: "
+            f"{c['mean_per_step']:.0f} {c['unit']} per step on average, "
             f"{c['max_per_step']:.0f} at most; {c['fraction_of']}: {100 * c['fraction_of_period']:.3g} % of T_s"
             + (f" at {c['clock_hz'] / 1e6:g} MHz" if c["unit"] == "instructions" else "")
         )
+        for label, node in c.get("nodes", {}).items():  # the module layout: a processor per node
+            print(
+                f"    {label}: {node['mean_per_step']:.0f} per step, {node['mean_per_period']:.0f} per period of "
+                f"its calls on average, {node['max_per_period']:.0f} at most: "
+                f"{100 * node['fraction_of_period']:.3g} % of T_s"
+            )
         if c["fraction_of_period"] > 1:
             _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")

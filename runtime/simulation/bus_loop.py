@@ -219,10 +219,14 @@ def bus_loop(pl, nodes, N: int, noise, weight_every: int, shown, seed: int):
     return log, {"loop_s": wall}, metrics
 
 
-def modules_loop(chain, controller, pl, q0, N: int, noise, weight_every: int, shown, seed: int, precision: str, on):
+def modules_loop(
+    chain, controller, pl, q0, N: int, noise, weight_every: int, shown, seed: int, precision: str, on, **where
+):
     """bus_loop with the chain's node library (compiled once per configuration and precision;
     `controller` "c", or a runtime.modules.Nodes to reuse; `on` its switches), after the checks
-    of the layout."""
+    of the layout; `controller` "target": every node on its own emulator (runtime/node_pil.py;
+    `where`: its `target` and `work_dir`), stopped when the loop ends, however it ends, and the
+    timing gains each node's cost ("target")."""
     from mrmgen.buses import check_fit
     from mrmgen.errors import SimulationInputError
     from mrmgen.runtime.modules import Nodes, cached_node_library
@@ -236,9 +240,23 @@ def modules_loop(chain, controller, pl, q0, N: int, noise, weight_every: int, sh
     elif controller == "c":
         check_fit(chain, precision)  # the messages of a period must fit the sample period on the bus
         nodes = Nodes(cached_node_library(chain, precision), chain, q0, precision)
+    elif controller == "target":  # processor in the loop, a processor per node (docs/targets.md)
+        from mrmgen.runtime.node_pil import TargetNodes
+        from mrmgen.targets import DEFAULT_TARGET
+
+        check_fit(chain, precision)
+        nodes = TargetNodes(chain, q0, where.get("target") or DEFAULT_TARGET, precision, where.get("work_dir"))
     else:
         raise SimulationInputError(
-            f'controller.layout = "modules" runs the generated module firmware (controller "c"), not {controller!r}'
+            f'controller.layout = "modules" runs the generated module firmware (controller "c" on the host, '
+            f'"target" on emulated processors), not {controller!r}'
         )
-    nodes.set_switches(**on)
-    return bus_loop(pl, nodes, N, noise, weight_every, shown, seed)
+    try:
+        nodes.set_switches(**on)
+        log, timing, metrics = bus_loop(pl, nodes, N, noise, weight_every, shown, seed)
+        if hasattr(nodes, "cost_summary"):  # on the targets: each node's measured cost
+            timing["target"] = nodes.cost_summary()
+    finally:
+        if controller == "target":  # made here: stop every emulator
+            getattr(nodes, "close")()  # noqa: B009 (beyond runtime.modules.Nodes)
+    return log, timing, metrics

@@ -140,12 +140,14 @@ def run(
         from mrmgen.runtime.simulation.bus_loop import modules_loop
 
         log, timing, bus = modules_loop(
-            chain, controller, pl, q0, N, noise, weight_every, shown, seed, precision, {p: p not in off for p in PARTS}
-        )
+            chain, controller, pl, q0, N, noise, weight_every, shown, seed, precision, {p: p not in off for p in PARTS},
+            target=target, work_dir=work_dir,
+        )  # fmt: skip
         t = np.arange(N) * ts
-        settings = _settings(pl, t, N * ts, seed, sorted(off), "c", q0, plant) | {"bus": bus}
+        kind = "target" if "target" in timing else "c"  # each node on its own emulated processor, or the host
+        settings = _settings(pl, t, N * ts, seed, sorted(off), kind, q0, plant) | {"bus": bus}
         return Trajectory(
-            chain=chain, controller="c", t=t, q_h=pl.human.intended_joints(t), w_t=t[::weight_every],
+            chain=chain, controller=kind, t=t, q_h=pl.human.intended_joints(t), w_t=t[::weight_every],
             settings=settings, timing=timing, **log,
         )  # fmt: skip
     if isinstance(controller, str):
