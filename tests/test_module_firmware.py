@@ -49,7 +49,8 @@ def test_the_layout_adds_modules_and_leaves_the_central_controller_as_it_was():
     chain = load(EXAMPLE)
     central, modules = generated_files(chain), generated_files(modular(chain))
     extra = sorted(set(modules) - set(central))
-    assert all(f.startswith("modules/") for f in extra) and len(extra) == 14  # bus.h, Makefile, 2 x 2 per node
+    firmware = [f for f in extra if not f.startswith("modules/target/")]  # modules/target/: tests/test_node_target.py
+    assert all(f.startswith("modules/") for f in extra) and len(firmware) == 14  # bus.h, Makefile, 2 x 2 per node
     for f in central:
         if f != "manifest.json":
             assert modules[f] == central[f], f

@@ -96,7 +96,7 @@ class NodesReport(TargetReport):
             if t.counts_cycles:
                 w = timing_warning(node.period_cost, self.clock_hz, self.sample_period)
                 if w:
-                    out.append(f"{node.label}: {w.replace('one controller step', 'its calls of a period')}")
+                    out.append(f"{node.label}: {w.replace('one controller step takes', 'its calls of a period take')}")
             elif node.period_cost * 1e-9 > self.sample_period:
                 out.append(
                     f"{node.label}: its calls of a period take {node.period_cost / 1e3:.4g} us of emulated time on "
