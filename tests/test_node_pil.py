@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import os
+import shlex
 import shutil
 import signal
 import subprocess
@@ -167,13 +168,16 @@ def test_a_node_that_hangs_is_named_not_waited_for(chain, monkeypatch):
 @pytest.mark.slow
 @needs_target("cortex-m4")
 def test_a_failing_run_stops_every_emulator(tmp_path, chain):
-    """Every node's emulator ends after 3 s (a `timeout` around it): the loop's error names a node,
-    and no process of the run is left."""
+    """Module 2's emulator ends after 3 s (a `timeout` around it): the loop's error names it, and
+    the others, which would go on, are stopped: no process of the run is left."""
     t = TARGETS["cortex-m4"]
-    dying = replace(t, run=("timeout", "3", *t.run))
-    with pytest.raises(BuildError, match="stopped answering: it exited with status"):
+    qemu = shlex.join(t.run)
+    script = f'case "$0" in *module2_pil.elf) exec timeout 3 {qemu} "$0";; *) exec {qemu} "$0";; esac'
+    dying = replace(t, run=("sh", "-c", script))
+    with pytest.raises(BuildError, match=r"module 2 \(paper_2dof_module2_pil.elf .*exited with status") as e:
         run(chain, controller="target", target=dying, precision="float", duration=30.0, work_dir=tmp_path)
-    assert _processes_under(tmp_path) == []
+    # while the error (and the loop's frames in its traceback) lives: stopped by the loop, not a finalizer
+    assert e.tb is not None and _processes_under(tmp_path) == []
 
 
 @pytest.mark.target

@@ -83,14 +83,15 @@ def _symbols(nm: str, elf: Path) -> set[str]:
     return {line.split()[-1] for line in out.splitlines() if line.strip()}
 
 
+@pytest.mark.parametrize("precision", ["float", pytest.param("double", marks=pytest.mark.slow)])
 @pytest.mark.parametrize("name", EVERY_TARGET)
-def test_every_node_builds_alone_for_every_target(tmp_path, example, name):
+def test_every_node_builds_alone_for_every_target(tmp_path, example, name, precision):
     """`make` and `make pil` in modules/target/ with the strict flags (warnings as errors): one
     program per node, which holds that node's functions and no other node's."""
     t = TARGETS[name]
-    generate_folder(example, tmp_path / "g", precision="float", target_name=name)
-    where = build_node_programs(tmp_path / "g", "float", t.cc, "all")
-    build_node_programs(tmp_path / "g", "float", t.cc, "pil")
+    generate_folder(example, tmp_path / "g", precision=precision, target_name=name)
+    where = build_node_programs(tmp_path / "g", precision, t.cc, "all")
+    build_node_programs(tmp_path / "g", precision, t.cc, "pil")
     nm = t.cc.removesuffix("gcc") + "nm"
     for node in NODES:
         for kind in ("test", "pil"):
