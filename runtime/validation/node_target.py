@@ -14,6 +14,7 @@ modules on the ideal bus compute the central controller's numbers bit for bit on
 from __future__ import annotations
 
 import shutil
+import subprocess
 import tempfile
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -31,7 +32,7 @@ from mrmgen.runtime.validation.target import (
     run_on_qemu,
 )
 from mrmgen.runtime.validation.verify import Row, Worst, relative_error, rows_table
-from mrmgen.targets import TARGETS, Target, target
+from mrmgen.targets import DEFAULT_TARGET, TARGETS, Target, target
 from mrmgen.toolchain import strict
 
 # the reals of a module's step line and of each module's part of the head's
@@ -271,7 +272,7 @@ def node_target_test(
     work_dir: Path | None = None,
     timeout: float = 300.0,
     clock_hz: float | None = None,
-    target_name: str | Target = "cortex-m4",
+    target_name: str | Target = DEFAULT_TARGET,
 ) -> NodesReport:
     """Generate for the target, build every node's test program for it and for the host, run each
     on the emulator and on the host, compare; footprint and cost per node."""
@@ -318,8 +319,6 @@ def node_target_test(
 
 def _run_host(elf: Path, timeout: float) -> str:
     """What a host build of a node program printed."""
-    import subprocess
-
     try:
         proc = subprocess.run([str(elf)], capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
