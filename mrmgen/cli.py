@@ -367,7 +367,8 @@ def _cmd_simulate(args) -> int:
                 f"{100 * node['fraction_of_period']:.3g} % of T_s"
             )
         if c["fraction_of_period"] > 1:
-            _warn([f"{chain.name} on {c['target']} ({c['precision']}): a controller step does not fit T_s"])
+            what = f"{c['node']}'s calls of a period do" if "node" in c else "a controller step does"
+            _warn([f"{chain.name} on {c['target']} ({c['precision']}): {what} not fit T_s"])
     print(f"wrote metrics.json and {len(m.get('figures', []))} figures to {args.output}")
     return _verdict(m)
 
