@@ -156,7 +156,8 @@ def test_the_api_runs_from_a_script_without_a_main_guard(tmp_path):
 
 def test_damaged_parts_are_recomputed_and_named(baseline, tmp_path):
     """0-byte, truncated, mis-indexed, misnamed parts, a leftover temporary part and a manifest
-    holding []: each is named, the bad parts recomputed, the table is the undamaged one."""
+    holding []: each is named, the bad parts recomputed, the table is the undamaged one. The
+    misnamed copy is not a part's name, so not the campaign's to remove: it is left as it is."""
     out = tmp_path / "c"
     shutil.copytree(baseline, out)
     parts = out / "parts"
@@ -166,7 +167,7 @@ def test_damaged_parts_are_recomputed_and_named(baseline, tmp_path):
     shutil.copy(parts / "sample-000000.parquet", parts / "sample-000007.parquet")
     shutil.copy(baseline / "parts" / "sample-000000.parquet", parts / "sample-000002.parquet")  # index 0 inside
     shutil.copy(baseline / "parts" / "sample-000000.parquet", parts / "sample-1.parquet")
-    (parts / ".sample-000002.parquet.abc.tmp").write_bytes(b"half")
+    (parts / ".sample-000002.parquet.0123456789abcdef.tmp").write_bytes(b"half")  # a killed write_atomic
     (out / "campaign.json").write_text("[]")
     said: list[str] = []
     summary = quick(EXAMPLE, out, 3, say=said.append)
@@ -174,9 +175,11 @@ def test_damaged_parts_are_recomputed_and_named(baseline, tmp_path):
     text = "\n".join(said)
     for name in ("sample-000000", "sample-000001", "sample-000002", "sample-1.parquet", "campaign.json"):
         assert name in text, (name, text)
-    assert "holds sample 0, not 2" in text
+    assert "holds sample 0, not 2" in text and "sample-1.parquet: not a part of this campaign" in text
     pd.testing.assert_frame_equal(table(out), table(baseline))
-    assert sorted(p.name for p in parts.iterdir()) == [f"sample-00000{i}.parquet" for i in range(3)]
+    assert sorted(p.name for p in parts.iterdir()) == [f"sample-00000{i}.parquet" for i in range(3)] + [
+        "sample-1.parquet"
+    ]
     assert not list(out.rglob("*.tmp"))
     assert json.loads((out / "campaign.json").read_text()) == json.loads((baseline / "campaign.json").read_text())
 
@@ -232,7 +235,7 @@ def _damage(out: Path, kind: str, i: int, j: int, frac: float, data: bytes) -> N
     elif kind == "misname" and pi.exists():
         shutil.copy(pi, parts / f"sample-{i}.parquet")
     elif kind == "tmp":
-        (parts / f".sample-{i:06d}.parquet.x{j}.tmp").write_bytes(data)
+        (parts / f".sample-{i:06d}.parquet.{j:016x}.tmp").write_bytes(data)  # a killed write_atomic's
     elif kind == "manifest":
         (out / "campaign.json").write_bytes([b"[]", b"", b"{", data][j % 4])
     elif kind == "results":
@@ -279,7 +282,9 @@ def test_any_damage_then_resume_gives_the_undamaged_table(baseline, tmp_path_fac
     quick(EXAMPLE, out, 3, say=lambda line: None)
     pd.testing.assert_frame_equal(table(out), table(baseline))
     assert not list(out.rglob("*.tmp"))
-    assert sorted(p.name for p in (out / "parts").iterdir()) == [f"sample-00000{i}.parquet" for i in range(3)]
+    misnamed = [f"sample-{i}.parquet" for i in range(3)]  # not a part's name: left as it is
+    left = sorted(p.name for p in (out / "parts").iterdir() if p.name not in misnamed)
+    assert left == [f"sample-00000{i}.parquet" for i in range(3)]
 
 
 # ----------------------------------------------------------------------------- signals

@@ -38,6 +38,7 @@ from mrmgen.runtime.campaign.store import (
     full_hash,
     locked,
     open_folder,
+    real_folder,
     remove_leftovers,
     scan,
 )
@@ -59,6 +60,8 @@ def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
     libs = {}
     for h, chain in chains.items():
         work = folder / "build" / h[:16]
+        real_folder(work.parent)
+        real_folder(work)  # never built, or removed, through a link
         lib = work / f"lib{chain.name}_ctrl.so"
         if not intact_library(lib):  # missing, or torn by an interrupted build: again
             build_c_controller(chain, chain.simulation.initial_position, work_dir=work)

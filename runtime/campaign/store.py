@@ -11,10 +11,17 @@ lost power leaves no half row. Each part carries the campaign's identity and a S
 in its Parquet metadata; a part that is unreadable, from another campaign, damaged or holding
 another sample than its name says is removed on the next run and its sample computed again. A
 folder whose campaign.json describes another campaign is refused.
+
+Nothing is removed or written through a symbolic link: a campaign folder, parts/, build/ or
+.lock that is a link is refused; parts/ is read and cleaned through a descriptor of the folder
+itself (opened with O_NOFOLLOW, every removal relative to it), and only a regular file with a
+part's name (sample-NNNNNN.parquet) or a temporary file of write_atomic's is removed there:
+anything else in parts/ is named and left as it is.
 """
 
 from __future__ import annotations
 
+import errno
 import fcntl
 import hashlib
 import json
@@ -22,9 +29,9 @@ import math
 import os
 import re
 import secrets
-import shutil
+import stat
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +50,10 @@ FORMAT = 2
 #: damaged manifest is a damaged campaign (repaired), anything else is someone else's
 ENTRIES = {MANIFEST, SNAPSHOT, RESULTS, LOCK, "summary.json", "parts", "build", "figures"}
 PART_NAME = re.compile(r"sample-(\d{6,})\.parquet")
+TMP_NAME = re.compile(r"\..+\.[0-9a-f]{16}\.tmp")  # write_atomic's temporary files
+#: the folders a campaign writes and removes files in: never through a link
+OWN_FOLDERS = {"parts": "keeps its finished samples", "build": "keeps its compiled controllers"}
+_O_DIR = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | os.O_CLOEXEC
 META_CAMPAIGN, META_ROW = b"mrmgen.campaign", b"mrmgen.row_sha256"
 REQUIRED = ("index", "seed", "accepted", "diverged", "wall_s", "cpu_s")  # every row has these
 
@@ -79,8 +90,9 @@ def _fsync(path: Path) -> None:
 
 def write_atomic(path: Path, write: Callable[[str], Any]) -> None:
     """`write(tmp_path)`, flushed to the disk, then renamed onto `path` and the folder flushed:
-    readers see the whole file or none, before and after a crash."""
-    path.parent.mkdir(parents=True, exist_ok=True)
+    readers see the whole file or none, before and after a crash. A link at `path` is replaced,
+    never written through; a link in place of its folder is refused (CampaignDirError)."""
+    real_folder(path.parent)
     tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
     open(tmp, "xb").close()  # created as open() creates files (0666 less the umask), not 0600
     try:
@@ -94,6 +106,20 @@ def write_atomic(path: Path, write: Callable[[str], Any]) -> None:
         Path(tmp).unlink(missing_ok=True)
         raise
     _fsync(path.parent)
+
+
+def real_folder(path: Path) -> None:
+    """`path` made a folder if absent; a symbolic link or anything else there is refused."""
+    if not os.path.lexists(path):
+        path.mkdir(parents=True, exist_ok=True)
+    st = os.lstat(path)
+    if stat.S_ISLNK(st.st_mode):
+        raise CampaignDirError(
+            f"{path}: is a symbolic link; a campaign writes and removes files only in folders of its own, never "
+            "through a link: replace it by the folder it points to, or use another -o DIR"
+        )
+    if not stat.S_ISDIR(st.st_mode):
+        raise CampaignDirError(f"{path}: is not a folder; remove it, or use another -o DIR")
 
 
 def _plain(value: Any) -> Any:
@@ -117,16 +143,24 @@ def write_part(folder: Path, row: dict[str, Any], campaign: str) -> Path:
     return path
 
 
-def read_part(path: Path, campaign: str, seed: int, values: dict[str, Any]) -> dict[str, Any]:
+def read_part(
+    path: Path, campaign: str, seed: int, values: dict[str, Any], dir_fd: int | None = None
+) -> dict[str, Any]:
     """The row of a part, checked: readable, this campaign's, undamaged, and the sample its name
-    says (index, plant seed and drawn values); else BadPart saying why."""
+    says (index, plant seed and drawn values); else BadPart saying why. `dir_fd`: a descriptor
+    of its folder, which the part's name is then opened relative to (never through a link)."""
     import pyarrow.parquet as pq
 
     m = PART_NAME.fullmatch(path.name)
     if m is None or path.name != part_path(path.parent.parent, int(m.group(1))).name:
         raise BadPart("not a part's name (sample-NNNNNN.parquet)")
     try:
-        table = pq.ParquetFile(path).read(use_threads=False)  # one row: threads cost more
+        fd = os.open(path.name if dir_fd is not None else path, os.O_RDONLY | os.O_NOFOLLOW, dir_fd=dir_fd)
+    except OSError as exc:
+        raise BadPart(f"unreadable ({exc.strerror})") from None
+    try:
+        with os.fdopen(fd, "rb") as f:
+            table = pq.ParquetFile(f).read(use_threads=False)  # one row: threads cost more
     except Exception as exc:  # pyarrow's errors for a truncated or foreign file vary
         raise BadPart(f"unreadable ({type(exc).__name__}: {str(exc)[:120]})") from None
     meta = table.schema.metadata or {}
@@ -171,7 +205,21 @@ def check_folder(folder: Path, identity: dict[str, Any], say: Callable[[str], No
     """Refuse a folder that is not this campaign's, writing nothing: another campaign's manifest,
     or files that are not a campaign's. A damaged manifest (not a JSON object) in a folder holding
     only a campaign's entries is accepted (`say` is told): every part is checked against the
-    identity anyway."""
+    identity anyway. The folder, its parts/ and build/ and its lock file must not be links."""
+    if folder.is_symlink():
+        raise CampaignDirError(
+            f"{folder}: is a symbolic link; give the campaign folder itself ({os.path.realpath(folder)})"
+        )
+    for name, why in OWN_FOLDERS.items():
+        p = folder / name
+        if p.is_symlink() or (os.path.lexists(p) and not p.is_dir()):
+            kind = "is a symbolic link" if p.is_symlink() else "is not a folder"
+            raise CampaignDirError(
+                f"{p}: {kind}; the campaign {why} there and removes its damaged files, never through a "
+                "link: move it back to a folder there (or remove it), or use another -o DIR"
+            )
+    if (folder / LOCK).is_symlink():
+        raise CampaignDirError(f"{folder / LOCK}: is a symbolic link; remove it (the campaign's lock file)")
     man = folder / MANIFEST
     if man.exists():
         stored = _read_manifest(man)
@@ -223,7 +271,12 @@ def locked(folder: Path) -> Iterator[None]:
     """An advisory lock on the campaign folder for one run: a second campaign on the same folder
     is refused instead of mixing with the first (and removing its temporary files)."""
     folder.mkdir(parents=True, exist_ok=True)
-    fd = os.open(folder / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fd = os.open(folder / LOCK, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o644)
+    except OSError as exc:
+        if exc.errno != errno.ELOOP:
+            raise
+        raise CampaignDirError(f"{folder / LOCK}: is a symbolic link; remove it (the campaign's lock file)") from None
     try:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -234,12 +287,45 @@ def locked(folder: Path) -> Iterator[None]:
         os.close(fd)
 
 
+@contextmanager
+def _opened(path: Path) -> Iterator[int | None]:
+    """A descriptor of the folder `path` (None when there is none), opened without following a
+    link: what is read or removed through it stays inside that folder."""
+    try:
+        fd = os.open(path, _O_DIR)
+    except FileNotFoundError:
+        yield None
+        return
+    except OSError as exc:
+        if exc.errno not in (errno.ELOOP, errno.ENOTDIR):
+            raise
+        real_folder(path)  # raises, naming the link or the file
+        raise
+    try:
+        yield fd
+    finally:
+        os.close(fd)
+
+
+def _regular(name: str, fd: int) -> bool | None:
+    """Whether the entry `name` of the folder `fd` is a regular file (None: there is none)."""
+    try:
+        return stat.S_ISREG(os.lstat(name, dir_fd=fd).st_mode)
+    except FileNotFoundError:
+        return None
+
+
 def remove_leftovers(folder: Path) -> None:
-    """The temporary files of writes that a killed process left (write_atomic's `.NAME.*.tmp`)."""
+    """The temporary files of writes that a killed process left (write_atomic's
+    `.NAME.<16 hex>.tmp`, regular files only) in the folder and in parts/."""
     for where in (folder, folder / "parts"):
-        if where.is_dir():
-            for p in where.glob(".*.tmp"):
-                p.unlink(missing_ok=True)
+        with _opened(where) as fd:
+            if fd is None:
+                continue
+            for name in os.listdir(fd):
+                if TMP_NAME.fullmatch(name) and _regular(name, fd):
+                    with suppress(FileNotFoundError):
+                        os.unlink(name, dir_fd=fd)
 
 
 def scan(
@@ -249,30 +335,34 @@ def scan(
     say: Callable[[str], None],
     only: list[int] | None = None,
 ) -> dict[int, dict[str, Any]]:
-    """{index: row} of the parts that pass read_part (of the indices `only`, else all); every
-    other file in DIR/parts is removed, with one line saying which and why."""
+    """{index: row} of the parts that pass read_part (of the indices `only`, else all). A part
+    that fails is removed, with one line saying which and why; anything else in DIR/parts is named
+    and left as it is (a folder or link at a part's name is refused: the part cannot be written)."""
     rows: dict[int, dict[str, Any]] = {}
     parts = folder / "parts"
-    if not parts.is_dir():
-        return rows
-    paths = sorted(parts.iterdir()) if only is None else [part_path(folder, i) for i in only]
-    for p in paths:
-        if only is not None and not p.exists():
-            continue
-        m = PART_NAME.fullmatch(p.name)
-        try:
-            if not p.is_file() or p.is_symlink():
-                raise BadPart("not a regular file")
-            if m is None:
-                raise BadPart("not a part's name (sample-NNNNNN.parquet)")
-            seed, values = draw(int(m.group(1)))
-            rows[int(m.group(1))] = read_part(p, campaign, seed, values)
-        except BadPart as exc:
-            say(f"{p}: {exc}; removed, its sample is computed again")
-            if p.is_dir() and not p.is_symlink():
-                shutil.rmtree(p)
-            else:
-                p.unlink()
+    with _opened(parts) as fd:
+        if fd is None:
+            return rows
+        names = sorted(os.listdir(fd)) if only is None else [part_path(folder, i).name for i in only]
+        for name in names:
+            regular = _regular(name, fd)
+            m = PART_NAME.fullmatch(name)
+            if regular is None or (TMP_NAME.fullmatch(name) and regular):
+                continue  # gone, or a temporary file (remove_leftovers)
+            if m is None or name != part_path(folder, int(m.group(1))).name:
+                say(f"{parts / name}: not a part of this campaign (sample-NNNNNN.parquet); left as it is")
+                continue
+            if not regular:
+                raise CampaignDirError(
+                    f"{parts / name}: a folder or link where the campaign writes a part; remove it, "
+                    "or use another -o DIR"
+                )
+            try:
+                seed, values = draw(int(m.group(1)))
+                rows[int(m.group(1))] = read_part(parts / name, campaign, seed, values, dir_fd=fd)
+            except BadPart as exc:
+                say(f"{parts / name}: {exc}; removed, its sample is computed again")
+                os.unlink(name, dir_fd=fd)
     return rows
 
 

@@ -7,13 +7,16 @@ checked before it replaces anything: it must load, and give the input's chain wi
 
 from __future__ import annotations
 
+import os
 import re
+import tempfile
 import tomllib
 from pathlib import Path
 from typing import Any
 
 from mrmgen.config import Chain, ConfigError, load, with_overrides
-from mrmgen.toml_writer import value, write_config
+from mrmgen.errors import naming
+from mrmgen.toml_writer import value
 
 _HEADER = re.compile(r'^\s*\[\[?\s*[A-Za-z0-9_."\-]+(\s*\.\s*[A-Za-z0-9_."\-]+)*\s*\]\]?\s*(#.*)?$')
 _CONTROLLER = re.compile(r"^\s*\[\s*controller\s*\]\s*(#.*)?$")
@@ -57,10 +60,16 @@ def tuned_config(chain: Chain, text: str, out: Path, gains: dict[str, Any], note
     if rest != {k: v for k, v in data.items() if k != "controller"}:
         raise refused
     want = with_overrides(chain, {"controller": gains})
-    check = out.with_name(f".{out.name}.check.toml")  # beside `out`: relative catalogue paths resolve alike
+    # beside `out` (relative catalogue paths resolve alike), under a name of its own (O_EXCL): a
+    # user's file beside is never replaced or removed
+    fd, name = tempfile.mkstemp(prefix=f".{out.name}.check-", suffix=".toml", dir=out.parent)
+    check = Path(name)
     try:
-        write_config(new, check)
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(new)
         got = load(check)
+    except OSError as exc:  # a full disk: name the file the user asked for
+        raise naming(exc, out) from None
     finally:
         check.unlink(missing_ok=True)
     if got.config_hash() != want.config_hash():
