@@ -1,10 +1,13 @@
 """Exception types every stage may raise, in one dependency-free module.
 
 The command line maps them to exit statuses without importing the stages that raise them:
-2 for unusable input, 3 for a missing toolchain or failed build, 1 for a diverged simulation.
+2 for unusable input, 3 for a missing toolchain or failed build, 1 for a diverged simulation,
+4 for a file system that refused a write or a load (full, read-only, noexec).
 """
 
 from __future__ import annotations
+
+import errno as _errno
 
 
 class OutputDirError(ValueError):
@@ -23,6 +26,11 @@ class SimulationInputError(ValueError):
 class BuildError(RuntimeError):
     """A toolchain is missing or a compilation failed (exit status 3 on the command line);
     the message carries the command and the compiler's output."""
+
+
+class LibraryError(BuildError):
+    """A compiled library that cannot be loaded safely: a link, someone else's file, writable by
+    others, or bytes that are not the ones recorded when it was built (exit status 3)."""
 
 
 class CompilerNotFoundError(BuildError, ValueError):
@@ -58,8 +66,29 @@ class CacheDirError(OutputDirError):
     writable by others): refused (exit status 2) rather than loading code from it."""
 
 
+class FileSystemError(OSError):
+    """The file system refused a write or a load for a reason of its own, not of the input: it is
+    full (or over quota), mounted read-only, or mounted noexec where a compiled library must be
+    loaded. Exit status 4; the message names the path."""
+
+
+# what a file system answers when it refuses a write for a reason of its own
+FILE_SYSTEM_ERRNOS = {_errno.ENOSPC, _errno.EDQUOT, _errno.EROFS, _errno.EFBIG}
+
+
+def file_system_error(exc: OSError) -> FileSystemError | None:
+    """`exc` as a FileSystemError when it is the file system's refusal (FILE_SYSTEM_ERRNOS)."""
+    if isinstance(exc, FileSystemError):
+        return exc
+    if exc.errno in FILE_SYSTEM_ERRNOS:
+        return FileSystemError(exc.errno, exc.strerror or str(exc), exc.filename)
+    return None
+
+
 def naming(exc: OSError, path: object) -> OSError:
-    """`exc` with the file `path` in its message: a failed write() (a full disk) names none."""
+    """`exc` with the file `path` in its message: a failed write() (a full disk) names none. A
+    full or read-only file system gives a FileSystemError."""
     if exc.errno is None:
         return OSError(f"{exc}: {str(path)!r}")
-    return OSError(exc.errno, exc.strerror or str(exc), str(path))
+    cls = FileSystemError if exc.errno in FILE_SYSTEM_ERRNOS else OSError
+    return cls(exc.errno, exc.strerror or str(exc), str(path))

@@ -227,7 +227,12 @@ def compile_objects(
 
 
 def load_shared(path: Path) -> ctypes.CDLL:
-    return ctypes.CDLL(str(Path(path).resolve()))
+    """The shared library `path`, loaded from the bytes of one checked descriptor whose SHA-256
+    is the one recorded beside it when it was built (runtime/cache.py `load_library`): never a
+    path checked earlier, nor someone else's file."""
+    from mrmgen.runtime.cache import load_library
+
+    return load_library(Path(path))
 
 
 # The Debian packages that hold each compiler's sanitizer runtime (clang only recommends its own,
@@ -266,26 +271,50 @@ def _probe_sanitizers(compiler: str) -> str | None:
     )
 
 
-def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
-    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
-    source text, `opt` and compiler, in the user's private cache (runtime/cache.py: built
-    beside, published by a rename, its SHA-256 checked before every use)."""
+@functools.cache  # once per compiler and process: a compiler is not replaced under a run
+def compiler_identity(cc: str) -> str:
+    """What names the code a compiler makes: its resolved path and the first line of its
+    `--version` (an upgrade changes it), for the cache keys of compiled libraries."""
+    path = shutil.which(cc) or cc
+    try:
+        out = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        out = ""
+    return f"{os.path.realpath(path)} {(out.splitlines() or ['(no --version)'])[0]}"
+
+
+def _strict_flags(opt: str) -> list[str]:
+    """The flags `_compile_text` compiles with: `opt` and the strict flags."""
+    from mrmgen.toolchain import strict
+
+    return [opt, *strict("double")]
+
+
+def _library_key(*parts: str, opt: str) -> str:
+    """A cache key of a compiled library: `parts`, every flag it is compiled with, and the
+    compiler's identity (path and version)."""
     import hashlib
 
+    compiler = host_compiler()
+    text = "\n".join([*parts, " ".join(_strict_flags(opt)), compiler, compiler_identity(compiler)])
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+
+def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
+    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
+    source text, flags and compiler (its path and version), in the user's private cache
+    (runtime/cache.py: built beside, published by a rename, its SHA-256 checked before every use)."""
     from mrmgen.runtime.cache import cached_file
 
-    compiler = host_compiler()
-    key = hashlib.sha256(f"{name}\n{opt}\n{compiler}\n{source}".encode()).hexdigest()[:32]
+    key = _library_key(name, source, opt=opt)
     return cached_file(key, f"lib{name}.so", lambda out: _compile_text(out, name, source, opt, out.parent))
 
 
 def _compile_text(out: Path, name: str, source: str, opt: str, src_dir: Path) -> None:
     """C `source`, written to `src_dir/<name>.c`, compiled with the strict flags and `opt` into `out`."""
-    from mrmgen.toolchain import strict
-
     src = src_dir / f"{name}.c"
     src.write_text(source)
-    compile_shared(out.parent, out, cc=host_compiler(), cflags=[opt, *strict("double")], sources=[src])
+    compile_shared(out.parent, out, cc=host_compiler(), cflags=_strict_flags(opt), sources=[src])
 
 
 _SOURCE_SUFFIXES = {".py", ".j2", ".c", ".h"}
@@ -318,16 +347,13 @@ def generator_digest() -> str:
 def cached_library_by_content(name: str, identity: str, source: Callable[[], str], opt: str = "-O2") -> Path:
     """`lib<name>.so` of the C text `source()` generates, cached by what decides that text rather
     than by the text itself: `identity` (e.g. a configuration's hash) with `generator_digest()`,
-    `opt` and the compiler. A hit loads the library without deriving or generating anything; a
+    the flags and the compiler. A hit loads the library without deriving or generating anything; a
     miss generates and compiles it as `cached_shared_library` does, into this entry only."""
-    import hashlib
-
     from mrmgen.runtime.cache import cached_file
-
-    key = f"by-content\n{name}\n{identity}\n{opt}\n{host_compiler()}\n{generator_digest()}"
 
     def build(out: Path) -> None:
         with tempfile.TemporaryDirectory(prefix=f"mrmgen-{name}-") as tmp:  # the entry holds the library only
             _compile_text(out, name, source(), opt, Path(tmp))
 
-    return cached_file(hashlib.sha256(key.encode()).hexdigest()[:32], f"lib{name}.so", build)
+    key = _library_key("by-content", name, identity, generator_digest(), opt=opt)
+    return cached_file(key, f"lib{name}.so", build)

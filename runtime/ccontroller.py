@@ -28,7 +28,8 @@ class CController(FlagSwitches):
     def __init__(
         self, lib, chain: Chain, q0, precision: str = "double", adaptation: bool = True, intention: bool = True
     ):
-        self.lib = lib if isinstance(lib, ctypes.CDLL) else load_shared(Path(lib))
+        self.path = None if isinstance(lib, ctypes.CDLL) else Path(lib)  # the library file, when given
+        self.lib = lib if self.path is None else load_shared(self.path)
         self.chain, self.n, self.name = chain, chain.n, chain.name
         self.dtype = {"double": np.float64, "float": np.float32}[precision]
         ct = {"double": ctypes.c_double, "float": ctypes.c_float}[precision]

@@ -43,7 +43,7 @@ def test_the_cached_controller_is_the_one_generated_now(cache_home):
     chain = load(EXAMPLE)
     q0 = np.array(chain.simulation.initial_position)
     ccontroller.cached_c_controller(chain, q0)
-    lib = Path(ccontroller.cached_c_controller(chain, q0).lib._name)
+    lib = ccontroller.cached_c_controller(chain, q0).path
     assert (lib.parent / lib.name.replace(".so", ".c")).exists() is False  # the entry holds the library only
     source = ccontroller.controller_source(chain)
     by_text = cached_shared_library(f"{chain.name}_ctrl", source)  # keyed by the text generated now

@@ -14,7 +14,6 @@ from pathlib import Path
 import pytest
 from conftest import ANSWER_SOURCE, EXAMPLE, answer, run_cli
 
-from mrmgen.errors import CacheDirError
 from mrmgen.runtime.build import cached_shared_library
 from mrmgen.runtime.cache import DIGEST_SUFFIX, cache_root
 
@@ -105,11 +104,24 @@ def _hostile(root: Path, how: str, tmp_path: Path) -> None:
 HOSTILE = ["world writable", "group writable", "symlink", "a file", "another user's"]
 
 
+def _listing(root: Path) -> list[str]:
+    return sorted(str(p.relative_to(root.parent)) for p in [root, *root.rglob("*")] if os.path.lexists(p))
+
+
 @pytest.mark.parametrize("how", HOSTILE)
-def test_a_cache_folder_others_can_write_is_refused(cache_home, tmp_path, how):
-    _hostile(cache_home / "mrmgen", how, tmp_path)
-    with pytest.raises(CacheDirError, match="refused as the mrmgen cache"):
-        cached_shared_library("answer", ANSWER_SOURCE)
+def test_a_cache_folder_others_can_write_is_not_used(cache_home, tmp_path, how, capsys):
+    """Refused with one line naming the folder and why; the run then uses a private temporary
+    folder (nothing cached), writes nothing into the refused one, and loads the right code."""
+    root = cache_home / "mrmgen"
+    _hostile(root, how, tmp_path)
+    before = _listing(cache_home)
+    lib = cached_shared_library("answer", ANSWER_SOURCE)
+    assert answer(lib) == 42
+    assert not lib.is_relative_to(cache_home) and not lib.is_relative_to(tmp_path / "elsewhere")
+    assert _listing(cache_home) == before
+    assert not (tmp_path / "elsewhere").exists() or not any((tmp_path / "elsewhere").iterdir())
+    err = capsys.readouterr().err
+    assert f"refused as the mrmgen cache: {root}" in err and "private temporary folder" in err, err
 
 
 @pytest.mark.parametrize("how", ["world writable", "another user's"])
@@ -129,15 +141,16 @@ def test_a_hostile_cache_entry_is_not_loaded(cache_home, tmp_path, how):
     assert answer(again) == 42
 
 
-def test_simulate_refuses_a_hostile_cache_with_one_line(cache_home, tmp_path):
+def test_simulate_with_a_hostile_cache_says_so_once_and_caches_nothing(cache_home, tmp_path):
     root = cache_home / "mrmgen"
     root.mkdir(parents=True)
     root.chmod(0o777)
     r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--duration", "0.5")
-    assert r.returncode == 2, r.stderr
-    assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
-    assert str(root) in r.stderr and "writable by its group or by everyone" in r.stderr
-    assert not (tmp_path / "sim").exists() or not any((tmp_path / "sim").iterdir())
+    assert r.returncode in (0, 1) and "Traceback" not in r.stderr, r.stderr
+    lines = [ln for ln in r.stderr.splitlines() if "mrmgen cache" in ln]
+    assert len(lines) == 1 and str(root) in lines[0] and "writable by its group or by everyone" in lines[0]
+    assert list(root.iterdir()) == []
+    assert (tmp_path / "sim" / "metrics.json").is_file()
 
 
 def test_parallel_builders_publish_one_intact_library(cache_home):
@@ -165,3 +178,32 @@ def test_a_killed_builds_leftovers_are_swept_once_stale(cache_home, monkeypatch)
     cached_shared_library("answer", ANSWER_SOURCE)
     assert not old.exists() and not (root / ".prune-old").exists()
     assert fresh.exists()  # another process's build in progress stays
+
+
+def test_the_cache_key_holds_the_flags_and_the_compilers_version(cache_home, tmp_path, monkeypatch):
+    """The same source compiled with other flags, or by another version of the same compiler,
+    is another library (issue 29, item 8: the plant kernel's key named only the compiler)."""
+    from mrmgen import toolchain
+    from mrmgen.runtime import build
+
+    def forget_compilers():  # the identity is read once per process
+        if hasattr(build, "compiler_identity"):
+            build.compiler_identity.cache_clear()
+
+    cc = tmp_path / "cc"
+    version = tmp_path / "version"
+    cc.write_text(f'#!/bin/sh\nif [ "$1" = --version ]; then cat {version}; exit 0; fi\nexec gcc "$@"\n')
+    cc.chmod(0o755)
+    monkeypatch.setenv("CC", str(cc))
+    version.write_text("cc (mrmgen test) 1.0\n")
+    forget_compilers()
+    first = cached_shared_library("answer", ANSWER_SOURCE)
+    assert cached_shared_library("answer", ANSWER_SOURCE) == first
+    version.write_text("cc (mrmgen test) 2.0\n")  # the compiler upgraded
+    forget_compilers()
+    upgraded = cached_shared_library("answer", ANSWER_SOURCE)
+    assert upgraded != first
+    strict = toolchain.strict
+    monkeypatch.setattr(toolchain, "strict", lambda p: [*strict(p), "-fno-inline"])
+    assert cached_shared_library("answer", ANSWER_SOURCE) not in (first, upgraded)
+    forget_compilers()

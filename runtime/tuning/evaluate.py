@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 import tomllib
 from pathlib import Path
@@ -11,23 +12,33 @@ from typing import Any
 
 from mrmgen.config import from_dict, with_overrides
 from mrmgen.overrides import as_overrides
+from mrmgen.runtime.build import intact_library
 from mrmgen.runtime.campaign.sample import run_sample
 
 
 def ensure_controller(task: dict[str, Any]) -> None:
-    """Compile the controller of the task's gains into task["lib"] unless it is there; written
-    under a temporary name and renamed, so that a reader never loads half a library."""
+    """Compile the controller of the task's gains into task["lib"] unless it is there: built in a
+    private folder beside and published by renaming the whole folder, the library together with
+    its recorded SHA-256 (which load_shared checks), so that a reader never loads half a library
+    and two workers building the same gain set never mix their files."""
     lib = Path(task["lib"])
-    if lib.exists():
+    if intact_library(lib):
         return
     from mrmgen.runtime.ccontroller import build_c_controller
 
     chain = from_dict(tomllib.loads(task["config_text"]), source=task["source"])
     chain = with_overrides(chain, as_overrides(task["values"]))
-    lib.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix=".build-", dir=lib.parent) as tmp:
-        build_c_controller(chain, chain.simulation.initial_position, work_dir=Path(tmp))
-        os.replace(Path(tmp) / f"lib{chain.name}_ctrl.so", lib)
+    lib.parent.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=lib.parent.parent))
+    try:
+        build_c_controller(chain, chain.simulation.initial_position, work_dir=tmp)
+        try:
+            os.rename(tmp, lib.parent)
+        except OSError:
+            if not intact_library(lib):  # not another worker's finished build: a real failure
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def _cpu() -> float:
