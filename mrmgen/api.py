@@ -362,8 +362,11 @@ def run(
     """The main job on one configuration: derive, generate (`out_dir/generated`), build, verify
     (`out_dir/verify`) and, if the verification passed, simulate (`out_dir/simulation`) with the
     generated C controller. `log` receives one line per stage, `warn` each warning of the
-    generation (docs/safety.md); a diverged simulation raises `mrmgen.errors.PlantError`."""
+    generation (docs/safety.md); a diverged simulation raises `mrmgen.errors.PlantError`. The
+    output folders are checked before anything is derived, and `out_dir/generated` stays locked
+    from its generation to the end of the simulation (no other mrmgen writes it meanwhile)."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.codegen.output_dir import locked
     from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
     from mrmgen.runtime.build import build_folder
     from mrmgen.runtime.ccontroller import build_c_controller, folder_controller
@@ -379,29 +382,45 @@ def run(
         if too_long:
             raise SimulationInputError(f"--duration: {too_long}")
     out = Path(out_dir)
+    _check_run_output(out)
     t0 = time.perf_counter()
     mf = model_functions(derive_model(chain))
     log(
         f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
         f"({time.perf_counter() - t0:.2f} s)"
     )
-    folder = generate_folder(chain, out / "generated", precision=precision, mf=mf)
-    log(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({precision})")
-    for w in folder.manifest.get("warnings", []):
-        warn(w)
-    lib = build_folder(folder.path, target="host", cc=cc)
-    log(f"[3/5] build     {lib} (strict warnings as errors)")
-    report = verify_chain(chain, out_dir=out / "verify", cc=cc, mf=mf)
-    log("[4/5] verify    generated C against the NumPy reference:")
-    log("      " + report.table().replace("\n", "\n      "))
-    if not report.ok:
-        return RunResult(folder, lib, report, None)
-    duration = duration if duration is not None else chain.simulation.duration
-    log(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
-    q0 = chain.simulation.initial_position
-    if precision == "double":  # the controller of [2/5]: simulate would generate the same
-        ctrl = folder_controller(folder.path, chain, q0, cc=cc)
-    else:  # the simulation runs the double controller
-        ctrl = build_c_controller(chain, q0, cc=cc)
-    m = simulate_chain(chain, out / "simulation", controller=ctrl, duration=duration, progress=progress)
+    with locked(out / "generated"):
+        folder = generate_folder(chain, out / "generated", precision=precision, mf=mf)
+        log(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({precision})")
+        for w in [*folder.manifest.get("warnings", []), *folder.notes]:
+            warn(w)
+        lib = build_folder(folder.path, target="host", cc=cc)
+        log(f"[3/5] build     {lib} (strict warnings as errors)")
+        report = verify_chain(chain, out_dir=out / "verify", cc=cc, mf=mf)
+        log("[4/5] verify    generated C against the NumPy reference:")
+        log("      " + report.table().replace("\n", "\n      "))
+        if not report.ok:
+            return RunResult(folder, lib, report, None)
+        duration = duration if duration is not None else chain.simulation.duration
+        log(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
+        q0 = chain.simulation.initial_position
+        if precision == "double":  # the controller of [2/5]: simulate would generate the same
+            ctrl = folder_controller(folder.path, chain, q0, cc=cc)
+        else:  # the simulation runs the double controller
+            ctrl = build_c_controller(chain, q0, cc=cc)
+        m = simulate_chain(chain, out / "simulation", controller=ctrl, duration=duration, progress=progress)
     return RunResult(folder, lib, report, m)
+
+
+def _check_run_output(out: Path) -> None:
+    """run's folders, checked before anything is derived: `out` a folder (or new), and
+    generated/, verify/ and simulation/ in it each new or written by mrmgen before."""
+    from mrmgen.codegen.output_dir import check_output_dir
+    from mrmgen.errors import OutputDirError
+    from mrmgen.runtime.simulation.outdir import check
+
+    if out.is_symlink() or (out.exists() and not out.is_dir()):
+        raise OutputDirError(f"{out}: exists and is not a folder")
+    check_output_dir(out / "generated")
+    check_output_dir(out / "verify")
+    check(out / "simulation")

@@ -144,6 +144,7 @@ def _cmd_generate(args) -> int:
     for f in folder.files:
         print(f"  {f}")
     _warn(f"{Path(args.config).name}: {w}" for w in folder.manifest.get("warnings", []))
+    _warn(folder.notes)
     return EXIT_OK
 
 

@@ -18,7 +18,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import NamedTuple
 
-from mrmgen.errors import BuildError, NotGeneratedError
+from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError
 from mrmgen.targets import TARGETS as CROSS_TARGETS
 from mrmgen.targets import tool_packages
 
@@ -86,32 +86,79 @@ def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None
     return proc
 
 
-def robot_name(folder: Path) -> str:
+def _manifest(folder: Path) -> dict:
+    """The manifest of the generated folder `folder`, or NotGeneratedError."""
     try:
-        return json.loads((Path(folder) / "manifest.json").read_text())["robot"]
-    except (OSError, ValueError, KeyError):
+        manifest = json.loads((Path(folder) / "manifest.json").read_text())
+    except (OSError, ValueError):
+        manifest = None
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("robot"), str):
         raise NotGeneratedError(
             f"{folder}: not a generated folder (no readable manifest.json); "
             f"run mrmgen generate CONFIG -o {folder} first"
-        ) from None
+        )
+    return manifest
 
 
 def build_folder(
     folder: Path, target: str = "host", cc: str | None = None, cflags: list[str] | None = None, werror: bool = True
 ) -> Path:
-    """Run the generated Makefile for `target`; returns the static library it built."""
+    """Run the generated Makefile for `target`; returns the static library it built. The folder
+    is locked for it (no generate, verify or other build meanwhile); a link or anything but a
+    regular file where the Makefile writes is refused; what it built is recorded in build.json
+    (codegen/folder.py), so that a new generation drops it and verify can tell it is this one's."""
+    from mrmgen.codegen.generation import BUILD_RECORD, build_products
+    from mrmgen.codegen.output_dir import locked
+
     folder = Path(folder)
     if target not in TARGETS:
         raise NotGeneratedError(f"unknown target {target!r} (choose {', '.join(TARGETS)})")
-    name = robot_name(folder)
-    tgt = TARGETS[target]
-    compiler = host_compiler(cc) if tgt.cc is None else require_tool(cc or tgt.cc)
-    make = require_tool("make")
-    flags = list(cflags if cflags is not None else tgt.cflags) + (["-Werror"] if werror else [])
-    args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"] + ([f"AR={require_tool(tgt.ar)}"] if tgt.ar else [])
-    run_command([make, "-s", "clean"], cwd=folder)
-    run_command([make, "-s", *args], cwd=folder)
+    with locked(folder, exclusive=True, create=False):
+        manifest = _manifest(folder)
+        name = str(manifest["robot"])
+        products = build_products(manifest)
+        for rel in [*products, BUILD_RECORD]:
+            p = folder / rel
+            if p.is_symlink() or (os.path.lexists(p) and not p.is_file()):
+                raise OutputDirError(
+                    f"{p}: {'a symbolic link' if p.is_symlink() else 'not a plain file'} where the Makefile writes; "
+                    "refusing to build through it (remove it)"
+                )
+        tgt = TARGETS[target]
+        compiler = host_compiler(cc) if tgt.cc is None else require_tool(cc or tgt.cc)
+        make = require_tool("make")
+        flags = list(cflags if cflags is not None else tgt.cflags) + (["-Werror"] if werror else [])
+        args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"] + ([f"AR={require_tool(tgt.ar)}"] if tgt.ar else [])
+        (folder / BUILD_RECORD).unlink(missing_ok=True)  # no record of products being replaced
+        run_command([make, "-s", "clean"], cwd=folder)
+        run_command([make, "-s", *args], cwd=folder)
+        _record_build(folder, manifest, products, target)
     return folder / f"lib{name}.a"
+
+
+def _record_build(folder: Path, manifest: dict, products: list[str], target: str) -> None:
+    """build.json: the products there now with their SHA-256, for the generation built."""
+    import hashlib
+
+    from mrmgen.codegen.generation import BUILD_RECORD, BUILDER
+    from mrmgen.codegen.output_dir import write_file
+
+    files = {}
+    for rel in products:
+        p = folder / rel
+        if p.is_file() and not p.is_symlink():
+            files[rel] = hashlib.sha256(p.read_bytes()).hexdigest()
+    record = {"generator": BUILDER, "config_sha256": manifest.get("config_sha256"), "target": target, "files": files}
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{BUILD_RECORD}.")
+    os.close(fd)
+    try:
+        write_file(Path(tmp), json.dumps(record, indent=2, sort_keys=True) + "\n", folder / BUILD_RECORD)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)  # mkstemp's 0600 would become the file's mode
+        os.replace(tmp, folder / BUILD_RECORD)
+    finally:
+        Path(tmp).unlink(missing_ok=True)
 
 
 def object_sizes(objects: Sequence[Path], size_tool: str = "size") -> list[tuple[int, int, int]]:

@@ -155,11 +155,13 @@ def build_c_controller(
     library and wrap it. `work_dir` None: a temporary folder, removed once the library is loaded.
     `cc` None: $CC, gcc or clang (build.host_compiler)."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.codegen.output_dir import locked
 
     with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
         work = Path(work_dir if work_dir is not None else tmp)
-        generate_folder(chain, work / "generated", precision)
-        return folder_controller(work / "generated", chain, q0, precision, cc, cflags, lib_dir=work, **switches)
+        with locked(work / "generated"):  # from the generation to the compiled library
+            generate_folder(chain, work / "generated", precision)
+            return folder_controller(work / "generated", chain, q0, precision, cc, cflags, lib_dir=work, **switches)
 
 
 def controller_translation_unit(files: dict[str, str], sources: tuple[str, ...]) -> str:
@@ -214,8 +216,11 @@ def folder_controller(
     **switches,
 ) -> CController:
     """The controller of an already generated `folder`, compiled into a shared library in
-    `lib_dir` (None: a temporary folder, removed once the library is loaded)."""
-    with tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
+    `lib_dir` (None: a temporary folder, removed once the library is loaded). The folder must
+    hold `chain`'s generation in `precision`, and is read-locked while it is compiled."""
+    from mrmgen.codegen.generation import reading
+
+    with reading(folder, chain, precision), tempfile.TemporaryDirectory(prefix=f"mrmgen-{chain.name}-") as tmp:
         so = Path(lib_dir if lib_dir is not None else tmp) / f"lib{chain.name}_ctrl.so"
         lib = load_shared(compile_shared(folder, so, cc=cc, cflags=list(cflags)))
     return CController(lib, chain, q0, precision=precision, **switches)

@@ -34,11 +34,13 @@ REPLY_TIMEOUT_S = 60.0  # one step of the slowest target (software double) takes
 def build_pil_program(chain: Chain, folder: Path, precision: str, target_name: str | Target) -> Path:
     """Generate `chain`'s folder for the target and `make pil.elf` with the strict flags."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.codegen.output_dir import locked
     from mrmgen.runtime.validation.target import build_target_program
 
     t = target(target_name)
-    generate_folder(chain, folder, precision=precision, target_name=t)
-    return build_target_program(folder, precision, t, "pil.elf")
+    with locked(folder):  # from the generation to the program built
+        generate_folder(chain, folder, precision=precision, target_name=t)
+        return build_target_program(folder, precision, t, "pil.elf")
 
 
 class TargetController(FlagSwitches):

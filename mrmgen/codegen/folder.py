@@ -3,18 +3,22 @@
 Everything is rendered in memory first and written only when all of it succeeded, then swapped
 in at once (output_dir.py), so a failure or an interruption leaves `DIR` as it was. The same
 configuration gives byte-identical files.
+
+A new generation drops the build products of the earlier one that `mrmgen build` recorded and
+that are unchanged (generation.py); one it cannot prove mrmgen's stays, named in a warning.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import casadi
 import sympy
 
+from mrmgen.codegen.generation import foreign_products, recorded_products
 from mrmgen.codegen.model_c import CODEGEN_OPTIONS, model_sources
 from mrmgen.codegen.output_dir import MANIFEST, check_output_dir, locked, write_tree
 from mrmgen.codegen.render import render
@@ -34,6 +38,7 @@ class GeneratedFolder:
     path: Path
     files: list[str]
     manifest: dict
+    notes: list[str] = field(default_factory=list)  # build products of an earlier generation kept
 
 
 def generated_files(
@@ -106,5 +111,13 @@ def generate_folder(
     with locked(out):
         old = check_output_dir(out)
         files = generated_files(chain, precision, mf, target_name)
-        write_tree(out, files, old)
-    return GeneratedFolder(out, list(files), json.loads(files[MANIFEST]))
+        ours = old + recorded_products(out)  # the earlier generation's build, as mrmgen built it
+        manifest = json.loads(files[MANIFEST])
+        kept = foreign_products(out, manifest, set(ours), generated_at=float("inf")) if old else []
+        write_tree(out, files, ours)
+    notes = [
+        f"{out / name}: a build product of an earlier generation, or changed since mrmgen build recorded it; "
+        "kept (not mrmgen's to remove) but not this generation's: remove it, or run mrmgen build"
+        for name in kept
+    ]
+    return GeneratedFolder(out, list(files), manifest, notes)

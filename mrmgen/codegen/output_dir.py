@@ -8,8 +8,9 @@ renames with SIGINT and SIGTERM held back between them. An interruption before t
 untouched; after it, DIR is the new generation. SIGTERM is handled like SIGINT (KeyboardInterrupt)
 while the write runs, and the temporary folders are removed on every exit Python sees.
 Nothing is ever deleted from DIR itself: the old tree is removed only once it is no longer DIR.
-An advisory lock on DIR (`locked`) refuses a second writer while one runs. A symbolic link in DIR
-is never written through: where mrmgen writes a file, the new tree holds the file.
+An advisory lock on DIR (`locked`) refuses a second writer while one runs, and a writer while a
+reader (build, verify, the controller of `run`) holds it shared. A symbolic link in DIR is never
+written through: where mrmgen writes a file, the new tree holds the file.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ import threading
 from collections.abc import Iterator, Mapping
 from pathlib import Path, PurePosixPath
 
-from mrmgen.errors import OutputDirError, naming
+from mrmgen.errors import NotGeneratedError, OutputDirError, naming
 
 MANIFEST = "manifest.json"
 GENERATOR = "mrmgen"
@@ -74,35 +75,79 @@ def check_output_dir(out: Path) -> list[str]:
     return list(files)
 
 
+class _Hold:
+    """A lock this thread holds on a folder: the descriptor it is taken on, its kind, how many
+    `locked` bodies use it."""
+
+    def __init__(self, fd: int, exclusive: bool):
+        self.fd, self.exclusive, self.depth = fd, exclusive, 1
+
+
+_local = threading.local()
+
+
+def _holds() -> dict[str, _Hold]:
+    """This thread's locks by absolute folder path."""
+    if not hasattr(_local, "holds"):
+        _local.holds = {}
+    return _local.holds
+
+
+def _busy(out: Path, exclusive: bool) -> OutputDirError:
+    if exclusive:
+        return OutputDirError(
+            f"{out}: another mrmgen is writing this folder now, or reading it (build, verify, run); refusing to "
+            "mix two runs in it (run again when it has finished)"
+        )
+    return OutputDirError(
+        f"{out}: another mrmgen is writing this folder now; refusing to read it half-written "
+        "(run again when it has finished)"
+    )
+
+
 @contextlib.contextmanager
-def locked(out: Path) -> Iterator[None]:
-    """Hold an advisory lock (flock) on the folder `out` while the body runs: a second mrmgen
-    writing the same folder meanwhile is refused rather than mixed with this one. A new `out`
-    is created empty to hold the lock, and removed again if the body leaves it so. The folder
-    is replaced by a swap (write_tree), so the lock is taken on what `out` is once locked."""
+def locked(out: Path, exclusive: bool = True, create: bool | None = None) -> Iterator[None]:
+    """Hold an advisory lock (flock) on the folder `out` while the body runs: exclusive for a
+    writer, shared for a reader (several readers at once, no writer meanwhile); a second mrmgen
+    that would mix with this one is refused rather than waited for. A writer's new `out` is
+    created empty to hold the lock, and removed again if the body leaves it so; a reader's must
+    exist (`create` False: a writer's too). The folder is replaced by a swap (write_tree), so the
+    lock is taken on what `out` is once locked, and a swap by this thread carries it over to the
+    new folder. Within one thread the lock is re-entrant (an exclusive hold covers a shared one)."""
     out = Path(out)
+    key = os.path.abspath(out)
+    held = _holds().get(key)
+    if held is not None:
+        if exclusive and not held.exclusive:
+            raise RuntimeError(f"{out}: read-locked by this thread, which then writes it")
+        held.depth += 1
+        try:
+            yield
+        finally:
+            held.depth -= 1
+        return
+    create = exclusive if create is None else create
     created = False
     fd = -1
     for _ in range(10):
-        if not os.path.lexists(out):
+        if create and not os.path.lexists(out):
             out.parent.mkdir(parents=True, exist_ok=True)
             with contextlib.suppress(FileExistsError):
                 os.mkdir(out)
                 created = True
         try:
-            fd = os.open(out, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW)
+            fd = os.open(out, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | os.O_CLOEXEC)
         except FileNotFoundError:
+            if not create:
+                raise NotGeneratedError(f"{out}: no such folder") from None
             continue  # swapped away meanwhile: again
         except OSError:
             raise OutputDirError(f"{out}: exists and is not a folder") from None
         try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            fcntl.flock(fd, (fcntl.LOCK_EX if exclusive else fcntl.LOCK_SH) | fcntl.LOCK_NB)
         except BlockingIOError:
             os.close(fd)
-            raise OutputDirError(
-                f"{out}: another mrmgen is writing this folder now; refusing to mix two runs in it "
-                "(run again when it has finished)"
-            ) from None
+            raise _busy(out, exclusive) from None
         here, now = os.fstat(fd), os.stat(out, follow_symlinks=False)
         if (here.st_dev, here.st_ino) == (now.st_dev, now.st_ino):
             break
@@ -110,15 +155,38 @@ def locked(out: Path) -> Iterator[None]:
         fd = -1
     if fd < 0:
         raise OutputDirError(f"{out}: changed while waiting to write it; run again")
+    hold = _holds()[key] = _Hold(fd, exclusive)
     try:
         yield
     finally:
+        del _holds()[key]
         if created:
             with contextlib.suppress(OSError):
                 st = os.stat(out, follow_symlinks=False)
-                if (st.st_dev, st.st_ino) == (os.fstat(fd).st_dev, os.fstat(fd).st_ino):
+                if (st.st_dev, st.st_ino) == (os.fstat(hold.fd).st_dev, os.fstat(hold.fd).st_ino):
                     os.rmdir(out)  # still the empty folder made for the lock (fails if not empty)
-        os.close(fd)
+        os.close(hold.fd)
+
+
+def _lock_new(tmp: Path, out: Path) -> int | None:
+    """A descriptor of the new tree `tmp` locked as this thread holds `out` (None: it holds no
+    lock on `out`), to carry the lock over once `tmp` is swapped in (`_adopt`)."""
+    held = _holds().get(os.path.abspath(out))
+    if held is None:
+        return None
+    fd = os.open(tmp, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | os.O_CLOEXEC)
+    fcntl.flock(fd, (fcntl.LOCK_EX if held.exclusive else fcntl.LOCK_SH) | fcntl.LOCK_NB)  # nobody knows tmp yet
+    return fd
+
+
+def _adopt(out: Path, fd: int | None) -> None:
+    """The new folder at `out` (locked on `fd`) is now what this thread holds: the lock on the
+    old one, which is no longer `out`, is dropped."""
+    held = _holds().get(os.path.abspath(out))
+    if fd is None or held is None:
+        return
+    old, held.fd = held.fd, fd
+    os.close(old)
 
 
 @contextlib.contextmanager
@@ -223,6 +291,7 @@ def write_tree(out: Path, files: Mapping[str, str | bytes], old: list[str], mani
     with sigterm_as_interrupt():
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
         aside: Path | None = None
+        new_fd: int | None = None
         try:
             if out.is_dir():
                 mode = stat.S_IMODE(out.stat().st_mode)
@@ -235,14 +304,19 @@ def write_tree(out: Path, files: Mapping[str, str | bytes], old: list[str], mani
                 p = tmp / rel
                 p.parent.mkdir(parents=True, exist_ok=True)
                 write_file(p, content, out / rel)
+            new_fd = _lock_new(tmp, out)  # the new folder is born locked, if `out` is
             if not out.is_dir():
                 os.rename(tmp, out)
+                _adopt(out, new_fd)
+                new_fd = None
                 return
             _carry_over(out, tmp, set(old) | {manifest}, set(files))
             if not any(out.iterdir()):
                 with _signals_held():
                     os.rmdir(out)
                     os.rename(tmp, out)  # an empty folder: as a new one
+                _adopt(out, new_fd)
+                new_fd = None
                 return
             if _exchange(tmp, out):
                 aside = tmp  # tmp now holds the old tree
@@ -255,7 +329,11 @@ def write_tree(out: Path, files: Mapping[str, str | bytes], old: list[str], mani
                     except BaseException:
                         os.rename(aside / "old", out)
                         raise
+            _adopt(out, new_fd)
+            new_fd = None
         finally:
+            if new_fd is not None:
+                os.close(new_fd)
             for left in (tmp, aside):
                 if left is not None and left != out and left.exists():
                     shutil.rmtree(left, ignore_errors=True)

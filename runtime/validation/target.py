@@ -294,16 +294,24 @@ def target_test(
 ) -> TargetReport:
     """Generate, build for the target, run under its emulator, compare with the Python reference;
     the report's `warnings` say whether a step fits in T_s at `clock_hz` (default: the target's)."""
-    from mrmgen.codegen.folder import generate_folder
+    from mrmgen.codegen.output_dir import locked
 
     t: Target = target(target_name)
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(work_dir) if work_dir is not None else Path(tmp) / chain.name
-        generate_folder(chain, folder, precision=precision, target_name=t.name)
-        elf = build_target_program(folder, precision, t.name)
-        report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout, t.name)), t.name)
-        sources = [f"{chain.name}_model.c", f"{chain.name}_controller.c"]
-        report.footprint = object_sizes(folder, sources, t.name)
-        report.clock_hz = float(t.clock_hz if clock_hz is None else clock_hz)
-        report.sample_period = float(chain.controller.sample_period)
-        return report
+        with locked(folder):  # from the generation to the last object measured
+            return _test_folder(chain, folder, precision, t, timeout, clock_hz)
+
+
+def _test_folder(chain: Chain, folder: Path, precision: str, t: Target, timeout: float, clock_hz) -> TargetReport:
+    """target_test on the folder `folder` (locked by the caller)."""
+    from mrmgen.codegen.folder import generate_folder
+
+    generate_folder(chain, folder, precision=precision, target_name=t.name)
+    elf = build_target_program(folder, precision, t.name)
+    report = compare(chain, precision, parse_output(run_on_qemu(elf, timeout, t.name)), t.name)
+    sources = [f"{chain.name}_model.c", f"{chain.name}_controller.c"]
+    report.footprint = object_sizes(folder, sources, t.name)
+    report.clock_hz = float(t.clock_hz if clock_hz is None else clock_hz)
+    report.sample_period = float(chain.controller.sample_period)
+    return report

@@ -7,7 +7,6 @@ checks against is `reference.ReferenceModel`.
 from __future__ import annotations
 
 import hashlib
-import json
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -289,22 +288,30 @@ def verify_folder(chain: Chain, folder: Path, samples: int = 200, seed: int = 0,
     """Check every file of an existing generated folder (generated from `chain`, double) against
     the SHA-256 its manifest records, compile its model and controller, and compare both with
     the references (the model's functions; the controller step by step, controller_check.py);
-    a folder of another configuration is refused."""
+    a folder of another configuration is refused. The folder is read-locked meanwhile (no
+    generate nor build), and a library or object there that is not this generation's (an
+    earlier one's, or changed since mrmgen build recorded it) is a mismatch."""
+    from mrmgen.codegen.generation import foreign_products, reading
     from mrmgen.runtime.validation.controller_check import compare_controller
 
     folder = Path(folder)
-    manifest = check_generated_from(chain, folder)
-    changed = changed_files(folder, manifest)
-    with tempfile.TemporaryDirectory() as tmp:
-        lib = compile_shared(
-            folder,
-            Path(tmp) / f"lib{chain.name}.so",
-            cc=check_compiler(cc),
-            cflags=[*strict("double"), MODEL_CHECK_OPT],
-            sources=[f"{chain.name}_model.c", f"{chain.name}_controller.c"],
-        )
-        report = compare_library(chain, lib, samples=samples, seed=seed)
-        report.rows += compare_controller(chain, lib, seed=seed)
+    with reading(folder, chain, "double") as manifest:
+        changed = changed_files(folder, manifest)
+        changed += [
+            f"{name}: not built from this generation (an earlier generation's, or changed since mrmgen build "
+            "recorded it): remove it, or run mrmgen build"
+            for name in foreign_products(folder, manifest, set(manifest.get("files", [])))
+        ]
+        with tempfile.TemporaryDirectory() as tmp:
+            lib = compile_shared(
+                folder,
+                Path(tmp) / f"lib{chain.name}.so",
+                cc=check_compiler(cc),
+                cflags=[*strict("double"), MODEL_CHECK_OPT],
+                sources=[f"{chain.name}_model.c", f"{chain.name}_controller.c"],
+            )
+            report = compare_library(chain, lib, samples=samples, seed=seed)
+            report.rows += compare_controller(chain, lib, seed=seed)
     report.files = changed
     return report
 
@@ -329,31 +336,16 @@ def changed_files(folder: Path, manifest: dict) -> list[str]:
     return out
 
 
-def check_generated_from(chain: Chain, folder: Path) -> dict:
-    """`folder` holds the double-precision generation of `chain` (its manifest says so); returns
-    the manifest."""
-    try:
-        manifest = json.loads((folder / "manifest.json").read_text())
-        robot, digest, precision = manifest["robot"], manifest["config_sha256"], manifest["precision"]
-    except (OSError, ValueError, KeyError, TypeError):
-        raise NotGeneratedError(f"{folder}: not a generated folder (no readable manifest.json)") from None
-    if robot != chain.name or digest != chain.config_hash():
-        raise NotGeneratedError(
-            f"{folder}: generated from another configuration (robot {robot!r}) than {chain.source} "
-            f"(robot {chain.name!r}); generate it again or name its configuration"
-        )
-    if precision != "double":
-        raise NotGeneratedError(f"{folder}: generated in {precision}; verify compares the double generation")
-    return manifest
-
-
 def model_library(
     chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None, precision: str = "double"
 ) -> Path:
     """Generate `chain` into `folder` and compile its `<name>_model.c` into the shared library
-    `lib`, which casadi.external (double) or FloatFunction (float) loads."""
+    `lib`, which casadi.external (double) or FloatFunction (float) loads; the folder stays locked
+    from the one to the other."""
     from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
+    from mrmgen.codegen.output_dir import locked
 
-    generate_folder(chain, folder, precision=precision, mf=mf)
-    cc = check_compiler(cc)
-    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=[f"{chain.name}_model.c"])
+    with locked(folder):
+        generate_folder(chain, folder, precision=precision, mf=mf)
+        cc = check_compiler(cc)
+        return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=[f"{chain.name}_model.c"])
