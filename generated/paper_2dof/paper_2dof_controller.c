@@ -434,6 +434,37 @@ static void ik_step(const ctl_real *x, ctl_real *q)
         q[m] += y[m];
 }
 
+/* The state's integrity (the header's magic and check words): init seals it, and every function
+ * that changes w1_cur, w2_cur, flags or fault seals it again; the others read nothing of a state
+ * that fails state_ok, so no index of a corrupted state is ever used. */
+#define STATE_MAGIC 0x4d524d47u    /* "MRMG" */
+
+static unsigned int state_word(const paper_2dof_ctrl_state *s)
+{
+    return STATE_MAGIC ^ (s->w1_cur * 0x9e3779b1u) ^ (s->w2_cur * 0x85ebca77u) ^ (s->flags * 0xc2b2ae3du)
+           ^ ((unsigned int)s->fault * 0x27d4eb2fu);
+}
+
+static void seal(paper_2dof_ctrl_state *s)
+{
+    s->magic = STATE_MAGIC;
+    s->check = state_word(s);
+}
+
+static int state_ok(const paper_2dof_ctrl_state *s)
+{
+    return s->magic == STATE_MAGIC && s->w1_cur <= 1u && s->w2_cur <= 1u && (s->fault == 0 || s->fault == 1)
+           && s->check == state_word(s);
+}
+
+/* v[0..m) = 0 (nothing for a NULL v): what the readers of a failed state write */
+static void zeros(ctl_real *v, int m)
+{
+    int i;
+    for (i = 0; v && i < m; ++i)
+        v[i] = ZERO;
+}
+
 /* The safe output of every non-zero status: zero torque, recorded for the rate limiter. */
 static void safe_output(paper_2dof_ctrl_state *s, ctl_real *tau)
 {
@@ -627,6 +658,7 @@ static void commit(paper_2dof_ctrl_state *s, int intention, int adaptation, cons
         s->w1_cur = 1u - s->w1_cur;
     if (adaptation)
         s->w2_cur = 1u - s->w2_cur;
+    seal(s);
     for (i = 0; i < 3; ++i)
         s->x_hd[i] = x_hd[i];
     for (j = 0; j < NJ; ++j) {
@@ -663,6 +695,7 @@ void paper_2dof_ctrl_init(paper_2dof_ctrl_state *s, const ctl_real *q0)
     s->w1_cur = 0u;
     s->w2_cur = 0u;
     s->flags = PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION;
+    seal(s);
 }
 
 int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_real *qd,
@@ -670,11 +703,15 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
 {
     ctl_real x[3], jac[3 * NJ], tau_jf[NJ], x_hd[3], me[NJ][5], med[NJ][5];
     ctl_real q_t[NJ], q_d[NJ], qd_d[NJ], qdd_d[NJ], tau_jfl[NJ], z[NJ], tau_u[NJ], c_known[NJ];
-    const int intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
-    const int adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
-    const int input = input_status(s, q, qd, tau_c, force);
-    int i, j;
+    int intention, adaptation, input, i, j;
 
+    if (!state_ok(s)) {             /* nothing of the state is read, nor written */
+        zeros(tau, NJ);
+        return PAPER_2DOF_CTRL_BAD_STATE;
+    }
+    intention = (s->flags & PAPER_2DOF_CTRL_INTENTION) != 0u;
+    adaptation = (s->flags & PAPER_2DOF_CTRL_ADAPTATION) != 0u;
+    input = input_status(s, q, qd, tau_c, force);
     if (input != 0) {                   /* PAPER_2DOF_CTRL_OK, as an int */
         safe_output(s, tau);
         return input;
@@ -710,6 +747,11 @@ int paper_2dof_ctrl_step(paper_2dof_ctrl_state *s, const ctl_real *q, const ctl_
 void paper_2dof_ctrl_desired(const paper_2dof_ctrl_state *s, ctl_real *q_d, ctl_real *x_hd)
 {
     int j;
+    if (!state_ok(s)) {
+        zeros(q_d, NJ);
+        zeros(x_hd, 3);
+        return;
+    }
     for (j = 0; j < NJ; ++j)
         q_d[j] = s->q_d[j];
     for (j = 0; j < 3; ++j)
@@ -723,17 +765,25 @@ size_t paper_2dof_ctrl_state_size(void)
 
 void paper_2dof_ctrl_set_flags(paper_2dof_ctrl_state *s, unsigned int flags)
 {
+    if (!state_ok(s))
+        return;
     s->flags = flags & (PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION);
+    seal(s);
 }
 
 unsigned int paper_2dof_ctrl_flags(const paper_2dof_ctrl_state *s)
 {
-    return s->flags;
+    return state_ok(s) ? s->flags : 0u;
 }
 
 void paper_2dof_ctrl_weights(const paper_2dof_ctrl_state *s, ctl_real *w1, ctl_real *w2)
 {
     int i, r;
+    if (!state_ok(s)) {             /* w1_cur, w2_cur are not indices to trust */
+        zeros(w1, 3 * NR1);
+        zeros(w2, NJ * NR2);
+        return;
+    }
     for (i = 0; w1 && i < 3; ++i)
         for (r = 0; r < NR1; ++r)
             w1[i * NR1 + r] = s->w1[s->w1_cur][i][r];
@@ -746,6 +796,14 @@ void paper_2dof_ctrl_internals(const paper_2dof_ctrl_state *s, ctl_real *q_t, ct
                               ctl_real *qdd_d, ctl_real *z, ctl_real *tau_jfl)
 {
     int j;
+    if (!state_ok(s)) {
+        zeros(q_t, NJ);
+        zeros(qd_d, NJ);
+        zeros(qdd_d, NJ);
+        zeros(z, NJ);
+        zeros(tau_jfl, NJ);
+        return;
+    }
     for (j = 0; j < NJ; ++j) {
         if (q_t)
             q_t[j] = s->q_t[j];

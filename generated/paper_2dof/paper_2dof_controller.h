@@ -74,7 +74,8 @@ typedef enum paper_2dof_ctrl_status {
     PAPER_2DOF_CTRL_NONFINITE_INPUT = 1,      /* a q, qd, tau_c or force entry is NaN or Inf */
     PAPER_2DOF_CTRL_NONFINITE_INTERNAL = 2,   /* finite inputs, but an intermediate overflowed */
     PAPER_2DOF_CTRL_BAD_INIT = 3,            /* init got a non-finite q0, or one beyond joint_angle_limit: 0 until init again */
-    PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT = 4   /* a q, qd, tau_c or force entry beyond its plausibility bound */
+    PAPER_2DOF_CTRL_IMPLAUSIBLE_INPUT = 4,  /* a q, qd, tau_c or force entry beyond its plausibility bound */
+    PAPER_2DOF_CTRL_BAD_STATE = 5           /* a state init did not make, or one overwritten since: not read, 0 until init */
 } paper_2dof_ctrl_status;
 
 /* Runtime switches (paper_2dof_ctrl_set_flags); init sets both. */
@@ -98,6 +99,11 @@ typedef struct paper_2dof_ctrl_state {
     paper_2dof_real tau_prev[PAPER_2DOF_CTRL_N];  /* last command, for the rate limit */
     unsigned int flags;  /* PAPER_2DOF_CTRL_ADAPTATION | PAPER_2DOF_CTRL_INTENTION */
     int fault;           /* nonzero after init with a non-finite q0 */
+    /* Written by init and kept by the functions below: a magic word and a check word over
+     * w1_cur, w2_cur, flags and fault. A state whose words do not match (zeroed, never through
+     * init, or overwritten) is not read: step returns BAD_STATE with zero torque, desired,
+     * weights and internals write zeros, flags returns 0 and set_flags changes nothing. */
+    unsigned int magic, check;
 } paper_2dof_ctrl_state;
 
 /* Start at rest at q0: q_d = q_t = q0, x_hd = x0 = fk(q0) (W1 = x0: the basis sums to 1),
