@@ -23,8 +23,8 @@ placement and merged the inertia of fixed links into the moving link they hang f
   divided by the gear ratio, unless
   `urdf_dynamics=False`; a zero there counts as absent.
 - mimic joints in the chain are refused (a module is driven on its own); past the tip they are
-  locked like any other joint. Where Pinocchio cannot resolve a mimic joint (its primary joint
-  comes later in the tree), the URDF is read with mimic joints as ordinary, independent joints.
+  locked like any other joint, whatever the order of a mimic joint and its primary (Pinocchio
+  resolves a mimic only when its primary comes first in the tree; the URDF's XML marks it still).
 """
 
 from __future__ import annotations

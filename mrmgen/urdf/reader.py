@@ -99,6 +99,8 @@ def _stderr_to(buf: list[str]):
 
 
 def _load_model(path: Path):
+    """Pinocchio, the URDF's model, and the names of its mimic joints (from the XML: Pinocchio
+    keeps them marked only where it could resolve them)."""
     import pinocchio as pin
 
     try:
@@ -111,7 +113,7 @@ def _load_model(path: Path):
         raise ConfigError(path, "", "cannot read: not a regular file (a FIFO, a device or a folder)")
     if st.st_size > MAX_INPUT_BYTES:
         raise ConfigError(path, "", f"cannot read: larger than {MAX_INPUT_BYTES // (1024 * 1024)} MiB")
-    check_urdf(path)
+    mimics = check_urdf(path)
     captured: list[str] = []
     try:
         with _stderr_to(captured):
@@ -121,7 +123,7 @@ def _load_model(path: Path):
                 if "mimic" not in str(exc):
                     raise
                 # Pinocchio resolves a mimic only when its primary joint comes first in the tree;
-                # otherwise read mimic joints as independent joints (documented above).
+                # otherwise read without mimics: the XML's (`mimics`) still mark them (_kind)
                 model = pin.buildModelFromUrdf(str(path), False)
     except (ValueError, RuntimeError) as exc:
         lines = [
@@ -132,7 +134,7 @@ def _load_model(path: Path):
         raise ConfigError(path, "", f"not a valid URDF: {lines[0] if lines else exc}") from None
     if captured and captured[0].strip():
         sys.stderr.write(captured[0])  # warnings of a successful parse
-    return pin, model
+    return pin, model, frozenset(mimics)
 
 
 def _link(pin, model, path: Path, link: str, role: str) -> int:
@@ -156,7 +158,7 @@ def link_tree(urdf_path: str | os.PathLike) -> str:
     """The URDF's links and joints as an indented tree: the root link, then per joint one line
     `joint (kind) -> child link`, indented under its parent link (fixed joints included)."""
     path = Path(urdf_path)
-    pin, model = _load_model(path)
+    pin, model, mimics = _load_model(path)
     data = model.createData()
     children: dict[int, list[int]] = {}
     for k, f in enumerate(model.frames):
@@ -169,7 +171,7 @@ def link_tree(urdf_path: str | os.PathLike) -> str:
             f = model.frames[jf]
             if f.type == pin.FrameType.BODY:  # a link placed directly on another (no joint frame)
                 continue
-            kind = "fixed" if f.type == pin.FrameType.FIXED_JOINT else _kind(model, data, f.parentJoint)
+            kind = "fixed" if f.type == pin.FrameType.FIXED_JOINT else _kind(model, data, f.parentJoint, mimics)
             for child in children.get(jf, []):
                 lines.append(f"{'  ' * depth}{f.name} ({kind}) -> {model.frames[child].name}")
                 walk(child, depth + 1)
@@ -181,10 +183,11 @@ def link_tree(urdf_path: str | os.PathLike) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _kind(model, data, jid: int) -> str:
-    """revolute | continuous | prismatic | mimic | floating | planar | <Pinocchio's joint type>."""
+def _kind(model, data, jid: int, mimics: frozenset[str] = frozenset()) -> str:
+    """revolute | continuous | prismatic | mimic | floating | planar | <Pinocchio's joint type>. A
+    joint the URDF marks <mimic> is "mimic" even where Pinocchio could not resolve it."""
     short = model.joints[jid].shortname()
-    if "Mimic" in short:
+    if "Mimic" in short or model.names[jid] in mimics:
         return "mimic"
     if model.nvs[jid] != 1:
         return {"JointModelFreeFlyer": "floating", "JointModelPlanar": "planar"}.get(short, short)
@@ -234,14 +237,14 @@ def read_chain(
     urdf_path, base_link, tip_link, tool_xyz, rotor_inertia, gear_ratio, friction, urdf_dynamics, name
 ) -> ImportedChain:
     path = Path(urdf_path)
-    pin, model = _load_model(path)
+    pin, model, mimics = _load_model(path)
     data = model.createData()
     pin.forwardKinematics(model, data, pin.neutral(model))
     pin.updateFramePlacements(model, data)
 
     fb, ft = _link(pin, model, path, base_link, "base"), _link(pin, model, path, tip_link, "tip")
     jb, jt = model.frames[fb].parentJoint, model.frames[ft].parentJoint
-    chain = _serial_chain(pin, model, data, path, base_link, tip_link, jb, jt)
+    chain = _serial_chain(pin, model, data, path, (base_link, tip_link), (jb, jt), mimics)
     efforts, speeds, estimated, rotor, gear, limits, fric = _motor_data(
         model, chain, path, rotor_inertia, gear_ratio, friction
     )
@@ -257,7 +260,7 @@ def read_chain(
         modules.append(
             _Module(
                 urdf_joint=model.names[jid],
-                kind=_kind(model, data, jid),
+                kind=_kind(model, data, jid, mimics),
                 name=mname,
                 axis=_axis(data, jid),
                 xyz=_clean(M.translation),
@@ -361,9 +364,11 @@ def _given_or_default(rotor: list[float], gear: list[float]) -> dict[str, str]:
     }
 
 
-def _serial_chain(pin, model, data, path: Path, base_link: str, tip_link: str, jb: int, jt: int) -> list[int]:
-    """The moving joints from the base link to the tip link, base first: one serial chain of
-    revolute joints, else a ConfigError naming the joint or link at fault."""
+def _serial_chain(pin, model, data, path: Path, links: tuple[str, str], ends: tuple[int, int], mimics) -> list[int]:
+    """The moving joints from the base link to the tip link (`links`, their joints `ends`), base
+    first: one serial chain of revolute joints, else a ConfigError naming the joint or link at
+    fault (`mimics`: the URDF's mimic joints)."""
+    (base_link, tip_link), (jb, jt) = links, ends
     # tip -> base through the moving joints; the base must be an ancestor of the tip
     chain, j = [], jt
     while j != jb and j != 0:
@@ -383,7 +388,7 @@ def _serial_chain(pin, model, data, path: Path, base_link: str, tip_link: str, j
             f"no joint moves it relative to the base link {base_link!r} (both are on the same rigid body)",
         )
     for jid in chain:
-        kind = _kind(model, data, jid)
+        kind = _kind(model, data, jid, mimics)
         if kind == "mimic":
             raise ConfigError(
                 path,
