@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 from mrmgen.config import Chain, ConfigError, as_chain
+from mrmgen.limits import MAX_BUDGET, MAX_PLANTS, MAX_SEED, MAX_VERIFY_SAMPLES, MAX_WORKERS
 from mrmgen.targets import DEFAULT_TARGET
 
 if TYPE_CHECKING:
@@ -56,13 +57,16 @@ def _choice(value: Any, arg: str, choices: tuple[str, ...]) -> str:
     return value
 
 
-def _whole(value: Any, arg: str, minimum: int, optional: bool = False) -> int | None:
+def _whole(value: Any, arg: str, minimum: int, optional: bool = False, maximum: int | None = None) -> int | None:
+    """`value` as an int >= minimum and <= maximum (mrmgen.limits, docs/limits.md)."""
     if value is None and optional:
         return None
     if isinstance(value, bool) or not isinstance(value, Integral):
         raise TypeError(f"{arg}: must be a whole number, got {value!r}")
     if value < minimum:
         raise ValueError(f"{arg}: must be >= {minimum}, got {value}")
+    if maximum is not None and value > maximum:
+        raise ValueError(f"{arg}: must be at most {maximum} (docs/limits.md), got {value}")
     return int(value)
 
 
@@ -181,7 +185,8 @@ def verify(
     `precision`: "float" checks the single-precision build on the host (docs/validation.md)."""
     from mrmgen.runtime.validation.verify import verify_chain, verify_folder
 
-    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0)  # type: ignore[assignment]
+    samples = _whole(samples, "samples", 1, maximum=MAX_VERIFY_SAMPLES)  # type: ignore[assignment]
+    seed = _whole(seed, "seed", 0, maximum=MAX_SEED)  # type: ignore[assignment]
     precision = _choice(precision, "precision", ("double", "float"))  # type: ignore[assignment]
     if not isinstance(source, Chain) and isinstance(source, (str, os.PathLike)) and Path(source).is_dir():
         if config is None:
@@ -210,7 +215,7 @@ def simulate(
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
     controller, duration = _controller(controller), _seconds(duration, "duration")
-    seed, progress = _whole(seed, "seed", 0, optional=True), _flag(progress, "progress")
+    seed, progress = _whole(seed, "seed", 0, optional=True, maximum=MAX_SEED), _flag(progress, "progress")
     if "overrides" in options:
         options["overrides"] = _overrides(options["overrides"])
     for switch in ("adaptation", "intention", "figures"):
@@ -244,13 +249,13 @@ def campaign(
     from mrmgen.runtime.campaign.runner import campaign as run
 
     chain, out = _config(config), _path(out_dir, "out_dir")
-    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0)  # type: ignore[assignment]
+    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0, maximum=MAX_SEED)  # type: ignore[assignment]
     if isinstance(vary, str) or not isinstance(vary, (list, tuple)) or not all(isinstance(v, str) for v in vary):
         raise TypeError(f"vary: must be a list of 'KEY=LO:HI' or 'KEY=V1,V2' strings, got {vary!r}")
     if scheduler is not None and not isinstance(scheduler, str):
         raise TypeError(f"scheduler: must be an address such as 'tcp://host:8786', got {scheduler!r}")
     if "workers" in options:
-        options["workers"] = _whole(options["workers"], "workers", 1, optional=True)
+        options["workers"] = _whole(options["workers"], "workers", 1, optional=True, maximum=MAX_WORKERS)
     duration = _seconds(duration, "duration")
     return run(chain, out, samples, seed=seed, duration=duration, vary=vary, scheduler=scheduler, **options)
 
@@ -277,9 +282,10 @@ def tune(
     from mrmgen.runtime.tuning.search import tune as run
 
     chain, out = _config(config), _path(out_file, "out_file")
-    budget, plants, seed = (
-        _whole(v, arg, m) or 0 for v, arg, m in ((budget, "budget", 1), (plants, "plants", 1), (seed, "seed", 0))
-    )
+    bounds = ((budget, "budget", 1, MAX_BUDGET), (plants, "plants", 1, MAX_PLANTS), (seed, "seed", 0, MAX_SEED))
+    budget, plants, seed = (_whole(v, arg, m, maximum=top) or 0 for v, arg, m, top in bounds)
+    if "workers" in options:
+        options["workers"] = _whole(options["workers"], "workers", 1, optional=True, maximum=MAX_WORKERS)
     if isinstance(margin, bool) or not isinstance(margin, Real):
         raise TypeError(f"margin: must be a number, got {margin!r}")
     if not 0 <= margin < 1:

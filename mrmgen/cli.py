@@ -25,6 +25,7 @@ from mrmgen.errors import (
     SimulationInputError,
     Terminated,
 )
+from mrmgen.limits import MAX_BUDGET, MAX_PLANTS, MAX_SEED, MAX_VERIFY_SAMPLES, MAX_WORKERS
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
@@ -72,8 +73,9 @@ def _out(p: argparse.ArgumentParser, required: bool, metavar: str, help: str) ->
     p.add_argument("-o", "--out", "--output", dest="output", required=required, metavar=metavar, help=help)
 
 
-def _bounded(kind: type, minimum: float, strict: bool, what: str):
-    """An argparse type: a finite `kind` number >= minimum (> minimum when strict)."""
+def _bounded(kind: type, minimum: float, strict: bool, what: str, maximum: float | None = None):
+    """An argparse type: a finite `kind` number >= minimum (> minimum when strict), at most
+    `maximum` (mrmgen.limits, docs/limits.md) when given."""
 
     def parse(text: str):
         try:
@@ -83,14 +85,20 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
         if not (value > minimum if strict else value >= minimum) or value == float("inf"):
             bound = ("positive" if minimum == 0 else f"> {minimum:g}") if strict else f">= {minimum:g}"
             raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"must be at most {maximum} (docs/limits.md), got {text}")
         return value
 
     return parse
 
 
 _duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
-_count = _bounded(int, 1, False, "a whole number")  # --samples, --workers
-_seed = _bounded(int, 0, False, "a whole number")  # --seed
+_count = _bounded(int, 1, False, "a whole number")  # --samples
+_workers = _bounded(int, 1, False, "a whole number", MAX_WORKERS)  # --workers
+_budget = _bounded(int, 1, False, "a whole number", MAX_BUDGET)  # tune --budget
+_plants = _bounded(int, 1, False, "a whole number", MAX_PLANTS)  # tune --plants
+_verify_samples = _bounded(int, 1, False, "a whole number", MAX_VERIFY_SAMPLES)  # verify --samples
+_seed = _bounded(int, 0, False, "a whole number", MAX_SEED)  # --seed
 _positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
 _nonneg = _bounded(float, 0.0, False, "a number")  # --friction, --margin
 
@@ -514,7 +522,7 @@ def _verify_parser(sub) -> None:
     )
     p.add_argument("--config", metavar="CONFIG", help="the configuration a FOLDER was generated from")
     _out(p, False, "DIR", "keep the generated folder here (with CONFIG)")
-    p.add_argument("--samples", type=_count, default=200, help="random states per function")
+    p.add_argument("--samples", type=_verify_samples, default=200, help="random states per function")
     p.add_argument("--seed", type=_seed, default=0, help="random state draw")
     p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     p.add_argument(
@@ -645,7 +653,7 @@ def _campaign_parser(sub) -> None:
         help="a key drawn per sample: uniform in a range, or one of a list (repeatable)",
     )
     p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    p.add_argument("--workers", type=_workers, help="local worker processes (default: one per core)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_cmd_campaign)
 
@@ -667,13 +675,13 @@ def _tune_parser(sub) -> None:
     p = sub.add_parser("tune", help="search the controller gains in closed loop across plant perturbations, on Dask")
     p.add_argument("config", help="configuration file (TOML)")
     _out(p, True, "FILE", "the configuration with the [controller] table found (never the input)")
-    p.add_argument("--budget", type=_count, default=27, help="gain sets to try (successive halving)")
-    p.add_argument("--plants", type=_count, default=9, help="plant perturbations the final gain set is judged on")
+    p.add_argument("--budget", type=_budget, default=27, help="gain sets to try (successive halving)")
+    p.add_argument("--plants", type=_plants, default=9, help="plant perturbations the final gain set is judged on")
     p.add_argument("--duration", type=_duration, help="simulated seconds per loop (default: [simulation] duration)")
     p.add_argument("--margin", type=_margin, default=0.2, help="relative margin to reach on every criterion")
     p.add_argument("--seed", type=_seed, default=0, help="the draw of the gain sets and plants")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    p.add_argument("--workers", type=_workers, help="local worker processes (default: one per core)")
     p.add_argument("--force", action="store_true", help="let -o replace an existing file (never the input)")
     p.add_argument("--quiet", action="store_true", help="no line per rung")
     p.set_defaults(run=_cmd_tune)

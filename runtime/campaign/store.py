@@ -239,12 +239,11 @@ def check_folder(folder: Path, identity: dict[str, Any], say: Callable[[str], No
 
 def snapshot_hash(path: Path) -> str | None:
     """full_hash of the configuration a snapshot holds, or None when it is damaged."""
-    import tomllib
-
     from mrmgen.config import from_dict
+    from mrmgen.inputs import parse_toml, read_text
 
-    try:
-        return full_hash(from_dict(tomllib.loads(path.read_text(encoding="utf-8")), source=str(path)))
+    try:  # read and parsed as a configuration is, within the same bounds
+        return full_hash(from_dict(parse_toml(read_text(path), path), source=str(path)))
     except (OSError, ValueError, RecursionError):  # unreadable, not TOML, not a configuration
         return None
 
