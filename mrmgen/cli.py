@@ -1,35 +1,53 @@
 """`mrmgen` command line: a thin layer over the Python API.
 
-Exit status: 0 success; 1 a verification or test found a mismatch; 2 unusable input (bad
-configuration, refused output folder), message naming file and key, no traceback; 3 a missing
-toolchain or a failed build.
+Exit status (docs/reference/exit-codes.md): 0 success; 1 a verification or test found a
+mismatch, or a simulation was not accepted; 2 unusable input (bad configuration or option, an
+option beyond its bound, refused output folder, a folder another mrmgen is using), message naming
+file and key, no traceback; 3 a missing toolchain, a failed build, or a compiled library that
+cannot be loaded safely; 4 the file system refused a write or a load (full, read-only, noexec),
+naming the path; 130 Ctrl-C; 129 and 143 SIGHUP and SIGTERM, handled as Ctrl-C is (128 + the
+signal); 141 the reader of the output went away.
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import os
+import signal
 import stat
 import sys
+import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from mrmgen import __version__
 from mrmgen.config import ConfigError, load
 from mrmgen.errors import (
     BuildError,
+    FileSystemError,
     NotGeneratedError,
     OutputDirError,
     PlantError,
     SchedulerError,
     SimulationInputError,
     Terminated,
+    file_system_error,
 )
 from mrmgen.limits import MAX_BUDGET, MAX_PLANTS, MAX_SEED, MAX_VERIFY_SAMPLES, MAX_WORKERS
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
-EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
+EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD, EXIT_FILE_SYSTEM = 0, 1, 2, 3, 4
 EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
+# why a file system refused a write, by errno (FileSystemError: exit status 4)
+_REFUSED = {
+    errno.ENOSPC: "the file system is full",
+    errno.EDQUOT: "over the disk quota",
+    errno.EROFS: "the file system is mounted read-only",
+    errno.EFBIG: "larger than the file system or the process may write",
+}
 
 
 def _silence_stdout() -> None:
@@ -721,10 +739,37 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _file_system_message(exc: FileSystemError) -> str:
+    """The path, what the system said, and why that is the file system's refusal."""
+    why = _REFUSED.get(exc.errno or 0)
+    text = f"{exc.strerror or exc}" + (f" ({why})" if why else "")
+    return f"{exc.filename}: {text}" if exc.filename else text
+
+
+@contextmanager
+def _signals_stop() -> Iterator[None]:
+    """SIGTERM and SIGHUP raise Terminated while the command runs, so that it cleans up as on
+    Ctrl-C and exits 128 + the signal (the main thread only: where Python runs handlers)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, _frame) -> None:
+        raise Terminated(signum)
+
+    saved = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        yield
+    finally:
+        for s, handler in saved.items():
+            signal.signal(s, handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
-        args = parser().parse_args(argv)
-        return args.run(args)
+        with _signals_stop():
+            args = parser().parse_args(argv)
+            return args.run(args)
     except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError, SchedulerError, UsageError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
@@ -732,6 +777,10 @@ def main(argv: list[str] | None = None) -> int:
         _silence_stdout()  # other commands do; the exit status of a process killed by SIGPIPE
         return EXIT_PIPE
     except OSError as exc:  # an output folder that cannot be written, a file gone meanwhile
+        refused = file_system_error(exc)
+        if refused is not None:  # full, read-only, noexec: the environment's, not the input's
+            print(f"mrmgen: error: {_file_system_message(refused)}", file=sys.stderr)
+            return EXIT_FILE_SYSTEM
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BuildError as exc:

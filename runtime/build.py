@@ -8,6 +8,7 @@ passes CC/CFLAGS, and reports a missing toolchain by the Debian package that pro
 from __future__ import annotations
 
 import ctypes
+import errno
 import functools
 import json
 import os
@@ -18,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import NamedTuple
 
-from mrmgen.errors import BuildError, NotGeneratedError, OutputDirError
+from mrmgen.errors import BuildError, FileSystemError, NotGeneratedError, OutputDirError
 from mrmgen.targets import TARGETS as CROSS_TARGETS
 from mrmgen.targets import tool_packages
 
@@ -79,11 +80,48 @@ def check_compiler(cc: str | None = None) -> str:
     return "clang"
 
 
-def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
+def run_command(
+    cmd: list[str], cwd: Path | None = None, env: dict | None = None, writes: Path | None = None
+) -> subprocess.CompletedProcess:
+    """Run `cmd`; a failure raises BuildError with its output, or FileSystemError when the folder
+    it `writes` into is on a file system that refused (full, read-only): not the build's fault."""
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
+        refused = _refusing(Path(writes), proc.stdout + proc.stderr) if writes is not None else None
+        if refused is not None:
+            raise refused
         raise BuildError(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
     return proc
+
+
+def _refusing(folder: Path, output: str) -> FileSystemError | None:
+    """The file system of `folder` refusing writes, judged after a command that wrote there failed
+    printing `output`: mounted read-only, or full (the system's message for it printed, or no
+    space left)."""
+    try:
+        st = os.statvfs(folder)
+    except OSError:
+        return None
+    if st.f_flag & os.ST_RDONLY:
+        return FileSystemError(errno.EROFS, os.strerror(errno.EROFS), str(folder))
+    if os.strerror(errno.ENOSPC) in output or st.f_bavail == 0:
+        return FileSystemError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(folder))
+    return None
+
+
+def require_loadable(library: Path) -> None:
+    """Refuse, naming its folder, a library on a file system mounted noexec, from which no code can
+    be loaded by its path (casadi.external, ctypes): a FileSystemError, not a load failure."""
+    folder = Path(library).parent
+    try:
+        noexec = bool(os.statvfs(folder).f_flag & os.ST_NOEXEC)
+    except OSError:
+        return
+    if noexec:
+        temporary = folder.is_relative_to(tempfile.gettempdir())
+        hint = " (set TMPDIR to a folder on another file system)" if temporary else ""
+        why = f"the file system is mounted noexec: compiled code cannot be loaded from it{hint}"
+        raise FileSystemError(errno.EACCES, why, str(folder))
 
 
 def _manifest(folder: Path) -> dict:
@@ -130,8 +168,8 @@ def build_folder(
         flags = list(cflags if cflags is not None else tgt.cflags) + (["-Werror"] if werror else [])
         args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"] + ([f"AR={require_tool(tgt.ar)}"] if tgt.ar else [])
         (folder / BUILD_RECORD).unlink(missing_ok=True)  # no record of products being replaced
-        run_command([make, "-s", "clean"], cwd=folder)
-        run_command([make, "-s", *args], cwd=folder)
+        run_command([make, "-s", "clean"], cwd=folder, writes=folder)
+        run_command([make, "-s", *args], cwd=folder, writes=folder)
         _record_build(folder, manifest, products, target)
     return folder / f"lib{name}.a"
 
@@ -210,7 +248,8 @@ def compile_shared(
                 "-o",
                 str(part),
                 "-lm",
-            ]
+            ],
+            writes=out.parent,
         )
         with open(part, "rb") as f:
             os.fsync(f.fileno())
@@ -250,7 +289,8 @@ def compile_program(
             str(out),
             *ldflags,
             "-lm",
-        ]
+        ],
+        writes=out.parent,
     )
     return out
 
@@ -268,7 +308,7 @@ def compile_objects(
     objs = []
     for src in _sources(folder, sources):
         obj = outdir / (Path(src).stem + ".o")
-        run_command([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)])
+        run_command([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)], writes=outdir)
         objs.append(obj)
     return objs
 

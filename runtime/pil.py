@@ -107,11 +107,18 @@ class TargetController(FlagSwitches):
             if ready:
                 data += os.read(self._fd_out, self._reply_bytes - len(data))
             elif self._proc.poll() is not None or time.monotonic() > deadline:
+                ended = self._proc.poll()  # before close() kills a program that still runs
                 log = (self._dir / "pil.log").read_text(errors="replace")[-2000:]
                 self.close()
+                if ended is None:
+                    why = f"did not answer within {REPLY_TIMEOUT_S:g} s"
+                elif ended < 0:
+                    why = f"was killed by signal {-ended}"
+                else:
+                    why = f"exited with status {ended}"
                 raise BuildError(
-                    f"the processor-in-the-loop program stopped answering on {self.target.board} "
-                    f"(exit {self._proc.returncode}){': ' + log if log else ''}"
+                    f"the processor-in-the-loop program stopped answering on {self.target.board}: it {why}"
+                    f"{': ' + log if log else ''}"
                 )
         return data
 

@@ -217,3 +217,51 @@ def require_sanitizers(cc: str | None = None) -> None:
     if os.environ.get("CI"):
         pytest.fail(problem, pytrace=False)
     pytest.skip(problem)
+
+
+# What runs inside a private mount namespace (`unshare -m`): DISK mounted as a small tmpfs with
+# the given options, the command run with DISK in its arguments and environment replaced, then
+# what DISK holds listed; all printed as one JSON line.
+_IN_MOUNT = r"""
+import json, os, subprocess, sys
+disk, options, ro = sys.argv[1], sys.argv[2], sys.argv[3] == "ro"
+argv, env = json.loads(sys.argv[4]), json.loads(sys.argv[5])
+subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", disk], check=True)
+if ro:
+    subprocess.run(["mount", "-o", "remount,ro", disk], check=True)
+r = subprocess.run(argv, capture_output=True, text=True, env=env)
+left = sorted(os.path.relpath(os.path.join(d, n), disk) for d, ds, fs in os.walk(disk) for n in ds + fs)
+print(json.dumps({"returncode": r.returncode, "stdout": r.stdout, "stderr": r.stderr, "left": left}))
+"""
+
+
+def on_small_disk(
+    tmp_path: Path, how: str, *args: str, env: dict[str, str] | None = None
+) -> tuple[subprocess.CompletedProcess, list[str]]:
+    """`mrmgen *args` where the folder DISK (the placeholder in `args` and in `env`'s values) is a
+    file system that refuses: "full" (a 64 KiB tmpfs), "read-only" or "noexec"; in a mount
+    namespace of its own (`unshare -m`), so nothing stays mounted. The result, and the paths left
+    on DISK after it. Skipped where a mount namespace cannot be made (not root, no unshare)."""
+    import json
+    import os
+
+    disk = tmp_path / "disk"
+    disk.mkdir(exist_ok=True)
+    options = {"full": "size=64k", "read-only": "size=1m", "noexec": "size=64m,noexec"}[how]
+    probe = subprocess.run(["unshare", "-m", "--propagation", "private", "true"], capture_output=True)
+    if shutil.which("unshare") is None or probe.returncode != 0:
+        pytest.skip(f"a mount namespace cannot be made here (unshare -m: {probe.stderr.decode().strip()})")
+    env = {k: v.replace("DISK", str(disk)) for k, v in (env or repo_env()).items()}
+    argv = [sys.executable, "-m", "mrmgen.cli", *(str(a).replace("DISK", str(disk)) for a in args)]
+    script = [sys.executable, "-c", _IN_MOUNT, str(disk), options, "ro" if how == "read-only" else "rw"]
+    r = subprocess.run(
+        ["unshare", "-m", "--propagation", "private", *script, json.dumps(argv), json.dumps(env)],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=os.environ,
+    )
+    assert r.returncode == 0, r.stderr[-3000:]
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    done = subprocess.CompletedProcess(argv, out["returncode"], out["stdout"], out["stderr"])
+    return done, out["left"]

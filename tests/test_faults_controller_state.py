@@ -49,7 +49,9 @@ static void probe(const char *what, NAME_ctrl_state *s) {
     NAME_ctrl_internals(s, NULL, NULL, NULL, z, NULL);
     flags = NAME_ctrl_flags(s);
     printf("%s %d %d %d %u\n", what, st, all_zero(tau, N),
-           all_zero(qdes, N) && all_zero(x, 3) && all_zero(w1, 3 * NR1) && all_zero(w2, 25 * N) && all_zero(z, N), flags);
+           all_zero(qdes, N) && all_zero(x, 3) && all_zero(w1, 3 * NR1) && all_zero(w2, 25 * N)
+               && all_zero(z, N),
+           flags);
 }
 int main(void) {
     static NAME_ctrl_state zeroed, s, copy;

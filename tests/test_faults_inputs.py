@@ -150,7 +150,7 @@ def test_strings_and_comments_are_not_keys(tmp_path):
     from mrmgen.inputs import parse_toml
 
     many = "." * 100 + "[" * 100
-    text = f'a = "{many}"\nb = \'{many}\'\nc = """\n{many}\n"""\nd = \'\'\'{many}\'\'\'\n# {many}\ne.f.g = 1.5e3\n'
+    text = f"a = \"{many}\"\nb = '{many}'\nc = \"\"\"\n{many}\n\"\"\"\nd = '''{many}'''\n# {many}\ne.f.g = 1.5e3\n"
     assert parse_toml(text, "t.toml")["e"] == {"f": {"g": 1500.0}}
 
 

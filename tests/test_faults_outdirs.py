@@ -144,8 +144,8 @@ def test_simulate_killed_while_writing_leaves_the_earlier_files(tmp_path, earlie
     _, err = proc.communicate(timeout=60)
     assert files(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["sim", "tmp"]
-    if sig != signal.SIGKILL:  # handled: exit 130, no traceback, the temporary figures removed
-        assert proc.returncode == 130 and "Traceback" not in err, err
+    if sig != signal.SIGKILL:  # handled: exit 128 + the signal, no traceback, the temporary figures removed
+        assert proc.returncode == 128 + sig and "Traceback" not in err, err
         assert list(tmp.iterdir()) == []
 
 
@@ -234,10 +234,13 @@ def full_disk(tmp_path):
     subprocess.run(["umount", str(disk)], check=True)
 
 
+EXIT_FILE_SYSTEM = 4  # the file system refused a write (docs/reference/exit-codes.md)
+
+
 def test_a_full_disk_names_the_file_simulate(full_disk):
     out = full_disk / "sim"
     r = run_cli("simulate", EXAMPLE, "-o", out, "--duration", "0.05", "--controller", "python", "--quiet")
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert r.returncode == EXIT_FILE_SYSTEM and "Traceback" not in r.stderr, r.stderr
     err = r.stderr.strip().splitlines()[-1]
     assert "No space left on device" in err and f"{out}/" in err, err
     assert list(full_disk.iterdir()) == []  # nothing half-written, no temporary folder left
@@ -246,7 +249,7 @@ def test_a_full_disk_names_the_file_simulate(full_disk):
 def test_a_full_disk_names_the_file_generate(full_disk, tiny_config):
     out = full_disk / "gen"
     r = run_cli("generate", tiny_config, "-o", out)
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+    assert r.returncode == EXIT_FILE_SYSTEM and "Traceback" not in r.stderr, r.stderr
     err = r.stderr.strip().splitlines()[-1]
     assert "No space left on device" in err and f"{out}/" in err, err
     assert list(full_disk.iterdir()) == []
@@ -267,16 +270,17 @@ def filled_disk(full_disk):
 def test_a_full_disk_names_the_file_assemble(filled_disk):
     out = filled_disk / "improv4_joints.toml"
     r = run_cli("assemble", EXAMPLE.parent / "improv4.toml", "-o", out)
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
-    assert f"No space left on device: '{out}'" in r.stderr, r.stderr
+    assert r.returncode == EXIT_FILE_SYSTEM and "Traceback" not in r.stderr, r.stderr
+    assert f"{out}: No space left on device (the file system is full)" in r.stderr, r.stderr
     assert sorted(p.name for p in filled_disk.iterdir()) == ["fill"]  # no temporary file left
 
 
 def test_a_full_disk_names_the_file_campaign(filled_disk):
     out = filled_disk / "camp"
     r = run_cli("campaign", EXAMPLE, "-o", out, "--samples", "2", "--duration", "0.1", "--quiet")
-    assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
-    assert f"No space left on device: '{out}/" in r.stderr, r.stderr
+    assert r.returncode == EXIT_FILE_SYSTEM and "Traceback" not in r.stderr, r.stderr
+    assert f"{out}/" in r.stderr and "No space left on device" in r.stderr, r.stderr
+    assert sorted(p.name for p in filled_disk.iterdir()) == ["fill"]  # no half-made campaign folder
 
 
 def test_two_generates_at_once_leave_one_robot(tmp_path, tiny_config):

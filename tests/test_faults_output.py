@@ -212,6 +212,6 @@ def test_signal_during_the_write_leaves_old_folder_and_no_temp_folders(tmp_path,
     assert [p for p in tmp_path.iterdir() if p.name.startswith(".out.")]  # the new tree, beside
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130 and "Traceback" not in err, err
+    assert proc.returncode == 128 + sig and "Traceback" not in err, err
     assert snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out", "tiny.toml"]

@@ -137,12 +137,17 @@ def _module(ck: Checker, mid: str, raw: dict) -> ModuleType:
         # a body no rigid mass distribution has is refused where it is defined, whatever it merges with
         rigid_inertia(ck, [float(inertia[a, b]) for a, b in _SIX], f"{bkey}.inertia")
         bodies[bid] = Body(bid, mass, com, inertia)
-        for c in b.get("connectors", []):
+        connectors_raw = b.get("connectors", [])
+        if not isinstance(connectors_raw, list):
+            ck.fail(f"{bkey}.connectors", f"must be a list of connectors, got {connectors_raw!r}")
+        for c in connectors_raw:
             cid = _id(ck, ck.table(c, f"{bkey}.connectors[]"), f"{bkey}.connectors[]")
             ckey = f"{bkey}.connectors[{cid}]"
             if cid in connectors:
                 ck.fail(f"{ckey}.ID", "duplicate connector ID in the module")
             gender = c.get("gender", "")
+            if not isinstance(gender, str):
+                ck.fail(f"{ckey}.gender", f'must be "f", "m" or "h", got {gender!r}')
             kind = c.get("type", "")
             if not isinstance(kind, str):
                 ck.fail(f"{ckey}.type", f"must be a string, got {kind!r}")
@@ -158,13 +163,19 @@ def _module(ck: Checker, mid: str, raw: dict) -> ModuleType:
             elif gender != "h":  # hermaphroditic: either role, the assembly entry names it
                 ck.fail(f"{ckey}.gender", f'must be "f", "m" or "h", got {gender!r}')
     joints = []
-    for j in raw.get("joints", []) or []:
+    joints_raw = raw.get("joints", [])
+    if not isinstance(joints_raw, list):  # a null is no joint list: dropping the joints would be another robot
+        ck.fail(f"{key}.joints", f"must be a list of joints, got {joints_raw!r}")
+    for j in joints_raw:
         jid = _id(ck, ck.table(j, f"{key}.joints[]"), f"{key}.joints[]")
         jkey = f"{key}.joints[{jid}]"
         kind = j.get("type", "revolute")
         if kind != "revolute":
             ck.fail(f"{jkey}.type", f'only "revolute" joints can be generated, got {kind!r}')
-        if j.get("passive", False):
+        passive = j.get("passive", False)
+        if not isinstance(passive, bool):
+            ck.fail(f"{jkey}.passive", f"must be true or false, got {passive!r}")
+        if passive:
             ck.fail(f"{jkey}.passive", "a passive (unactuated) joint cannot be controlled")
         ends = []
         for end in ("parent", "child"):

@@ -37,6 +37,7 @@ from mrmgen.runtime.campaign.store import (
     compact,
     full_hash,
     locked,
+    new_unless_finished,
     open_folder,
     real_folder,
     remove_leftovers,
@@ -69,8 +70,25 @@ def _controller_libs(chains: dict[str, Chain], folder: Path) -> dict[str, str]:
     return libs
 
 
+# Dask's schemes that need what mrmgen does not take: security settings, another package. An
+# inproc:// address reaches a scheduler of this very process only (a cluster an API caller made).
+_UNREACHABLE = {
+    "tls": "needs TLS settings (certificates and keys) that mrmgen does not take",
+    "wss": "needs TLS settings (certificates and keys) that mrmgen does not take",
+    "inproc": "reaches a scheduler started in this same process only",
+    "ucx": "needs UCX (the ucx-py package) and its settings, which mrmgen does not take",
+}
+
+
+def _in_this_process(address: str) -> bool:
+    """An inproc://HOST/PID/N address of this process's own scheduler."""
+    parts = address.split("://", 1)[-1].split("/")
+    return len(parts) == 3 and parts[1] == str(os.getpid())
+
+
 def _scheduler_address(scheduler: str) -> str:
-    """The address with its scheme (tcp:// when none), or SchedulerError for an unknown scheme."""
+    """The address with its scheme (tcp:// when none), or SchedulerError for an unknown scheme or
+    one mrmgen cannot connect through (_UNREACHABLE)."""
     from distributed.comm.addressing import parse_address
     from distributed.comm.registry import backends
 
@@ -79,8 +97,13 @@ def _scheduler_address(scheduler: str) -> str:
     except ValueError as exc:
         raise SchedulerError(f"--scheduler {scheduler!r}: {exc}") from None
     if scheme not in backends:
-        known = ", ".join(sorted(backends))
+        known = ", ".join(sorted(set(backends) - set(_UNREACHABLE)))
         raise SchedulerError(f"--scheduler {scheduler!r}: unknown scheme {scheme!r} (known: {known})")
+    if scheme in _UNREACHABLE and not (scheme == "inproc" and _in_this_process(scheduler)):
+        raise SchedulerError(
+            f"--scheduler {scheduler!r}: the {scheme}:// scheme {_UNREACHABLE[scheme]}; give the scheduler's "
+            "tcp:// address"
+        )
     return scheduler if "://" in scheduler else f"{scheme}://{scheduler}"
 
 
@@ -142,7 +165,7 @@ def dask_client(scheduler: str | None, workers: int | None, processes: bool) -> 
             _probe(address, CONNECT_TIMEOUT_S)
         try:
             client = Client(address, timeout=f"{CONNECT_TIMEOUT_S}s")
-        except (OSError, TimeoutError) as exc:
+        except Exception as exc:  # refused, timed out, or Dask's own error for what it got
             raise SchedulerError(f"--scheduler {address}: {exc}") from None
         try:
             try:
@@ -271,7 +294,7 @@ def campaign(
         "mrmgen": __version__,
     }
     ident = campaign_id(identity)
-    with locked_folder(folder, identity, snapshot, say), _terminations_interrupt():
+    with new_unless_finished(folder), locked_folder(folder, identity, snapshot, say), _terminations_interrupt():
         snapshot = (folder / SNAPSHOT).read_text(encoding="utf-8")  # the run reads only the snapshot
         rows = scan(folder, ident, lambda i: draw(varies, seed, i), say)
         todo = [i for i in range(samples) if i not in rows]

@@ -39,7 +39,7 @@ import numpy as np
 import pandas as pd
 
 from mrmgen.config import Chain
-from mrmgen.errors import CampaignDirError, naming
+from mrmgen.errors import CampaignDirError, file_system_error, naming
 
 MANIFEST = "campaign.json"
 SNAPSHOT = "configuration.toml"
@@ -363,6 +363,48 @@ def scan(
                 say(f"{parts / name}: {exc}; removed, its sample is computed again")
                 os.unlink(name, dir_fd=fd)
     return rows
+
+
+@contextmanager
+def new_unless_finished(folder: Path) -> Iterator[None]:
+    """A folder the body makes and leaves because the file system refused a write (full,
+    read-only) before any sample finished is removed again (`_discard`): no half-made campaign
+    folder is left. One with a finished sample stays, for the rerun to complete, and so does one
+    left by Ctrl-C or a failed sample (a campaign of no sample yet, which a rerun completes)."""
+    made = not os.path.lexists(folder)
+    try:
+        yield
+    except OSError as exc:
+        if made and file_system_error(exc) is not None and not _finished(folder):
+            _discard(folder)
+        raise
+
+
+def _finished(folder: Path) -> bool:
+    """Whether DIR/parts holds a part (a regular file of a part's name)."""
+    with _opened(folder / "parts") as fd:
+        return fd is not None and any(PART_NAME.fullmatch(n) and _regular(n, fd) for n in os.listdir(fd))
+
+
+def _discard(folder: Path) -> None:
+    """Remove a campaign folder this run made: its own entries only, then the folder if that
+    leaves it empty."""
+    import shutil
+
+    with _opened(folder) as fd:
+        if fd is None:
+            return
+        for name in os.listdir(fd):
+            try:
+                st = os.lstat(name, dir_fd=fd)
+            except FileNotFoundError:
+                continue
+            if stat.S_ISDIR(st.st_mode) and name in (*OWN_FOLDERS, "figures"):
+                shutil.rmtree(name, dir_fd=fd, ignore_errors=True)  # made by this run: no link followed
+            elif stat.S_ISREG(st.st_mode) and (name in ENTRIES or TMP_NAME.fullmatch(name)):
+                os.unlink(name, dir_fd=fd)
+    with suppress(OSError):
+        os.rmdir(folder)  # fails if anything else is there
 
 
 def compact(folder: Path, rows: dict[int, dict[str, Any]], samples: int) -> pd.DataFrame:

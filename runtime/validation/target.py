@@ -152,7 +152,8 @@ def build_target_program(
     errors, whatever the folder's Makefile says); returns the ELF."""
     require_tool(target(target_name).cc)
     warn = " ".join(strict(precision))
-    run_command([require_tool("make"), "-s", "-B", "-C", str(Path(folder) / "target"), f"WARN={warn}", program])
+    where = Path(folder) / "target"
+    run_command([require_tool("make"), "-s", "-B", "-C", str(where), f"WARN={warn}", program], writes=where)
     return Path(folder) / "target" / program
 
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from mrmgen.config import Chain
 from mrmgen.errors import NotGeneratedError
-from mrmgen.runtime.build import check_compiler, compile_shared
+from mrmgen.runtime.build import check_compiler, compile_shared, require_loadable
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.validation.floor import floor, term_magnitudes
 from mrmgen.stimuli import random_inputs
@@ -169,6 +169,7 @@ def compare_library(
     inputs = [{k: as_precision(v, precision) for k, v in random_inputs(chain.n, rng).items()} for _ in range(samples)]
     report = VerifyReport(chain.name, Path(library), precision=precision)
     rtol = TOLERANCES[precision] if tolerance is None else tolerance
+    require_loadable(Path(library))
     for short, want_fn in CHECKS.items():
         f: Any
         if precision == "float":
@@ -269,9 +270,13 @@ def verify_chain(
     precision: str = "double",
 ) -> VerifyReport:
     """Generate (`precision`), compile the model (`check_compiler`), compare with the
-    reference. `mf`: the chain's model functions if the caller has them already."""
+    reference; in double the controller too, step by step, as `verify_folder` does (its C and its
+    baked-in parameters). `mf`: the chain's model functions if the caller has them already."""
+    from mrmgen.runtime.validation.controller_check import compare_controller
+
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
+        controller = precision == "double"  # the step-by-step reference check is double's
         lib = model_library(
             chain,
             folder,
@@ -280,8 +285,12 @@ def verify_chain(
             cflags=strict(precision),
             mf=mf,
             precision=precision,
+            controller=controller,
         )
-        return compare_library(chain, lib, samples=samples, seed=seed, precision=precision)
+        report = compare_library(chain, lib, samples=samples, seed=seed, precision=precision)
+        if controller:
+            report.rows += compare_controller(chain, lib, seed=seed)
+        return report
 
 
 def verify_folder(chain: Chain, folder: Path, samples: int = 200, seed: int = 0, cc: str | None = None) -> VerifyReport:
@@ -337,15 +346,23 @@ def changed_files(folder: Path, manifest: dict) -> list[str]:
 
 
 def model_library(
-    chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None, precision: str = "double"
+    chain: Chain,
+    folder: Path,
+    lib: Path,
+    cc: str | None = None,
+    cflags=(),
+    mf=None,
+    precision: str = "double",
+    controller: bool = False,
 ) -> Path:
-    """Generate `chain` into `folder` and compile its `<name>_model.c` into the shared library
-    `lib`, which casadi.external (double) or FloatFunction (float) loads; the folder stays locked
-    from the one to the other."""
+    """Generate `chain` into `folder` and compile its `<name>_model.c` (with `controller`, its
+    controller too) into the shared library `lib`, which casadi.external (double) or
+    FloatFunction (float) loads; the folder stays locked from the one to the other."""
     from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
     from mrmgen.codegen.output_dir import locked
 
+    sources = [f"{chain.name}_model.c", *([f"{chain.name}_controller.c"] if controller else [])]
     with locked(folder):
         generate_folder(chain, folder, precision=precision, mf=mf)
         cc = check_compiler(cc)
-        return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=[f"{chain.name}_model.c"])
+        return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=sources)
