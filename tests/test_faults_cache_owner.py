@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import ANSWER_SOURCE, repo_env
+from conftest import ANSWER_SOURCE, answer, repo_env
 
 from mrmgen.runtime.build import compile_shared
 
@@ -169,6 +169,7 @@ def test_a_library_swapped_between_the_check_and_the_load_is_never_run(tmp_path)
     )
     results, _ = swapping(shared, "a", "b", body)
     assert not marker.exists(), results
-    assert 42 in results, results  # the race is lost sometimes: ours loads
     for r in results:
         assert r == 42 or (isinstance(r, str) and "owned by uid 65534" in r), results
+    ours = [p for p in shared.glob("done-*/libanswer.so") if p.stat().st_uid == 0]
+    assert ours and answer(ours[0]) == 42  # the same loader, nobody swapping: ours loads

@@ -138,9 +138,10 @@ def test_campaign_case_exits_2_naming_the_key(tmp_path, capsys, spec):
 
 
 def test_nested_arrays_exit_2(tmp_path, capsys):
+    """Refused before the TOML parser recurses into it (mrmgen/inputs.py, docs/limits.md)."""
     text = to_toml(one_joint()) + "[human]\nstiffness = " + "[" * 700 + "]" * 700 + "\n"
-    err = _cli_refuses(tmp_path, text, "TOML syntax error", capsys)
-    assert "nested too deeply" in err
+    err = _cli_refuses(tmp_path, text, "refused before parsing", capsys)
+    assert "nested 700 deep" in err
 
 
 @pytest.mark.parametrize("argv", [("simulate", "--duration", "1e308"), ("simulate", "--duration", "1e9")])
