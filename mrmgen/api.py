@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 from mrmgen.config import Chain, ConfigError, as_chain
+from mrmgen.limits import MAX_BUDGET, MAX_PLANTS, MAX_SEED, MAX_VERIFY_SAMPLES, MAX_WORKERS
 from mrmgen.targets import DEFAULT_TARGET
 
 if TYPE_CHECKING:
@@ -58,13 +59,16 @@ def _choice(value: Any, arg: str, choices: tuple[str, ...]) -> str:
     return value
 
 
-def _whole(value: Any, arg: str, minimum: int, optional: bool = False) -> int | None:
+def _whole(value: Any, arg: str, minimum: int, optional: bool = False, maximum: int | None = None) -> int | None:
+    """`value` as an int >= minimum and <= maximum (mrmgen.limits, docs/limits.md)."""
     if value is None and optional:
         return None
     if isinstance(value, bool) or not isinstance(value, Integral):
         raise TypeError(f"{arg}: must be a whole number, got {value!r}")
     if value < minimum:
         raise ValueError(f"{arg}: must be >= {minimum}, got {value}")
+    if maximum is not None and value > maximum:
+        raise ValueError(f"{arg}: must be at most {maximum} (docs/limits.md), got {value}")
     return int(value)
 
 
@@ -242,7 +246,8 @@ def verify(
     `precision`: "float" checks the single-precision build on the host (docs/validation.md)."""
     from mrmgen.runtime.validation.verify import verify_chain, verify_folder
 
-    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0)  # type: ignore[assignment]
+    samples = _whole(samples, "samples", 1, maximum=MAX_VERIFY_SAMPLES)  # type: ignore[assignment]
+    seed = _whole(seed, "seed", 0, maximum=MAX_SEED)  # type: ignore[assignment]
     precision = _choice(precision, "precision", ("double", "float"))  # type: ignore[assignment]
     if not isinstance(source, Chain) and isinstance(source, (str, os.PathLike)) and Path(source).is_dir():
         if config is None:
@@ -274,7 +279,7 @@ def simulate(
 
     chain, out = _config(config), _optional_path(out_dir, "out_dir")
     controller, duration = _controller(controller), _seconds(duration, "duration")
-    seed, progress = _whole(seed, "seed", 0, optional=True), _flag(progress, "progress")
+    seed, progress = _whole(seed, "seed", 0, optional=True, maximum=MAX_SEED), _flag(progress, "progress")
     if "overrides" in options:
         from mrmgen.config import with_overrides
 
@@ -316,13 +321,13 @@ def campaign(
     from mrmgen.runtime.campaign.runner import campaign as run
 
     chain, out = _config(config), _path(out_dir, "out_dir")
-    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0)  # type: ignore[assignment]
+    samples, seed = _whole(samples, "samples", 1), _whole(seed, "seed", 0, maximum=MAX_SEED)  # type: ignore[assignment]
     if isinstance(vary, str) or not isinstance(vary, (list, tuple)) or not all(isinstance(v, str) for v in vary):
         raise TypeError(f"vary: must be a list of 'KEY=LO:HI' or 'KEY=V1,V2' strings, got {vary!r}")
     if scheduler is not None and not isinstance(scheduler, str):
         raise TypeError(f"scheduler: must be an address such as 'tcp://host:8786', got {scheduler!r}")
     if "workers" in options:
-        options["workers"] = _whole(options["workers"], "workers", 1, optional=True)
+        options["workers"] = _whole(options["workers"], "workers", 1, optional=True, maximum=MAX_WORKERS)
     duration = _seconds(duration, "duration")
     return run(chain, out, samples, seed=seed, duration=duration, vary=vary, scheduler=scheduler, **options)
 
@@ -349,9 +354,10 @@ def tune(
     from mrmgen.runtime.tuning.search import tune as run
 
     chain, out = _config(config), _path(out_file, "out_file")
-    budget, plants, seed = (
-        _whole(v, arg, m) or 0 for v, arg, m in ((budget, "budget", 1), (plants, "plants", 1), (seed, "seed", 0))
-    )
+    bounds = ((budget, "budget", 1, MAX_BUDGET), (plants, "plants", 1, MAX_PLANTS), (seed, "seed", 0, MAX_SEED))
+    budget, plants, seed = (_whole(v, arg, m, maximum=top) or 0 for v, arg, m, top in bounds)
+    if "workers" in options:
+        options["workers"] = _whole(options["workers"], "workers", 1, optional=True, maximum=MAX_WORKERS)
     if isinstance(margin, bool) or not isinstance(margin, Real):
         raise TypeError(f"margin: must be a number, got {margin!r}")
     if not 0 <= margin < 1:
@@ -511,8 +517,11 @@ def run(
     (`out_dir/verify`) and, if the verification passed, simulate (`out_dir/simulation`) with the
     generated C controller. `log` receives one line per stage, `warn` each warning of the
     generation (docs/safety.md); a diverged simulation raises `mrmgen.errors.PlantError`, a
-    design refused `mrmgen.errors.DesignRefused` (`allow_unstable` as for generate)."""
+    design refused `mrmgen.errors.DesignRefused` (`allow_unstable` as for generate). The output
+    folders are checked before anything is derived, and `out_dir/generated` stays locked from its
+    generation to the end of the simulation (no other mrmgen writes it meanwhile)."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.codegen.output_dir import locked
     from mrmgen.derivation import arithmetic_operations, derive_model, model_functions
     from mrmgen.runtime.build import build_folder
     from mrmgen.runtime.ccontroller import build_c_controller, folder_controller
@@ -523,32 +532,48 @@ def run(
     _check_duration(chain, duration, "--duration")  # refused before the minutes of steps 1-4, not at step 5
     chain = _designed(chain, allow_unstable)  # the design stage, refused before any work
     out = Path(out_dir)
+    _check_run_output(out)
     t0 = time.perf_counter()
     mf = model_functions(derive_model(chain))
     log(
         f"[1/5] derive    {chain.name}: {chain.n} joints, IDC {arithmetic_operations(mf['idc'])} operations "
         f"({time.perf_counter() - t0:.2f} s)"
     )
-    folder = generate_folder(chain, out / "generated", precision=precision, mf=mf)
-    log(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({precision})")
-    for w in folder.manifest.get("warnings", []):
-        warn(w)
-    lib = build_folder(folder.path, target="host", cc=cc)
-    log(f"[3/5] build     {lib} (strict warnings as errors)")
-    report = verify_chain(chain, out_dir=out / "verify", cc=cc, mf=mf)
-    log("[4/5] verify    generated C against the NumPy reference:")
-    log("      " + report.table().replace("\n", "\n      "))
-    if not report.ok:
-        return RunResult(folder, lib, report, None)
-    duration = duration if duration is not None else chain.simulation.duration
-    log(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
-    q0 = chain.simulation.initial_position
-    ctrl: Any
-    if chain.controller.layout == "modules":  # the nodes of modules/, compiled by the simulation
-        ctrl = "c"
-    elif precision == "double":  # the controller of [2/5]: simulate would generate the same
-        ctrl = folder_controller(folder.path, chain, q0, cc=cc)
-    else:  # the simulation runs the double controller
-        ctrl = build_c_controller(chain, q0, cc=cc)
-    m = simulate_chain(chain, out / "simulation", controller=ctrl, duration=duration, progress=progress)
+    with locked(out / "generated"):
+        folder = generate_folder(chain, out / "generated", precision=precision, mf=mf)
+        log(f"[2/5] generate  {len(folder.files)} files in {folder.path} ({precision})")
+        for w in [*folder.manifest.get("warnings", []), *folder.notes]:
+            warn(w)
+        lib = build_folder(folder.path, target="host", cc=cc)
+        log(f"[3/5] build     {lib} (strict warnings as errors)")
+        report = verify_chain(chain, out_dir=out / "verify", cc=cc, mf=mf)
+        log("[4/5] verify    generated C against the NumPy reference:")
+        log("      " + report.table().replace("\n", "\n      "))
+        if not report.ok:
+            return RunResult(folder, lib, report, None)
+        duration = duration if duration is not None else chain.simulation.duration
+        log(f"[5/5] simulate  {duration:g} s closed loop with the generated C controller")
+        q0 = chain.simulation.initial_position
+        ctrl: Any
+        if chain.controller.layout == "modules":  # the nodes of modules/, compiled by the simulation
+            ctrl = "c"
+        elif precision == "double":  # the controller of [2/5]: simulate would generate the same
+            ctrl = folder_controller(folder.path, chain, q0, cc=cc)
+        else:  # the simulation runs the double controller
+            ctrl = build_c_controller(chain, q0, cc=cc)
+        m = simulate_chain(chain, out / "simulation", controller=ctrl, duration=duration, progress=progress)
     return RunResult(folder, lib, report, m)
+
+
+def _check_run_output(out: Path) -> None:
+    """run's folders, checked before anything is derived: `out` a folder (or new), and
+    generated/, verify/ and simulation/ in it each new or written by mrmgen before."""
+    from mrmgen.codegen.output_dir import check_output_dir
+    from mrmgen.errors import OutputDirError
+    from mrmgen.runtime.simulation.outdir import check
+
+    if out.is_symlink() or (out.exists() and not out.is_dir()):
+        raise OutputDirError(f"{out}: exists and is not a folder")
+    check_output_dir(out / "generated")
+    check_output_dir(out / "verify")
+    check(out / "simulation")

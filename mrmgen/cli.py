@@ -1,17 +1,26 @@
 """`mrmgen` command line: a thin layer over the Python API.
 
-Exit status: 0 success; 1 a verification or test found a mismatch; 2 unusable input (bad
-configuration, refused output folder), message naming file and key, no traceback; 3 a missing
-toolchain or a failed build.
+Exit status (docs/reference/exit-codes.md): 0 success; 1 a verification or test found a
+mismatch, or a simulation was not accepted; 2 unusable input (bad configuration or option, an
+option beyond its bound, refused output folder, a folder another mrmgen is using), message naming
+file and key, no traceback; 3 a missing toolchain, a failed build, or a compiled library that
+cannot be loaded safely; 4 the file system refused a write or a load (full, read-only, noexec),
+naming the path; 130 Ctrl-C; 129 and 143 SIGHUP and SIGTERM, handled as Ctrl-C is (128 + the
+signal); 141 the reader of the output went away.
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import os
+import signal
 import stat
 import sys
+import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from mrmgen import __version__
@@ -19,18 +28,28 @@ from mrmgen.config import ConfigError, load
 from mrmgen.errors import (
     BuildError,
     DesignRefused,
+    FileSystemError,
     NotGeneratedError,
     OutputDirError,
     PlantError,
     SchedulerError,
     SimulationInputError,
     Terminated,
+    file_system_error,
 )
+from mrmgen.limits import MAX_BUDGET, MAX_PLANTS, MAX_SEED, MAX_VERIFY_SAMPLES, MAX_WORKERS
 from mrmgen.status import PARTS
 from mrmgen.targets import DEFAULT_TARGET, TARGETS
 
-EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD = 0, 1, 2, 3
+EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_BUILD, EXIT_FILE_SYSTEM = 0, 1, 2, 3, 4
 EXIT_PIPE, EXIT_INTERRUPT = 141, 130  # 128 + SIGPIPE, 128 + SIGINT
+# why a file system refused a write, by errno (FileSystemError: exit status 4)
+_REFUSED = {
+    errno.ENOSPC: "the file system is full",
+    errno.EDQUOT: "over the disk quota",
+    errno.EROFS: "the file system is mounted read-only",
+    errno.EFBIG: "larger than the file system or the process may write",
+}
 
 
 def _silence_stdout() -> None:
@@ -74,8 +93,9 @@ def _out(p: argparse.ArgumentParser, required: bool, metavar: str, help: str) ->
     p.add_argument("-o", "--out", "--output", dest="output", required=required, metavar=metavar, help=help)
 
 
-def _bounded(kind: type, minimum: float, strict: bool, what: str):
-    """An argparse type: a finite `kind` number >= minimum (> minimum when strict)."""
+def _bounded(kind: type, minimum: float, strict: bool, what: str, maximum: float | None = None):
+    """An argparse type: a finite `kind` number >= minimum (> minimum when strict), at most
+    `maximum` (mrmgen.limits, docs/limits.md) when given."""
 
     def parse(text: str):
         try:
@@ -85,14 +105,20 @@ def _bounded(kind: type, minimum: float, strict: bool, what: str):
         if not (value > minimum if strict else value >= minimum) or value == float("inf"):
             bound = ("positive" if minimum == 0 else f"> {minimum:g}") if strict else f">= {minimum:g}"
             raise argparse.ArgumentTypeError(f"must be {bound}, got {text}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"must be at most {maximum} (docs/limits.md), got {text}")
         return value
 
     return parse
 
 
 _duration = _bounded(float, 0.0, True, "a number of seconds")  # --duration
-_count = _bounded(int, 1, False, "a whole number")  # --samples, --workers
-_seed = _bounded(int, 0, False, "a whole number")  # --seed
+_count = _bounded(int, 1, False, "a whole number")  # --samples
+_workers = _bounded(int, 1, False, "a whole number", MAX_WORKERS)  # --workers
+_budget = _bounded(int, 1, False, "a whole number", MAX_BUDGET)  # tune --budget
+_plants = _bounded(int, 1, False, "a whole number", MAX_PLANTS)  # tune --plants
+_verify_samples = _bounded(int, 1, False, "a whole number", MAX_VERIFY_SAMPLES)  # verify --samples
+_seed = _bounded(int, 0, False, "a whole number", MAX_SEED)  # --seed
 _positive = _bounded(float, 0.0, True, "a number")  # --gear-ratio, --rotor-inertia
 _nonneg = _bounded(float, 0.0, False, "a number")  # --friction, --margin
 
@@ -148,6 +174,7 @@ def _cmd_generate(args) -> int:
     for f in folder.files:
         print(f"  {f}")
     _warn(f"{Path(args.config).name}: {w}" for w in folder.manifest.get("warnings", []))
+    _warn(folder.notes)
     return EXIT_OK
 
 
@@ -675,7 +702,7 @@ def _verify_parser(sub) -> None:
     )
     p.add_argument("--config", metavar="CONFIG", help="the configuration a FOLDER was generated from")
     _out(p, False, "DIR", "keep the generated folder here (with CONFIG)")
-    p.add_argument("--samples", type=_count, default=200, help="random states per function")
+    p.add_argument("--samples", type=_verify_samples, default=200, help="random states per function")
     p.add_argument("--seed", type=_seed, default=0, help="random state draw")
     p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     p.add_argument(
@@ -846,7 +873,7 @@ def _campaign_parser(sub) -> None:
         help="a key drawn per sample: uniform in a range, or one of a list (repeatable)",
     )
     p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    p.add_argument("--workers", type=_workers, help="local worker processes (default: one per core)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_cmd_campaign)
 
@@ -869,13 +896,13 @@ def _tune_parser(sub) -> None:
     p = sub.add_parser("tune", help="search the controller gains in closed loop across plant perturbations, on Dask")
     p.add_argument("config", help="configuration file (TOML)")
     _out(p, True, "FILE", "the configuration with the [controller] table found (never the input)")
-    p.add_argument("--budget", type=_count, default=27, help="gain sets to try (successive halving)")
-    p.add_argument("--plants", type=_count, default=9, help="plant perturbations the final gain set is judged on")
+    p.add_argument("--budget", type=_budget, default=27, help="gain sets to try (successive halving)")
+    p.add_argument("--plants", type=_plants, default=9, help="plant perturbations the final gain set is judged on")
     p.add_argument("--duration", type=_duration, help="simulated seconds per loop (default: [simulation] duration)")
     p.add_argument("--margin", type=_margin, default=0.2, help="relative margin to reach on every criterion")
     p.add_argument("--seed", type=_seed, default=0, help="the draw of the gain sets and plants")
     p.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=_count, help="local worker processes (default: one per core)")
+    p.add_argument("--workers", type=_workers, help="local worker processes (default: one per core)")
     p.add_argument("--force", action="store_true", help="let -o replace an existing file (never the input)")
     p.add_argument("--quiet", action="store_true", help="no line per rung")
     p.set_defaults(run=_cmd_tune)
@@ -955,10 +982,37 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _file_system_message(exc: FileSystemError) -> str:
+    """The path, what the system said, and why that is the file system's refusal."""
+    why = _REFUSED.get(exc.errno or 0)
+    text = f"{exc.strerror or exc}" + (f" ({why})" if why else "")
+    return f"{exc.filename}: {text}" if exc.filename else text
+
+
+@contextmanager
+def _signals_stop() -> Iterator[None]:
+    """SIGTERM and SIGHUP raise Terminated while the command runs, so that it cleans up as on
+    Ctrl-C and exits 128 + the signal (the main thread only: where Python runs handlers)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, _frame) -> None:
+        raise Terminated(signum)
+
+    saved = {s: signal.signal(s, stop) for s in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        yield
+    finally:
+        for s, handler in saved.items():
+            signal.signal(s, handler)
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
-        args = parser().parse_args(argv)
-        return args.run(args)
+        with _signals_stop():
+            args = parser().parse_args(argv)
+            return args.run(args)
     except (ConfigError, OutputDirError, NotGeneratedError, SimulationInputError, SchedulerError, UsageError) as exc:
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
@@ -966,6 +1020,10 @@ def main(argv: list[str] | None = None) -> int:
         _silence_stdout()  # other commands do; the exit status of a process killed by SIGPIPE
         return EXIT_PIPE
     except OSError as exc:  # an output folder that cannot be written, a file gone meanwhile
+        refused = file_system_error(exc)
+        if refused is not None:  # full, read-only, noexec: the environment's, not the input's
+            print(f"mrmgen: error: {_file_system_message(refused)}", file=sys.stderr)
+            return EXIT_FILE_SYSTEM
         print(f"mrmgen: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except BuildError as exc:

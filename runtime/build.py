@@ -8,6 +8,7 @@ passes CC/CFLAGS, and reports a missing toolchain by the Debian package that pro
 from __future__ import annotations
 
 import ctypes
+import errno
 import functools
 import json
 import os
@@ -18,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import NamedTuple
 
-from mrmgen.errors import BuildError, NotGeneratedError
+from mrmgen.errors import BuildError, FileSystemError, NotGeneratedError, OutputDirError
 from mrmgen.targets import TARGETS as CROSS_TARGETS
 from mrmgen.targets import tool_packages
 
@@ -79,39 +80,123 @@ def check_compiler(cc: str | None = None) -> str:
     return "clang"
 
 
-def run_command(cmd: list[str], cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
+def run_command(
+    cmd: list[str], cwd: Path | None = None, env: dict | None = None, writes: Path | None = None
+) -> subprocess.CompletedProcess:
+    """Run `cmd`; a failure raises BuildError with its output, or FileSystemError when the folder
+    it `writes` into is on a file system that refused (full, read-only): not the build's fault."""
     proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
     if proc.returncode != 0:
+        refused = _refusing(Path(writes), proc.stdout + proc.stderr) if writes is not None else None
+        if refused is not None:
+            raise refused
         raise BuildError(f"command failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stdout}{proc.stderr}")
     return proc
 
 
-def robot_name(folder: Path) -> str:
+def _refusing(folder: Path, output: str) -> FileSystemError | None:
+    """The file system of `folder` refusing writes, judged after a command that wrote there failed
+    printing `output`: mounted read-only, or full (the system's message for it printed, or no
+    space left)."""
     try:
-        return json.loads((Path(folder) / "manifest.json").read_text())["robot"]
-    except (OSError, ValueError, KeyError):
+        st = os.statvfs(folder)
+    except OSError:
+        return None
+    if st.f_flag & os.ST_RDONLY:
+        return FileSystemError(errno.EROFS, os.strerror(errno.EROFS), str(folder))
+    if os.strerror(errno.ENOSPC) in output or st.f_bavail == 0:
+        return FileSystemError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(folder))
+    return None
+
+
+def require_loadable(library: Path) -> None:
+    """Refuse, naming its folder, a library on a file system mounted noexec, from which no code can
+    be loaded by its path (casadi.external, ctypes): a FileSystemError, not a load failure."""
+    folder = Path(library).parent
+    try:
+        noexec = bool(os.statvfs(folder).f_flag & os.ST_NOEXEC)
+    except OSError:
+        return
+    if noexec:
+        temporary = folder.is_relative_to(tempfile.gettempdir())
+        hint = " (set TMPDIR to a folder on another file system)" if temporary else ""
+        why = f"the file system is mounted noexec: compiled code cannot be loaded from it{hint}"
+        raise FileSystemError(errno.EACCES, why, str(folder))
+
+
+def _manifest(folder: Path) -> dict:
+    """The manifest of the generated folder `folder`, or NotGeneratedError."""
+    try:
+        manifest = json.loads((Path(folder) / "manifest.json").read_text())
+    except (OSError, ValueError):
+        manifest = None
+    if not isinstance(manifest, dict) or not isinstance(manifest.get("robot"), str):
         raise NotGeneratedError(
             f"{folder}: not a generated folder (no readable manifest.json); "
             f"run mrmgen generate CONFIG -o {folder} first"
-        ) from None
+        )
+    return manifest
 
 
 def build_folder(
     folder: Path, target: str = "host", cc: str | None = None, cflags: list[str] | None = None, werror: bool = True
 ) -> Path:
-    """Run the generated Makefile for `target`; returns the static library it built."""
+    """Run the generated Makefile for `target`; returns the static library it built. The folder
+    is locked for it (no generate, verify or other build meanwhile); a link or anything but a
+    regular file where the Makefile writes is refused; what it built is recorded in build.json
+    (codegen/folder.py), so that a new generation drops it and verify can tell it is this one's."""
+    from mrmgen.codegen.generation import BUILD_RECORD, build_products
+    from mrmgen.codegen.output_dir import locked
+
     folder = Path(folder)
     if target not in TARGETS:
         raise NotGeneratedError(f"unknown target {target!r} (choose {', '.join(TARGETS)})")
-    name = robot_name(folder)
-    tgt = TARGETS[target]
-    compiler = host_compiler(cc) if tgt.cc is None else require_tool(cc or tgt.cc)
-    make = require_tool("make")
-    flags = list(cflags if cflags is not None else tgt.cflags) + (["-Werror"] if werror else [])
-    args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"] + ([f"AR={require_tool(tgt.ar)}"] if tgt.ar else [])
-    run_command([make, "-s", "clean"], cwd=folder)
-    run_command([make, "-s", *args], cwd=folder)
+    with locked(folder, exclusive=True, create=False):
+        manifest = _manifest(folder)
+        name = str(manifest["robot"])
+        products = build_products(manifest)
+        for rel in [*products, BUILD_RECORD]:
+            p = folder / rel
+            if p.is_symlink() or (os.path.lexists(p) and not p.is_file()):
+                raise OutputDirError(
+                    f"{p}: {'a symbolic link' if p.is_symlink() else 'not a plain file'} where the Makefile writes; "
+                    "refusing to build through it (remove it)"
+                )
+        tgt = TARGETS[target]
+        compiler = host_compiler(cc) if tgt.cc is None else require_tool(cc or tgt.cc)
+        make = require_tool("make")
+        flags = list(cflags if cflags is not None else tgt.cflags) + (["-Werror"] if werror else [])
+        args = [f"CC={compiler}", f"CFLAGS={' '.join(flags)}"] + ([f"AR={require_tool(tgt.ar)}"] if tgt.ar else [])
+        (folder / BUILD_RECORD).unlink(missing_ok=True)  # no record of products being replaced
+        run_command([make, "-s", "clean"], cwd=folder, writes=folder)
+        run_command([make, "-s", *args], cwd=folder, writes=folder)
+        _record_build(folder, manifest, products, target)
     return folder / f"lib{name}.a"
+
+
+def _record_build(folder: Path, manifest: dict, products: list[str], target: str) -> None:
+    """build.json: the products there now with their SHA-256, for the generation built."""
+    import hashlib
+
+    from mrmgen.codegen.generation import BUILD_RECORD, BUILDER
+    from mrmgen.codegen.output_dir import write_file
+
+    files = {}
+    for rel in products:
+        p = folder / rel
+        if p.is_file() and not p.is_symlink():
+            files[rel] = hashlib.sha256(p.read_bytes()).hexdigest()
+    record = {"generator": BUILDER, "config_sha256": manifest.get("config_sha256"), "target": target, "files": files}
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{BUILD_RECORD}.")
+    os.close(fd)
+    try:
+        write_file(Path(tmp), json.dumps(record, indent=2, sort_keys=True) + "\n", folder / BUILD_RECORD)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)  # mkstemp's 0600 would become the file's mode
+        os.replace(tmp, folder / BUILD_RECORD)
+    finally:
+        Path(tmp).unlink(missing_ok=True)
 
 
 def object_sizes(objects: Sequence[Path], size_tool: str = "size") -> list[tuple[int, int, int]]:
@@ -163,7 +248,8 @@ def compile_shared(
                 "-o",
                 str(part),
                 "-lm",
-            ]
+            ],
+            writes=out.parent,
         )
         with open(part, "rb") as f:
             os.fsync(f.fileno())
@@ -203,7 +289,8 @@ def compile_program(
             str(out),
             *ldflags,
             "-lm",
-        ]
+        ],
+        writes=out.parent,
     )
     return out
 
@@ -221,13 +308,18 @@ def compile_objects(
     objs = []
     for src in _sources(folder, sources):
         obj = outdir / (Path(src).stem + ".o")
-        run_command([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)])
+        run_command([host_compiler(cc), *cflags, f"-I{folder}", "-c", src, "-o", str(obj)], writes=outdir)
         objs.append(obj)
     return objs
 
 
 def load_shared(path: Path) -> ctypes.CDLL:
-    return ctypes.CDLL(str(Path(path).resolve()))
+    """The shared library `path`, loaded from the bytes of one checked descriptor whose SHA-256
+    is the one recorded beside it when it was built (runtime/cache.py `load_library`): never a
+    path checked earlier, nor someone else's file."""
+    from mrmgen.runtime.cache import load_library
+
+    return load_library(Path(path))
 
 
 # The Debian packages that hold each compiler's sanitizer runtime (clang only recommends its own,
@@ -266,43 +358,50 @@ def _probe_sanitizers(compiler: str) -> str | None:
     )
 
 
-def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
-    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
-    source text, flags and compiler (`compiler_identity`: with its version), in the user's
-    private cache (runtime/cache.py: built beside, published by a rename, its SHA-256 checked
-    before every use)."""
-    import hashlib
+@functools.cache  # once per compiler and process: a compiler is not replaced under a run
+def compiler_identity(cc: str) -> str:
+    """What names the code a compiler makes: its resolved path and the first line of its
+    `--version` (an upgrade changes it), for the cache keys of compiled libraries."""
+    path = shutil.which(cc) or cc
+    try:
+        out = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        out = ""
+    return f"{os.path.realpath(path)} {(out.splitlines() or ['(no --version)'])[0]}"
 
-    from mrmgen.runtime.cache import cached_file
+
+def _strict_flags(opt: str) -> list[str]:
+    """The flags `_compile_text` compiles with: `opt` and the strict flags."""
     from mrmgen.toolchain import strict
 
-    flags = " ".join([opt, *strict("double")])
-    key = hashlib.sha256(f"{name}\n{flags}\n{compiler_identity()}\n{source}".encode()).hexdigest()[:32]
-    return cached_file(key, f"lib{name}.so", lambda out: _compile_text(out, name, source, opt, out.parent))
+    return [opt, *strict("double")]
 
 
-@functools.cache  # one query per process: the compiler does not change under it
-def compiler_identity() -> str:
-    """The host compiler as a cache key sees it: its name, where it resolves to, and the first line
-    of its `--version` (an upgraded compiler builds anew)."""
+def _library_key(*parts: str, opt: str) -> str:
+    """A cache key of a compiled library: `parts`, every flag it is compiled with, and the
+    compiler's identity (path and version)."""
+    import hashlib
+
     compiler = host_compiler()
-    path = shutil.which(compiler) or compiler
-    try:
-        first = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=30).stdout.partition("\n")[
-            0
-        ]
-    except (OSError, subprocess.SubprocessError):
-        first = "unknown version"
-    return f"{compiler} {os.path.realpath(path)} {first}"
+    text = "\n".join([*parts, " ".join(_strict_flags(opt)), compiler, compiler_identity(compiler)])
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+
+def cached_shared_library(name: str, source: str, opt: str = "-O2") -> Path:
+    """C `source` compiled with the strict flags and `opt` into `lib<name>.so`, once per name,
+    source text, flags and compiler (its path and version), in the user's private cache
+    (runtime/cache.py: built beside, published by a rename, its SHA-256 checked before every use)."""
+    from mrmgen.runtime.cache import cached_file
+
+    key = _library_key(name, source, opt=opt)
+    return cached_file(key, f"lib{name}.so", lambda out: _compile_text(out, name, source, opt, out.parent))
 
 
 def _compile_text(out: Path, name: str, source: str, opt: str, src_dir: Path) -> None:
     """C `source`, written to `src_dir/<name>.c`, compiled with the strict flags and `opt` into `out`."""
-    from mrmgen.toolchain import strict
-
     src = src_dir / f"{name}.c"
     src.write_text(source)
-    compile_shared(out.parent, out, cc=host_compiler(), cflags=[opt, *strict("double")], sources=[src])
+    compile_shared(out.parent, out, cc=host_compiler(), cflags=_strict_flags(opt), sources=[src])
 
 
 _SOURCE_SUFFIXES = {".py", ".j2", ".c", ".h"}
@@ -357,16 +456,13 @@ def installed_version(name: str) -> str:
 def cached_library_by_content(name: str, identity: str, source: Callable[[], str], opt: str = "-O2") -> Path:
     """`lib<name>.so` of the C text `source()` generates, cached by what decides that text rather
     than by the text itself: `identity` (e.g. a configuration's hash) with `generator_digest()`,
-    `opt` and the compiler. A hit loads the library without deriving or generating anything; a
+    the flags and the compiler. A hit loads the library without deriving or generating anything; a
     miss generates and compiles it as `cached_shared_library` does, into this entry only."""
-    import hashlib
-
     from mrmgen.runtime.cache import cached_file
-
-    key = f"by-content\n{name}\n{identity}\n{opt}\n{compiler_identity()}\n{generator_digest()}"
 
     def build(out: Path) -> None:
         with tempfile.TemporaryDirectory(prefix=f"mrmgen-{name}-") as tmp:  # the entry holds the library only
             _compile_text(out, name, source(), opt, Path(tmp))
 
-    return cached_file(hashlib.sha256(key.encode()).hexdigest()[:32], f"lib{name}.so", build)
+    key = _library_key("by-content", name, identity, generator_digest(), opt=opt)
+    return cached_file(key, f"lib{name}.so", build)

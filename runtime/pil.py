@@ -34,11 +34,13 @@ REPLY_TIMEOUT_S = 60.0  # one step of the slowest target (software double) takes
 def build_pil_program(chain: Chain, folder: Path, precision: str, target_name: str | Target) -> Path:
     """Generate `chain`'s folder for the target and `make pil.elf` with the strict flags."""
     from mrmgen.codegen.folder import generate_folder
+    from mrmgen.codegen.output_dir import locked
     from mrmgen.runtime.validation.target import build_target_program
 
     t = target(target_name)
-    generate_folder(chain, folder, precision=precision, target_name=t)
-    return build_target_program(folder, precision, t, "pil.elf")
+    with locked(folder):  # from the generation to the program built
+        generate_folder(chain, folder, precision=precision, target_name=t)
+        return build_target_program(folder, precision, t, "pil.elf")
 
 
 class TargetController(FlagSwitches):
@@ -104,11 +106,18 @@ class TargetController(FlagSwitches):
             if ready:
                 data += os.read(self._fd_out, self._reply_bytes - len(data))
             elif self._proc.poll() is not None or time.monotonic() > deadline:
+                ended = self._proc.poll()  # before close() kills a program that still runs
                 log = (self._dir / "pil.log").read_text(errors="replace")[-2000:]
                 self.close()
+                if ended is None:
+                    why = f"did not answer within {REPLY_TIMEOUT_S:g} s"
+                elif ended < 0:
+                    why = f"was killed by signal {-ended}"
+                else:
+                    why = f"exited with status {ended}"
                 raise BuildError(
-                    f"the processor-in-the-loop program stopped answering on {self.target.board} "
-                    f"(exit {self._proc.returncode}){': ' + log if log else ''}"
+                    f"the processor-in-the-loop program stopped answering on {self.target.board}: it {why}"
+                    f"{': ' + log if log else ''}"
                 )
         return data
 

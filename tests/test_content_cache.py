@@ -43,7 +43,7 @@ def test_the_cached_controller_is_the_one_generated_now(cache_home):
     chain = load(EXAMPLE)
     q0 = np.array(chain.simulation.initial_position)
     ccontroller.cached_c_controller(chain, q0)
-    lib = Path(ccontroller.cached_c_controller(chain, q0).lib._name)
+    lib = ccontroller.cached_c_controller(chain, q0).path
     assert (lib.parent / lib.name.replace(".so", ".c")).exists() is False  # the entry holds the library only
     source = ccontroller.controller_source(chain)
     by_text = cached_shared_library(f"{chain.name}_ctrl", source)  # keyed by the text generated now
@@ -91,7 +91,7 @@ def test_a_compiled_helper_is_keyed_by_its_compiler_and_flags(cache_home, monkey
     assert cached_shared_library("mrmgen_probe", source) == first  # read back
     with pytest.raises(AssertionError, match="generated again"):
         cached_shared_library("mrmgen_probe", source, opt="-O1")  # other flags
-    monkeypatch.setattr(build, "compiler_identity", lambda: "gcc /usr/bin/gcc-99 gcc (Debian 99.1) 99.1")
+    monkeypatch.setattr(build, "compiler_identity", lambda cc: "gcc /usr/bin/gcc-99 gcc (Debian 99.1) 99.1")
     with pytest.raises(AssertionError, match="generated again"):
         cached_shared_library("mrmgen_probe", source)  # another compiler version
 

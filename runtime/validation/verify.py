@@ -7,7 +7,6 @@ checks against is `reference.ReferenceModel`.
 from __future__ import annotations
 
 import hashlib
-import json
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,7 +17,7 @@ import numpy as np
 
 from mrmgen.config import Chain
 from mrmgen.errors import NotGeneratedError
-from mrmgen.runtime.build import check_compiler, compile_shared
+from mrmgen.runtime.build import check_compiler, compile_shared, require_loadable
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.validation.floor import floor, term_magnitudes
 from mrmgen.stimuli import random_inputs
@@ -170,6 +169,7 @@ def compare_library(
     inputs = [{k: as_precision(v, precision) for k, v in random_inputs(chain.n, rng).items()} for _ in range(samples)]
     report = VerifyReport(chain.name, Path(library), precision=precision)
     rtol = TOLERANCES[precision] if tolerance is None else tolerance
+    require_loadable(Path(library))
     for short, want_fn in CHECKS.items():
         f: Any
         if precision == "float":
@@ -270,9 +270,13 @@ def verify_chain(
     precision: str = "double",
 ) -> VerifyReport:
     """Generate (`precision`), compile the model (`check_compiler`), compare with the
-    reference. `mf`: the chain's model functions if the caller has them already."""
+    reference; in double the controller too, step by step, as `verify_folder` does (its C and its
+    baked-in parameters). `mf`: the chain's model functions if the caller has them already."""
+    from mrmgen.runtime.validation.controller_check import compare_controller
+
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(out_dir) if out_dir is not None else Path(tmp) / chain.name
+        controller = precision == "double"  # the step-by-step reference check is double's
         lib = model_library(
             chain,
             folder,
@@ -281,30 +285,42 @@ def verify_chain(
             cflags=strict(precision),
             mf=mf,
             precision=precision,
+            controller=controller,
         )
-        return compare_library(chain, lib, samples=samples, seed=seed, precision=precision)
+        report = compare_library(chain, lib, samples=samples, seed=seed, precision=precision)
+        if controller:
+            report.rows += compare_controller(chain, lib, seed=seed)
+        return report
 
 
 def verify_folder(chain: Chain, folder: Path, samples: int = 200, seed: int = 0, cc: str | None = None) -> VerifyReport:
     """Check every file of an existing generated folder (generated from `chain`, double) against
     the SHA-256 its manifest records, compile its model and controller, and compare both with
     the references (the model's functions; the controller step by step, controller_check.py);
-    a folder of another configuration is refused."""
+    a folder of another configuration is refused. The folder is read-locked meanwhile (no
+    generate nor build), and a library or object there that is not this generation's (an
+    earlier one's, or changed since mrmgen build recorded it) is a mismatch."""
+    from mrmgen.codegen.generation import foreign_products, reading
     from mrmgen.runtime.validation.controller_check import compare_controller
 
     folder = Path(folder)
-    manifest = check_generated_from(chain, folder)
-    changed = changed_files(folder, manifest)
-    with tempfile.TemporaryDirectory() as tmp:
-        lib = compile_shared(
-            folder,
-            Path(tmp) / f"lib{chain.name}.so",
-            cc=check_compiler(cc),
-            cflags=[*strict("double"), MODEL_CHECK_OPT],
-            sources=[f"{chain.name}_model.c", f"{chain.name}_controller.c"],
-        )
-        report = compare_library(chain, lib, samples=samples, seed=seed)
-        report.rows += compare_controller(chain, lib, seed=seed)
+    with reading(folder, chain, "double") as manifest:
+        changed = changed_files(folder, manifest)
+        changed += [
+            f"{name}: not built from this generation (an earlier generation's, or changed since mrmgen build "
+            "recorded it): remove it, or run mrmgen build"
+            for name in foreign_products(folder, manifest, set(manifest.get("files", [])))
+        ]
+        with tempfile.TemporaryDirectory() as tmp:
+            lib = compile_shared(
+                folder,
+                Path(tmp) / f"lib{chain.name}.so",
+                cc=check_compiler(cc),
+                cflags=[*strict("double"), MODEL_CHECK_OPT],
+                sources=[f"{chain.name}_model.c", f"{chain.name}_controller.c"],
+            )
+            report = compare_library(chain, lib, samples=samples, seed=seed)
+            report.rows += compare_controller(chain, lib, seed=seed)
     report.files = changed
     return report
 
@@ -329,31 +345,24 @@ def changed_files(folder: Path, manifest: dict) -> list[str]:
     return out
 
 
-def check_generated_from(chain: Chain, folder: Path) -> dict:
-    """`folder` holds the double-precision generation of `chain` (its manifest says so); returns
-    the manifest."""
-    try:
-        manifest = json.loads((folder / "manifest.json").read_text())
-        robot, digest, precision = manifest["robot"], manifest["config_sha256"], manifest["precision"]
-    except (OSError, ValueError, KeyError, TypeError):
-        raise NotGeneratedError(f"{folder}: not a generated folder (no readable manifest.json)") from None
-    if robot != chain.name or digest != chain.description_hash():
-        raise NotGeneratedError(
-            f"{folder}: generated from another configuration (robot {robot!r}) than {chain.source} "
-            f"(robot {chain.name!r}); generate it again or name its configuration"
-        )
-    if precision != "double":
-        raise NotGeneratedError(f"{folder}: generated in {precision}; verify compares the double generation")
-    return manifest
-
-
 def model_library(
-    chain: Chain, folder: Path, lib: Path, cc: str | None = None, cflags=(), mf=None, precision: str = "double"
+    chain: Chain,
+    folder: Path,
+    lib: Path,
+    cc: str | None = None,
+    cflags=(),
+    mf=None,
+    precision: str = "double",
+    controller: bool = False,
 ) -> Path:
-    """Generate `chain` into `folder` and compile its `<name>_model.c` into the shared library
-    `lib`, which casadi.external (double) or FloatFunction (float) loads."""
+    """Generate `chain` into `folder` and compile its `<name>_model.c` (with `controller`, its
+    controller too) into the shared library `lib`, which casadi.external (double) or
+    FloatFunction (float) loads; the folder stays locked from the one to the other."""
     from mrmgen.codegen.folder import generate_folder  # generation is a stage before this one
+    from mrmgen.codegen.output_dir import locked
 
-    generate_folder(chain, folder, precision=precision, mf=mf)
-    cc = check_compiler(cc)
-    return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=[f"{chain.name}_model.c"])
+    sources = [f"{chain.name}_model.c", *([f"{chain.name}_controller.c"] if controller else [])]
+    with locked(folder):
+        generate_folder(chain, folder, precision=precision, mf=mf)
+        cc = check_compiler(cc)
+        return compile_shared(folder, lib, cc=cc, cflags=[*cflags, MODEL_CHECK_OPT], sources=sources)
