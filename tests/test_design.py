@@ -213,10 +213,15 @@ def test_the_prediction_is_the_compiled_7_joint_loop_linearised():
 
 @pytest.mark.slow
 def test_the_prediction_tells_a_calm_loop_from_one_that_chatters():
-    """A heavy, long 3-joint arm with the paper's impedance: the predicted largest stable T_s at the
-    simulation's posture is t_max; the simulated closed loop (the generated C controller, the
-    plant's parameter errors off) is calm at 0.8 t_max and chatters at 1.25 t_max."""
-    chain = ensure_designed(from_dict(planar_arm(3, 2.0, controller=dict(PAPER_IMPEDANCE))))
+    """A heavy, long 3-joint arm with the paper's impedance and viscous friction only (the Coulomb
+    and static relay the linearisation leaves out holds a small oscillation that the linear loop
+    grows): the predicted largest stable T_s at the simulation's posture is t_max; the simulated
+    closed loop (the generated C controller, the plant's parameter errors off, the human moving)
+    is calm at 0.8 t_max and chatters at 1.25 t_max."""
+    data = planar_arm(3, 2.0, controller=dict(PAPER_IMPEDANCE))
+    for j in data["joints"]:
+        j["friction"] = {"viscous": j["friction"]["viscous"]}
+    chain = ensure_designed(from_dict(data))
     a = Analysis(chain, [chain.simulation.initial_position])
     t_max = a.largest_stable_sample_period(Gains.of(chain))
     assert 2e-4 < t_max < 2e-3, t_max
@@ -224,8 +229,9 @@ def test_the_prediction_tells_a_calm_loop_from_one_that_chatters():
     for f in (0.8, 1.25):
         ch = with_overrides(chain, {"controller": {"sample_period": f * t_max}, "plant": NO_PERTURBATION})
         tau = np.asarray(run(ch, controller="c", duration=1.5, progress=False).tau)
-        chatter[f] = float(np.sqrt(np.mean(np.diff(tau[len(tau) // 2 :], axis=0) ** 2)))  # N m per period
-    assert chatter[0.8] < 1e-4 and chatter[1.25] > 100 * chatter[0.8], chatter
+        # rms second difference over the second half (N m per period^2): what a smooth torque lacks
+        chatter[f] = float(np.sqrt(np.mean(np.diff(tau[len(tau) // 2 :], n=2, axis=0) ** 2)))
+    assert chatter[0.8] < 1e-6 and chatter[1.25] > 100 * chatter[0.8], chatter
 
 
 @pytest.mark.parametrize("n", [2, 4, 7])

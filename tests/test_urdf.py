@@ -271,20 +271,66 @@ def test_hand_worked_values(hand_urdf):
     assert np.allclose(j2["link"]["com"], [0.1 / 1.5, 0, -0.15 * 0.5 / 1.5])
     # the tool point in the flipped flange, in l2's frame
     assert np.allclose(d["tool"]["origin_xyz"], [0, 0, -0.05])
-    # <dynamics> is joint side: divided by the gear ratio; the rest are the defaults
+    # <dynamics> is joint side: divided by the gear ratio; the rest the default drive's, scaled
+    # to the motor's torque limit (effort 10 / gear 50 = 0.2 N m against the default's 2 N m)
     assert j1["friction"] == pytest.approx(
-        {"viscous": 0.01, "coulomb": 0.004, "static": DEFAULT_FRICTION[2], "stribeck": DEFAULT_FRICTION[3]}
+        {"viscous": 0.01, "coulomb": 0.004, "static": DEFAULT_FRICTION[2] * 0.1, "stribeck": DEFAULT_FRICTION[3]}
     )
-    assert j2["friction"] == dict(zip(("viscous", "coulomb", "static", "stribeck"), DEFAULT_FRICTION))
+    assert j2["friction"] == dict(zip(("viscous", "coulomb", "static", "stribeck"), DEFAULT_FRICTION))  # no limit
     assert j1["gear_ratio"] == 50.0
     off = urdf_config_dict(hand_urdf, "base", "flange", urdf_dynamics=False)
-    assert off["joints"][0]["friction"]["viscous"] == DEFAULT_FRICTION[0]
+    assert off["joints"][0]["friction"]["viscous"] == float(f"{DEFAULT_FRICTION[0] * (10 / 150) / 2:.3g}")  # 3 digits
     # motor data left out: from <limit effort="10" velocity="2">, by urdf.motors' documented rule
     assert off["joints"][0]["gear_ratio"] == 150.0  # 300 rad/s of motor speed at 2 rad/s
-    assert off["joints"][0]["rotor_inertia"] == pytest.approx(5e-5 * (10 / 200) ** (5 / 3), rel=1e-3)
     # the continuous joint 2 has no <limit>: the defaults, and the controller's default torque limit
     assert off["joints"][1]["gear_ratio"] == DEFAULT_GEAR_RATIO
     assert off["controller"]["torque_limit"] == [pytest.approx(10 / 150, rel=1e-3), 2.0]
+
+
+def _m11_over_q2(hand_urdf, points: int) -> np.ndarray:
+    """M_11 of the hand's chain (j1, j2; the finger past the tip locked) over j2's whole turn,
+    by Pinocchio's CRBA on the URDF itself."""
+    model = pin.buildModelFromUrdf(str(hand_urdf))
+    data = model.createData()
+    out = []
+    for t in np.linspace(-math.pi, math.pi, points):
+        q = pin.neutral(model)
+        j2 = model.getJointId("j2")
+        q[model.idx_qs[j2]], q[model.idx_qs[j2] + 1] = math.cos(t), math.sin(t)  # continuous: (cos, sin)
+        out.append(pin.crba(model, data, q)[model.idx_vs[model.getJointId("j1")]][model.idx_vs[model.getJointId("j1")]])
+    return np.array(out)
+
+
+def test_a_rotor_too_light_for_its_load_is_sized_to_it(hand_urdf):
+    """The similarity law gives joint 1 (effort 10 N m) a rotor of 3.4e-7 kg m^2, whose inertia
+    through the 150:1 gear is a hundredth of the 3-4 kg m^2 link it moves: the estimate is
+    raised to max M_11 / (10 beta^2) (servo sizing, urdf.motors), and the TOML says so."""
+    off = urdf_config_dict(hand_urdf, "base", "flange", urdf_dynamics=False)
+    law = 5e-5 * (10 / 200) ** (5 / 3)
+    m11 = _m11_over_q2(hand_urdf, 721)
+    got = off["joints"][0]["rotor_inertia"]
+    beta2 = 150.0**2
+    assert law < m11.min() / (10 * beta2) * 0.1  # the law alone is far too light here
+    # sized to the largest M_11 the import found: between the smallest and the largest on the turn
+    assert m11.min() / (10 * beta2) <= got <= m11.max() / (10 * beta2) * (1 + 5e-3)  # 3 digits written
+    text = import_urdf(hand_urdf, "base", "flange")
+    line = next(ln for ln in text.splitlines() if ln.startswith("rotor_inertia"))
+    assert "sized to the load" in line and "10 gear_ratio^2" in line, line
+    # a rotor given is never changed
+    given = urdf_config_dict(hand_urdf, "base", "flange", rotor_inertia=1e-9)
+    assert [j["rotor_inertia"] for j in given["joints"]] == [1e-9, 1e-9]
+
+
+def test_default_friction_scales_with_the_motor_and_a_given_one_does_not(hand_urdf):
+    off = urdf_config_dict(hand_urdf, "base", "flange", urdf_dynamics=False)
+    k = (10 / 150) / 2.0  # the motor's torque limit against the default drive's 2 N m
+    f = off["joints"][0]["friction"]
+    assert [f["viscous"], f["coulomb"], f["static"]] == pytest.approx([d * k for d in DEFAULT_FRICTION[:3]], rel=2e-3)
+    assert f["stribeck"] == DEFAULT_FRICTION[3]  # a velocity scale, not a torque
+    given = urdf_config_dict(hand_urdf, "base", "flange", urdf_dynamics=False, friction=DEFAULT_FRICTION)
+    assert list(given["joints"][0]["friction"].values()) == list(DEFAULT_FRICTION)
+    text = import_urdf(hand_urdf, "base", "flange", urdf_dynamics=False)
+    assert "default, scaled to the torque limit" in text
 
 
 def test_motor_estimates_are_marked_and_flags_win(hand_urdf):
@@ -292,7 +338,8 @@ def test_motor_estimates_are_marked_and_flags_win(hand_urdf):
     torque limit follows the gear ratio given."""
     text = import_urdf(hand_urdf, "base", "flange")
     lines = [ln for ln in text.splitlines() if ln.startswith(("rotor_inertia", "gear_ratio", "torque_limit"))]
-    assert len(lines) == 5 and all("estimated" in ln for ln in lines[:2]), lines
+    # joint 1: the effort's estimate is lighter than its load asks, so the rotor is sized to it
+    assert len(lines) == 5 and "sized to the load" in lines[0] and "estimated" in lines[1], lines
     assert all("default" in ln for ln in lines[2:4]), lines  # joint 2: no <limit>
     assert "estimated: URDF <limit effort> / gear_ratio" in text
     given = urdf_config_dict(hand_urdf, "base", "flange", gear_ratio=50.0, rotor_inertia=2e-5)

@@ -6,10 +6,13 @@
 
       |g_i(q)| + |J_i(q)| F + beta_i (f_c,i + f_s,i)  <=  HEADROOM beta_i torque_limit_i
 
-  F the design human's force: G_H times the motion's amplitude at the tool, bounded by the force
-  sensor's plausibility range; |J_i| the column's norm (the force in the worst direction);
-  f_c + f_s the nominal Coulomb and static friction on the motor side. The same over the joint
-  ranges is reported, not refused: a person may push the arm where the experiment does not go.
+  F the design human's force: the most an accepted run leaves, ACCEPT_FORCE_RATIO (of the
+  verdict's force criterion) times a frozen robot's, G_H times the motion's amplitude at the
+  tool, bounded by the force sensor's plausibility range (a robot that cannot bear that much
+  cannot pass, one that can is left to the prediction and the simulation); |J_i| the column's
+  norm (the force in the worst direction); f_c + f_s the nominal Coulomb and static friction on
+  the motor side. The same over the joint ranges is reported, not refused: a person may push
+  the arm where the experiment does not go.
 - speed: the intended motion's joint speed A 2 pi nu within the joint's velocity limit
   (controller.velocity_limit where set, and joint_speed_limit).
 - motion: the intended motion must move the tool point (a chain whose tool point lies on its
@@ -24,6 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from mrmgen.acceptance import ACCEPT_FORCE_RATIO
 from mrmgen.config import Chain
 
 #: share of beta torque_limit the arm's load may take: the rest is the controller's (tracking the
@@ -128,7 +132,7 @@ def check(chain: Chain, pc) -> Feasibility:
     _, path = intended_path(chain)
     x = np.array([fk(pc, q) for q in path])
     motion = float(np.max(np.linalg.norm(x - x[0], axis=1)))
-    force = min(h.stiffness * motion, float(np.sqrt(3.0)) * c.force_limit)
+    force = min(ACCEPT_FORCE_RATIO * h.stiffness * motion, float(np.sqrt(3.0)) * c.force_limit)
     loads = _loads(chain, pc, path, force)
     ranges = _loads(chain, pc, robot_postures(chain), force)
     problems, notes = [], []
@@ -139,7 +143,8 @@ def check(chain: Chain, pc) -> Feasibility:
                 f"joint {j.joint} cannot hold the arm: at the posture {_posture(j.posture)} rad of the experiment "
                 f"(simulation.initial_position and human.amplitude) it needs {j.needed:.3g} N m "
                 f"(gravity {j.gravity:.3g}, "
-                f"the human's {force:.3g} N {j.human:.3g}, friction {j.friction:.3g}), {100 * j.share:.0f} % of "
+                f"the human's {force:.3g} N, {ACCEPT_FORCE_RATIO:g} of a frozen robot's, {j.human:.3g}, "
+                f"friction {j.friction:.3g}), {100 * j.share:.0f} % of "
                 f"gear_ratio x torque_limit = {j.limit:.3g} N m, above the {100 * HEADROOM:.0f} % the controller "
                 f"leaves itself; change controller.torque_limit[{j.index}] (to at least {least:.3g} N m), "
                 f"joints[{j.index}].gear_ratio, simulation.initial_position or human.amplitude"

@@ -64,7 +64,7 @@ def urdf_config_dict(
     tool_xyz: Sequence[float] | None = None,
     rotor_inertia: float | Sequence[float] | None = None,
     gear_ratio: float | Sequence[float] | None = None,
-    friction: Sequence[float] | Sequence[Sequence[float]] = DEFAULT_FRICTION,
+    friction: Sequence[float] | Sequence[Sequence[float]] | None = None,
     urdf_dynamics: bool = True,
     name: str | None = None,
 ) -> dict:
@@ -72,8 +72,10 @@ def urdf_config_dict(
 
     `rotor_inertia` and `gear_ratio` are one number or one per joint; left out (None), they are
     estimated from the URDF's <limit effort velocity> where it has them (`motors`), else
-    DEFAULT_ROTOR_INERTIA and DEFAULT_GEAR_RATIO; `friction` is
-    (f_b, f_c, f_s, f_t) or one such 4-tuple per joint. `name` defaults to a C identifier made
+    DEFAULT_ROTOR_INERTIA and DEFAULT_GEAR_RATIO, and a rotor lighter than a tenth of its load
+    through the gear is raised to it (`motors.sized_rotor_inertia`); `friction` is
+    (f_b, f_c, f_s, f_t) or one such 4-tuple per joint, left out DEFAULT_FRICTION scaled to each
+    motor's torque limit (`motors.scaled_friction`). `name` defaults to a C identifier made
     from the URDF robot name. Raises `ConfigError(urdf_path, joint or link, problem)`.
     """
     return as_dict(
@@ -89,7 +91,7 @@ def import_urdf(
     tool_xyz: Sequence[float] | None = None,
     rotor_inertia: float | Sequence[float] | None = None,
     gear_ratio: float | Sequence[float] | None = None,
-    friction: Sequence[float] | Sequence[Sequence[float]] = DEFAULT_FRICTION,
+    friction: Sequence[float] | Sequence[Sequence[float]] | None = None,
     urdf_dynamics: bool = True,
     name: str | None = None,
 ) -> str:

@@ -51,7 +51,8 @@ class _Module:
     effort: float = 0.0  # URDF <limit effort> (N m), 0: none
     velocity: float = 0.0  # URDF <limit velocity> (rad/s), 0: none
     torque_limit: float | None = None  # effort / gear_ratio: the motor torque limit
-    notes: dict[str, str] = field(default_factory=dict)  # rotor_inertia / gear_ratio: "estimated" or "default"
+    notes: dict[str, str] = field(default_factory=dict)  # rotor_inertia / gear_ratio: "estimated", "sized" or "default"
+    load_inertia: float = 0.0  # max over the postures of M_ii (kg m^2), what sizes the rotor
 
 
 @dataclass
@@ -246,8 +247,8 @@ def read_chain(
     fb, ft = _link(pin, model, path, base_link, "base"), _link(pin, model, path, tip_link, "tip")
     jb, jt = model.frames[fb].parentJoint, model.frames[ft].parentJoint
     chain = _serial_chain(pin, model, data, path, (base_link, tip_link), (jb, jt), mimics)
-    efforts, speeds, estimated, rotor, gear, limits, fric = _motor_data(
-        model, chain, path, rotor_inertia, gear_ratio, friction
+    efforts, speeds, found, rotor, gear, limits, fric, loads = _motor_data(
+        pin, model, chain, path, rotor_inertia, gear_ratio, friction
     )
     if tool_xyz is not None:
         _check_tool(path, tool_xyz)  # the other ranges are the configuration's to check (writer.as_dict)
@@ -258,7 +259,7 @@ def read_chain(
     past, tip_inertia = _past_the_tip(model, data, jt)
     modules = []
     for k, (jid, mname, M) in enumerate(zip(chain, _unique_names(model, chain), placements)):
-        f, note = _friction(model, jid, fric[k], gear[k], urdf_dynamics)
+        f, note = _friction(model, jid, fric[k], gear[k], urdf_dynamics, scaled=friction is None)
         modules.append(
             _Module(
                 urdf_joint=model.names[jid],
@@ -276,6 +277,7 @@ def read_chain(
                 torque_limit=limits[k],
                 friction=f,
                 friction_note=note,
+                load_inertia=loads[k],
                 locked=[model.names[c] for c in past] if jid == jt else [],
             )
         )
@@ -284,9 +286,9 @@ def read_chain(
         tool_xyz, tool_source = _auto_tool(placement, np.array(_axis(data, jt)), tip_inertia)
     else:
         tool_source = "given"
-    for key, flags in estimated.items():  # per joint: estimated from the URDF, or the default
-        for m, flag in zip(modules, flags):
-            m.notes[key] = "estimated" if flag else "default"
+    for key, how in found.items():  # per joint: estimated from the URDF, sized, or the default
+        for m, note in zip(modules, how):
+            m.notes[key] = note
     robot = model.name or path.stem
     return ImportedChain(
         file_name=path.name,
@@ -357,10 +359,14 @@ def _unique_names(model, chain: list[int]) -> list[str]:
     return names
 
 
-def _friction(model, jid: int, nominal, gear: float, urdf_dynamics: bool) -> tuple[list[float], list[str]]:
+def _friction(
+    model, jid: int, nominal, gear: float, urdf_dynamics: bool, scaled: bool
+) -> tuple[list[float], list[str]]:
     """The motor-side friction of one joint and where each value came from: a URDF <dynamics>
-    damping (f_b) or friction (f_c) is joint side, divided by the gear ratio."""
-    f, note = list(nominal), ["default"] * 4
+    damping (f_b) or friction (f_c) is joint side, divided by the gear ratio; the rest `nominal`,
+    the default drive's scaled to the torque limit when `scaled`."""
+    base = "default, scaled to the torque limit (docs/design.md)" if scaled else "default"
+    f, note = list(nominal), [base] * 3 + ["default"]
     if urdf_dynamics:
         iv = model.idx_vs[jid]
         for slot, value, label in ((0, model.damping[iv], "damping"), (1, model.friction[iv], "friction")):
@@ -446,29 +452,64 @@ def _serial_chain(pin, model, data, path: Path, links: tuple[str, str], ends: tu
     return chain
 
 
-def _motor_data(model, chain: list[int], path: Path, rotor_inertia, gear_ratio, friction):
-    """Per joint of `chain`: the URDF's effort and velocity limits, which motor values were
-    estimated from them (motors.py), rotor inertia, gear ratio, torque limit and friction."""
+def _motor_data(pin, model, chain: list[int], path: Path, rotor_inertia, gear_ratio, friction):
+    """Per joint of `chain`: the URDF's effort and velocity limits, how each motor value left out
+    was found (motors.py: "estimated" from the limits, "sized" to the load, "default"), rotor
+    inertia, gear ratio, torque limit, friction and the load inertia max_q M_ii."""
     n = len(chain)
     # motor data left out: estimated from the URDF's <limit effort velocity> where it has them
     efforts = [float(model.effortLimit[model.idx_vs[j]]) for j in chain]
     speeds = [float(model.velocityLimit[model.idx_vs[j]]) for j in chain]
-    estimated: dict[str, list[bool]] = {}
+    found: dict[str, list[str]] = {}
     if gear_ratio is None:
         guesses = [motors.gear_ratio(v) for v in speeds]
-        estimated["gear_ratio"] = [g is not None for g in guesses]
+        found["gear_ratio"] = ["estimated" if g is not None else "default" for g in guesses]
         gear_ratio = [DEFAULT_GEAR_RATIO if g is None else g for g in guesses]
+    gear = _per_joint(gear_ratio, n, "gear_ratio", path)
+    loads = _load_inertias(pin, model, chain)
     if rotor_inertia is None:
         guesses = [motors.rotor_inertia(e) for e in efforts]
-        estimated["rotor_inertia"] = [g is not None for g in guesses]
-        rotor_inertia = [DEFAULT_ROTOR_INERTIA if g is None else g for g in guesses]
+        first = [DEFAULT_ROTOR_INERTIA if g is None else g for g in guesses]
+        rotor_inertia = [  # a gear ratio the configuration will refuse sizes nothing
+            motors.sized_rotor_inertia(i, m, b) if isinstance(b, (int, float)) and b > 0 else i
+            for i, m, b in zip(first, loads, gear)
+        ]
+        found["rotor_inertia"] = [
+            "sized" if r != i else ("estimated" if g is not None else "default")
+            for r, i, g in zip(rotor_inertia, first, guesses)
+        ]
     rotor = _per_joint(rotor_inertia, n, "rotor_inertia", path)
-    gear = _per_joint(gear_ratio, n, "gear_ratio", path)
     limits = [
         motors.torque_limit(e, b) if isinstance(b, (int, float)) and b > 0 else None for e, b in zip(efforts, gear)
     ]
-    fric = _per_joint(friction, n, "friction", path, width=4)
-    return efforts, speeds, estimated, rotor, gear, limits, fric
+    if friction is None:  # the default drive's, scaled to each motor's torque limit
+        fric = [motors.scaled_friction(DEFAULT_FRICTION, t) for t in limits]
+    else:
+        fric = _per_joint(friction, n, "friction", path, width=4)
+    return efforts, speeds, found, rotor, gear, limits, fric, loads
+
+
+def _load_inertias(pin, model, chain: list[int], postures: int = 32) -> list[float]:
+    """max over postures of M_ii (kg m^2): the inertia each joint of `chain` moves, everything
+    beyond it included, at the neutral posture and `postures` seeded ones within the joints'
+    ranges (at most +-pi; the other joints of the model at neutral)."""
+    data = model.createData()
+    rng = np.random.default_rng(0)
+    q = pin.neutral(model)
+    best = np.zeros(len(chain))
+    for k in range(postures + 1):
+        for jid in chain:
+            iq, nq = model.idx_qs[jid], model.nqs[jid]
+            lo = max(float(model.lowerPositionLimit[iq]), -math.pi) if nq == 1 else -math.pi
+            hi = min(float(model.upperPositionLimit[iq]), math.pi) if nq == 1 else math.pi
+            t = 0.0 if k == 0 else float(rng.uniform(min(lo, hi), max(lo, hi)))
+            if nq == 2:  # a continuous joint: (cos, sin)
+                q[iq], q[iq + 1] = math.cos(t), math.sin(t)
+            else:
+                q[iq] = t if k else min(max(0.0, lo), hi)
+        M = pin.crba(model, data, q)
+        best = np.maximum(best, [M[model.idx_vs[j], model.idx_vs[j]] for j in chain])
+    return [float(m) for m in best]
 
 
 def _is_below(model, c: int, ancestor: int) -> bool:

@@ -10,6 +10,7 @@ from tomlkit.items import Table
 from mrmgen.config import FRICTION_KEYS, ConfigError, from_dict
 from mrmgen.options import SECTIONS
 from mrmgen.toml_writer import array_of_tables, checked, document, nest, put, remark, table, value, write_config
+from mrmgen.urdf.motors import LOAD_RATIO
 from mrmgen.urdf.reader import ImportedChain
 
 __all__ = ["as_dict", "as_toml", "write_config"]
@@ -67,6 +68,11 @@ def _floats(x: Any) -> Any:
 
 def _motor_note(imp: ImportedChain, m, key: str) -> str:
     note = m.notes.get(key, imp.notes[key])
+    if note == "sized":
+        return (
+            f"sized to the load: max M_ii {m.load_inertia:.3g} kg m^2 / ({LOAD_RATIO:g} gear_ratio^2), "
+            "more than the URDF's effort suggests (docs/design.md)"
+        )
     if note == "estimated":
         limit = f"effort {m.effort:g} N m" if key == "rotor_inertia" else f"velocity {m.velocity:g} rad/s"
         return f"estimated from the URDF <limit {limit}> (docs/design.md)"
