@@ -467,7 +467,8 @@ def test_complex_roots_refused(tmp_path):
     values = dict(chain.controller.as_dict(), impedance_inertia=(1.0,) * 2, impedance_damping=(1.0,) * 2)
     values["impedance_stiffness"] = (10.0,) * 2
     values = {k: tuple(v) if isinstance(v, list) else v for k, v in values.items()}
-    chain = replace(chain, sections={**chain.sections, "controller": Section("controller", values)})
+    written = {"impedance_inertia", "impedance_damping", "impedance_stiffness"}  # the design keeps them
+    chain = replace(chain, sections={**chain.sections, "controller": Section("controller", values, written=written)})
     with pytest.raises(ConfigError) as exc:
         controller_sources(chain, "float")
     assert str(exc.value).startswith("robot.toml: controller.impedance_stiffness:")

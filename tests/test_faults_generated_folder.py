@@ -21,10 +21,11 @@ pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc")
 
 
 def configs(tmp_path, b_name: str):
-    """a.toml and b.toml: b is a (named `b_name`) with the torque limited to 0.004 N m."""
+    """a.toml and b.toml: b is a (named `b_name`) with the torque limited to 0.1 N m, which the arm
+    can bear (the design refuses a limit it cannot) and a's run exceeds (0.126 N m in 0.1 s)."""
     a = random_config(1, 3, name="a")
     b = random_config(1, 3, name=b_name)
-    b.setdefault("controller", {})["torque_limit"] = 0.004
+    b.setdefault("controller", {})["torque_limit"] = 0.1
     pa, pb = tmp_path / "a.toml", tmp_path / "b.toml"
     pa.write_text(to_toml(a))
     pb.write_text(to_toml(b))
@@ -38,8 +39,8 @@ def two(tmp_path):
 
 def test_a_generate_into_the_folder_a_run_reads_is_refused(tmp_path):
     """`run a.toml -o mix`, and at its [3/5] `generate b.toml -o mix/generated` (b: the same
-    robot, its torque limited to 0.004 N m): the generate is refused, and the run simulates a's
-    controller (it simulated b's before, and reported max_abs_torque_nm 0.004)."""
+    robot, its torque limited to 0.1 N m): the generate is refused, and the run simulates a's
+    controller (it simulated b's before, and reported max_abs_torque_nm 0.1)."""
     from mrmgen import api
 
     a, b = configs(tmp_path, "a")
@@ -55,7 +56,7 @@ def test_a_generate_into_the_folder_a_run_reads_is_refused(tmp_path):
     assert r.returncode == 2 and "another mrmgen is" in r.stderr and "Traceback" not in r.stderr, r.stderr
     manifest = json.loads((out / "generated" / "manifest.json").read_text())
     assert manifest["robot"] == "a" and manifest["config_sha256"] == load(a).config_hash()
-    assert result.metrics is not None and result.metrics["max_abs_torque_nm"] > 0.004
+    assert result.metrics is not None and result.metrics["max_abs_torque_nm"] > 0.1
 
 
 def test_readers_check_the_folder_holds_their_configuration(tmp_path, two):

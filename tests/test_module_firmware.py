@@ -216,7 +216,9 @@ def test_the_modules_on_an_ideal_bus_give_the_central_torques(key):
     every message of the period delivered before it is used: the same torques to 1e-12 (they are
     the same operations on the same numbers; measured: 0, `pytest -s` prints it), with intention
     and adaptation active."""
-    chain = modular(CHAINS[key])
+    # the stand-in loop's joint speeds are not an arm's: IMPROV's module limit of 1.26 rad/s
+    # (velocity_limit, from its modules.json) would report them IMPLAUSIBLE_INPUT and stop the law
+    chain = with_overrides(modular(CHAINS[key]), {"controller": {"velocity_limit": [0.0] * CHAINS[key].n}})
     rec = recorded_run(chain, STEPS)
     nodes = IdealBus(cached_node_library(chain), chain, rec["q0"])
     worst = {"tau": 0.0, "z": 0.0}

@@ -413,6 +413,31 @@ def test_joint_ranges_are_plausibility_checks_in_c_and_reference(tmp_path):
                 assert np.all(np.asarray(tau) == 0.0)
 
 
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+@pytest.mark.parametrize(
+    "bounds",
+    [{"position_lower": [-1.0, -2.0], "position_upper": [1.0, 2.0]}, {"velocity_limit": [0.0, 0.5]}],
+    ids=["angles only", "speeds only"],
+)
+def test_a_chain_bounding_only_angles_or_only_speeds_builds_strict(tmp_path, bounds, cc):
+    """joints_within reads q for the one and qd for the other: the controller and a module's
+    firmware still build warning-free (an IMPROV arm with its speed bounds off failed
+    -Werror=unused-parameter)."""
+    from mrmgen.codegen.folder import generate_folder
+    from mrmgen.config import with_overrides
+    from mrmgen.runtime.build import compile_objects
+    from mrmgen.toolchain import strict
+
+    if shutil.which(cc) is None:
+        pytest.skip(f"{cc} not installed")
+    chain = with_overrides(load(EXAMPLE), {"controller": {**bounds, "layout": "modules"}})
+    out = tmp_path / "out"
+    generate_folder(chain, out)
+    modules = [out / "modules" / f"{chain.name}_module{i + 1}.c" for i in range(chain.n)]
+    sources = [out / f"{chain.name}_controller.c", *modules]
+    compile_objects(out, tmp_path / "obj", cc=cc, cflags=strict("double") + ["-O2"], sources=sources)
+
+
 def test_a_pose_within_1e_9_of_orthonormal_is_accepted(tmp_path):
     _db_copy(tmp_path, lambda m: _first_joint(m, "22")["poseParent"][0].__setitem__(0, 1.0 + 4e-10))
     cfg = tmp_path / "arm.toml"

@@ -208,7 +208,8 @@ def test_sigterm_and_ctrl_c_stop_every_emulator(tmp_path, how):
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
-    assert proc.returncode == 130, proc.returncode  # stopped as by Ctrl-C (runtime/simulation/outdir.py)
+    # 128 + the signal's number, handled as Ctrl-C is (docs/reference/exit-codes.md)
+    assert proc.returncode == (143 if how == "SIGTERM" else 130), proc.returncode
     assert not any(_alive(p) for p in emulators)
     assert not (tmp_path / "s").exists()  # nothing half-written
 
