@@ -67,6 +67,44 @@ def test_saturation_without_oscillation_names_the_torque_limit():
     assert a["causes"][0]["criteria"] == ["saturation"]
 
 
+def _saturated(share: dict, need: list, limit: list, first: dict, **given) -> dict:
+    return _metrics(
+        torque_saturation_fraction=max(share.values()),
+        torque_saturation_by_joint=share,
+        torque_saturation_first_s_by_joint=first,
+        torque_need_nm=need,
+        torque_limit_nm=limit,
+        **given,
+    )
+
+
+def test_saturation_names_the_joint_and_whether_the_task_or_the_law_asks_too_much():
+    share, first = {"shoulder": 0.0, "elbow": 0.2}, {"shoulder": None, "elbow": 1.5}
+    short = acceptance(_saturated(share, [0.5, 0.9], [2.0, 1.0], first))
+    cause = short["causes"][0]
+    assert "joint elbow is at its torque limit 1 N m for 20 % of the run from t = 1.5 s" in cause["cause"]
+    assert "the task needs 0.9 N m there" in cause["cause"]
+    assert cause["keys"] == ["controller.torque_limit[1]", "joints[1].gear_ratio", "human.amplitude"]
+    law = acceptance(_saturated(share, [0.5, 0.2], [2.0, 1.0], first))["causes"][0]
+    assert "the law asks for more than the task does" in law["cause"]
+    assert law["keys"][0] == "controller.impedance_stiffness" and "controller.torque_limit[1]" in law["keys"]
+
+
+def test_a_joint_at_its_limit_before_the_loop_oscillated_is_short_of_torque():
+    """The paper's arm with its elbow limited to 0.012 N m, which the design refuses (run() does
+    not ask it): the elbow saturates from 0.28 s, the loop oscillates from 0.8 s; the verdict
+    names the elbow's limit, not the sample period (measured: status errors, the intention 6 times
+    the motion: all of it follows)."""
+    chain = with_overrides(load(EXAMPLE), {"controller": {"torque_limit": [2.0, 0.012]}})
+    m = metrics(run(chain, controller="c", duration=10.0, seed=0))
+    a = m["acceptance"]
+    assert not a["passed"] and m["torque_rate_limited_fraction"] > OSCILLATION_FRACTION
+    assert a["criteria"]["saturation"]["first_failed_s"] < m["oscillation_onset_s"]
+    assert len(a["causes"]) == 1 and set(a["causes"][0]["criteria"]) == {c for c in a["criteria"] if not a[c]}
+    assert "joint elbow is at its torque limit 0.012 N m" in a["verdict"] and "short of torque" in a["verdict"]
+    assert "controller.torque_limit[1]" in a["verdict"] and "controller.sample_period" not in a["verdict"]
+
+
 TORQUE_KEYS = [
     "controller.k_g1",
     "controller.output_scale",
@@ -216,6 +254,7 @@ def test_an_unstable_seven_joint_arm_is_told_when_and_what_to_change(tmp_path):
     assert data["kinematic_floor_ratio"] == pytest.approx(
         data["rms_kinematic_model_error_m"] / data["rms_intention_motion_m"]
     )
+    assert data["oscillation_onset_s"] < sat["first_failed_s"]  # it oscillated first: not short of torque
     assert "the loop oscillates" in a["verdict"] and "controller.sample_period" in a["verdict"]
 
 

@@ -109,6 +109,20 @@ def _first(t: np.ndarray, hit: np.ndarray) -> float | None:
     return float(t[idx[0]]) if len(idx) else None
 
 
+#: the window over which the share of rate-limited periods marks the oscillation's onset (s)
+ONSET_WINDOW_S = 0.5
+
+
+def _onset(t: np.ndarray, rate_limited: np.ndarray, ts: float) -> float | None:
+    """When the loop started to oscillate: the first window of ONSET_WINDOW_S in which more than
+    OSCILLATION_FRACTION of the periods had the command at its rate limit (None: never)."""
+    n = max(1, int(round(ONSET_WINDOW_S / ts)))
+    if len(rate_limited) < n:
+        return None
+    share = np.convolve(rate_limited.astype(float), np.ones(n) / n, mode="valid")
+    return _first(t[: len(share)], share > OSCILLATION_FRACTION)
+
+
 def run_diagnostics(tr: Trajectory, m: dict) -> dict:
     """What the verdict needs from the trajectory besides the metrics: the status counts, the time
     at the torque rate limit, the kinematic floor, the motion ramp, and per criterion the first
@@ -128,7 +142,16 @@ def run_diagnostics(tr: Trajectory, m: dict) -> dict:
     need = np.array(m["torque_need_nm"], float)
     step = np.array(tr.chain.controller.torque_rate_limit, float) * tr.settings["sample_period_s"]
     rate_limited = np.any(np.abs(np.diff(tr.tau, axis=0)) >= step * (1 - 1e-6), axis=1)
+    at_limit = np.abs(tr.tau) >= limits * (1 - 1e-9)
     return {
+        "oscillation_onset_s": _onset(t, rate_limited, tr.settings["sample_period_s"]),
+        # per joint (by name, in the chain's order): its share of the run at its limit, and when
+        # it first was (None: never)
+        "torque_saturation_by_joint": {j.name: float(np.mean(at_limit[:, i])) for i, j in enumerate(tr.chain.joints)},
+        "torque_saturation_first_s_by_joint": {
+            j.name: _first(t, at_limit[:, i]) for i, j in enumerate(tr.chain.joints)
+        },
+        "torque_limit_nm": limits.tolist(),
         "status_counts": {name: int(codes[c]) for name, c in names.items()},
         "torque_rate_limited_fraction": float(np.mean(rate_limited)) if len(rate_limited) else 0.0,
         "kinematic_floor_ratio": floor_ratio,
@@ -231,6 +254,12 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
     rate_limited = m["torque_rate_limited_fraction"]
     out: list[dict] = []
     if failed and rate_limited > OSCILLATION_FRACTION:  # one cause behind every failure then
+        onset, sat = m.get("oscillation_onset_s"), criteria["saturation"]["first_failed_s"]
+        if "saturation" in failed and sat is not None and onset is not None and sat < onset:
+            # a joint at its limit before the loop oscillated: short of torque, the rest follows
+            cause = _saturation_cause(m, onset)
+            cause["criteria"] = failed
+            return [cause]
         out.append({"criteria": failed, "cause": _UNSTABLE[0].format(100 * rate_limited), "keys": list(_UNSTABLE[1])})
         return out
     for name in failed:
@@ -239,6 +268,8 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
                 if code != "OK" and count and code in _STATUS_CAUSES:
                     cause, keys = _STATUS_CAUSES[code]
                     out.append({"criteria": [name], "cause": cause, "keys": list(keys)})
+        elif name == "saturation" and any(m.get("torque_saturation_by_joint", {}).values()):
+            out.append(_saturation_cause(m))
         elif name == "intention" and not m["rms_intention_motion_m"] > 0:
             out.append({"criteria": [name], "cause": "the human's intended motion is zero", "keys": [_NO_MOTION]})
         else:
@@ -248,6 +279,40 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
                 keys = (*keys, FLOOR_KEY)  # the floor is a large part of the error
             out.append({"criteria": [name], "cause": cause, "keys": list(keys)})
     return out
+
+
+#: a joint whose task needs more than this share of its limit is short of torque, not the law excessive
+NEED_SHARE = 0.8
+
+
+def _saturation_cause(m: dict, onset: float | None = None) -> dict:
+    """The joint longest at its torque limit, from when, and why: it hit the limit before the loop
+    oscillated (`onset`: short of torque, the oscillation follows), the task itself needs that
+    much there (the limit is short: raise it, or ask less of the arm), or the law asks for more
+    than the task needs (it overshoots: soften the impedance or the gains)."""
+    share = m["torque_saturation_by_joint"]
+    names = list(share)
+    i = max(range(len(names)), key=lambda k: share[names[k]])
+    name, lim = names[i], float(m["torque_limit_nm"][i])
+    need = float(m["torque_need_nm"][i]) if i < len(m["torque_need_nm"]) else math.nan
+    first = m["torque_saturation_first_s_by_joint"][name]
+    where = f"joint {name} is at its torque limit {lim:.3g} N m for {100 * share[name]:.3g} % of the run"
+    if first is not None:
+        where += f" from t = {first:.3g} s"
+    others = [k for k in names if k != name and share[k] > 0]
+    if others:
+        where += f" (also at theirs: {', '.join(others)})"
+    short = (f"controller.torque_limit[{i}]", f"joints[{i}].gear_ratio", "human.amplitude")
+    if onset is not None:
+        cause = f"{where}, before the loop oscillated (from t = {onset:.3g} s): the arm is short of torque"
+        keys = short
+    elif math.isfinite(need) and need >= NEED_SHARE * lim:
+        cause = f"{where}, and the task needs {need:.3g} N m there (gravity, the human's force and friction)"
+        keys = short
+    else:
+        cause = f"{where}, while the task needs {_fmt(need)} N m there: the law asks for more than the task does"
+        keys = ("controller.impedance_stiffness", "controller.k_g1", f"controller.torque_limit[{i}]")
+    return {"criteria": ["saturation"], "cause": cause, "keys": list(keys)}
 
 
 def acceptance(m: dict) -> dict:
