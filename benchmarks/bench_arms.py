@@ -3,7 +3,10 @@ of 2 to 7 revolute joints) through `import-urdf` with its defaults, the design s
 closed loop with the generated C controller, as a new user would; prints one row per chain and a
 summary (docs/design.md keeps the table).
 
-    python benchmarks/bench_arms.py [--duration 30] [--only SUBSTRING ...] [--jsonl FILE]
+    python benchmarks/bench_arms.py [--duration 30] [--only SUBSTRING ...] [--jsonl FILE] [--run-refused]
+
+--run-refused also simulates the chains the design refuses (their designed gains, the loop as for
+any other): the check of the feasibility prediction against the loop it predicts.
 
 Columns: robot, joints, feasible, the predicted margin (largest stable T_s / T_s), verdict,
 seconds (design + simulation).
@@ -21,11 +24,30 @@ from pathlib import Path
 from mrmgen.runtime.testdata.robots import RobotChain, all_chains
 
 
-def run_chain(c: RobotChain, duration: float, work: Path) -> dict:
-    """import-urdf, design, simulate one chain: a row of the table."""
-    from mrmgen.config import ConfigError, load
+def _simulated(designed, duration: float) -> dict:
+    """The 30 s closed loop of a designed chain: status, verdict and the metrics of the table."""
     from mrmgen.errors import PlantError
     from mrmgen.runtime.simulation.simulate import simulate
+
+    try:
+        m = simulate(designed, controller="c", duration=duration, progress=False, figures=False)
+    except PlantError as exc:
+        return {"status": "diverged", "verdict": str(exc)}
+    acc = m["acceptance"]
+    return {
+        "status": "accepted" if acc["passed"] else "not accepted",
+        "verdict": acc["verdict"],
+        "intention": m["intention_error_ratio"],
+        "force": m["force_ratio_end"],
+        "saturation": m["torque_saturation_fraction"],
+        "rate_limited": m["torque_rate_limited_fraction"],
+        "status_errors": m["status_errors"],
+    }
+
+
+def run_chain(c: RobotChain, duration: float, work: Path, run_refused: bool = False) -> dict:
+    """import-urdf, design, simulate one chain: a row of the table."""
+    from mrmgen.config import ConfigError, load
     from mrmgen.urdf import import_urdf, write_config
 
     row: dict = {"robot": c.robot, "joints": c.joints, "base": c.base, "tip": c.tip}
@@ -39,26 +61,16 @@ def run_chain(c: RobotChain, duration: float, work: Path) -> dict:
     row.update(_design(chain))
     designed = row.pop("designed")
     if not row["feasible"]:
-        row.update(status="refused", seconds=time.perf_counter() - t0)
+        row.update(status="refused")
+        if run_refused:  # what the loop does with what the design refused
+            row["if_run"] = _simulated(designed, duration)
+        row["seconds"] = time.perf_counter() - t0
         return row
     if not row["stable"]:  # what simulate and run refuse without --allow-unstable
         row.update(status="predicted unstable", verdict="refused: gains predicted unstable")
         row["seconds"] = time.perf_counter() - t0
         return row
-    try:
-        m = simulate(designed, controller="c", duration=duration, progress=False, figures=False)
-        acc = m["acceptance"]
-        row.update(
-            status="accepted" if acc["passed"] else "not accepted",
-            verdict=acc["verdict"],
-            intention=m["intention_error_ratio"],
-            force=m["force_ratio_end"],
-            saturation=m["torque_saturation_fraction"],
-            rate_limited=m["torque_rate_limited_fraction"],
-            status_errors=m["status_errors"],
-        )
-    except PlantError as exc:
-        row.update(status="diverged", verdict=str(exc))
+    row.update(_simulated(designed, duration))
     row["seconds"] = time.perf_counter() - t0
     return row
 
@@ -83,6 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--only", nargs="*", default=[], help="chains whose name contains one of these")
     ap.add_argument("--jsonl", help="append each row as JSON to this file")
+    ap.add_argument("--run-refused", action="store_true", help="simulate the refused chains too")
     args = ap.parse_args(argv)
     chains = [c for c in all_chains() if not args.only or any(s in c.robot for s in args.only)]
     print("| robot | joints | feasible | margin | verdict | s |")
@@ -90,13 +103,15 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     with tempfile.TemporaryDirectory(prefix="mrmgen-arms-") as tmp:
         for c in chains:
-            row = run_chain(c, args.duration, Path(tmp))
+            row = run_chain(c, args.duration, Path(tmp), args.run_refused)
             rows.append(row)
             if args.jsonl:
                 with open(args.jsonl, "a") as f:
                     f.write(json.dumps(row, default=str) + "\n")
             margin = f"{row['margin']:.2f}" if "margin" in row else ""
             verdict = row.get("verdict", row.get("cause", row.get("feasibility", "")))
+            if "if_run" in row:
+                verdict += f" (run anyway: {row['if_run']['status']})"
             print(
                 f"| {c.robot} | {c.joints} | {row.get('feasible', '')} | {margin} | {row['status']}: "
                 f"{verdict} | {row.get('seconds', 0):.1f} |",
@@ -110,6 +125,10 @@ def main(argv: list[str] | None = None) -> int:
         f"({100 * len(accepted) / max(len(feasible), 1):.0f} %), {len(refused)} refused as infeasible, "
         f"{sum(r['status'] == 'not imported' for r in rows)} not imported"
     )
+    if args.run_refused and refused:
+        held = [r for r in refused if r["if_run"]["status"] == "accepted"]
+        names = ", ".join(r["robot"] for r in held)
+        print(f"run anyway, {len(held)} of the {len(refused)} refused were accepted: {names}")
     return 0
 
 

@@ -7,9 +7,13 @@ matrix (docs/design.md keeps the table).
     python benchmarks/bench_prediction.py [--duration 30] [--quick] [--jsonl FILE]
 
 Predicted: the linearised loop (mrmgen.design.loop) at the postures the experiment visits, with
-the configured gains. Simulated "diverged": the plant diverged, a status error, the command at
-its rate limit in more than 5 % of the periods (the verdict's oscillation sign), or an intention
-estimate off by more than the motion itself (the estimator's loop unstable).
+the configured gains: stable with the margin the design asks of its own gains (the largest stable
+T_s at least MIN_MARGIN x T_s), stable on a thin margin (what the design does not use: it searches
+instead), or unstable. Simulated "diverged": the plant diverged, a status error, the command at
+its rate limit in more than 5 % of the periods (the verdict's oscillation sign), a burst (the peak
+command more than the verdict's 5 times what the task needs), or an intention estimate off by
+more than the motion itself (the estimator's loop unstable). The prediction is of the free loop:
+configurations with contact (a [scene], MuJoCo's) are left out.
 """
 
 from __future__ import annotations
@@ -22,6 +26,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from mrmgen.acceptance import ACCEPT_TORQUE_NEED_RATIO
 
 ROOT = Path(__file__).resolve().parents[1]
 #: the oscillation sign of runtime/simulation/verdict.py
@@ -38,6 +44,7 @@ def configurations(quick: bool) -> list[tuple[str, object]]:
     from mrmgen.urdf import import_urdf, write_config
 
     arms = [(p.stem, load(p)) for p in sorted((ROOT / "examples").glob("*.toml"))]
+    arms = [(name, c) for name, c in arms if c.scene.contact == "none"]  # contact: not the free loop
     arms += [(f"random {n}", random_chain(n, n)) for n in (3, 5, 7)]
     wanted = ("ur5_gripper", "panda/", "kinova/", "z1/", "so100/", "go1/FL", "xarm7/")
     tmp = Path(tempfile.mkdtemp(prefix="mrmgen-pred-"))
@@ -68,18 +75,24 @@ def configurations(quick: bool) -> list[tuple[str, object]]:
     return out
 
 
-def predicted(chain) -> tuple[bool, float]:
-    """Stable at the postures of the experiment's path (the gains as configured), and the radius."""
+def predicted(chain) -> tuple[str, float, float]:
+    """ "stable", "thin" or "unstable" at the postures of the experiment's path (the gains as
+    configured; "thin": stable, but below the design's MIN_MARGIN), the radius and the margin."""
     from mrmgen.design import ensure_designed
     from mrmgen.design.loop import Gains
+    from mrmgen.design.search import MIN_MARGIN
     from mrmgen.design.stability import NEUTRAL, Analysis
     from mrmgen.design.workspace import intended_path
 
     chain = ensure_designed(chain)
     _, path = intended_path(chain)
     a = Analysis(chain, path[::6])
-    rho = max(r for r, _ in a.radii(Gains.of(chain)))
-    return rho <= 1.0 + NEUTRAL, rho
+    gains = Gains.of(chain)
+    rho = max(r for r, _ in a.radii(gains))
+    if rho > 1.0 + NEUTRAL:
+        return "unstable", rho, 0.0
+    margin = a.largest_stable_sample_period(gains) / gains.ts
+    return ("stable" if margin >= MIN_MARGIN else "thin"), rho, margin
 
 
 def simulated(chain, duration: float) -> tuple[bool, str]:
@@ -95,6 +108,8 @@ def simulated(chain, duration: float) -> tuple[bool, str]:
         return True, f"{m['status_errors']} status errors"
     if m["torque_rate_limited_fraction"] > RATE_LIMITED:
         return True, f"at the rate limit {100 * m['torque_rate_limited_fraction']:.0f} % of the periods"
+    if m["torque_need_ratio"] > ACCEPT_TORQUE_NEED_RATIO:
+        return True, f"a burst: the peak command {m['torque_need_ratio']:.3g} x what the task needs"
     ratio = m["intention_error_ratio"]
     if ratio is not None and np.isfinite(ratio) and ratio > 1.0:
         return True, f"intention estimate {ratio:.3g} x the motion off"
@@ -108,31 +123,34 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jsonl", help="append each row as JSON to this file")
     args = ap.parse_args(argv)
     configs = configurations(args.quick)
-    print("| configuration | predicted | spectral radius | simulated | s |")
-    print("| --- | --- | --- | --- | --- |")
-    counts = {(p, s): 0 for p in (True, False) for s in (True, False)}
+    print("| configuration | predicted | spectral radius | margin | simulated | s |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    classes = ("stable", "thin", "unstable")
+    counts = {(p, d): 0 for p in classes for d in (False, True)}
     for label, chain in configs:
         t0 = time.perf_counter()
-        stable, rho = predicted(chain)
+        kind, rho, margin = predicted(chain)
         diverged, why = simulated(chain, args.duration)
-        counts[stable, not diverged] += 1
-        row = {"configuration": label, "predicted_stable": stable, "rho": rho, "diverged": diverged, "why": why}
+        counts[kind, diverged] += 1
+        row = {"configuration": label, "predicted": kind, "rho": rho, "margin": margin}
+        row.update(diverged=diverged, why=why)
         if args.jsonl:
             with open(args.jsonl, "a") as f:
                 f.write(json.dumps(row) + "\n")
-        print(
-            f"| {label} | {'stable' if stable else 'unstable'} | {rho:.6f} | {why} | {time.perf_counter() - t0:.1f} |",
-            flush=True,
-        )
-    total = sum(counts.values())
-    agree = counts[True, True] + counts[False, False]
+        print(f"| {label} | {kind} | {rho:.6f} | {margin:.2f} | {why} | {time.perf_counter() - t0:.1f} |", flush=True)
     print("\n| | simulated held | simulated diverged |")
     print("| --- | --- | --- |")
-    print(f"| predicted stable | {counts[True, True]} | {counts[True, False]} |")
-    print(f"| predicted unstable | {counts[False, True]} | {counts[False, False]} |")
-    print(f"\n{total} configurations: agreement {100 * agree / max(total, 1):.1f} %, "
-          f"{counts[True, False]} predicted stable that diverged")  # fmt: skip
-    return 0 if counts[True, False] == 0 and agree >= 0.95 * total else 1
+    for kind in classes:
+        print(f"| predicted {kind} | {counts[kind, False]} | {counts[kind, True]} |")
+    judged = sum(counts[k, d] for k in ("stable", "unstable") for d in (False, True))
+    agree = counts["stable", False] + counts["unstable", True]
+    total = sum(counts.values())
+    print(
+        f"\n{total} configurations, {judged} predicted stable (margin >= the design's) or unstable: agreement "
+        f"{100 * agree / max(judged, 1):.1f} %, {counts['stable', True]} predicted stable that diverged; "
+        f"{counts['thin', False] + counts['thin', True]} on a thin margin ({counts['thin', True]} diverged)"
+    )
+    return 0 if counts["stable", True] == 0 and agree >= 0.95 * judged else 1
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ from mrmgen.design.loop import Gains
 from mrmgen.design.rules import DERIVED_KEYS
 from mrmgen.design.stability import Analysis
 from mrmgen.design.workspace import robot_postures
+from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.simulate import run
 from mrmgen.runtime.testdata.chains import random_config
 from mrmgen.runtime.validation.design_check import impulse_response
@@ -267,9 +268,10 @@ def test_the_robot_postures_stay_in_the_joint_ranges():
 # ----------------------------------------------------------------------------- feasibility and refusals
 
 
-def weak_shoulder(tmp_path) -> tuple:
-    """The paper example with a shoulder too weak for the design human's force."""
-    text = EXAMPLE.read_text() + "\n[controller]\ntorque_limit = [0.05, 2.0]\n"
+def weak_shoulder(tmp_path, limit: float = 0.02) -> tuple:
+    """The paper example with a shoulder too weak to move the arm as the human intends (it needs
+    1.72 N m on the joint side, 0.0215 N m within the headroom)."""
+    text = EXAMPLE.read_text() + f"\n[controller]\ntorque_limit = [{limit}, 2.0]\n"
     path = tmp_path / "weak.toml"
     path.write_text(text)
     return path, load(path)
@@ -286,6 +288,22 @@ def test_an_arm_that_cannot_hold_itself_is_refused_naming_the_joint(tmp_path):
         assert r.returncode == 1, (verb, r.stderr)
         assert "joint shoulder cannot hold the arm" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "g").exists() and not (tmp_path / "s").exists()
+
+
+@pytest.mark.slow
+def test_the_feasibility_boundary_is_the_loops():
+    """What the check refuses, the loop cannot do, and what it passes at the boundary, the loop
+    does: the shoulder at 0.02 N m (refused) spends most of the run at its limit, not accepted; at
+    0.022 N m (78 % of the headroom) the run is accepted. A frozen robot's force share, counted
+    before, refused the shoulder up to 0.05 N m, which the loop accepts too."""
+    chain = load(EXAMPLE)
+    verdicts = {}
+    for limit in (0.02, 0.022, 0.05):
+        d = design(with_overrides(chain, {"controller": {"torque_limit": [limit, 2.0]}}))
+        m = metrics(run(d.designed, controller="c", duration=30.0, seed=0))
+        verdicts[limit] = (d.feasible, m["acceptance"]["passed"], m["torque_saturation_by_joint"]["shoulder"])
+    assert verdicts[0.02][:2] == (False, False) and verdicts[0.02][2] > 0.5, verdicts
+    assert verdicts[0.022][:2] == (True, True) and verdicts[0.05][:2] == (True, True), verdicts
 
 
 def test_gains_predicted_unstable_need_allow_unstable(tmp_path):
