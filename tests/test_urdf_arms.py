@@ -28,7 +28,9 @@ ARMS = {
     "so100": ("so_arm_description/urdf/so100.urdf", "base", "gripper", (0.0, -0.05, 0.0)),  # 5, tiny
     "ur10": ("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0", (0.0, 0.0, 0.05)),  # 6, heavy, 1.3 m
     "panda": ("panda_description/urdf/panda.urdf", "panda_link0", "panda_hand", (0.0, 0.0, 0.1034)),  # 7
-    "xarm7": ("xarm_description/urdf/xarm7.urdf", "link_base", "link7", (0.0, 0.0, 0.05)),  # 7 joints
+    # 7 joints; the tool import-urdf places (link7's centre of mass): 5 cm along link7's z lies on
+    # joint 7's axis, which the design warns of (the intention error 0.155 of the motion in 8 s)
+    "xarm7": ("xarm_description/urdf/xarm7.urdf", "link_base", "link7", None),
     "go1_leg": ("go1_description/urdf/go1.urdf", "trunk", "FL_foot", (0.0, 0.0, 0.0)),  # 3 joints, a leg
 }
 # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
