@@ -65,6 +65,18 @@ def singularity_warning(min_singular_value_m: float) -> str | None:
     )
 
 
+def substeps_warning(substeps: int, needed: int) -> str | None:
+    """A plant integrated with fewer RK4 steps per period than its fastest mode asks for
+    (runtime/simulation/stiffness.py): the run is of the integrator, not of the robot."""
+    if substeps >= needed:
+        return None
+    return (
+        f"simulation.substeps = {substeps} is below the {needed} the plant's fastest mode needs for a stable "
+        f"RK4 step: the run may show the integrator's instability, not the robot's; raise simulation.substeps "
+        f"or leave it out (the default is raised for a stiff plant)"
+    )
+
+
 def timing_warning(instructions_per_step: float, clock_hz: float, sample_period: float) -> str | None:
     """A step's measured instructions (each at least one cycle of the target) against T_s at clock_hz."""
     step_s = instructions_per_step / clock_hz

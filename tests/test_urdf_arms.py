@@ -49,3 +49,25 @@ def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
     m = simulate(d.designed, controller="c", duration=DURATION.get(arm, 8.0), progress=False, figures=False)
     verdict = acceptance(m)
     assert verdict["passed"], (arm, verdict["verdict"], {k: m[k] for k in ("intention_error_ratio", "force_ratio_end")})
+
+
+@pytest.mark.slow
+def test_a_stiff_plant_gets_the_rk4_steps_it_needs(tmp_path):
+    """The hextilt's flying arm: its last link (22 g) on a rotor sized to it, with the human's
+    damper, has a mode at about 8800 /s, beyond RK4's reach at T_s / 4. The default step is raised
+    to what that mode needs (5 per period) and the run has no status error; 4 steps written in the
+    file are kept, the integrator's instability shows (the joint speed beyond its bound from the
+    second period) and the run warns naming simulation.substeps."""
+    from mrmgen.config import with_overrides
+    from mrmgen.runtime.simulation.metrics import metrics
+    from mrmgen.runtime.simulation.simulate import run
+
+    urdf = robot_file("hextilt_description/urdf/hextilt_flying_arm_5.urdf")
+    path = write_config(import_urdf(urdf, "hextilt__base_link", "flying_arm_5__link_5"), tmp_path / "hx.toml")
+    chain = load(path)
+    m = metrics(run(chain, controller="c", duration=3.0, seed=0))
+    assert m["substeps"] == m["substeps_needed"] >= 5 and m["status_errors"] == 0, m["substeps"]
+    assert not any("simulation.substeps" in w for w in m["warnings"])
+    m = metrics(run(with_overrides(chain, {"simulation": {"substeps": 4}}), controller="c", duration=3.0, seed=0))
+    assert m["substeps"] == 4 and m["status_errors"] > 1000
+    assert any("simulation.substeps = 4 is below the" in w for w in m["warnings"]), m["warnings"]

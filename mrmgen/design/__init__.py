@@ -302,9 +302,14 @@ _MEMO: dict[str, ControllerDesign] = {}
 
 def design_key(chain: Chain) -> str:
     """What decides a design: every section (the simulation's too: feasibility reads the
-    experiment) and the geometry."""
+    experiment), which of its keys the file wrote (a value left out is the design's to choose,
+    the same value written is the user's), and the geometry."""
     text = json.dumps(
-        {**chain.canonical(), "all": {k: v.as_dict() for k, v in sorted(chain.sections.items())}},
+        {
+            **chain.canonical(),
+            "all": {k: v.as_dict() for k, v in sorted(chain.sections.items())},
+            "written": {k: sorted(v.written) for k, v in sorted(chain.sections.items())},
+        },
         sort_keys=True,
         separators=(",", ":"),
     )

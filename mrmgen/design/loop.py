@@ -272,6 +272,17 @@ def expm(a: np.ndarray) -> np.ndarray:
     return out
 
 
+def plant_rate(arm: Arm, p: Posture, human=DESIGN_HUMAN, motor: bool = False) -> float:
+    """The plant's fastest mode at posture `p` (1/s): the largest |eigenvalue| of its linearised
+    continuous (q, qd) dynamics with the torque held (what bounds an explicit integrator's step)."""
+    sp = sampled_plant(arm, p, 0.0, human, motor)
+    n = len(arm.im)
+    a = np.zeros((2 * n, 2 * n))
+    a[:n, n:] = np.eye(n)
+    a[n:, :n], a[n:, n:] = sp.Mi @ sp.H[0], sp.Mi @ sp.H[1]
+    return float(np.max(np.abs(np.linalg.eigvals(a))))
+
+
 def sampled_plant(arm: Arm, p: Posture, ts: float, human=DESIGN_HUMAN, motor: bool = False) -> SampledPlant:
     """The plant of MODEL.md 7 (`motor`) or 9 at posture `p`, linearised, over one period `ts`."""
     n = len(arm.im)

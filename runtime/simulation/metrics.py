@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mrmgen.dynamics.pinocchio_model import build_pinocchio, rnea
-from mrmgen.hazards import path_mismatch_warning, singularity_warning
+from mrmgen.hazards import path_mismatch_warning, singularity_warning, substeps_warning
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.verdict import (  # noqa: F401 (the thresholds, read from here too)
     ACCEPT_FORCE_RATIO,
@@ -110,9 +110,10 @@ def torque_need(tr: Trajectory, nominal: ReferenceModel, every: int = 10) -> np.
 
 def run_warnings(m: dict) -> list[str]:
     """The hazards a run shows (docs/safety.md): the interaction paths differ; the intended path
-    passes near a singularity."""
+    passes near a singularity; the plant's RK4 step is too long for it."""
     found = [
         path_mismatch_warning(m["controller_interaction_path"], m["plant_interaction_path"]),
         singularity_warning(m["intended_path_min_singular_value_m"]),
+        substeps_warning(m["substeps"], m.get("substeps_needed", 0)),
     ]
     return [w for w in found if w]

@@ -32,6 +32,7 @@ from mrmgen.runtime.simulation.compiled_plant import CompiledPlant, kernel_libra
 from mrmgen.runtime.simulation.metrics import metrics
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
 from mrmgen.runtime.simulation.sensors import sensor_errors
+from mrmgen.runtime.simulation.stiffness import substeps_needed
 from mrmgen.runtime.switches import switches_off
 from mrmgen.soundness import simulation_steps_problem
 from mrmgen.status import PARTS
@@ -148,6 +149,9 @@ def run(
         )
     compiled = plant == "compiled" and engine == "mrmgen"
     shown = None if progress else False  # on a terminal only
+    needed = substeps_needed(chain)  # RK4 steps per period the plant's fastest mode asks for
+    if substeps is None and "substeps" not in sim.written:
+        substeps = max(int(sim.substeps), needed)  # the default, raised for a stiff plant
     if chain.controller.layout == "modules":  # the module firmware over the bus (bus_loop.py)
         from mrmgen.runtime.simulation.bus_loop import modules_loop
 
@@ -160,6 +164,7 @@ def run(
         t = np.arange(N) * ts
         kind = "target" if "target" in timing else "c"  # each node on its own emulated processor, or the host
         settings = _settings(pl, t, N * ts, seed, sorted(off), kind, q0, plant) | {"bus": bus, "engine": engine}
+        settings["substeps_needed"] = needed
         return Trajectory(
             chain=chain, controller=kind, t=t, q_h=pl.human.intended_joints(t), w_t=t[::weight_every],
             settings=settings, timing=timing, **log,
@@ -189,6 +194,7 @@ def run(
     t = np.arange(N) * ts
     settings = _settings(pl, t, N * ts, seed, sorted(off), ctrl.kind, q0, plant)
     settings["engine"] = engine
+    settings["substeps_needed"] = needed
     return Trajectory(
         chain=chain,
         controller=ctrl.kind,

@@ -1,0 +1,39 @@
+"""How many RK4 steps per period the plant needs (docs/simulation.md, "Integration"): classical
+RK4 is stable for h |lambda| below about 2.8 on both axes; the plant's fastest mode lambda (a light
+link on a stiff joint torque feedback, the human's damper on it) at the start posture and along
+the intended motion sets the step, with a margin (RK4_REACH)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from mrmgen.config import Chain
+
+#: h |lambda| the plant's step keeps to: inside RK4's stability region (about 2.8) with a margin
+RK4_REACH = 2.0
+#: the postures of the intended path the fastest mode is looked for at
+RATE_POSTURES = 8
+
+
+def fastest_mode(chain: Chain) -> float:
+    """The plant's fastest linearised mode (1/s) at the postures the experiment visits, with the
+    simulation's human."""
+    from mrmgen.design.loop import Arm, plant_rate, posture
+    from mrmgen.design.workspace import intended_path
+    from mrmgen.dynamics.pinocchio_model import build_pinocchio
+
+    pc = build_pinocchio(chain)
+    _, path = intended_path(chain)
+    picks = path[:: max(1, len(path) // RATE_POSTURES)]
+    human = (float(chain.human.stiffness), float(chain.human.damping))
+    motor = chain.plant.interaction_path == "motor"
+    arm = Arm.of(chain)
+    return max(plant_rate(arm, posture(pc, chain, q), human, motor) for q in np.vstack([path[:1], picks]))
+
+
+def substeps_needed(chain: Chain) -> int:
+    """The fewest RK4 steps per controller period that keep h |lambda| <= RK4_REACH."""
+    ts = float(chain.controller.sample_period)
+    return max(1, math.ceil(ts * fastest_mode(chain) / RK4_REACH))
