@@ -4,7 +4,11 @@ pushed to both sides of the boundary; T_s from 0.25 to 4 ms), each through the p
 through the simulation (generated C controller, the default perturbed plant), and the confusion
 matrix (docs/design.md keeps the table).
 
-    python benchmarks/bench_prediction.py [--duration 30] [--quick] [--jsonl FILE]
+    python benchmarks/bench_prediction.py [--duration 30] [--quick] [--jsonl FILE] [--viscous-only]
+
+--viscous-only runs the same configurations with the joints' Coulomb and static friction removed
+(in the controller's model and the plant alike): the loop the linearised map describes, which
+leaves the friction relay out; against it the prediction's conservative cases show their cause.
 
 Predicted: the linearised loop (mrmgen.design.loop) at the postures the experiment visits, with
 the configured gains: stable with the margin the design asks of its own gains (the largest stable
@@ -34,7 +38,15 @@ ROOT = Path(__file__).resolve().parents[1]
 RATE_LIMITED = 0.05
 
 
-def configurations(quick: bool) -> list[tuple[str, object]]:
+def viscous_only(chain):
+    """`chain` with no Coulomb or static friction: the relay the linearisation leaves out."""
+    from dataclasses import replace
+
+    joints = tuple(replace(j, friction=replace(j.friction, coulomb=0.0, static=0.0)) for j in chain.joints)
+    return replace(chain, joints=joints)
+
+
+def configurations(quick: bool, relay: bool = True) -> list[tuple[str, object]]:
     """(label, Chain) of every configuration: each arm's design, then its gains held while T_s
     changes, and gains pushed (the paper's impedance written; K_g1 and the intention rate raised)."""
     from mrmgen.config import load, with_overrides
@@ -53,6 +65,8 @@ def configurations(quick: bool) -> list[tuple[str, object]]:
             arms.append((c.robot, load(write_config(import_urdf(c.urdf, c.base, c.tip), tmp / f"{c.slug}.toml"))))
     if quick:
         arms = arms[:3]
+    if not relay:
+        arms = [(name, viscous_only(chain)) for name, chain in arms]
     out = []
     for name, chain in arms:
         d = design(chain)
@@ -121,8 +135,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--quick", action="store_true", help="three arms only")
     ap.add_argument("--jsonl", help="append each row as JSON to this file")
+    ap.add_argument("--viscous-only", action="store_true", help="no Coulomb or static friction anywhere")
     args = ap.parse_args(argv)
-    configs = configurations(args.quick)
+    configs = configurations(args.quick, relay=not args.viscous_only)
     print("| configuration | predicted | spectral radius | margin | simulated | s |")
     print("| --- | --- | --- | --- | --- | --- |")
     classes = ("stable", "thin", "unstable")
