@@ -22,7 +22,9 @@ def test_a_small_tune_of_the_example_is_accepted_by_simulate(tmp_path):
     cfg.write_text(EXAMPLE.read_text() + "\n[controller]\ntorque_limit = 2.5  # the motors' peak\nk_g1 = 2.0\n")
     out = tmp_path / "tuned.toml"
     r = tune(load(cfg), out, 3, TuneOptions(plants=2, duration=4.0, workers=1, processes=False))
-    assert [(g.gain_sets, g.plants) for g in r.rungs] == [(3, 1), (1, 2)]
+    # of the 3 sets drawn, one the design's prediction calls unstable is not simulated
+    assert r.predicted_unstable == 1
+    assert [(g.gain_sets, g.plants) for g in r.rungs] == [(2, 1), (1, 2)]
     assert r.accepted and r.score > 0 and r.margins["status"] == 0
     data = tomllib.loads(out.read_text())
     assert data["controller"]["torque_limit"] == 2.5  # the user's other key kept

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from mrmgen.config import Chain, as_chain
+from mrmgen.design import ensure_designed
 from mrmgen.errors import OutputDirError, SimulationInputError
 from mrmgen.runtime.campaign.sample import MARGIN
 from mrmgen.runtime.simulation.verdict import CRITERIA
@@ -70,6 +71,7 @@ class TuneResult:
     configured_score: float
     plants: int
     rungs: list[Rung] = field(default_factory=list)
+    predicted_unstable: int = 0  # gain sets the design's prediction refused before any loop
     loop_cpu_s: float = 0.0  # the workers' CPU seconds in the closed loops
     build_cpu_s: float = 0.0  # and in generating and compiling the controllers
 
@@ -140,14 +142,29 @@ def tune(config, out_file, budget: int = 27, options: TuneOptions | None = None)
     if too_long:
         raise SimulationInputError(f"duration: {too_long}")
     text = _source_text(chain)
-    sets = candidates(chain, budget, o.seed)
+    # from the design's gains (mrmgen.design), the sets the prediction calls unstable dropped
+    drawn = candidates(ensure_designed(chain), budget, o.seed)
+    sets = [drawn[0], *(g for g in drawn[1:] if _predicted_stable(chain, g))]
+    if len(sets) < len(drawn):
+        o.log(f"{len(drawn) - len(sets)} of {len(drawn)} gain sets predicted unstable: not simulated")
     tuned_config(chain, text, out, sets[0], [])  # a file that cannot be rewritten: refused now
     draws = perturbations(chain, o.plants, o.seed)
     work = Path(tempfile.mkdtemp(prefix=f".{out.name}.tune-", dir=out.parent))
     try:
-        return _search(chain, text, out, sets, draws, duration, work, o)
+        result = _search(chain, text, out, sets, draws, duration, work, o)
+        result.predicted_unstable = len(drawn) - len(sets)
+        return result
     finally:
         shutil.rmtree(work, ignore_errors=True)
+
+
+def _predicted_stable(chain: Chain, gains: dict[str, Any]) -> bool:
+    """The design's prediction of `chain` with the [controller] `gains` written (its other keys
+    designed from them, as the loop that judges them will)."""
+    from mrmgen.config import with_overrides
+    from mrmgen.design import design
+
+    return design(with_overrides(chain, {"controller": gains}), search=False).stable
 
 
 def _task(chain: Chain, text: str, work: Path, sets, draws, duration: float, c: int, p: int) -> dict[str, Any]:

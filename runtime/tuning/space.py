@@ -5,11 +5,11 @@ that per-joint differences the user wrote are kept:
   a     M_d = a M_d0                         impedance inertia, eq. (23)
   b     G_d = b G_d0                         impedance stiffness, eq. (23)
   zeta  C_d = 2 zeta sqrt(M_d G_d)           damping ratio of (23); >= 1 keeps g, h of (28) real
-  k     K_g1 = k K_g1_0 (at least 0.55)      eq. (35); the UUB proof needs > 0.5
+  k     K_g1 = k K_g1_0                      eq. (35): any K_g1 > 0 (docs/design.md, "K_g1")
   lam   Lambda = lam Lambda_0                adaptation gain, eq. (36)
-Candidate 0 is the configuration itself; the others are a Latin hypercube (scipy.stats.qmc) of
-the ranges. Values are rounded to three significant digits before they are simulated, so that
-the file written holds exactly what was evaluated.
+Candidate 0 is the configuration's own gains (its design's where it leaves them out); the others
+are a Latin hypercube (scipy.stats.qmc) of the ranges. Values are rounded to three significant
+digits before they are simulated, so that the file written holds exactly what was evaluated.
 """
 
 from __future__ import annotations
@@ -36,7 +36,6 @@ RANGES = (
     Range("k", 0.5, 10.0),
     Range("lam", 0.1, 10.0),
 )
-K_G1_MIN = 0.55  # above the 0.5 of the UUB condition (options: controller.k_g1 > 0.5)
 DIGITS = 3
 
 
@@ -67,7 +66,7 @@ def gains(chain: Chain, factors: dict[str, float]) -> dict[str, float | list[flo
         "impedance_inertia": _per_joint(m_d),
         "impedance_damping": _per_joint(c_d),
         "impedance_stiffness": _per_joint(g_d),
-        "k_g1": _per_joint(max(K_G1_MIN, factors["k"] * x) for x in c.k_g1),
+        "k_g1": _per_joint(factors["k"] * x for x in c.k_g1),
         "adaptation_gain": _per_joint(factors["lam"] * x for x in c.adaptation_gain),
     }
 
