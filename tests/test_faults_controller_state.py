@@ -17,7 +17,7 @@ from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load
 from mrmgen.runtime.build import SANITIZE, compile_objects, compile_program
 from mrmgen.runtime.ccontroller import folder_controller
-from mrmgen.status import BAD_STATE, OK
+from mrmgen.status import ALL_FLAGS, BAD_STATE, OK
 
 DRIVER = r"""
 #include <math.h>
@@ -108,7 +108,7 @@ def test_a_state_init_did_not_make_is_refused_without_reading_it(tmp_path, chain
     for what in refused:
         assert rows[what] == [BAD_STATE, 1, 1, 0], (what, rows[what])
     for what in ("fresh", "copy"):
-        assert rows[what][0] == OK and rows[what][3] == 3, (what, rows[what])
+        assert rows[what][0] == OK and rows[what][3] == ALL_FLAGS, (what, rows[what])
     assert rows["set_flags"][0] == OK and rows["set_flags"][3] == 1
     assert "BAD_STATE = 5" in (folder / f"{chain.name}_controller.h").read_text()
 
