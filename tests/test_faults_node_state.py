@@ -9,6 +9,7 @@ modules/ folder under AddressSanitizer and UndefinedBehaviorSanitizer (double an
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 
 import pytest
@@ -16,7 +17,7 @@ from conftest import EXAMPLE, require_sanitizers
 
 from mrmgen.codegen.folder import generate_folder
 from mrmgen.config import load, with_overrides
-from mrmgen.runtime.build import SANITIZE, host_compiler
+from mrmgen.runtime.build import SANITIZE
 from mrmgen.status import ALL_FLAGS, BAD_STATE, BUS_TIMEOUT, OK, UPSTREAM_FAULT
 from mrmgen.toolchain import strict
 
@@ -39,6 +40,9 @@ static int all_zero(const real *v, int m) {
     for (i = 0; i < m; ++i) if (v[i] != (real)0) return 0;
     return 1;
 }
+/* the case `what` alone: `setup` on the state `st`, then `probe` */
+#define CASE(what, st, setup, probe) \
+    if (!strcmp(only, what)) { setup; probe(what, &st); }
 static void poison(real *v, int m) {  /* NaN: what a reader leaves unwritten shows */
     int i;
     for (i = 0; i < m; ++i) v[i] = (real)NAN;
@@ -82,33 +86,29 @@ static void probe_mM(const char *what, NAME_moduleM_state *s) {
            (unsigned)(uint16_t)(s->tx_seq - before.tx_seq));
 }
 
-static void cases_mM(void) {
-    static NAME_moduleM_state zeroed, s, copy;
-    probe_mM("zeroed", &zeroed);
-    NAME_moduleM_set_flags(&zeroed, 3u);  /* does not make it a state */
-    probe_mM("zeroed_flags", &zeroed);
+/* One case per run (argv[2]), so that a case that crashes hides no other. */
+static void cases_mM(const char *only) {
+    static NAME_moduleM_state s, copy;
+    real tau;
+    CASE("zeroed", s, (void)0, probe_mM);
+    CASE("zeroed_flags", s, NAME_moduleM_set_flags(&s, 3u), probe_mM);  /* does not make it a state */
     NAME_moduleM_init(&s, Q0[M - 1]);
-    memcpy(&copy, &s, sizeof s);          /* a copy of a good state is one */
-    probe_mM("copy", &copy);
-    probe_mM("fresh", &s);
-    NAME_moduleM_init(&s, Q0[M - 1]);
-    s.w2_cur = 7u;  probe_mM("w2_cur", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.w2_cur = 1u - s.w2_cur;  probe_mM("w2_flip", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.flags = 1u;  probe_mM("flags", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.fault = 1;  probe_mM("fault", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.timed_out = 1;  probe_mM("timed_out", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.timed_out = 9;  probe_mM("timed_out9", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.check ^= 1u;  probe_mM("check", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    s.magic = 0u;  probe_mM("magic", &s);  NAME_moduleM_init(&s, Q0[M - 1]);
-    NAME_moduleM_set_flags(&s, 1u);  probe_mM("set_flags", &s);  /* changed through the API: still good */
-    NAME_moduleM_init(&s, Q0[M - 1]);
-    NAME_moduleM_set_timeout(&s, 0u);     /* timed out through the step: still a state, BUS_TIMEOUT */
-    {
-        real tau;
-        (void)NAME_moduleM_step(&s, Q0[M - 1], (real)0, (real)0, &tau);
-        (void)NAME_moduleM_step(&s, Q0[M - 1], (real)0, (real)0, &tau);
-    }
-    probe_mM("timeout_api", &s);
+    CASE("fresh", s, (void)0, probe_mM);
+    CASE("copy", copy, memcpy(&copy, &s, sizeof s), probe_mM);          /* a copy of a good state is one */
+    CASE("w2_cur", s, s.w2_cur = 7u, probe_mM);
+    CASE("w2_flip", s, s.w2_cur = 1u - s.w2_cur, probe_mM);
+    CASE("flags", s, s.flags = 1u, probe_mM);
+    CASE("fault", s, s.fault = 1, probe_mM);
+    CASE("timed_out", s, s.timed_out = 1, probe_mM);
+    CASE("timed_out9", s, s.timed_out = 9, probe_mM);
+    CASE("check", s, s.check ^= 1u, probe_mM);
+    CASE("magic", s, s.magic = 0u, probe_mM);
+    CASE("set_flags", s, NAME_moduleM_set_flags(&s, 1u), probe_mM);   /* changed through the API: still good */
+    /* timed out through its steps: still a state, BUS_TIMEOUT */
+    CASE("timeout_api", s,
+         (NAME_moduleM_set_timeout(&s, 0u), (void)NAME_moduleM_step(&s, Q0[M - 1], (real)0, (real)0, &tau),
+          (void)NAME_moduleM_step(&s, Q0[M - 1], (real)0, (real)0, &tau)),
+         probe_mM);
 }
 """
 
@@ -157,25 +157,28 @@ static void probe_head(const char *what, NAME_head_state *s) {
            memcmp(&after, &before, sizeof after) == 0, (unsigned)(uint16_t)(s->tx_seq - before.tx_seq));
 }
 
-static void cases_head(void) {
-    static NAME_head_state zeroed, s, copy;
-    probe_head("zeroed", &zeroed);
-    NAME_head_set_flags(&zeroed, 3u);
-    probe_head("zeroed_flags", &zeroed);
+static void cases_head(const char *only) {
+    static NAME_head_state s, copy;
+    uint8_t targets[N][NAMEU_BUS_TARGET_BYTES];
+    CASE("zeroed", s, (void)0, probe_head);
+    CASE("zeroed_flags", s, NAME_head_set_flags(&s, 3u), probe_head);
     NAME_head_init(&s, Q0);
-    memcpy(&copy, &s, sizeof s);
-    probe_head("copy", &copy);
-    probe_head("fresh", &s);
-    NAME_head_init(&s, Q0);
-    s.w1_cur = 7u;  probe_head("w1_cur", &s);  NAME_head_init(&s, Q0);
-    s.w1_cur = 1u - s.w1_cur;  probe_head("w1_flip", &s);  NAME_head_init(&s, Q0);
-    s.flags = 1u;  probe_head("flags", &s);  NAME_head_init(&s, Q0);
-    s.fault = 1;  probe_head("fault", &s);  NAME_head_init(&s, Q0);
-    s.timed_out = 1;  probe_head("timed_out", &s);  NAME_head_init(&s, Q0);
-    s.timed_out = 9;  probe_head("timed_out9", &s);  NAME_head_init(&s, Q0);
-    s.check ^= 1u;  probe_head("check", &s);  NAME_head_init(&s, Q0);
-    s.magic = 0u;  probe_head("magic", &s);  NAME_head_init(&s, Q0);
-    NAME_head_set_flags(&s, 1u);  probe_head("set_flags", &s);
+    CASE("fresh", s, (void)0, probe_head);
+    CASE("copy", copy, memcpy(&copy, &s, sizeof s), probe_head);
+    CASE("w1_cur", s, s.w1_cur = 7u, probe_head);
+    CASE("w1_flip", s, s.w1_cur = 1u - s.w1_cur, probe_head);
+    CASE("flags", s, s.flags = 1u, probe_head);
+    CASE("fault", s, s.fault = 1, probe_head);
+    CASE("timed_out", s, s.timed_out = 1, probe_head);
+    CASE("timed_out9", s, s.timed_out = 9, probe_head);
+    CASE("check", s, s.check ^= 1u, probe_head);
+    CASE("magic", s, s.magic = 0u, probe_head);
+    CASE("set_flags", s, NAME_head_set_flags(&s, 1u), probe_head);
+    /* timed out through its steps (no STATE came): still a state, BUS_TIMEOUT */
+    CASE("timeout_api", s,
+         (NAME_head_set_timeout(&s, 0u), (void)NAME_head_step(&s, FORCE, targets),
+          (void)NAME_head_step(&s, FORCE, targets)),
+         probe_head);
 }
 
 /* The bus: a good period, then one node's state overwritten; two more periods. Each prints the
@@ -207,32 +210,35 @@ static void bus_init(void) {
     NAME_module2_init(&m2, Q0[1]);
 }
 
-int main(void) {
-    cases_m1();
-    cases_m2();
-    cases_head();
-    bus_init();
-    bus_period("good");
-    m1.w2_cur = 7u;
-    bus_period("module1_a");
-    bus_period("module1_b");
-    bus_init();
-    bus_period("good2");
-    h.w1_cur = 7u;
-    bus_period("head_a");
-    bus_period("head_b");
+/* argv[1] argv[2]: "m1 CASE", "m2 CASE", "head CASE", "bus module1" or "bus head" */
+int main(int argc, char **argv) {
+    const char *node = argc > 2 ? argv[1] : "", *only = argc > 2 ? argv[2] : "";
+    if (!strcmp(node, "m1")) cases_m1(only);
+    if (!strcmp(node, "m2")) cases_m2(only);
+    if (!strcmp(node, "head")) cases_head(only);
+    if (!strcmp(node, "bus")) {
+        bus_init();
+        bus_period("good");
+        if (!strcmp(only, "module1")) m1.w2_cur = 7u;
+        if (!strcmp(only, "head")) h.w1_cur = 7u;
+        bus_period("a");
+        bus_period("b");
+    }
     return 0;
 }
 """
 
 
 def driver(name: str) -> str:
-    modules = [MODULE.replace("moduleM", f"module{m}").replace("_mM", f"_m{m}").replace("mM_", f"m{m}_") for m in (1, 2)]
+    modules = [
+        MODULE.replace("moduleM", f"module{m}").replace("_mM", f"_m{m}").replace("mM_", f"m{m}_") for m in (1, 2)
+    ]
     modules = [text.replace("[M - 1]", f"[{m - 1}]").replace("{M, ", f"{{{m}, ") for m, text in zip((1, 2), modules)]
     return (COMMON + "".join(modules) + HEAD).replace("NAMEU", name.upper()).replace("NAME", name)
 
 
-def _rows(stdout: str) -> dict[str, dict[str, int]]:
+def _rows(stdout: str) -> dict[str, dict]:
+    """`name key=value ...` lines -> {name: {key: int, or the text of a list}}"""
     rows = {}
     for line in stdout.splitlines():
         what, *fields = line.split()
@@ -240,104 +246,112 @@ def _rows(stdout: str) -> dict[str, dict[str, int]]:
     return rows
 
 
-@pytest.fixture(scope="module", params=["double", "float"])
-def runs(request, tmp_path_factory):
-    """The driver's rows, built from a generated modules/ folder with the strict flags, ASan and UBSan."""
-    require_sanitizers()
-    precision = request.param
-    chain = with_overrides(load(EXAMPLE), {"controller": {"layout": "modules"}})
-    tmp = tmp_path_factory.mktemp(f"nodes-{precision}")
-    folder = generate_folder(chain, tmp / "gen", precision=precision).path / "modules"
-    (folder / "driver.c").write_text(driver(chain.name))
-    sources = ["driver.c"] + [f"{chain.name}_{node}{s}.c" for node in ("head", "module1", "module2") for s in ("", "_model")]
-    flags = [*strict(precision), "-g", "-O1", *SANITIZE, "-fno-omit-frame-pointer"]
-    cc = host_compiler()
-    r = subprocess.run([cc, *flags, *sources, "-lm", "-o", "driver"], cwd=folder, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    proc = subprocess.run([str(folder / "driver")], capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0 and "runtime error" not in proc.stderr, proc.stdout + proc.stderr
-    return _rows(proc.stdout)
-
-
 REFUSED_MODULE = ["zeroed", "zeroed_flags", "w2_cur", "w2_flip", "flags", "fault", "timed_out", "timed_out9"]
 REFUSED_MODULE += ["check", "magic"]
 REFUSED_HEAD = [w.replace("w2_", "w1_") for w in REFUSED_MODULE]
+GOOD = ["fresh", "copy", "set_flags", "timeout_api"]
+RUNS = [(node, w) for node in ("m1", "m2") for w in [*REFUSED_MODULE, *GOOD]]
+RUNS += [("head", w) for w in [*REFUSED_HEAD, *GOOD]] + [("bus", "module1"), ("bus", "head")]
+COMPILERS = [cc for cc in ("gcc", "clang") if shutil.which(cc)]
 
 
+@pytest.fixture(scope="module", params=[(p, cc) for p in ("double", "float") for cc in COMPILERS], ids="-".join)
+def runs(request, tmp_path_factory) -> dict[tuple[str, str], dict]:
+    """Per case of RUNS its rows, or {"failed": the sanitizers' report}: the driver built from a
+    generated modules/ folder with the strict flags, ASan and UBSan, one process per case."""
+    precision, cc = request.param
+    require_sanitizers(cc)
+    chain = with_overrides(load(EXAMPLE), {"controller": {"layout": "modules"}})
+    tmp = tmp_path_factory.mktemp(f"nodes-{precision}-{cc}")
+    folder = generate_folder(chain, tmp / "gen", precision=precision).path / "modules"
+    (folder / "driver.c").write_text(driver(chain.name))
+    sources = ["driver.c"] + [
+        f"{chain.name}_{node}{s}.c" for node in ("head", "module1", "module2") for s in ("", "_model")
+    ]
+    flags = [*strict(precision), "-g", "-O1", *SANITIZE, "-fno-omit-frame-pointer"]
+    r = subprocess.run([cc, *flags, *sources, "-lm", "-o", "driver"], cwd=folder, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    out = {}
+    for case in RUNS:
+        proc = subprocess.run([str(folder / "driver"), *case], capture_output=True, text=True, timeout=60)
+        clean = proc.returncode == 0 and "runtime error" not in proc.stderr
+        out[case] = _rows(proc.stdout) if clean else {"failed": proc.stdout + proc.stderr[-3000:]}
+    return out
+
+
+def _row(runs, node: str, what: str) -> dict:
+    """The row of case `what` of `node`: its run ended clean and printed it."""
+    rows = runs[(node, what)]
+    assert "failed" not in rows, rows["failed"]
+    assert f"{node}_{what}" in rows, rows
+    return rows[f"{node}_{what}"]
+
+
+def _subset(row: dict, want: dict) -> dict:
+    return {k: row[k] for k in want}
+
+
+@pytest.mark.parametrize("what", REFUSED_MODULE)
 @pytest.mark.parametrize("m", [1, 2])
-def test_a_module_refuses_a_state_init_did_not_make(runs, m):
+def test_a_module_refuses_a_state_init_did_not_make(runs, m, what):
     """Zero torque and BAD_STATE from step, a STATE saying BAD_STATE with zero values and the next
     sequence number, nothing kept from a message, zeros from every reader, and no byte of the state
     written but the sequence number."""
-    for what in REFUSED_MODULE:
-        row = runs[f"m{m}_{what}"]
-        want = {"step": BAD_STATE, "tau0": 1, "rx": RX_BAD_STATE, "readers0": 1, "flags": 0, "untouched": 1}
-        want |= {"sense": BAD_STATE, "msg": BAD_STATE, "values0": 1, "seq_only": 1, "seq": 1}
-        assert row == want, (m, what, row)
+    want = {"step": BAD_STATE, "tau0": 1, "rx": RX_BAD_STATE, "readers0": 1, "flags": 0, "untouched": 1}
+    want |= {"sense": BAD_STATE, "msg": BAD_STATE, "values0": 1, "seq_only": 1, "seq": 1}
+    assert _row(runs, f"m{m}", what) == want
 
 
+# A state init made, a copy of one, one whose switches were changed through the API, and one timed
+# out through its steps (a state still, sealed with timed_out: the timeout is its status).
+MODULE_GOOD = {
+    "fresh": {"step": OK, "rx": RX_USED, "flags": ALL_FLAGS, "sense": OK, "msg": OK, "values0": 0},
+    "set_flags": {"step": OK, "flags": 1},
+    "timeout_api": {"step": BUS_TIMEOUT, "sense": BUS_TIMEOUT, "msg": BUS_TIMEOUT, "rx": RX_USED, "readers0": 0},
+}
+MODULE_GOOD["copy"] = MODULE_GOOD["fresh"]
+HEAD_GOOD = {
+    "fresh": {"step": OK, "rx": RX_USED, "ready": 1, "flags": ALL_FLAGS, "readers0": 0, "targets": 1},
+    "set_flags": {"step": OK, "flags": 1},
+    "timeout_api": {"step": BUS_TIMEOUT, "rx": RX_USED, "readers0": 0, "targets": 1},
+}
+HEAD_GOOD["fresh"] |= {"carried": 1, "values0": 0}
+HEAD_GOOD["timeout_api"] |= {"carried": 1}
+HEAD_GOOD["copy"] = HEAD_GOOD["fresh"]
+
+
+@pytest.mark.parametrize("what", GOOD)
 @pytest.mark.parametrize("m", [1, 2])
-def test_a_module_works_as_before_on_the_states_init_makes(runs, m):
-    for what in ("fresh", "copy"):
-        row = runs[f"m{m}_{what}"]
-        assert (row["step"], row["rx"], row["flags"], row["sense"], row["msg"], row["values0"]) == (
-            OK,
-            RX_USED,
-            ALL_FLAGS,
-            OK,
-            OK,
-            0,
-        ), (what, row)
-    assert runs[f"m{m}_set_flags"]["step"] == OK and runs[f"m{m}_set_flags"]["flags"] == 1
-    # timed out through its steps: a state still, sealed with timed_out; the timeout is its status
-    row = runs[f"m{m}_timeout_api"]
-    assert (row["step"], row["sense"], row["rx"], row["readers0"]) == (BUS_TIMEOUT, BUS_TIMEOUT, RX_USED, 0), row
+def test_a_module_works_as_before_on_the_states_init_makes(runs, m, what):
+    want = MODULE_GOOD[what]
+    assert _subset(_row(runs, f"m{m}", what), want) == want
 
 
-def test_the_head_refuses_a_state_init_did_not_make(runs):
+@pytest.mark.parametrize("what", REFUSED_HEAD)
+def test_the_head_refuses_a_state_init_did_not_make(runs, what):
     """BAD_STATE from step, in every TARGET (with zero values and the next sequence number), nothing
     kept from a STATE, not ready, zeros from every reader, no byte written but the sequence number."""
-    for what in REFUSED_HEAD:
-        row = runs[f"head_{what}"]
-        want = {"step": BAD_STATE, "rx": RX_BAD_STATE, "ready": 0, "readers0": 1, "flags": 0, "untouched": 1}
-        want |= {"targets": 1, "carried": 1, "values0": 1, "seq_only": 1, "seq": 1}
-        assert row == want, (what, row)
+    want = {"step": BAD_STATE, "rx": RX_BAD_STATE, "ready": 0, "readers0": 1, "flags": 0, "untouched": 1}
+    want |= {"targets": 1, "carried": 1, "values0": 1, "seq_only": 1, "seq": 1}
+    assert _row(runs, "head", what) == want
 
 
-def test_the_head_works_as_before_on_the_states_init_makes(runs):
-    for what in ("fresh", "copy"):
-        row = runs[f"head_{what}"]
-        assert (row["step"], row["rx"], row["ready"], row["flags"], row["readers0"], row["targets"]) == (
-            OK,
-            RX_USED,
-            1,
-            ALL_FLAGS,
-            0,
-            1,
-        ), (what, row)
-        assert row["carried"] == 1 and row["values0"] == 0
-    assert runs["head_set_flags"]["step"] == OK and runs["head_set_flags"]["flags"] == 1
+@pytest.mark.parametrize("what", GOOD)
+def test_the_head_works_as_before_on_the_states_init_makes(runs, what):
+    want = HEAD_GOOD[what]
+    assert _subset(_row(runs, "head", what), want) == want
 
 
-def test_a_bad_node_stops_every_module(runs):
+@pytest.mark.parametrize("bad", ["module1", "head"])
+def test_a_bad_node_stops_every_module(runs, bad):
     """A module's overwritten state: its STATEs (taken, as each has the next sequence number) make
     the head send UPSTREAM_FAULT, so the other module stops too; the head's: its BAD_STATE targets
     stop both modules. Every stopped module commands zero."""
-    assert runs["bus_good"] == {"rx": "0,0", "head": OK, "m1": OK, "m2": OK, "tau0": 1}
-    for period in ("module1_a", "module1_b"):
-        assert runs[f"bus_{period}"] == {
-            "rx": "0,0",
-            "head": UPSTREAM_FAULT,
-            "m1": BAD_STATE,
-            "m2": UPSTREAM_FAULT,
-            "tau0": 1,
-        }, period
-    assert runs["bus_good2"]["head"] == OK
-    for period in ("head_a", "head_b"):
-        assert runs[f"bus_{period}"] == {
-            "rx": "5,5",
-            "head": BAD_STATE,
-            "m1": UPSTREAM_FAULT,
-            "m2": UPSTREAM_FAULT,
-            "tau0": 1,
-        }, period
+    rows = runs[("bus", bad)]
+    assert "failed" not in rows, rows["failed"]
+    assert rows["bus_good"] == {"rx": "0,0", "head": OK, "m1": OK, "m2": OK, "tau0": 1}
+    if bad == "module1":
+        want = {"rx": "0,0", "head": UPSTREAM_FAULT, "m1": BAD_STATE, "m2": UPSTREAM_FAULT, "tau0": 1}
+    else:
+        want = {"rx": "5,5", "head": BAD_STATE, "m1": UPSTREAM_FAULT, "m2": UPSTREAM_FAULT, "tau0": 1}
+    assert rows["bus_a"] == rows["bus_b"] == want
