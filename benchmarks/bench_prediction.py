@@ -14,9 +14,9 @@ Predicted: the linearised loop (mrmgen.design.loop) at the postures the experime
 the configured gains: stable with the margin the design asks of its own gains (the largest stable
 T_s at least MIN_MARGIN x T_s), stable on a thin margin (what the design does not use: it searches
 instead), or unstable. Simulated "diverged": the plant diverged, a status error, the command at
-its rate limit in more than 5 % of the periods (the verdict's oscillation sign), a burst (the peak
-command more than the verdict's 5 times what the task needs), or an intention estimate off by
-more than the motion itself (the estimator's loop unstable). The prediction is of the free loop:
+its rate limit in more than 5 % of the periods (the verdict's oscillation sign) or of the periods
+of some 0.5 s window (a burst: the verdict's `oscillation_onset_s`), or an intention estimate off
+by more than the motion itself (the estimator's loop unstable). The prediction is of the free loop:
 configurations with contact (a [scene], MuJoCo's) are left out.
 """
 
@@ -30,8 +30,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-
-from mrmgen.acceptance import ACCEPT_TORQUE_NEED_RATIO
 
 ROOT = Path(__file__).resolve().parents[1]
 #: the oscillation sign of runtime/simulation/verdict.py
@@ -122,8 +120,8 @@ def simulated(chain, duration: float) -> tuple[bool, str]:
         return True, f"{m['status_errors']} status errors"
     if m["torque_rate_limited_fraction"] > RATE_LIMITED:
         return True, f"at the rate limit {100 * m['torque_rate_limited_fraction']:.0f} % of the periods"
-    if m["torque_need_ratio"] > ACCEPT_TORQUE_NEED_RATIO:
-        return True, f"a burst: the peak command {m['torque_need_ratio']:.3g} x what the task needs"
+    if m["oscillation_onset_s"] is not None:
+        return True, f"oscillating from t = {m['oscillation_onset_s']:.3g} s (a 0.5 s window at the rate limit)"
     ratio = m["intention_error_ratio"]
     if ratio is not None and np.isfinite(ratio) and ratio > 1.0:
         return True, f"intention estimate {ratio:.3g} x the motion off"
