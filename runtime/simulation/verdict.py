@@ -257,9 +257,9 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
         onset, sat = m.get("oscillation_onset_s"), criteria["saturation"]["first_failed_s"]
         if "saturation" in failed and sat is not None and onset is not None and sat < onset:
             # a joint at its limit before the loop oscillated: short of torque, the rest follows
-            cause = _saturation_cause(m, onset)
-            cause["criteria"] = failed
-            return [cause]
+            short = _saturation_cause(m, onset)
+            short["criteria"] = failed
+            return [short]
         out.append({"criteria": failed, "cause": _UNSTABLE[0].format(100 * rate_limited), "keys": list(_UNSTABLE[1])})
         return out
     for name in failed:
