@@ -316,6 +316,15 @@ def design_key(chain: Chain) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def remember(chain: Chain, d: ControllerDesign) -> None:
+    """Keep `d` as the design of `chain` for this process (a design read back from a cache)."""
+    _MEMO[design_key(chain)] = d
+
+
+#: the marker of a chain whose design is being made or read (design() and a cache set it)
+PENDING = _PENDING
+
+
 def designed_once(chain: Chain) -> ControllerDesign:
     """`design(chain)`, computed once per process for the same chain."""
     key = design_key(chain)

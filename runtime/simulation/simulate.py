@@ -24,8 +24,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mrmgen.config import Chain, as_chain, with_overrides
-from mrmgen.design import ensure_designed
 from mrmgen.errors import SimulationInputError
+from mrmgen.runtime.design_cache import designed
 from mrmgen.runtime.progress import progress_bar
 from mrmgen.runtime.protocol import Controller
 from mrmgen.runtime.simulation.compiled_plant import CompiledPlant, kernel_library
@@ -130,7 +130,7 @@ def run(
     `adaptation=False` and `intention=False` are the same as naming them)."""
     off = set(without) | {p for p, on in (("adaptation", adaptation), ("intention", intention)) if not on}
     switches = switches_off(sorted(off))
-    chain = ensure_designed(with_overrides(as_chain(config), overrides))  # its gains (mrmgen.design)
+    chain = designed(with_overrides(as_chain(config), overrides))  # its gains (mrmgen.design; cached)
     sim = chain.simulation
     duration = float(sim.duration if duration is None else duration)
     seed = int(sim.seed if seed is None else seed)

@@ -17,9 +17,26 @@ RK4_REACH = 2.0
 RATE_POSTURES = 8
 
 
+#: fastest modes already known, by the designed chain's design key (a design read from the cache)
+_KNOWN: dict[str, float] = {}
+
+
+def remember_fastest_mode(chain: Chain, rate: float) -> None:
+    from mrmgen.design import design_key
+
+    _KNOWN[design_key(chain)] = rate
+
+
 def fastest_mode(chain: Chain) -> float:
     """The plant's fastest linearised mode (1/s) at the postures the experiment visits, with the
     simulation's human."""
+    from mrmgen.design import design_key
+
+    known = _KNOWN.get(design_key(chain))
+    return known if known is not None else _fastest_mode(chain)
+
+
+def _fastest_mode(chain: Chain) -> float:
     from mrmgen.design.loop import Arm, plant_rate, posture
     from mrmgen.design.workspace import intended_path
     from mrmgen.dynamics.pinocchio_model import build_pinocchio
