@@ -25,7 +25,7 @@ from mrmgen.options import Section
 #: the sections a design fills in
 DESIGNED_SECTIONS = ("controller", "intention")
 #: bumped when an entry's layout changes
-LAYOUT = 1
+LAYOUT = 2
 
 
 def _key(chain: Chain) -> str:
@@ -93,7 +93,7 @@ def _entry(d: ControllerDesign) -> dict:
     sections = {
         name: {
             "values": _plain(d.designed.sections[name].as_dict()),
-            "derived": dict(d.designed.sections[name].derived),
+            "derived": [[k, v] for k, v in d.designed.sections[name].derived.items()],  # in its order
             "written": sorted(d.designed.sections[name].written),
         }
         for name in DESIGNED_SECTIONS
@@ -122,7 +122,7 @@ def _read(chain: Chain, data: dict) -> ControllerDesign | None:
     sections = dict(chain.sections)
     for name in DESIGNED_SECTIONS:
         e = data["sections"][name]
-        sections[name] = Section(name, _tuples(e["values"]), e["derived"], frozenset(e["written"]))
+        sections[name] = Section(name, _tuples(e["values"]), dict(e["derived"]), frozenset(e["written"]))
     designed = dataclasses.replace(chain, sections=sections, design=PENDING)
     f = _tuples(data["feasibility"])
     feasibility = Feasibility(
@@ -147,7 +147,7 @@ def _write(path: Path, d: ControllerDesign) -> None:
     """The entry, whole or not at all (a temporary file renamed over it); a cache that cannot be
     written is no cache."""
     try:
-        text = json.dumps(_entry(d), sort_keys=True)
+        text = json.dumps(_entry(d))  # in the design's order: the header lists the gains so
         path.parent.mkdir(mode=0o700, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".design-", suffix=".json")
         try:

@@ -50,12 +50,26 @@ def test_a_damaged_entry_or_another_configuration_is_made_again(cache_home, tmp_
     (entry,) = (cache_home / "mrmgen" / "designs").glob("*.json")
     entry.write_text("{not json")
     assert _in_new_process(cache_home, EXAMPLE)["pinocchio"]  # made again, and kept again
-    assert json.loads(entry.read_text())["layout"] == 1
+    assert json.loads(entry.read_text())["layout"] == 2
     other = tmp_path / "other.toml"
     other.write_text(EXAMPLE.read_text() + "\n[controller]\nsample_period = 0.002\n")
     made = _in_new_process(cache_home, other)
     assert made["pinocchio"] and made["design"]["sample_period_s"] == 0.002
     assert len(list((cache_home / "mrmgen" / "designs").glob("*.json"))) == 2
+
+
+def test_a_design_read_back_generates_the_same_files(cache_home):
+    """The controller's header lists the designed gains in the design's order: one read back
+    from the cache writes the same bytes (a cache that sorted them changed the golden folder)."""
+    import mrmgen.design as d
+    from mrmgen.codegen.folder import generated_files
+    from mrmgen.runtime.design_cache import cached_design
+
+    chain = load(EXAMPLE)
+    made = generated_files(cached_design(chain).designed)
+    d._MEMO.clear()
+    read = cached_design(chain)
+    assert generated_files(read.designed) == made
 
 
 def test_the_simulation_reads_the_fastest_mode_from_the_cache(cache_home):
