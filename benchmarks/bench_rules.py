@@ -30,6 +30,7 @@ def main() -> None:
         data = {
             "robot": {"name": "arm"},
             "joints": [{"name": "j1", "axis": [0, 0, 1], "rotor_inertia": 5e-5, "gear_ratio": 100}],
+            "tool": {"origin_xyz": [0.3, 0.0, 0.0]},
             "intention": {
                 k: [0.05 * (i - (m - 1) / 2) for i in range(m)]
                 for k in ("force_centres", "position_offsets", "velocity_centres")

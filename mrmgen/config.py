@@ -220,9 +220,15 @@ def from_dict(data: dict, source: str = "<memory>") -> Chain:
             ck.fail(f"joints[{i}].name", f"duplicate joint name {jn!r} (also joints[{seen[jn]}])")
         seen[jn] = i
 
-    tool = ck.table(data.get("tool", {}), "tool")
+    # required, not defaulted: a tool point at the last joint's origin lies on its axis, where the
+    # human's force hardly moves it, and every later warning would be about a point nobody chose
+    if "tool" not in data:
+        ck.fail("tool", "missing section [tool]: give the interaction point, [tool] origin_xyz = [x, y, z] (m)")
+    tool = ck.table(data["tool"], "tool")
     ck.unknown(tool, _TOOL_KEYS, "tool")
-    tool_xyz = ck.vec3(tool.get("origin_xyz", [0.0, 0.0, 0.0]), "tool.origin_xyz")
+    if "origin_xyz" not in tool:
+        ck.fail("tool.origin_xyz", "missing key: the interaction point in the last link's frame, [x, y, z] (m)")
+    tool_xyz = ck.vec3(tool["origin_xyz"], "tool.origin_xyz")
 
     n = len(joints)
     sections = {}

@@ -35,7 +35,7 @@ def tool_warnings(chain: Chain) -> list[str]:
     d = tool_axis_distance(chain)
     if d < TOOL_AXIS_DISTANCE_M:
         return [
-            f"tool_xyz: the tool point lies {d * 1000:.3g} mm from the axis of the last joint "
+            f"tool.origin_xyz: the tool point lies {d * 1000:.3g} mm from the axis of the last joint "
             f"({chain.joints[-1].name}), below {TOOL_AXIS_DISTANCE_M * 1000:g} mm: that joint can hardly move it"
         ]
     return []

@@ -39,10 +39,28 @@ def test_only_the_required_keys_suffice():
     data = {
         "robot": {"name": "bare"},
         "joints": [{"name": "j", "axis": [1, 0, 0], "rotor_inertia": 1e-5, "gear_ratio": 50}],
+        "tool": {"origin_xyz": [0.0, 0.2, 0.0]},
     }
     chain = from_dict(data)
     assert chain.joints[0].friction.as_tuple() == (0.0, 0.0, 0.0, 0.0)
-    assert chain.tool_xyz == (0.0, 0.0, 0.0)
+    assert chain.tool_xyz == (0.0, 0.2, 0.0)
+
+
+@pytest.mark.parametrize(
+    "tool, key", [(None, "tool"), ({}, "tool.origin_xyz")], ids=["no [tool]", "[tool] without origin_xyz"]
+)
+def test_the_tool_point_is_required_not_defaulted(tool, key):
+    """A tool point left out used to become the last joint's origin, on its axis, where the
+    human's force hardly moves it; the run then ended in advice about the intention keys."""
+    data = {
+        "robot": {"name": "bare"},
+        "joints": [{"name": "j", "axis": [1, 0, 0], "rotor_inertia": 1e-5, "gear_ratio": 50}],
+    }
+    if tool is not None:
+        data["tool"] = tool
+    with pytest.raises(ConfigError) as exc:
+        from_dict(data, source="arm.toml")
+    assert exc.value.key == key and str(exc.value).startswith(f"arm.toml: {key}: missing")
 
 
 def _set(path, value):

@@ -35,6 +35,7 @@ ZERO_IDC = {
             "gear_ratio": 100,
         },
     ],
+    "tool": {"origin_xyz": [0.25, 0, 0]},
 }
 
 

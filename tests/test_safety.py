@@ -217,7 +217,7 @@ def test_generate_warns_of_a_tool_on_the_last_axis(tmp_path):
     r = run_cli("generate", cfg, "-o", out)
     assert r.returncode == 0, r.stderr
     want = (
-        "tool_xyz: the tool point lies 4 mm from the axis of the last joint (elbow), "
+        "tool.origin_xyz: the tool point lies 4 mm from the axis of the last joint (elbow), "
         f"below {TOOL_AXIS_DISTANCE_M * 1000:g} mm"
     )
     assert f"mrmgen: warning: tool.toml: {want}" in r.stderr

@@ -299,7 +299,7 @@ def read_chain(
         modules=modules,
         tool=_clean(placement.act(np.asarray(tool_xyz, float))),
         tool_given=[float(x) for x in tool_xyz],
-        notes=_given_or_default(rotor, gear),
+        notes=dict.fromkeys(("rotor_inertia", "gear_ratio"), "given"),  # the joints' own notes where not given
         tool_source=tool_source,
     )
 
@@ -381,16 +381,6 @@ def _link_inertia(inertia) -> dict:
         "mass": float(inertia.mass),
         "com": _clean(inertia.lever) if inertia.mass > 0 else [0.0] * 3,
         "inertia": _inertia6(inertia),
-    }
-
-
-def _given_or_default(rotor: list[float], gear: list[float]) -> dict[str, str]:
-    return {
-        key: ("default" if np.allclose(vals, dflt) else "given")
-        for key, vals, dflt in (
-            ("rotor_inertia", rotor, DEFAULT_ROTOR_INERTIA),
-            ("gear_ratio", gear, DEFAULT_GEAR_RATIO),
-        )
     }
 
 

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+from mrmgen.hazards import PATH_SINGULAR_VALUE_M
 from mrmgen.status import NODE_STATUS, STATUS
 
 if TYPE_CHECKING:
@@ -104,6 +105,14 @@ _STATUS_CAUSES = {
     ),
     "UPSTREAM_FAULT": ("a node stopped the modules that depend on it", ("bus.loss", "bus.timeout_s")),
 }
+#: The intention error of a path through a singularity is the arm's, not the estimator's: there
+#: the inverse kinematics cannot follow the estimate (a tool point on the last joint's axis, the
+#: usual one, makes that joint's column of J zero everywhere).
+_SINGULAR = (
+    "the human's intended path passes near a singularity (smallest singular value of J along it {:.3g} m): "
+    "the arm cannot follow the estimate there",
+    ("tool.origin_xyz", "simulation.initial_position", "human.amplitude"),
+)
 #: The plant key behind the controller's kinematic-model floor (the true axes differ from the model's).
 FLOOR_KEY = "plant.axis_misalignment_deg"
 _NO_MOTION = "human.amplitude"  # an intention ratio of no motion is undefined
@@ -249,6 +258,9 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
                     out.append({"criteria": [name], "cause": cause, "keys": list(keys)})
         elif name == "intention" and not m["rms_intention_motion_m"] > 0:
             out.append({"criteria": [name], "cause": "the human's intended motion is zero", "keys": [_NO_MOTION]})
+        elif name == "intention" and m.get("intended_path_min_singular_value_m", math.inf) < PATH_SINGULAR_VALUE_M:
+            sigma = m["intended_path_min_singular_value_m"]
+            out.append({"criteria": [name], "cause": _SINGULAR[0].format(sigma), "keys": list(_SINGULAR[1])})
         else:
             cause, keys = _CAUSES[name]
             floor_ratio = criteria["intention"]["floor"]
