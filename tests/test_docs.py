@@ -76,6 +76,8 @@ def test_readme_python_snippet_runs_as_a_script(tmp_path):
     )
     assert done.returncode == 0, done.stderr[-3000:]
     assert "accepted" in done.stdout
+    # every sample judged (a run shorter than the motion ramp judged none and printed "0 of 4")
+    assert re.fullmatch(r"[1-4] of 4 accepted", done.stdout.splitlines()[-1]), done.stdout[-500:]
     assert (tmp_path / "out" / "tour" / "campaign" / "results.parquet").exists()
     assert "Traceback" not in done.stderr
 

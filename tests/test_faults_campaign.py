@@ -429,7 +429,7 @@ def test_a_scheduler_that_is_not_one_is_named(tmp_path, scheduler, said):
         srv, scheduler = _server(b"\xff" * 64 + bytes(range(256)) * 4)
     try:
         r = run_cli(
-            "campaign", EXAMPLE, "-o", tmp_path / "c", "--samples", "1", "--duration", "0.1", "--scheduler", scheduler
+            "campaign", EXAMPLE, "-o", tmp_path / "c", "--samples", "1", "--duration", "2", "--scheduler", scheduler
         )
     finally:
         if srv is not None:

@@ -60,3 +60,31 @@ def test_a_gear_ratio_given_is_not_marked_default(tmp_path):
     assert len(ratios) == 7 and all(line.endswith("# not in a URDF: given") for line in ratios), ratios
     r = run_cli("import-urdf", urdf, *args)  # left out: estimated from the URDF's limits, and said so
     assert r.returncode == 0 and "# estimated from the URDF <limit velocity" in r.stdout, r.stderr
+
+
+def test_a_campaign_shorter_than_the_motion_ramp_says_not_judged(tmp_path):
+    """The README's campaign ran 1 s against the 2 s ramp: "0 of 4 accepted" beside every
+    criterion at 100 %. Now it warns before the run and counts the samples apart."""
+    from mrmgen import campaign
+    from mrmgen.runtime.campaign.report import table
+
+    said: list[str] = []
+    kw = {"workers": 1, "processes": False, "progress": False, "say": said.append}
+    vary = ["human.ramp_time=0.2,5"]  # one sample judged over the 1 s, the others not
+    s = campaign(EXAMPLE, tmp_path / "c", 4, seed=2, duration=1.0, vary=vary, **kw)
+    ramps = [b["value"] for b in s["by_key"]["human.ramp_time"] for _ in range(b["samples"])]
+    assert s["samples_finished"] == 4 and s["samples_judged"] == len(ramps) and ramps == [0.2] * len(ramps)
+    assert 0 < s["not_judged"] < 4 and s["not_judged"] == 4 - len(ramps)
+    assert said == [
+        f"warning: --duration 1 s is shorter than the motion ramp (human.ramp_time, 5 s) the criteria need: "
+        f"{s['not_judged']} of 4 samples are not judged"
+    ]
+    first = table(s).splitlines()[0]
+    assert f"{s['not_judged']} not judged" in first and f"{s['accepted']} accepted" in first
+
+    said.clear()
+    s = campaign(EXAMPLE, tmp_path / "none", 2, duration=1.0, **kw)  # the ramp of the example: 2 s
+    assert s["not_judged"] == 2 and s["accepted"] == 0 and s["acceptance_rate"] is None
+    assert all(rate is None for rate in s["criteria"].values()) and s["criteria"]  # not "100 %" each
+    assert said and "no sample is judged" in said[0]
+    assert "| intention | - |" in table(s)

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from mrmgen.overrides import format_value
-from mrmgen.runtime.campaign.sample import VERDICT
+from mrmgen.runtime.campaign.sample import JUDGED, VERDICT
 from mrmgen.runtime.campaign.spec import Vary
 from mrmgen.runtime.campaign.store import write_atomic
 from mrmgen.runtime.simulation.verdict import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, json_safe
@@ -86,23 +86,38 @@ def _bins(df: pd.DataFrame, v: Vary) -> list[dict[str, Any]]:
     return out
 
 
+def judged(df: pd.DataFrame) -> pd.Series:
+    """Which rows were judged: all but those shorter than their motion ramp (a campaign written
+    before rows said so has every row judged)."""
+    if JUDGED not in df.columns:
+        return pd.Series(True, index=df.index, dtype=bool)
+    return df[JUDGED].astype("boolean").fillna(True).astype(bool)
+
+
 def summarize(df: pd.DataFrame, varies: list[Vary], identity: dict, samples: int, computed: int, wall_s: float):
-    n = len(df)
-    acc = df["accepted"].astype(bool) if n else pd.Series([], dtype=bool)
-    verdicts = sorted(c for c in df.columns if c.startswith(VERDICT))
+    """The report of the finished rows `df`. The rates and bins are of the judged rows only: a
+    sample shorter than its motion ramp is counted in `not_judged`, neither accepted nor refused,
+    and its criteria (every one "passed", for none was measured) are left out."""
+    finished = len(df)
     worst = {}
-    for m in WORST_METRICS:
-        if m not in df.columns or not n:
+    for m in WORST_METRICS:  # measured in every sample, judged or not: each reproduces by its command
+        if m not in df.columns or not finished:
             continue
         top = df.sort_values(m, ascending=False, na_position="first", kind="stable").head(WORST)
         worst[m] = [
             {"index": int(r["index"]), "value": r[m], "command": reproduce_command(identity, r, varies)}
             for r in top.to_dict("records")
         ]
+    df = df[judged(df)] if finished else df
+    n = len(df)
+    acc = df["accepted"].astype(bool) if n else pd.Series([], dtype=bool)
+    verdicts = sorted(c for c in df.columns if c.startswith(VERDICT))
     summary = {
         "campaign": identity,
         "samples_requested": samples,
-        "samples_finished": n,
+        "samples_finished": finished,
+        "samples_judged": n,
+        "not_judged": finished - n,
         "computed_this_run": computed,
         "wall_s_this_run": wall_s,
         "accepted": int(acc.sum()),
@@ -129,7 +144,7 @@ def table(summary: dict) -> str:
         f"{summary['samples_finished']} of {summary['samples_requested']} samples finished "
         f"({summary['computed_this_run']} run now), {summary['accepted']} accepted: "
         f"{ci({'rate': summary['acceptance_rate'], 'interval': summary.get('acceptance_interval')})}, "
-        f"{summary['diverged']} diverged",
+        f"{summary['diverged']} diverged" + _not_judged(summary),
         "",
         "| criterion | accepted |",
         "| --- | --- |",
@@ -146,6 +161,17 @@ def table(summary: dict) -> str:
         if r["value"] is not None:
             lines.append(f"  {m} = {r['value']:.4g} (#{r['index']}): {r['command']}")
     return "\n".join(lines)
+
+
+def _not_judged(summary: dict) -> str:
+    """The table's word on samples shorter than their motion ramp (none: nothing)."""
+    k = summary.get("not_judged", 0)
+    if not k:
+        return ""
+    return (
+        f", {k} not judged (their motion ramp, human.ramp_time, is longer than the "
+        f"{summary['campaign']['duration_s']:g} s run; the rates are of the judged samples)"
+    )
 
 
 def write(folder: Path, df: pd.DataFrame, varies: list[Vary], summary: dict) -> None:
@@ -168,6 +194,7 @@ def write_figures(out: Path, df: pd.DataFrame, varies: list[Vary], summary: dict
     if out.is_symlink():  # ours to write: a link there is replaced, never followed
         out.unlink()
     out.mkdir(parents=True, exist_ok=True)
+    df = df[judged(df)]  # a sample not judged is neither accepted nor refused
     written = []
     for v in varies:
         fig = Figure(figsize=(5.0, 3.0), layout="constrained")

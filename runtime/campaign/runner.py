@@ -232,11 +232,15 @@ def _check_samples(samples: Any) -> int:
     return samples
 
 
-def _sample_hashes(chain: Chain, varies: list[Vary], seed: int, samples: int) -> tuple[list[str], dict[str, Chain]]:
-    """Every sample's controller hash and one chain per distinct hash; a sample whose drawn values
-    are not a valid configuration is refused here, naming the --vary options and the values."""
+def _sample_hashes(
+    chain: Chain, varies: list[Vary], seed: int, samples: int, duration: float
+) -> tuple[list[str], dict[str, Chain], list[float]]:
+    """Every sample's controller hash, one chain per distinct hash, and the motion ramps longer
+    than `duration` (their samples cannot be judged); a sample whose drawn values are not a valid
+    configuration is refused here, naming the --vary options and the values."""
     hashes: list[str] = []
     distinct: dict[str, Chain] = {}
+    long_ramps: list[float] = []
     for i in range(samples):
         values = draw(varies, seed, i)[1]
         try:
@@ -248,7 +252,22 @@ def _sample_hashes(chain: Chain, varies: list[Vary], seed: int, samples: int) ->
         h = c.config_hash()
         hashes.append(h)
         distinct.setdefault(h, c)
-    return hashes, distinct
+        if not duration >= c.human.ramp_time:
+            long_ramps.append(float(c.human.ramp_time))
+    return hashes, distinct, long_ramps
+
+
+def _check_judged(long_ramps: list[float], samples: int, duration: float, say: Callable[[str], None]) -> None:
+    """A warning before the run when some samples cannot be judged (their motion ramp is longer
+    than the run): the report counts them apart (`not_judged`), never as refused."""
+    if not long_ramps:
+        return
+    ramp = f"{min(long_ramps):g} s" + (" or more" if max(long_ramps) > min(long_ramps) else "")
+    which = "no sample is" if len(long_ramps) == samples else f"{len(long_ramps)} of {samples} samples are not"
+    say(
+        f"warning: --duration {duration:g} s is shorter than the motion ramp (human.ramp_time, {ramp}) the criteria "
+        f"need: {which} judged"
+    )
 
 
 def campaign(
@@ -282,7 +301,8 @@ def campaign(
         scheduler = _scheduler_address(scheduler)
     folder = Path(os.path.abspath(out_dir))  # the same path for workers started elsewhere
     snapshot, chain = _snapshot(config, folder)
-    hashes, distinct = _sample_hashes(chain, varies, seed, samples)  # before anything is written
+    hashes, distinct, long_ramps = _sample_hashes(chain, varies, seed, samples, duration)  # before anything is written
+    _check_judged(long_ramps, samples, duration, say)
     identity: dict[str, Any] = {
         "format": FORMAT,
         "configuration": SNAPSHOT,

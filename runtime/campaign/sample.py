@@ -22,6 +22,9 @@ VERDICT = "verdict."  # column prefix of the per-criterion verdicts
 STATUS_PREFIX = "status."  # column prefix of the status counts
 MARGIN = "margin."  # column prefix of the criteria's relative margins (NaN for the status count)
 WARNINGS = "warnings"  # the hazards a run shows (metrics()["warnings"]), one line each
+#: False for a sample shorter than its motion ramp (human.ramp_time): its criteria were not
+#: judged, and the report counts it apart instead of as refused with every criterion passed
+JUDGED = "judged"
 
 
 def _nan(x: Any) -> float:
@@ -50,6 +53,7 @@ def metric_columns(m: dict[str, Any]) -> dict[str, Any]:
     row.update({VERDICT + k: bool(acc[k]) for k in sorted(acc["criteria"])})
     row.update({MARGIN + k: _nan(c["relative_margin"]) for k, c in sorted(acc["criteria"].items())})
     row["accepted"] = bool(acc["passed"])
+    row[JUDGED] = bool(acc["judged"])
     return row
 
 
@@ -79,7 +83,7 @@ def run_sample(task: dict[str, Any]) -> dict[str, Any]:
         row.update(metric_columns(metrics(tr)))
         row["diverged"] = False
     except PlantError as exc:  # a result, not a failure of the campaign: the row says so
-        row.update({"accepted": False, "diverged": True, "error": str(exc), WARNINGS: ""})
+        row.update({"accepted": False, JUDGED: True, "diverged": True, "error": str(exc), WARNINGS: ""})
     row["wall_s"] = time.perf_counter() - t0
     row["cpu_s"] = time.process_time() - c0  # this worker's CPU: the cost on an idle core
     write_part(folder, row, task["campaign"])
