@@ -73,6 +73,7 @@ class _Formatter(argparse.ArgumentDefaultsHelpFormatter):
         if (
             action.default is None
             or action.default is False
+            or action.default == []  # a repeatable option given no times
             or action.default == argparse.SUPPRESS
             or "default" in text
         ):
@@ -367,10 +368,22 @@ def _cmd_export_mjcf(args) -> int:
     return EXIT_OK
 
 
-def _cmd_simulate(args) -> int:
-    from mrmgen import api
+def _set_overrides(chain, assignments: list[str], extra: dict | None = None) -> dict:
+    """The overrides of the --set KEY=VALUE options (and `extra` keys: {"simulation.seed": 3}),
+    checked against `chain`: a value the key refuses is the option's fault, not the file's."""
     from mrmgen.config import with_overrides
     from mrmgen.overrides import as_overrides, parse_assignment
+
+    overrides = as_overrides(dict(parse_assignment(a, "--set") for a in assignments) | (extra or {}))
+    try:
+        with_overrides(chain, overrides)
+    except ConfigError as exc:
+        raise UsageError(f"--set {exc.key}: {exc.problem}") from None
+    return overrides
+
+
+def _cmd_simulate(args) -> int:
+    from mrmgen import api
 
     if args.target is not None and args.controller != "target":
         raise UsageError(f"simulate: --target goes with --controller target, not --controller {args.controller}")
@@ -379,14 +392,14 @@ def _cmd_simulate(args) -> int:
             "simulate: the Python reference controller computes in double; --precision float is for c or target"
         )
     chain = _load(args.config)
-    overrides = as_overrides(dict(parse_assignment(a, "--set") for a in args.set))
-    try:  # a value the key refuses is the option's fault, not the file's
-        with_overrides(chain, overrides)
-    except ConfigError as exc:
-        raise UsageError(f"--set {exc.key}: {exc.problem}") from None
+    overrides = _set_overrides(chain, args.set)
     said: list[int] = []
 
     def report(m: dict) -> None:  # as soon as the metrics are known, before the figures are drawn
+        if args.quiet:  # the verdict only (and the warnings), as run --quiet prints it
+            said.append(_verdict(m))
+            sys.stdout.flush()
+            return
         _print_metrics(m)
         if "target" in m:  # processor in the loop: the measured cost per step against T_s
             c = m["target"]
@@ -471,12 +484,17 @@ def _print_metrics(m: dict) -> None:
 
 
 def _cmd_run(args) -> int:
-    """The main job on one configuration: derive, generate, build, verify, simulate."""
+    """The main job on one configuration: derive, generate, build, verify, simulate; --set and
+    --seed change the configuration before the first stage, as simulate's change it."""
     from mrmgen.api import run
+    from mrmgen.config import with_overrides
 
+    chain = _load(args.config)
+    seed = {} if args.seed is None else {"simulation.seed": args.seed}  # simulate --seed: the same draw
+    chain = with_overrides(chain, _set_overrides(chain, args.set, seed))
     try:
         result = run(
-            _load(args.config),
+            chain,
             args.output,
             precision=args.precision,
             duration=args.duration,
@@ -553,7 +571,6 @@ def _cmd_tune(args) -> int:
 def _cmd_identify(args) -> int:
     from mrmgen import api
     from mrmgen.errors import LogError
-    from mrmgen.overrides import as_overrides, parse_assignment
 
     experiment = {"duration": args.duration, "seed": args.seed, "speed": args.speed, "amplitude": args.amplitude}
     given = [f"--{k}" for k, v in experiment.items() if v is not None] + (["--set"] if args.set else [])
@@ -562,13 +579,7 @@ def _cmd_identify(args) -> int:
     options: dict = {k: v for k, v in experiment.items() if v is not None}
     chain = _load(args.config)
     if args.set:
-        from mrmgen.config import with_overrides
-
-        options["overrides"] = as_overrides(dict(parse_assignment(a, "--set") for a in args.set))
-        try:  # a value the key refuses is the option's fault, not the file's
-            with_overrides(chain, options["overrides"])
-        except ConfigError as exc:
-            raise UsageError(f"--set {exc.key}: {exc.problem}") from None
+        options["overrides"] = _set_overrides(chain, args.set)
     if args.dead_band is not None:
         options["dead_band"] = args.dead_band
     try:
@@ -645,15 +656,13 @@ def _design_parser(sub) -> None:
     )
     p.add_argument("config", help="configuration file (TOML)")
     p.add_argument("--json", action="store_true", help="write the design as one JSON object to stdout")
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a key of an optional section, as simulate takes it (repeatable)",
-    )
+    _set_argument(p, "override a key of an optional section, as simulate takes it (repeatable)")
     p.add_argument("--no-search", action="store_true", help="the rule's gains only, without the search")
     p.set_defaults(run=_cmd_design)
+
+
+def _set_argument(p, help: str) -> None:
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=help)
 
 
 def _allow_unstable(p) -> None:
@@ -825,20 +834,16 @@ def _simulate_parser(sub) -> None:
     )
     p.add_argument("--duration", type=_duration, help="seconds (default: [simulation] duration)")
     p.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar (drawn on a terminal only)")
+    p.add_argument(
+        "--quiet", action="store_true", help="print the verdict only (and warnings, errors); no progress bar"
+    )
     p.add_argument(
         "--plant",
         choices=("compiled", "reference"),
         default="compiled",
         help="the compiled plant (default) or the reference plant (Pinocchio from Python)",
     )
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a key of an optional section, e.g. plant.coulomb_error=0.5 (repeatable)",
-    )
+    _set_argument(p, "override a key of an optional section, e.g. plant.coulomb_error=0.5 (repeatable)")
     p.add_argument(
         "--log",
         action="store_true",
@@ -885,6 +890,12 @@ def _run_parser(sub) -> None:
     _out(p, True, "DIR", "DIR/generated, DIR/verify, DIR/simulation")
     p.add_argument("--precision", choices=("double", "float"), default="double", help="C floating-point type")
     p.add_argument("--duration", type=_duration, help="simulated seconds (default: [simulation] duration)")
+    p.add_argument("--seed", type=_seed, help="plant perturbation draw (default: [simulation] seed), as simulate's")
+    _set_argument(
+        p,
+        "override a key of an optional section before the first stage, as simulate takes it, e.g. "
+        "human.stiffness=400 (repeatable; a [controller] or [intention] key changes the generated C)",
+    )
     p.add_argument("--cc", help="host compiler (default: $CC, gcc, clang)")
     p.add_argument("--quiet", action="store_true", help="print the verdict only (and warnings, errors)")
     _allow_unstable(p)
@@ -928,12 +939,8 @@ def _identify_parser(sub) -> None:
         "--speed", type=_positive, help="with --excite: peak joint speed, rad/s (default: 5 Stribeck velocities)"
     )
     p.add_argument("--amplitude", type=_positive, help="with --excite: joint motion amplitude, rad (default 0.5)")
-    p.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="with --excite: override a key of an optional section, e.g. plant.velocity_noise=0.01 (repeatable)",
+    _set_argument(
+        p, "with --excite: override a key of an optional section, e.g. plant.velocity_noise=0.01 (repeatable)"
     )
     p.add_argument(
         "--dead-band",

@@ -88,3 +88,26 @@ def test_a_campaign_shorter_than_the_motion_ramp_says_not_judged(tmp_path):
     assert all(rate is None for rate in s["criteria"].values()) and s["criteria"]  # not "100 %" each
     assert said and "no sample is judged" in said[0]
     assert "| intention | - |" in table(s)
+
+
+def test_run_takes_seed_and_set_as_simulate_does_and_both_quiet_print_the_verdict_only(tmp_path):
+    """run had neither --seed nor --set, and simulate --quiet printed every metric."""
+    import json
+
+    same = ("--duration", "2.5", "--seed", "7", "--set", "human.stiffness=300", "--quiet")
+    ran = run_cli("run", EXAMPLE, "-o", tmp_path / "job", *same)
+    sim = run_cli("simulate", EXAMPLE, "-o", tmp_path / "sim", *same)
+    for r in (ran, sim):
+        assert r.returncode == 0 and r.stdout.splitlines() == ["accepted"], r.stdout + r.stderr
+    a = json.loads((tmp_path / "job" / "simulation" / "metrics.json").read_text())
+    b = json.loads((tmp_path / "sim" / "metrics.json").read_text())
+    assert a["seed"] == 7 and a == b  # the same plant draw, the same human, the same controller
+    default = run_cli("simulate", EXAMPLE, "-o", tmp_path / "default", "--duration", "2.5", "--quiet")
+    c = json.loads((tmp_path / "default" / "metrics.json").read_text())
+    assert c["seed"] == 0 and c["force_ratio_end"] != a["force_ratio_end"]  # the options changed the run
+
+
+def test_run_refuses_a_set_value_naming_the_option(tmp_path):
+    r = run_cli("run", EXAMPLE, "-o", tmp_path / "job", "--set", "human.stiffness=-1")
+    assert r.returncode == 2 and r.stderr.startswith("mrmgen: error: --set human.stiffness:"), r.stderr
+    assert not (tmp_path / "job").exists()

@@ -99,7 +99,7 @@ def test_simulate_cli_on_target(tmp_path):
     out = tmp_path / "s"
     r = run_cli(
         "simulate", EXAMPLE, "-o", out, "--controller", "target", "--target", "cortex-m7",
-        "--precision", "float", "--duration", "0.2", "--quiet",
+        "--precision", "float", "--duration", "0.2",
     )  # fmt: skip
     assert r.returncode in (0, 1) and "Traceback" not in r.stderr, r.stderr
     assert "on cortex-m7 (float):" in r.stdout and "instructions per step on average" in r.stdout

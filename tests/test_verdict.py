@@ -234,7 +234,7 @@ def test_the_bundled_example_keeps_its_keys_and_is_accepted_with_margins(tmp_pat
 
 
 def test_cli_prints_the_raw_intention_ratio_beside_its_floor_and_judged_value(tmp_path):
-    r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--duration", "3", "--quiet", "--controller", "c")
+    r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "sim", "--duration", "3", "--controller", "c")
     lines = r.stdout.splitlines()
     k = next(i for i, line in enumerate(lines) if line.split()[:1] == ["intention_error_ratio"])
     data = strict_load((tmp_path / "sim" / "metrics.json").read_text())
