@@ -76,3 +76,43 @@ def test_a_faulted_step_adds_the_status_figure(tmp_path):
     m = metrics(tr)
     names = write_figures(tr, tmp_path, m)
     assert names == figure_names(tr) and names[-1] == "fig11_status_codes.png"
+
+
+def _long_verdict_metrics() -> dict:
+    """A verdict of five failures (the unstable variant of the example's, 600 characters), judged
+    beyond the floor: the longest text and the fullest legend Fig. 10 draws."""
+    crit = {
+        name: {"metric": metric, "value": 1.5, "threshold": 1.0, "relation": "<", "passed": False}
+        for name, metric in (
+            ("intention", "intention_error_ratio"),
+            ("force", "force_ratio_end"),
+            ("saturation", "torque_saturation_fraction"),
+            ("torque", "torque_need_ratio"),
+            ("status", "status_errors"),
+        )
+    }
+    crit["intention"].update(raw_value=1.9, floor=0.4, measured_against="kinematic_floor", can_fail=True)
+    words = "intention error beyond the kinematic floor 5.41 of the motion, must be < 0.1, from t = 3.97 s; "
+    return {"acceptance": {"criteria": crit, "verdict": "not accepted: " + words * 6}}
+
+
+def test_the_verdict_figure_keeps_its_text_inside_and_its_legend_off_the_bars():
+    """The verdict's lines were cut at the figure's edge once, and the floor's legend sat on the
+    status row's bar; every text now lies inside the figure and the legend above the bars."""
+    from mrmgen.runtime.simulation.plots import verdict_figure
+
+    fig = verdict_figure(_long_verdict_metrics())
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    box = fig.bbox
+    (a,) = fig.axes
+    texts = [t for t in [*fig.texts, *a.texts] if t.get_text()]
+    assert len(texts) >= 7  # the title, the verdict, a value per criterion
+    for t in texts:
+        e = t.get_window_extent(r)
+        assert box.x0 <= e.x0 and e.x1 <= box.x1 and box.y0 <= e.y0 and e.y1 <= box.y1, t.get_text()[:40]
+    legend = a.get_legend().get_window_extent(r)
+    bars = a.get_window_extent(r)
+    assert legend.y0 >= bars.y1 - 1  # above the axes, not over a bar
+    (said,) = [t for t in fig.texts if t.get_text().startswith("not accepted")]
+    assert said.get_window_extent(r).y0 >= legend.y1 - 1 and said.get_text().count("\n") >= 4  # wrapped, on top

@@ -328,9 +328,11 @@ def _interaction_force(tr, m, out, written) -> None:
     if c:
         a.hlines(c["threshold"] * m["rms_frozen_force_end_n"], *w["end"],
                  label=f"threshold: {c['threshold']:g} x frozen rms", **_THRESHOLD)  # fmt: skip
+        # what the threshold is compared with: the rms of |f| over the window, as Fig. 2 draws it
+        a.hlines(m["rms_force_end_n"], *w["end"], color=_C_Q, lw=2.0, alpha=0.5, label="rms $|f|$")
     a.set(xlabel="t (s)", ylabel="N")
     _log_y(a)
-    _legend(fig, ax, 2)
+    _legend(fig, ax, 3)
     _save(fig, out, "fig8_interaction_force.png", written)
 
 
@@ -362,17 +364,25 @@ def _status_codes(t, status, tr, out, written) -> None:
 
 
 def _verdict(m, out, written) -> None:
-    """Each criterion's value as a fraction of its threshold: the bar must end left of 1. The
-    verdict line is wrapped under the title, never cut; the intention row shows the floor (grey)
-    and, when it is judged beyond the floor, the raw ratio (outline) beside the judged value."""
+    _save(verdict_figure(m), out, "fig10_verdict.png", written)
+
+
+def verdict_figure(m) -> Figure:
+    """Fig. 10: each criterion's value as a fraction of its threshold: the bar must end left of 1.
+    The verdict line is wrapped under the title, never cut; the intention row shows the floor
+    (grey) and, when it is judged beyond the floor, the raw ratio (outline) beside the judged
+    value, with their legend in a row of its own above the bars, never over them."""
     import textwrap
 
     crit = m["acceptance"]["criteria"]
     lines = textwrap.wrap(m["acceptance"]["verdict"], 115)
-    fig, ax = _figure(1, "Fig. 10: verdict", 0.45 * len(crit) + 0.4 + 0.16 * len(lines), legend=False)
+    c = crit.get("intention")
+    keyed = bool(c and "raw_value" in c and c["floor"] is not None and np.isfinite(c["floor"]))
+    row = 0.22 if keyed else 0.0  # the legend's row
+    fig, ax = _figure(1, "Fig. 10: verdict", 0.45 * len(crit) + 0.4 + 0.16 * len(lines) + row, legend=False)
     height = fig.get_figheight()
     fig.text(0.01, 1 - 0.34 / height, "\n".join(lines), ha="left", va="top", fontsize=7.5)
-    fig.subplots_adjust(left=0.33, right=0.76, top=1 - (0.5 + 0.16 * len(lines)) / height)
+    fig.subplots_adjust(left=0.33, right=0.76, top=1 - (0.5 + 0.16 * len(lines) + row) / height)
     a = ax[0, 0]
     names = list(crit)
 
@@ -385,15 +395,15 @@ def _verdict(m, out, written) -> None:
     shares = [share(c["value"], float(c["threshold"])) for c in crit.values()]
     a.barh(range(len(names)), np.minimum(shares, 2.0), color=["#2ca02c" if c["passed"] else "#d62728"
            for c in crit.values()], height=0.6, zorder=2)  # fmt: skip
-    c = crit.get("intention")
-    if c and "raw_value" in c and c["floor"] is not None and np.isfinite(c["floor"]):
+    if keyed:
+        assert c is not None
         y = names.index("intention")
         a.barh(y, min(share(c["floor"], c["threshold"]), 2.0), height=0.25, color="0.55", zorder=3,
                label="kinematic floor")  # fmt: skip
         if c.get("measured_against") == "kinematic_floor":  # judged: the excess beyond the floor
             a.barh(y, min(share(c["raw_value"], c["threshold"]), 2.0), height=0.6, fill=False, edgecolor="k",
                    lw=0.8, zorder=3, label="raw error (judged: the excess, solid)")  # fmt: skip
-        a.legend(loc="lower right", fontsize=7, frameon=False)
+        a.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=2, fontsize=7, frameon=False, borderaxespad=0.2)
     a.axvline(1.0, **_THRESHOLD)
     a.set_yticks(range(len(names)), [f"{k} ({c['metric']})" for k, c in crit.items()], fontsize=7)
     a.invert_yaxis()
@@ -405,4 +415,4 @@ def _verdict(m, out, written) -> None:
             text = f"judged {text}\nraw {_fmt(c['raw_value'], 4)}, floor {_fmt(c['floor'], 4)}"
             text += "" if c["can_fail"] else "\ncannot fail in this run"
         a.text(1.02, y, text, va="center", ha="left", fontsize=7, transform=a.get_yaxis_transform())
-    _save(fig, out, "fig10_verdict.png", written)
+    return fig
