@@ -10,6 +10,8 @@ theme:
     - navigation.sections
     - navigation.indexes
     - content.code.copy
+extra_css:
+  - stylesheets/extra.css
 markdown_extensions:
   - tables
   - toc:

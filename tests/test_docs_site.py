@@ -1,0 +1,49 @@
+"""The documentation site as a newcomer meets it: the home page (and the README) lead to every
+page of the navigation, and the site's own style keeps code readable."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+import yaml
+from conftest import ROOT
+
+SITE = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
+
+
+def _pages(section) -> list[str]:
+    """The page files under one entry of mkdocs.yml's nav."""
+    if isinstance(section, str):
+        return [section]
+    if isinstance(section, list):
+        return [p for entry in section for p in _pages(entry)]
+    return [p for value in section.values() for p in _pages(value)]
+
+
+SECTIONS = {name: _pages(entries) for item in SITE["nav"] for name, entries in item.items() if name != "Home"}
+
+
+@pytest.mark.parametrize("section", sorted(SECTIONS))
+def test_the_home_page_and_the_readme_link_every_page_of_each_section(section):
+    """The home page listed one how-to of five."""
+    home = (ROOT / "docs" / "index.md").read_text(encoding="utf-8")
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    linked_home = set(re.findall(r"\]\(([^)#]+\.md)", home))
+    linked_readme = {p.removeprefix("docs/") for p in re.findall(r"\]\((docs/[^)#]+\.md)", readme)}
+    pages = SECTIONS[section]
+    assert pages
+    assert [p for p in pages if p not in linked_home] == [], "docs/index.md"
+    assert [p for p in pages if p not in linked_readme] == [], "README.md"
+
+
+def test_the_sites_style_keeps_code_whole_and_clear_of_the_copy_button():
+    """Material breaks inline code anywhere and lays the copy button over a block's first line."""
+    assert "stylesheets/extra.css" in SITE["extra_css"]
+    css = (ROOT / "docs" / "stylesheets" / "extra.css").read_text(encoding="utf-8")
+    text = re.sub(r"/\*.*?\*/", "", css, flags=re.S)
+    rules = {k.strip(): v for k, v in re.findall(r"([^{}]+)\{([^}]*)\}", text)}
+    assert "padding-right" in rules[".md-typeset pre > code"]
+    table_code = rules[".md-typeset table:not([class]) code"]
+    assert "word-break: normal" in table_code and "overflow-wrap: normal" in table_code
+    assert "white-space: nowrap" in rules[".md-typeset table:not([class]) td:first-child code"]
