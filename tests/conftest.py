@@ -265,3 +265,10 @@ def on_small_disk(
     out = json.loads(r.stdout.strip().splitlines()[-1])
     done = subprocess.CompletedProcess(argv, out["returncode"], out["stdout"], out["stderr"])
     return done, out["left"]
+
+
+def pytest_terminal_summary(terminalreporter) -> None:
+    """How many of the documentation's command blocks ran (tests/test_docs_commands.py)."""
+    docs = sys.modules.get("test_docs_commands")
+    if docs is not None and docs.RAN:
+        terminalreporter.write_line(docs.summary())
