@@ -103,6 +103,7 @@ def test_run_takes_seed_and_set_as_simulate_does_and_both_quiet_print_the_verdic
     b = json.loads((tmp_path / "sim" / "metrics.json").read_text())
     assert a["seed"] == 7 and a == b  # the same plant draw, the same human, the same controller
     default = run_cli("simulate", EXAMPLE, "-o", tmp_path / "default", "--duration", "2.5", "--quiet")
+    assert default.returncode == 0, default.stderr
     c = json.loads((tmp_path / "default" / "metrics.json").read_text())
     assert c["seed"] == 0 and c["force_ratio_end"] != a["force_ratio_end"]  # the options changed the run
 
