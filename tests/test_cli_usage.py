@@ -110,6 +110,6 @@ def test_a_busy_dashboard_port_gives_no_warning(tmp_path):
         busy.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         busy.bind(("127.0.0.1", 8787))
         busy.listen()
-        r = run_cli("campaign", EXAMPLE, "-o", tmp_path / "camp", "--samples", "2", "--duration", "1", "--workers", "1")
+        r = run_cli("campaign", EXAMPLE, "-o", tmp_path / "camp", "--samples", "2", "--duration", "2", "--workers", "1")
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""
