@@ -4,18 +4,33 @@ docs_dir: docs
 # outside the repository's tracked files (.gitignore); `mkdocs build --strict` fails on any warning
 site_dir: site
 strict: true
+# the math renderer is part of the site (docs/hooks/katex.py copies KaTeX, pinned in package.json,
+# into assets/katex/): pages render their formulas offline, no script or style from elsewhere
+hooks:
+  - docs/hooks/katex.py
+exclude_docs: |
+  /hooks/
 theme:
   name: material
+  font: false  # the system's fonts: Material's default loads its fonts from a font CDN
   features:
     - navigation.sections
     - navigation.indexes
     - content.code.copy
 markdown_extensions:
   - tables
+  - attr_list  # the model page's section anchors, #section-N
   - toc:
       permalink: true
   - admonition
   - pymdownx.superfences
+  - pymdownx.arithmatex:
+      generic: true
+extra_javascript:
+  - assets/katex/katex.min.js
+  - javascripts/katex-render.js
+extra_css:
+  - assets/katex/katex.min.css
 validation:
   omitted_files: warn
   absolute_links: warn

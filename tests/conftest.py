@@ -137,6 +137,18 @@ def repo_env() -> dict[str, str]:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
 
 
+def build_site(dest: Path) -> subprocess.CompletedProcess:
+    """`mkdocs build --strict` of the documentation site into `dest`, as .ci/run builds it."""
+    return subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(dest)],
+        cwd=ROOT,
+        env={**repo_env(), "NO_MKDOCS_2_WARNING": "1"},
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
 def current_umask() -> int:
     """The process's umask (reading it means setting it: set back at once)."""
     import os
