@@ -395,8 +395,8 @@ def first_compile_table(repeats: int) -> None:
 
 def mujoco_xml(true_chain, h: float) -> str:
     """The true chain as MJCF: one body per link in its joint's frame, hinge joints about the true
-    axes, the link inertias about their centres of mass, MODEL.md 7's reflected rotor inertia as
-    armature and the viscous friction reflected to the link side as damping; RK4 at step h."""
+    axes, the link inertias about their centres of mass, docs/explanation/model.md, section 7's reflected rotor inertia
+    as armature and the viscous friction reflected to the link side as damping; RK4 at step h."""
     from mrmgen.runtime.reference import rot_rpy
 
     def quat(rpy) -> str:

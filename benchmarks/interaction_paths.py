@@ -1,4 +1,4 @@
-"""The 2 x 2 matrix of MODEL.md 9: the bundled scenario with each control law (controller
+"""The 2 x 2 matrix of docs/explanation/model.md, section 9: the bundled scenario with each control law (controller
 interaction_path) on each plant (plant interaction_path), the generated C controller; prints a
 markdown table (docs/safety.md).
 

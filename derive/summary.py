@@ -42,7 +42,9 @@ def summary(model: SymbolicModel, mf: ModelFunctions, latex: bool = False, secon
         out.append(f"{f.name():<34} {ins:<34} {outs:<14} {steps:>6} {arithmetic_operations(f):>6}")
     out.append("  (steps: intermediate results bound to fresh symbols; ops: arithmetic in the generated C)")
     out.append("")
-    out.append("IDC, eq. (2), by the O(n) recursion (MODEL.md 1a), each joint in its own z-frame:")
+    out.append(
+        "IDC, eq. (2), by the O(n) recursion (docs/explanation/model.md, section 1a), each joint in its own z-frame:"
+    )
     out.append("  w_i  = Rz(q_i)^T K_i^T w_{i-1} + e_z qd_i")
     out.append("  wd_i = Rz(q_i)^T K_i^T wd_{i-1} + (Rz^T K^T w_{i-1}) x e_z qd_i + e_z qdd_i")
     out.append("  L_i  = I_m,i h_m,i . wd_{i-1},  L_1 = 0")

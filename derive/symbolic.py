@@ -1,8 +1,8 @@
-"""Chain -> SymbolicModel: the SymPy derivation of MODEL.md section 1 for an arbitrary chain.
+"""Chain -> SymbolicModel: the SymPy derivation of docs/explanation/model.md, section 1 for an arbitrary chain.
 
 Every generated function is a straight-line `Program`: each joint's intermediate results are
 bound to fresh symbols, so the expressions stay O(1) per joint (SymPy would otherwise distribute
-float coefficients into sums and make the recursion quadratic, MODEL.md 1a). Angular velocity
+float coefficients into sums and make the recursion quadratic, docs/explanation/model.md, section 1a). Angular velocity
 and acceleration are propagated in each joint's own "z-frame" (the joint frame turned by a fixed
 rotation so that its axis is z), so a joint costs one symbolic rotation about z.
 """
@@ -224,7 +224,7 @@ class SymbolicModel:
 
 
 def derive_model(chain: Chain) -> SymbolicModel:
-    """Derive every function of INTERFACE.md (plus the documented extensions) for `chain`."""
+    """Derive every function of docs/reference/generated-folder.md (plus the documented extensions) for `chain`."""
     n = chain.n
     sym = lambda base: list(sp.symbols(f"{base}_1:{n + 1}", real=True))  # noqa: E731
     m = SymbolicModel(chain, sym("q"), sym("qd"), sym("qdd"), sym("tau"), sym("tau_c"), sym("tau_jf"))
@@ -248,7 +248,7 @@ def _friction_law(j, qd, eps) -> sp.Expr:
 
 
 def _idc_program(m: SymbolicModel, geo, eps: float, trig, qdd) -> Program:
-    """IDC (eq. 2) by the O(n) recursion of MODEL.md 1a; with qdd=None, the subsystem (eq. 1)
+    """IDC (eq. 2) by the O(n) recursion of docs/explanation/model.md, section 1a; with qdd=None, the subsystem (eq. 1)
     instead: qdd_i solved joint by joint, base to tip, from the already known qdd_k, k < i."""
     chain, b = m.chain, _Builder()
     w = [ZERO] * 3  # angular velocity of the parent link, in its z-frame (fixed base: 0)

@@ -1,5 +1,5 @@
 """SymbolicModel -> ModelFunctions: each Program becomes a casadi.Function with the names and
-argument order of INTERFACE.md.
+argument order of docs/reference/generated-folder.md.
 
 The translation walks the SymPy graph with a memo (no lambdify), so a subtree shared in SymPy
 stays one node in CasADi, and every assignment of the program is converted exactly once.
@@ -14,7 +14,7 @@ import sympy as sp
 
 from mrmgen.derivation.symbolic import Program, SymbolicModel
 
-# INTERFACE.md functions first, in its order, then the documented extensions.
+# the functions of docs/reference/generated-folder.md first, in its order, then the documented extensions.
 FUNCTIONS = ("idc", "friction", "friction_regressor", "subsystem", "fk", "jacobian", "known_dynamics", "kinematics")
 
 # CasADi's own operation codes: SX.binary/SX.unary build the node that x * y, sin(x), ... build,

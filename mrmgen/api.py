@@ -268,7 +268,7 @@ def simulate(
     progress: bool = False,
     **options: Any,
 ) -> dict:
-    """Closed loop of MODEL.md 7-8 (true plant, simulated human, the controller); returns the
+    """Closed loop of docs/explanation/model.md, sections 7-8 (true plant, simulated human, the controller); returns the
     metrics, and with `out_dir` writes metrics.json and the figures. `options`: `adaptation`,
     `intention` (switches), `without` (the parts of the law to switch off: "fuzzy",
     "adaptation", "intention", "idc", "jtf"; docs/verdicts.md), `overrides` ({"plant": {...}}),

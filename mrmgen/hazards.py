@@ -42,7 +42,7 @@ def tool_warnings(chain: Chain) -> list[str]:
 
 
 def path_mismatch_warning(controller_path: str, plant_path: str) -> str | None:
-    """The controller's interaction path differs from the plant's (MODEL.md 9): a hazard."""
+    """The controller's interaction path differs from the plant's (docs/explanation/model.md, section 9): a hazard."""
     if controller_path == plant_path:
         return None
     consequence = (
@@ -52,7 +52,7 @@ def path_mismatch_warning(controller_path: str, plant_path: str) -> str | None:
     )
     return (
         f'controller.interaction_path = "{controller_path}" but plant.interaction_path = "{plant_path}": '
-        f"{consequence} (MODEL.md 9)"
+        f"{consequence} (docs/explanation/model.md, section 9)"
     )
 
 

@@ -56,7 +56,7 @@ JOINT_KEYS = frozenset(
     {"name", "axis", "motor_axis", "origin_xyz", "origin_rpy", "rotor_inertia", "gear_ratio", "friction", "link"}
 )
 
-# Where the human's torque enters (MODEL.md 9): the physical robot, or the paper's eq. (1).
+# Where the human's torque enters (docs/explanation/model.md, section 9): the physical robot, or the paper's eq. (1).
 INTERACTION_PATHS = ("link", "motor")
 # What integrates the simulated plant (docs/mujoco.md); scene contact needs MuJoCo.
 PLANT_ENGINES = ("mrmgen", "mujoco")
@@ -78,8 +78,9 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "interaction_path": Key(
             "link",
             "choice",
-            'where the human\'s torque enters (MODEL.md 9): "link" (the physical robot: the joint torque '
-            'sensors measure it, the law is (35) without - tau_jf) or "motor" (the paper\'s eq. (1) and (35))',
+            'where the human\'s torque enters (docs/explanation/model.md, section 9): "link" (the physical robot: the '
+            'joint torque sensors measure it, the law is (35) without - tau_jf) or "motor" (the '
+            "paper's eq. (1) and (35))",
             choices=INTERACTION_PATHS,
         ),
         "layout": Key(
@@ -89,7 +90,7 @@ SECTIONS: dict[str, dict[str, Key]] = {
             "and a head node that exchange the messages of modules/<name>_bus.h every period (docs/bus.md)",
             choices=LAYOUTS,
         ),
-        "sample_period": _num(1e-3, "T_s in seconds (MODEL.md 6)", positive=True),
+        "sample_period": _num(1e-3, "T_s in seconds (docs/explanation/model.md, section 6)", positive=True),
         "impedance_inertia": _pj(0.05, "M_d per joint, eq. (23)", positive=True),
         "impedance_damping": _pj(2.0, "C_d per joint, eq. (23)", positive=True),
         "impedance_stiffness": _pj(
@@ -207,8 +208,9 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "rate": _num(
             8.0,
             "a of the update law W1dot = +a f zeta1(b), eq. (21) with the sign of "
-            "MODEL.md 3. MODEL.md 8's a = 2 left the estimate 11 % of the motion off in the "
-            "bundled closed loop (misaligned plant); 8, with velocity_width 0.5, gives 6 %",
+            "docs/explanation/model.md, section 3. The a = 2 of docs/explanation/model.md, section 8 left the estimate "
+            "11 % of the motion off in the bundled closed loop (misaligned plant); 8, with "
+            "velocity_width 0.5, gives 6 %",
             positive=True,
         ),
         "force_centres": Key([-5.0, 0.0, 5.0], "list", "Gaussian centres for f (N)", increasing=True),
@@ -228,9 +230,13 @@ SECTIONS: dict[str, dict[str, Key]] = {
             0.5, "projection: each W1 weight stays within this distance of the start point (m)", positive=True
         ),
     },
-    # ---- simulation only (MODEL.md 7-8): never seen by the generated controller
+    # ---- simulation only (docs/explanation/model.md, sections 7-8): never seen by the generated controller
     "human": {
-        "stiffness": _num(200.0, "G_H of the limb model f = G_H (x_Hd - x) - C_H xd (N/m), MODEL.md 8", nonneg=True),
+        "stiffness": _num(
+            200.0,
+            "G_H of the limb model f = G_H (x_Hd - x) - C_H xd (N/m), docs/explanation/model.md, section 8",
+            nonneg=True,
+        ),
         "damping": _num(10.0, "C_H of the limb model (N s/m)", nonneg=True),
         "amplitude": _pj(
             0.25,
@@ -253,8 +259,9 @@ SECTIONS: dict[str, dict[str, Key]] = {
         "interaction_path": Key(
             "link",
             "choice",
-            'the simulated robot (MODEL.md 9): "link" (the human pushes the links, the torque sensors '
-            'measure it) or "motor" (the paper\'s eq. (1): tau_jf on the motor side, unseen by the sensors)',
+            'the simulated robot (docs/explanation/model.md, section 9): "link" (the human pushes the links, the '
+            'torque sensors measure it) or "motor" (the paper\'s eq. (1): tau_jf on the motor side, '
+            "unseen by the sensors)",
             choices=INTERACTION_PATHS,
         ),
         "viscous_error": _pj(0.3, "true f_b = nominal * (1 + this)", minimum=-1.0),

@@ -17,11 +17,14 @@ from mrmgen.options import SECTIONS, SIMULATION_ONLY, Key
 GENERATED_NOTE = "<!-- written by `python -m mrmgen.reference_docs` from the code; do not edit by hand -->"
 
 _SECTION_INTRO = {
-    "model": "How the symbolic model is derived (MODEL.md 2).",
-    "controller": "The adaptive fuzzy impedance controller (MODEL.md 3-6), baked into the generated C.",
-    "intention": "The fuzzy estimate of the human's motion intention (MODEL.md 3, eq. 15-22).",
-    "human": "The simulated human (MODEL.md 8).",
-    "plant": "The simulated robot: true parameters, interaction path and sensors (MODEL.md 7, 9).",
+    "model": "How the symbolic model is derived (docs/explanation/model.md, section 1).",
+    "controller": "The adaptive fuzzy impedance controller (docs/explanation/model.md, sections 3-6), baked "
+    "into the generated C.",
+    "intention": "The fuzzy estimate of the human's motion intention "
+    "(docs/explanation/model.md, section 3, eq. 15-22).",
+    "human": "The simulated human (docs/explanation/model.md, section 8).",
+    "plant": "The simulated robot: true parameters, interaction path and sensors "
+    "(docs/explanation/model.md, sections 7 and 9).",
     "scene": "The world around the robot: a plane the tool can touch (the MuJoCo engine only, docs/mujoco.md).",
     "simulation": "The closed-loop run itself.",
     "bus": 'The bus between the joint modules and the head of `controller.layout = "modules"` ([the bus](../bus.md)).',

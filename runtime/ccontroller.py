@@ -1,7 +1,7 @@
 """The compiled generated C controller behind the same interface as the Python reference.
 
 `CController(lib, chain)` wraps `<name>_ctrl_*` of a shared library built from a generated folder
-(INTERFACE.md, "Generated embedded controller"): `step(q, qd, tau_c, force) -> (tau, status)`,
+(docs/reference/c-api.md): `step(q, qd, tau_c, force) -> (tau, status)`,
 `desired() -> (q_d, x_hd)`, the switches of runtime.switches (adaptation, intention, fuzzy, idc,
 jtf) and `W1`, `W2` (read through `<name>_ctrl_weights` when the library has it).
 `build_c_controller` generates and compiles one. The state lives in a buffer of

@@ -1,6 +1,6 @@
-"""Python reference of the discrete-time adaptive fuzzy impedance controller (MODEL.md 2-6).
+"""Python reference of the discrete-time adaptive fuzzy impedance controller (docs/explanation/model.md, sections 2-6).
 
-Written from MODEL.md with NumPy, not from the templates: it derives its own constants (g, h as
+Written from docs/explanation/model.md with NumPy, not from the templates: it derives its own constants (g, h as
 polynomial roots, the filter discretisations with scipy's matrix exponential), evaluates the fuzzy
 bases literally (product of memberships over every rule, divided by the sum over the rules, in
 the log domain), solves the inverse kinematics in the 3 x 3 form for every chain, and takes the
@@ -20,8 +20,8 @@ model from `ReferenceModel`. It follows the order of operations documented in th
  6. e = q_d - q, ed = qd_d - qd, z = ed + g e + tau_jfl;
  7. tau_u = W2^T S1(e, ed) + K_g1 z - tau_jf + L_hat(q, qd, qdd_d) - I_m beta C(qd, tau_c), W2 of
     the start of the step, with the - tau_jf only for controller.interaction_path = "motor"
-    (MODEL.md 9: on the "link" path the torque sensors measure the human's torque and C already
-    feeds it forward); L_hat the nominal IDC of eq. (2) at the reference's accelerations qdd_d;
+    (docs/explanation/model.md, section 9: on the "link" path the torque sensors measure the human's torque and C
+    already feeds it forward); L_hat the nominal IDC of eq. (2) at the reference's accelerations qdd_d;
  8. everything above finite, else status NONFINITE_INTERNAL;
  9. tau = clip(clip(tau_u, tau_prev +- rate T_s), +- limit);
 10. W1 += T_s a f zeta1 (projected to x0 +- max_offset), W2 += T_s Lambda (z S1 - delta W2)
@@ -57,7 +57,7 @@ class _SharedPass(ReferenceModel):
 
 
 class ReferenceController(FlagSwitches):
-    """The controller of MODEL.md 3-6 for `chain`, at rest at `q0`.
+    """The controller of docs/explanation/model.md, sections 3-6 for `chain`, at rest at `q0`.
 
     `switches` (runtime.switches, each on unless given False): `adaptation=False` freezes W2;
     `intention=False` holds the estimate at the start point x0 (and freezes W1); `fuzzy`, `idc`,
@@ -105,7 +105,7 @@ class ReferenceController(FlagSwitches):
         self.rf_A, self.rf_B = E[:2, :2], E[:2, 2]
 
         self.k_g1 = np.array(c.k_g1, float)
-        self.motor_path = c.interaction_path == "motor"  # MODEL.md 9
+        self.motor_path = c.interaction_path == "motor"  # docs/explanation/model.md, section 9
         self.im_beta = self.model.im * self.model.beta
         self.lam, self.delta = np.array(c.adaptation_gain), np.array(c.sigma)
         self.w_bound = np.array(c.weight_bound)
@@ -234,7 +234,8 @@ class ReferenceController(FlagSwitches):
             # 10. adaptive laws, forward Euler, projection
             if self.intention:
                 assert zeta1 is not None  # step 2 sets it whenever the intention is on
-                W1 = self.W1 + self.ts * self.a * f[:, None] * zeta1  # +a f zeta1 (MODEL.md 3)
+                # +a f zeta1 (docs/explanation/model.md, section 3)
+                W1 = self.W1 + self.ts * self.a * f[:, None] * zeta1
                 self.W1 = np.clip(W1, self.x0[:, None] - self.max_offset, self.x0[:, None] + self.max_offset)
             if self.adaptation:
                 W2 = self.W2 + self.ts * self.lam[:, None] * (z[:, None] * S1 - self.delta[:, None] * self.W2)

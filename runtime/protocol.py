@@ -1,4 +1,4 @@
-"""What the closed loop needs of a controller (MODEL.md 7): the Python reference
+"""What the closed loop needs of a controller (docs/explanation/model.md, section 7): the Python reference
 (`controller.ReferenceController`) and the compiled C (`ccontroller.CController`) both have it."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Independent NumPy reference of the joint-subsystem model (MODEL.md section 1).
+"""Independent NumPy reference of the joint-subsystem model (docs/explanation/model.md, section 1).
 
 Written from the equations with rotation matrices, not from the SymPy derivation, so that the
 generated code can be checked against something that shares no code with it. The IDC is the
@@ -13,7 +13,8 @@ from mrmgen.config import Chain
 
 
 def sgn(x, eps: float = 0.0):
-    """sgn(x) with sgn(0) = 0 for eps == 0, the smooth tanh(x / eps) for eps > 0 (MODEL.md 1b)."""
+    """sgn(x) with sgn(0) = 0 for eps == 0, the smooth tanh(x / eps) for eps > 0
+    (docs/explanation/model.md, section 1b)."""
     x = np.asarray(x, dtype=float)
     return np.tanh(x / eps) if eps > 0 else np.sign(x)
 

@@ -46,7 +46,7 @@ def test_every_external_symbol_has_a_prototype(folders, key, cc):
 def test_status_codes_are_an_enum_and_the_state_uses_its_macros(folders):
     header = (folders["rnd7 float"] / "rnd_controller.h").read_text()
     assert re.search(r"typedef enum rnd_ctrl_status \{[^}]*RND_CTRL_OK = 0,", header)
-    assert "\nint rnd_ctrl_step(" in header  # INTERFACE.md: step returns int, the enum's value
+    assert "\nint rnd_ctrl_step(" in header  # docs/reference/c-api.md: step returns int, the enum's value
     state = header[header.index("typedef struct rnd_ctrl_state") : header.index("} rnd_ctrl_state;")]
     assert "[RND_CTRL_N]" in state and "[RND_CTRL_IMPEDANCE_RULES]" in state and "[RND_CTRL_INTENTION_RULES]" in state
     assert not re.search(r"\[(7|25|\d{2,})\]", state), state  # no literal sizes

@@ -1,6 +1,6 @@
 """The compiled plant (runtime/simulation/compiled_plant.py): M and c + g of its own recursions
 against Pinocchio, the right-hand side and one period against the NumPy definition (Plant.accel_reference,
-and the link path of MODEL.md 9 written out here), both paths, the sensor errors, and the
+and the link path of docs/explanation/model.md, section 9 written out here), both paths, the sensor errors, and the
 compiled closed loop against the reference plant's loop."""
 
 from __future__ import annotations
@@ -81,8 +81,8 @@ def test_urdf_export_is_the_chain(example):
 
 
 def _link_reference(ref_plant, t, q, qd, tau):
-    """MODEL.md 9, literally: (diag(I_m beta) + L_qdd + M/beta) qdd = tau - f - L_qd - (c + g - J^T f)/beta,
-    sensor tau_s = M qdd + c + g - J^T f (pieces from ReferenceModel and Pinocchio)."""
+    """docs/explanation/model.md, section 9, literally: (diag(I_m beta) + L_qdd + M/beta) qdd = tau - f - L_qd - (c + g
+    - J^T f)/beta, sensor tau_s = M qdd + c + g - J^T f (pieces from ReferenceModel and Pinocchio)."""
     ref = ref_plant.ref
     A, B = ref.idc_coefficients(q)
     l_qd = ref.im * np.einsum("isk,s,k->i", B, qd, qd)

@@ -1,6 +1,6 @@
 """The generated embedded controller against the Python reference, step by step.
 
-The reference (mrmgen.runtime.controller) is written from MODEL.md, not from the templates. Both
+The reference (mrmgen.runtime.controller) is written from docs/explanation/model.md, not from the templates. Both
 are driven with the same input sequences: a closed-loop-like run (a plant that follows the
 controller's q_d, a spring-like human pulling toward a moving target) and independent random
 inputs. Inputs are float32 values, so the double and the float C see exactly what the reference
@@ -438,8 +438,8 @@ def _follow(step, desired, chain, q0, x_target, steps):
 
 
 def test_intention_sign_convention(work):
-    """W1dot = +a f zeta1 with f the force the human applies (MODEL.md 3): the estimate converges
-    to the human's target; with the paper's sign (eq. 21-22) it runs away from it."""
+    """W1dot = +a f zeta1 with f the force the human applies (docs/explanation/model.md, section 3): the estimate
+    converges to the human's target; with the paper's sign (eq. 21-22) it runs away from it."""
     chain, q0 = _chain("paper"), _q0("paper")
     pc = pm.build_pinocchio(chain)
     offset = np.array([0.04, -0.03, 0.0])
@@ -637,7 +637,8 @@ VARIANTS = {
     "one_joint": lambda: random_chain(1, 2),  # 1 x 1 damped least squares
     "three_joints": lambda: random_chain(3, 4),  # 3 x 3, no null space
     "no_ik": lambda: _paper_with({"controller": {"ik_iterations": 0}}),
-    # the paper's eq. (35) with its - tau_jf (MODEL.md 9); the default runs above are the link path
+    # the paper's eq. (35) with its - tau_jf (docs/explanation/model.md, section 9); the default runs
+    # above are the link path
     "motor_path": lambda: _paper_with({"controller": {"interaction_path": "motor"}}),
     "motor_path_7": lambda: with_overrides(random_chain(7, 0), {"controller": {"interaction_path": "motor"}}),
 }
@@ -677,7 +678,7 @@ def test_variants_match_reference(tmp_path, variant):
 
 
 def test_interaction_paths_differ_by_the_humans_torque(tmp_path):
-    """MODEL.md 9: the "motor" law is the "link" law minus tau_jf = J^T f, nothing else; the
+    """docs/explanation/model.md, section 9: the "motor" law is the "link" law minus tau_jf = J^T f, nothing else; the
     impedance target (z, tau_jfl) uses tau_jf on both paths. In C and in the reference."""
     wide = {"torque_limit": 1e6, "torque_rate_limit": 1e9}  # the difference is the law's, not the limits'
     chains = {p: _paper_with({"controller": {"interaction_path": p, **wide}}) for p in ("link", "motor")}

@@ -34,7 +34,8 @@ def test_recursion_equals_double_sum_of_eq2(n, seed):
 
 def test_A_and_B_depend_only_on_joints_between_the_axes():
     """A^i_k = h_m,i . h_q,k: h_q,k is fixed in link k, h_m,i in link i-1, so only the joints
-    k+1 .. i-1 between them move A (MODEL.md 1); likewise B^i_sk moves with s+1 .. i-1 only."""
+    k+1 .. i-1 between them move A (docs/explanation/model.md, section 1); likewise B^i_sk moves
+    with s+1 .. i-1 only."""
     n = 4
     model = derive_model(random_chain(n, 7))
     A, B = model.idc_A(), model.idc_B()

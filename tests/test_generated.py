@@ -143,7 +143,7 @@ def test_regenerating_over_own_folder_is_allowed(tmp_path):
 
 @pytest.mark.slow
 def test_generates_into_an_empty_folder_and_restores_a_removed_subfolder(tmp_path):
-    """INTERFACE.md refuses only other non-empty folders: an empty one is like a new one, and an
+    """generate (docs/output.md) refuses only other non-empty folders: an empty one is like a new one, and an
     earlier generation that lost its target/ subfolder is regenerated whole."""
     out = tmp_path / "g"
     out.mkdir()

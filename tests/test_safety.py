@@ -1,5 +1,5 @@
-"""Safe on the physical robot (MODEL.md 9, docs/safety.md): the interaction paths of controller and
-plant, the simulation's verdict, and the warnings with the numbers behind them.
+"""Safe on the physical robot (docs/explanation/model.md, section 9, docs/safety.md): the interaction paths of
+controller and plant, the simulation's verdict, and the warnings with the numbers behind them.
 
 The 2 x 2 matrix (law x plant) runs 10 s of the bundled example per cell: one period of its
 0.1 Hz intended motion, so that the acceptance windows (estimate after the first third, force
@@ -76,8 +76,8 @@ def test_matched_paths_meet_the_criteria(chain, libs, path):
 
 
 def test_the_papers_law_on_the_physical_robot_pushes_back(chain, libs):
-    """The hazard of MODEL.md 9: the "motor" law (35) with its - tau_jf on the "link" plant, whose
-    torque sensors already carry the human's torque into C. The robot pushes against the human:
+    """The hazard of docs/explanation/model.md, section 9: the "motor" law (35) with its - tau_jf on the "link" plant,
+    whose torque sensors already carry the human's torque into C. The robot pushes against the human:
     the human feels far more than against a robot that does not move at all, the estimate is
     several times the motion off, and the torque sits at its limit for a good part of the run."""
     tr, m = _run(chain, libs, "motor", "link")

@@ -1,4 +1,4 @@
-"""Closed-loop simulation (MODEL.md 7-8): plant, simulated human, controller in the loop.
+"""Closed-loop simulation (docs/explanation/model.md, sections 7-8): plant, simulated human, controller in the loop.
 
 The generated C controller is compiled once per module (gcc); runs use the C controller where
 the claim does not depend on which controller runs, because the Python reference costs ~1.5 ms
@@ -75,8 +75,8 @@ def test_true_parameters_are_the_configured_perturbations(chain):
 
 
 def test_ripple_acts_with_the_configured_amplitude_and_periods(chain):
-    """The plant's ripple f_pos = A sin(P q + phi) (MODEL.md 7) is a motor-side torque: a plant
-    without it, driven by tau, accelerates like the plant with it driven by tau + f_pos(q), where
+    """The plant's ripple f_pos = A sin(P q + phi) (docs/explanation/model.md, section 7) is a motor-side torque: a
+    plant without it, driven by tau, accelerates like the plant with it driven by tau + f_pos(q), where
     A and P are the configuration's (phi is the seed's draw)."""
     p = chain.plant
     assert max(p.ripple_amplitude) > 0
@@ -99,11 +99,11 @@ def test_ripple_acts_with_the_configured_amplitude_and_periods(chain):
 
 @pytest.mark.parametrize("path", ["link", "motor"])
 def test_kernel_matches_the_literal_reference(chain, path):
-    """The C kernel (O(n) IDC recursion, own kinematics) == MODEL.md 7 / 9 written with
+    """The C kernel (O(n) IDC recursion, own kinematics) == docs/explanation/model.md, sections 7 and 9 written with
     ReferenceModel(true chain).idc, Pinocchio's M and c + g, NumPy's solve, on both interaction
     paths; and, independently of both, the sensor reading is Pinocchio's rnea at the same
-    acceleration, minus J^T f on the link path (MODEL.md 9: M qdd + c + g = tau_s + J^T f), with
-    f recomputed from Pinocchio's kinematics and the human's law, and the motor side balances:
+    acceleration, minus J^T f on the link path (docs/explanation/model.md, section 9: M qdd + c + g = tau_s + J^T f),
+    with f recomputed from Pinocchio's kinematics and the human's law, and the motor side balances:
     I_m beta qdd + friction + L + tau_s / beta = tau (+ J^T f on the motor path, eq. 1)."""
     chain = with_overrides(chain, {"plant": {"interaction_path": path}})
     pc, pn = Plant(chain, backend="c", seed=1), Plant(chain, backend="numpy", seed=1)
@@ -193,8 +193,8 @@ def test_python_and_c_controllers_give_the_same_trajectories(chain, c_lib):
 
 @pytest.mark.slow
 def test_the_estimate_converges_to_the_humans_intention(chain, c_lib):
-    """The sign of the intention law (MODEL.md 3: W1dot = +a f zeta): the estimate follows x_Hd.
-    With the opposite sign it runs away (MODEL.md 3: 6.5 times the motion)."""
+    """The sign of the intention law (docs/explanation/model.md, section 3: W1dot = +a f zeta): the estimate follows
+    x_Hd. With the opposite sign it runs away (docs/explanation/model.md, section 3: 6.5 times the motion)."""
     tr = run(chain, controller=c_ctrl(chain, c_lib), duration=12.0)
     late = tr.t >= 4.0
     motion = tr.x_hd[late] - tr.x0

@@ -1,11 +1,11 @@
 """Chain -> `<name>_controller.c/.h` and `example_main.c` (rendered from templates/).
 
-Every constant of the discrete-time controller (MODEL.md 2-6) is computed here once, in double
-precision, and baked into the C as a round-tripping literal: the impedance factorisation g, h
+Every constant of the discrete-time controller (docs/explanation/model.md, sections 2-6) is computed here once, in
+double precision, and baked into the C as a round-tripping literal: the impedance factorisation g, h
 (eq. 28), the exact zero-order-hold discretisations of the reference filter and of the filtered
 interaction torque, the Table I initial weights, the limits per period. The C then only runs
 the per-period arithmetic. The Python reference (runtime/controller.py) derives the same
-constants on its own, from MODEL.md, so that the two can check each other.
+constants on its own, from docs/explanation/model.md, so that the two can check each other.
 """
 
 from __future__ import annotations
@@ -359,7 +359,8 @@ def controller_sources(chain: Chain, precision: str) -> dict[str, str]:
         "need_half": any(st["m"] > 1 and not st["uniform"] for st in sets),
         "dls_dim": min(chain.n, 3),
         "q0_example": [0.3 * (1 + (i % 3)) for i in range(chain.n)],
-        "interaction_path": c.interaction_path,  # MODEL.md 9: "motor" keeps the - tau_jf of eq. (35)
+        # docs/explanation/model.md, section 9: "motor" keeps the - tau_jf of eq. (35)
+        "interaction_path": c.interaction_path,
         "derived_gains": design_lines(chain),  # the gains the configuration left out, designed
         "state": f"{chain.name}_ctrl_state",  # controller_law.j2's names for the state and the macros
         "P": f"{chain.name.upper()}_CTRL",

@@ -111,7 +111,7 @@ def _manifest(chain: Chain, precision: str, mf: ModelFunctions, files: dict[str,
         "sha256": {rel: hashlib.sha256(text.encode("utf-8")).hexdigest() for rel, text in sorted(files.items())},
         "versions": {"mrmgen": __version__, "casadi": casadi.__version__, "sympy": sympy.__version__},  # type: ignore[attr-defined]
         "casadi_codegen_options": dict(sorted(CODEGEN_OPTIONS.items())),
-        "interaction_path": chain.controller.interaction_path,  # MODEL.md 9
+        "interaction_path": chain.controller.interaction_path,  # docs/explanation/model.md, section 9
         "layout": chain.controller.layout,  # "modules": modules/ holds a firmware per node (docs/bus.md)
         "design": chain.design.as_json(),  # the gains, their sources, feasibility, predicted stability
         "warnings": design_warnings(chain.design),  # docs/safety.md

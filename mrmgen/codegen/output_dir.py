@@ -1,6 +1,6 @@
 """The output folder of `generate`: which folders may be written, and an all-or-nothing write.
 
-INTERFACE.md: DIR may be new, empty, or one mrmgen generated (a well-formed manifest.json of
+docs/output.md: DIR may be new, empty, or one mrmgen generated (a well-formed manifest.json of
 ours). A new generation is written into a sibling temporary folder `.DIR.XXXXXXXX`, the user's own
 files in DIR (build products, notes) are hard-linked into it (copied where links fail), and the two
 folders are then swapped in one step: renameat2(RENAME_EXCHANGE) where the system has it, else two

@@ -69,7 +69,8 @@ class DelayedLoop:
         im, beta = arm.im, arm.beta
         self.beta, self.fb = beta, arm.fb
         self.idc = im[:, None] * p.A  # L_hat = idc qdd_d at rest (eq. 2)
-        mt_inv = np.linalg.inv(np.diag(im * beta) + self.idc + p.M / beta[:, None])  # MODEL.md 7 / 9
+        # docs/explanation/model.md, sections 7 and 9
+        mt_inv = np.linalg.inv(np.diag(im * beta) + self.idc + p.M / beta[:, None])
         J = p.J
         self.J = J
         self.force = -DESIGN_HUMAN[0] * np.hstack([J, np.zeros((3, n))]) - DESIGN_HUMAN[1] * np.hstack(

@@ -250,7 +250,7 @@ class SampledPlant:
     ts: float
     human: tuple[float, float]
     motor: bool  # the human's torque on the motor side (the paper's eq. 1) rather than the links
-    Mi: np.ndarray  # inverse of the linear system's matrix, MODEL.md 7 / 9
+    Mi: np.ndarray  # inverse of the linear system's matrix, docs/explanation/model.md, sections 7 and 9
     H: tuple[np.ndarray, np.ndarray, np.ndarray]  # Mt qdd = tau + Hq q + Hqd qd + Hx x_Hd
     T: tuple[np.ndarray, np.ndarray, np.ndarray]  # tau_c = M qdd + Tq q + Tqd qd + Tx x_Hd
     E: np.ndarray  # (q, qd)_{k+1} from (q, qd, tau_k, x_Hd,k), torque and x_Hd held
@@ -284,7 +284,8 @@ def plant_rate(arm: Arm, p: Posture, human=DESIGN_HUMAN, motor: bool = False) ->
 
 
 def sampled_plant(arm: Arm, p: Posture, ts: float, human=DESIGN_HUMAN, motor: bool = False) -> SampledPlant:
-    """The plant of MODEL.md 7 (`motor`) or 9 at posture `p`, linearised, over one period `ts`."""
+    """The plant of docs/explanation/model.md, section 7 (`motor`) or 9 at posture `p`, linearised,
+    over one period `ts`."""
     n = len(arm.im)
     gh, ch = human
     J, M, beta, im = p.J, p.M, arm.beta, arm.im

@@ -50,7 +50,7 @@ DELAY_NUMBER = 0.125
 #: largest (g + K_a C_h) / (K_g1 / J_r): the impedance's rate against the inner loop's
 OUTER_RATIO = 0.5
 
-# the paper's values (MODEL.md 8), the base the rule scales
+# the paper's values (docs/explanation/model.md, section 8), the base the rule scales
 BASE_IMPEDANCE = (0.05, 2.0, 10.0)  # M_d, C_d, G_d
 BASE_ADAPTATION = 5.0  # Lambda per unit of K_g1
 BASE_OUTPUT_SCALE = 0.05  # output_scale per unit of K_g1 (rad/s)
@@ -168,7 +168,8 @@ def derived_bounds(c: ControllerSection, it: IntentionSection, joints: tuple[Joi
     """The plausibility bounds of the controller's inputs left at 0 (options.SECTIONS: force_limit,
     joint_speed_limit), derived from the fuzzy labels: far beyond the last label, where the
     memberships no longer change and no hand-guided motion goes; torque_sensor_limit from what
-    the motor can hold through the gear (tau_c / beta against tau, MODEL.md 1), ten times over."""
+    the motor can hold through the gear (tau_c / beta against tau,
+    docs/explanation/model.md, section 1), ten times over."""
     values: dict[str, Any] = {}
     if c.force_limit == 0.0:
         values["force_limit"] = 20.0 * (max(abs(x) for x in it.force_centres) + it.force_width)

@@ -71,7 +71,8 @@ class Analysis:
         self.pc = pc or build_pinocchio(chain)
         self.arm = Arm.of(chain)
         self.points: list[Posture] = [posture(self.pc, chain, q) for q in qs]
-        self.motor = chain.controller.interaction_path == "motor"  # the plant the controller is for (MODEL.md 9)
+        # the plant the controller is for (docs/explanation/model.md, section 9)
+        self.motor = chain.controller.interaction_path == "motor"
         self._plants: dict[tuple[int, float], object] = {}
 
     def plant(self, k: int, ts: float):

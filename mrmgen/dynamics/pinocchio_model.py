@@ -1,5 +1,5 @@
 """The chain as a Pinocchio model: the rigid-body dynamics library behind the plant's tau_c
-(MODEL.md 7) and an independent check of the kinematics and of omegadot in eq. (3)."""
+(docs/explanation/model.md, section 7) and an independent check of the kinematics and of omegadot in eq. (3)."""
 
 from __future__ import annotations
 
@@ -80,7 +80,8 @@ def idc_pinocchio(pc: PinocchioChain, chain: Chain, q, qd, qdd, motor_axes=None)
 
 
 def rnea(pc: PinocchioChain, q, qd, qdd) -> np.ndarray:
-    """Joint torques the links need: M(q) qdd + c(q, qd) + g(q) (the sensor's tau_c, MODEL.md 7)."""
+    """Joint torques the links need: M(q) qdd + c(q, qd) + g(q) (the sensor's tau_c,
+    docs/explanation/model.md, section 7)."""
     return pin.rnea(pc.model, pc.data, *(np.asarray(x, float) for x in (q, qd, qdd))).copy()
 
 

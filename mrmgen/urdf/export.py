@@ -1,4 +1,4 @@
-"""A chain as URDF text: the configuration's frames are URDF's (INTERFACE.md), so each module is
+"""A chain as URDF text: the configuration's frames are URDF's (docs/reference/configuration.md), so each module is
 one revolute joint (origin xyz rpy, unit axis) and one link with its <inertial>; the tool point is
 a massless link on a fixed joint. Rotor inertia, gear ratio and friction have no URDF word and
 are left out (the rigid-body part only: what ADAM or Pinocchio read for M(q), c + g)."""

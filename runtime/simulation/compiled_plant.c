@@ -1,4 +1,4 @@
-/* The compiled plant of mrmgen.runtime.simulation.compiled_plant (MODEL.md 7 and 9); the
+/* The compiled plant of mrmgen.runtime.simulation.compiled_plant (docs/explanation/model.md, sections 7 and 9); the
  * docstring there is the specification. Everything is here, with the chain's parameters read at
  * run time: the kinematics of the true axes, M(q) and c + g of the true chain by O(n) recursions
  * (rigid_terms), the IDC of eq. (2), the friction and ripple, the human, the linear system, RK4
@@ -227,7 +227,7 @@ static void intended_point(cplant_t *p, double t, double *xhd, double *qh)
     p->xhd_valid = 1;
 }
 
-/* qdd of the linear system of MODEL.md 7 (path "motor") or 9 (path "link") at (t, q, qd) under
+/* qdd of the linear system of docs/explanation/model.md, section 7 (path "motor") or 9 (path "link") at (t, q, qd) under
  * tau; f, x, xd, xhd (3 each) and the torque sensor's reading tau_s (n) out. Returns 0, or 1 when
  * the system is singular or the result not finite. */
 static int accel(cplant_t *p, double t, const double *q, const double *qd, const double *tau, double *qdd,
@@ -264,7 +264,7 @@ static int accel(cplant_t *p, double t, const double *q, const double *qd, const
         const double *wp = wdl + 3 * (i > 0 ? i - 1 : 0);
         double lqd = i ? p->im[i] * (hmi[0] * wp[0] + hmi[1] * wp[1] + hmi[2] * wp[2]) : 0.0;
         tjf[i] = jac[3 * i] * f[0] + jac[3 * i + 1] * f[1] + jac[3 * i + 2] * f[2];
-        if (p->link) /* MODEL.md 9: the human's torque reaches the motor through the links */
+        if (p->link) /* docs/explanation/model.md, section 9: the human's torque reaches the motor through the links */
             rhs[i] = tau[i] - fi - lqd - (nle[i] - tjf[i]) / p->beta[i];
         else         /* the paper's eq. (1): tau_jf on the motor side */
             rhs[i] = tau[i] + tjf[i] - fi - lqd - nle[i] / p->beta[i];
@@ -359,7 +359,7 @@ int cplant_period(cplant_t *p, double t, const double *tau)
     return 0;
 }
 
-/* The closed loop of MODEL.md 7, periods k0 .. k1 - 1 of ts: sense at t_k, the controller reads
+/* The closed loop of docs/explanation/model.md, section 7, periods k0 .. k1 - 1 of ts: sense at t_k, the controller reads
  * q, qd, tau_s, f plus `noise` row k (N x (3n + 3), added to those readings in that order), its
  * torque is held over the period. `tau` (n) holds the torque before t_k0 (zeros at t_0) and the
  * last command after; the log rows are indexed by k. Returns -1 when done, or the period k at

@@ -1,4 +1,4 @@
-"""The compiled plant: MODEL.md 7 (path "motor") and 9 (path "link") of the TRUE chain in
+"""The compiled plant: docs/explanation/model.md, section 7 (path "motor") and 9 (path "link") of the TRUE chain in
 compiled code, one call per controller period, or the whole closed loop in one call.
 
 `compiled_plant.c` is compiled once per source version and joint count (CPLANT_NJ: loops of
@@ -162,7 +162,7 @@ def z_frames(chain: Chain, axes: np.ndarray, motors: np.ndarray) -> dict[str, np
 
 
 class CompiledPlant:
-    """The plant of MODEL.md 7 / 9 in compiled code, with the interface of `plant.Plant`
+    """The plant of docs/explanation/model.md, sections 7 and 9 in compiled code, with the interface of `plant.Plant`
     (`sense(t)`, `advance(tau)`, `y`, `human`, `ref`, `substeps`, `h`) plus `loop(...)`."""
 
     def __init__(self, chain: Chain, q0=None, *, plant=None, human=None, seed: int = 0, substeps: int | None = None):

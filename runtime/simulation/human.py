@@ -1,5 +1,5 @@
-"""The simulated human (MODEL.md 3 and 7): a limb model at the tool point with a smooth intended
-motion that the robot never sees.
+"""The simulated human (docs/explanation/model.md, sections 3 and 7): a limb model at the tool point with a smooth
+intended motion that the robot never sees.
 
     f = G_H (x_Hd(t) - x) - C_H xd,     x_Hd(t) = fk_true(q_H(t)),
     q_H(t) = q0 + s(t) A sin(2 pi nu t + phi),   s = quintic smooth start over `ramp_time`

@@ -1,4 +1,4 @@
-"""The closed loop's metrics (INTERFACE.md keys and the ratios behind them); the acceptance
+"""The closed loop's metrics (the keys of docs/verdicts.md and the ratios behind them); the acceptance
 criteria and the verdict are in `verdict.py`."""
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def _rms(v) -> float:
 
 
 def metrics(tr: Trajectory) -> dict:
-    """INTERFACE.md keys plus the reference quantities behind the acceptance ratios."""
+    """The metrics.json keys of docs/verdicts.md plus the reference quantities behind the acceptance ratios."""
     chain, t = tr.chain, tr.t
     T = tr.settings["duration_s"]
     third, first5, last5 = t >= T / 3, t < T / 5, t >= 4 * T / 5
@@ -52,7 +52,7 @@ def metrics(tr: Trajectory) -> dict:
     with np.errstate(divide="ignore", invalid="ignore"):
         need_ratio = np.where(need > 0, max_tau / need, np.where(max_tau > 0, np.inf, 0.0))
     m = {
-        # INTERFACE.md
+        # the keys docs/verdicts.md lists first
         "rms_intention_error_m": e_int,
         "rms_force_start_n": _rms(tr.force[first5]),
         "rms_force_end_n": f_end,

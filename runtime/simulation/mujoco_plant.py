@@ -1,5 +1,5 @@
 """The true plant in MuJoCo (`[plant] engine = "mujoco"`, docs/mujoco.md): the same eq. (1) as
-plant.py (MODEL.md 7 and 9, docs/explanation/model.md), with the rigid-body dynamics, the
+plant.py (docs/explanation/model.md, sections 7 and 9), with the rigid-body dynamics, the
 integrator and contact MuJoCo's.
 
 - The model: `mrmgen.mjcf.chain_mjcf` of the TRUE chain (`perturb.perturbed_chain`: misaligned
@@ -22,9 +22,9 @@ integrator and contact MuJoCo's.
   force in F is the one of the evaluation before.
 - Sensors at t_k (as plant.py: the torque held over the period that just ended): the joint torque
   sensor reads what reaches the link through the gear, tau_s = (motor torque and rotor forces
-  through the gear) - armature qacc, which is M qdd + c + g - J^T f on the link path (MODEL.md 9;
-  minus the contact forces on the links where there is contact) and M qdd + c + g on the motor
-  path; the force sensor reads the human's force f (not a contact force on the tool tip).
+  through the gear) - armature qacc, which is M qdd + c + g - J^T f on the link path
+  (docs/explanation/model.md, section 9; minus the contact forces on the links where there is contact) and M qdd + c + g
+  on the motor path; the force sensor reads the human's force f (not a contact force on the tool tip).
 
 The callback is process-wide (MuJoCo has one mjcb_passive); it acts on models whose
 mjData.userdata carries its mark and leaves others alone.

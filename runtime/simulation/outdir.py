@@ -1,4 +1,4 @@
-"""The simulation's output folder, owned the way `generate` owns its folder (INTERFACE.md): new,
+"""The simulation's output folder, owned the way `generate` owns its folder (docs/output.md): new,
 empty, or one a simulation wrote before (a marker lists its files); anything else is refused.
 
 A rerun is all or nothing: the metrics, the figures and the marker are rendered into a folder

@@ -1,4 +1,4 @@
-"""The true parameters of the simulated plant (MODEL.md 7): the nominal chain with alignment
+"""The true parameters of the simulated plant (docs/explanation/model.md, section 7): the nominal chain with alignment
 errors (eq. 2), friction and rotor-inertia errors, a payload at the tool and a ripple f_pos,
 drawn from a seed; and the drift of the true friction over time.
 

@@ -1,9 +1,11 @@
-"""The simulation plant (MODEL.md 7, 9): eq. (1) with TRUE parameters, not the controller's model.
+"""The simulation plant (docs/explanation/model.md, sections 7 and 9): eq. (1) with TRUE parameters, not
+the controller's model.
 
-- Where the human's torque enters, `[plant] interaction_path` (MODEL.md 9): "link" (the default,
-  the physical robot: J^T f acts on the links, so M qdd + c + g = tau_s + J^T f and the torque
+- Where the human's torque enters, `[plant] interaction_path` (docs/explanation/model.md, section 9): "link" (the
+  default, the physical robot: J^T f acts on the links, so M qdd + c + g = tau_s + J^T f and the torque
   sensor reads tau_s = M qdd + c + g - J^T f; the motor side has no separate tau_jf) or "motor"
-  (the paper's eq. (1), MODEL.md 7: tau_jf beside tau on the motor side, unseen by the sensor).
+  (the paper's eq. (1), docs/explanation/model.md, section 7: tau_jf beside tau on the motor
+  side, unseen by the sensor).
 
 - True parameters (`perturb.perturbed_chain`): joint and motor axes tilted by the configured angles in
   directions drawn from the seed (alignment errors, eq. 2), friction and rotor inertia scaled by
@@ -27,8 +29,8 @@ Two implementations of the same right-hand side:
 - `accel_reference`: NumPy, literal: L_qdd, L_qd from `ReferenceModel(true chain).idc`, M and c + g
   from `pinocchio_model`; the definition the tests check against. Slow (~0.5 ms per call).
 - the C kernel `plant_kernel.c` (compiled once with the host compiler, cached): the same equations with the
-  IDC as the O(n) recursion of MODEL.md 1a; only M and c + g come from Pinocchio through Python
-  per RK4 stage. A 30 s run needs ~0.5 M evaluations, hence the kernel (see
+  IDC as the O(n) recursion of docs/explanation/model.md, section 1a; only M and c + g come from Pinocchio through
+  Python per RK4 stage. A 30 s run needs ~0.5 M evaluations, hence the kernel (see
   benchmarks/bench_simulate.py for where the time goes).
 """
 
@@ -126,7 +128,7 @@ class Plant:
         return scale * self.ref.friction(q, qd) + self.ripple_torque(q)
 
     def accel_reference(self, t, q, qd, tau):
-        """(qdd, tau_c, f, x, xd, x_hd) by MODEL.md 7 (motor path) or 9 (link path), literally
+        """(qdd, tau_c, f, x, xd, x_hd) by docs/explanation/model.md, section 7 (motor path) or 9 (link path), literally
         (NumPy, ReferenceModel, Pinocchio)."""
         ref = self.ref
         q, qd, tau = (np.asarray(v, float) for v in (q, qd, tau))
@@ -141,10 +143,11 @@ class Plant:
         fric = self.true_friction(t, q, qd)
         S = np.diag(ref.im * ref.beta) + l_qdd + M / ref.beta[:, None]
         tau_jf = J.T @ f
-        if self.link:  # MODEL.md 9: the links take J^T f, the sensor sees M qdd + c + g - J^T f
+        # docs/explanation/model.md, section 9: the links take J^T f, the sensor sees M qdd + c + g - J^T f
+        if self.link:
             qdd = np.linalg.solve(S, tau - fric - l_qd - (nle - tau_jf) / ref.beta)
             return qdd, M @ qdd + nle - tau_jf, f, x, xd, x_hd
-        qdd = np.linalg.solve(S, tau + tau_jf - fric - l_qd - nle / ref.beta)  # MODEL.md 7
+        qdd = np.linalg.solve(S, tau + tau_jf - fric - l_qd - nle / ref.beta)  # docs/explanation/model.md, section 7
         return qdd, M @ qdd + nle, f, x, xd, x_hd
 
     # ------------------------------------------------------------------ kernel plumbing

@@ -1,4 +1,4 @@
-/* Plant kernel of mrmgen.runtime.simulation.plant (MODEL.md 7); the docstring there is the
+/* Plant kernel of mrmgen.runtime.simulation.plant (docs/explanation/model.md, section 7); the docstring there is the
  * specification, plant_kernel.py loads it. Written apart from compiled_plant.c on purpose (only
  * plant_layout.h is shared): this reference plant is what the compiled plant is checked against. */
 #include <math.h>
@@ -91,7 +91,7 @@ static void intended_point(const plant_t *p, double t, double *xhd, double *qh)
     kinematics(p, qh, NULL, NULL, NULL, xhd);
 }
 
-/* qdd of the linear system of MODEL.md 7 (motor path) or 9 (link path) at (t, q, qd) with p->M,
+/* qdd of the linear system of docs/explanation/model.md, section 7 (motor path) or 9 (link path) at (t, q, qd) with p->M,
  * p->nle; f, x, xd, xhd (3 each) out; J (3 x n, column k at work + 9 n + 3 k) stays in work.
  * Returns 0, or 1 when the system is singular. */
 static int accel(const plant_t *p, double t, const double *q, const double *qd, double *qdd,

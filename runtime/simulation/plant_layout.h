@@ -26,13 +26,13 @@ typedef struct {
     const double *tau;            /* n: motor torque, held over the period */
     double *out;                  /* sense(): tau_c n, qdd n, f 3, x 3, xd 3, x_hd 3 */
     double *work;                 /* 19 n + n n + 12 doubles: accel 14 n + n n, then RK4 */
-    int link;                     /* interaction path (MODEL.md 9): 1 link (J^T f on the links, in the
-                                   * sensor's tau_c), 0 motor (MODEL.md 7: tau_jf beside tau, unseen) */
+    int link;                     /* interaction path (docs/explanation/model.md, section 9): 1 link (J^T f on the links, in the
+                                   * sensor's tau_c), 0 motor (docs/explanation/model.md, section 7: tau_jf beside tau, unseen) */
     const double *drift;          /* n: friction drift d (perturb.py): friction scale 1 + d S(t / drift_time) */
     double drift_time;
 } plant_t;
 
-/* <name>_ctrl_* of a double-precision generated controller (INTERFACE.md) */
+/* <name>_ctrl_* of a double-precision generated controller (docs/reference/c-api.md) */
 typedef int (*step_fn)(void *s, const double *q, const double *qd, const double *tau_c, const double *force,
                        double *tau);
 typedef void (*desired_fn)(const void *s, double *q_d, double *x_hd);

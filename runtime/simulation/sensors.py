@@ -1,4 +1,5 @@
-"""What the controller reads (MODEL.md 7): reading = true value + bias + noise, per sensor kind.
+"""What the controller reads (docs/explanation/model.md, section 7): reading = true value + bias +
+noise, per sensor kind.
 
 `[plant]` keys: `position_*` (encoders, rad), `velocity_*` (rad/s), `torque_*` (the joint torque
 sensors, N m), `force_*` (the force sensor, N, base frame): `*_bias` a constant offset, `*_noise`

@@ -1,4 +1,5 @@
-"""Closed-loop simulation (MODEL.md 7-8): plant + simulated human + the controller in the loop.
+"""Closed-loop simulation (docs/explanation/model.md, sections 7-8): plant + simulated human + the
+controller in the loop.
 
 One controller period k (T_s = controller.sample_period):
   1. the plant's sensors at t_k: q, qd, tau_c (torque sensor), f (force sensor, the human's force);
@@ -6,7 +7,7 @@ One controller period k (T_s = controller.sample_period):
   3. the plant advances to t_{k+1} with tau_k held (zero-order hold), `substeps` RK4 steps.
 The controller never sees the human's intended point x_Hd(t); it is logged for the metrics only.
 
-`simulate(...)` runs, computes the metrics (INTERFACE.md keys and more), writes metrics.json and
+`simulate(...)` runs, computes the metrics (the keys of docs/verdicts.md and more), writes metrics.json and
 the figures; `run(...)` returns the logged trajectory. Metrics are in `metrics.py`, the ablation
 study in `ablation.py`.
 """
@@ -123,7 +124,7 @@ def run(
     plant: str = "compiled",
     target: str | None = None,
 ) -> Trajectory:
-    """The closed loop of MODEL.md 7 for `duration` seconds; returns the logged Trajectory.
+    """The closed loop of docs/explanation/model.md, section 7 for `duration` seconds; returns the logged Trajectory.
     `plant`: "compiled" (compiled_plant.py, the plant's own recursions; with a double-precision C
     controller the whole loop runs in one compiled call) or "reference" (Pinocchio from Python per
     RK4 stage). `without`: the parts of the law switched off (mrmgen.status.PARTS;
@@ -318,7 +319,7 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
 def _settings(plant, t, duration, seed, without, kind, q0, plant_kind) -> dict:
     return {
         "intended_path_min_singular_value_m": _path_conditioning(plant, t),
-        "controller_interaction_path": plant.chain.controller.interaction_path,  # MODEL.md 9
+        "controller_interaction_path": plant.chain.controller.interaction_path,  # docs/explanation/model.md, section 9
         "plant_interaction_path": plant.interaction_path,
         "duration_s": duration,
         "sample_period_s": float(plant.ts),

@@ -1,7 +1,7 @@
 """A generated folder's compiled controller against the Python reference controller, step by
 step on independent random inputs (the limits, the rate limit and the projections active), so
 that `verify FOLDER` checks the controller's C and its baked-in parameters, not only the model.
-The reference (runtime/controller.py) is written from MODEL.md, not from the templates.
+The reference (runtime/controller.py) is written from docs/explanation/model.md, not from the templates.
 """
 
 from __future__ import annotations
