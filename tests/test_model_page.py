@@ -91,6 +91,13 @@ def test_every_citation_of_the_page_names_a_section_it_has():
     assert not missing, f"cited sections the model page lacks: {missing}"
 
 
+def test_nothing_cites_a_design_note_outside_the_repository():
+    """The repository documents itself: no file names the notes it was specified from."""
+    outside = re.compile(r"\b(?:MODEL|INTERFACE|ARCHITECTURE)\.md\b|design\snotes")
+    citing = {name: outside.findall(text) for name, text in repository_texts().items() if outside.search(text)}
+    assert not citing, f"cite a file outside the repository: {citing}"
+
+
 def test_mkdocs_loads_no_script_style_or_font_from_elsewhere():
     yaml = pytest.importorskip("yaml")
     config = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
