@@ -17,8 +17,6 @@ theme:
     - navigation.sections
     - navigation.indexes
     - content.code.copy
-extra_css:
-  - stylesheets/extra.css
 markdown_extensions:
   - tables
   - attr_list  # the model page's section anchors, #section-N
@@ -33,6 +31,7 @@ extra_javascript:
   - javascripts/katex-render.js
 extra_css:
   - assets/katex/katex.min.css
+  - stylesheets/extra.css
 validation:
   omitted_files: warn
   absolute_links: warn

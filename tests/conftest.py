@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib.metadata
 import math
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -14,6 +15,13 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "paper_2dof.toml"
+
+# A suite started in the background by a shell without job control (`cmd &` in a script, nohup)
+# inherits SIGINT ignored, and so would every mrmgen it starts: an ignored signal stays ignored
+# across exec, and Python then installs no handler, so the Ctrl-C tests' signal would do nothing.
+# They test mrmgen's handling of Ctrl-C, not the shell's: the children get the default.
+if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 # the smallest C library the build and cache tests compile: answer() returns 42
