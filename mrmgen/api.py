@@ -153,9 +153,10 @@ def design(config: Chain | str | Path, overrides: dict | None = None, *, search:
     `ControllerDesign.refusal()`."""
     from mrmgen.config import with_overrides
     from mrmgen.design import design as run
+    from mrmgen.runtime.design_cache import cached_design
 
     chain = with_overrides(_config(config), _overrides(overrides))
-    return run(chain, search=_flag(search, "search"))
+    return cached_design(chain) if _flag(search, "search") else run(chain, search=False)
 
 
 def _check_duration(chain: Chain, duration: float | None, label: str) -> None:
@@ -173,12 +174,12 @@ def _check_duration(chain: Chain, duration: float | None, label: str) -> None:
 def _designed(chain: Chain, allow_unstable: bool) -> Chain:
     """The designed chain of `chain`, or `DesignRefused` naming why: an arm that cannot hold
     itself, or gains predicted unstable unless `allow_unstable`."""
-    from mrmgen.design import designed_once
     from mrmgen.errors import DesignRefused
+    from mrmgen.runtime.design_cache import cached_design
 
     if chain.designed:
         return chain
-    d = designed_once(chain)
+    d = cached_design(chain)  # a rerun reads the design back instead of making it again
     why = d.refusal(allow_unstable=_flag(allow_unstable, "allow_unstable"))
     if why is not None:
         raise DesignRefused(f"{chain.source}: {why}")

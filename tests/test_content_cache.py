@@ -129,14 +129,15 @@ def test_only_the_newest_sets_of_figures_are_kept(cache_home, monkeypatch, short
     assert kept == set(keys[-2:])
 
 
-def test_a_rerun_of_simulate_neither_imports_sympy_nor_matplotlib(cache_home, tmp_path):
+def test_a_rerun_of_simulate_neither_imports_sympy_nor_matplotlib_nor_designs(cache_home, tmp_path):
     probe = (
         "import sys, runpy\n"
         "sys.argv = ['mrmgen', 'simulate', sys.argv[1], '-o', sys.argv[2], '--quiet']\n"
         "try:\n    runpy.run_module('mrmgen.cli', run_name='__main__')\n"
         "except SystemExit as e:\n    assert not e.code, e.code\n"
-        "print(sorted(m for m in ('sympy', 'matplotlib', 'adam', 'scipy.linalg') if m in sys.modules))\n"
-    )
+        "made = ['the design made again'] if sys.modules['mrmgen.design']._GAIN_MEMO else []\n"
+        "print(sorted(m for m in ('sympy', 'matplotlib', 'adam', 'scipy.linalg') if m in sys.modules) + made)\n"
+    )  # the design is read back from the cache (runtime/design_cache.py), not made again
     env = {**__import__("os").environ, "XDG_CACHE_HOME": str(cache_home)}
     out = []
     for k in range(2):

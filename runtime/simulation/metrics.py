@@ -8,7 +8,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from mrmgen.dynamics.pinocchio_model import build_pinocchio, rnea
 from mrmgen.hazards import path_mismatch_warning, singularity_warning, substeps_warning
 from mrmgen.runtime.reference import ReferenceModel
 from mrmgen.runtime.simulation.verdict import (  # noqa: F401 (the thresholds, read from here too)
@@ -86,6 +85,12 @@ def metrics(tr: Trajectory) -> dict:
     return m
 
 
+def warm_up() -> None:
+    """Imports what the metrics need and the loop does not (Pinocchio, 0.08 s): called in a thread
+    while the compiled loop runs, which holds no GIL, so a rerun does not wait for it after."""
+    import mrmgen.dynamics.pinocchio_model  # noqa: F401
+
+
 def torque_need(tr: Trajectory, nominal: ReferenceModel, every: int = 10) -> np.ndarray:
     """Per joint, the peak over the run of the motor-side torque the task needs, from the nominal
     model (docs/verdicts.md): the links' load of the human's intended motion q_H at the logged q,
@@ -99,9 +104,11 @@ def torque_need(tr: Trajectory, nominal: ReferenceModel, every: int = 10) -> np.
     qdd_h = np.gradient(qd_h, ts, axis=0)
     k = slice(None, None, every)
     q, f, qd_h, qdd_h = tr.q[k], tr.force[k], qd_h[k], qdd_h[k]
+    from mrmgen.dynamics.pinocchio_model import build_pinocchio, rnea  # imported during the loop: warm_up()
+
     pc = build_pinocchio(chain)
     links = np.abs([rnea(pc, *row) for row in zip(q, qd_h, qdd_h)]) / nominal.beta
-    human = np.abs([nominal.jacobian(a).T @ b for a, b in zip(q, f)])
+    human = np.abs(np.einsum("mjn,mj->mn", nominal.jacobian_many(q), f))  # J^T f, every sample at once
     if chain.plant.interaction_path == "link":  # the links take it: the motor feels it through the gear
         human = human / nominal.beta
     rotor = nominal.im * nominal.beta * np.abs(qdd_h)

@@ -15,6 +15,7 @@ study in `ablation.py`.
 from __future__ import annotations
 
 import math
+import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -30,7 +31,7 @@ from mrmgen.runtime.design_cache import designed
 from mrmgen.runtime.progress import progress_bar
 from mrmgen.runtime.protocol import Controller
 from mrmgen.runtime.simulation.compiled_plant import CompiledPlant, kernel_library
-from mrmgen.runtime.simulation.metrics import metrics
+from mrmgen.runtime.simulation.metrics import metrics, warm_up
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
 from mrmgen.runtime.simulation.sensors import sensor_errors
 from mrmgen.runtime.simulation.stiffness import substeps_needed
@@ -238,10 +239,13 @@ def _compiled_loop(pl: CompiledPlant, ctrl: Controller, N: int, noise, weight_ev
     """The controller (double-precision C) and the plant in one compiled call: the Trajectory's
     logged arrays, and the wall time."""
     bar = progress_bar(N, f"simulate {pl.chain.name} ({ctrl.kind}, compiled loop)", shown, unit="period")
+    warm = threading.Thread(target=warm_up, name="mrmgen-warm-up", daemon=True)
+    warm.start()
     t_start = time.perf_counter()
     on_chunk = (lambda k: bar.update(k - bar.n)) if not bar.disable else None  # noqa: E731
     log = pl.loop(ctrl, N, noise, weight_every, on_chunk)
     wall = time.perf_counter() - t_start
+    warm.join()
     bar.update(N - bar.n)
     bar.close()
     keys = ("q", "qd", "q_d", "tau", "tau_c", "force", "x", "x_hd", "x_hat", "w2")
