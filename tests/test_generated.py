@@ -130,6 +130,18 @@ def test_committed_generated_folder_is_current():
     assert not stale and not extra, f"stale: {stale}, not generated: {extra}"
 
 
+def test_committed_simulation_folder_is_current(tmp_path):
+    """generated/paper_2dof_simulation is output too (its README gives the command): its metrics
+    and settings are what simulate writes today, byte for byte (the metrics a verdict added were
+    missing from it)."""
+    out = tmp_path / "s"
+    r = run_cli("simulate", EXAMPLE, "--out", out, "--quiet")
+    assert r.returncode == 0, r.stderr
+    folder = ROOT / "generated" / "paper_2dof_simulation"
+    for name in ("metrics.json", "mrmgen_simulation.json"):
+        assert (out / name).read_bytes() == (folder / name).read_bytes(), name
+
+
 @pytest.mark.slow
 def test_regenerating_over_own_folder_is_allowed(tmp_path):
     out = tmp_path / "g"
