@@ -4,6 +4,7 @@ closed loop with the generated C controller, as a new user would; prints one row
 summary (docs/design.md keeps the table).
 
     python benchmarks/bench_arms.py [--duration 30] [--only SUBSTRING ...] [--jsonl FILE] [--run-refused]
+    python benchmarks/bench_arms.py --markdown FILE     # the docs' table from a --jsonl file
 
 --run-refused also simulates the chains the design refuses (their designed gains, the loop as for
 any other): the check of the feasibility prediction against the loop it predicts.
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import tempfile
 import time
@@ -90,13 +92,53 @@ def _design(chain) -> dict:
     }
 
 
+def _docs_verdict(row: dict) -> str:
+    """A row's verdict as docs/design.md's table shows it: the refusal without its advice, the
+    cause of a chain not imported without its file's path."""
+    if row["status"] == "not imported":
+        return "not imported: " + row["cause"].split(": ", 1)[-1]
+    if row["status"] == "refused":
+        m = re.match(r"(joint \S+ cannot hold the arm): .*? it needs (.*?), above the", row["feasibility"])
+        why = f"{m.group(1)} (needs {m.group(2)})" if m else row["feasibility"]
+        return f"refused: {why}" + (f"; run anyway: {row['if_run']['status']}" if "if_run" in row else "")
+    return row["verdict"]
+
+
+def markdown(jsonl: str) -> str:
+    """docs/design.md's summary line and table of the rows of `jsonl`."""
+    rows = [json.loads(line) for line in Path(jsonl).read_text().splitlines() if line.strip()]
+    feasible = [r for r in rows if r["status"] in ("accepted", "not accepted", "diverged", "predicted unstable")]
+    accepted = sum(r["status"] == "accepted" for r in feasible)
+    refused = [r for r in rows if r["status"] == "refused"]
+    held = sum(r.get("if_run", {}).get("status") == "accepted" for r in refused)
+    lines = [
+        f"{len(rows)} chains: {accepted} of {len(feasible)} feasible accepted "
+        f"({100 * accepted / max(len(feasible), 1):.0f} %), {len(refused)} refused ({held} of them accepted when "
+        f"run anyway), {sum(r['status'] == 'not imported' for r in rows)} not imported.",
+        "",
+        "| robot / tip | joints | feasible | margin | verdict | s |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    for r in rows:
+        margin = f"{r['margin']:.2f}" if "margin" in r else ""
+        lines.append(
+            f"| {r['robot']} | {r['joints']} | {r.get('feasible', '')} | {margin} | {_docs_verdict(r)} | "
+            f"{r.get('seconds', 0.0):.1f} |"
+        )
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--only", nargs="*", default=[], help="chains whose name contains one of these")
     ap.add_argument("--jsonl", help="append each row as JSON to this file")
     ap.add_argument("--run-refused", action="store_true", help="simulate the refused chains too")
+    ap.add_argument("--markdown", metavar="JSONL", help="print docs/design.md's table of a --jsonl file, run nothing")
     args = ap.parse_args(argv)
+    if args.markdown:
+        print(markdown(args.markdown))
+        return 0
     chains = [c for c in all_chains() if not args.only or any(s in c.robot for s in args.only)]
     print("| robot | joints | feasible | margin | verdict | s |")
     print("| --- | --- | --- | --- | --- | --- |")

@@ -273,7 +273,8 @@ SECTIONS: dict[str, dict[str, Key]] = {
             0.002,
             "f_pos = amplitude sin(periods q + phase), phase drawn from the "
             "seed: position-dependent ripple unknown to the controller (N m, motor "
-            "side)",
+            "side); left out: a fifth of each joint's nominal Coulomb friction f_c (the value shown "
+            "is the paper's drive's, f_c = 0.01)",
             nonneg=True,
         ),
         "ripple_periods": _pj(12.0, "ripple periods per joint revolution", nonneg=True),

@@ -121,3 +121,21 @@ def test_payload_is_a_point_mass_at_the_tool(example, n, seed):
     q = rng.uniform(-3, 3, n)
     rest = np.zeros(n)
     assert not np.allclose(nonlinear_effects(build_pinocchio(bare), q, rest), nonlinear_effects(folded, q, rest))
+
+
+def test_the_ripple_left_out_scales_with_each_drives_coulomb_friction():
+    """A fifth of each joint's nominal f_c (the paper's 2 mN m for its 0.01 N m); a value written
+    in the file or set as an override, 0 included, is kept. A fixed 2 mN m was 15 % of a finger
+    motor's whole torque (TIAGo's hand, 13 mN m), which then failed on the ripple alone."""
+    from dataclasses import replace
+
+    paper = load(EXAMPLE)
+    assert perturbed_chain(paper)[1][:, 0].tolist() == [0.002, 0.002]
+    chain = random_chain(3, 4)
+    want = [0.2 * j.friction.coulomb for j in chain.joints]
+    assert perturbed_chain(chain)[1][:, 0].tolist() == want and len(set(want)) == 3
+    small = replace(chain, joints=tuple(replace(j, friction=replace(j.friction, coulomb=1e-4)) for j in chain.joints))
+    assert np.allclose(perturbed_chain(small)[1][:, 0], 2e-5)
+    for written in (0.0, 0.002, [0.001, 0.0, 0.003]):
+        kept = with_overrides(small, {"plant": {"ripple_amplitude": written}})
+        assert perturbed_chain(kept)[1][:, 0].tolist() == np.broadcast_to(written, 3).tolist()

@@ -32,11 +32,14 @@ ARMS = {
     # joint 7's axis, which the design warns of (the intention error 0.155 of the motion in 8 s)
     "xarm7": ("xarm_description/urdf/xarm7.urdf", "link_base", "link7", None),
     "go1_leg": ("go1_description/urdf/go1.urdf", "trunk", "FL_foot", (0.0, 0.0, 0.0)),  # 3 joints, a leg
+    # 7 finger joints of 13 mN m each: a fixed 2 mN m ripple (the plant's default before it
+    # scaled with f_c) left its intention error at 0.169 of the motion
+    "tiago_index": ("tiago_description/robots/tiago.urdf", "arm_7_link", "hand_index_flex_3_link", None),
 }
 # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
 # slowed impedance (docs/design.md) needs the paper's 30 s: its intention error is 0.127 of
 # the motion over 8 s, 0.075 over 30 s.
-DURATION = {"ur10": 30.0}
+DURATION = {"ur10": 30.0, "tiago_index": 30.0}
 
 
 @pytest.mark.slow

@@ -11,7 +11,10 @@ per joint i, at time t (`friction_scale`):
 
 with f_b, f_c, f_s, f_t the true parameters (nominal times 1 + plant.*_error), d_i =
 plant.friction_drift[i], T = plant.friction_drift_time (T = 0: S = 1 from the start), eps =
-plant.sign_epsilon and the ripple A sin(P q + phi) of `perturbed_chain` (not scaled).
+plant.sign_epsilon and the ripple A sin(P q + phi) of `perturbed_chain` (not scaled). The
+ripple's amplitude A, where `plant.ripple_amplitude` is left out, is RIPPLE_SHARE of the joint's
+nominal Coulomb friction: an absolute default (2 mN m) was a fifth of the paper's f_c and 15 % of
+a finger motor's whole torque, which then failed on the ripple alone.
 """
 
 from __future__ import annotations
@@ -22,6 +25,19 @@ import numpy as np
 
 from mrmgen.config import Chain, Link
 from mrmgen.runtime.simulation.human import smooth_start
+
+#: the ripple's amplitude left out, as a share of each joint's nominal Coulomb friction f_c
+#: (docs/explanation/model.md, section 7): the paper's 2 mN m for its f_c = 0.01 N m
+RIPPLE_SHARE = 0.2
+
+
+def ripple_amplitudes(chain: Chain, plant) -> list[float]:
+    """Per joint, the amplitude A of the ripple f_pos (N m, motor side): `plant.ripple_amplitude`
+    where the configuration writes it, else RIPPLE_SHARE x the joint's nominal f_c."""
+    written = getattr(plant, "written", None)  # a section from a file, or a stand-in that sets every key
+    if written is None or "ripple_amplitude" in written:
+        return [float(a) for a in plant.ripple_amplitude]
+    return [RIPPLE_SHARE * j.friction.coulomb for j in chain.joints]
 
 
 def _tilt(axis, angle_rad: float, rng) -> np.ndarray:
@@ -42,6 +58,7 @@ def perturbed_chain(chain: Chain, plant=None, seed: int = 0):
     motor axis direction, ripple phase, from numpy default_rng(seed)."""
     p = plant if plant is not None else chain.plant
     rng = np.random.default_rng(seed)
+    amplitudes = ripple_amplitudes(chain, p)
     joints, ripple = [], []
     for k, j in enumerate(chain.joints):
         axis = _tilt(j.axis, np.deg2rad(p.axis_misalignment_deg[k]), rng)
@@ -64,7 +81,7 @@ def perturbed_chain(chain: Chain, plant=None, seed: int = 0):
                 rotor_inertia=j.rotor_inertia * (1 + p.rotor_inertia_error[k]),
             )
         )
-        ripple.append((p.ripple_amplitude[k], p.ripple_periods[k], phase))  # sin(P q): P per rev
+        ripple.append((amplitudes[k], p.ripple_periods[k], phase))  # sin(P q): P per rev
     if p.payload_mass > 0:  # a point mass at the tool, carried by the last link
         where = np.asarray(chain.tool_xyz, float) + np.asarray(p.payload_com, float)
         joints[-1] = replace(joints[-1], link=with_point_mass(joints[-1].link, p.payload_mass, where))
