@@ -24,6 +24,22 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
     signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
+def site_config() -> dict:
+    """The docs site's mkdocs.yml, as data."""
+    import yaml
+
+    return yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
+
+
+def nav_pages(entry) -> list[str]:
+    """The page files under one entry of mkdocs.yml's nav (a page, a list or a titled section)."""
+    if isinstance(entry, str):
+        return [entry]
+    if isinstance(entry, list):
+        return [p for e in entry for p in nav_pages(e)]
+    return [p for value in entry.values() for p in nav_pages(value)]
+
+
 # the smallest C library the build and cache tests compile: answer() returns 42
 ANSWER_SOURCE = "int answer(void);\nint answer(void) { return 42; }\n"
 

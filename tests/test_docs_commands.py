@@ -30,8 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
-import yaml
-from conftest import ROOT, needs_target
+from conftest import ROOT, nav_pages, needs_target, site_config
 
 COMMAND_LANGS = {"sh", "bash", "shell"}
 #: a line starting with one of these is a command, and belongs in a command block
@@ -77,16 +76,8 @@ class Block:
         return text
 
 
-def _nav_pages(section) -> list[str]:
-    if isinstance(section, str):
-        return [section]
-    if isinstance(section, list):
-        return [p for entry in section for p in _nav_pages(entry)]
-    return [p for value in section.values() for p in _nav_pages(value)]
-
-
-NAV = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))["nav"]
-PAGES = [p for item in NAV for name, v in item.items() if name in ("Tutorials", "How-to guides") for p in _nav_pages(v)]
+NAV = site_config()["nav"]
+PAGES = [p for item in NAV for name, v in item.items() if name in ("Tutorials", "How-to guides") for p in nav_pages(v)]
 
 
 def parse(page: str) -> list[Block]:

@@ -7,21 +7,10 @@ import re
 
 import pytest
 import yaml
-from conftest import ROOT
+from conftest import ROOT, nav_pages, site_config
 
-SITE = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
-
-
-def _pages(section) -> list[str]:
-    """The page files under one entry of mkdocs.yml's nav."""
-    if isinstance(section, str):
-        return [section]
-    if isinstance(section, list):
-        return [p for entry in section for p in _pages(entry)]
-    return [p for value in section.values() for p in _pages(value)]
-
-
-SECTIONS = {name: _pages(entries) for item in SITE["nav"] for name, entries in item.items() if name != "Home"}
+SITE = site_config()
+SECTIONS = {name: nav_pages(entries) for item in SITE["nav"] for name, entries in item.items() if name != "Home"}
 
 
 @pytest.mark.parametrize("section", sorted(SECTIONS))

@@ -34,8 +34,7 @@ RIPPLE_SHARE = 0.2
 def ripple_amplitudes(chain: Chain, plant) -> list[float]:
     """Per joint, the amplitude A of the ripple f_pos (N m, motor side): `plant.ripple_amplitude`
     where the configuration writes it, else RIPPLE_SHARE x the joint's nominal f_c."""
-    written = getattr(plant, "written", None)  # a section from a file, or a stand-in that sets every key
-    if written is None or "ripple_amplitude" in written:
+    if "ripple_amplitude" in plant.written:
         return [float(a) for a in plant.ripple_amplitude]
     return [RIPPLE_SHARE * j.friction.coulomb for j in chain.joints]
 

@@ -17,7 +17,7 @@ RK4_REACH = 2.0
 RATE_POSTURES = 8
 
 
-#: fastest modes already known, by the designed chain's design key (a design read from the cache)
+#: fastest modes already known, by the designed chain's design key (computed, or read from the design cache)
 _KNOWN: dict[str, float] = {}
 
 
@@ -32,8 +32,10 @@ def fastest_mode(chain: Chain) -> float:
     simulation's human."""
     from mrmgen.design import design_key
 
-    known = _KNOWN.get(design_key(chain))
-    return known if known is not None else _fastest_mode(chain)
+    key = design_key(chain)
+    if key not in _KNOWN:  # once per designed chain: the design cache's entry and the run both ask
+        _KNOWN[key] = _fastest_mode(chain)
+    return _KNOWN[key]
 
 
 def _fastest_mode(chain: Chain) -> float:
