@@ -320,6 +320,21 @@ def test_gains_predicted_unstable_need_allow_unstable(tmp_path):
     assert any("unstable" in w for w in manifest["warnings"])
 
 
+def test_a_refusal_names_the_written_gain_that_makes_the_loop_unstable():
+    """Eight times the design's intention rate is predicted unstable at every sample period down to
+    T_s / 100: the refusal names intention.rate, and a shorter period is not offered as the fix."""
+    d = design(with_overrides(load(EXAMPLE), {"intention": {"rate": 64.0}}))
+    why = d.refusal()
+    assert why is not None and d.prediction.largest_stable_sample_period_s == 0.0, why
+    assert "leaving intention.rate out" in why and "sample_period <=" not in why, why
+    assert "at every sample period down to 1e-05 s" in why, why
+    # where a shorter period does hold the written gains, it is offered with its bound
+    d = design(with_overrides(load(EXAMPLE), {"controller": {"k_g1": [40.0, 40.0]}}))
+    why = d.refusal()
+    assert why is not None and d.prediction.largest_stable_sample_period_s > 0.0, why
+    assert "controller.sample_period <=" in why and "leaving controller.k_g1 out" in why, why
+
+
 def test_design_json_holds_the_contract(tmp_path):
     r = run_cli("design", EXAMPLE, "--json", "--set", "controller.sample_period=0.0005")
     assert r.returncode == 0, r.stderr

@@ -123,21 +123,26 @@ class ControllerDesign:
 
 
 def unstable_message(d: ControllerDesign) -> str:
+    from mrmgen.design.stability import TS_RANGE
+
     p = d.prediction
     c = d.designed.controller
-    given = [k for k, g in d.gains.items() if g.source == "given" and k.startswith("controller.")]
-    fixes = [
-        f"controller.sample_period <= {p.largest_stable_sample_period_s:.3g}"
-        if p.largest_stable_sample_period_s > 0
-        else "a shorter controller.sample_period"
-    ]
+    # every gain the file writes, the intention's rate too (eight times the design's is unstable
+    # at any T_s: naming only the period and the motors sent users to the wrong key)
+    given = sorted(k for k, g in d.gains.items() if g.source == "given")
+    fixes = []
+    if p.largest_stable_sample_period_s > 0:
+        fixes.append(f"controller.sample_period <= {p.largest_stable_sample_period_s:.3g}")
     if given:
         fixes.append("leaving " + ", ".join(given) + " out (then designed)")
     fixes.append("larger joints[].rotor_inertia or gear_ratio (the motors' reflected inertia)")
+    # not even T_s / 100 holds the gains: then a shorter period is no fix
+    shortest = TS_RANGE[0] * c.sample_period
+    everywhere = f", and at every sample period down to {shortest:g} s" if p.largest_stable_sample_period_s <= 0 else ""
     return (
         f"controller.sample_period = {c.sample_period:g} s: the predicted sampled loop of controller and arm is "
         f"unstable (spectral radius {p.spectral_radius:.6g} > 1 at the posture "
-        f"{[round(x, 3) for x in p.worst_posture]} rad, docs/design.md); fix: "
+        f"{[round(x, 3) for x in p.worst_posture]} rad{everywhere}, docs/design.md); fix: "
         + "; ".join(fixes)
         + " (or --allow-unstable to run them anyway)"
     )
