@@ -207,7 +207,7 @@ def test_mujoco_right_hand_side_is_the_reference_plants(path, n, seed):
     for _ in range(3):
         q, qd, tau, t = rng.uniform(-2, 2, n), rng.normal(size=n), 0.1 * rng.normal(size=n), rng.uniform(0, 5)
         qdd, tau_c, f, x, xd, x_hd = reference.accel_reference(t, q, qd, tau)
-        plant.data.qpos[:], plant.data.qvel[:], plant.data.ctrl[:] = q, qd, tau
+        plant.data.qpos[:], plant.data.qvel[:], plant.tau[:] = q, qd, tau  # sense() holds plant.tau
         out = plant.sense(t)
         for got, want in zip(np.split(out, [n, 2 * n, 2 * n + 3, 2 * n + 6, 2 * n + 9]), (tau_c, qdd, f, x, xd, x_hd)):
             assert _relative(got, want) < 1e-12

@@ -15,7 +15,8 @@ from mrmgen.config import load, with_overrides
 from mrmgen.dynamics.pinocchio_model import build_pinocchio, mass_matrix, nonlinear_effects
 from mrmgen.runtime.simulation.compiled_plant import CompiledPlant
 from mrmgen.runtime.simulation.perturb import perturbed_chain
-from mrmgen.runtime.simulation.plant import Plant, sense_layout
+from mrmgen.runtime.simulation.plant import Plant
+from mrmgen.runtime.simulation.plant_layout import sense_layout
 from mrmgen.runtime.testdata.chains import random_chain
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc")

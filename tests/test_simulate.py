@@ -24,8 +24,10 @@ from mrmgen.runtime.simulation.human import smooth_start
 from mrmgen.runtime.simulation.metrics import ACCEPT_FORCE_RATIO, ACCEPT_INTENTION_RATIO, metrics
 from mrmgen.runtime.simulation.outdir import MARKER
 from mrmgen.runtime.simulation.perturb import perturbed_chain
-from mrmgen.runtime.simulation.plant import Plant, sense_layout
+from mrmgen.runtime.simulation.plant import Plant
+from mrmgen.runtime.simulation.plant_layout import sense_layout
 from mrmgen.runtime.simulation.simulate import run, simulate
+from mrmgen.runtime.testdata.chains import random_chain
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="needs gcc")
 
@@ -161,6 +163,24 @@ def test_halving_the_step_changes_the_trajectory_by_less_than_the_tolerance(chai
     assert d(4, 8, "q") < 1e-8 and d(4, 8, "qd") < 1e-6
     assert d(4, 8, "tau") < 1e-6 and d(4, 8, "force") < 1e-5
     assert d(2, 4, "q") / d(4, 8, "q") > 8  # fourth order, not a plateau
+
+
+@pytest.mark.parametrize("engine, compiled", [("mrmgen", True), ("mrmgen", False), ("mujoco", True)])
+def test_a_run_starts_with_the_arm_held_at_rest(engine, compiled):
+    """At t = 0 the arm rests at q0, held until the controller's first command (start.py): the
+    acceleration the sensor sees is zero and the torque sensor reads the static load, g(q0) of the
+    true chain, on each plant the loops run."""
+    from mrmgen.runtime.simulation.simulate import _plant
+
+    chain = random_chain(3, 1)
+    q0 = np.array(chain.simulation.initial_position, float)
+    pl = _plant(chain, q0, 0, 8, engine, compiled, "c")
+    lay = sense_layout(chain.n)
+    out = pl.sense(0.0).copy()
+    g = rnea(pm.build_pinocchio(pl.true_chain), q0, np.zeros(3), np.zeros(3))
+    assert np.max(np.abs(out[lay["qdd"]])) < 1e-9 * np.max(np.abs(g)), out[lay["qdd"]]
+    assert np.allclose(out[lay["tau_c"]], g, rtol=1e-9, atol=1e-12), (out[lay["tau_c"]], g)
+    assert np.max(np.abs(g)) > 0.1  # a load to hold: the check is not of an arm that needs none
 
 
 def test_smooth_start_and_intended_motion(chain):

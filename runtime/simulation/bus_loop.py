@@ -29,7 +29,7 @@ import numpy as np
 
 from mrmgen.buses import bus_budget, timeout_periods, timeout_s
 from mrmgen.runtime.progress import progress_bar
-from mrmgen.runtime.simulation.plant import sense_layout
+from mrmgen.runtime.simulation.plant_layout import sense_layout
 from mrmgen.status import NODE_STATUS
 
 BUS_STREAM = 2  # default_rng([seed, BUS_STREAM]): the drifts, jitter and losses of a seed

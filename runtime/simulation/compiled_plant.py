@@ -277,8 +277,7 @@ class CompiledPlant:
         c.w1 = w1.ctypes.data_as(_D)
         noise = np.ascontiguousarray(noise, float)
         assert noise.shape == (N, 3 * n + 3)
-        meas = np.zeros(3 * n + 3)
-        self.tau[:] = 0.0
+        meas = np.zeros(3 * n + 3)  # the held torque self.tau starts as reset() or start.hold_at_rest left it
         bounds = np.linspace(0, N, 101 if progress else 2).round().astype(int)
         args = (weight_every, noise.ctypes.data_as(_D), self._tau_p, self._out_p, meas.ctypes.data_as(_D))
         for k0, k1 in zip(bounds[:-1], bounds[1:]):

@@ -215,6 +215,7 @@ class MujocoPlant:
         self.t = t
         d.time = t
         self._install(self._callback)  # the process's one mjcb_passive: ours again, if another took it
+        d.ctrl[:] = self.tau  # the torque held over the period that just ended (start.py sets it at t = 0)
         self._forward(self.model, d)
         u, out, qacc = d.userdata, self.out, d.qacc
         out[:n] = u[self._motor] - self.armature * qacc

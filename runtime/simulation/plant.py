@@ -50,14 +50,6 @@ from mrmgen.runtime.simulation.human import Human
 from mrmgen.runtime.simulation.perturb import friction_drift, friction_scale, perturbed_chain
 from mrmgen.runtime.simulation.plant_kernel import DoubleArray, PlantStruct, kernel_library
 
-
-def sense_layout(n: int) -> dict[str, slice]:
-    """Where Plant.sense() puts each reading in its vector: tau_c (n), qdd (n), f, x, xd, x_hd (3 each)."""
-    sizes = (("tau_c", n), ("qdd", n), ("f", 3), ("x", 3), ("xd", 3), ("x_hd", 3))
-    starts = np.cumsum([0] + [m for _, m in sizes])
-    return {k: slice(int(a), int(a) + m) for (k, m), a in zip(sizes, starts)}
-
-
 # ----------------------------------------------------------------------------- the plant
 
 

@@ -34,6 +34,7 @@ from mrmgen.runtime.simulation.compiled_plant import CompiledPlant, kernel_libra
 from mrmgen.runtime.simulation.metrics import metrics, warm_up
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
 from mrmgen.runtime.simulation.sensors import sensor_errors
+from mrmgen.runtime.simulation.start import hold_at_rest
 from mrmgen.runtime.simulation.stiffness import substeps_needed
 from mrmgen.runtime.switches import switches_off
 from mrmgen.soundness import simulation_steps_problem
@@ -213,15 +214,19 @@ def _plant(
     chain: Chain, q0, seed: int, substeps, engine: str, compiled: bool, backend: str
 ) -> Plant | CompiledPlant | MujocoPlant:
     """The true plant the loop integrates: MuJoCo's, the compiled one, or the reference."""
+    pl: Plant | CompiledPlant | MujocoPlant
     if engine == "mujoco":
         from mrmgen.runtime.simulation.mujoco_plant import MujocoPlant
 
-        return MujocoPlant(chain, q0, seed=seed, substeps=substeps)
-    if compiled:
-        return CompiledPlant(chain, q0, seed=seed, substeps=substeps)
-    from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
+        pl = MujocoPlant(chain, q0, seed=seed, substeps=substeps)
+    elif compiled:
+        pl = CompiledPlant(chain, q0, seed=seed, substeps=substeps)
+    else:
+        from mrmgen.runtime.simulation.plant import Plant  # Pinocchio from Python: imported for it only
 
-    return Plant(chain, q0, seed=seed, substeps=substeps, backend=backend)
+        pl = Plant(chain, q0, seed=seed, substeps=substeps, backend=backend)
+    hold_at_rest(pl)  # the arm held at rest until the first command (start.py)
+    return pl
 
 
 def _periods(duration: float, ts: float, n: int) -> int:
@@ -266,7 +271,7 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     wn = (N + weight_every - 1) // weight_every
     has_w2 = getattr(ctrl, "W2", None) is not None
     W2 = np.zeros((wn, n, 25)) if has_w2 else np.zeros((0, n, 25))
-    from mrmgen.runtime.simulation.plant import sense_layout
+    from mrmgen.runtime.simulation.plant_layout import sense_layout
 
     bar = progress_bar(N, f"simulate {pl.chain.name} ({ctrl.kind})", shown, unit="period")
     out = pl.sense(0.0)

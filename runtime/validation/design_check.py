@@ -35,12 +35,15 @@ class Response:
 
 def _compiled_run(chain: Chain, dq, steps: int, substeps: int) -> tuple[np.ndarray, np.ndarray]:
     from mrmgen.runtime.ccontroller import cached_c_controller
-    from mrmgen.runtime.simulation.plant import Plant, sense_layout
+    from mrmgen.runtime.simulation.plant import Plant
+    from mrmgen.runtime.simulation.plant_layout import sense_layout
+    from mrmgen.runtime.simulation.start import hold_at_rest
 
     n = chain.n
     q0 = np.array(chain.simulation.initial_position, float)
     pl = Plant(chain, q0, seed=0, substeps=substeps)
     ctrl = cached_c_controller(chain, q0)
+    hold_at_rest(pl)  # as a simulation starts: the torque that holds the arm at q0 (the map's rest)
     pl.set_state(q0 + dq, np.zeros(n))
     lay = sense_layout(n)
     qs, taus = [], []
