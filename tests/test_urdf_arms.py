@@ -35,11 +35,22 @@ ARMS = {
     # 7 finger joints of 13 mN m each: a fixed 2 mN m ripple (the plant's default before it
     # scaled with f_c) left its intention error at 0.169 of the motion
     "tiago_index": ("tiago_description/robots/tiago.urdf", "arm_7_link", "hand_index_flex_3_link", None),
+    # 6 leg joints, the pitches carrying a third of their limits: started at zero torque, the arm
+    # dropped and the jolt took the hip yaw's torque to 5.5 times what its task needs
+    "romeo_leg": ("romeo_description/urdf/romeo.urdf", "base_link", "l_ankle", None),
+    # 2 finger joints: the rule's gains hold it (0.096 of the motion), the search's most robust set
+    # (the impedance 8 times slower, the intention rate a quarter) did not (0.35)
+    "g1_index": (
+        "g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf",
+        "left_wrist_yaw_link",
+        "left_hand_index_1_link",
+        None,
+    ),
 }
 # s: the 2 s motion ramp, then the criteria's windows (from T/3 and the last fifth). The UR10's
 # slowed impedance (docs/design.md) needs the paper's 30 s: its intention error is 0.127 of
 # the motion over 8 s, 0.075 over 30 s.
-DURATION = {"ur10": 30.0, "tiago_index": 30.0}
+DURATION = {"ur10": 30.0, "tiago_index": 30.0, "g1_index": 30.0}
 
 
 @pytest.mark.slow

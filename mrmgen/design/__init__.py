@@ -216,8 +216,11 @@ def _gain_design(chain: Chain, pc, search: bool) -> _GainDesign:
         s = np.sqrt(np.asarray(designed.controller.impedance_inertia, float) / rules.BASE_IMPEDANCE[0])
         im_beta = np.array([j.rotor_inertia * j.gear_ratio for j in chain.joints])
         fam = gain_search.Family(base, np.maximum(s, 1.0), free, rules.INNER_RATE_MAX * im_beta / c.sample_period)
-        radii = sorted(a.radii(base), reverse=True)
-        worst = list(dict.fromkeys([0] + [k for _, k in radii]))[: gain_search.SEARCH_POSTURES]
+        # the postures closest to instability at T_s and at the margin asked (not always the same)
+        at_ts = [k for _, k in sorted(a.radii(base), reverse=True)]
+        at_margin = [k for _, k in sorted(a.radii(base.with_(ts=gain_search.MIN_MARGIN * base.ts)), reverse=True)]
+        n = gain_search.SEARCH_POSTURES
+        worst = list(dict.fromkeys([0] + at_ts[:n] + at_margin[:n]))
         best = gain_search.search(a, fam, worst)
         if (best.slow, best.gain, best.rate) != (1.0, 1.0, 1.0):
             candidate = _searched(designed, fam.gains(best.slow, best.gain, best.rate), free, best)

@@ -35,8 +35,9 @@ FORCE_TARGET = 0.15
 SLOW = (0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 GAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)
 RATE = (0.0625, 0.125, 0.25, 0.5, 1.0, 1.5, 2.0)
-#: postures the search evaluates (the rule's worst, and the zero posture); all are checked at the end
-SEARCH_POSTURES = 3
+#: postures the search evaluates: the workspace's first (the zero posture, where regular) and, at
+#: T_s and at MIN_MARGIN x T_s, this many closest to instability; all are checked at the end
+SEARCH_POSTURES = 2
 
 
 @dataclass(frozen=True)
@@ -49,9 +50,14 @@ class Candidate:
     intention: float
     force: float
 
+    def departure(self) -> float:
+        """How far from the rule's gains: the factors' logarithms, summed."""
+        return float(sum(abs(np.log(f)) for f in (self.slow, self.gain, self.rate)))
+
     def score(self) -> tuple:
         ok = self.intention <= INTENTION_TARGET and self.force <= FORCE_TARGET
-        return (self.stable, ok, self.robustness if ok else 0.0, -self.intention, -abs(np.log(self.slow)))
+        enough = ok and self.robustness >= MIN_MARGIN
+        return (self.stable, ok, enough, -self.departure() if enough else 0.0, -self.intention)
 
 
 class Family:
