@@ -6,12 +6,14 @@ The family is the rule's, scaled: the impedance's slow-down s by `slow` (M_d = 0
 C_d = 2 s, G_d kept: the target's damping ratio and static stiffness kept), K_g1 by `gain` (the
 adaptation gain and the fuzzy output scale follow it, as in the rule), intention.rate by `rate`.
 Each factor is searched on a grid, one at a time (coordinate search, two rounds), on the
-postures where the rule's gains were closest to instability; the result is checked on every
-posture. A set's robustness is the longest of the periods ROBUSTNESS x T_s at which it stays
-stable (the controller re-discretised, the gains held). The choice: stable first; among stable
-sets that meet the performance targets (INTENTION_TARGET, FORCE_TARGET), the most robust, and of
-equally robust ones the one predicted to follow the human best; else the stable set with the
-smallest predicted intention error.
+postures where the rule's gains were closest to instability at T_s and at MIN_MARGIN x T_s; the
+result is checked on every posture. A set's robustness is the longest of the periods
+ROBUSTNESS x T_s at which it stays stable (the controller re-discretised, the gains held). The
+choice: stable first; among stable sets that meet the performance targets (INTENTION_TARGET,
+FORCE_TARGET) and the margin MIN_MARGIN, the one closest to the rule (`Candidate.departure`), and
+of equally close ones the one predicted to follow the human best; else the stable set with the
+smallest predicted intention error. Closest, not most robust: the linear model cannot see
+friction, and the most robust sets (slowed eight times) failed small arms it predicted to follow.
 """
 
 from __future__ import annotations
