@@ -320,6 +320,19 @@ def test_gains_predicted_unstable_need_allow_unstable(tmp_path):
     assert any("unstable" in w for w in manifest["warnings"])
 
 
+def test_the_search_prefers_the_set_closest_to_the_rule_that_has_the_margin():
+    """Of two stable sets that meet the targets and the margin, the nearer the rule wins however
+    robust the other; a set without the margin loses to one with it; an unstable one to any."""
+    from mrmgen.design.search import MIN_MARGIN, Candidate
+
+    near = Candidate(1.0, 1.0, 0.25, True, MIN_MARGIN, 0.03, 0.01)
+    robust = Candidate(8.0, 0.5, 0.25, True, 4.0, 0.01, 0.01)
+    thin = Candidate(1.0, 1.0, 1.0, True, 1.0, 0.02, 0.01)
+    unstable = Candidate(1.0, 1.0, 1.0, False, 1.0, float("inf"), float("inf"))
+    assert near.departure() < robust.departure()
+    assert near.score() > robust.score() > thin.score() > unstable.score()
+
+
 def test_a_refusal_names_the_written_gain_that_makes_the_loop_unstable():
     """Eight times the design's intention rate is predicted unstable at every sample period down to
     T_s / 100: the refusal names intention.rate, and a shorter period is not offered as the fix."""
