@@ -10,14 +10,19 @@ matrix (docs/design.md keeps the table).
 (in the controller's model and the plant alike): the loop the linearised map describes, which
 leaves the friction relay out; against it the prediction's conservative cases show their cause.
 
-Predicted: the linearised loop (mrmgen.design.loop) at the postures the experiment visits, with
+Predicted: the linearised loop (mrmgen.design.loop) at the postures the arm takes on the experiment's
+path (workspace.arm_path: the controller's inverse kinematics along the intended tool path), with
 the configured gains: stable with the margin the design asks of its own gains (the largest stable
 T_s at least MIN_MARGIN x T_s), stable on a thin margin (what the design does not use: it searches
 instead), or unstable. Simulated "diverged": the plant diverged, a status error, the command at
 its rate limit in more than 5 % of the periods (the verdict's oscillation sign) or of the periods
 of some 0.5 s window (a burst: the verdict's `oscillation_onset_s`), or an intention estimate off
-by more than the motion itself (the estimator's loop unstable). The prediction is of the free loop:
-configurations with contact (a [scene], MuJoCo's) are left out.
+by more than the motion itself (the estimator's loop unstable). Not the verdict's torque
+criterion: a loop predicted stable everywhere along the arm's path (the b1-z1 leg with eight
+times the intention rate, its largest radius 0.99957) bursts at the motion's turn, where the
+friction's relay, which the linearisation leaves out, reverses, to 7 times what its task needs.
+The prediction is of the free loop: configurations with contact (a [scene], MuJoCo's) are left
+out.
 """
 
 from __future__ import annotations
@@ -88,16 +93,16 @@ def configurations(quick: bool, relay: bool = True) -> list[tuple[str, object]]:
 
 
 def predicted(chain) -> tuple[str, float, float]:
-    """ "stable", "thin" or "unstable" at the postures of the experiment's path (the gains as
+    """ "stable", "thin" or "unstable" at the postures of the arm's path (the gains as
     configured; "thin": stable, but below the design's MIN_MARGIN), the radius and the margin."""
     from mrmgen.design import ensure_designed
     from mrmgen.design.loop import Gains
     from mrmgen.design.search import MIN_MARGIN
     from mrmgen.design.stability import NEUTRAL, Analysis
-    from mrmgen.design.workspace import intended_path
+    from mrmgen.design.workspace import arm_path
 
     chain = ensure_designed(chain)
-    _, path = intended_path(chain)
+    _, path = arm_path(chain)  # where the arm goes, not the human's joint path (a redundant arm's differ)
     a = Analysis(chain, path[::6])
     gains = Gains.of(chain)
     rho = max(r for r, _ in a.radii(gains))

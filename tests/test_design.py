@@ -320,6 +320,24 @@ def test_gains_predicted_unstable_need_allow_unstable(tmp_path):
     assert any("unstable" in w for w in manifest["warnings"])
 
 
+def test_the_arm_path_is_where_the_simulated_redundant_arm_goes():
+    """On a redundant chain the arm reaches the human's intended points in postures of its own (the
+    inverse kinematics' posture pull), not the intended joint path q_H: workspace.arm_path predicts
+    them, checked against the simulated loop at the path's instants."""
+    from mrmgen.design.workspace import arm_path, intended_path
+    from mrmgen.runtime.testdata.chains import random_chain
+
+    chain = ensure_designed(random_chain(5, 2))
+    t, arm = arm_path(chain)
+    _, intended = intended_path(chain)
+    tr = run(chain, controller="c", duration=float(t[-1]) + 0.01, seed=0)
+    k = np.round(t / chain.controller.sample_period).astype(int)
+    sim = tr.q[k]
+    off_arm = np.max(np.abs(sim - arm)[len(t) // 4 :])
+    off_intended = np.max(np.abs(sim - intended)[len(t) // 4 :])
+    assert off_arm < 0.05 and off_arm < 0.25 * off_intended, (off_arm, off_intended)
+
+
 def test_the_search_prefers_the_set_closest_to_the_rule_that_has_the_margin():
     """Of two stable sets that meet the targets and the margin, the nearer the rule wins however
     robust the other; a set without the margin loses to one with it; an unstable one to any."""
