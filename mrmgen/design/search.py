@@ -37,8 +37,8 @@ FORCE_TARGET = 0.15
 SLOW = (0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 GAIN = (0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)
 RATE = (0.0625, 0.125, 0.25, 0.5, 1.0, 1.5, 2.0)
-#: postures the search evaluates: the workspace's first (the zero posture, where regular) and, at
-#: T_s and at MIN_MARGIN x T_s, this many closest to instability; all are checked at the end
+#: postures the search evaluates: the workspace's first (the zero posture) and, at T_s and at
+#: MIN_MARGIN x T_s, this many closest to instability; all are checked at the end
 SEARCH_POSTURES = 2
 
 
