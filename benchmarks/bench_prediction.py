@@ -11,7 +11,7 @@ matrix (docs/design.md keeps the table).
 leaves the friction relay out; against it the prediction's conservative cases show their cause.
 
 Predicted: the linearised loop (mrmgen.design.loop) at the postures the arm takes on the experiment's
-path (workspace.arm_path: the controller's inverse kinematics along the intended tool path), with
+path (design_check.arm_path: the controller's inverse kinematics along the intended tool path), with
 the configured gains: stable with the margin the design asks of its own gains (the largest stable
 T_s at least MIN_MARGIN x T_s), stable on a thin margin (what the design does not use: it searches
 instead), or unstable. Simulated "diverged": the plant diverged, a status error, the command at
@@ -99,7 +99,7 @@ def predicted(chain) -> tuple[str, float, float]:
     from mrmgen.design.loop import Gains
     from mrmgen.design.search import MIN_MARGIN
     from mrmgen.design.stability import NEUTRAL, Analysis
-    from mrmgen.design.workspace import arm_path
+    from mrmgen.runtime.validation.design_check import arm_path
 
     chain = ensure_designed(chain)
     _, path = arm_path(chain)  # where the arm goes, not the human's joint path (a redundant arm's differ)

@@ -155,7 +155,7 @@ class ReferenceController(FlagSwitches):
         self.status = status
         return np.zeros(self.n), status
 
-    def _ik_step(self, x, q):
+    def ik_step(self, x, q):
         """dq = J^T (J J^T + lambda I)^-1 r, r = x - fk(q), eq. (24); lambda grows with |r|; a
         redundant chain (n > 3) adds k N (q_rest - q), N = I - J^T (J J^T + lambda I)^-1 J."""
         J = self.model.jacobian(q)
@@ -205,7 +205,7 @@ class ReferenceController(FlagSwitches):
             # 3. inverse kinematics, warm-started
             q_t = self.q_t.copy()
             for _ in range(self.ik_iterations):
-                q_t = self._ik_step(x_hd, q_t)
+                q_t = self.ik_step(x_hd, q_t)
             # 4. reference filter, 5. filtered interaction torque
             xs = self.rf_A @ np.vstack([self.q_d, self.qd_d]) + self.rf_B[:, None] * q_t
             q_d, qd_d = xs[0], xs[1]

@@ -322,10 +322,11 @@ def test_gains_predicted_unstable_need_allow_unstable(tmp_path):
 
 def test_the_arm_path_is_where_the_simulated_redundant_arm_goes():
     """On a redundant chain the arm reaches the human's intended points in postures of its own (the
-    inverse kinematics' posture pull), not the intended joint path q_H: workspace.arm_path predicts
+    inverse kinematics' posture pull), not the intended joint path q_H: design_check.arm_path predicts
     them, checked against the simulated loop at the path's instants."""
-    from mrmgen.design.workspace import arm_path, intended_path
+    from mrmgen.design.workspace import intended_path
     from mrmgen.runtime.testdata.chains import random_chain
+    from mrmgen.runtime.validation.design_check import arm_path
 
     chain = ensure_designed(random_chain(5, 2))
     t, arm = arm_path(chain)

@@ -5,12 +5,7 @@
   gains, and so the generated code, depend on the robot and the controller only;
 - the experiment's workspace: the path of the simulated human's intended motion, q_H(t) =
   q0 + s(t) A sin(2 pi nu t + phi) ([simulation] initial_position, [human]), where the arm must be
-  able to hold itself and the design human's force (feasibility);
-- the arm's own path: the postures the controller's inverse kinematics (eq. 24) takes to follow the
-  intended tool point fk(q_H(t)). On a chain of at most three joints it is q_H itself; on a
-  redundant one the posture pull back to q0 keeps the self-motion near the start, so the arm
-  reaches the human's points in postures other than q_H's (the Panda's intended path has every
-  joint at 0.25 rad at its turn, where the arm's own has them between 0.41 and 0.59).
+  able to hold itself and the design human's force (feasibility).
 """
 
 from __future__ import annotations
@@ -65,36 +60,6 @@ def intended_path(chain: Chain, samples: int = PATH_SAMPLES) -> tuple[np.ndarray
     t = np.linspace(0.0, h.ramp_time + period, samples)
     s = smooth_start(t, h.ramp_time)[:, None]
     return t, q0 + s * amp * np.sin(2 * math.pi * nu * t[:, None] + phase)
-
-
-#: damped least-squares steps per path sample at most, and the step size at which they stop (rad)
-IK_STEPS, IK_TOLERANCE = 200, 1e-10
-
-
-def arm_path(chain: Chain, samples: int = PATH_SAMPLES) -> tuple[np.ndarray, np.ndarray]:
-    """(t, q(t)): the postures the controller's inverse kinematics (eq. 24, its ik_damping and
-    ik_posture_gain; the residual's extra damping only slows the steps) reaches for the intended
-    tool point fk(q_H(t)) of `intended_path`, each warm-started from the last, converged."""
-    t, path = intended_path(chain, samples)
-    n = chain.n
-    if n <= 3:  # no self-motion: the solution the controller converges to is q_H
-        return t, path
-    from mrmgen.dynamics.pinocchio_model import build_pinocchio, fk, jacobian
-
-    pc, c = build_pinocchio(chain), chain.controller
-    q0 = np.array(chain.simulation.initial_position, float)
-    q, out = q0.copy(), []
-    for qh in path:
-        x = fk(pc, qh)
-        for _ in range(IK_STEPS):
-            J = jacobian(pc, q)
-            A = np.linalg.inv(J @ J.T + c.ik_damping * np.eye(3))
-            step = J.T @ A @ (x - fk(pc, q)) + c.ik_posture_gain * (np.eye(n) - J.T @ A @ J) @ (q0 - q)
-            q = q + step
-            if np.max(np.abs(step)) < IK_TOLERANCE:
-                break
-        out.append(q.copy())
-    return t, np.array(out)
 
 
 def intended_speed(chain: Chain) -> np.ndarray:

@@ -2,7 +2,13 @@
 controller, compiled, with the simulation's plant (runtime/simulation/plant.py), both started at
 rest at the same posture. A small displacement of the plant's joints is applied to one of two
 otherwise equal runs; their difference, period by period, is the loop's response to it, which
-the one-period map must reproduce (docs/design.md, "Checked against the loop")."""
+the one-period map must reproduce (docs/design.md, "Checked against the loop").
+
+And the postures to predict the experiment's loop at (`arm_path`): those the controller's inverse
+kinematics (eq. 24) takes to follow the intended tool point fk(q_H(t)). On a chain of at most three
+joints they are q_H itself; on a redundant one the posture pull back to q0 keeps the self-motion
+near the start, so the arm reaches the human's points in postures of its own (the Panda's intended
+path has every joint at 0.25 rad at its turn, where the arm's own has them between 0.41 and 0.59)."""
 
 from __future__ import annotations
 
@@ -13,6 +19,7 @@ import numpy as np
 from mrmgen.config import Chain
 from mrmgen.design import ensure_designed
 from mrmgen.design.loop import Arm, Gains, linear_loop, posture, sampled_plant, slices
+from mrmgen.design.workspace import PATH_SAMPLES, intended_path
 from mrmgen.dynamics.pinocchio_model import build_pinocchio
 
 
@@ -78,3 +85,30 @@ def impulse_response(chain: Chain, dq, steps: int = 400, substeps: int = 8) -> R
         X = lp.Phi @ X
         mt.append(X[sl["tau_prev"]].copy())  # the torque commanded in that period
     return Response(q - base_q, np.array(mq), tau - base_tau, np.array(mt))
+
+
+#: inverse-kinematics steps per path sample at most, and the step at which they stop (rad)
+IK_STEPS, IK_TOLERANCE = 200, 1e-10
+
+
+def arm_path(chain: Chain, samples: int = PATH_SAMPLES) -> tuple[np.ndarray, np.ndarray]:
+    """(t, q(t)): the postures the controller's inverse kinematics (the reference controller's
+    step of eq. 24) converges to for the intended tool point fk(q_H(t)) of `intended_path`, each
+    warm-started from the last (module docstring)."""
+    from mrmgen.runtime.controller import ReferenceController
+
+    chain = ensure_designed(chain)
+    t, path = intended_path(chain, samples)
+    if chain.n <= 3:  # no self-motion: the solution the controller converges to is q_H
+        return t, path
+    q0 = np.array(chain.simulation.initial_position, float)
+    ctrl = ReferenceController(chain, q0)  # its posture pull goes back to q0
+    q, out = q0.copy(), []
+    for qh in path:
+        x = ctrl.model.fk(qh)
+        for _ in range(IK_STEPS):
+            q, last = ctrl.ik_step(x, q), q
+            if np.max(np.abs(q - last)) < IK_TOLERANCE:
+                break
+        out.append(q)
+    return t, np.array(out)
