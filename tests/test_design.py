@@ -339,6 +339,37 @@ def test_the_arm_path_is_where_the_simulated_redundant_arm_goes():
     assert off_arm < 0.05 and off_arm < 0.25 * off_intended, (off_arm, off_intended)
 
 
+def _paper_at_eight_times_the_intention_rate():
+    return ensure_designed(with_overrides(load(EXAMPLE), {"intention": {"rate": 64.0}}))
+
+
+def test_the_real_loop_at_rest_is_the_designs_map():
+    """The real loop (reference controller and simulated plant) linearised by central differences
+    at t = 0 has the radius the design predicts at q0: here an unstable one (the perturbed plant
+    the run integrates is not the nominal chain the design takes: 1e-3 apart)."""
+    from mrmgen.runtime.validation.loop_jacobian import local_loops
+
+    chain = _paper_at_eight_times_the_intention_rate()
+    (real,) = local_loops(chain, [0.0])
+    q0 = np.array(chain.simulation.initial_position, float)
+    predicted = max(r for r, _ in Analysis(chain, [q0]).radii(Gains.of(chain)))
+    assert predicted > 1.01 and abs(real.radius - predicted) < 1e-3, (real.radius, predicted)
+
+
+def test_the_learned_intention_weights_end_the_start_burst():
+    """Why the paper's example at eight times the intention rate bursts at the start and then holds
+    (docs/design.md): by t = 2 s the estimate has learned a W1 whose shape, which the design's map
+    (W1 uniform) leaves out, makes the loop stable; put W1 back to uniform at the same state and it
+    is unstable again."""
+    from mrmgen.runtime.validation.loop_jacobian import local_loops
+
+    chain = _paper_at_eight_times_the_intention_rate()
+    (learned,) = local_loops(chain, [2.0])
+    (uniform,) = local_loops(chain, [2.0], reset=("w1",))
+    assert learned.radius < 1.0 + 1e-6 < 1.01 < uniform.radius, (learned.radius, uniform.radius)
+    assert any(name.startswith("qd") for name, _ in uniform.mode(3)), uniform.mode(3)
+
+
 def test_the_search_prefers_the_set_closest_to_the_rule_that_has_the_margin():
     """Of two stable sets that meet the targets and the margin, the nearer the rule wins however
     robust the other; a set without the margin loses to one with it; an unstable one to any."""

@@ -50,7 +50,8 @@ DESIGN_HUMAN = (200.0, 10.0)
 class Gains:
     """The controller's numbers that enter the linearised loop: per-joint arrays of n, and the
     scalars of the step. `fuzzy_slope`: W2 of the linearisation as a fraction of W2_0 (1: the
-    start of a run, Table I; 0: where the sigma modification leaves it)."""
+    start of a run, Table I; 0: where the sigma modification leaves it), one for all joints or
+    one per joint."""
 
     ts: float
     k_g1: np.ndarray
@@ -69,7 +70,7 @@ class Gains:
     ik_damping: float
     ik_posture: float
     motor_path: bool
-    fuzzy_slope: float = 1.0
+    fuzzy_slope: float | np.ndarray = 1.0
 
     @classmethod
     def of(cls, chain: Chain) -> Gains:
