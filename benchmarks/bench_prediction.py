@@ -19,8 +19,10 @@ its rate limit in more than 5 % of the periods (the verdict's oscillation sign) 
 of some 0.5 s window (a burst: the verdict's `oscillation_onset_s`), or an intention estimate off
 by more than the motion itself (the estimator's loop unstable). Not the verdict's torque
 criterion: a loop predicted stable everywhere along the arm's path (the b1-z1 leg with eight
-times the intention rate, its largest radius 0.99957) bursts at the motion's turn, where the
-friction's relay, which the linearisation leaves out, reverses, to 7 times what its task needs.
+times the intention rate, its largest radius 0.99957) bursts at the motion's turn to 7 times
+what its task needs: there the real loop is unstable (radius 1.0034 at 7.0 s,
+benchmarks/local_loop.py), the tool being where the estimate's sets weigh more than at rest
+(docs/design.md, "Where the prediction and the loop part").
 The prediction is of the free loop: configurations with contact (a [scene], MuJoCo's) are left
 out.
 """
