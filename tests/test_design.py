@@ -370,6 +370,82 @@ def test_the_learned_intention_weights_end_the_start_burst():
     assert any(name.startswith("qd") for name, _ in uniform.mode(3)), uniform.mode(3)
 
 
+def _imported(tmp_path, rel: str, base: str, tip: str, **overrides):
+    """An arm of example-robot-data as import-urdf writes it, its designed gains written as given
+    (as benchmarks/bench_prediction.py builds its configurations), then `overrides`."""
+    from conftest import robot_file
+
+    from mrmgen.urdf import import_urdf, write_config
+
+    chain = load(write_config(import_urdf(robot_file(rel), base, tip), tmp_path / "arm.toml"))
+    given: dict[str, dict] = {"controller": {}, "intention": {}}
+    for key, g in design(chain).gains.items():
+        section, k = key.split(".", 1)
+        given[section][k] = list(g.value) if isinstance(g.value, tuple) else g.value
+    return ensure_designed(with_overrides(with_overrides(chain, given), overrides))
+
+
+def _without_coulomb(chain):
+    """The chain with no Coulomb or static friction: at qd = 0 their relay (the plant's steep
+    tanh) is what a finite difference sees, not the loop the map is of."""
+    from dataclasses import replace
+
+    joints = tuple(replace(j, friction=replace(j.friction, coulomb=0.0, static=0.0)) for j in chain.joints)
+    return replace(chain, joints=joints)
+
+
+def test_the_map_of_the_simulated_plant_is_the_real_loop(tmp_path):
+    """Given the plant the simulation integrates (its perturbed chain), the map is the real loop's:
+    the Panda with its 1 ms gains at 4 ms, at rest at a posture of its path, where the nominal
+    chain's map says 1.100 (a period-2 mode) and the perturbed plant's (30 % more viscous
+    friction, 10 % more rotor inertia, tilted axes) 1.008, as the real loop does."""
+    from mrmgen.runtime.simulation.perturb import perturbed_chain
+    from mrmgen.runtime.validation.loop_jacobian import local_loops
+
+    q = [0.424, 0.457, 0.537, 0.579, 0.477, 0.507, 0.499]
+    over = {"controller": {"sample_period": 0.004}, "simulation": {"initial_position": q}}
+    panda = ("panda_description/urdf/panda.urdf", "panda_link0", "panda_link7")
+    chain = _without_coulomb(_imported(tmp_path, *panda, **over))
+    true, _ = perturbed_chain(chain, chain.plant, int(chain.simulation.seed))
+    (real,) = local_loops(chain, [0.0])
+    nominal = max(r for r, _ in Analysis(chain, [np.array(q)]).radii(Gains.of(chain)))
+    simulated = max(r for r, _ in Analysis(chain, [np.array(q)], plant_chain=true).radii(Gains.of(chain)))
+    assert abs(simulated - real.radius) < 1e-5 < 0.05 < nominal - real.radius, (nominal, simulated, real.radius)
+
+
+def test_the_fuzzy_weights_decay_as_the_sigma_modification_says():
+    """What the run's map takes for W2 at time t, W2_0 exp(-lambda sigma t) per joint (eq. 36 with
+    z S1 small), is where the run's W2 is: its projection on W2_0 within 2 %."""
+    from mrmgen.dynamics.fuzzy import table_i_levels
+
+    chain = ensure_designed(load(EXAMPLE))
+    c = chain.controller
+    tr = run(chain, controller="c", duration=6.0, seed=0, weight_every=500)
+    w20 = np.array(c.output_scale)[:, None] * table_i_levels().ravel()[None, :]
+    share = np.sum(tr.w2 * w20, axis=2) / np.sum(w20 * w20, axis=1)
+    decay = np.exp(-np.outer(tr.w_t, np.array(c.adaptation_gain) * np.array(c.sigma)))
+    assert decay[-1].max() < 0.9 and np.max(np.abs(share - decay)) < 0.02, (share[-1], decay[-1])
+
+
+def test_the_runs_map_sees_the_instability_at_the_tool_point(tmp_path):
+    """The b1-z1 leg at eight times its intention rate bursts at its motion's turn. There the real
+    loop is unstable. The map at the start's point, the estimate's sets at the rest point,
+    misses it; the map at the run's point, the sets where the tool is, finds it."""
+    from mrmgen.design.stability import RunPoints
+    from mrmgen.runtime.validation.loop_jacobian import local_loops
+
+    rel = "b1_description/urdf/b1-z1.urdf"
+    base = _imported(tmp_path, rel, "base", "FL_calf")
+    chain = ensure_designed(with_overrides(base, {"intention": {"rate": 8 * base.intention.rate}}))
+    (real,) = local_loops(chain, [7.0])
+    a = Analysis(chain, [real.posture])
+    at_rest = max(r for r, _ in a.radii(Gains.of(chain)))
+    run_point = a.run_points([7.0], [real.velocity], chain.simulation.initial_position)
+    assert isinstance(run_point, RunPoints)
+    at_run = max(r for r, _ in a.radii(Gains.of(chain), run=run_point))
+    assert at_rest < 1.0 < at_run and real.radius > 1.001, (at_rest, at_run, real.radius)
+
+
 def test_the_search_prefers_the_set_closest_to_the_rule_that_has_the_margin():
     """Of two stable sets that meet the targets and the margin, the nearer the rule wins however
     robust the other; a set without the margin loses to one with it; an unstable one to any."""

@@ -51,7 +51,8 @@ class Gains:
     """The controller's numbers that enter the linearised loop: per-joint arrays of n, and the
     scalars of the step. `fuzzy_slope`: W2 of the linearisation as a fraction of W2_0 (1: the
     start of a run, Table I; 0: where the sigma modification leaves it), one for all joints or
-    one per joint."""
+    one per joint. `intention_point`: per Cartesian axis, the (force, position offset from x0,
+    velocity) where the estimate's sets zeta1 are taken; () for the rest point b* = 0."""
 
     ts: float
     k_g1: np.ndarray
@@ -71,6 +72,7 @@ class Gains:
     ik_posture: float
     motor_path: bool
     fuzzy_slope: float | np.ndarray = 1.0
+    intention_point: tuple = ()
 
     @classmethod
     def of(cls, chain: Chain) -> Gains:
@@ -118,9 +120,15 @@ class Gains:
         w = self.fuzzy_slope * self.output_scale
         return w * pe, w * pd, s1
 
-    def intention_weight(self) -> float:
-        """|zeta1(b*)|^2 at the rest point b* = (0, 0, 0) (force, position offset, velocity)."""
-        return _rest_weight(tuple((tuple(c), float(w)) for c, w in self.intention_sets))
+    def intention_weight(self) -> float | np.ndarray:
+        """|zeta1(b*)|^2 at the rest point b* = (0, 0, 0) (force, position offset, velocity), or
+        per axis |zeta1(b_i)|^2 at `intention_point`."""
+        if not self.intention_point:
+            return _rest_weight(tuple((tuple(c), float(w)) for c, w in self.intention_sets))
+        centres = tuple(np.asarray(c, float) for c, _ in self.intention_sets)
+        widths = tuple(float(w) for _, w in self.intention_sets)
+        z = np.array([fuzzy_basis(np.asarray(b, float), centres, widths) for b in self.intention_point])
+        return np.sum(z * z, axis=1)
 
 
 @lru_cache(maxsize=64)
@@ -307,18 +315,22 @@ def sampled_plant(arm: Arm, p: Posture, ts: float, human=DESIGN_HUMAN, motor: bo
     return SampledPlant(p, arm, ts, (float(gh), float(ch)), motor, Mi, H, T, E)
 
 
-def linear_loop(sp: SampledPlant, gains: Gains) -> LinearLoop:
+def linear_loop(sp: SampledPlant, gains: Gains, model: tuple[Posture, Arm] | None = None) -> LinearLoop:
     """The one-period map of the loop (module docstring) with the plant `sp`, sampled at
-    gains.ts (which must be sp.ts)."""
+    gains.ts (which must be sp.ts). `model`: the posture and drive data the controller computes
+    with (its kinematics, its coupling feed-forward, its friction and rotor compensation), where
+    they are not the plant's (a perturbed plant); by default the plant's own."""
     if abs(sp.ts - gains.ts) > 1e-15 * sp.ts:
         raise ValueError(f"the plant is sampled at {sp.ts} s, the gains at {gains.ts} s")
     p, arm = sp.p, sp.arm
+    pm, am = model if model is not None else (p, arm)
     n, ts = len(arm.im), gains.ts
     sl = slices(n)
     eye = np.eye(sl["x_hd"].stop)
     Q, QD, TP, JFL, W, S, QT, QDV, QDDV, XH = (eye[v] for v in sl.values())  # linear forms in (X, x_Hd)
     gh, ch = sp.human
-    J, M, beta, im = p.J, p.M, arm.beta, arm.im
+    J, M = p.J, p.M  # the plant's: where the human pulls, what the torque sensor reads
+    Jm, beta, im = pm.J, am.beta, am.im  # the controller's
     col = lambda v: np.asarray(v, float)[:, None]  # noqa: E731  (a per-joint gain on every column)
     Hq, Hqd, Hx = sp.H
     Tq, Tqd, Tx = sp.T
@@ -327,15 +339,15 @@ def linear_loop(sp: SampledPlant, gains: Gains) -> LinearLoop:
     F = gh * (XH - J @ Q) - ch * (J @ QD)
     qdd_prev = sp.Mi @ (TP + Hq @ Q + Hqd @ QD + Hx @ XH)
     TAUC = M @ qdd_prev + Tq @ Q + Tqd @ QD + Tx @ XH
-    TJF = J.T @ F
+    TJF = Jm.T @ F
     # 2.-3. the estimate (s: its deviation along zeta1(b*)) and the inverse kinematics, eq. (24):
     # each damped least-squares step dq <- (I - P - k N) dq + J^T A^-1 dx_hd at zero residual
-    Ainv = np.linalg.inv(J @ J.T + gains.ik_damping * np.eye(3))
-    P = J.T @ Ainv @ J
+    Ainv = np.linalg.inv(Jm @ Jm.T + gains.ik_damping * np.eye(3))
+    P = Jm.T @ Ainv @ Jm
     T = np.eye(n) - P - (gains.ik_posture * (np.eye(n) - P) if n > 3 else 0.0)
     QT_new = QT
     for _ in range(gains.ik_iterations):
-        QT_new = T @ QT_new + J.T @ Ainv @ S
+        QT_new = T @ QT_new + Jm.T @ Ainv @ S
     # 4. the reference filter (exact ZOH, critically damped at wn), in error coordinates
     x = gains.wn * ts
     ex = math.exp(-x)
@@ -355,13 +367,14 @@ def linear_loop(sp: SampledPlant, gains: Gains) -> LinearLoop:
     # 7. the law (35): fuzzy PD about zero, adaptive deviation, K_g1 z, the coupling feed-forward at
     # qdd_d, and - I_m beta C: viscous friction and the joint torque feedback tau_c / beta
     fe, fed, s1 = gains.fuzzy_slopes()
-    TAU = col(fe) * E_ + col(fed) * ED + W + col(gains.k_g1) * Z + col(im) * (p.A @ QDDD)
-    TAU = TAU + col(arm.fb) * QD + TAUC / col(beta)
+    TAU = col(fe) * E_ + col(fed) * ED + W + col(gains.k_g1) * Z + col(im) * (pm.A @ QDDD)
+    TAU = TAU + col(am.fb) * QD + TAUC / col(beta)
     if gains.motor_path:
         TAU = TAU - TJF
     # 10. adaptive laws (forward Euler)
     W_new = col(1 - ts * gains.lam * gains.sigma) * W + col(ts * gains.lam * s1) * Z
-    S_new = S + ts * gains.intention_rate * gains.intention_weight() * F
+    w1 = gains.intention_weight()
+    S_new = S + ts * gains.intention_rate * (col(w1) if np.ndim(w1) else w1) * F
     # the plant over the period
     Y = sp.E @ np.vstack([Q, QD, TAU, XH])
     new = np.vstack([Y, TAU, JFL_new, W_new, S_new, QT_new, QDV_new, QDDV_new])
