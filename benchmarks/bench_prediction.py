@@ -14,11 +14,16 @@ Predicted: the linearised loop (mrmgen.design.loop) at the postures the arm take
 path (design_check.arm_path: the controller's inverse kinematics along the intended tool path), with
 the configured gains: stable with the margin the design asks of its own gains (the largest stable
 T_s at least MIN_MARGIN x T_s), stable on a thin margin (what the design does not use: it searches
-instead), or unstable. Simulated "diverged": the plant diverged, a status error, the command at
+instead), or unstable. Two maps, each with its own matrix: the design's (the nominal chain, the
+design human, at the start's point: W1 uniform, W2 at W2_0 or 0), which sets the exit status, and
+the run's (the plant the simulation integrates, its perturbed chain, with the simulation's human,
+and at each posture the point the run is at when it gets there: W2_0's share the sigma
+modification leaves by then, the estimate's sets at the tool's offset and velocity;
+Analysis.run_points). Simulated "diverged": the plant diverged, a status error, the command at
 its rate limit in more than 5 % of the periods (the verdict's oscillation sign) or of the periods
 of some 0.5 s window (a burst: the verdict's `oscillation_onset_s`), or an intention estimate off
 by more than the motion itself (the estimator's loop unstable). Not the verdict's torque
-criterion: a loop predicted stable everywhere along the arm's path (the b1-z1 leg with eight
+criterion (each row shows it): a loop predicted stable everywhere along the arm's path (the b1-z1 leg with eight
 times the intention rate, its largest radius 0.99957) bursts at the motion's turn to 7 times
 what its task needs: there the real loop is unstable (radius 1.0034 at 7.0 s,
 benchmarks/local_loop.py), the tool being where the estimate's sets weigh more than at rest
@@ -31,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import tempfile
 import time
@@ -94,45 +100,78 @@ def configurations(quick: bool, relay: bool = True) -> list[tuple[str, object]]:
     return out
 
 
-def predicted(chain) -> tuple[str, float, float]:
-    """ "stable", "thin" or "unstable" at the postures of the arm's path (the gains as
-    configured; "thin": stable, but below the design's MIN_MARGIN), the radius and the margin."""
+def predicted(chain, of_run: bool = False) -> tuple[str, float, float]:
+    """ "stable", "thin" or "unstable" at the postures of the arm's path (the gains as configured;
+    "thin": stable, but below the design's MIN_MARGIN), the radius and the margin; with `of_run`
+    the run's map (module docstring), else the design's."""
     from mrmgen.design import ensure_designed
     from mrmgen.design.loop import Gains
     from mrmgen.design.search import MIN_MARGIN
     from mrmgen.design.stability import NEUTRAL, Analysis
+    from mrmgen.runtime.simulation.perturb import perturbed_chain
     from mrmgen.runtime.validation.design_check import arm_path
 
     chain = ensure_designed(chain)
-    _, path = arm_path(chain)  # where the arm goes, not the human's joint path (a redundant arm's differ)
-    a = Analysis(chain, path[::6])
+    t, path = arm_path(chain)  # where the arm goes, not the human's joint path (a redundant arm's differ)
+    run = None
+    if of_run:
+        true, _ = perturbed_chain(chain, chain.plant, int(chain.simulation.seed))
+        human = (float(chain.human.stiffness), float(chain.human.damping))
+        a = Analysis(chain, path[::6], human=human, plant_chain=true)
+        run = a.run_points(t[::6], np.gradient(path, t, axis=0)[::6], chain.simulation.initial_position)
+    else:
+        a = Analysis(chain, path[::6])
     gains = Gains.of(chain)
-    rho = max(r for r, _ in a.radii(gains))
+    rho = max(r for r, _ in a.radii(gains, run=run))
     if rho > 1.0 + NEUTRAL:
         return "unstable", rho, 0.0
-    margin = a.largest_stable_sample_period(gains) / gains.ts
+    margin = a.largest_stable_sample_period(gains, run=run) / gains.ts
     return ("stable" if margin >= MIN_MARGIN else "thin"), rho, margin
 
 
-def simulated(chain, duration: float) -> tuple[bool, str]:
-    """Whether the 30 s closed loop diverged, and the sign of it."""
+def simulated(chain, duration: float) -> tuple[bool, str, float]:
+    """Whether the 30 s closed loop diverged, the sign of it, and the peak torque over what the
+    task needs (the verdict's torque criterion, shown, not counted: the module docstring)."""
     from mrmgen.errors import PlantError
     from mrmgen.runtime.simulation.simulate import simulate
 
     try:
         m = simulate(chain, controller="c", duration=duration, progress=False, figures=False)
     except PlantError as exc:
-        return True, f"plant diverged ({exc})"
+        return True, f"plant diverged ({exc})", math.nan
+    need = float(m["torque_need_ratio"])
     if m["status_errors"]:
-        return True, f"{m['status_errors']} status errors"
+        return True, f"{m['status_errors']} status errors", need
     if m["torque_rate_limited_fraction"] > RATE_LIMITED:
-        return True, f"at the rate limit {100 * m['torque_rate_limited_fraction']:.0f} % of the periods"
+        return True, f"at the rate limit {100 * m['torque_rate_limited_fraction']:.0f} % of the periods", need
     if m["oscillation_onset_s"] is not None:
-        return True, f"oscillating from t = {m['oscillation_onset_s']:.3g} s (a 0.5 s window at the rate limit)"
+        return True, f"oscillating from t = {m['oscillation_onset_s']:.3g} s (a 0.5 s window at the rate limit)", need
     ratio = m["intention_error_ratio"]
     if ratio is not None and np.isfinite(ratio) and ratio > 1.0:
-        return True, f"intention estimate {ratio:.3g} x the motion off"
-    return False, "held"
+        return True, f"intention estimate {ratio:.3g} x the motion off", need
+    return False, "held", need
+
+
+CLASSES = ("stable", "thin", "unstable")
+
+
+def matrix(rows: list[dict], key: str, title: str) -> tuple[int, int, int]:
+    """Print the confusion matrix of the prediction `key`; (agreeing, judged, stable that diverged)."""
+    counts = {(p, d): 0 for p in CLASSES for d in (False, True)}
+    for r in rows:
+        counts[r[key], r["diverged"]] += 1
+    print(f"\n{title}\n\n| | simulated held | simulated diverged |")
+    print("| --- | --- | --- |")
+    for kind in CLASSES:
+        print(f"| predicted {kind} | {counts[kind, False]} | {counts[kind, True]} |")
+    judged = sum(counts[k, d] for k in ("stable", "unstable") for d in (False, True))
+    agree = counts["stable", False] + counts["unstable", True]
+    print(
+        f"\n{len(rows)} configurations, {judged} predicted stable (margin >= the design's) or unstable: agreement "
+        f"{100 * agree / max(judged, 1):.1f} %, {counts['stable', True]} predicted stable that diverged; "
+        f"{counts['thin', False] + counts['thin', True]} on a thin margin ({counts['thin', True]} diverged)"
+    )
+    return agree, judged, counts["stable", True]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -143,34 +182,30 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--viscous-only", action="store_true", help="no Coulomb or static friction anywhere")
     args = ap.parse_args(argv)
     configs = configurations(args.quick, relay=not args.viscous_only)
-    print("| configuration | predicted | spectral radius | margin | simulated | s |")
-    print("| --- | --- | --- | --- | --- | --- |")
-    classes = ("stable", "thin", "unstable")
-    counts = {(p, d): 0 for p in classes for d in (False, True)}
+    head = ["configuration", "design's map", "radius", "margin", "run's map", "radius", "simulated"]
+    print("| " + " | ".join(head + ["peak torque / need", "s"]) + " |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    rows = []
     for label, chain in configs:
         t0 = time.perf_counter()
         kind, rho, margin = predicted(chain)
-        diverged, why = simulated(chain, args.duration)
-        counts[kind, diverged] += 1
+        run_kind, run_rho, run_margin = predicted(chain, of_run=True)
+        diverged, why, need = simulated(chain, args.duration)
         row = {"configuration": label, "predicted": kind, "rho": rho, "margin": margin}
-        row.update(diverged=diverged, why=why)
+        row.update(run_predicted=run_kind, run_rho=run_rho, run_margin=run_margin)
+        row.update(diverged=diverged, why=why, torque_need_ratio=need)
+        rows.append(row)
         if args.jsonl:
             with open(args.jsonl, "a") as f:
                 f.write(json.dumps(row) + "\n")
-        print(f"| {label} | {kind} | {rho:.6f} | {margin:.2f} | {why} | {time.perf_counter() - t0:.1f} |", flush=True)
-    print("\n| | simulated held | simulated diverged |")
-    print("| --- | --- | --- |")
-    for kind in classes:
-        print(f"| predicted {kind} | {counts[kind, False]} | {counts[kind, True]} |")
-    judged = sum(counts[k, d] for k in ("stable", "unstable") for d in (False, True))
-    agree = counts["stable", False] + counts["unstable", True]
-    total = sum(counts.values())
-    print(
-        f"\n{total} configurations, {judged} predicted stable (margin >= the design's) or unstable: agreement "
-        f"{100 * agree / max(judged, 1):.1f} %, {counts['stable', True]} predicted stable that diverged; "
-        f"{counts['thin', False] + counts['thin', True]} on a thin margin ({counts['thin', True]} diverged)"
-    )
-    return 0 if counts["stable", True] == 0 and agree >= 0.95 * judged else 1
+        print(
+            f"| {label} | {kind} | {rho:.6f} | {margin:.2f} | {run_kind} | {run_rho:.6f} | {why} | {need:.3g} "
+            f"| {time.perf_counter() - t0:.1f} |",
+            flush=True,
+        )
+    agree, judged, bad = matrix(rows, "predicted", "The design's map:")
+    matrix(rows, "run_predicted", "The run's map:")
+    return 0 if bad == 0 and agree >= 0.95 * judged else 1
 
 
 if __name__ == "__main__":
