@@ -358,7 +358,8 @@ SECTIONS: dict[str, dict[str, Key]] = {
             4,
             "int",
             "RK4 steps of the plant per controller period T_s (the controller is held, zero-order, over the period); "
-            "left out, 4 or what the plant's fastest mode needs for a stable step if more (h |lambda| <= 2); "
+            "left out, 4 or what the plant's fastest mode (its friction's smooth sign included) needs "
+            "for a stable step if more (h |lambda| <= 2); "
             "a value written below that is kept and the run warns",
             minimum=1,
             maximum=MAX_SUBSTEPS,

@@ -5,6 +5,7 @@ docs/design.md): each is accepted. Heavy and light, long and short reach, 3 to 7
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 from conftest import robot_file
 
@@ -67,11 +68,14 @@ def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
 
 @pytest.mark.slow
 def test_a_stiff_plant_gets_the_rk4_steps_it_needs(tmp_path):
-    """The hextilt's flying arm: its last link (22 g) on a rotor sized to it, with the human's
-    damper, has a mode at about 8800 /s, beyond RK4's reach at T_s / 4. The default step is raised
-    to what that mode needs (5 per period) and the run has no status error; 4 steps written in the
-    file are kept, the integrator's instability shows (the joint speed beyond its bound from the
-    second period) and the run warns naming simulation.substeps."""
+    """The hextilt's flying arm: its last link (22 g, 1e-5 kg m^2 about its axis) on a rotor sized
+    to it, under the true friction's smooth sign (slope (f_c + f_s) / eps at qd = 0), has a mode of
+    1.2e6 / s, beyond RK4's reach at T_s / 4. The default step is raised to what that mode needs
+    (581 per period): the run has no status error and the last joint, which neither gravity nor the
+    human moves (the tool on its axis), stays where it started. Counted without the friction's
+    slope the step was 5 per period, and RK4 drove that joint from 0.5 to -1.57 rad in a second.
+    4 steps written in the file are kept, the integrator's instability shows (the joint speed
+    beyond its bound from the second period) and the run warns naming simulation.substeps."""
     from mrmgen.config import with_overrides
     from mrmgen.runtime.simulation.metrics import metrics
     from mrmgen.runtime.simulation.simulate import run
@@ -79,9 +83,12 @@ def test_a_stiff_plant_gets_the_rk4_steps_it_needs(tmp_path):
     urdf = robot_file("hextilt_description/urdf/hextilt_flying_arm_5.urdf")
     path = write_config(import_urdf(urdf, "hextilt__base_link", "flying_arm_5__link_5"), tmp_path / "hx.toml")
     chain = load(path)
-    m = metrics(run(chain, controller="c", duration=3.0, seed=0))
-    assert m["substeps"] == m["substeps_needed"] >= 5 and m["status_errors"] == 0, m["substeps"]
+    tr = run(chain, controller="c", duration=3.0, seed=0)
+    m = metrics(tr)
+    assert m["substeps"] == m["substeps_needed"] >= 500 and m["status_errors"] == 0, m["substeps"]
     assert not any("simulation.substeps" in w for w in m["warnings"])
+    drift = float(np.max(np.abs(tr.q[:, -1] - tr.q[0, -1])))
+    assert drift < 0.05, drift
     m = metrics(run(with_overrides(chain, {"simulation": {"substeps": 4}}), controller="c", duration=3.0, seed=0))
     assert m["substeps"] == 4 and m["status_errors"] > 1000
     assert any("simulation.substeps = 4 is below the" in w for w in m["warnings"]), m["warnings"]
