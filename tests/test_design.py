@@ -474,6 +474,21 @@ def test_a_refusal_names_the_written_gain_that_makes_the_loop_unstable():
     assert "controller.sample_period <=" in why and "leaving controller.k_g1 out" in why, why
 
 
+def test_a_run_of_gains_predicted_unstable_is_judged_on_that_prediction(tmp_path):
+    """The paper's example at eight times the intention rate, run anyway: its torque bursts to 58
+    times what the task needs from 0.45 s, and the verdict names the design's prediction and the
+    key written, not a law that "lurches" and gains nobody wrote."""
+    args = ("--duration", "2", "--quiet", "--controller", "python")
+    r = run_cli("simulate", EXAMPLE, "--set", "intention.rate=64", "--out", tmp_path / "sim", *args, "--allow-unstable")
+    last = r.stdout.strip().splitlines()[-1]
+    assert r.returncode == 1 and last.startswith("not accepted: "), r.stdout + r.stderr
+    assert "peak torque / what the task needs 58" in last, last
+    # no sample period holds these gains (the refusal's test above): the one fix is the rate
+    assert "the design predicts it for these gains" in last and last.endswith("change intention.rate"), last
+    r = run_cli("simulate", EXAMPLE, "--out", tmp_path / "ok", *args)
+    assert r.returncode == 0 and "predicted_unstable" not in json.loads((tmp_path / "ok" / "metrics.json").read_text())
+
+
 def test_design_json_holds_the_contract(tmp_path):
     r = run_cli("design", EXAMPLE, "--json", "--set", "controller.sample_period=0.0005")
     assert r.returncode == 0, r.stderr

@@ -166,10 +166,13 @@ def test_cli_simulate_judges_a_legal_bad_tuning(tmp_path):
     assert not data["acceptance"]["passed"] and data["acceptance"]["verdict"] == last
     # the loop is unstable: the joints swing past the plausible speed (status 4, zero torque, in
     # 945 of the 2000 periods), in between the torque sits at its limit (0.245 of the time) and
-    # the command changes at its rate limit in 39 % of the periods; the verdict says so
+    # the command changes at its rate limit in 39 % of the periods; the verdict names the cause
+    # the design predicted, and the gains the file writes
     assert data["torque_saturation_fraction"] > 0.1 and data["status_errors"] > 0
     assert data["status_counts"]["IMPLAUSIBLE_INPUT"] == data["status_errors"]
-    assert "the loop oscillates" in last and "controller.k_g1" in last and "controller.impedance_inertia" in last
+    assert data["predicted_unstable"]["spectral_radius"] > 1.0
+    assert "the design predicts it for these gains" in last, last
+    assert "controller.k_g1" in last and "controller.impedance_inertia" in last
 
 
 def test_cli_simulate_warns_when_the_paths_differ(tmp_path):

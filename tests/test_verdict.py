@@ -236,9 +236,10 @@ PAPER_GAINS = {
 
 
 def test_an_unstable_seven_joint_arm_is_told_when_and_what_to_change(tmp_path):
-    """A random 7-joint arm at 1 ms with the paper's gains written out oscillates from about 4 s
-    into the run (measured: at the torque limit 0.18 of the time, the command at its rate limit in
-    25 % of the periods)."""
+    """A random 7-joint arm at 1 ms with the paper's gains written out, which the design predicts
+    unstable, oscillates from about 4 s into the run (measured: at the torque limit 0.13 of the
+    time, the command at its rate limit in 15 % of the periods); the verdict says so, and that the
+    design predicted it."""
     out = tmp_path / "sim"
     chain = with_overrides(random_chain(7, 0), as_overrides(PAPER_GAINS))
     m = simulate(chain, out, controller="c", duration=10.0, progress=False, figures=False)
@@ -256,6 +257,8 @@ def test_an_unstable_seven_joint_arm_is_told_when_and_what_to_change(tmp_path):
     )
     assert data["oscillation_onset_s"] < sat["first_failed_s"]  # it oscillated first: not short of torque
     assert "the loop oscillates" in a["verdict"] and "controller.sample_period" in a["verdict"]
+    assert "the design predicts it for these gains" in a["verdict"]
+    assert data["predicted_unstable"]["spectral_radius"] > 1
 
 
 def test_the_bundled_example_keeps_its_keys_and_is_accepted_with_margins(tmp_path):

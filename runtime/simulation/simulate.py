@@ -196,6 +196,9 @@ def run(
                 getattr(ctrl, "close")()  # noqa: B009 (beyond the Controller protocol)
     t = np.arange(N) * ts
     settings = _settings(pl, t, N * ts, seed, sorted(off), ctrl.kind, q0, plant)
+    unstable = _predicted_unstable(chain)
+    if unstable is not None:  # gains run although predicted unstable (--allow-unstable): the verdict says so
+        settings["predicted_unstable"] = unstable
     settings["engine"] = engine
     settings["substeps_needed"] = needed
     return Trajectory(
@@ -323,6 +326,25 @@ def _stepped_loop(pl, ctrl: Controller, N: int, noise, weight_every: int, shown,
     if CF is not None:
         log["contact"] = CF
     return log, {"loop_s": wall, **({f"{k}_s": v for k, v in tm.items()} if profile else {})}
+
+
+def _predicted_unstable(chain: Chain) -> dict | None:
+    """The prediction of the design the designed `chain` came from, where it calls the gains
+    unstable, with the keys its refusal names as the fix; None otherwise."""
+    from mrmgen.design import ControllerDesign
+
+    d = chain.design
+    if not isinstance(d, ControllerDesign) or d.stable or not d.feasible:
+        return None
+    p = d.prediction
+    shorter = ["controller.sample_period"] if p.largest_stable_sample_period_s > 0 else []  # as the refusal
+    keys = shorter + sorted(k for k, g in d.gains.items() if g.source == "given")
+    return {
+        "spectral_radius": p.spectral_radius,
+        "worst_posture_rad": list(p.worst_posture),
+        "largest_stable_sample_period_s": p.largest_stable_sample_period_s,
+        "keys": list(dict.fromkeys(keys)),
+    }
 
 
 def _settings(plant, t, duration, seed, without, kind, q0, plant_kind) -> dict:

@@ -152,7 +152,8 @@ def run_diagnostics(tr: Trajectory, m: dict) -> dict:
     step = np.array(tr.chain.controller.torque_rate_limit, float) * tr.settings["sample_period_s"]
     rate_limited = np.any(np.abs(np.diff(tr.tau, axis=0)) >= step * (1 - 1e-6), axis=1)
     at_limit = np.abs(tr.tau) >= limits * (1 - 1e-9)
-    return {
+    out = {"predicted_unstable": tr.settings["predicted_unstable"]} if "predicted_unstable" in tr.settings else {}
+    return out | {
         "oscillation_onset_s": _onset(t, rate_limited, tr.settings["sample_period_s"]),
         # per joint (by name, in the chain's order): its share of the run at its limit, and when
         # it first was (None: never)
@@ -262,6 +263,16 @@ def _causes(failed: list[str], m: dict, criteria: dict) -> list[dict]:
     """The likely cause of each failure and the keys to change (docs/verdicts.md)."""
     rate_limited = m["torque_rate_limited_fraction"]
     out: list[dict] = []
+    pred = m.get("predicted_unstable")
+    if failed and pred:  # gains run against the design's prediction: the run shows that instability
+        where = [round(x, 3) for x in pred["worst_posture_rad"]]
+        oscillating = rate_limited > OSCILLATION_FRACTION
+        seen = _UNSTABLE[0].format(100 * rate_limited) if oscillating else "the loop is unstable"
+        cause = (
+            f"{seen}: the design predicts it for these gains (spectral radius "
+            f"{pred['spectral_radius']:.6g} > 1 at the posture {where} rad; docs/design.md), and they were run anyway"
+        )
+        return [{"criteria": failed, "cause": cause, "keys": list(pred["keys"])}]
     if failed and rate_limited > OSCILLATION_FRACTION:  # one cause behind every failure then
         onset, sat = m.get("oscillation_onset_s"), criteria["saturation"]["first_failed_s"]
         if "saturation" in failed and sat is not None and onset is not None and sat < onset:
