@@ -1,4 +1,6 @@
-"""Where the prediction and the loop part: the real sampled loop (reference controller and the
+"""The real loop linearised at the states one run reaches, beside the design's map.
+
+Where the prediction and the loop part: the real sampled loop (reference controller and the
 simulation's plant) linearised by central differences at the states one run reaches
 (runtime/validation/loop_jacobian.py), beside the design's map at the same posture (W2 at Table
 I's W2_0, W2 at zero, and W2 at W2_0 exp(-lambda sigma t), where the sigma modification has
