@@ -129,7 +129,7 @@ def markdown(jsonl: str) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--only", nargs="*", default=[], help="chains whose name contains one of these")
     ap.add_argument("--jsonl", help="append each row as JSON to this file")

@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     from mrmgen.config import load
     from mrmgen.runtime.testdata.chains import random_config
 
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="mrmgen-design-"))

@@ -157,7 +157,7 @@ def pinocchio_times(chain, reps: int = 2000) -> tuple[float, float]:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--sizes", type=int, nargs="+", default=[2, 4, 7, 12, 24, 48])
     ap.add_argument("--cc", default=None)
     ap.add_argument("--compare", action="store_true", help="also the pipeline before, in the same run")

@@ -175,7 +175,7 @@ def matrix(rows: list[dict], key: str, title: str) -> tuple[int, int, int]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--quick", action="store_true", help="three arms only")
     ap.add_argument("--jsonl", help="append each row as JSON to this file")

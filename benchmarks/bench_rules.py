@@ -20,7 +20,7 @@ from mrmgen.config import from_dict
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--labels", type=int, nargs="+", default=[3, 6, 10, 15])
     ap.add_argument("--cc", default="gcc")
     a = ap.parse_args()

@@ -21,7 +21,7 @@ from mrmgen.runtime.validation.verify import verify_chain
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--joints", type=int, nargs="+", default=[8, 16, 32, 48, 64])
     ap.add_argument("--samples", type=int, default=20)
     ap.add_argument("--duration", type=float, default=0.05)

@@ -45,7 +45,7 @@ def one(config: Path, tmp: Path, args) -> dict:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--joints", type=int, nargs="+", default=[7])
     ap.add_argument("--config", type=Path, nargs="*", default=[], help="configurations to tune as well")
     ap.add_argument("--budget", type=int, default=27)

@@ -32,7 +32,7 @@ def main(argv: list[str] | None = None) -> int:
     from mrmgen.overrides import as_overrides, parse_assignment
     from mrmgen.runtime.validation.loop_jacobian import local_loops
 
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("config")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--at", required=True, help="times of the run, s, comma separated")
