@@ -156,7 +156,8 @@ class Analysis:
         per posture the worst of the directions the arm can move the tool in, then the mean."""
         es, fs = [], []
         for k in range(len(self.points)) if postures is None else postures:
-            lp = linear_loop(self.plant(k, gains.ts), gains)
+            model = (self.points[k], self.arm) if self._model else None
+            lp = linear_loop(self.plant(k, gains.ts), gains, model)
             U, sv, _ = np.linalg.svd(self.points[k].J)
             worst = (0.0, 0.0)
             for d, s in zip(U.T, sv):

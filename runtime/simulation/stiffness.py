@@ -1,4 +1,4 @@
-"""How many RK4 steps per period the plant needs (docs/simulation.md, "Integration"): classical
+"""How many RK4 steps per period the plant needs (docs/explanation/model.md, section 7): classical
 RK4 is stable for h |lambda| below about 2.8 on both axes; the plant's fastest mode lambda (a light
 link on a stiff joint torque feedback, the human's damper on it, the true friction's smooth sign)
 at the start posture and along the intended motion sets the step, with a margin (RK4_REACH).
