@@ -83,11 +83,7 @@ def configurations(quick: bool, relay: bool = True) -> list[tuple[str, object]]:
         d = design(chain)
         if not d.feasible:
             continue
-        given: dict[str, dict] = {"controller": {}, "intention": {}}  # its gains, written as given
-        for key, g in d.gains.items():
-            section, k = key.split(".", 1)
-            given[section][k] = list(g.value) if isinstance(g.value, tuple) else g.value
-        base = with_overrides(chain, given)
+        base = with_overrides(chain, d.as_written())  # its gains, written as given
         out.append((f"{name}: design", base))
         for ts in (0.25e-3, 2e-3, 4e-3):
             out.append((f"{name}: T_s {ts * 1e3:g} ms", with_overrides(base, {"controller": {"sample_period": ts}})))
@@ -100,10 +96,10 @@ def configurations(quick: bool, relay: bool = True) -> list[tuple[str, object]]:
     return out
 
 
-def predicted(chain, of_run: bool = False) -> tuple[str, float, float]:
-    """ "stable", "thin" or "unstable" at the postures of the arm's path (the gains as configured;
-    "thin": stable, but below the design's MIN_MARGIN), the radius and the margin; with `of_run`
-    the run's map (module docstring), else the design's."""
+def predicted(chain) -> dict[str, tuple[str, float, float]]:
+    """Per map ("design", "run"; module docstring): "stable", "thin" or "unstable" at the postures
+    of the arm's path (the gains as configured; "thin": stable, but below the design's
+    MIN_MARGIN), the radius and the margin."""
     from mrmgen.design import ensure_designed
     from mrmgen.design.loop import Gains
     from mrmgen.design.search import MIN_MARGIN
@@ -113,20 +109,20 @@ def predicted(chain, of_run: bool = False) -> tuple[str, float, float]:
 
     chain = ensure_designed(chain)
     t, path = arm_path(chain)  # where the arm goes, not the human's joint path (a redundant arm's differ)
-    run = None
-    if of_run:
-        true, _ = perturbed_chain(chain, chain.plant, int(chain.simulation.seed))
-        human = (float(chain.human.stiffness), float(chain.human.damping))
-        a = Analysis(chain, path[::6], human=human, plant_chain=true)
-        run = a.run_points(t[::6], np.gradient(path, t, axis=0)[::6], chain.simulation.initial_position)
-    else:
-        a = Analysis(chain, path[::6])
     gains = Gains.of(chain)
-    rho = max(r for r, _ in a.radii(gains, run=run))
-    if rho > 1.0 + NEUTRAL:
-        return "unstable", rho, 0.0
-    margin = a.largest_stable_sample_period(gains, run=run) / gains.ts
-    return ("stable" if margin >= MIN_MARGIN else "thin"), rho, margin
+    true, _ = perturbed_chain(chain, chain.plant, int(chain.simulation.seed))
+    human = (float(chain.human.stiffness), float(chain.human.damping))
+    of_run = Analysis(chain, path[::6], human=human, plant_chain=true)
+    run = of_run.run_points(t[::6], np.gradient(path, t, axis=0)[::6], chain.simulation.initial_position)
+    out = {}
+    for name, a, at in (("design", Analysis(chain, path[::6]), None), ("run", of_run, run)):
+        rho = max(r for r, _ in a.radii(gains, run=at))
+        if rho > 1.0 + NEUTRAL:
+            out[name] = ("unstable", rho, 0.0)
+            continue
+        margin = a.largest_stable_sample_period(gains, run=at) / gains.ts
+        out[name] = ("stable" if margin >= MIN_MARGIN else "thin", rho, margin)
+    return out
 
 
 def simulated(chain, duration: float) -> tuple[bool, str, float]:
@@ -188,8 +184,8 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for label, chain in configs:
         t0 = time.perf_counter()
-        kind, rho, margin = predicted(chain)
-        run_kind, run_rho, run_margin = predicted(chain, of_run=True)
+        maps = predicted(chain)
+        (kind, rho, margin), (run_kind, run_rho, run_margin) = maps["design"], maps["run"]
         diverged, why, need = simulated(chain, args.duration)
         row = {"configuration": label, "predicted": kind, "rho": rho, "margin": margin}
         row.update(run_predicted=run_kind, run_rho=run_rho, run_margin=run_margin)

@@ -43,11 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.keep_gains:
         from mrmgen.design import design
 
-        given: dict[str, dict] = {"controller": {}, "intention": {}}
-        for key, g in design(chain).gains.items():
-            section, k = key.split(".", 1)
-            given[section][k] = list(g.value) if isinstance(g.value, tuple) else g.value
-        chain = with_overrides(chain, given)
+        chain = with_overrides(chain, design(chain).as_written())
     if args.set:
         chain = with_overrides(chain, as_overrides(dict(parse_assignment(a, "--set") for a in args.set)))
     chain = ensure_designed(chain)
@@ -60,9 +56,10 @@ def main(argv: list[str] | None = None) -> int:
     head += ["design, W2_0", "design, 0", "design, W2_0 exp(-lambda sigma t)"]
     print("| " + " | ".join(head) + " |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
-    for loc in local_loops(chain, times, reset):
-        a = Analysis(chain, [loc.posture])
-        sp = a.plant(0, gains.ts)
+    locs = local_loops(chain, times, reset)
+    a = Analysis(chain, [loc.posture for loc in locs])  # one Pinocchio model for every row
+    for k, loc in enumerate(locs):
+        sp = a.plant(k, gains.ts)
         design = [radius(linear_loop(sp, gains.with_(fuzzy_slope=s))) for s in (1.0, 0.0, np.exp(-decay * loc.t))]
         mode = ", ".join(f"{name} {v:.2f}" for name, v in loc.mode(4))
         print(

@@ -378,11 +378,7 @@ def _imported(tmp_path, rel: str, base: str, tip: str, **overrides):
     from mrmgen.urdf import import_urdf, write_config
 
     chain = load(write_config(import_urdf(robot_file(rel), base, tip), tmp_path / "arm.toml"))
-    given: dict[str, dict] = {"controller": {}, "intention": {}}
-    for key, g in design(chain).gains.items():
-        section, k = key.split(".", 1)
-        given[section][k] = list(g.value) if isinstance(g.value, tuple) else g.value
-    return ensure_designed(with_overrides(with_overrides(chain, given), overrides))
+    return ensure_designed(with_overrides(with_overrides(chain, design(chain).as_written()), overrides))
 
 
 def _without_coulomb(chain):

@@ -69,6 +69,23 @@ class ControllerDesign:
     def stable(self) -> bool:
         return bool(self.prediction.stable)
 
+    def written_keys(self) -> list[str]:
+        """The designed keys the configuration writes (source "given"), sorted."""
+        return sorted(k for k, g in self.gains.items() if g.source == "given")
+
+    def fix_keys(self) -> list[str]:
+        """The keys that change gains predicted unstable, as the refusal names them: a shorter
+        controller.sample_period where one holds them, and every gain the file writes."""
+        shorter = ["controller.sample_period"] if self.prediction.largest_stable_sample_period_s > 0 else []
+        return shorter + self.written_keys()
+
+    def as_written(self) -> dict[str, dict]:
+        """Every designed gain as a configuration would write it (config.with_overrides): the
+        designed chain's gains, then given rather than chosen."""
+        from mrmgen.overrides import as_overrides
+
+        return as_overrides({k: g.as_json()["value"] for k, g in self.gains.items()})
+
     def refusal(self, allow_unstable: bool = False) -> str | None:
         """Why the design cannot be used, or None: an infeasible arm always, gains predicted
         unstable unless `allow_unstable`."""
@@ -129,7 +146,7 @@ def unstable_message(d: ControllerDesign) -> str:
     c = d.designed.controller
     # every gain the file writes, the intention's rate too (eight times the design's is unstable
     # at any T_s: naming only the period and the motors sent users to the wrong key)
-    given = sorted(k for k, g in d.gains.items() if g.source == "given")
+    given = d.written_keys()
     fixes = []
     if p.largest_stable_sample_period_s > 0:
         fixes.append(f"controller.sample_period <= {p.largest_stable_sample_period_s:.3g}")

@@ -35,7 +35,7 @@ from mrmgen.runtime.simulation.metrics import metrics, warm_up
 from mrmgen.runtime.simulation.outdir import owned, publish, strict_json
 from mrmgen.runtime.simulation.sensors import sensor_errors
 from mrmgen.runtime.simulation.start import hold_at_rest
-from mrmgen.runtime.simulation.stiffness import substeps_needed
+from mrmgen.runtime.simulation.stiffness import run_substeps, substeps_needed
 from mrmgen.runtime.switches import switches_off
 from mrmgen.soundness import simulation_steps_problem
 from mrmgen.status import PARTS
@@ -153,8 +153,8 @@ def run(
     compiled = plant == "compiled" and engine == "mrmgen"
     shown = None if progress else False  # on a terminal only
     needed = substeps_needed(chain)  # RK4 steps per period the plant's fastest mode asks for
-    if substeps is None and "substeps" not in sim.written:
-        substeps = max(int(sim.substeps), needed)  # the default, raised for a stiff plant
+    if substeps is None:
+        substeps = run_substeps(chain)
     if chain.controller.layout == "modules":  # the module firmware over the bus (bus_loop.py)
         from mrmgen.runtime.simulation.bus_loop import modules_loop
 
@@ -337,13 +337,11 @@ def _predicted_unstable(chain: Chain) -> dict | None:
     if not isinstance(d, ControllerDesign) or d.stable or not d.feasible:
         return None
     p = d.prediction
-    shorter = ["controller.sample_period"] if p.largest_stable_sample_period_s > 0 else []  # as the refusal
-    keys = shorter + sorted(k for k, g in d.gains.items() if g.source == "given")
     return {
         "spectral_radius": p.spectral_radius,
         "worst_posture_rad": list(p.worst_posture),
         "largest_stable_sample_period_s": p.largest_stable_sample_period_s,
-        "keys": list(dict.fromkeys(keys)),
+        "keys": d.fix_keys(),
     }
 
 

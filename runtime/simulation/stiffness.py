@@ -79,3 +79,13 @@ def substeps_needed(chain: Chain) -> int:
     """The fewest RK4 steps per controller period that keep h |lambda| <= RK4_REACH."""
     ts = float(chain.controller.sample_period)
     return max(1, math.ceil(ts * fastest_mode(chain) / RK4_REACH))
+
+
+def run_substeps(chain: Chain) -> int:
+    """The RK4 steps per period a run takes unless asked for others: simulation.substeps where the
+    file writes it (a value below the need is kept, and the run warns), else its default raised
+    to what the plant's fastest mode needs."""
+    sim = chain.simulation
+    if "substeps" in sim.written:
+        return int(sim.substeps)
+    return max(int(sim.substeps), substeps_needed(chain))

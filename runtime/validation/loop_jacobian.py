@@ -76,14 +76,13 @@ class RealLoop:
         from mrmgen.runtime.simulation.plant import Plant
         from mrmgen.runtime.simulation.plant_layout import sense_layout
         from mrmgen.runtime.simulation.start import hold_at_rest
-        from mrmgen.runtime.simulation.stiffness import substeps_needed
+        from mrmgen.runtime.simulation.stiffness import run_substeps
 
         chain = ensure_designed(chain)
         self.chain, self.n = chain, chain.n
         self.ts = float(chain.controller.sample_period)
         q0 = np.array(chain.simulation.initial_position, float)
-        substeps = max(int(chain.simulation.substeps), substeps_needed(chain))  # as simulate takes them
-        self.plant = Plant(chain, q0, seed=int(chain.simulation.seed), substeps=substeps)
+        self.plant = Plant(chain, q0, seed=int(chain.simulation.seed), substeps=run_substeps(chain))
         hold_at_rest(self.plant)
         self.ctrl = ReferenceController(chain, q0)
         lay = sense_layout(chain.n)
