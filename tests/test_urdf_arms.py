@@ -67,6 +67,49 @@ def test_an_imported_arm_is_accepted_by_default(arm, tmp_path):
 
 
 @pytest.mark.slow
+def test_the_stiff_plants_rk4_steps_agree_with_an_implicit_integrator(tmp_path):
+    """The step count of the test below checked against SciPy's Radau (implicit, adaptive, nobody
+    here wrote it) on the same right-hand side: the hextilt's last joint started at 5 mrad/s inside
+    the friction's smooth sign, its holding torque held for 10 ms. The run's RK4 steps follow
+    Radau; the 5 steps counted without the friction's slope do not."""
+    from scipy.integrate import solve_ivp
+
+    from mrmgen.design import ensure_designed
+    from mrmgen.runtime.simulation.plant import Plant
+    from mrmgen.runtime.simulation.start import holding_torque
+    from mrmgen.runtime.simulation.stiffness import run_substeps
+
+    urdf = robot_file("hextilt_description/urdf/hextilt_flying_arm_5.urdf")
+    path = write_config(import_urdf(urdf, "hextilt__base_link", "flying_arm_5__link_5"), tmp_path / "hx.toml")
+    chain = ensure_designed(load(path))
+    n, q0 = chain.n, np.array(chain.simulation.initial_position, float)
+    qd0 = np.zeros(n)
+    qd0[-1] = 0.005
+    duration = 0.01
+
+    def rk4(substeps: int) -> np.ndarray:
+        pl = Plant(chain, q0, seed=0, substeps=substeps)
+        tau = holding_torque(pl)
+        pl.set_state(q0, qd0)
+        for k in range(int(round(duration / pl.ts))):
+            pl.sense(k * pl.ts)
+            pl.advance(tau)
+        return pl.y.copy()
+
+    ref_plant = Plant(chain, q0, seed=0, substeps=1, backend="numpy")
+    tau = holding_torque(ref_plant)
+
+    def rhs(t, y):
+        return np.concatenate([y[n:], ref_plant.accel_reference(t, y[:n], y[n:], tau)[0]])
+
+    radau = solve_ivp(rhs, (0.0, duration), np.concatenate([q0, qd0]), method="Radau", rtol=1e-9, atol=1e-12).y[:, -1]
+    steps = run_substeps(chain)
+    assert steps > 500
+    assert np.max(np.abs(rk4(steps) - radau)) < 1e-6
+    assert np.max(np.abs(rk4(5) - radau)) > 0.1  # the joint speed: RK4 at 5 steps is unstable here
+
+
+@pytest.mark.slow
 def test_a_stiff_plant_gets_the_rk4_steps_it_needs(tmp_path):
     """The hextilt's flying arm: its last link (22 g, 1e-5 kg m^2 about its axis) on a rotor sized
     to it, under the true friction's smooth sign (slope (f_c + f_s) / eps at qd = 0), has a mode of
